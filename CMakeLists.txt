@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.20)
+project(magmpc VERSION 0.1.0 LANGUAGES C CXX
+  DESCRIPTION "MPC code generator for magnetically guided rolling microrobots")
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(MagmpcWarnings)
+include(MagmpcSanitizers)
+
+option(MAGMPC_BUILD_TESTS "Build the test suite" ON)
+option(MAGMPC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(MAGMPC_ENABLE_CROSS "Build the Cortex-M4F targets (needs arm-none-eabi-gcc) and their QEMU tests" ON)
+set(MAGMPC_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
+  "Shared data (Maros-Meszaros test set, MFG-100 calibration); tests that need it skip when it is absent")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SuiteSparseLDL REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+if(MAGMPC_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+endif()
+
+add_subdirectory(tests)

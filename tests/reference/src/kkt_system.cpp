@@ -65,7 +65,7 @@ KktSystem::KktSystem(const SparseMatrix& H, const SparseMatrix& M, double pivot_
     double info[AMD_INFO];
     amd_defaults(control);
     const int amd_status = amd_order(dim_, Kp_.data(), Ki_.data(), perm_.data(), control, info);
-    if (amd_status != AMD_OK && amd_status != AMD_OK_BUT_JUMBLED)
+    if (dim_ > 0 && amd_status != AMD_OK && amd_status != AMD_OK_BUT_JUMBLED)
         throw std::runtime_error("AMD ordering of the KKT matrix failed");
     const auto d = static_cast<std::size_t>(dim_);
     Lp_.assign(d + 1, 0);

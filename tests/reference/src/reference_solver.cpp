@@ -290,7 +290,8 @@ Result InteriorPoint::finish(Status status, int iterations, const std::string& m
 
 Result InteriorPoint::run() {
     initial_point();
-    Vector dx, dy, dzl, dzu, cx, cy, czl, czu;
+    Vector dx, dy, dzl, dzu;
+    Vector cx = Vector::Zero(N_), cy = Vector::Zero(m_), czl = Vector::Zero(N_), czu = Vector::Zero(N_);
     Vector rc_lo(N_), rc_hi(N_);
     Vector x, y, z;
     Vector prev_xi = xi_;
@@ -308,7 +309,10 @@ Result InteriorPoint::run() {
         const bool dual_ok = res.dual <= s_.eps_abs || res.dual_rel <= s_.eps_rel;
         const bool gap_ok = res.gap <= s_.eps_abs || res.gap_rel <= s_.eps_rel;
         if (primal_ok && dual_ok && gap_ok) return finish(Status::kSolved, it, "converged");
-        if (!primal_ok && primal_infeasibility_certificate(y_, zl_, zu_))
+        // Certificates are sought in the iterate (whose duals grow along the Farkas ray when the problem is
+        // infeasible) and in the last step, which points along the ray sooner.
+        if (!primal_ok && (primal_infeasibility_certificate(y_, zl_, zu_) ||
+                           (it > 0 && primal_infeasibility_certificate(cy, czl, czu))))
             return finish(Status::kPrimalInfeasible, it, "Farkas certificate found");
         if (!dual_ok && it > 0 && (dual_infeasibility_certificate(xi_ - prev_xi) || dual_infeasibility_certificate(xi_)))
             return finish(Status::kDualInfeasible, it, "unbounded direction found");
@@ -321,6 +325,7 @@ Result InteriorPoint::run() {
         }
         if (!theta.allFinite() || !kkt_.factor(theta, delta_, rho_))
             return finish(Status::kNumericalError, it, "KKT factorisation failed");
+        if (N_ + m_ == 0) return finish(Status::kSolved, it, "nothing left after presolve");
 
         // Predictor (affine scaling) direction.
         for (int j = 0; j < N_; ++j) {

@@ -4,4 +4,12 @@ add_subdirectory(reference)
 
 if(MAGMPC_BUILD_TESTS)
   add_subdirectory(unit)
+  add_test(NAME reference_cli
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:magmpc-reference> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/cli
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli.cmake)
+  set_tests_properties(reference_cli PROPERTIES LABELS reference)
+endif()
+
+if(MAGMPC_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
 endif()

@@ -168,6 +168,29 @@ TEST(RandomQp, DependentEqualityRows) {
     }
 }
 
+TEST(RandomQp, InfeasibleByContradictingRow) {
+    // A feasible random QP plus a copy of one of its rows whose interval lies beyond the original's:
+    // primal infeasible, and the solver must say so (not time out).
+    for (unsigned seed = 400; seed < 420; ++seed) {
+        Builder b{std::mt19937(seed)};
+        double optimum = 0.0;
+        const int n = 3 + static_cast<int>(seed % 25);
+        QpProblem qp = b.build({n, n / 2 + 2, 0.6, static_cast<int>(seed % 2) * n, true, false}, optimum);
+        const int m = qp.num_constraints();
+        Eigen::MatrixXd A = Eigen::MatrixXd(qp.A);
+        Eigen::MatrixXd extended(m + 1, n);
+        extended << A, A.row(0);
+        qp.A = extended.sparseView();
+        qp.l.conservativeResize(m + 1);
+        qp.u.conservativeResize(m + 1);
+        // Row 0 is an equality (the builder makes rows 0 and 1 equalities): ask for at least 1 more.
+        qp.l[m] = qp.u[0] + 1.0;
+        qp.u[m] = kInfinity;
+        const auto r = magmpc::reference::solve(qp);
+        EXPECT_EQ(r.status, Status::kPrimalInfeasible) << "seed " << seed << ": " << r.message;
+    }
+}
+
 TEST(RandomQp, LargestSize) {
     solve_and_check({200, 200, 0.02, 100, true, true}, 777);
     solve_and_check({200, 150, 1.0, 200, true, false}, 778);

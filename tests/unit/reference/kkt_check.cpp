@@ -44,4 +44,13 @@ KktReport check_kkt(const reference::QpProblem& qp, const reference::Result& res
     return r;
 }
 
+::testing::AssertionResult kkt_holds(const reference::QpProblem& qp, const reference::Result& r, double primal_tol,
+                                     double dual_tol) {
+    const KktReport kkt = check_kkt(qp, r);
+    const double scale = 1.0 + (r.x.size() ? r.x.lpNorm<Eigen::Infinity>() : 0.0);
+    if (kkt.primal_violation <= primal_tol * scale && kkt.stationarity <= dual_tol && kkt.sign_violation <= dual_tol)
+        return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "KKT conditions fail: " << kkt.describe();
+}
+
 }  // namespace magmpc::test

@@ -2,6 +2,8 @@
 // not with any code of the reference solver.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <string>
 
 #include "magmpc/reference/qp_problem.h"
@@ -18,5 +20,10 @@ struct KktReport {
 };
 
 KktReport check_kkt(const reference::QpProblem& qp, const reference::Result& r);
+
+/// Success when the KKT conditions hold: primal violation ≤ primal_tol·(1 + ‖x‖∞), stationarity and dual
+/// sign violations ≤ dual_tol; use as EXPECT_TRUE(kkt_holds(qp, r)).
+::testing::AssertionResult kkt_holds(const reference::QpProblem& qp, const reference::Result& r,
+                                     double primal_tol = 1e-8, double dual_tol = 1e-7);
 
 }  // namespace magmpc::test

@@ -61,12 +61,7 @@ TEST_P(MarosMeszaros, SolvesToPublishedOptimum) {
     const auto r = magmpc::reference::solve(qp);
     ASSERT_EQ(r.status, Status::kSolved) << r.message;
 
-    // Independent KKT check of the returned point.
-    const auto kkt = magmpc::test::check_kkt(qp, r);
-    const double x_scale = 1.0 + r.x.lpNorm<Eigen::Infinity>();
-    EXPECT_LE(kkt.primal_violation, 1e-8 * x_scale) << kkt.describe();
-    EXPECT_LE(kkt.stationarity, 1e-7) << kkt.describe();
-    EXPECT_LE(kkt.sign_violation, 1e-7) << kkt.describe();
+    EXPECT_TRUE(magmpc::test::kkt_holds(qp, r));  // independent check of the returned point
 
     const double published = it->objective;
     if (it->about_zero) {

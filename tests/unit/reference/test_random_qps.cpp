@@ -129,12 +129,9 @@ void solve_and_check(const Shape& shape, unsigned seed) {
     const auto r = magmpc::reference::solve(qp);
     SCOPED_TRACE("n=" + std::to_string(shape.n) + " m=" + std::to_string(shape.m) + " seed=" + std::to_string(seed));
     ASSERT_EQ(r.status, Status::kSolved) << r.message;
+    EXPECT_TRUE(magmpc::test::kkt_holds(qp, r));
     const auto kkt = magmpc::test::check_kkt(qp, r);
-    const double scale = 1.0 + r.x.lpNorm<Eigen::Infinity>();
-    EXPECT_LE(kkt.primal_violation, 1e-8 * scale) << kkt.describe();
-    EXPECT_LE(kkt.stationarity, 1e-7) << kkt.describe();
-    EXPECT_LE(kkt.sign_violation, 1e-7) << kkt.describe();
-    EXPECT_LE(kkt.complementarity, 1e-6 * scale) << kkt.describe();
+    EXPECT_LE(kkt.complementarity, 1e-6 * (1.0 + r.x.lpNorm<Eigen::Infinity>())) << kkt.describe();
     EXPECT_NEAR(r.objective, optimum, 1e-7 * (1.0 + std::abs(optimum)));
 }
 

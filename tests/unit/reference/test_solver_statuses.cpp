@@ -41,10 +41,7 @@ Vector vec(std::initializer_list<double> v) {
 void expect_optimal(const QpProblem& qp, const Result& r, double objective) {
     ASSERT_EQ(r.status, Status::kSolved) << r.message;
     EXPECT_NEAR(r.objective, objective, 1e-8 * (1.0 + std::abs(objective)));
-    const auto kkt = magmpc::test::check_kkt(qp, r);
-    EXPECT_LE(kkt.primal_violation, 1e-8) << kkt.describe();
-    EXPECT_LE(kkt.stationarity, 1e-8) << kkt.describe();
-    EXPECT_LE(kkt.sign_violation, 1e-8) << kkt.describe();
+    EXPECT_TRUE(magmpc::test::kkt_holds(qp, r, 1e-8, 1e-8));
 }
 
 TEST(SolverStatus, PrimalInfeasibleRowAgainstBounds) {

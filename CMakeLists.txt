@@ -27,4 +27,9 @@ if(MAGMPC_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
 
+include(MagmpcSolver)
+
+add_subdirectory(runtime)
+add_subdirectory(generator)
+add_executable(magmpc::magmpc ALIAS magmpc)
 add_subdirectory(tests)

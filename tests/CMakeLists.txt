@@ -1,6 +1,7 @@
 # The reference solver is a library of its own (magmpc_reference): the cross-check harness and the
 # examples use it, not only the tests.
 add_subdirectory(reference)
+add_subdirectory(crosscheck)
 
 if(MAGMPC_BUILD_TESTS)
   add_subdirectory(unit)

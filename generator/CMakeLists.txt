@@ -1,0 +1,23 @@
+find_package(yaml-cpp REQUIRED)
+
+# The templates are embedded into the generator so that an installed `magmpc` needs no data files.
+set(MAGMPC_TEMPLATES
+  ${PROJECT_SOURCE_DIR}/templates/unicycle_solver.h.mustache
+  ${PROJECT_SOURCE_DIR}/templates/unicycle_solver.c.mustache)
+set(_embedded "${CMAKE_CURRENT_BINARY_DIR}/templates_embedded.cpp")
+string(REPLACE ";" "|" _templates_arg "${MAGMPC_TEMPLATES}")
+add_custom_command(OUTPUT ${_embedded}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${_embedded} -DTEMPLATES=${_templates_arg}
+          -P ${PROJECT_SOURCE_DIR}/cmake/MagmpcEmbedTemplates.cmake
+  DEPENDS ${MAGMPC_TEMPLATES} ${PROJECT_SOURCE_DIR}/cmake/MagmpcEmbedTemplates.cmake
+  COMMENT "Embedding the mustache templates"
+  VERBATIM)
+
+add_library(magmpc_generator STATIC src/spec.cpp src/emit.cpp ${_embedded})
+target_include_directories(magmpc_generator PUBLIC src)
+target_link_libraries(magmpc_generator PUBLIC yaml-cpp Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE magmpc_sanitizers)
+magmpc_strict_cxx(magmpc_generator)
+
+add_executable(magmpc src/main.cpp)
+target_link_libraries(magmpc PRIVATE magmpc_generator CLI11::CLI11 magmpc_sanitizers)
+magmpc_strict_cxx(magmpc)

@@ -1,0 +1,255 @@
+#include "emit.h"
+
+#include <kainjow/mustache.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "templates.h"
+
+namespace magmpc::gen {
+
+namespace {
+
+namespace fs = std::filesystem;
+using kainjow::mustache::data;
+using kainjow::mustache::mustache;
+
+/// A C literal of the spec's precision: the value rounded to float and written with 9 significant digits
+/// (float32), or 17 (float64), so that the literal reads back as exactly that value.
+std::string c_literal(double value, Precision p) {
+    char buf[64];
+    if (p == Precision::kFloat32) std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(static_cast<float>(value)));
+    else std::snprintf(buf, sizeof buf, "%.17g", value);
+    std::string s = buf;
+    if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+    return p == Precision::kFloat32 ? s + "f" : s;
+}
+
+std::string join(const std::vector<std::string>& items) {
+    std::string out;
+    for (const auto& item : items) out += (out.empty() ? "" : ", ") + item;
+    return out;
+}
+
+data matrix_rows(const Matrix& m, Precision p) {
+    data rows{data::type::list};
+    for (std::size_t i = 0; i < m.size(); ++i) {
+        std::vector<std::string> values;
+        for (double v : m[i]) values.push_back(c_literal(v, p));
+        data row;
+        row.set("row", join(values));
+        row.set("last", i + 1 == m.size());
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+int ncx_raw(const Spec& s) {
+    return 2 * (s.has_workspace() ? 1 : 0) + s.max_obstacles + 3 * (s.terminal == TerminalSet::kBox ? 1 : 0);
+}
+
+/// Per-row exact-penalty weights in the runtime's row order (see magmpc/unicycle.h).
+std::vector<double> soft_u(const Spec& s) {
+    std::vector<double> w(2, s.soft_input);
+    // The turning rows are part of the input group.
+    if (s.kappa) w.insert(w.end(), 2, s.soft_input);
+    return w;
+}
+
+std::vector<double> soft_x(const Spec& s) {
+    std::vector<double> w;
+    if (s.has_workspace()) w.insert(w.end(), 2, s.soft_workspace);
+    w.insert(w.end(), static_cast<std::size_t>(s.max_obstacles), s.soft_obstacles);
+    if (s.terminal == TerminalSet::kBox) w.insert(w.end(), 3, s.soft_terminal);
+    if (w.empty()) w.push_back(0.0);  // the one inert row of a stage without state constraints
+    return w;
+}
+
+std::string literals(const std::vector<double>& values, Precision p) {
+    std::vector<std::string> out;
+    for (double v : values) out.push_back(c_literal(v, p));
+    return join(out);
+}
+
+std::string upper(std::string s) {
+    for (auto& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return s;
+}
+
+std::string render(const std::string& template_name, const data& context) {
+    mustache tmpl(template_text(template_name));
+    // The output is C, not HTML: nothing may be escaped.
+    tmpl.set_custom_escape([](const std::string& s) { return s; });
+    const std::string out = tmpl.render(context);
+    if (!tmpl.is_valid()) throw std::runtime_error(template_name + ": " + tmpl.error_message());
+    return out;
+}
+
+/// Simulates C struct layout: members of given size and alignment, in order.
+class StructLayout {
+public:
+    void add(std::size_t size, std::size_t align, std::size_t count = 1) {
+        if (count == 0) return;
+        offset_ = (offset_ + align - 1) / align * align + size * count;
+        max_align_ = std::max(max_align_, align);
+    }
+    std::size_t size() const { return (offset_ + max_align_ - 1) / max_align_ * max_align_; }
+    std::size_t align() const { return max_align_; }
+
+private:
+    std::size_t offset_ = 0;
+    std::size_t max_align_ = 1;
+};
+
+}  // namespace
+
+std::string fnv1a64(const std::string& text) {
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (unsigned char c : text) {
+        h ^= c;
+        h *= 0x100000001b3ULL;
+    }
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
+}
+
+Layout layout_of(const Spec& s) {
+    Layout l{};
+    l.N = s.horizon;
+    l.NX = 3;
+    l.NU = 2;
+    l.NCU = 2 + (s.kappa ? 2 : 0);
+    l.NCX = std::max(1, ncx_raw(s));
+    const std::size_t r = s.precision == Precision::kFloat32 ? 4 : 8;
+    const std::size_t N = static_cast<std::size_t>(l.N), NX = 3, NU = 2;
+    const auto NCU = static_cast<std::size_t>(l.NCU), NCX = static_cast<std::size_t>(l.NCX);
+    // MAGMPC_ADMM_FIELDS, then MAGMPC_UNICYCLE_FIELDS, then the settings struct (runtime headers' order).
+    StructLayout ws;
+    ws.add(r, r, N * NX * NX + N * NX * NU + NX + N * NCU * NU + 2 * N * NCU + N * NCX * NX + 2 * N * NCX);
+    ws.add(r, r, N * NU + N * NX + 2 * N * NCU + 2 * N * NCX + N * NU + N * NX + N * NCU + N * NCX);
+    ws.add(r, r, N * NX * NX + N * NU * NX + N * NU * NU + N * NX + N * NU + 1);
+    ws.add(4, 4);  // warm
+    ws.add(r, r, (N + 1) * 3 + N * 2 + 3 * static_cast<std::size_t>(std::max(1, s.max_obstacles)));
+    ws.add(4, 4, 3);
+    StructLayout settings;
+    settings.add(r, r, 5);
+    settings.add(4, 4, 4);
+    ws.add(settings.size(), settings.align());
+    l.workspace_bytes = ws.size();
+    l.constant_bytes = r * (9 + 9 + 4 + NCU + NCX) + r * 15 + settings.size();
+    const long n = l.N, nx = 3, nu = 2, ncu = l.NCU, ncx = l.NCX;
+    const long step = ncu * nu + ncx * nx + nu + nx        // linear terms
+                      + nx * nu + nu * nu + nx * nx + nu * nx  // backward pass
+                      + nu * nx + nx * nx + nx * nu;         // forward rollout
+    const long update = ncu * nu + ncx * nx + 6 * (ncu + ncx) + 2 * (nu + nx);
+    l.flops_per_iteration = 2 * n * (step + update);
+    l.flops_per_check = 2 * n * (2 * (ncu * nu + ncx * nx) + nu * nu + nx * nx + 2 * (nx * nu + nx * nx) + 2 * (ncu + ncx));
+    return l;
+}
+
+GeneratedFiles generate(const Spec& s) {
+    const Precision p = s.precision;
+    const Layout layout = layout_of(s);
+    const std::string spec_file = fs::path(s.file).filename().string();
+    data ctx;
+    ctx.set("prefix", s.name);
+    ctx.set("PREFIX", upper(s.name));
+    ctx.set("version", kVersion);
+    ctx.set("spec_file", spec_file);
+    ctx.set("spec_hash", fnv1a64(s.text));
+    ctx.set("runtime_abi", "1");
+    ctx.set("real", p == Precision::kFloat32 ? "float" : "double");
+    ctx.set("real_is_float", p == Precision::kFloat32 ? "1" : "0");
+    ctx.set("length_unit", s.length_unit);
+    ctx.set("N", std::to_string(s.horizon));
+    ctx.set("N_plus_1", std::to_string(s.horizon + 1));
+    ctx.set("NCU", std::to_string(layout.NCU));
+    ctx.set("NCX", std::to_string(layout.NCX));
+    ctx.set("max_obstacles", std::to_string(s.max_obstacles));
+    ctx.set("turning", s.kappa ? "1" : "0");
+    ctx.set("workspace", s.has_workspace() ? "1" : "0");
+    ctx.set("terminal_box", s.terminal == TerminalSet::kBox ? "1" : "0");
+    {
+        std::ostringstream t;
+        t << s.sample_time;
+        ctx.set("sample_time", t.str());
+    }
+    ctx.set("sample_time_c", c_literal(s.sample_time, p));
+    ctx.set("Q", matrix_rows(s.Q, p));
+    ctx.set("P", matrix_rows(s.P, p));
+    ctx.set("R", matrix_rows(s.R, p));
+    ctx.set("soft_u", literals(soft_u(s), p));
+    ctx.set("soft_x", literals(soft_x(s), p));
+    ctx.set("v_min", c_literal(s.v.lo, p));
+    ctx.set("v_max", c_literal(s.v.hi, p));
+    ctx.set("omega_min", c_literal(s.omega.lo, p));
+    ctx.set("omega_max", c_literal(s.omega.hi, p));
+    ctx.set("kappa", c_literal(s.kappa.value_or(0.0), p));
+    ctx.set("x_min", c_literal(s.workspace_x ? s.workspace_x->lo : 0.0, p));
+    ctx.set("x_max", c_literal(s.workspace_x ? s.workspace_x->hi : 0.0, p));
+    ctx.set("y_min", c_literal(s.workspace_y ? s.workspace_y->lo : 0.0, p));
+    ctx.set("y_max", c_literal(s.workspace_y ? s.workspace_y->hi : 0.0, p));
+    ctx.set("clearance", c_literal(s.robot_radius + s.safety_margin, p));
+    ctx.set("terminal", literals({s.terminal_half_widths[0], s.terminal_half_widths[1], s.terminal_half_widths[2]}, p));
+    ctx.set("rho", c_literal(s.rho, p));
+    ctx.set("sigma", c_literal(s.sigma, p));
+    ctx.set("alpha", c_literal(s.alpha, p));
+    ctx.set("eps_abs", c_literal(s.eps_abs, p));
+    ctx.set("eps_rel", c_literal(s.eps_rel, p));
+    ctx.set("max_iterations", std::to_string(s.max_iterations));
+    ctx.set("check_every", std::to_string(s.check_every));
+    ctx.set("warm_start", s.warm_start ? "1" : "0");
+    ctx.set("adaptive_rho", s.adaptive_rho ? "1" : "0");
+
+    GeneratedFiles files;
+    files[s.name + ".h"] = render("unicycle_solver.h.mustache", ctx);
+    files[s.name + ".c"] = render("unicycle_solver.c.mustache", ctx);
+
+    nlohmann::ordered_json manifest = {
+        {"generator", {{"name", "magmpc"}, {"version", kVersion}, {"runtime_abi", 1}}},
+        {"spec", {{"file", spec_file}, {"fnv1a64", fnv1a64(s.text)}}},
+        {"name", s.name},
+        {"precision", p == Precision::kFloat32 ? "float32" : "float64"},
+        {"model", "unicycle"},
+        {"method", s.method},
+        {"dimensions",
+         {{"N", layout.N}, {"nx", layout.NX}, {"nu", layout.NU}, {"input_rows_per_stage", layout.NCU},
+          {"state_rows_per_stage", layout.NCX}, {"max_obstacles", s.max_obstacles}}},
+        {"static_objects_bytes",
+         {{"workspace (RAM, one per solver instance)", layout.workspace_bytes},
+          {"constants (flash: costs, model data, default settings)", layout.constant_bytes}}},
+        {"flops_per_iteration", layout.flops_per_iteration},
+        {"flops_per_termination_check", layout.flops_per_check},
+        {"files", {s.name + ".h", s.name + ".c"}},
+    };
+    files[s.name + ".json"] = manifest.dump(2) + "\n";
+    return files;
+}
+
+void write_files(const GeneratedFiles& files, const std::string& dir) {
+    fs::create_directories(dir);
+    std::vector<std::pair<fs::path, fs::path>> staged;
+    try {
+        for (const auto& [name, text] : files) {
+            const fs::path final_path = fs::path(dir) / name;
+            const fs::path tmp = fs::path(dir) / ("." + name + ".tmp");
+            std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+            out << text;
+            out.close();
+            if (!out) throw std::runtime_error("cannot write " + tmp.string());
+            staged.emplace_back(tmp, final_path);
+        }
+    } catch (...) {
+        for (const auto& [tmp, final_path] : staged) fs::remove(tmp);
+        throw;
+    }
+    for (const auto& [tmp, final_path] : staged) fs::rename(tmp, final_path);
+}
+
+}  // namespace magmpc::gen

@@ -1,0 +1,37 @@
+// From a validated spec to the generated files: <name>.h, <name>.c and the manifest <name>.json.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "spec.h"
+
+namespace magmpc::gen {
+
+/// The generator's version, written into every generated file.
+inline constexpr const char* kVersion = "0.1.0";
+
+/// Generated files by name, in memory (nothing is written until every file rendered).
+using GeneratedFiles = std::map<std::string, std::string>;
+
+GeneratedFiles generate(const Spec& spec);
+
+/// Writes the files into `dir` (created if needed), each through a temporary file and a rename, so that a
+/// failure leaves no half-written file. Throws std::runtime_error.
+void write_files(const GeneratedFiles& files, const std::string& dir);
+
+/// FNV-1a 64-bit hash of the text, as 16 hex digits.
+std::string fnv1a64(const std::string& text);
+
+/// Layout figures that the manifest reports (and the tests compare with sizeof in C).
+struct Layout {
+    int N, NX, NU, NCU, NCX;
+    std::size_t workspace_bytes;
+    std::size_t constant_bytes;  ///< costs + model data + default settings (flash)
+    long flops_per_iteration;    ///< multiply-adds × 2 of one iteration (estimate), termination check excluded
+    long flops_per_check;        ///< the same for one termination check
+};
+
+Layout layout_of(const Spec& spec);
+
+}  // namespace magmpc::gen

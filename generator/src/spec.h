@@ -1,0 +1,78 @@
+// The problem spec a control engineer writes (YAML), parsed and validated.
+//
+// Every error names the file, line and column of the offending node: "FILE:LINE:COL: error: …".
+#pragma once
+
+#include <array>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace magmpc::gen {
+
+/// A spec error with its position (1-based line and column).
+class SpecError : public std::runtime_error {
+public:
+    SpecError(const std::string& file, int line, int column, const std::string& message)
+        : std::runtime_error(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + message) {}
+};
+
+enum class Precision { kFloat32, kFloat64 };
+enum class ModelType { kUnicycle, kLtv, kLti };
+enum class TerminalSet { kNone, kBox, kEllipsoid };
+
+using Matrix = std::vector<std::vector<double>>;  // row-major, square for weights
+
+struct Interval {
+    double lo;
+    double hi;
+};
+
+struct Spec {
+    std::string file;     ///< path as given
+    std::string text;     ///< the spec's bytes (hashed into the generated files)
+    std::string name;     ///< C prefix
+    Precision precision = Precision::kFloat32;
+    std::string length_unit = "mm";
+    ModelType model = ModelType::kUnicycle;
+    int horizon = 4;
+    double sample_time = 1.0;
+    Matrix Q, R, P;
+
+    Interval v{0.0, 1.0};
+    Interval omega{-0.39269908169872414, 0.39269908169872414};
+    double soft_input = 0.0;  ///< 0: hard
+    std::optional<double> kappa;  ///< turning constraint |ω| ≤ κ v
+    std::optional<Interval> workspace_x, workspace_y;
+    double soft_workspace = 0.0;
+    int max_obstacles = 0;
+    double robot_radius = 0.0;
+    double safety_margin = 0.0;
+    double soft_obstacles = 0.0;
+    TerminalSet terminal = TerminalSet::kNone;
+    std::array<double, 3> terminal_half_widths{0, 0, 0};
+    double soft_terminal = 0.0;
+
+    // Solver.
+    std::string method = "admm_riccati";
+    int max_iterations = 200;
+    double eps_abs = 1e-5;
+    double eps_rel = 1e-5;
+    double rho = 0.1;
+    double sigma = 1e-6;
+    double alpha = 1.6;
+    bool warm_start = true;
+    bool adaptive_rho = true;
+    int check_every = 5;
+
+    bool has_workspace() const { return workspace_x.has_value(); }
+};
+
+/// Parses and validates a spec file. Throws SpecError.
+Spec load_spec(const std::string& path);
+
+/// Parses and validates spec text; `file` names it in errors.
+Spec parse_spec(const std::string& text, const std::string& file);
+
+}  // namespace magmpc::gen

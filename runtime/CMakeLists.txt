@@ -1,0 +1,9 @@
+# The runtime is header-only C99: each generated solver instantiates it for its own sizes and precision.
+add_library(magmpc_runtime INTERFACE)
+add_library(magmpc::runtime ALIAS magmpc_runtime)
+target_include_directories(magmpc_runtime INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+find_library(MAGMPC_LIBM m)
+if(MAGMPC_LIBM)
+  target_link_libraries(magmpc_runtime INTERFACE ${MAGMPC_LIBM})
+endif()

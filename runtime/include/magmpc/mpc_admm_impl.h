@@ -1,0 +1,537 @@
+/*
+ * magmpc runtime: the MPC QP solver, an operator-splitting (ADMM) primal-dual first-order method whose
+ * equality-constrained step is a stage-wise Riccati recursion, factored on the board once per solve.
+ *
+ * The QP, in the stage-wise form every model (unicycle, ltv, lti) is brought to:
+ *
+ *   minimise  ½ Σ_k ( x_{k+1}ᵀ Q_k x_{k+1} + u_kᵀ R u_k )         (Q_k = Q, Q_{N-1} = P; R may be 0)
+ *   s.t.      x_{k+1} = A_k x_k + B_k u_k,   x_0 given               (k = 0 … N-1)
+ *             lu_k ≤ F_k u_k ≤ uu_k                                 (input rows, NCU per stage)
+ *             lx_k ≤ G_k x_{k+1} ≤ ux_k                             (state rows, NCX per stage)
+ *
+ * Iteration (OSQP's splitting, Stellato et al. 2020, with the dynamics kept as hard equalities):
+ *   z̃ = argmin ½zᵀHz + σ/2‖z − z‖² + Σ_i ρ_i/2 (c_iᵀz − v_i + y_i/ρ_i)²   s.t. dynamics   (Riccati)
+ *   z ← αz̃ + (1−α)z,  v ← Π(αCz̃ + (1−α)v + y/ρ),  y ← y + ρ(αCz̃ + (1−α)v_old − v)
+ * σ > 0 makes every Riccati pivot positive definite, so R = 0 (H only positive semidefinite) is fine.
+ * Soft rows replace the projection Π by the proximal map of the exact penalty w·dist(·, [l, u]).
+ * Rows with no finite bound get ρ_i = 0 and are skipped; equality rows get ρ_i = 1e3·ρ.
+ *
+ * Instantiation (only the generated .c includes this file): before including it define MAGMPC_REAL_IS_FLOAT, MAGMPC_N, MAGMPC_NX, MAGMPC_NU,
+ * MAGMPC_NCU, MAGMPC_NCX and the type names MAGMPC_WS_T (a struct holding MAGMPC_ADMM_FIELDS),
+ * MAGMPC_SETTINGS_T and MAGMPC_INFO_T (the generated settings and info structs, whose field names this
+ * file uses). All functions are static: each generated solver gets its own copy, sized at compile time.
+ */
+#ifndef MAGMPC_MPC_ADMM_IMPL_H
+#define MAGMPC_MPC_ADMM_IMPL_H
+
+#include "magmpc/real.h"
+
+#include "magmpc/mpc_layout.h"
+
+/* Ratio of the ρ of an equality row to that of an inequality row (as OSQP). */
+#define MAGMPC_RHO_EQUALITY_SCALE MAGMPC_R(1e3)
+/* Adaptive ρ: refactorise only when the suggested ρ differs by more than this factor. */
+#define MAGMPC_RHO_ADAPT_FACTOR MAGMPC_R(5.0)
+#define MAGMPC_RHO_MIN MAGMPC_R(1e-6)
+#define MAGMPC_RHO_MAX MAGMPC_R(1e6)
+/* Normalised infeasibility-certificate tolerance. */
+#define MAGMPC_INFEASIBILITY_TOL MAGMPC_R(1e-5)
+
+#if !defined(MAGMPC_N) || !defined(MAGMPC_NX) || !defined(MAGMPC_NU) || !defined(MAGMPC_NCU) || \
+    !defined(MAGMPC_NCX) || !defined(MAGMPC_WS_T) || !defined(MAGMPC_SETTINGS_T) || !defined(MAGMPC_INFO_T)
+#error "magmpc/mpc_admm.h: define the sizes and type names before including it (see the header comment)"
+#endif
+
+/* Cost matrices, constant for a generated solver (they live in flash). */
+typedef struct magmpc_admm_costs {
+    magmpc_real Q[MAGMPC_NX][MAGMPC_NX];
+    magmpc_real P[MAGMPC_NX][MAGMPC_NX];
+    magmpc_real R[MAGMPC_NU][MAGMPC_NU];
+    magmpc_real soft_u[MAGMPC_NCU]; /* exact-penalty weight of each input row, 0 = hard */
+    magmpc_real soft_x[MAGMPC_NCX]; /* the same for each state row */
+} magmpc_admm_costs;
+
+static int magmpc_admm_row_is_inert(magmpc_real lo, magmpc_real hi) {
+    return lo <= -MAGMPC_INFINITY_BOUND && hi >= MAGMPC_INFINITY_BOUND;
+}
+
+static magmpc_real magmpc_admm_row_rho(magmpc_real rho, magmpc_real lo, magmpc_real hi) {
+    if (magmpc_admm_row_is_inert(lo, hi)) return MAGMPC_R(0.0);
+    return lo == hi ? MAGMPC_RHO_EQUALITY_SCALE * rho : rho;
+}
+
+/* out = Mᵀ v for an r×c row-major matrix M (r rows of length c). */
+static void magmpc_admm_mtv(int r, int c, const magmpc_real* M, const magmpc_real* v, magmpc_real* out) {
+    int i, j;
+    for (j = 0; j < c; ++j) out[j] = MAGMPC_R(0.0);
+    for (i = 0; i < r; ++i)
+        for (j = 0; j < c; ++j) out[j] += M[i * c + j] * v[i];
+}
+
+/* out = M v. */
+static void magmpc_admm_mv(int r, int c, const magmpc_real* M, const magmpc_real* v, magmpc_real* out) {
+    int i, j;
+    for (i = 0; i < r; ++i) {
+        magmpc_real acc = MAGMPC_R(0.0);
+        for (j = 0; j < c; ++j) acc += M[i * c + j] * v[j];
+        out[i] = acc;
+    }
+}
+
+/* In-place Cholesky of an n×n SPD matrix (lower factor). Returns 0 on a non-positive pivot. */
+static int magmpc_admm_cholesky(int n, magmpc_real* M) {
+    int i, j, k;
+    for (j = 0; j < n; ++j) {
+        magmpc_real diag = M[j * n + j];
+        for (k = 0; k < j; ++k) diag -= M[j * n + k] * M[j * n + k];
+        if (!(diag > MAGMPC_R(0.0))) return 0;
+        diag = MAGMPC_SQRT(diag);
+        M[j * n + j] = diag;
+        for (i = j + 1; i < n; ++i) {
+            magmpc_real v = M[i * n + j];
+            for (k = 0; k < j; ++k) v -= M[i * n + k] * M[j * n + k];
+            M[i * n + j] = v / diag;
+        }
+        for (i = 0; i < j; ++i) M[i * n + j] = MAGMPC_R(0.0);
+    }
+    return 1;
+}
+
+/* b ← (L Lᵀ)⁻¹ b. */
+static void magmpc_admm_cholesky_solve(int n, const magmpc_real* L, magmpc_real* b) {
+    int i, k;
+    for (i = 0; i < n; ++i) {
+        for (k = 0; k < i; ++k) b[i] -= L[i * n + k] * b[k];
+        b[i] /= L[i * n + i];
+    }
+    for (i = n - 1; i >= 0; --i) {
+        for (k = i + 1; k < n; ++k) b[i] -= L[k * n + i] * b[k];
+        b[i] /= L[i * n + i];
+    }
+}
+
+/* Riccati factorisation of the step's LQR problem for the current ρ and σ. Returns 0 on failure. */
+static int magmpc_admm_factor(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc_real sigma) {
+    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
+    magmpc_real Qbar[NX][NX];
+    magmpc_real SB[NX][NU];
+    magmpc_real SA[NX][NX];
+    int k, i, j, l, r;
+    for (k = N - 1; k >= 0; --k) {
+        /* Q̄ of x_{k+1}, only needed to start the recursion (k = N-1) and inside it (below). */
+        if (k == N - 1) {
+            for (i = 0; i < NX; ++i)
+                for (j = 0; j < NX; ++j) Qbar[i][j] = c->P[i][j] + (i == j ? sigma : MAGMPC_R(0.0));
+            for (r = 0; r < NCX; ++r) {
+                const magmpc_real rho = magmpc_admm_row_rho(w->rho, w->lx[k][r], w->ux[k][r]);
+                if (rho == MAGMPC_R(0.0)) continue;
+                for (i = 0; i < NX; ++i)
+                    for (j = 0; j < NX; ++j) Qbar[i][j] += rho * w->G[k][r][i] * w->G[k][r][j];
+            }
+            for (i = 0; i < NX; ++i)
+                for (j = 0; j < NX; ++j) w->S[k][i][j] = Qbar[i][j];
+        }
+        /* M = R̄_k + Bᵀ S B, with S B and S A kept for the gain and the next S. */
+        for (i = 0; i < NX; ++i) {
+            for (j = 0; j < NU; ++j) {
+                magmpc_real acc = MAGMPC_R(0.0);
+                for (l = 0; l < NX; ++l) acc += w->S[k][i][l] * w->B[k][l][j];
+                SB[i][j] = acc;
+            }
+            for (j = 0; j < NX; ++j) {
+                magmpc_real acc = MAGMPC_R(0.0);
+                for (l = 0; l < NX; ++l) acc += w->S[k][i][l] * w->A[k][l][j];
+                SA[i][j] = acc;
+            }
+        }
+        for (i = 0; i < NU; ++i)
+            for (j = 0; j < NU; ++j) {
+                magmpc_real acc = c->R[i][j] + (i == j ? sigma : MAGMPC_R(0.0));
+                for (l = 0; l < NX; ++l) acc += w->B[k][l][i] * SB[l][j];
+                w->L[k][i][j] = acc;
+            }
+        for (r = 0; r < NCU; ++r) {
+            const magmpc_real rho = magmpc_admm_row_rho(w->rho, w->lu[k][r], w->uu[k][r]);
+            if (rho == MAGMPC_R(0.0)) continue;
+            for (i = 0; i < NU; ++i)
+                for (j = 0; j < NU; ++j) w->L[k][i][j] += rho * w->F[k][r][i] * w->F[k][r][j];
+        }
+        if (!magmpc_admm_cholesky(NU, &w->L[k][0][0])) return 0;
+        /* K = −M⁻¹ Bᵀ S A, column by column. */
+        for (j = 0; j < NX; ++j) {
+            magmpc_real col[NU];
+            for (i = 0; i < NU; ++i) {
+                magmpc_real acc = MAGMPC_R(0.0);
+                for (l = 0; l < NX; ++l) acc += w->B[k][l][i] * SA[l][j];
+                col[i] = acc;
+            }
+            magmpc_admm_cholesky_solve(NU, &w->L[k][0][0], col);
+            for (i = 0; i < NU; ++i) w->K[k][i][j] = -col[i];
+        }
+        if (k == 0) break;
+        /* S_{k-1} = Q̄_{k-1} + Aᵀ S A + (Aᵀ S B) K, symmetrised. */
+        for (i = 0; i < NX; ++i)
+            for (j = 0; j < NX; ++j) Qbar[i][j] = c->Q[i][j] + (i == j ? sigma : MAGMPC_R(0.0));
+        for (r = 0; r < NCX; ++r) {
+            const magmpc_real rho = magmpc_admm_row_rho(w->rho, w->lx[k - 1][r], w->ux[k - 1][r]);
+            if (rho == MAGMPC_R(0.0)) continue;
+            for (i = 0; i < NX; ++i)
+                for (j = 0; j < NX; ++j) Qbar[i][j] += rho * w->G[k - 1][r][i] * w->G[k - 1][r][j];
+        }
+        for (i = 0; i < NX; ++i)
+            for (j = 0; j < NX; ++j) {
+                magmpc_real acc = Qbar[i][j];
+                for (l = 0; l < NX; ++l) acc += w->A[k][l][i] * SA[l][j];
+                for (l = 0; l < NU; ++l) {
+                    magmpc_real atsb = MAGMPC_R(0.0);
+                    int m;
+                    for (m = 0; m < NX; ++m) atsb += w->A[k][m][i] * SB[m][l];
+                    acc += atsb * w->K[k][l][j];
+                }
+                w->S[k - 1][i][j] = acc;
+            }
+        for (i = 0; i < NX; ++i)
+            for (j = 0; j < i; ++j) {
+                const magmpc_real avg = MAGMPC_R(0.5) * (w->S[k - 1][i][j] + w->S[k - 1][j][i]);
+                w->S[k - 1][i][j] = avg;
+                w->S[k - 1][j][i] = avg;
+            }
+    }
+    return 1;
+}
+
+/* Linear terms of stage k's step: ru = −σu_k + Fᵀ(y − ρv), qx = −σx_{k+1} + Gᵀ(y − ρv); inert rows skip. */
+static void magmpc_admm_linear_terms(const MAGMPC_WS_T* w, magmpc_real sigma, int k, magmpc_real* ru,
+                                     magmpc_real* qx) {
+    int i, r;
+    for (i = 0; i < MAGMPC_NU; ++i) ru[i] = -sigma * w->u[k][i];
+    for (i = 0; i < MAGMPC_NX; ++i) qx[i] = -sigma * w->x[k][i];
+    for (r = 0; r < MAGMPC_NCU; ++r) {
+        const magmpc_real rho = magmpc_admm_row_rho(w->rho, w->lu[k][r], w->uu[k][r]);
+        if (rho == MAGMPC_R(0.0)) continue;
+        for (i = 0; i < MAGMPC_NU; ++i) ru[i] += w->F[k][r][i] * (w->yu[k][r] - rho * w->vu[k][r]);
+    }
+    for (r = 0; r < MAGMPC_NCX; ++r) {
+        const magmpc_real rho = magmpc_admm_row_rho(w->rho, w->lx[k][r], w->ux[k][r]);
+        if (rho == MAGMPC_R(0.0)) continue;
+        for (i = 0; i < MAGMPC_NX; ++i) qx[i] += w->G[k][r][i] * (w->yx[k][r] - rho * w->vx[k][r]);
+    }
+}
+
+/*
+ * The equality-constrained step: the linear terms go into d (inputs) and s (states) first, then one
+ * backward pass turns them into the feed-forward terms and value gradients, and a forward rollout from x0
+ * gives (ut, xt). O(N) with stage-sized work only.
+ */
+static void magmpc_admm_step(MAGMPC_WS_T* w, magmpc_real sigma) {
+    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU };
+    magmpc_real h[NU];
+    magmpc_real tmp[NX];
+    magmpc_real xprev[NX];
+    int k, i;
+    for (k = 0; k < N; ++k) magmpc_admm_linear_terms(w, sigma, k, w->d[k], w->s[k]);
+    for (k = N - 1; k >= 0; --k) {
+        /* s[k] is complete here: the value gradient of x_{k+1}. */
+        magmpc_admm_mtv(NX, NU, &w->B[k][0][0], w->s[k], h);
+        for (i = 0; i < NU; ++i) {
+            h[i] += w->d[k][i];
+            w->d[k][i] = -h[i];
+        }
+        magmpc_admm_cholesky_solve(NU, &w->L[k][0][0], w->d[k]);
+        if (k == 0) break;
+        magmpc_admm_mtv(NX, NX, &w->A[k][0][0], w->s[k], tmp);
+        for (i = 0; i < NX; ++i) w->s[k - 1][i] += tmp[i];
+        magmpc_admm_mtv(NU, NX, &w->K[k][0][0], h, tmp);
+        for (i = 0; i < NX; ++i) w->s[k - 1][i] += tmp[i];
+    }
+    for (i = 0; i < NX; ++i) xprev[i] = w->x0[i];
+    for (k = 0; k < N; ++k) {
+        magmpc_admm_mv(NU, NX, &w->K[k][0][0], xprev, w->ut[k]);
+        for (i = 0; i < NU; ++i) w->ut[k][i] += w->d[k][i];
+        magmpc_admm_mv(NX, NX, &w->A[k][0][0], xprev, w->xt[k]);
+        magmpc_admm_mv(NX, NU, &w->B[k][0][0], w->ut[k], tmp);
+        for (i = 0; i < NX; ++i) {
+            w->xt[k][i] += tmp[i];
+            xprev[i] = w->xt[k][i];
+        }
+    }
+}
+
+/*
+ * One row of the splitting update. t = (relaxed row value) + y/ρ is projected onto [lo, hi], or for a soft
+ * row (weight > 0) moved by the proximal map of weight·dist(·, [lo, hi]); then y = ρ(t − v).
+ */
+static void magmpc_admm_update_row(magmpc_real relaxed, magmpc_real lo, magmpc_real hi, magmpc_real rho,
+                                   magmpc_real weight, magmpc_real* v, magmpc_real* y) {
+    const magmpc_real t = relaxed + *y / rho;
+    magmpc_real p = magmpc_clamp(t, lo, hi);
+    if (weight > MAGMPC_R(0.0)) {
+        const magmpc_real reach = weight / rho;
+        if (t - p > reach) p = t - reach;
+        else if (p - t > reach) p = t + reach;
+    }
+    *v = p;
+    *y = rho * (t - p);
+}
+
+/* z ← αz̃ + (1−α)z and the splitting/dual update of every row. */
+static void magmpc_admm_update(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc_real alpha, int keep_dual_step) {
+    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
+    const magmpc_real beta = MAGMPC_R(1.0) - alpha;
+    magmpc_real cu[NCU];
+    magmpc_real cx[NCX];
+    int k, i, r;
+    for (k = 0; k < N; ++k) {
+        magmpc_admm_mv(NCU, NU, &w->F[k][0][0], w->ut[k], cu);
+        magmpc_admm_mv(NCX, NX, &w->G[k][0][0], w->xt[k], cx);
+        for (r = 0; r < NCU; ++r) {
+            const magmpc_real lo = w->lu[k][r], hi = w->uu[k][r];
+            const magmpc_real rho = magmpc_admm_row_rho(w->rho, lo, hi);
+            const magmpc_real y_old = w->yu[k][r];
+            if (rho == MAGMPC_R(0.0)) {
+                w->vu[k][r] = cu[r];
+                w->yu[k][r] = MAGMPC_R(0.0);
+            } else {
+                magmpc_admm_update_row(alpha * cu[r] + beta * w->vu[k][r], lo, hi, rho, c->soft_u[r], &w->vu[k][r],
+                                       &w->yu[k][r]);
+            }
+            if (keep_dual_step) w->dyu[k][r] = c->soft_u[r] > MAGMPC_R(0.0) ? MAGMPC_R(0.0) : w->yu[k][r] - y_old;
+        }
+        for (r = 0; r < NCX; ++r) {
+            const magmpc_real lo = w->lx[k][r], hi = w->ux[k][r];
+            const magmpc_real rho = magmpc_admm_row_rho(w->rho, lo, hi);
+            const magmpc_real y_old = w->yx[k][r];
+            if (rho == MAGMPC_R(0.0)) {
+                w->vx[k][r] = cx[r];
+                w->yx[k][r] = MAGMPC_R(0.0);
+            } else {
+                magmpc_admm_update_row(alpha * cx[r] + beta * w->vx[k][r], lo, hi, rho, c->soft_x[r], &w->vx[k][r],
+                                       &w->yx[k][r]);
+            }
+            if (keep_dual_step) w->dyx[k][r] = c->soft_x[r] > MAGMPC_R(0.0) ? MAGMPC_R(0.0) : w->yx[k][r] - y_old;
+        }
+        for (i = 0; i < NU; ++i) w->u[k][i] = alpha * w->ut[k][i] + beta * w->u[k][i];
+        for (i = 0; i < NX; ++i) w->x[k][i] = alpha * w->xt[k][i] + beta * w->x[k][i];
+    }
+}
+
+/*
+ * Reduced gradient of a stage-wise gradient (gu, gx) along the dynamics: the gradient with respect to the
+ * inputs once the states are eliminated, by the adjoint recursion λ_N = gx_N, λ_k = gx_k + A_kᵀλ_{k+1},
+ * grad_k = gu_k + B_kᵀλ_{k+1}. Returns ‖grad‖∞; *lambda1 receives λ_1 (adjoint of x_1).
+ */
+static magmpc_real magmpc_admm_reduced_gradient(const MAGMPC_WS_T* w, const magmpc_real* gu, const magmpc_real* gx,
+                                                magmpc_real* lambda1) {
+    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU };
+    magmpc_real lambda[NX];
+    magmpc_real tmp[NX];
+    magmpc_real worst = MAGMPC_R(0.0);
+    int k, i;
+    for (i = 0; i < NX; ++i) lambda[i] = gx[(N - 1) * NX + i];
+    for (k = N - 1; k >= 0; --k) {
+        magmpc_real bl[NU];
+        magmpc_admm_mtv(NX, NU, &w->B[k][0][0], lambda, bl);
+        for (i = 0; i < NU; ++i) worst = magmpc_max(worst, MAGMPC_FABS(gu[k * NU + i] + bl[i]));
+        if (k == 0) break;
+        magmpc_admm_mtv(NX, NX, &w->A[k][0][0], lambda, tmp);
+        for (i = 0; i < NX; ++i) lambda[i] = gx[(k - 1) * NX + i] + tmp[i];
+    }
+    for (i = 0; i < NX; ++i) lambda1[i] = lambda[i];
+    return worst;
+}
+
+/* Cᵀy stage by stage (rows with ρ = 0 carry y = 0 already). */
+static void magmpc_admm_ct(const MAGMPC_WS_T* w, const magmpc_real* yu, const magmpc_real* yx, magmpc_real* gu,
+                           magmpc_real* gx) {
+    int k;
+    for (k = 0; k < MAGMPC_N; ++k) {
+        magmpc_admm_mtv(MAGMPC_NCU, MAGMPC_NU, &w->F[k][0][0], yu + k * MAGMPC_NCU, gu + k * MAGMPC_NU);
+        magmpc_admm_mtv(MAGMPC_NCX, MAGMPC_NX, &w->G[k][0][0], yx + k * MAGMPC_NCX, gx + k * MAGMPC_NX);
+    }
+}
+
+static magmpc_real magmpc_admm_norm(int n, const magmpc_real* v) {
+    magmpc_real worst = MAGMPC_R(0.0);
+    int i;
+    for (i = 0; i < n; ++i) worst = magmpc_max(worst, MAGMPC_FABS(v[i]));
+    return worst;
+}
+
+/* Quadratic form and gradient of the cost at z: returns ½zᵀHz, writes Hz into (hu, hx). */
+static magmpc_real magmpc_admm_cost(const MAGMPC_WS_T* w, const magmpc_admm_costs* c,
+                                    magmpc_real hu[MAGMPC_N][MAGMPC_NU], magmpc_real hx[MAGMPC_N][MAGMPC_NX]) {
+    magmpc_real total = MAGMPC_R(0.0);
+    int k, i;
+    for (k = 0; k < MAGMPC_N; ++k) {
+        magmpc_admm_mv(MAGMPC_NU, MAGMPC_NU, &c->R[0][0], w->u[k], hu[k]);
+        magmpc_admm_mv(MAGMPC_NX, MAGMPC_NX, k == MAGMPC_N - 1 ? &c->P[0][0] : &c->Q[0][0], w->x[k], hx[k]);
+        for (i = 0; i < MAGMPC_NU; ++i) total += MAGMPC_R(0.5) * w->u[k][i] * hu[k][i];
+        for (i = 0; i < MAGMPC_NX; ++i) total += MAGMPC_R(0.5) * w->x[k][i] * hx[k][i];
+    }
+    return total;
+}
+
+/* Primal residual ‖Cz − v‖∞ over the rows that constrain anything, and the scale max(‖Cz‖∞, ‖v‖∞). */
+static magmpc_real magmpc_admm_primal_residual(const MAGMPC_WS_T* w, magmpc_real* scale) {
+    magmpc_real cu[MAGMPC_NCU];
+    magmpc_real cx[MAGMPC_NCX];
+    magmpc_real worst = MAGMPC_R(0.0);
+    int k, r;
+    *scale = MAGMPC_R(0.0);
+    for (k = 0; k < MAGMPC_N; ++k) {
+        magmpc_admm_mv(MAGMPC_NCU, MAGMPC_NU, &w->F[k][0][0], w->u[k], cu);
+        magmpc_admm_mv(MAGMPC_NCX, MAGMPC_NX, &w->G[k][0][0], w->x[k], cx);
+        for (r = 0; r < MAGMPC_NCU; ++r) {
+            if (magmpc_admm_row_is_inert(w->lu[k][r], w->uu[k][r])) continue;
+            worst = magmpc_max(worst, MAGMPC_FABS(cu[r] - w->vu[k][r]));
+            *scale = magmpc_max(*scale, magmpc_max(MAGMPC_FABS(cu[r]), MAGMPC_FABS(w->vu[k][r])));
+        }
+        for (r = 0; r < MAGMPC_NCX; ++r) {
+            if (magmpc_admm_row_is_inert(w->lx[k][r], w->ux[k][r])) continue;
+            worst = magmpc_max(worst, MAGMPC_FABS(cx[r] - w->vx[k][r]));
+            *scale = magmpc_max(*scale, magmpc_max(MAGMPC_FABS(cx[r]), MAGMPC_FABS(w->vx[k][r])));
+        }
+    }
+    return worst;
+}
+
+/* Support function of the hard rows' boxes at dy: Σ hi·max(dy,0) + lo·min(dy,0), skipping 0·∞. */
+static magmpc_real magmpc_admm_support(magmpc_real lo, magmpc_real hi, magmpc_real dy) {
+    if (dy > MAGMPC_R(0.0)) return hi >= MAGMPC_INFINITY_BOUND ? MAGMPC_REAL_MAX : hi * dy;
+    if (dy < MAGMPC_R(0.0)) return lo <= -MAGMPC_INFINITY_BOUND ? MAGMPC_REAL_MAX : lo * dy;
+    return MAGMPC_R(0.0);
+}
+
+/*
+ * Farkas test on the last dual step dy (hard rows only): Cᵀdy + Gᵀν = 0 for the dynamics' ν (the adjoint
+ * recursion), and support(dy) + ν-term < 0 prove that no input sequence meets the hard constraints.
+ */
+static int magmpc_admm_primal_infeasible(const MAGMPC_WS_T* w, magmpc_real* gu, magmpc_real* gx) {
+    enum { N = MAGMPC_N, NX = MAGMPC_NX, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
+    magmpc_real lambda1[NX];
+    magmpc_real a0x0[NX];
+    magmpc_real norm = MAGMPC_R(0.0);
+    magmpc_real support = MAGMPC_R(0.0);
+    magmpc_real residual;
+    int k, r, i;
+    for (k = 0; k < N; ++k) {
+        norm = magmpc_max(norm, magmpc_max(magmpc_admm_norm(NCU, w->dyu[k]), magmpc_admm_norm(NCX, w->dyx[k])));
+        for (r = 0; r < NCU; ++r) support += magmpc_admm_support(w->lu[k][r], w->uu[k][r], w->dyu[k][r]);
+        for (r = 0; r < NCX; ++r) support += magmpc_admm_support(w->lx[k][r], w->ux[k][r], w->dyx[k][r]);
+    }
+    if (!(norm > MAGMPC_R(0.0)) || !(support < MAGMPC_REAL_MAX)) return 0;
+    magmpc_admm_ct(w, &w->dyu[0][0], &w->dyx[0][0], gu, gx);
+    residual = magmpc_admm_reduced_gradient(w, gu, gx, lambda1);
+    /* x_1 = A_0 x_0 + B_0 u_0: the dynamics' right-hand side enters through λ_1 (ν_0 = −λ_1). */
+    magmpc_admm_mv(NX, NX, &w->A[0][0][0], w->x0, a0x0);
+    for (i = 0; i < NX; ++i) support -= a0x0[i] * lambda1[i];
+    return residual <= MAGMPC_INFEASIBILITY_TOL * norm && support < -MAGMPC_INFEASIBILITY_TOL * norm;
+}
+
+/* Shifts the previous solution one stage forward (warm start); the last stage repeats. */
+static void magmpc_admm_shift(MAGMPC_WS_T* w) {
+    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
+    int k, i;
+    for (k = 0; k + 1 < N; ++k) {
+        for (i = 0; i < NU; ++i) w->u[k][i] = w->u[k + 1][i];
+        for (i = 0; i < NX; ++i) w->x[k][i] = w->x[k + 1][i];
+        for (i = 0; i < NCU; ++i) {
+            w->vu[k][i] = w->vu[k + 1][i];
+            w->yu[k][i] = w->yu[k + 1][i];
+        }
+        for (i = 0; i < NCX; ++i) {
+            w->vx[k][i] = w->vx[k + 1][i];
+            w->yx[k][i] = w->yx[k + 1][i];
+        }
+    }
+}
+
+static void magmpc_admm_cold_start(MAGMPC_WS_T* w) {
+    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
+    int k, i;
+    for (k = 0; k < N; ++k) {
+        for (i = 0; i < NU; ++i) w->u[k][i] = MAGMPC_R(0.0);
+        for (i = 0; i < NX; ++i) w->x[k][i] = MAGMPC_R(0.0);
+        for (i = 0; i < NCU; ++i) w->vu[k][i] = w->yu[k][i] = w->dyu[k][i] = MAGMPC_R(0.0);
+        for (i = 0; i < NCX; ++i) w->vx[k][i] = w->yx[k][i] = w->dyx[k][i] = MAGMPC_R(0.0);
+    }
+}
+
+/*
+ * Solves the QP held in w. settings: rho, sigma, alpha, max_iterations, eps_abs, eps_rel, check_every,
+ * warm_start, adaptive_rho. Fills info (status, iterations, residuals, objective, rho). The caller has
+ * validated the data (finite, lo ≤ hi).
+ */
+static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const MAGMPC_SETTINGS_T* settings,
+                             MAGMPC_INFO_T* info) {
+    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU };
+    magmpc_real gu[N][NU];
+    magmpc_real gx[N][NX];
+    magmpc_real hu[N][NU];
+    magmpc_real hx[N][NX];
+    magmpc_real lambda1[NX];
+    const magmpc_real sigma = settings->sigma;
+    const int check_every = settings->check_every > 0 ? settings->check_every : 1;
+    int it, k, i;
+    info->status = MAGMPC_STATUS_MAX_ITERATIONS;
+    if (settings->warm_start && w->warm) magmpc_admm_shift(w);
+    else magmpc_admm_cold_start(w);
+    if (!(w->rho > MAGMPC_R(0.0))) w->rho = settings->rho;
+    if (!settings->adaptive_rho) w->rho = settings->rho;
+    if (!magmpc_admm_factor(w, c, sigma)) {
+        info->status = MAGMPC_STATUS_NUMERICAL_ERROR;
+        w->warm = 0;
+        return info->status;
+    }
+    for (it = 1; it <= settings->max_iterations; ++it) {
+        const int check = it % check_every == 0 || it == settings->max_iterations;
+        magmpc_real rp, rd, scale_p, scale_d;
+        magmpc_admm_step(w, sigma);
+        magmpc_admm_update(w, c, settings->alpha, check);
+        if (!check) continue;
+        rp = magmpc_admm_primal_residual(w, &scale_p);
+        info->objective = magmpc_admm_cost(w, c, hu, hx);
+        magmpc_admm_ct(w, &w->yu[0][0], &w->yx[0][0], &gu[0][0], &gx[0][0]);
+        scale_d = MAGMPC_R(0.0);
+        for (k = 0; k < N; ++k) {
+            scale_d = magmpc_max(scale_d, magmpc_max(magmpc_admm_norm(NU, hu[k]), magmpc_admm_norm(NX, hx[k])));
+            scale_d = magmpc_max(scale_d, magmpc_max(magmpc_admm_norm(NU, gu[k]), magmpc_admm_norm(NX, gx[k])));
+            for (i = 0; i < NU; ++i) gu[k][i] += hu[k][i];
+            for (i = 0; i < NX; ++i) gx[k][i] += hx[k][i];
+        }
+        rd = magmpc_admm_reduced_gradient(w, &gu[0][0], &gx[0][0], lambda1);
+        info->iterations = it;
+        info->primal_residual = rp;
+        info->dual_residual = rd;
+        if (!magmpc_is_finite(rp) || !magmpc_is_finite(rd)) {
+            info->status = MAGMPC_STATUS_NUMERICAL_ERROR;
+            break;
+        }
+        if (rp <= settings->eps_abs + settings->eps_rel * scale_p && rd <= settings->eps_abs + settings->eps_rel * scale_d) {
+            info->status = MAGMPC_STATUS_SOLVED;
+            break;
+        }
+        if (magmpc_admm_primal_infeasible(w, &gu[0][0], &gx[0][0])) {
+            info->status = MAGMPC_STATUS_PRIMAL_INFEASIBLE;
+            break;
+        }
+        if (settings->adaptive_rho && it < settings->max_iterations) {
+            const magmpc_real tiny = MAGMPC_R(1e-10);
+            const magmpc_real ratio = (rp / magmpc_max(scale_p, tiny)) / magmpc_max(rd / magmpc_max(scale_d, tiny), tiny);
+            const magmpc_real suggested = magmpc_clamp(w->rho * MAGMPC_SQRT(ratio), MAGMPC_RHO_MIN, MAGMPC_RHO_MAX);
+            if (suggested > MAGMPC_RHO_ADAPT_FACTOR * w->rho || suggested * MAGMPC_RHO_ADAPT_FACTOR < w->rho) {
+                /* y stays; the scaled dual y/ρ changes with ρ, as in OSQP. */
+                w->rho = suggested;
+                if (!magmpc_admm_factor(w, c, sigma)) {
+                    info->status = MAGMPC_STATUS_NUMERICAL_ERROR;
+                    break;
+                }
+            }
+        }
+    }
+    info->rho = w->rho;
+    w->warm = info->status == MAGMPC_STATUS_SOLVED || info->status == MAGMPC_STATUS_MAX_ITERATIONS;
+    return info->status;
+}
+
+#endif /* MAGMPC_MPC_ADMM_IMPL_H */

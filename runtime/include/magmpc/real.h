@@ -1,0 +1,52 @@
+/*
+ * magmpc runtime: the scalar type of one instantiation.
+ *
+ * The runtime is instantiated by each generated solver for its own sizes and precision: the generated .c
+ * defines MAGMPC_REAL_IS_FLOAT (1 for float32, 0 for float64) before including the runtime's
+ * implementation headers. Everything in them is static, so two solvers of different precision and size
+ * link into one binary.
+ */
+#ifndef MAGMPC_REAL_H
+#define MAGMPC_REAL_H
+
+#include <math.h>
+
+#ifndef MAGMPC_REAL_IS_FLOAT
+#error "define MAGMPC_REAL_IS_FLOAT to 1 (float32) or 0 (float64) before including magmpc/real.h"
+#endif
+
+#if MAGMPC_REAL_IS_FLOAT
+typedef float magmpc_real;
+#define MAGMPC_SQRT(x) sqrtf(x)
+#define MAGMPC_FABS(x) fabsf(x)
+#define MAGMPC_SIN(x) sinf(x)
+#define MAGMPC_COS(x) cosf(x)
+#define MAGMPC_R(x) (x##f)
+#define MAGMPC_REAL_MAX 3.402823466e+38f
+#define MAGMPC_REAL_EPSILON 1.192092896e-07f
+#else
+typedef double magmpc_real;
+#define MAGMPC_SQRT(x) sqrt(x)
+#define MAGMPC_FABS(x) fabs(x)
+#define MAGMPC_SIN(x) sin(x)
+#define MAGMPC_COS(x) cos(x)
+#define MAGMPC_R(x) (x)
+#define MAGMPC_REAL_MAX 1.7976931348623157e+308
+#define MAGMPC_REAL_EPSILON 2.2204460492503131e-16
+#endif
+
+/* Bounds at or beyond this magnitude are "no bound". */
+#define MAGMPC_INFINITY_BOUND (MAGMPC_R(1e30))
+
+/* 1 when x is neither NaN nor ±Inf, without calling isfinite (not in every freestanding libm). */
+static inline int magmpc_is_finite(magmpc_real x) {
+    return x == x && x <= MAGMPC_REAL_MAX && x >= -MAGMPC_REAL_MAX;
+}
+
+static inline magmpc_real magmpc_min(magmpc_real a, magmpc_real b) { return a < b ? a : b; }
+static inline magmpc_real magmpc_max(magmpc_real a, magmpc_real b) { return a > b ? a : b; }
+static inline magmpc_real magmpc_clamp(magmpc_real x, magmpc_real lo, magmpc_real hi) {
+    return x < lo ? lo : (x > hi ? hi : x);
+}
+
+#endif /* MAGMPC_REAL_H */

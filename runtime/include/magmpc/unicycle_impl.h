@@ -1,0 +1,202 @@
+/*
+ * magmpc runtime: the unicycle problem builder (see magmpc/unicycle.h). Included by generated .c files only.
+ */
+#ifndef MAGMPC_UNICYCLE_IMPL_H
+#define MAGMPC_UNICYCLE_IMPL_H
+
+#include "magmpc/unicycle.h"
+
+
+#if MAGMPC_NX != 3 || MAGMPC_NU != 2
+#error "magmpc/unicycle.h: the unicycle has 3 states and 2 inputs"
+#endif
+
+#define MAGMPC_PI MAGMPC_R(3.14159265358979323846)
+#define MAGMPC_TWO_PI MAGMPC_R(6.28318530717958647692)
+/* Angles beyond this magnitude are rejected as bad input (they carry no usable precision). */
+#define MAGMPC_MAX_ANGLE MAGMPC_R(1e6)
+/* Below this distance [length] the obstacle normal is taken from the reference heading instead. */
+#define MAGMPC_MIN_OBSTACLE_DISTANCE MAGMPC_R(1e-9)
+
+/* Spec constants of the unicycle problem (flash). Lengths in the spec's unit, angles in rad, time in s. */
+typedef struct magmpc_unicycle_data {
+    magmpc_real sample_time;          /* T_s [s] */
+    magmpc_real v_min, v_max;         /* forward speed bounds [length/s] */
+    magmpc_real omega_min, omega_max; /* turn-rate bounds [rad/s] */
+    magmpc_real kappa;                /* |ω| ≤ κ v, κ = 1 / minimum turning radius [1/length] */
+    magmpc_real x_min, x_max, y_min, y_max; /* workspace for the robot centre [length] */
+    magmpc_real clearance;            /* robot radius + safety margin [length] */
+    magmpc_real terminal[3];          /* terminal box half-widths on the deviation [length, length, rad] */
+} magmpc_unicycle_data;
+
+/* Wraps an angle of magnitude ≤ MAGMPC_MAX_ANGLE into (−π, π]. */
+static magmpc_real magmpc_wrap_angle(magmpc_real a) {
+    const long turns = (long)(a / MAGMPC_TWO_PI);
+    a -= (magmpc_real)turns * MAGMPC_TWO_PI;
+    if (a > MAGMPC_PI) a -= MAGMPC_TWO_PI;
+    if (a <= -MAGMPC_PI) a += MAGMPC_TWO_PI;
+    return a;
+}
+
+/* Exact discretisation of the unicycle linearised about (θ, v) (paper eq. 3). A: 3×3, B: 3×2, row-major. */
+static void magmpc_unicycle_linearize(magmpc_real T, magmpc_real theta, magmpc_real v, magmpc_real A[3][3],
+                                      magmpc_real B[3][2]) {
+    const magmpc_real s = MAGMPC_SIN(theta);
+    const magmpc_real c = MAGMPC_COS(theta);
+    const magmpc_real half_t2 = MAGMPC_R(0.5) * T * T;
+    A[0][0] = MAGMPC_R(1.0), A[0][1] = MAGMPC_R(0.0), A[0][2] = -T * v * s;
+    A[1][0] = MAGMPC_R(0.0), A[1][1] = MAGMPC_R(1.0), A[1][2] = T * v * c;
+    A[2][0] = MAGMPC_R(0.0), A[2][1] = MAGMPC_R(0.0), A[2][2] = MAGMPC_R(1.0);
+    B[0][0] = T * c, B[0][1] = -half_t2 * v * s;
+    B[1][0] = T * s, B[1][1] = half_t2 * v * c;
+    B[2][0] = MAGMPC_R(0.0), B[2][1] = T;
+}
+
+/*
+ * Half-space of one obstacle at one reference point (paper eqs. 7–9): aᵀ p̃ ≤ b with a the unit vector from
+ * the reference point to the centre and b = distance − radius − clearance. When the reference point sits
+ * on the centre, a is the reference heading's left normal (any unit vector is as good; this one is fixed).
+ */
+static void magmpc_obstacle_halfspace(magmpc_real px, magmpc_real py, magmpc_real theta, const magmpc_real obstacle[3],
+                                      magmpc_real clearance, magmpc_real a[2], magmpc_real* b) {
+    const magmpc_real dx = obstacle[0] - px;
+    const magmpc_real dy = obstacle[1] - py;
+    const magmpc_real dist = MAGMPC_SQRT(dx * dx + dy * dy);
+    if (dist > MAGMPC_MIN_OBSTACLE_DISTANCE) {
+        a[0] = dx / dist;
+        a[1] = dy / dist;
+    } else {
+        a[0] = -MAGMPC_SIN(theta);
+        a[1] = MAGMPC_COS(theta);
+    }
+    *b = dist - obstacle[2] - clearance;
+}
+
+static void magmpc_unicycle_set_row(magmpc_real* row, int n, const magmpc_real* values) {
+    int i;
+    for (i = 0; i < n; ++i) row[i] = values[i];
+}
+
+/*
+ * Fills the QP of mpc_admm.h from the reference, the obstacles and the measured state (x, y, θ). Returns 0
+ * when any input is not finite (or an angle is beyond MAGMPC_MAX_ANGLE); the workspace is then unusable
+ * for a solve but nothing outside it was touched.
+ */
+static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, const magmpc_real state[3]) {
+    enum { N = MAGMPC_N, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
+    const magmpc_real T = d->sample_time;
+    const magmpc_real inf = MAGMPC_INFINITY_BOUND;
+    int k, r, j;
+    for (k = 0; k <= N; ++k)
+        for (j = 0; j < 3; ++j)
+            if (!magmpc_is_finite(w->reference[k][j])) return 0;
+    for (j = 0; j < 3; ++j)
+        if (!magmpc_is_finite(state[j])) return 0;
+    if (MAGMPC_FABS(state[2]) > MAGMPC_MAX_ANGLE) return 0;
+    for (k = 0; k <= N; ++k)
+        if (MAGMPC_FABS(w->reference[k][2]) > MAGMPC_MAX_ANGLE) return 0;
+    for (j = 0; j < w->num_obstacles; ++j)
+        for (r = 0; r < 3; ++r)
+            if (!magmpc_is_finite(w->obstacles[j][r])) return 0;
+
+    w->x0[0] = state[0] - w->reference[0][0];
+    w->x0[1] = state[1] - w->reference[0][1];
+    w->x0[2] = magmpc_wrap_angle(state[2] - w->reference[0][2]);
+    for (k = 0; k < N; ++k) {
+        const magmpc_real* p = w->reference[k];
+        const magmpc_real* q = w->reference[k + 1];
+        const magmpc_real dx = q[0] - p[0], dy = q[1] - p[1];
+        const magmpc_real v_r = MAGMPC_SQRT(dx * dx + dy * dy) / T;
+        const magmpc_real w_r = magmpc_wrap_angle(q[2] - p[2]) / T;
+        w->u_ref[k][0] = v_r;
+        w->u_ref[k][1] = w_r;
+        magmpc_unicycle_linearize(T, p[2], v_r, w->A[k], w->B[k]);
+
+        /* Input rows in deviation form: u_min − u_r ≤ ũ ≤ u_max − u_r. */
+        {
+            const magmpc_real row_v[2] = {MAGMPC_R(1.0), MAGMPC_R(0.0)};
+            const magmpc_real row_w[2] = {MAGMPC_R(0.0), MAGMPC_R(1.0)};
+            magmpc_unicycle_set_row(w->F[k][0], 2, row_v);
+            w->lu[k][0] = d->v_min - v_r;
+            w->uu[k][0] = d->v_max - v_r;
+            magmpc_unicycle_set_row(w->F[k][1], 2, row_w);
+            w->lu[k][1] = d->omega_min - w_r;
+            w->uu[k][1] = d->omega_max - w_r;
+        }
+#if MAGMPC_UNICYCLE_TURNING
+        {
+            /* ±(ω_r + ω̃) − κ(v_r + ṽ) ≤ 0, scaled by 1/√(1 + κ²). */
+            const magmpc_real scale = MAGMPC_R(1.0) / MAGMPC_SQRT(MAGMPC_R(1.0) + d->kappa * d->kappa);
+            const magmpc_real row_plus[2] = {-d->kappa * scale, scale};
+            const magmpc_real row_minus[2] = {-d->kappa * scale, -scale};
+            magmpc_unicycle_set_row(w->F[k][2], 2, row_plus);
+            w->lu[k][2] = -inf;
+            w->uu[k][2] = (d->kappa * v_r - w_r) * scale;
+            magmpc_unicycle_set_row(w->F[k][3], 2, row_minus);
+            w->lu[k][3] = -inf;
+            w->uu[k][3] = (d->kappa * v_r + w_r) * scale;
+        }
+#endif
+        (void)NCU;
+
+        /* State rows on x̃_{k+1}. */
+        for (r = 0; r < NCX; ++r) {
+            w->G[k][r][0] = w->G[k][r][1] = w->G[k][r][2] = MAGMPC_R(0.0);
+            w->lx[k][r] = -inf;
+            w->ux[k][r] = inf;
+        }
+        r = 0;
+#if MAGMPC_UNICYCLE_WORKSPACE
+        w->G[k][0][0] = MAGMPC_R(1.0);
+        w->lx[k][0] = d->x_min - q[0];
+        w->ux[k][0] = d->x_max - q[0];
+        w->G[k][1][1] = MAGMPC_R(1.0);
+        w->lx[k][1] = d->y_min - q[1];
+        w->ux[k][1] = d->y_max - q[1];
+        r = 2;
+#endif
+        for (j = 0; j < w->num_obstacles; ++j) {
+            magmpc_real a[2];
+            magmpc_real b;
+            magmpc_obstacle_halfspace(q[0], q[1], q[2], w->obstacles[j], d->clearance, a, &b);
+            w->G[k][r + j][0] = a[0];
+            w->G[k][r + j][1] = a[1];
+            w->ux[k][r + j] = b;
+        }
+        r += MAGMPC_MAX_OBSTACLES;
+#if MAGMPC_UNICYCLE_TERMINAL_BOX
+        if (k == N - 1)
+            for (j = 0; j < 3; ++j) {
+                w->G[k][r + j][j] = MAGMPC_R(1.0);
+                w->lx[k][r + j] = -d->terminal[j];
+                w->ux[k][r + j] = d->terminal[j];
+            }
+#endif
+    }
+    return 1;
+}
+
+/*
+ * The first command in absolute terms, u_r,0 + ũ_0, brought inside the input bounds (and the turning
+ * cone) whatever state the iterate is in; (max(v_min, 0) clamped, 0) when the iterate is not finite.
+ */
+static void magmpc_unicycle_command(const MAGMPC_WS_T* w, const magmpc_unicycle_data* d, magmpc_real u[2]) {
+    magmpc_real v = w->u_ref[0][0] + w->u[0][0];
+    magmpc_real om = w->u_ref[0][1] + w->u[0][1];
+    if (!magmpc_is_finite(v) || !magmpc_is_finite(om)) {
+        v = MAGMPC_R(0.0);
+        om = MAGMPC_R(0.0);
+    }
+    v = magmpc_clamp(v, d->v_min, d->v_max);
+    om = magmpc_clamp(om, d->omega_min, d->omega_max);
+#if MAGMPC_UNICYCLE_TURNING
+    {
+        const magmpc_real cone = d->kappa * magmpc_max(v, MAGMPC_R(0.0));
+        om = magmpc_clamp(om, -cone, cone);
+    }
+#endif
+    u[0] = v;
+    u[1] = om;
+}
+
+#endif /* MAGMPC_UNICYCLE_IMPL_H */

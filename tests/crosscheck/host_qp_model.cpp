@@ -1,0 +1,168 @@
+#include "host_qp_model.h"
+
+#include <cmath>
+
+namespace magmpc::crosscheck {
+
+namespace {
+
+constexpr double kInf = reference::kInfinity;
+
+double wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
+
+int u_index(int k, int i) { return 2 * k + i; }
+int x_index(int N, int k, int i) { return 2 * N + 3 * (k - 1) + i; }  // x̃_k, k = 1..N
+
+}  // namespace
+
+HostQp build_host_qp(const gen::Spec& s, const Instance& in) {
+    HostQp h;
+    const int N = s.horizon;
+    const double T = s.sample_time;
+    h.N = N;
+    h.u_ref.resize(2 * N);
+    const auto& ref = in.reference;
+    h.x0 = Eigen::Vector3d(in.state[0] - ref[0][0], in.state[1] - ref[0][1], wrap(in.state[2] - ref[0][2]));
+
+    // Reference inputs and the exact discretisation of the linearisation (paper eqs. 3–5).
+    for (int k = 0; k < N; ++k) {
+        const auto& p = ref[static_cast<std::size_t>(k)];
+        const auto& q = ref[static_cast<std::size_t>(k + 1)];
+        const double vr = std::hypot(q[0] - p[0], q[1] - p[1]) / T;
+        const double wr = wrap(q[2] - p[2]) / T;
+        h.u_ref[2 * k] = vr;
+        h.u_ref[2 * k + 1] = wr;
+        const double sn = std::sin(p[2]), cs = std::cos(p[2]);
+        Eigen::Matrix3d A;
+        A << 1, 0, -T * vr * sn, 0, 1, T * vr * cs, 0, 0, 1;
+        Eigen::Matrix<double, 3, 2> B;
+        B << T * cs, -0.5 * T * T * vr * sn, T * sn, 0.5 * T * T * vr * cs, 0, T;
+        h.A.push_back(A);
+        h.B.push_back(B);
+    }
+
+    // Inequality rows on z.
+    for (int k = 0; k < N; ++k) {
+        const double vr = h.u_ref[2 * k], wr = h.u_ref[2 * k + 1];
+        h.rows.push_back({{{u_index(k, 0), 1.0}}, s.v.lo - vr, s.v.hi - vr, s.soft_input});
+        h.rows.push_back({{{u_index(k, 1), 1.0}}, s.omega.lo - wr, s.omega.hi - wr, s.soft_input});
+        if (s.kappa) {
+            // |ω_r + ω̃| ≤ κ (v_r + ṽ), unscaled here.
+            const double kappa = *s.kappa;
+            h.rows.push_back({{{u_index(k, 1), 1.0}, {u_index(k, 0), -kappa}}, -kInf, kappa * vr - wr, s.soft_input});
+            h.rows.push_back({{{u_index(k, 1), -1.0}, {u_index(k, 0), -kappa}}, -kInf, kappa * vr + wr, s.soft_input});
+        }
+    }
+    for (int k = 1; k <= N; ++k) {
+        const auto& p = ref[static_cast<std::size_t>(k)];
+        if (s.has_workspace()) {
+            h.rows.push_back({{{x_index(N, k, 0), 1.0}}, s.workspace_x->lo - p[0], s.workspace_x->hi - p[0], s.soft_workspace});
+            h.rows.push_back({{{x_index(N, k, 1), 1.0}}, s.workspace_y->lo - p[1], s.workspace_y->hi - p[1], s.soft_workspace});
+        }
+        for (const auto& o : in.obstacles) {
+            // Paper eqs. 7–9: normal from the reference point to the centre, offset distance − r_O − r_R.
+            const double dx = o[0] - p[0], dy = o[1] - p[1];
+            const double dist = std::hypot(dx, dy);
+            double ax = dist > 1e-9 ? dx / dist : -std::sin(p[2]);
+            double ay = dist > 1e-9 ? dy / dist : std::cos(p[2]);
+            const double b = dist - o[2] - s.robot_radius - s.safety_margin;
+            h.rows.push_back({{{x_index(N, k, 0), ax}, {x_index(N, k, 1), ay}}, -kInf, b, s.soft_obstacles});
+        }
+        if (k == N && s.terminal == gen::TerminalSet::kBox)
+            for (int i = 0; i < 3; ++i) {
+                const double hw = s.terminal_half_widths[static_cast<std::size_t>(i)];
+                h.rows.push_back({{{x_index(N, k, i), 1.0}}, -hw, hw, s.soft_terminal});
+            }
+    }
+
+    // Assemble: dynamics equalities, then the rows (two per soft row, with its slack).
+    int num_soft = 0;
+    for (const auto& r : h.rows) num_soft += r.weight > 0 ? 1 : 0;
+    const int nz = 5 * N;
+    const int n = nz + num_soft;
+    std::vector<Eigen::Triplet<double>> tA;
+    std::vector<double> lo, hi;
+    int row = 0;
+    for (int k = 0; k < N; ++k) {
+        // x̃_{k+1} − A_k x̃_k − B_k ũ_k = 0 (with x̃_0 on the right-hand side for k = 0).
+        Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+        if (k == 0) rhs = h.A[0] * h.x0;
+        for (int i = 0; i < 3; ++i) {
+            tA.emplace_back(row + i, x_index(N, k + 1, i), 1.0);
+            for (int j = 0; j < 2; ++j) tA.emplace_back(row + i, u_index(k, j), -h.B[static_cast<std::size_t>(k)](i, j));
+            if (k > 0)
+                for (int j = 0; j < 3; ++j) tA.emplace_back(row + i, x_index(N, k, j), -h.A[static_cast<std::size_t>(k)](i, j));
+            lo.push_back(rhs[i]);
+            hi.push_back(rhs[i]);
+        }
+        row += 3;
+    }
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
+    int slack = nz;
+    for (const auto& r : h.rows) {
+        if (r.weight > 0) {
+            for (int side = 0; side < 2; ++side) {
+                for (const auto& [j, v] : r.coefficients) tA.emplace_back(row, j, v);
+                tA.emplace_back(row, slack, side == 0 ? 1.0 : -1.0);
+                lo.push_back(side == 0 ? r.lo : -kInf);
+                hi.push_back(side == 0 ? kInf : r.hi);
+                ++row;
+            }
+            q[slack] = r.weight;
+            ++slack;
+        } else {
+            for (const auto& [j, v] : r.coefficients) tA.emplace_back(row, j, v);
+            lo.push_back(r.lo);
+            hi.push_back(r.hi);
+            ++row;
+        }
+    }
+    std::vector<Eigen::Triplet<double>> tP;
+    for (int k = 0; k < N; ++k)
+        for (int i = 0; i < 2; ++i)
+            for (int j = 0; j < 2; ++j) {
+                const double v = s.R[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+                if (v != 0) tP.emplace_back(u_index(k, i), u_index(k, j), v);
+            }
+    for (int k = 1; k <= N; ++k) {
+        const auto& W = k == N ? s.P : s.Q;
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) {
+                const double v = W[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+                if (v != 0) tP.emplace_back(x_index(N, k, i), x_index(N, k, j), v);
+            }
+    }
+    auto& qp = h.qp;
+    qp.P.resize(n, n);
+    qp.P.setFromTriplets(tP.begin(), tP.end());
+    qp.q = q;
+    qp.A.resize(row, n);
+    qp.A.setFromTriplets(tA.begin(), tA.end());
+    qp.l = Eigen::Map<Eigen::VectorXd>(lo.data(), row);
+    qp.u = Eigen::Map<Eigen::VectorXd>(hi.data(), row);
+    qp.lb = Eigen::VectorXd::Constant(n, -kInf);
+    qp.ub = Eigen::VectorXd::Constant(n, kInf);
+    for (int j = nz; j < n; ++j) qp.lb[j] = 0.0;
+    return h;
+}
+
+double hard_violation(const HostQp& h, const Eigen::VectorXd& U) {
+    const int N = h.N;
+    Eigen::VectorXd z(5 * N);
+    z.head(2 * N) = U;
+    Eigen::Vector3d x = h.x0;
+    for (int k = 0; k < N; ++k) {
+        x = h.A[static_cast<std::size_t>(k)] * x + h.B[static_cast<std::size_t>(k)] * U.segment<2>(2 * k);
+        z.segment<3>(2 * N + 3 * k) = x;
+    }
+    double worst = 0.0;
+    for (const auto& r : h.rows) {
+        if (r.weight > 0) continue;
+        double a = 0.0;
+        for (const auto& [j, v] : r.coefficients) a += v * z[j];
+        worst = std::max({worst, a - r.hi, r.lo - a});
+    }
+    return worst;
+}
+
+}  // namespace magmpc::crosscheck

@@ -1,0 +1,47 @@
+// The RodBot MPC QP built on the host, independently of the generated C: from the spec, the reference
+// samples, the obstacles and the measured state, with Eigen and the paper's equations written again here.
+// The cross-check harness solves it with the reference solver and compares the generated solver with it.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "magmpc/reference/qp_problem.h"
+#include "spec.h"
+
+namespace magmpc::crosscheck {
+
+using Pose = std::array<double, 3>;      // x, y, θ
+using Obstacle = std::array<double, 3>;  // centre x, y, radius
+
+/// One MPC problem: what the board receives before a solve.
+struct Instance {
+    std::vector<Pose> reference;  ///< N+1 samples
+    std::vector<Obstacle> obstacles;
+    Pose state{};
+};
+
+/// A row of the QP on the deviation variables (before slacks): a·z ∈ [lo, hi], soft with `weight` > 0.
+struct Row {
+    std::vector<std::pair<int, double>> coefficients;  // (index into z, value)
+    double lo, hi;
+    double weight;  // 0: hard
+};
+
+struct HostQp {
+    reference::QpProblem qp;  ///< variables: ũ_0..ũ_{N-1} (2N), x̃_1..x̃_N (3N), then one slack per soft row
+    int N = 0;
+    Eigen::VectorXd u_ref;    ///< 2N: v_r,k, ω_r,k
+    Eigen::Vector3d x0;       ///< measured deviation
+    std::vector<Eigen::Matrix3d> A;
+    std::vector<Eigen::Matrix<double, 3, 2>> B;
+    std::vector<Row> rows;    ///< every inequality row of the QP, on z = (ũ, x̃)
+};
+
+HostQp build_host_qp(const gen::Spec& spec, const Instance& instance);
+
+/// Largest violation of the hard rows when the deviation inputs U (2N) are rolled out exactly through the
+/// linearised dynamics from x̃_0 (the QP's own model), in the rows' units (mm, rad, or rates).
+double hard_violation(const HostQp& host, const Eigen::VectorXd& U);
+
+}  // namespace magmpc::crosscheck

@@ -133,13 +133,14 @@ Layout layout_of(const Spec& s) {
     StructLayout ws;
     ws.add(r, r, N * NX * NX + N * NX * NU + NX + N * NCU * NU + 2 * N * NCU + N * NCX * NX + 2 * N * NCX);
     ws.add(r, r, N * NU + N * NX + 2 * N * NCU + 2 * N * NCX + N * NU + N * NX + N * NCU + N * NCX);
-    ws.add(r, r, N * NX * NX + N * NU * NX + N * NU * NU + N * NX + N * NU + 1);
+    ws.add(r, r, N * NX * NX + N * NU * NX + N * NU * NU + N * NX + N * NU);
+    ws.add(r, r, N * NU + N * NX + N * NCU + N * NCX + 2 * N * NCU + 2 * N * NCX + 1);  // polish copies, rho
     ws.add(4, 4);  // warm
     ws.add(r, r, (N + 1) * 3 + N * 2 + 3 * static_cast<std::size_t>(std::max(1, s.max_obstacles)));
     ws.add(4, 4, 3);
     StructLayout settings;
     settings.add(r, r, 5);
-    settings.add(4, 4, 4);
+    settings.add(4, 4, 5);
     ws.add(settings.size(), settings.align());
     l.workspace_bytes = ws.size();
     l.constant_bytes = r * (9 + 9 + 4 + NCU + NCX) + r * 15 + settings.size();
@@ -206,6 +207,7 @@ GeneratedFiles generate(const Spec& s) {
     ctx.set("check_every", std::to_string(s.check_every));
     ctx.set("warm_start", s.warm_start ? "1" : "0");
     ctx.set("adaptive_rho", s.adaptive_rho ? "1" : "0");
+    ctx.set("polish", s.polish ? "1" : "0");
 
     GeneratedFiles files;
     files[s.name + ".h"] = render("unicycle_solver.h.mustache", ctx);

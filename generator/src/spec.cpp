@@ -226,7 +226,7 @@ void parse_constraints(const Reader& r, const YAML::Node& c, Spec& s) {
 
 void parse_solver(const Reader& r, const YAML::Node& n, Spec& s) {
     r.check_keys(n, "solver", {"method", "max_iterations", "eps_abs", "eps_rel", "rho", "sigma", "alpha", "warm_start",
-                               "adaptive_rho", "check_every"});
+                               "adaptive_rho", "polish", "check_every"});
     if (n["method"]) s.method = r.choice(n["method"], "solver.method", {"admm_riccati"});
     if (n["max_iterations"]) s.max_iterations = r.integer(n["max_iterations"], "solver.max_iterations");
     if (s.max_iterations < 1) r.fail(n["max_iterations"], "'solver.max_iterations' must be at least 1");
@@ -243,6 +243,7 @@ void parse_solver(const Reader& r, const YAML::Node& n, Spec& s) {
     if (s.alpha >= 2) r.fail(n["alpha"], "'solver.alpha' must be in (0, 2)");
     if (n["warm_start"]) s.warm_start = r.boolean(n["warm_start"], "solver.warm_start");
     if (n["adaptive_rho"]) s.adaptive_rho = r.boolean(n["adaptive_rho"], "solver.adaptive_rho");
+    if (n["polish"]) s.polish = r.boolean(n["polish"], "solver.polish");
     if (n["check_every"]) s.check_every = r.integer(n["check_every"], "solver.check_every");
     if (s.check_every < 1) r.fail(n["check_every"], "'solver.check_every' must be at least 1");
 }

@@ -64,6 +64,7 @@ struct Spec {
     double alpha = 1.6;
     bool warm_start = true;
     bool adaptive_rho = true;
+    bool polish = true;
     int check_every = 5;
 
     bool has_workspace() const { return workspace_x.has_value(); }

@@ -46,6 +46,7 @@ struct Outcome {
     std::string ref_status, gen_status;
     double u_error = 0, violation = 0;
     int iterations = 0;
+    std::string detail;
 };
 
 const char* gen_status_name(int s) {
@@ -101,7 +102,18 @@ public:
     explicit Harness(magmpc::gen::Spec spec) : spec_(std::move(spec)) {}
 
     /// The reference solver's answer for an instance (also drives the benchmark's closed loop).
-    magmpc::reference::Result reference(const HostQp& host) const { return magmpc::reference::solve(host.qp); }
+    /// Solved tighter than the reference solver's default (1e-9): on flat MPC problems (long horizons, R = 0,
+    /// large detours) the inputs are only determined to about the objective's accuracy.
+    magmpc::reference::Result reference(const HostQp& host) const {
+        magmpc::reference::Settings settings;
+        settings.eps_abs = settings.eps_rel = 1e-11;
+        settings.verbose = verbose_reference_;
+        auto r = magmpc::reference::solve(host.qp, settings);
+        if (r.status == magmpc::reference::Status::kSolved || r.status == magmpc::reference::Status::kPrimalInfeasible)
+            return r;
+        return magmpc::reference::solve(host.qp);  // the default tolerance, if 1e-11 was out of reach
+    }
+    bool verbose_reference_ = false;
 
     Outcome check(CC(_workspace) & ws, const Instance& in) const {
         Outcome o;
@@ -112,6 +124,8 @@ public:
         o.ref_status = magmpc::reference::status_name(ref.status);
         o.gen_status = rc == 0 ? gen_status_name(info.status) : "bad_input";
         o.iterations = info.iterations;
+        o.detail = fmt::format("rp {:.2e} rd {:.2e} rho {:.2e} polished {}", static_cast<double>(info.primal_residual),
+                               static_cast<double>(info.dual_residual), static_cast<double>(info.rho), info.polished);
         const int N = spec_.horizon;
         if (ref.status == magmpc::reference::Status::kPrimalInfeasible) {
             o.pass = rc == 0 && info.status == MAGMPC_STATUS_PRIMAL_INFEASIBLE;
@@ -133,6 +147,17 @@ public:
                 for (int i = 0; i < 2; ++i) U[2 * k + i] = static_cast<double>(u[k][i]) - host.u_ref[2 * k + i];
             o.u_error = (U - ref.x.head(2 * N)).lpNorm<Eigen::Infinity>();
             o.violation = hard_violation(host, U);
+            {
+                // Objective of U in the host QP (rolled out), next to the reference's, to tell which is better.
+                Eigen::VectorXd z = Eigen::VectorXd::Zero(host.qp.num_variables());
+                z.head(2 * N) = U;
+                Eigen::Vector3d xs = host.x0;
+                for (int k = 0; k < N; ++k) {
+                    xs = host.A[static_cast<std::size_t>(k)] * xs + host.B[static_cast<std::size_t>(k)] * U.segment<2>(2 * k);
+                    z.segment<3>(2 * N + 3 * k) = xs;
+                }
+                o.detail += fmt::format(" obj {:.9e} ref {:.9e}", 0.5 * z.dot(host.qp.P * z), ref.objective);
+            }
             if (o.pass && o.u_error > kTolU) {
                 o.pass = false;
                 o.reason = fmt::format("|U - U*| = {:.3e} > {:.0e}", o.u_error, kTolU);
@@ -166,6 +191,8 @@ int main(int argc, char** argv) {
     unsigned seed = 1;
     std::string json_file, dump_dir;
     std::vector<std::string> replay;
+    bool verbose = false;
+    app.add_flag("--verbose", verbose, "print every instance's outcome");
     app.add_option("--cases", cases, "random and degenerate instances (besides the benchmark and paper families)");
     app.add_option("--seed", seed, "random seed");
     app.add_option("--json", json_file, "write a JSON report");
@@ -174,6 +201,7 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
 
     Harness harness(magmpc::gen::load_spec(MAGMPC_CC_SPEC));
+    harness.verbose_reference_ = verbose && !replay.empty();
     const auto& spec = harness.spec();
     std::mt19937 rng(seed);
     std::vector<Sequence> sequences;
@@ -203,6 +231,9 @@ int main(int argc, char** argv) {
         for (std::size_t t = 0; t < seq.steps.size(); ++t) {
             const Instance& in = seq.steps[t];
             const Outcome o = harness.check(ws, in);
+            if (verbose)
+                fmt::print("{} step {}: ref {} gen {} it {} |U-U*| {:.3e} viol {:.3e} {}\n", seq.name, t, o.ref_status,
+                           o.gen_status, o.iterations, o.u_error, o.violation, o.detail);
             auto& st = stats[seq.family];
             ++st.cases;
             ++total;

@@ -23,8 +23,19 @@ double uniform(std::mt19937& rng, double a, double b) { return std::uniform_real
 
 /// A smooth random path: speed and turn rate are constants plus one slow sinusoid each, inside the
 /// spec's input bounds (with margin), starting at a random pose well inside the workspace.
+/// Fastest reference speed that keeps a path of the whole horizon inside 30 % of the workspace's width,
+/// so that long horizons do not run the reference out of the workspace.
+double path_speed_limit(const gen::Spec& s) {
+    double limit = s.v.hi;
+    if (s.has_workspace()) {
+        const double width = std::min(s.workspace_x->hi - s.workspace_x->lo, s.workspace_y->hi - s.workspace_y->lo);
+        limit = std::min(limit, 0.3 * width / (s.horizon * s.sample_time));
+    }
+    return limit;
+}
+
 std::function<Pose(double)> random_path(const gen::Spec& s, std::mt19937& rng) {
-    const double vmax = s.v.hi;
+    const double vmax = path_speed_limit(s);
     const double v0 = uniform(rng, 0.1, 0.8) * vmax;
     const double dv = uniform(rng, 0.0, 0.15) * vmax;
     const double wmax = std::min(std::abs(s.omega.lo), s.omega.hi) * (s.kappa ? 0.0 + 1.0 : 1.0);
@@ -151,7 +162,7 @@ std::vector<Sequence> degenerate_instances(const gen::Spec& s, std::mt19937& rng
         const int kind = c % 5;
         Instance in;
         const double th = uniform(rng, -M_PI, M_PI);
-        const double v = kind == 0 ? 0.0 : uniform(rng, 0.2, 0.8) * s.v.hi;
+        const double v = kind == 0 ? 0.0 : uniform(rng, 0.2, 0.8) * path_speed_limit(s);
         auto line = [=](double t) { return Pose{cx + v * t * std::cos(th), cy + v * t * std::sin(th), th}; };
         in.reference = sample(line, 0.0, s.sample_time, s.horizon);
         const Pose& r0 = in.reference[0];

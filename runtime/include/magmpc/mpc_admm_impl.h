@@ -36,6 +36,16 @@
 #define MAGMPC_RHO_MAX MAGMPC_R(1e6)
 /* Normalised infeasibility-certificate tolerance. */
 #define MAGMPC_INFEASIBILITY_TOL MAGMPC_R(1e-5)
+/* Polishing: penalty on the active rows and method-of-multipliers steps (float32 keeps the penalty lower:
+   its Riccati pivots lose digits as the penalty grows). */
+#if MAGMPC_REAL_IS_FLOAT
+#define MAGMPC_POLISH_RHO MAGMPC_R(1e4)
+#else
+#define MAGMPC_POLISH_RHO MAGMPC_R(1e6)
+#endif
+#define MAGMPC_POLISH_ITERATIONS 8
+/* A rejected polish tightens the ADMM tolerance tenfold, down to this fraction of the settings' one. */
+#define MAGMPC_TIGHTEST_TOLERANCE_SCALE MAGMPC_R(1e-3)
 
 #if !defined(MAGMPC_N) || !defined(MAGMPC_NX) || !defined(MAGMPC_NU) || !defined(MAGMPC_NCU) || \
     !defined(MAGMPC_NCX) || !defined(MAGMPC_WS_T) || !defined(MAGMPC_SETTINGS_T) || !defined(MAGMPC_INFO_T)
@@ -275,7 +285,7 @@ static void magmpc_admm_update_row(magmpc_real relaxed, magmpc_real lo, magmpc_r
 }
 
 /* z ← αz̃ + (1−α)z and the splitting/dual update of every row. */
-static void magmpc_admm_update(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc_real alpha, int keep_dual_step) {
+static void magmpc_admm_update(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc_real alpha) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
     const magmpc_real beta = MAGMPC_R(1.0) - alpha;
     magmpc_real cu[NCU];
@@ -287,7 +297,6 @@ static void magmpc_admm_update(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmp
         for (r = 0; r < NCU; ++r) {
             const magmpc_real lo = w->lu[k][r], hi = w->uu[k][r];
             const magmpc_real rho = magmpc_admm_row_rho(w->rho, lo, hi);
-            const magmpc_real y_old = w->yu[k][r];
             if (rho == MAGMPC_R(0.0)) {
                 w->vu[k][r] = cu[r];
                 w->yu[k][r] = MAGMPC_R(0.0);
@@ -295,12 +304,10 @@ static void magmpc_admm_update(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmp
                 magmpc_admm_update_row(alpha * cu[r] + beta * w->vu[k][r], lo, hi, rho, c->soft_u[r], &w->vu[k][r],
                                        &w->yu[k][r]);
             }
-            if (keep_dual_step) w->dyu[k][r] = c->soft_u[r] > MAGMPC_R(0.0) ? MAGMPC_R(0.0) : w->yu[k][r] - y_old;
         }
         for (r = 0; r < NCX; ++r) {
             const magmpc_real lo = w->lx[k][r], hi = w->ux[k][r];
             const magmpc_real rho = magmpc_admm_row_rho(w->rho, lo, hi);
-            const magmpc_real y_old = w->yx[k][r];
             if (rho == MAGMPC_R(0.0)) {
                 w->vx[k][r] = cx[r];
                 w->yx[k][r] = MAGMPC_R(0.0);
@@ -308,7 +315,6 @@ static void magmpc_admm_update(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmp
                 magmpc_admm_update_row(alpha * cx[r] + beta * w->vx[k][r], lo, hi, rho, c->soft_x[r], &w->vx[k][r],
                                        &w->yx[k][r]);
             }
-            if (keep_dual_step) w->dyx[k][r] = c->soft_x[r] > MAGMPC_R(0.0) ? MAGMPC_R(0.0) : w->yx[k][r] - y_old;
         }
         for (i = 0; i < NU; ++i) w->u[k][i] = alpha * w->ut[k][i] + beta * w->u[k][i];
         for (i = 0; i < NX; ++i) w->x[k][i] = alpha * w->xt[k][i] + beta * w->x[k][i];
@@ -406,7 +412,14 @@ static magmpc_real magmpc_admm_support(magmpc_real lo, magmpc_real hi, magmpc_re
  * Farkas test on the last dual step dy (hard rows only): Cᵀdy + Gᵀν = 0 for the dynamics' ν (the adjoint
  * recursion), and support(dy) + ν-term < 0 prove that no input sequence meets the hard constraints.
  */
-static int magmpc_admm_primal_infeasible(const MAGMPC_WS_T* w, magmpc_real* gu, magmpc_real* gx) {
+/* dy with the components that would need an infinite bound set to 0. */
+static magmpc_real magmpc_admm_certificate_sign(magmpc_real lo, magmpc_real hi, magmpc_real dy) {
+    if (dy > MAGMPC_R(0.0) && hi >= MAGMPC_INFINITY_BOUND) return MAGMPC_R(0.0);
+    if (dy < MAGMPC_R(0.0) && lo <= -MAGMPC_INFINITY_BOUND) return MAGMPC_R(0.0);
+    return dy;
+}
+
+static int magmpc_admm_primal_infeasible(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc_real* gu, magmpc_real* gx) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
     magmpc_real lambda1[NX];
     magmpc_real a0x0[NX];
@@ -414,6 +427,18 @@ static int magmpc_admm_primal_infeasible(const MAGMPC_WS_T* w, magmpc_real* gu, 
     magmpc_real support = MAGMPC_R(0.0);
     magmpc_real residual;
     int k, r, i;
+    /* Multipliers of the wrong sign for a side without a bound cannot be part of a certificate: drop them
+       (the projected dy is as valid a candidate, and noise of that sign would otherwise void the test). */
+    for (k = 0; k < N; ++k) {
+        for (r = 0; r < NCU; ++r) {
+            const magmpc_real dy = c->soft_u[r] > MAGMPC_R(0.0) ? MAGMPC_R(0.0) : w->yu[k][r] - w->dyu[k][r];
+            w->dyu[k][r] = magmpc_admm_certificate_sign(w->lu[k][r], w->uu[k][r], dy);
+        }
+        for (r = 0; r < NCX; ++r) {
+            const magmpc_real dy = c->soft_x[r] > MAGMPC_R(0.0) ? MAGMPC_R(0.0) : w->yx[k][r] - w->dyx[k][r];
+            w->dyx[k][r] = magmpc_admm_certificate_sign(w->lx[k][r], w->ux[k][r], dy);
+        }
+    }
     for (k = 0; k < N; ++k) {
         norm = magmpc_max(norm, magmpc_max(magmpc_admm_norm(NCU, w->dyu[k]), magmpc_admm_norm(NCX, w->dyx[k])));
         for (r = 0; r < NCU; ++r) support += magmpc_admm_support(w->lu[k][r], w->uu[k][r], w->dyu[k][r]);
@@ -426,6 +451,15 @@ static int magmpc_admm_primal_infeasible(const MAGMPC_WS_T* w, magmpc_real* gu, 
     magmpc_admm_mv(NX, NX, &w->A[0][0][0], w->x0, a0x0);
     for (i = 0; i < NX; ++i) support -= a0x0[i] * lambda1[i];
     return residual <= MAGMPC_INFEASIBILITY_TOL * norm && support < -MAGMPC_INFEASIBILITY_TOL * norm;
+}
+
+/* Keeps y for the next check's dual step. */
+static void magmpc_admm_snapshot_duals(MAGMPC_WS_T* w) {
+    int k, r;
+    for (k = 0; k < MAGMPC_N; ++k) {
+        for (r = 0; r < MAGMPC_NCU; ++r) w->dyu[k][r] = w->yu[k][r];
+        for (r = 0; r < MAGMPC_NCX; ++r) w->dyx[k][r] = w->yx[k][r];
+    }
 }
 
 /* Shifts the previous solution one stage forward (warm start); the last stage repeats. */
@@ -457,9 +491,158 @@ static void magmpc_admm_cold_start(MAGMPC_WS_T* w) {
     }
 }
 
+/* Residuals of the current iterate into info; the scales of the relative tests into *scale_p, *scale_d. */
+static void magmpc_admm_residuals(const MAGMPC_WS_T* w, const magmpc_admm_costs* c, MAGMPC_INFO_T* info,
+                                  magmpc_real* scale_p, magmpc_real* scale_d) {
+    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU };
+    magmpc_real gu[N][NU];
+    magmpc_real gx[N][NX];
+    magmpc_real hu[N][NU];
+    magmpc_real hx[N][NX];
+    magmpc_real lambda1[NX];
+    int k, i;
+    info->primal_residual = magmpc_admm_primal_residual(w, scale_p);
+    info->objective = magmpc_admm_cost(w, c, hu, hx);
+    magmpc_admm_ct(w, &w->yu[0][0], &w->yx[0][0], &gu[0][0], &gx[0][0]);
+    *scale_d = MAGMPC_R(0.0);
+    for (k = 0; k < N; ++k) {
+        *scale_d = magmpc_max(*scale_d, magmpc_max(magmpc_admm_norm(NU, hu[k]), magmpc_admm_norm(NX, hx[k])));
+        *scale_d = magmpc_max(*scale_d, magmpc_max(magmpc_admm_norm(NU, gu[k]), magmpc_admm_norm(NX, gx[k])));
+        for (i = 0; i < NU; ++i) gu[k][i] += hu[k][i];
+        for (i = 0; i < NX; ++i) gx[k][i] += hx[k][i];
+    }
+    info->dual_residual = magmpc_admm_reduced_gradient(w, &gu[0][0], &gx[0][0], lambda1);
+}
+
+static int magmpc_admm_converged(const MAGMPC_INFO_T* info, const MAGMPC_SETTINGS_T* s, magmpc_real scale_p,
+                                 magmpc_real scale_d) {
+    return info->primal_residual <= s->eps_abs + s->eps_rel * scale_p &&
+           info->dual_residual <= s->eps_abs + s->eps_rel * scale_d;
+}
+
+/* v ← Π(Cz): the splitting variable of an iterate whose z is to be judged on its own. */
+static void magmpc_admm_project_rows(MAGMPC_WS_T* w) {
+    magmpc_real cu[MAGMPC_NCU];
+    magmpc_real cx[MAGMPC_NCX];
+    int k, r;
+    for (k = 0; k < MAGMPC_N; ++k) {
+        magmpc_admm_mv(MAGMPC_NCU, MAGMPC_NU, &w->F[k][0][0], w->u[k], cu);
+        magmpc_admm_mv(MAGMPC_NCX, MAGMPC_NX, &w->G[k][0][0], w->x[k], cx);
+        for (r = 0; r < MAGMPC_NCU; ++r) w->vu[k][r] = magmpc_clamp(cu[r], w->lu[k][r], w->uu[k][r]);
+        for (r = 0; r < MAGMPC_NCX; ++r) w->vx[k][r] = magmpc_clamp(cx[r], w->lx[k][r], w->ux[k][r]);
+    }
+}
+
+/*
+ * Active-set guess of one row (OSQP's rule): lower if c − lo < −y, upper if hi − c < y. Sets the row's
+ * bounds for polishing: an equality at the active bound, or no bound at all (and y = 0).
+ * Returns 0 when the row cannot be polished (a soft row outside its bounds).
+ */
+static int magmpc_admm_polish_row(magmpc_real cz, magmpc_real weight, magmpc_real* lo, magmpc_real* hi, magmpc_real* y) {
+    const magmpc_real inf = MAGMPC_INFINITY_BOUND;
+    if (magmpc_admm_row_is_inert(*lo, *hi)) return 1;
+    if (weight > MAGMPC_R(0.0) && (*y >= weight || *y <= -weight)) return 0;
+    if (*lo > -inf && cz - *lo < -*y) {
+        *hi = *lo;
+    } else if (*hi < inf && *hi - cz < *y) {
+        *lo = *hi;
+    } else {
+        *lo = -inf;
+        *hi = inf;
+        *y = MAGMPC_R(0.0);
+    }
+    return 1;
+}
+
+/* 1 when a polished dual has the sign its bound allows (within tol). */
+static int magmpc_admm_dual_sign_ok(magmpc_real y, magmpc_real lo, magmpc_real hi, magmpc_real tol) {
+    if (y > tol && !(hi < MAGMPC_INFINITY_BOUND)) return 0;
+    if (y < -tol && !(lo > -MAGMPC_INFINITY_BOUND)) return 0;
+    return 1;
+}
+
+/*
+ * Solution polishing: guess the active set from (z, y), then solve the equality-constrained QP on it by a
+ * few method-of-multipliers steps that reuse the Riccati step with a large penalty on the active rows.
+ * Accepted only when the polished point is at least as good in both residuals and its duals have the right
+ * signs; otherwise the ADMM iterate is restored. Returns 1 when accepted.
+ */
+static int magmpc_admm_polish(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const MAGMPC_SETTINGS_T* settings,
+                              MAGMPC_INFO_T* info) {
+    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
+    const magmpc_real rho_saved = w->rho;
+    const magmpc_real primal_before = info->primal_residual;
+    const magmpc_real dual_before = info->dual_residual;
+    magmpc_real cu[NCU];
+    magmpc_real cx[NCX];
+    magmpc_real scale_p, scale_d;
+    int k, i, r, it, ok = 1;
+    for (k = 0; k < N; ++k) {
+        for (i = 0; i < NU; ++i) w->pu[k][i] = w->u[k][i];
+        for (i = 0; i < NX; ++i) w->px[k][i] = w->x[k][i];
+        magmpc_admm_mv(NCU, NU, &w->F[k][0][0], w->u[k], cu);
+        magmpc_admm_mv(NCX, NX, &w->G[k][0][0], w->x[k], cx);
+        for (r = 0; r < NCU; ++r) {
+            w->pyu[k][r] = w->yu[k][r];
+            w->plu[k][r] = w->lu[k][r];
+            w->puu[k][r] = w->uu[k][r];
+            ok = ok && magmpc_admm_polish_row(cu[r], c->soft_u[r], &w->lu[k][r], &w->uu[k][r], &w->yu[k][r]);
+            w->vu[k][r] = w->lu[k][r];
+        }
+        for (r = 0; r < NCX; ++r) {
+            w->pyx[k][r] = w->yx[k][r];
+            w->plx[k][r] = w->lx[k][r];
+            w->pux[k][r] = w->ux[k][r];
+            ok = ok && magmpc_admm_polish_row(cx[r], c->soft_x[r], &w->lx[k][r], &w->ux[k][r], &w->yx[k][r]);
+            w->vx[k][r] = w->lx[k][r];
+        }
+    }
+    w->rho = MAGMPC_POLISH_RHO / MAGMPC_RHO_EQUALITY_SCALE; /* active rows are equalities: they get POLISH_RHO */
+    ok = ok && magmpc_admm_factor(w, c, settings->sigma);
+    for (it = 0; ok && it < MAGMPC_POLISH_ITERATIONS; ++it) {
+        magmpc_admm_step(w, settings->sigma);
+        /* α = 1 and v fixed at the bound: the update is y ← y + ρ(Cz̃ − b), the method of multipliers. */
+        magmpc_admm_update(w, c, MAGMPC_R(1.0));
+    }
+    for (k = 0; k < N; ++k) {
+        for (r = 0; r < NCU; ++r) {
+            w->lu[k][r] = w->plu[k][r];
+            w->uu[k][r] = w->puu[k][r];
+        }
+        for (r = 0; r < NCX; ++r) {
+            w->lx[k][r] = w->plx[k][r];
+            w->ux[k][r] = w->pux[k][r];
+        }
+    }
+    w->rho = rho_saved;
+    if (ok) {
+        magmpc_admm_project_rows(w);
+        magmpc_admm_residuals(w, c, info, &scale_p, &scale_d);
+        for (k = 0; k < N && ok; ++k) {
+            for (r = 0; r < NCU; ++r) ok = ok && magmpc_admm_dual_sign_ok(w->yu[k][r], w->lu[k][r], w->uu[k][r], settings->eps_abs);
+            for (r = 0; r < NCX; ++r) ok = ok && magmpc_admm_dual_sign_ok(w->yx[k][r], w->lx[k][r], w->ux[k][r], settings->eps_abs);
+        }
+        ok = ok && magmpc_is_finite(info->primal_residual) && magmpc_is_finite(info->dual_residual) &&
+             info->primal_residual <= magmpc_max(primal_before, settings->eps_abs) &&
+             info->dual_residual <= magmpc_max(dual_before, settings->eps_abs);
+        if (ok && magmpc_admm_converged(info, settings, scale_p, scale_d)) return 1;
+        ok = 0;
+    }
+    /* Rejected: back to the ADMM iterate. */
+    for (k = 0; k < N; ++k) {
+        for (i = 0; i < NU; ++i) w->u[k][i] = w->pu[k][i];
+        for (i = 0; i < NX; ++i) w->x[k][i] = w->px[k][i];
+        for (r = 0; r < NCU; ++r) w->yu[k][r] = w->pyu[k][r];
+        for (r = 0; r < NCX; ++r) w->yx[k][r] = w->pyx[k][r];
+    }
+    magmpc_admm_project_rows(w);
+    magmpc_admm_residuals(w, c, info, &scale_p, &scale_d);
+    return 0;
+}
+
 /*
  * Solves the QP held in w. settings: rho, sigma, alpha, max_iterations, eps_abs, eps_rel, check_every,
- * warm_start, adaptive_rho. Fills info (status, iterations, residuals, objective, rho). The caller has
+ * warm_start, adaptive_rho, polish. Fills info (status, iterations, residuals, objective, rho, polished). The caller has
  * validated the data (finite, lo ≤ hi).
  */
 static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const MAGMPC_SETTINGS_T* settings,
@@ -467,15 +650,15 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU };
     magmpc_real gu[N][NU];
     magmpc_real gx[N][NX];
-    magmpc_real hu[N][NU];
-    magmpc_real hx[N][NX];
-    magmpc_real lambda1[NX];
     const magmpc_real sigma = settings->sigma;
     const int check_every = settings->check_every > 0 ? settings->check_every : 1;
-    int it, k, i;
+    magmpc_real tolerance_scale = MAGMPC_R(1.0);
+    int it;
     info->status = MAGMPC_STATUS_MAX_ITERATIONS;
+    info->polished = 0;
     if (settings->warm_start && w->warm) magmpc_admm_shift(w);
     else magmpc_admm_cold_start(w);
+    magmpc_admm_snapshot_duals(w);
     if (!(w->rho > MAGMPC_R(0.0))) w->rho = settings->rho;
     if (!settings->adaptive_rho) w->rho = settings->rho;
     if (!magmpc_admm_factor(w, c, sigma)) {
@@ -485,39 +668,43 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
     }
     for (it = 1; it <= settings->max_iterations; ++it) {
         const int check = it % check_every == 0 || it == settings->max_iterations;
-        magmpc_real rp, rd, scale_p, scale_d;
+        magmpc_real scale_p, scale_d;
         magmpc_admm_step(w, sigma);
-        magmpc_admm_update(w, c, settings->alpha, check);
+        magmpc_admm_update(w, c, settings->alpha);
         if (!check) continue;
-        rp = magmpc_admm_primal_residual(w, &scale_p);
-        info->objective = magmpc_admm_cost(w, c, hu, hx);
-        magmpc_admm_ct(w, &w->yu[0][0], &w->yx[0][0], &gu[0][0], &gx[0][0]);
-        scale_d = MAGMPC_R(0.0);
-        for (k = 0; k < N; ++k) {
-            scale_d = magmpc_max(scale_d, magmpc_max(magmpc_admm_norm(NU, hu[k]), magmpc_admm_norm(NX, hx[k])));
-            scale_d = magmpc_max(scale_d, magmpc_max(magmpc_admm_norm(NU, gu[k]), magmpc_admm_norm(NX, gx[k])));
-            for (i = 0; i < NU; ++i) gu[k][i] += hu[k][i];
-            for (i = 0; i < NX; ++i) gx[k][i] += hx[k][i];
-        }
-        rd = magmpc_admm_reduced_gradient(w, &gu[0][0], &gx[0][0], lambda1);
+        magmpc_admm_residuals(w, c, info, &scale_p, &scale_d);
         info->iterations = it;
-        info->primal_residual = rp;
-        info->dual_residual = rd;
-        if (!magmpc_is_finite(rp) || !magmpc_is_finite(rd)) {
+        if (!magmpc_is_finite(info->primal_residual) || !magmpc_is_finite(info->dual_residual)) {
             info->status = MAGMPC_STATUS_NUMERICAL_ERROR;
             break;
         }
-        if (rp <= settings->eps_abs + settings->eps_rel * scale_p && rd <= settings->eps_abs + settings->eps_rel * scale_d) {
+        if (magmpc_admm_converged(info, settings, tolerance_scale * scale_p, tolerance_scale * scale_d)) {
+            /* Converged at the current tolerance: polish; if the active set was not yet right, go on with a
+               tighter tolerance (the ADMM iterate is then accurate on its own at the tightest level). */
             info->status = MAGMPC_STATUS_SOLVED;
-            break;
+            if (!settings->polish) break;
+            if (magmpc_admm_polish(w, c, settings, info)) {
+                info->polished = 1;
+                break;
+            }
+            if (tolerance_scale <= MAGMPC_TIGHTEST_TOLERANCE_SCALE) break;
+            tolerance_scale *= MAGMPC_R(0.1);
+            info->status = MAGMPC_STATUS_MAX_ITERATIONS;
+            if (!magmpc_admm_factor(w, c, sigma)) {
+                info->status = MAGMPC_STATUS_NUMERICAL_ERROR;
+                break;
+            }
+            continue;
         }
-        if (magmpc_admm_primal_infeasible(w, &gu[0][0], &gx[0][0])) {
+        if (magmpc_admm_primal_infeasible(w, c, &gu[0][0], &gx[0][0])) {
             info->status = MAGMPC_STATUS_PRIMAL_INFEASIBLE;
             break;
         }
+        magmpc_admm_snapshot_duals(w);
         if (settings->adaptive_rho && it < settings->max_iterations) {
             const magmpc_real tiny = MAGMPC_R(1e-10);
-            const magmpc_real ratio = (rp / magmpc_max(scale_p, tiny)) / magmpc_max(rd / magmpc_max(scale_d, tiny), tiny);
+            const magmpc_real ratio = (info->primal_residual / magmpc_max(scale_p, tiny)) /
+                                      magmpc_max(info->dual_residual / magmpc_max(scale_d, tiny), tiny);
             const magmpc_real suggested = magmpc_clamp(w->rho * MAGMPC_SQRT(ratio), MAGMPC_RHO_MIN, MAGMPC_RHO_MAX);
             if (suggested > MAGMPC_RHO_ADAPT_FACTOR * w->rho || suggested * MAGMPC_RHO_ADAPT_FACTOR < w->rho) {
                 /* y stays; the scaled dual y/ρ changes with ρ, as in OSQP. */
@@ -528,6 +715,10 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
                 }
             }
         }
+    }
+    if (info->status == MAGMPC_STATUS_MAX_ITERATIONS && settings->polish && magmpc_admm_polish(w, c, settings, info)) {
+        info->polished = 1;
+        info->status = MAGMPC_STATUS_SOLVED;
     }
     info->rho = w->rho;
     w->warm = info->status == MAGMPC_STATUS_SOLVED || info->status == MAGMPC_STATUS_MAX_ITERATIONS;

@@ -49,6 +49,15 @@
     real L[N][NU][NU]; /* Cholesky factor of R̄_k + B_kᵀ S_k B_k */                                    \
     real s[N][NX];     /* value-function gradient of x_{k+1} */                                        \
     real d[N][NU];     /* feed-forward term */                                                         \
+    /* polishing: the ADMM solution and the row bounds, kept while the active set is tried */          \
+    real pu[N][NU];                                                                                    \
+    real px[N][NX];                                                                                    \
+    real pyu[N][NCU];                                                                                  \
+    real pyx[N][NCX];                                                                                  \
+    real plu[N][NCU];                                                                                  \
+    real puu[N][NCU];                                                                                  \
+    real plx[N][NCX];                                                                                  \
+    real pux[N][NCX];                                                                                  \
     real rho;                                                                                          \
     int warm; /* 1 when (u, x, v, y) hold a previous solution */
 

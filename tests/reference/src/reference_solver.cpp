@@ -25,6 +25,12 @@ const char* status_name(Status status) {
 
 namespace {
 
+/// Iterations over which the primal residual must at least halve while μ is already small.
+constexpr int kStagnationWindow = 15;
+/// Phase 1 declares primal infeasibility when the least total row violation exceeds this, relative to
+/// 1 + the largest finite row bound.
+constexpr double kPhaseOneInfeasible = 1e-6;
+
 using detail::KktSystem;
 using detail::ReducedQp;
 using detail::Scaling;
@@ -123,6 +129,7 @@ private:
     Vector sl_, su_;           // distances to the bounds (0 where the bound is infinite)
     Vector rd_, rp_;           // dual and primal residuals of the standard form
     double last_kkt_residual_ = 0.0;  // refinement residual of the last Newton solve
+    double complementarity_start_ = 0.0;
 };
 
 void InteriorPoint::initial_point() {
@@ -290,12 +297,17 @@ Result InteriorPoint::finish(Status status, int iterations, const std::string& m
 
 Result InteriorPoint::run() {
     initial_point();
+    compute_residuals();
+    complementarity_start_ = complementarity();
     Vector dx, dy, dzl, dzu;
     Vector cx = Vector::Zero(N_), cy = Vector::Zero(m_), czl = Vector::Zero(N_), czu = Vector::Zero(N_);
     Vector rc_lo(N_), rc_hi(N_);
     Vector x, y, z;
     Vector prev_xi = xi_;
     int stalled = 0;
+    // Primal stagnation: an infeasible problem whose Farkas ray the duals approach too slowly for the
+    // certificate test shows up as a primal residual that stops falling while μ still does.
+    std::vector<double> primal_history;
     for (int it = 0;; ++it) {
         compute_residuals();
         const double mu = complementarity();
@@ -317,6 +329,11 @@ Result InteriorPoint::run() {
         if (!dual_ok && it > 0 && (dual_infeasibility_certificate(xi_ - prev_xi) || dual_infeasibility_certificate(xi_)))
             return finish(Status::kDualInfeasible, it, "unbounded direction found");
         if (it >= s_.max_iterations) return finish(Status::kMaxIterations, it, "iteration limit reached");
+        primal_history.push_back(res.primal_rel);
+        if (!primal_ok && it >= kStagnationWindow * 2 &&
+            res.primal_rel > 0.5 * primal_history[primal_history.size() - 1 - kStagnationWindow] &&
+            mu < 1e-6 * std::max(1.0, complementarity_start_))
+            return finish(Status::kNumericalError, it, "primal residual stagnated");
 
         Vector theta = Vector::Zero(N_);
         for (int j = 0; j < N_; ++j) {
@@ -366,6 +383,36 @@ Result InteriorPoint::run() {
     }
 }
 
+/// The elastic problem: minimise Σ (s⁺ + s⁻) subject to l ≤ Ax + s⁺ − s⁻ ≤ u, lb ≤ x ≤ ub, s ≥ 0.
+/// Always feasible when the variable bounds are; its optimum is 0 exactly when the QP's rows can be met.
+Result solve_phase_one(const QpProblem& p, const Settings& settings) {
+    const int n = p.num_variables();
+    const int m = p.num_constraints();
+    QpProblem e;
+    e.P.resize(n + 2 * m, n + 2 * m);
+    e.q = Vector::Zero(n + 2 * m);
+    e.q.tail(2 * m).setOnes();
+    std::vector<Eigen::Triplet<double>> t;
+    for (int j = 0; j < n; ++j)
+        for (SparseMatrix::InnerIterator it(p.A, j); it; ++it) t.emplace_back(it.row(), j, it.value());
+    for (int i = 0; i < m; ++i) {
+        t.emplace_back(i, n + i, 1.0);
+        t.emplace_back(i, n + m + i, -1.0);
+    }
+    e.A.resize(m, n + 2 * m);
+    e.A.setFromTriplets(t.begin(), t.end());
+    e.l = p.l;
+    e.u = p.u;
+    e.lb = Vector::Zero(n + 2 * m);
+    e.ub = Vector::Constant(n + 2 * m, kInfinity);
+    e.lb.head(n) = p.lb;
+    e.ub.head(n) = p.ub;
+    Settings s = settings;
+    s.phase_one = true;
+    s.eps_abs = s.eps_rel = std::max(settings.eps_rel, 1e-9);
+    return solve(e, s);
+}
+
 }  // namespace
 
 Result solve(const QpProblem& problem, const Settings& settings) {
@@ -397,6 +444,20 @@ Result solve(const QpProblem& problem, const Settings& settings) {
         result.objective = problem.objective(result.x);
     } else {
         result = ipm.run();
+    }
+    if ((result.status == Status::kNumericalError || result.status == Status::kMaxIterations) &&
+        result.primal_residual_rel > settings.eps_rel && !settings.phase_one) {
+        // Is it infeasible after all? Phase 1 (always feasible) finds the least total row violation.
+        const Result phase_one = solve_phase_one(problem, settings);
+        double scale = 1.0;
+        for (int i = 0; i < problem.num_constraints(); ++i) {
+            if (std::isfinite(problem.l[i])) scale = std::max(scale, 1.0 + std::abs(problem.l[i]));
+            if (std::isfinite(problem.u[i])) scale = std::max(scale, 1.0 + std::abs(problem.u[i]));
+        }
+        if (phase_one.status == Status::kSolved && phase_one.objective > kPhaseOneInfeasible * scale) {
+            result.status = Status::kPrimalInfeasible;
+            result.message = "phase 1: the rows cannot be met; least total violation " + std::to_string(phase_one.objective);
+        }
     }
     result.time_s = elapsed();
     return result;

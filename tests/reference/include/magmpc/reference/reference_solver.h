@@ -45,6 +45,8 @@ struct Settings {
     int max_refinement_steps = 10;
     double step_fraction = 0.99;  ///< fraction of the step to the boundary
     bool verbose = false;
+    /// Internal: set on the elastic phase-1 problem that checks a stalled solve for infeasibility.
+    bool phase_one = false;
 };
 
 struct Result {

@@ -40,10 +40,16 @@
    its Riccati pivots lose digits as the penalty grows). */
 #if MAGMPC_REAL_IS_FLOAT
 #define MAGMPC_POLISH_RHO MAGMPC_R(1e4)
+#define MAGMPC_POLISH_ACCEPT_SCALE MAGMPC_R(0.1)
 #else
+#define MAGMPC_POLISH_ACCEPT_SCALE MAGMPC_R(1e-3)
 #define MAGMPC_POLISH_RHO MAGMPC_R(1e6)
 #endif
 #define MAGMPC_POLISH_ITERATIONS 8
+/* Before convergence, polishing is tried from this iteration on once the residuals are within this factor of
+   the tolerance (then at twice the iteration of each rejected try). */
+#define MAGMPC_EARLY_POLISH_START 50
+#define MAGMPC_EARLY_POLISH_SCALE MAGMPC_R(100.0)
 /* A rejected polish tightens the ADMM tolerance tenfold, down to this fraction of the settings' one. */
 #define MAGMPC_TIGHTEST_TOLERANCE_SCALE MAGMPC_R(1e-3)
 
@@ -568,7 +574,7 @@ static int magmpc_admm_dual_sign_ok(magmpc_real y, magmpc_real lo, magmpc_real h
  * signs; otherwise the ADMM iterate is restored. Returns 1 when accepted.
  */
 static int magmpc_admm_polish(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const MAGMPC_SETTINGS_T* settings,
-                              MAGMPC_INFO_T* info) {
+                              MAGMPC_INFO_T* info, magmpc_real scale_p_admm, magmpc_real scale_d_admm) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
     const magmpc_real rho_saved = w->rho;
     const magmpc_real primal_before = info->primal_residual;
@@ -625,7 +631,13 @@ static int magmpc_admm_polish(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const 
         ok = ok && magmpc_is_finite(info->primal_residual) && magmpc_is_finite(info->dual_residual) &&
              info->primal_residual <= magmpc_max(primal_before, settings->eps_abs) &&
              info->dual_residual <= magmpc_max(dual_before, settings->eps_abs);
-        if (ok && magmpc_admm_converged(info, settings, scale_p, scale_d)) return 1;
+        /* A polished point is meant to be exact on its active set: it must beat the tolerance by far, measured
+           on the ADMM iterate's scales (the polished duals can be large, which would loosen a relative test). */
+        (void)scale_p;
+        (void)scale_d;
+        if (ok && info->primal_residual <= MAGMPC_POLISH_ACCEPT_SCALE * (settings->eps_abs + settings->eps_rel * scale_p_admm) &&
+            info->dual_residual <= MAGMPC_POLISH_ACCEPT_SCALE * (settings->eps_abs + settings->eps_rel * scale_d_admm))
+            return 1;
         ok = 0;
     }
     /* Rejected: back to the ADMM iterate. */
@@ -653,6 +665,8 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
     const magmpc_real sigma = settings->sigma;
     const int check_every = settings->check_every > 0 ? settings->check_every : 1;
     magmpc_real tolerance_scale = MAGMPC_R(1.0);
+    int next_polish = MAGMPC_EARLY_POLISH_START;
+    magmpc_real last_scale_p = MAGMPC_R(0.0), last_scale_d = MAGMPC_R(0.0);
     int it;
     info->status = MAGMPC_STATUS_MAX_ITERATIONS;
     info->polished = 0;
@@ -673,6 +687,8 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
         magmpc_admm_update(w, c, settings->alpha);
         if (!check) continue;
         magmpc_admm_residuals(w, c, info, &scale_p, &scale_d);
+        last_scale_p = scale_p;
+        last_scale_d = scale_d;
         info->iterations = it;
         if (!magmpc_is_finite(info->primal_residual) || !magmpc_is_finite(info->dual_residual)) {
             info->status = MAGMPC_STATUS_NUMERICAL_ERROR;
@@ -683,7 +699,7 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
                tighter tolerance (the ADMM iterate is then accurate on its own at the tightest level). */
             info->status = MAGMPC_STATUS_SOLVED;
             if (!settings->polish) break;
-            if (magmpc_admm_polish(w, c, settings, info)) {
+            if (magmpc_admm_polish(w, c, settings, info, scale_p, scale_d)) {
                 info->polished = 1;
                 break;
             }
@@ -695,6 +711,20 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
                 break;
             }
             continue;
+        }
+        if (settings->polish && it >= next_polish &&
+            magmpc_admm_converged(info, settings, MAGMPC_EARLY_POLISH_SCALE * scale_p, MAGMPC_EARLY_POLISH_SCALE * scale_d)) {
+            /* The active set is often right long before ADMM converges: try it, backing off geometrically. */
+            if (magmpc_admm_polish(w, c, settings, info, scale_p, scale_d)) {
+                info->polished = 1;
+                info->status = MAGMPC_STATUS_SOLVED;
+                break;
+            }
+            next_polish = 2 * it;
+            if (!magmpc_admm_factor(w, c, sigma)) {
+                info->status = MAGMPC_STATUS_NUMERICAL_ERROR;
+                break;
+            }
         }
         if (magmpc_admm_primal_infeasible(w, c, &gu[0][0], &gx[0][0])) {
             info->status = MAGMPC_STATUS_PRIMAL_INFEASIBLE;
@@ -716,7 +746,8 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
             }
         }
     }
-    if (info->status == MAGMPC_STATUS_MAX_ITERATIONS && settings->polish && magmpc_admm_polish(w, c, settings, info)) {
+    if (info->status == MAGMPC_STATUS_MAX_ITERATIONS && settings->polish &&
+        magmpc_admm_polish(w, c, settings, info, last_scale_p, last_scale_d)) {
         info->polished = 1;
         info->status = MAGMPC_STATUS_SOLVED;
     }

@@ -23,9 +23,11 @@ constraints:
     robot_radius: 0.25
     safety_margin: 0.0
 solver:
-  max_iterations: 300
-  eps_abs: 1e-6
-  eps_rel: 1e-6
+  # float32: tolerances of 1e-4 (the cross-check's float32 bound on the inputs is 1e-3 mm/s, rad/s);
+  # polishing then usually lands far below them.
+  max_iterations: 4000
+  eps_abs: 1e-4
+  eps_rel: 1e-4
   rho: 0.1
   sigma: 1e-6
   alpha: 1.6

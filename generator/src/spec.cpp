@@ -241,6 +241,9 @@ void parse_solver(const Reader& r, const YAML::Node& n, Spec& s) {
     positive("sigma", s.sigma);
     positive("alpha", s.alpha);
     if (s.alpha >= 2) r.fail(n["alpha"], "'solver.alpha' must be in (0, 2)");
+    if (s.precision == Precision::kFloat32 && s.eps_abs < 1e-6 && s.eps_rel < 1e-6)
+        r.fail(n["eps_abs"] ? n["eps_abs"] : n, "'solver.eps_abs' and 'solver.eps_rel' below 1e-6 cannot be met in float32 "
+                                               "(about 1e-7 relative resolution); use float64 or a larger tolerance");
     if (n["warm_start"]) s.warm_start = r.boolean(n["warm_start"], "solver.warm_start");
     if (n["adaptive_rho"]) s.adaptive_rho = r.boolean(n["adaptive_rho"], "solver.adaptive_rho");
     if (n["polish"]) s.polish = r.boolean(n["polish"], "solver.polish");

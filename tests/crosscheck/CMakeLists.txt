@@ -43,3 +43,28 @@ foreach(N 4 10 20 50)
     endforeach()
   endforeach()
 endforeach()
+
+# The RodBot example spec (float32, N = 4, two obstacle slots) with its own harness.
+magmpc_add_solver(rodbot_mpc SPEC ${PROJECT_SOURCE_DIR}/examples/rodbot/rodbot_mpc.yaml CROSSCHECK)
+
+if(MAGMPC_BUILD_TESTS)
+  # ≥ 2000 host instances every run: the benchmark problem at N = 4 (R = 0, the paper's) in both precisions,
+  # and the RodBot spec. Fixed seeds, so a failure replays; --dump-failures writes it for tests/crosscheck/regressions.
+  foreach(cfg bench_n4_r0_f64 bench_n4_r0_f32)
+    add_test(NAME crosscheck_${cfg}
+      COMMAND ${cfg}_crosscheck --cases 1000 --seed 1 --json ${CMAKE_CURRENT_BINARY_DIR}/${cfg}.json
+              --dump-failures ${CMAKE_CURRENT_BINARY_DIR}/failures)
+    set_tests_properties(crosscheck_${cfg} PROPERTIES LABELS crosscheck)
+  endforeach()
+  add_test(NAME crosscheck_rodbot_mpc
+    COMMAND rodbot_mpc_crosscheck --cases 500 --seed 7 --dump-failures ${CMAKE_CURRENT_BINARY_DIR}/failures)
+  set_tests_properties(crosscheck_rodbot_mpc PROPERTIES LABELS crosscheck)
+  # Every dumped regression case replays with the solver it was found with.
+  file(GLOB regression_cases ${CMAKE_CURRENT_SOURCE_DIR}/regressions/*.json)
+  foreach(case IN LISTS regression_cases)
+    get_filename_component(case_name ${case} NAME_WE)
+    string(REGEX MATCH "^[a-z0-9_]+" solver ${case_name})
+    add_test(NAME crosscheck_replay_${case_name} COMMAND ${solver}_crosscheck --replay ${case})
+    set_tests_properties(crosscheck_replay_${case_name} PROPERTIES LABELS crosscheck)
+  endforeach()
+endif()

@@ -751,6 +751,9 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
         info->polished = 1;
         info->status = MAGMPC_STATUS_SOLVED;
     }
+    /* The tightened tolerances are only a means to a polish: meeting the settings' own is success. */
+    if (info->status == MAGMPC_STATUS_MAX_ITERATIONS && magmpc_admm_converged(info, settings, last_scale_p, last_scale_d))
+        info->status = MAGMPC_STATUS_SOLVED;
     info->rho = w->rho;
     w->warm = info->status == MAGMPC_STATUS_SOLVED || info->status == MAGMPC_STATUS_MAX_ITERATIONS;
     return info->status;

@@ -1,5 +1,3 @@
-include(GoogleTest)
-
 # magmpc_add_gtest(NAME LABEL SOURCES... [LIBS ...]): one GoogleTest executable, registered with ctest
 # test by test, carrying LABEL.
 function(magmpc_add_gtest name label)

@@ -1,0 +1,36 @@
+# Generator tests (label generator): spec errors, determinism, golden files, the generated API, strict
+# compilation for the host and the Cortex-M4F.
+magmpc_add_solver(gen_test SPEC ${CMAKE_CURRENT_SOURCE_DIR}/specs/valid.yaml)
+
+add_test(NAME generator_cli
+  COMMAND ${CMAKE_COMMAND} -DMAGMPC=$<TARGET_FILE:magmpc> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -DEXAMPLE=${PROJECT_SOURCE_DIR}/examples/rodbot/rodbot_mpc.yaml
+          -DGOLDEN=${PROJECT_SOURCE_DIR}/tests/golden -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+set_tests_properties(generator_cli PROPERTIES LABELS generator)
+
+add_executable(test_generated_api test_generated_api.cpp)
+get_target_property(rodbot_manifest rodbot_mpc MAGMPC_MANIFEST)
+get_target_property(gen_test_manifest gen_test MAGMPC_MANIFEST)
+target_compile_definitions(test_generated_api PRIVATE RODBOT_MPC_MANIFEST="${rodbot_manifest}"
+  GEN_TEST_MANIFEST="${gen_test_manifest}")
+target_link_libraries(test_generated_api PRIVATE rodbot_mpc gen_test nlohmann_json::nlohmann_json GTest::gtest
+  GTest::gtest_main magmpc_sanitizers)
+magmpc_strict_cxx(test_generated_api)
+gtest_discover_tests(test_generated_api PROPERTIES LABELS generator)
+
+# The generated C under the strict flags of DESIGN §4, compiled for the M4F (the host build already uses
+# them through magmpc_strict_c).
+find_program(MAGMPC_ARM_GCC arm-none-eabi-gcc)
+if(MAGMPC_ARM_GCC)
+  foreach(solver rodbot_mpc gen_test bench_n50_r0_f64)
+    get_target_property(dir ${solver} BINARY_DIR)
+    add_test(NAME generated_c_arm_${solver}
+      COMMAND ${MAGMPC_ARM_GCC} -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror -Wvla
+              -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2
+              -I${PROJECT_SOURCE_DIR}/runtime/include -I${dir}/${solver}_generated
+              -c ${dir}/${solver}_generated/${solver}.c -o ${CMAKE_CURRENT_BINARY_DIR}/${solver}_arm.o)
+    set_tests_properties(generated_c_arm_${solver} PROPERTIES LABELS generator)
+  endforeach()
+elseif(MAGMPC_ENABLE_CROSS)
+  message(FATAL_ERROR "arm-none-eabi-gcc not found (install gcc-arm-none-eabi, or -DMAGMPC_ENABLE_CROSS=OFF)")
+endif()

@@ -67,3 +67,40 @@ if(MAGMPC_BUILD_TESTS)
     set_tests_properties(crosscheck_replay_${case_name} PROPERTIES LABELS crosscheck)
   endforeach()
 endif()
+
+# The same solvers built for the Cortex-M4F (float32 ones), run under QEMU by NAME_crosscheck --qemu.
+find_program(MAGMPC_ARM_GCC arm-none-eabi-gcc)
+find_program(MAGMPC_QEMU qemu-system-arm)
+if(MAGMPC_ENABLE_CROSS)
+  if(NOT MAGMPC_ARM_GCC OR NOT MAGMPC_QEMU)
+    message(FATAL_ERROR "MAGMPC_ENABLE_CROSS needs arm-none-eabi-gcc and qemu-system-arm "
+                        "(scripts/install-deps.sh installs them; or configure with -DMAGMPC_ENABLE_CROSS=OFF)")
+  endif()
+  include(ExternalProject)
+  set(MAGMPC_TARGET_SOLVER_NAMES bench_n4_r0_f32 bench_n4_r1_f32 bench_n10_r0_f32 bench_n20_r0_f32 bench_n50_r0_f32
+      bench_n50_r1_f32 rodbot_mpc)
+  set(target_solvers "")
+  foreach(s IN LISTS MAGMPC_TARGET_SOLVER_NAMES)
+    get_target_property(dir ${s} BINARY_DIR)
+    list(APPEND target_solvers "${s}:${dir}/${s}_generated")
+  endforeach()
+  string(REPLACE ";" "|" target_solvers_arg "${target_solvers}")
+  ExternalProject_Add(magmpc_target
+    SOURCE_DIR ${PROJECT_SOURCE_DIR}/tests/target
+    BINARY_DIR ${CMAKE_BINARY_DIR}/target
+    LIST_SEPARATOR |
+    CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/arm-none-eabi.cmake -DCMAKE_BUILD_TYPE=Release
+               -DMAGMPC_TARGET_SOLVERS=${target_solvers_arg}
+               -DMAGMPC_RUNTIME_INCLUDE=${PROJECT_SOURCE_DIR}/runtime/include
+               -DMAGMPC_BOARD_DIR=${PROJECT_SOURCE_DIR}/firmware/boards/netduinoplus2
+    BUILD_ALWAYS ON
+    INSTALL_COMMAND ""
+    DEPENDS ${MAGMPC_TARGET_SOLVER_NAMES})
+  if(MAGMPC_BUILD_TESTS)
+    # ≥ 200 float32 instances on the Cortex-M4F every run: benchmark (40), paper (60), 150 random/degenerate.
+    add_test(NAME crosscheck_qemu_bench_n4_r0_f32
+      COMMAND bench_n4_r0_f32_crosscheck --cases 150 --seed 3 --qemu ${CMAKE_BINARY_DIR}/target/bench_n4_r0_f32_target.elf
+              --json ${CMAKE_CURRENT_BINARY_DIR}/qemu_bench_n4_r0_f32.json)
+    set_tests_properties(crosscheck_qemu_bench_n4_r0_f32 PROPERTIES LABELS "crosscheck;qemu" TIMEOUT 900)
+  endif()
+endif()

@@ -13,7 +13,12 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -97,6 +102,12 @@ Instance instance_from_json(const json& j) {
     return in;
 }
 
+struct TargetResult {
+    std::vector<double> u;  // 2N absolute inputs
+    int status = -1, iterations = 0, polished = 0;
+    std::uint32_t replan_instructions = 0, solve_instructions = 0;
+};
+
 class Harness {
 public:
     explicit Harness(magmpc::gen::Spec spec) : spec_(std::move(spec)) {}
@@ -170,11 +181,115 @@ public:
         return o;
     }
 
+    /// The same comparison for a result computed on the target (float32 tolerances apply).
+    Outcome check_target(const Instance& in, const TargetResult& t) const {
+        Outcome o;
+        const HostQp host = build_host_qp(spec_, in);
+        const auto ref = reference(host);
+        o.ref_status = magmpc::reference::status_name(ref.status);
+        o.gen_status = gen_status_name(t.status);
+        o.iterations = t.iterations;
+        o.detail = fmt::format("target: {} instructions per replan, {} in solve", t.replan_instructions, t.solve_instructions);
+        const int N = spec_.horizon;
+        if (ref.status == magmpc::reference::Status::kPrimalInfeasible) {
+            o.pass = t.status == MAGMPC_STATUS_PRIMAL_INFEASIBLE;
+            if (!o.pass) o.reason = "reference infeasible, target " + o.gen_status;
+            return o;
+        }
+        if (ref.status != magmpc::reference::Status::kSolved) {
+            o.pass = false;
+            o.reason = "reference solver: " + o.ref_status;
+            return o;
+        }
+        Eigen::VectorXd U(2 * N);
+        for (int k = 0; k < 2 * N; ++k) U[k] = t.u[static_cast<std::size_t>(k)] - host.u_ref[k];
+        o.u_error = (U - ref.x.head(2 * N)).lpNorm<Eigen::Infinity>();
+        o.violation = hard_violation(host, U);
+        const double tol_u = 1e-3, tol_v = 1e-4;  // float32 on the target, whatever the host build's precision
+        if (t.status != MAGMPC_STATUS_SOLVED) {
+            o.pass = false;
+            o.reason = "reference solved, target " + o.gen_status;
+        } else if (o.u_error > tol_u) {
+            o.pass = false;
+            o.reason = fmt::format("target |U - U*| = {:.3e} > {:.0e}", o.u_error, tol_u);
+        } else if (o.violation > tol_v) {
+            o.pass = false;
+            o.reason = fmt::format("target violation {:.3e} > {:.0e}", o.violation, tol_v);
+        }
+        return o;
+    }
+
     const magmpc::gen::Spec& spec() const { return spec_; }
 
 private:
     magmpc::gen::Spec spec_;
 };
+
+/// Runs the solver's Cortex-M4F build under QEMU on every step of `sequences` and returns, per step, the
+/// target's horizon inputs, status, iterations and instruction counts (see tests/target/target_crosscheck.c).
+
+std::vector<TargetResult> run_on_target(const std::string& elf, const std::vector<Sequence>& sequences, int N,
+                                        int max_obstacles) {
+    namespace fs = std::filesystem;
+    const int slots = std::max(1, max_obstacles);
+    const fs::path dir = fs::temp_directory_path() / fmt::format("magmpc-qemu-{}-{}", MAGMPC_CC_HEADER, ::getpid());
+    fs::create_directories(dir);
+    std::vector<float> records;
+    std::uint32_t count = 0;
+    for (const auto& seq : sequences)
+        for (std::size_t t = 0; t < seq.steps.size(); ++t) {
+            const Instance& in = seq.steps[t];
+            records.push_back(t == 0 ? 1.0f : 0.0f);
+            for (const auto& p : in.reference)
+                for (double v : p) records.push_back(static_cast<float>(v));
+            records.push_back(static_cast<float>(in.obstacles.size()));
+            for (int j = 0; j < slots; ++j)
+                for (int i = 0; i < 3; ++i)
+                    records.push_back(j < static_cast<int>(in.obstacles.size())
+                                          ? static_cast<float>(in.obstacles[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)])
+                                          : 0.0f);
+            for (double v : in.state) records.push_back(static_cast<float>(v));
+            ++count;
+        }
+    {
+        std::ofstream out(dir / "instances.bin", std::ios::binary);
+        const std::uint32_t header[4] = {0x4d504331u, count, static_cast<std::uint32_t>(N), static_cast<std::uint32_t>(slots)};
+        out.write(reinterpret_cast<const char*>(header), sizeof header);
+        out.write(reinterpret_cast<const char*>(records.data()), static_cast<std::streamsize>(records.size() * sizeof(float)));
+    }
+    const std::string command = fmt::format(
+        "cd '{}' && timeout 600 qemu-system-arm -M netduinoplus2 -nographic -monitor none -serial none "
+        "-semihosting-config enable=on,target=native -icount shift=0,align=off,sleep=off -kernel '{}' > qemu.log 2>&1",
+        dir.string(), fs::absolute(elf).string());
+    const int rc = std::system(command.c_str());
+    if (rc != 0) {
+        std::ifstream log(dir / "qemu.log");
+        std::cerr << "QEMU run failed (status " << rc << "):\n" << log.rdbuf() << "\n";
+        return {};
+    }
+    std::ifstream in(dir / "results.bin", std::ios::binary);
+    std::vector<TargetResult> results;
+    const std::size_t floats = static_cast<std::size_t>(2 * N + 2);
+    for (std::uint32_t i = 0; i < count; ++i) {
+        std::vector<float> u(floats);
+        std::int32_t ints[3];
+        std::uint32_t counts[2];
+        in.read(reinterpret_cast<char*>(u.data()), static_cast<std::streamsize>(floats * sizeof(float)));
+        in.read(reinterpret_cast<char*>(ints), sizeof ints);
+        in.read(reinterpret_cast<char*>(counts), sizeof counts);
+        if (!in) break;
+        TargetResult r;
+        r.u.assign(u.begin(), u.begin() + 2 * N);
+        r.status = ints[0];
+        r.iterations = ints[1];
+        r.polished = ints[2];
+        r.replan_instructions = counts[0];
+        r.solve_instructions = counts[1];
+        results.push_back(r);
+    }
+    fs::remove_all(dir);
+    return results;
+}
 
 struct FamilyStats {
     int cases = 0, failures = 0;
@@ -192,6 +307,9 @@ int main(int argc, char** argv) {
     std::string json_file, dump_dir;
     std::vector<std::string> replay;
     bool verbose = false;
+    std::string qemu_elf;
+    app.add_option("--qemu", qemu_elf, "run the instances on the Cortex-M4F build of this solver under QEMU")
+        ->check(CLI::ExistingFile);
     app.add_flag("--verbose", verbose, "print every instance's outcome");
     app.add_option("--cases", cases, "random and degenerate instances (besides the benchmark and paper families)");
     app.add_option("--seed", seed, "random seed");
@@ -223,6 +341,17 @@ int main(int argc, char** argv) {
     }
 
     std::map<std::string, FamilyStats> stats;
+    std::vector<TargetResult> target;
+    std::size_t target_index = 0;
+    if (!qemu_elf.empty()) {
+        target = run_on_target(qemu_elf, sequences, spec.horizon, spec.max_obstacles);
+        std::size_t steps = 0;
+        for (const auto& seq : sequences) steps += seq.steps.size();
+        if (target.size() != steps) {
+            std::cerr << "the target returned " << target.size() << " results for " << steps << " instances\n";
+            return 1;
+        }
+    }
     json failures = json::array();
     int total = 0, failed = 0;
     static CC(_workspace) ws;  // static, as on the board
@@ -230,7 +359,7 @@ int main(int argc, char** argv) {
         CC(_init)(&ws, nullptr);
         for (std::size_t t = 0; t < seq.steps.size(); ++t) {
             const Instance& in = seq.steps[t];
-            const Outcome o = harness.check(ws, in);
+            const Outcome o = target.empty() ? harness.check(ws, in) : harness.check_target(in, target[target_index++]);
             if (verbose)
                 fmt::print("{} step {}: ref {} gen {} it {} |U-U*| {:.3e} viol {:.3e} {}\n", seq.name, t, o.ref_status,
                            o.gen_status, o.iterations, o.u_error, o.violation, o.detail);
@@ -270,6 +399,29 @@ int main(int argc, char** argv) {
                                       {"max_violation", st.worst_violation}, {"max_iterations", st.max_iterations}};
     }
     report["failures"] = failures;
+    if (!target.empty()) {
+        // Instruction counts (QEMU -icount: retired instructions, not cycles) over the benchmark sequence.
+        std::vector<std::uint32_t> replan, iters;
+        std::size_t idx = 0;
+        for (const auto& seq : sequences)
+            for (std::size_t t = 0; t < seq.steps.size(); ++t, ++idx)
+                if (seq.family == "benchmark") {
+                    replan.push_back(target[idx].replan_instructions);
+                    iters.push_back(static_cast<std::uint32_t>(target[idx].iterations));
+                }
+        if (!replan.empty()) {
+            std::vector<std::uint32_t> sorted = replan;
+            std::sort(sorted.begin(), sorted.end());
+            std::vector<std::uint32_t> sorted_it = iters;
+            std::sort(sorted_it.begin(), sorted_it.end());
+            fmt::print("target benchmark sequence: instructions per replan median {} max {}; iterations median {} max {}\n",
+                       sorted[sorted.size() / 2], sorted.back(), sorted_it[sorted_it.size() / 2], sorted_it.back());
+            report["target_benchmark"] = {{"instructions_median", sorted[sorted.size() / 2]},
+                                          {"instructions_max", sorted.back()},
+                                          {"iterations_median", sorted_it[sorted_it.size() / 2]},
+                                          {"iterations_max", sorted_it.back()}};
+        }
+    }
     if (!json_file.empty()) std::ofstream(json_file) << report.dump(2) << "\n";
     fmt::print("{}: {} passed, {} failed\n", MAGMPC_CC_HEADER, total - failed, failed);
     return failed == 0 ? 0 : 1;

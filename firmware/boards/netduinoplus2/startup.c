@@ -1,0 +1,51 @@
+/*
+ * netduinoplus2 (STM32F405, Cortex-M4F) start-up: vector table, .data copy, .bss clear, FPU enable, main.
+ * Faults end the program through semihosting so that an emulator run never hangs.
+ */
+#include <stdint.h>
+
+#include "semihosting.h"
+
+extern uint32_t _data_load, _data_start, _data_end, _bss_start, _bss_end, _stack_top;
+int main(void);
+void magmpc_reset_handler(void);
+void magmpc_fault_handler(void);
+
+/* CPACR: full access to CP10 and CP11 (the single-precision FPU). */
+#define SCB_CPACR (*(volatile uint32_t*)0xE000ED88u)
+#define CPACR_FPU_FULL_ACCESS (0xFu << 20)
+/* Exit status of a fault, distinct from any test's own. */
+#define FAULT_EXIT_STATUS 99
+
+typedef void (*vector_t)(void);
+
+__attribute__((section(".isr_vector"), used)) static const vector_t vectors[16] = {
+    (vector_t)(uintptr_t)&_stack_top, /* initial stack pointer */
+    magmpc_reset_handler,
+    magmpc_fault_handler, /* NMI */
+    magmpc_fault_handler, /* HardFault */
+    magmpc_fault_handler, /* MemManage */
+    magmpc_fault_handler, /* BusFault */
+    magmpc_fault_handler, /* UsageFault */
+    0, 0, 0, 0,
+    magmpc_fault_handler, /* SVCall */
+    magmpc_fault_handler, /* DebugMonitor */
+    0,
+    magmpc_fault_handler, /* PendSV */
+    magmpc_fault_handler, /* SysTick */
+};
+
+void magmpc_reset_handler(void) {
+    uint32_t* src = &_data_load;
+    uint32_t* dst;
+    for (dst = &_data_start; dst < &_data_end;) *dst++ = *src++;
+    for (dst = &_bss_start; dst < &_bss_end;) *dst++ = 0;
+    SCB_CPACR |= CPACR_FPU_FULL_ACCESS;
+    __asm volatile("dsb\n isb" ::: "memory");
+    semihosting_exit(main());
+}
+
+void magmpc_fault_handler(void) {
+    semihosting_write0("fault: exiting\n");
+    semihosting_exit(FAULT_EXIT_STATUS);
+}

@@ -1,0 +1,120 @@
+/*
+ * The cross-check on the Cortex-M4F: reads instances from the host file "instances.bin" through
+ * semihosting, runs the generated solver on each as the board would per replan (set the reference and
+ * the obstacles, solve, take the command), and writes inputs, status and instruction counts to
+ * "results.bin". The host harness (NAME_crosscheck --qemu) writes the instances, runs QEMU and compares.
+ *
+ * Compiled once per generated solver with MAGMPC_CC_PREFIX, MAGMPC_CC_UPPER and MAGMPC_CC_HEADER.
+ */
+#include <stdint.h>
+
+#include "semihosting.h"
+#include "timer.h"
+#include MAGMPC_CC_HEADER
+
+#define CC_CAT2(a, b) a##b
+#define CC_CAT(a, b) CC_CAT2(a, b)
+#define CC(name) CC_CAT(MAGMPC_CC_PREFIX, name)
+#define CCU(name) CC_CAT(MAGMPC_CC_UPPER, name)
+
+#define N CCU(_N)
+#define MAX_OBS (CCU(_MAX_OBSTACLES) > 0 ? CCU(_MAX_OBSTACLES) : 1)
+#define FILE_MAGIC 0x4d504331u /* "MPC1" */
+
+typedef CC(_real) real;
+
+/* One instance as the host writes it (float32 throughout, whatever the solver's precision). */
+typedef struct {
+    float cold_start; /* 1: init the workspace first (a new sequence) */
+    float reference[N + 1][3];
+    float num_obstacles;
+    float obstacles[MAX_OBS][3];
+    float state[3];
+} instance_record;
+
+typedef struct {
+    float u[N][2]; /* absolute inputs of the horizon */
+    float command[2];
+    int32_t status;
+    int32_t iterations;
+    int32_t polished;
+    uint32_t replan_instructions; /* set_reference + set_obstacles + solve + get_command */
+    uint32_t solve_instructions;
+} result_record;
+
+static CC(_workspace) workspace;
+static instance_record in;
+static result_record out;
+
+static int replan(void) {
+    real xr[N + 1], yr[N + 1], tr[N + 1];
+    real cx[MAX_OBS], cy[MAX_OBS], r[MAX_OBS];
+    real state[3], u[2];
+    real xs[N + 1][3], us[N][2];
+    CC(_info) info;
+    uint32_t t0, t1, t2;
+    int k, j;
+    const int count = (int)in.num_obstacles;
+    for (k = 0; k <= N; ++k) {
+        xr[k] = (real)in.reference[k][0];
+        yr[k] = (real)in.reference[k][1];
+        tr[k] = (real)in.reference[k][2];
+    }
+    for (j = 0; j < count && j < MAX_OBS; ++j) {
+        cx[j] = (real)in.obstacles[j][0];
+        cy[j] = (real)in.obstacles[j][1];
+        r[j] = (real)in.obstacles[j][2];
+    }
+    for (k = 0; k < 3; ++k) state[k] = (real)in.state[k];
+    if (in.cold_start != 0.0f) CC(_init)(&workspace, 0);
+    t0 = timer_now();
+    CC(_set_reference)(&workspace, xr, yr, tr);
+    CC(_set_obstacles)(&workspace, count, cx, cy, r);
+    t1 = timer_now();
+    CC(_solve)(&workspace, state, &info);
+    t2 = timer_now();
+    CC(_get_command)(&workspace, u);
+    out.replan_instructions = timer_now() - t0;
+    out.solve_instructions = t2 - t1;
+    CC(_get_trajectory)(&workspace, xs, us);
+    for (k = 0; k < N; ++k) {
+        out.u[k][0] = (float)us[k][0];
+        out.u[k][1] = (float)us[k][1];
+    }
+    out.command[0] = (float)u[0];
+    out.command[1] = (float)u[1];
+    out.status = info.status;
+    out.iterations = info.iterations;
+    out.polished = info.polished;
+    return 0;
+}
+
+int main(void) {
+    uint32_t header[4];
+    uint32_t i;
+    int fin, fout;
+    timer_start();
+    fin = semihosting_open("instances.bin", "rb");
+    fout = semihosting_open("results.bin", "wb");
+    if (fin < 0 || fout < 0) {
+        semihosting_write0("target_crosscheck: cannot open instances.bin / results.bin\n");
+        return 2;
+    }
+    if (semihosting_read(fin, header, sizeof header) != sizeof header || header[0] != FILE_MAGIC ||
+        header[2] != (uint32_t)N || header[3] != (uint32_t)MAX_OBS) {
+        semihosting_write0("target_crosscheck: instances.bin does not match this solver\n");
+        return 3;
+    }
+    for (i = 0; i < header[1]; ++i) {
+        if (semihosting_read(fin, &in, sizeof in) != sizeof in) {
+            semihosting_write0("target_crosscheck: truncated instances.bin\n");
+            return 4;
+        }
+        replan();
+        if (semihosting_write(fout, &out, sizeof out) != 0) return 5;
+    }
+    semihosting_close(fin);
+    semihosting_close(fout);
+    semihosting_write0("target_crosscheck: done\n");
+    return 0;
+}

@@ -133,7 +133,7 @@ Layout layout_of(const Spec& s) {
     StructLayout ws;
     ws.add(r, r, N * NX * NX + N * NX * NU + NX + N * NCU * NU + 2 * N * NCU + N * NCX * NX + 2 * N * NCX);
     ws.add(r, r, N * NU + N * NX + 2 * N * NCU + 2 * N * NCX + N * NU + N * NX + N * NCU + N * NCX);
-    ws.add(r, r, N * NX * NX + N * NU * NX + N * NU * NU + N * NX + N * NU);
+    ws.add(r, r, N * NX * NX + N * NU * NX + N * NU * NU + N * NX + N * NU + N * NCU + N * NCX);
     ws.add(r, r, N * NU + N * NX + N * NCU + N * NCX + 2 * N * NCU + 2 * N * NCX + 1);  // polish copies, rho
     ws.add(4, 4);  // warm
     ws.add(r, r, (N + 1) * 3 + N * 2 + 3 * static_cast<std::size_t>(std::max(1, s.max_obstacles)));

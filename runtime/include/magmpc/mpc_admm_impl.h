@@ -77,7 +77,7 @@ static magmpc_real magmpc_admm_row_rho(magmpc_real rho, magmpc_real lo, magmpc_r
 }
 
 /* out = Mᵀ v for an r×c row-major matrix M (r rows of length c). */
-static void magmpc_admm_mtv(int r, int c, const magmpc_real* M, const magmpc_real* v, magmpc_real* out) {
+static inline void magmpc_admm_mtv(int r, int c, const magmpc_real* M, const magmpc_real* v, magmpc_real* out) {
     int i, j;
     for (j = 0; j < c; ++j) out[j] = MAGMPC_R(0.0);
     for (i = 0; i < r; ++i)
@@ -85,7 +85,7 @@ static void magmpc_admm_mtv(int r, int c, const magmpc_real* M, const magmpc_rea
 }
 
 /* out = M v. */
-static void magmpc_admm_mv(int r, int c, const magmpc_real* M, const magmpc_real* v, magmpc_real* out) {
+static inline void magmpc_admm_mv(int r, int c, const magmpc_real* M, const magmpc_real* v, magmpc_real* out) {
     int i, j;
     for (i = 0; i < r; ++i) {
         magmpc_real acc = MAGMPC_R(0.0);
@@ -114,7 +114,7 @@ static int magmpc_admm_cholesky(int n, magmpc_real* M) {
 }
 
 /* b ← (L Lᵀ)⁻¹ b. */
-static void magmpc_admm_cholesky_solve(int n, const magmpc_real* L, magmpc_real* b) {
+static inline void magmpc_admm_cholesky_solve(int n, const magmpc_real* L, magmpc_real* b) {
     int i, k;
     for (i = 0; i < n; ++i) {
         for (k = 0; k < i; ++k) b[i] -= L[i * n + k] * b[k];
@@ -133,13 +133,17 @@ static int magmpc_admm_factor(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc
     magmpc_real SB[NX][NU];
     magmpc_real SA[NX][NX];
     int k, i, j, l, r;
+    for (k = 0; k < N; ++k) {
+        for (r = 0; r < NCU; ++r) w->rhou[k][r] = magmpc_admm_row_rho(w->rho, w->lu[k][r], w->uu[k][r]);
+        for (r = 0; r < NCX; ++r) w->rhox[k][r] = magmpc_admm_row_rho(w->rho, w->lx[k][r], w->ux[k][r]);
+    }
     for (k = N - 1; k >= 0; --k) {
         /* Q̄ of x_{k+1}, only needed to start the recursion (k = N-1) and inside it (below). */
         if (k == N - 1) {
             for (i = 0; i < NX; ++i)
                 for (j = 0; j < NX; ++j) Qbar[i][j] = c->P[i][j] + (i == j ? sigma : MAGMPC_R(0.0));
             for (r = 0; r < NCX; ++r) {
-                const magmpc_real rho = magmpc_admm_row_rho(w->rho, w->lx[k][r], w->ux[k][r]);
+                const magmpc_real rho = w->rhox[k][r];
                 if (rho == MAGMPC_R(0.0)) continue;
                 for (i = 0; i < NX; ++i)
                     for (j = 0; j < NX; ++j) Qbar[i][j] += rho * w->G[k][r][i] * w->G[k][r][j];
@@ -167,7 +171,7 @@ static int magmpc_admm_factor(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc
                 w->L[k][i][j] = acc;
             }
         for (r = 0; r < NCU; ++r) {
-            const magmpc_real rho = magmpc_admm_row_rho(w->rho, w->lu[k][r], w->uu[k][r]);
+            const magmpc_real rho = w->rhou[k][r];
             if (rho == MAGMPC_R(0.0)) continue;
             for (i = 0; i < NU; ++i)
                 for (j = 0; j < NU; ++j) w->L[k][i][j] += rho * w->F[k][r][i] * w->F[k][r][j];
@@ -189,7 +193,7 @@ static int magmpc_admm_factor(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc
         for (i = 0; i < NX; ++i)
             for (j = 0; j < NX; ++j) Qbar[i][j] = c->Q[i][j] + (i == j ? sigma : MAGMPC_R(0.0));
         for (r = 0; r < NCX; ++r) {
-            const magmpc_real rho = magmpc_admm_row_rho(w->rho, w->lx[k - 1][r], w->ux[k - 1][r]);
+            const magmpc_real rho = w->rhox[k - 1][r];
             if (rho == MAGMPC_R(0.0)) continue;
             for (i = 0; i < NX; ++i)
                 for (j = 0; j < NX; ++j) Qbar[i][j] += rho * w->G[k - 1][r][i] * w->G[k - 1][r][j];
@@ -223,12 +227,12 @@ static void magmpc_admm_linear_terms(const MAGMPC_WS_T* w, magmpc_real sigma, in
     for (i = 0; i < MAGMPC_NU; ++i) ru[i] = -sigma * w->u[k][i];
     for (i = 0; i < MAGMPC_NX; ++i) qx[i] = -sigma * w->x[k][i];
     for (r = 0; r < MAGMPC_NCU; ++r) {
-        const magmpc_real rho = magmpc_admm_row_rho(w->rho, w->lu[k][r], w->uu[k][r]);
+        const magmpc_real rho = w->rhou[k][r];
         if (rho == MAGMPC_R(0.0)) continue;
         for (i = 0; i < MAGMPC_NU; ++i) ru[i] += w->F[k][r][i] * (w->yu[k][r] - rho * w->vu[k][r]);
     }
     for (r = 0; r < MAGMPC_NCX; ++r) {
-        const magmpc_real rho = magmpc_admm_row_rho(w->rho, w->lx[k][r], w->ux[k][r]);
+        const magmpc_real rho = w->rhox[k][r];
         if (rho == MAGMPC_R(0.0)) continue;
         for (i = 0; i < MAGMPC_NX; ++i) qx[i] += w->G[k][r][i] * (w->yx[k][r] - rho * w->vx[k][r]);
     }
@@ -290,41 +294,45 @@ static void magmpc_admm_update_row(magmpc_real relaxed, magmpc_real lo, magmpc_r
     *y = rho * (t - p);
 }
 
-/* z ← αz̃ + (1−α)z and the splitting/dual update of every row. */
-static void magmpc_admm_update(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc_real alpha) {
+/* z ← αz̃ + (1−α)z and the splitting/dual update of every row. Returns max |Cz̃ − v| over the rows. */
+static magmpc_real magmpc_admm_update(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc_real alpha) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
     const magmpc_real beta = MAGMPC_R(1.0) - alpha;
     magmpc_real cu[NCU];
     magmpc_real cx[NCX];
+    magmpc_real gap = MAGMPC_R(0.0);
     int k, i, r;
     for (k = 0; k < N; ++k) {
         magmpc_admm_mv(NCU, NU, &w->F[k][0][0], w->ut[k], cu);
         magmpc_admm_mv(NCX, NX, &w->G[k][0][0], w->xt[k], cx);
         for (r = 0; r < NCU; ++r) {
             const magmpc_real lo = w->lu[k][r], hi = w->uu[k][r];
-            const magmpc_real rho = magmpc_admm_row_rho(w->rho, lo, hi);
+            const magmpc_real rho = w->rhou[k][r];
             if (rho == MAGMPC_R(0.0)) {
                 w->vu[k][r] = cu[r];
                 w->yu[k][r] = MAGMPC_R(0.0);
             } else {
                 magmpc_admm_update_row(alpha * cu[r] + beta * w->vu[k][r], lo, hi, rho, c->soft_u[r], &w->vu[k][r],
                                        &w->yu[k][r]);
+                gap = magmpc_max(gap, MAGMPC_FABS(cu[r] - w->vu[k][r]));
             }
         }
         for (r = 0; r < NCX; ++r) {
             const magmpc_real lo = w->lx[k][r], hi = w->ux[k][r];
-            const magmpc_real rho = magmpc_admm_row_rho(w->rho, lo, hi);
+            const magmpc_real rho = w->rhox[k][r];
             if (rho == MAGMPC_R(0.0)) {
                 w->vx[k][r] = cx[r];
                 w->yx[k][r] = MAGMPC_R(0.0);
             } else {
                 magmpc_admm_update_row(alpha * cx[r] + beta * w->vx[k][r], lo, hi, rho, c->soft_x[r], &w->vx[k][r],
                                        &w->yx[k][r]);
+                gap = magmpc_max(gap, MAGMPC_FABS(cx[r] - w->vx[k][r]));
             }
         }
         for (i = 0; i < NU; ++i) w->u[k][i] = alpha * w->ut[k][i] + beta * w->u[k][i];
         for (i = 0; i < NX; ++i) w->x[k][i] = alpha * w->xt[k][i] + beta * w->x[k][i];
     }
+    return gap;
 }
 
 /*
@@ -606,9 +614,12 @@ static int magmpc_admm_polish(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const 
     w->rho = MAGMPC_POLISH_RHO / MAGMPC_RHO_EQUALITY_SCALE; /* active rows are equalities: they get POLISH_RHO */
     ok = ok && magmpc_admm_factor(w, c, settings->sigma);
     for (it = 0; ok && it < MAGMPC_POLISH_ITERATIONS; ++it) {
+        magmpc_real gap;
         magmpc_admm_step(w, settings->sigma);
-        /* α = 1 and v fixed at the bound: the update is y ← y + ρ(Cz̃ − b), the method of multipliers. */
-        magmpc_admm_update(w, c, MAGMPC_R(1.0));
+        /* α = 1 and v fixed at the bound: the update is y ← y + ρ(Cz̃ − b), the method of multipliers,
+           done once the active rows are met far inside the tolerance. */
+        gap = magmpc_admm_update(w, c, MAGMPC_R(1.0));
+        if (it > 0 && gap <= MAGMPC_R(0.01) * MAGMPC_POLISH_ACCEPT_SCALE * settings->eps_abs) break;
     }
     for (k = 0; k < N; ++k) {
         for (r = 0; r < NCU; ++r) {

@@ -49,6 +49,8 @@
     real L[N][NU][NU]; /* Cholesky factor of R̄_k + B_kᵀ S_k B_k */                                    \
     real s[N][NX];     /* value-function gradient of x_{k+1} */                                        \
     real d[N][NU];     /* feed-forward term */                                                         \
+    real rhou[N][NCU]; /* penalty of each row for the current ρ and bounds (0: the row is inert) */   \
+    real rhox[N][NCX];                                                                                 \
     /* polishing: the ADMM solution and the row bounds, kept while the active set is tried */          \
     real pu[N][NU];                                                                                    \
     real px[N][NX];                                                                                    \

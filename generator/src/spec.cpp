@@ -7,7 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
-#include <regex>
+#include <cctype>
 #include <sstream>
 
 namespace magmpc::gen {
@@ -25,6 +25,38 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
         std::swap(prev, cur);
     }
     return prev[b.size()];
+}
+
+/// A plain decimal number: [+-] digits [. digits] [e [+-] digits], as YAML and C both read it (no .inf,
+/// no hex, no spaces).
+bool is_decimal_number(const std::string& t) {
+    std::size_t i = 0;
+    auto digits = [&] {
+        const std::size_t start = i;
+        while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i;
+        return i - start;
+    };
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    std::size_t mantissa = digits();
+    if (i < t.size() && t[i] == '.') {
+        ++i;
+        mantissa += digits();
+    }
+    if (mantissa == 0) return false;
+    if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+        ++i;
+        if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+        if (digits() == 0) return false;
+    }
+    return i == t.size();
+}
+
+/// A C identifier prefix: a lower-case letter, then up to 30 of [a-z0-9_].
+bool is_prefix_name(const std::string& t) {
+    if (t.empty() || t.size() > 31 || !(t[0] >= 'a' && t[0] <= 'z')) return false;
+    for (char c : t)
+        if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
+    return true;
 }
 
 /// Reads typed values out of YAML nodes; every failure is a SpecError at the node's position.
@@ -70,8 +102,7 @@ public:
     double number(const YAML::Node& node, const std::string& path) const {
         if (!node.IsScalar()) fail(node, "'" + path + "' must be a number");
         const std::string text = node.Scalar();
-        static const std::regex kNumber(R"([-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?)");
-        if (!std::regex_match(text, kNumber)) {
+        if (!is_decimal_number(text)) {
             if (text == ".inf" || text == "-.inf" || text == ".nan") fail(node, "'" + path + "' must be finite, not " + text);
             fail(node, "'" + path + "' must be a number, not '" + text + "'");
         }
@@ -268,7 +299,7 @@ Spec parse_spec(const std::string& text, const std::string& file) {
     s.file = file;
     s.text = text;
     const YAML::Node name = r.required(root, "name", "");
-    if (!name.IsScalar() || !std::regex_match(name.Scalar(), std::regex("[a-z][a-z0-9_]{0,30}")))
+    if (!name.IsScalar() || !is_prefix_name(name.Scalar()))
         r.fail(name, "'name' must be a C identifier prefix: lower case letter, then up to 30 of [a-z0-9_]");
     s.name = name.Scalar();
     if (root["precision"])

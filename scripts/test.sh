@@ -25,5 +25,6 @@ run_config() {
 
 run_config release -DCMAKE_BUILD_TYPE=Release
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  run_config sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMAGMPC_SANITIZE=ON -DMAGMPC_BUILD_BENCHMARKS=OFF
+  run_config sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMAGMPC_SANITIZE=ON -DMAGMPC_BUILD_BENCHMARKS=OFF \
+    -DMAGMPC_ALL_CROSSCHECKS=OFF
 echo "=== all test configurations passed"

@@ -19,7 +19,12 @@ function(magmpc_add_crosscheck name)
   magmpc_strict_cxx(${name}_crosscheck)
 endfunction()
 
-# The benchmark problem at every horizon, both R variants, both precisions.
+# The benchmark problem at every horizon, both R variants, both precisions. Every solver is generated and
+# compiled (and the float32 ones built for the M4F); the host harnesses of those the test suite does not
+# run are built only with MAGMPC_ALL_CROSSCHECKS (on by default; scripts/test.sh turns it off for the
+# sanitizer build, where each harness costs a minute of compile time).
+option(MAGMPC_ALL_CROSSCHECKS "Build a cross-check harness for every benchmark solver" ON)
+set(MAGMPC_TESTED_CROSSCHECKS bench_n4_r0_f64 bench_n4_r0_f32)
 set(MAGMPC_BENCH_SPECS "" CACHE INTERNAL "")
 foreach(N 4 10 20 50)
   foreach(rv r0 r1)
@@ -39,7 +44,11 @@ foreach(N 4 10 20 50)
       endif()
       set(MAX_ITER 4000)
       configure_file(specs/bench.yaml.in ${CMAKE_CURRENT_BINARY_DIR}/specs/${NAME}.yaml @ONLY)
-      magmpc_add_solver(${NAME} SPEC ${CMAKE_CURRENT_BINARY_DIR}/specs/${NAME}.yaml CROSSCHECK)
+      if(MAGMPC_ALL_CROSSCHECKS OR NAME IN_LIST MAGMPC_TESTED_CROSSCHECKS)
+        magmpc_add_solver(${NAME} SPEC ${CMAKE_CURRENT_BINARY_DIR}/specs/${NAME}.yaml CROSSCHECK)
+      else()
+        magmpc_add_solver(${NAME} SPEC ${CMAKE_CURRENT_BINARY_DIR}/specs/${NAME}.yaml)
+      endif()
     endforeach()
   endforeach()
 endforeach()

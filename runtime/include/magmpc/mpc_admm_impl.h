@@ -48,8 +48,12 @@
 #define MAGMPC_POLISH_ITERATIONS 8
 /* Before convergence, polishing is tried from this iteration on once the residuals are within this factor of
    the tolerance (then at twice the iteration of each rejected try). */
+#ifndef MAGMPC_EARLY_POLISH_START
 #define MAGMPC_EARLY_POLISH_START 50
+#endif
+#ifndef MAGMPC_EARLY_POLISH_SCALE
 #define MAGMPC_EARLY_POLISH_SCALE MAGMPC_R(100.0)
+#endif
 /* A rejected polish tightens the ADMM tolerance tenfold, down to this fraction of the settings' one. */
 #define MAGMPC_TIGHTEST_TOLERANCE_SCALE MAGMPC_R(1e-3)
 

@@ -6,20 +6,13 @@
 // Compiled once per generated solver (MAGMPC_CC_PREFIX, MAGMPC_CC_UPPER, MAGMPC_CC_HEADER, MAGMPC_CC_SPEC).
 #include <benchmark/benchmark.h>
 
-#include "host_qp_model.h"
+#include "generated_solver.h"
 #include "instances.h"
 #include "magmpc/reference/reference_solver.h"
-#include MAGMPC_CC_HEADER
-
-#define CC_CAT2(a, b) a##b
-#define CC_CAT(a, b) CC_CAT2(a, b)
-#define CC(name) CC_CAT(MAGMPC_CC_PREFIX, name)
-#define CCU(name) CC_CAT(MAGMPC_CC_UPPER, name)
 
 namespace {
 
 using namespace magmpc::crosscheck;
-using Real = CC(_real);
 
 /// The 40 QPs of the sequence, driven by the reference solver's exact inputs (so the QPs are fixed).
 const Sequence& sequence() {
@@ -35,23 +28,7 @@ const Sequence& sequence() {
 }
 
 void replan(CC(_workspace) & ws, const Instance& in, Real u[2], CC(_info) & info) {
-    Real xr[CCU(_N) + 1], yr[CCU(_N) + 1], tr[CCU(_N) + 1];
-    for (int k = 0; k <= CCU(_N); ++k) {
-        xr[k] = static_cast<Real>(in.reference[static_cast<std::size_t>(k)][0]);
-        yr[k] = static_cast<Real>(in.reference[static_cast<std::size_t>(k)][1]);
-        tr[k] = static_cast<Real>(in.reference[static_cast<std::size_t>(k)][2]);
-    }
-    Real cx[4], cy[4], r[4];
-    const int count = static_cast<int>(in.obstacles.size());
-    for (int j = 0; j < count; ++j) {
-        cx[j] = static_cast<Real>(in.obstacles[static_cast<std::size_t>(j)][0]);
-        cy[j] = static_cast<Real>(in.obstacles[static_cast<std::size_t>(j)][1]);
-        r[j] = static_cast<Real>(in.obstacles[static_cast<std::size_t>(j)][2]);
-    }
-    const Real state[3] = {static_cast<Real>(in.state[0]), static_cast<Real>(in.state[1]), static_cast<Real>(in.state[2])};
-    CC(_set_reference)(&ws, xr, yr, tr);
-    CC(_set_obstacles)(&ws, count, cx, cy, r);
-    CC(_solve)(&ws, state, &info);
+    solve_generated(ws, in, info);
     CC(_get_command)(&ws, u);
 }
 

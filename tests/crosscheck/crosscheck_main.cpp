@@ -24,21 +24,15 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "generated_solver.h"
 #include "host_qp_model.h"
 #include "instances.h"
 #include "magmpc/reference/reference_solver.h"
-#include MAGMPC_CC_HEADER
-
-#define CC_CAT2(a, b) a##b
-#define CC_CAT(a, b) CC_CAT2(a, b)
-#define CC(name) CC_CAT(MAGMPC_CC_PREFIX, name)
-#define CCU(name) CC_CAT(MAGMPC_CC_UPPER, name)
 
 namespace {
 
 using namespace magmpc::crosscheck;
 using json = nlohmann::ordered_json;
-using Real = CC(_real);
 
 constexpr bool kFloat32 = sizeof(Real) == sizeof(float);
 // Tolerances of the issue: float64 ‖U − U*‖∞ ≤ 1e-4, violation ≤ 1e-5; float32 1e-3 and 1e-4 (mm units).
@@ -63,27 +57,6 @@ const char* gen_status_name(int s) {
         case MAGMPC_STATUS_NUMERICAL_ERROR: return "numerical_error";
         default: return "not_solved";
     }
-}
-
-/// Loads an instance into the generated solver and solves it.
-int solve_generated(CC(_workspace) & ws, const Instance& in, CC(_info) & info) {
-    const int N = CCU(_N);
-    std::vector<Real> xr(static_cast<std::size_t>(N + 1)), yr(xr.size()), tr(xr.size());
-    for (int k = 0; k <= N; ++k) {
-        xr[static_cast<std::size_t>(k)] = static_cast<Real>(in.reference[static_cast<std::size_t>(k)][0]);
-        yr[static_cast<std::size_t>(k)] = static_cast<Real>(in.reference[static_cast<std::size_t>(k)][1]);
-        tr[static_cast<std::size_t>(k)] = static_cast<Real>(in.reference[static_cast<std::size_t>(k)][2]);
-    }
-    std::vector<Real> cx, cy, r;
-    for (const auto& o : in.obstacles) {
-        cx.push_back(static_cast<Real>(o[0]));
-        cy.push_back(static_cast<Real>(o[1]));
-        r.push_back(static_cast<Real>(o[2]));
-    }
-    if (CC(_set_reference)(&ws, xr.data(), yr.data(), tr.data()) != 0) return -1;
-    if (CC(_set_obstacles)(&ws, static_cast<int>(cx.size()), cx.data(), cy.data(), r.data()) != 0) return -1;
-    const Real state[3] = {static_cast<Real>(in.state[0]), static_cast<Real>(in.state[1]), static_cast<Real>(in.state[2])};
-    return CC(_solve)(&ws, state, &info);
 }
 
 json instance_json(const Instance& in) {

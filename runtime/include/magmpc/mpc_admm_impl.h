@@ -509,14 +509,18 @@ static void magmpc_admm_cold_start(MAGMPC_WS_T* w) {
     }
 }
 
-/* Residuals of the current iterate into info; the scales of the relative tests into *scale_p, *scale_d. */
-static void magmpc_admm_residuals(const MAGMPC_WS_T* w, const magmpc_admm_costs* c, MAGMPC_INFO_T* info,
+/*
+ * Residuals of the current iterate into info; the scales of the relative tests into *scale_p, *scale_d.
+ * Scratch: the step's (ut, xt) and (d, s), free between a splitting update and the next step — which keeps
+ * the stack independent of N.
+ */
+static void magmpc_admm_residuals(MAGMPC_WS_T* w, const magmpc_admm_costs* c, MAGMPC_INFO_T* info,
                                   magmpc_real* scale_p, magmpc_real* scale_d) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU };
-    magmpc_real gu[N][NU];
-    magmpc_real gx[N][NX];
-    magmpc_real hu[N][NU];
-    magmpc_real hx[N][NX];
+    magmpc_real(*gu)[NU] = w->ut;
+    magmpc_real(*gx)[NX] = w->xt;
+    magmpc_real(*hu)[NU] = w->d;
+    magmpc_real(*hx)[NX] = w->s;
     magmpc_real lambda1[NX];
     int k, i;
     info->primal_residual = magmpc_admm_primal_residual(w, scale_p);
@@ -674,9 +678,6 @@ static int magmpc_admm_polish(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const 
  */
 static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const MAGMPC_SETTINGS_T* settings,
                              MAGMPC_INFO_T* info) {
-    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU };
-    magmpc_real gu[N][NU];
-    magmpc_real gx[N][NX];
     const magmpc_real sigma = settings->sigma;
     const int check_every = settings->check_every > 0 ? settings->check_every : 1;
     magmpc_real tolerance_scale = MAGMPC_R(1.0);
@@ -741,7 +742,8 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
                 break;
             }
         }
-        if (magmpc_admm_primal_infeasible(w, c, &gu[0][0], &gx[0][0])) {
+        /* (ut, xt) are scratch here, as in the residuals. */
+        if (magmpc_admm_primal_infeasible(w, c, &w->ut[0][0], &w->xt[0][0])) {
             info->status = MAGMPC_STATUS_PRIMAL_INFEASIBLE;
             break;
         }

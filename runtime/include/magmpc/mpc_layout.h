@@ -32,7 +32,7 @@
     real G[N][NCX][NX];                                                                                \
     real lx[N][NCX];                                                                                   \
     real ux[N][NCX];                                                                                   \
-    /* iterate: primal z = (u, x), splitting v, dual y, and the step's z̃ */                          \
+    /* iterate: primal z = (u, x), splitting v, dual y, and the step's z̃ (scratch between steps) */   \
     real u[N][NU];                                                                                     \
     real x[N][NX];                                                                                     \
     real vu[N][NCU];                                                                                   \

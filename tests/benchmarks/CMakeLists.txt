@@ -6,7 +6,7 @@ target_compile_definitions(bench_reference PRIVATE MAGMPC_SHARED_DIR="${MAGMPC_S
 magmpc_strict_cxx(bench_reference)
 
 # One benchmark per generated float64 benchmark solver (host µs per QP on shared/BENCHMARK.md's sequence).
-foreach(N 4 10 20 50)
+foreach(N 4 10 20 50 100)
   foreach(rv r0 r1)
     set(name bench_n${N}_${rv}_f64)
     get_target_property(spec ${name} MAGMPC_SPEC)

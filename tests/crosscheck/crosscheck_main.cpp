@@ -202,7 +202,7 @@ private:
 /// target's horizon inputs, status, iterations and instruction counts (see tests/target/target_crosscheck.c).
 
 std::vector<TargetResult> run_on_target(const std::string& elf, const std::vector<Sequence>& sequences, int N,
-                                        int max_obstacles) {
+                                        int max_obstacles, std::uint32_t fixed_iterations = 0) {
     namespace fs = std::filesystem;
     const int slots = std::max(1, max_obstacles);
     const fs::path dir = fs::temp_directory_path() / fmt::format("magmpc-qemu-{}-{}", MAGMPC_CC_HEADER, ::getpid());
@@ -226,7 +226,8 @@ std::vector<TargetResult> run_on_target(const std::string& elf, const std::vecto
         }
     {
         std::ofstream out(dir / "instances.bin", std::ios::binary);
-        const std::uint32_t header[4] = {0x4d504331u, count, static_cast<std::uint32_t>(N), static_cast<std::uint32_t>(slots)};
+        const std::uint32_t header[6] = {0x4d504331u, count, static_cast<std::uint32_t>(N), static_cast<std::uint32_t>(slots),
+                                         fixed_iterations, fixed_iterations > 0 ? 1u : 0u};
         out.write(reinterpret_cast<const char*>(header), sizeof header);
         out.write(reinterpret_cast<const char*>(records.data()), static_cast<std::streamsize>(records.size() * sizeof(float)));
     }
@@ -281,6 +282,9 @@ int main(int argc, char** argv) {
     std::vector<std::string> replay;
     bool verbose = false;
     std::string qemu_elf;
+    bool per_iteration = false;
+    app.add_flag("--per-iteration", per_iteration,
+                 "with --qemu: instructions per ADMM iteration on the benchmark sequence (runs of 20 and 40 iterations)");
     app.add_option("--qemu", qemu_elf, "run the instances on the Cortex-M4F build of this solver under QEMU")
         ->check(CLI::ExistingFile);
     app.add_flag("--verbose", verbose, "print every instance's outcome");
@@ -313,6 +317,20 @@ int main(int argc, char** argv) {
         for (auto& s : degenerate_instances(spec, rng, cases - cases * 4 / 5)) sequences.push_back(std::move(s));
     }
 
+    if (per_iteration && !qemu_elf.empty()) {
+        // Fixed iteration counts, no polishing: the difference of two runs is the cost of the iterations alone.
+        const std::vector<Sequence> bench(sequences.begin(), sequences.begin() + 1);
+        const auto a = run_on_target(qemu_elf, bench, spec.horizon, spec.max_obstacles, 20);
+        const auto b = run_on_target(qemu_elf, bench, spec.horizon, spec.max_obstacles, 40);
+        if (a.size() != b.size() || a.empty()) return 1;
+        std::vector<double> per;
+        for (std::size_t i = 0; i < a.size(); ++i)
+            per.push_back((static_cast<double>(b[i].solve_instructions) - static_cast<double>(a[i].solve_instructions)) / 20.0);
+        std::sort(per.begin(), per.end());
+        fmt::print("{}: N = {}, instructions per ADMM iteration (median over the sequence) {:.0f}, per stage {:.0f}\n",
+                   MAGMPC_CC_HEADER, spec.horizon, per[per.size() / 2], per[per.size() / 2] / spec.horizon);
+        return 0;
+    }
     std::map<std::string, FamilyStats> stats;
     std::vector<TargetResult> target;
     std::size_t target_index = 0;

@@ -46,6 +46,10 @@ static CC(_workspace) workspace;
 static instance_record in;
 static result_record out;
 
+/* Settings for a cold start: the spec's, or a fixed iteration count for per-iteration measurements
+   (flags bit 0: no polishing and tolerances of 0, so exactly max_iterations iterations run). */
+static CC(_settings) settings;
+
 static int replan(void) {
     real xr[N + 1], yr[N + 1], tr[N + 1];
     real cx[MAX_OBS], cy[MAX_OBS], r[MAX_OBS];
@@ -66,7 +70,7 @@ static int replan(void) {
         r[j] = (real)in.obstacles[j][2];
     }
     for (k = 0; k < 3; ++k) state[k] = (real)in.state[k];
-    if (in.cold_start != 0.0f) CC(_init)(&workspace, 0);
+    if (in.cold_start != 0.0f) CC(_init)(&workspace, &settings);
     t0 = timer_now();
     CC(_set_reference)(&workspace, xr, yr, tr);
     CC(_set_obstacles)(&workspace, count, cx, cy, r);
@@ -90,7 +94,7 @@ static int replan(void) {
 }
 
 int main(void) {
-    uint32_t header[4];
+    uint32_t header[6]; /* magic, count, N, obstacle slots, max_iterations override (0: none), flags */
     uint32_t i;
     int fin, fout;
     timer_start();
@@ -104,6 +108,13 @@ int main(void) {
         header[2] != (uint32_t)N || header[3] != (uint32_t)MAX_OBS) {
         semihosting_write0("target_crosscheck: instances.bin does not match this solver\n");
         return 3;
+    }
+    CC(_default_settings)(&settings);
+    if (header[4] > 0) settings.max_iterations = (int)header[4];
+    if (header[5] & 1u) {
+        settings.polish = 0;
+        settings.eps_abs = 0;
+        settings.eps_rel = 0;
     }
     for (i = 0; i < header[1]; ++i) {
         if (semihosting_read(fin, &in, sizeof in) != sizeof in) {

@@ -33,3 +33,20 @@ add_subdirectory(runtime)
 add_subdirectory(generator)
 add_executable(magmpc::magmpc ALIAS magmpc)
 add_subdirectory(tests)
+
+# Package: find_package(magmpc) works on the build tree and on the install tree.
+include(CMakePackageConfigHelpers)
+include(GNUInstallDirs)
+set(MAGMPC_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/magmpc)
+configure_package_config_file(cmake/magmpcConfig.cmake.in ${PROJECT_BINARY_DIR}/magmpcConfig.cmake
+  INSTALL_DESTINATION ${MAGMPC_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/magmpcConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+foreach(f MagmpcWarnings.cmake MagmpcSolver.cmake)
+  configure_file(cmake/${f} ${PROJECT_BINARY_DIR}/${f} COPYONLY)
+endforeach()
+export(TARGETS magmpc magmpc_runtime NAMESPACE magmpc:: FILE ${PROJECT_BINARY_DIR}/magmpcTargets.cmake)
+install(TARGETS magmpc magmpc_runtime EXPORT magmpcTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY runtime/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT magmpcTargets NAMESPACE magmpc:: DESTINATION ${MAGMPC_CMAKE_DIR})
+install(FILES ${PROJECT_BINARY_DIR}/magmpcConfig.cmake ${PROJECT_BINARY_DIR}/magmpcConfigVersion.cmake
+  cmake/MagmpcWarnings.cmake cmake/MagmpcSolver.cmake DESTINATION ${MAGMPC_CMAKE_DIR})

@@ -34,3 +34,11 @@ if(MAGMPC_ARM_GCC)
 elseif(MAGMPC_ENABLE_CROSS)
   message(FATAL_ERROR "arm-none-eabi-gcc not found (install gcc-arm-none-eabi, or -DMAGMPC_ENABLE_CROSS=OFF)")
 endif()
+
+# find_package(magmpc) on this build tree from another project, as a user would.
+add_test(NAME package_consumer
+  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${PROJECT_SOURCE_DIR}/tests/consumer ${CMAKE_CURRENT_BINARY_DIR}/consumer
+          --build-generator ${CMAKE_GENERATOR} --build-options -Dmagmpc_DIR=${PROJECT_BINARY_DIR}
+          -DMAGMPC_EXAMPLE_SPEC=${PROJECT_SOURCE_DIR}/examples/rodbot/rodbot_mpc.yaml
+          --test-command ${CMAKE_CURRENT_BINARY_DIR}/consumer/consumer)
+set_tests_properties(package_consumer PROPERTIES LABELS generator)

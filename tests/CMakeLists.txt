@@ -7,6 +7,7 @@ if(MAGMPC_BUILD_TESTS)
   include(GoogleTest)
   add_subdirectory(unit)
   add_subdirectory(generator)
+  add_subdirectory(runtime)
   add_test(NAME reference_cli
     COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:magmpc-reference> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/cli
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli.cmake)

@@ -1,0 +1,97 @@
+/*
+ * One instantiation of the runtime (float64, N = 2) with extern wrappers, so that GoogleTest can unit-test
+ * the static C functions directly.
+ */
+#include "runtime_instance.h"
+
+#include "magmpc/mpc_layout.h"
+#include "magmpc/unicycle.h"
+
+typedef struct test_settings {
+    double rho, sigma, alpha, eps_abs, eps_rel;
+    int max_iterations, check_every, warm_start, adaptive_rho, polish;
+} test_settings;
+typedef struct test_info {
+    int status, iterations;
+    double primal_residual, dual_residual, objective, rho;
+    int polished;
+} test_info;
+typedef struct test_workspace {
+    MAGMPC_ADMM_FIELDS(double, 2, 3, 2, 2, 1)
+    MAGMPC_UNICYCLE_FIELDS(double, 2, 1)
+} test_workspace;
+
+#define MAGMPC_REAL_IS_FLOAT 0
+#define MAGMPC_N 2
+#define MAGMPC_NX 3
+#define MAGMPC_NU 2
+#define MAGMPC_NCU 2
+#define MAGMPC_NCX 1
+#define MAGMPC_MAX_OBSTACLES 1
+#define MAGMPC_UNICYCLE_TURNING 0
+#define MAGMPC_UNICYCLE_WORKSPACE 0
+#define MAGMPC_UNICYCLE_TERMINAL_BOX 0
+#define MAGMPC_WS_T test_workspace
+#define MAGMPC_SETTINGS_T test_settings
+#define MAGMPC_INFO_T test_info
+#include "magmpc/real.h"
+#include "magmpc/mpc_admm_impl.h"
+#include "magmpc/unicycle_impl.h"
+
+double rt_wrap_angle(double a) { return magmpc_wrap_angle(a); }
+
+void rt_linearize(double T, double theta, double v, double A[3][3], double B[3][2]) {
+    magmpc_unicycle_linearize(T, theta, v, A, B);
+}
+
+void rt_halfspace(double px, double py, double theta, const double obstacle[3], double clearance, double a[2],
+                  double* b) {
+    magmpc_obstacle_halfspace(px, py, theta, obstacle, clearance, a, b);
+}
+
+int rt_cholesky_solve(int n, double* M, double* rhs) {
+    if (!magmpc_admm_cholesky(n, M)) return 0;
+    magmpc_admm_cholesky_solve(n, M, rhs);
+    return 1;
+}
+
+void rt_update_row(double relaxed, double lo, double hi, double rho, double weight, double* v, double* y) {
+    magmpc_admm_update_row(relaxed, lo, hi, rho, weight, v, y);
+}
+
+int rt_is_finite(double x) { return magmpc_is_finite(x); }
+
+/* A whole solve through the runtime: straight reference along x at 0.5 length/s, robot dy to the side. */
+int rt_solve_line(double dy, double u[2], int* iterations) {
+    static test_workspace w;
+    static const magmpc_admm_costs costs = {
+        .Q = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1000}},
+        .P = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1000}},
+        .R = {{0, 0}, {0, 0}},
+        .soft_u = {0, 0},
+        .soft_x = {0},
+    };
+    static const magmpc_unicycle_data data = {
+        .sample_time = 1.0, .v_min = 0.0, .v_max = 1.0, .omega_min = -0.4, .omega_max = 0.4, .kappa = 0.0,
+        .x_min = 0, .x_max = 0, .y_min = 0, .y_max = 0, .clearance = 0.0, .terminal = {0, 0, 0},
+    };
+    const test_settings settings = {.rho = 0.1, .sigma = 1e-6, .alpha = 1.6, .eps_abs = 1e-8, .eps_rel = 1e-8,
+                                    .max_iterations = 4000, .check_every = 5, .warm_start = 0,
+                                    .adaptive_rho = 1, .polish = 1};
+    const double state[3] = {0.0, dy, 0.0};
+    test_info info;
+    int k;
+    for (k = 0; k <= 2; ++k) {
+        w.reference[k][0] = 0.5 * k;
+        w.reference[k][1] = 0.0;
+        w.reference[k][2] = 0.0;
+    }
+    w.num_obstacles = 0;
+    w.rho = 0.0;
+    w.warm = 0;
+    if (!magmpc_unicycle_build(&w, &data, state)) return -1;
+    magmpc_admm_solve(&w, &costs, &settings, &info);
+    magmpc_unicycle_command(&w, &data, u);
+    *iterations = info.iterations;
+    return info.status;
+}

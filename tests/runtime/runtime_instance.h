@@ -1,0 +1,23 @@
+/* Extern wrappers of one runtime instantiation (see runtime_instance.c). */
+#ifndef MAGMPC_TEST_RUNTIME_INSTANCE_H
+#define MAGMPC_TEST_RUNTIME_INSTANCE_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+double rt_wrap_angle(double a);
+void rt_linearize(double T, double theta, double v, double A[3][3], double B[3][2]);
+void rt_halfspace(double px, double py, double theta, const double obstacle[3], double clearance, double a[2],
+                  double* b);
+int rt_cholesky_solve(int n, double* M, double* rhs);
+void rt_update_row(double relaxed, double lo, double hi, double rho, double weight, double* v, double* y);
+int rt_is_finite(double x);
+/* Solves a 2-step problem on a straight reference with the robot dy to the side; returns the status. */
+int rt_solve_line(double dy, double u[2], int* iterations);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,128 @@
+// Unit tests of the runtime's building blocks: angle wrapping, the exact discretisation of the unicycle's
+// linearisation (against finite differences of the exact plant step), obstacle half-spaces, the small
+// Cholesky kernel, the splitting update with and without the soft-constraint prox.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "runtime_instance.h"
+
+namespace {
+
+/// The exact step of shared/BENCHMARK.md's plant (constant v, ω over T).
+void plant(const double x[3], double v, double w, double T, double out[3]) {
+    out[0] = x[0] + T * v * std::cos(x[2]) - 0.5 * T * T * v * w * std::sin(x[2]);
+    out[1] = x[1] + T * v * std::sin(x[2]) + 0.5 * T * T * v * w * std::cos(x[2]);
+    out[2] = x[2] + T * w;
+}
+
+TEST(Runtime, WrapAngle) {
+    EXPECT_NEAR(rt_wrap_angle(3 * M_PI), M_PI, 1e-12);
+    EXPECT_NEAR(rt_wrap_angle(-1.5 * M_PI), 0.5 * M_PI, 1e-12);
+    EXPECT_NEAR(rt_wrap_angle(0.25), 0.25, 1e-15);
+    EXPECT_NEAR(rt_wrap_angle(-M_PI), M_PI, 1e-12);  // the interval is (−π, π]
+    EXPECT_NEAR(rt_wrap_angle(1000.0), std::remainder(1000.0, 2 * M_PI), 1e-9);
+}
+
+TEST(Runtime, LinearisationMatchesFiniteDifferences) {
+    for (double theta : {0.0, 0.7, -2.4, 3.0}) {
+        for (double v : {0.0, 0.5, 1.0}) {
+            const double T = 1.0, w = 0.0, h = 1e-6;
+            double A[3][3], B[3][2];
+            rt_linearize(T, theta, v, A, B);
+            const double x[3] = {0.3, -0.2, theta};
+            for (int j = 0; j < 3; ++j) {
+                double xp[3] = {x[0], x[1], x[2]}, xm[3] = {x[0], x[1], x[2]}, fp[3], fm[3];
+                xp[j] += h;
+                xm[j] -= h;
+                plant(xp, v, w, T, fp);
+                plant(xm, v, w, T, fm);
+                for (int i = 0; i < 3; ++i) EXPECT_NEAR(A[i][j], (fp[i] - fm[i]) / (2 * h), 1e-6) << i << "," << j;
+            }
+            const double u[2] = {v, w};
+            for (int j = 0; j < 2; ++j) {
+                double up[2] = {u[0], u[1]}, um[2] = {u[0], u[1]}, fp[3], fm[3];
+                up[j] += h;
+                um[j] -= h;
+                plant(x, up[0], up[1], T, fp);
+                plant(x, um[0], um[1], T, fm);
+                for (int i = 0; i < 3; ++i) EXPECT_NEAR(B[i][j], (fp[i] - fm[i]) / (2 * h), 1e-6) << i << "," << j;
+            }
+        }
+    }
+}
+
+TEST(Runtime, ObstacleHalfSpace) {
+    const double obstacle[3] = {3.0, 4.0, 1.0};
+    double a[2], b;
+    rt_halfspace(0.0, 0.0, 0.0, obstacle, 0.25, a, &b);
+    EXPECT_NEAR(a[0], 0.6, 1e-15);
+    EXPECT_NEAR(a[1], 0.8, 1e-15);
+    EXPECT_NEAR(b, 5.0 - 1.0 - 0.25, 1e-15);
+    // Reference point on the centre: the heading's left normal, and b = −(r + clearance).
+    const double on[3] = {1.0, 1.0, 0.5};
+    rt_halfspace(1.0, 1.0, M_PI / 2, on, 0.1, a, &b);
+    EXPECT_NEAR(a[0], -1.0, 1e-12);
+    EXPECT_NEAR(a[1], 0.0, 1e-12);
+    EXPECT_NEAR(b, -0.6, 1e-15);
+}
+
+TEST(Runtime, CholeskySolveAndRejection) {
+    double M[4] = {4, 2, 2, 3};
+    double rhs[2] = {2, 1};
+    ASSERT_TRUE(rt_cholesky_solve(2, M, rhs));
+    EXPECT_NEAR(4 * rhs[0] + 2 * rhs[1], 2, 1e-14);
+    EXPECT_NEAR(2 * rhs[0] + 3 * rhs[1], 1, 1e-14);
+    double indefinite[4] = {1, 2, 2, 1};
+    double r2[2] = {1, 1};
+    EXPECT_FALSE(rt_cholesky_solve(2, indefinite, r2));
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    double with_nan[4] = {nan, 0, 0, 1};
+    EXPECT_FALSE(rt_cholesky_solve(2, with_nan, r2));  // a NaN pivot is not positive
+}
+
+TEST(Runtime, SplittingUpdateProjectsOrPenalises) {
+    double v, y;
+    // Hard row: projection onto [0, 1], y = ρ (t − v).
+    y = 0.0;
+    rt_update_row(1.5, 0.0, 1.0, 2.0, 0.0, &v, &y);
+    EXPECT_DOUBLE_EQ(v, 1.0);
+    EXPECT_DOUBLE_EQ(y, 1.0);
+    // Soft row with weight 0.4, ρ = 2: the prox moves t = 1.5 by 0.2 only, so |y| = weight.
+    y = 0.0;
+    rt_update_row(1.5, 0.0, 1.0, 2.0, 0.4, &v, &y);
+    EXPECT_DOUBLE_EQ(v, 1.3);
+    EXPECT_DOUBLE_EQ(y, 0.4);
+    // Inside the interval nothing moves, whatever the weight.
+    y = 0.0;
+    rt_update_row(0.5, 0.0, 1.0, 2.0, 0.4, &v, &y);
+    EXPECT_DOUBLE_EQ(v, 0.5);
+    EXPECT_DOUBLE_EQ(y, 0.0);
+}
+
+TEST(Runtime, FiniteTest) {
+    EXPECT_TRUE(rt_is_finite(1.0));
+    EXPECT_FALSE(rt_is_finite(std::numeric_limits<double>::infinity()));
+    EXPECT_FALSE(rt_is_finite(-std::numeric_limits<double>::infinity()));
+    EXPECT_FALSE(rt_is_finite(std::numeric_limits<double>::quiet_NaN()));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Runtime, WholeSolveSteersBackToTheLine) {
+    double u[2];
+    int iterations = 0;
+    ASSERT_EQ(rt_solve_line(0.1, u, &iterations), 0);  // MAGMPC_STATUS_SOLVED
+    EXPECT_GT(u[0], 0.0);
+    EXPECT_LT(u[1], 0.0);  // to the left of the line: turn right
+    EXPECT_GT(iterations, 0);
+    ASSERT_EQ(rt_solve_line(-0.1, u, &iterations), 0);
+    EXPECT_GT(u[1], 0.0);
+    EXPECT_GE(u[1], -0.4);
+    EXPECT_LE(u[1], 0.4);
+}
+
+}  // namespace

@@ -50,7 +50,7 @@ private:
     std::vector<int> perm_, pinv_;
     std::vector<int> Lp_, parent_, lnz_, flag_, Li_, pattern_;
     std::vector<double> Lx_, D_, work_;
-    mutable Vector scratch_;
+    Vector scratch_;  // permuted right-hand side of the triangular solves
     int extra_factorizations_ = 0;
 };
 

@@ -433,7 +433,6 @@ Result solve(const QpProblem& problem, const Settings& settings) {
     const Scaling scaling =
         detail::equilibrate(scaled, settings.ruiz_passes, settings.scaling_min, settings.scaling_max);
     const StandardForm form = detail::to_standard_form(scaled);
-    InteriorPoint ipm(problem, reduced, scaling, form, settings);
     if (!reduced.infeasible.empty()) {
         result = Result{};
         result.status = Status::kPrimalInfeasible;
@@ -443,6 +442,7 @@ Result solve(const QpProblem& problem, const Settings& settings) {
         result.z = Vector::Zero(problem.num_variables());
         result.objective = problem.objective(result.x);
     } else {
+        InteriorPoint ipm(problem, reduced, scaling, form, settings);
         result = ipm.run();
     }
     if ((result.status == Status::kNumericalError || result.status == Status::kMaxIterations) &&

@@ -113,3 +113,15 @@ if(MAGMPC_ENABLE_CROSS)
     set_tests_properties(crosscheck_qemu_bench_n4_r0_f32 PROPERTIES LABELS "crosscheck;qemu" TIMEOUT 900)
   endif()
 endif()
+
+if(MAGMPC_BUILD_TESTS)
+  # Reference-solver regressions found through the cross-check (label reference).
+  add_executable(test_reference_regressions test_reference_regressions.cpp)
+  target_link_libraries(test_reference_regressions PRIVATE magmpc_crosscheck_core nlohmann_json::nlohmann_json
+    magmpc_sanitizers)
+  magmpc_strict_cxx(test_reference_regressions)
+  file(GLOB reference_cases ${CMAKE_CURRENT_SOURCE_DIR}/reference_regressions/*.json)
+  add_test(NAME reference_mpc_regressions
+    COMMAND test_reference_regressions ${CMAKE_CURRENT_BINARY_DIR}/specs ${reference_cases})
+  set_tests_properties(reference_mpc_regressions PROPERTIES LABELS reference)
+endif()

@@ -38,7 +38,7 @@ std::function<Pose(double)> random_path(const gen::Spec& s, std::mt19937& rng) {
     const double vmax = path_speed_limit(s);
     const double v0 = uniform(rng, 0.1, 0.8) * vmax;
     const double dv = uniform(rng, 0.0, 0.15) * vmax;
-    const double wmax = std::min(std::abs(s.omega.lo), s.omega.hi) * (s.kappa ? 0.0 + 1.0 : 1.0);
+    const double wmax = std::min(std::abs(s.omega.lo), s.omega.hi);
     const double w0 = uniform(rng, -0.5, 0.5) * wmax;
     const double dw = uniform(rng, 0.0, 0.3) * wmax;
     const double f1 = uniform(rng, 0.02, 0.2), f2 = uniform(rng, 0.02, 0.2);
@@ -76,8 +76,8 @@ Sequence benchmark_sequence(const gen::Spec& s, const std::function<Pose(const I
     const double vr = 0.5, wr = vr / 2.0;
     auto circle = [&](double t) { return Pose{2.0 * std::sin(wr * t), -2.0 * std::cos(wr * t), wr * t}; };
     Sequence seq{"benchmark", "circle-40", {}};
-    Pose x{0.1, -2.0 - 0.1, 0.05};
-    x = {circle(0)[0] + 0.1, circle(0)[1] - 0.1, circle(0)[2] + 0.05};
+    // The initial deviation (0.1 mm, −0.1 mm, 0.05 rad) from the circle's start.
+    Pose x{circle(0)[0] + 0.1, circle(0)[1] - 0.1, circle(0)[2] + 0.05};
     for (int t = 0; t < 40; ++t) {
         Instance in;
         in.reference = sample(circle, t * s.sample_time, s.sample_time, s.horizon);

@@ -78,26 +78,19 @@ static void magmpc_unicycle_set_row(magmpc_real* row, int n, const magmpc_real* 
 }
 
 /*
- * Fills the QP of mpc_admm.h from the reference, the obstacles and the measured state (x, y, θ). Returns 0
- * when any input is not finite (or an angle is beyond MAGMPC_MAX_ANGLE); the workspace is then unusable
- * for a solve but nothing outside it was touched.
+ * Fills the QP of mpc_admm.h from the reference, the obstacles and the measured state (x, y, θ). The
+ * reference and the obstacles were validated when they were set (the generated set_reference and
+ * set_obstacles refuse non-finite values), so only the state is checked here. Returns 0 for a non-finite
+ * state or a heading beyond MAGMPC_MAX_ANGLE; nothing is changed then.
  */
 static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, const magmpc_real state[3]) {
     enum { N = MAGMPC_N, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
     const magmpc_real T = d->sample_time;
     const magmpc_real inf = MAGMPC_INFINITY_BOUND;
     int k, r, j;
-    for (k = 0; k <= N; ++k)
-        for (j = 0; j < 3; ++j)
-            if (!magmpc_is_finite(w->reference[k][j])) return 0;
     for (j = 0; j < 3; ++j)
         if (!magmpc_is_finite(state[j])) return 0;
     if (MAGMPC_FABS(state[2]) > MAGMPC_MAX_ANGLE) return 0;
-    for (k = 0; k <= N; ++k)
-        if (MAGMPC_FABS(w->reference[k][2]) > MAGMPC_MAX_ANGLE) return 0;
-    for (j = 0; j < w->num_obstacles; ++j)
-        for (r = 0; r < 3; ++r)
-            if (!magmpc_is_finite(w->obstacles[j][r])) return 0;
 
     w->x0[0] = state[0] - w->reference[0][0];
     w->x0[1] = state[1] - w->reference[0][1];

@@ -5,6 +5,7 @@ add_subdirectory(crosscheck)
 
 if(MAGMPC_BUILD_TESTS)
   include(GoogleTest)
+  add_subdirectory(coils)
   add_subdirectory(unit)
   add_subdirectory(generator)
   add_subdirectory(runtime)

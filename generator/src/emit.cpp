@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "templates.h"
+#include "emit_util.h"
 
 namespace magmpc::gen {
 
@@ -18,17 +18,6 @@ namespace {
 namespace fs = std::filesystem;
 using kainjow::mustache::data;
 using kainjow::mustache::mustache;
-
-/// A C literal of the spec's precision: the value rounded to float and written with 9 significant digits
-/// (float32), or 17 (float64), so that the literal reads back as exactly that value.
-std::string c_literal(double value, Precision p) {
-    char buf[64];
-    if (p == Precision::kFloat32) std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(static_cast<float>(value)));
-    else std::snprintf(buf, sizeof buf, "%.17g", value);
-    std::string s = buf;
-    if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
-    return p == Precision::kFloat32 ? s + "f" : s;
-}
 
 std::string join(const std::vector<std::string>& items) {
     std::string out;
@@ -68,26 +57,6 @@ std::vector<double> soft_x(const Spec& s) {
     if (s.terminal == TerminalSet::kBox) w.insert(w.end(), 3, s.soft_terminal);
     if (w.empty()) w.push_back(0.0);  // the one inert row of a stage without state constraints
     return w;
-}
-
-std::string literals(const std::vector<double>& values, Precision p) {
-    std::vector<std::string> out;
-    for (double v : values) out.push_back(c_literal(v, p));
-    return join(out);
-}
-
-std::string upper(std::string s) {
-    for (auto& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    return s;
-}
-
-std::string render(const std::string& template_name, const data& context) {
-    mustache tmpl(template_text(template_name));
-    // The output is C, not HTML: nothing may be escaped.
-    tmpl.set_custom_escape([](const std::string& s) { return s; });
-    const std::string out = tmpl.render(context);
-    if (!tmpl.is_valid()) throw std::runtime_error(template_name + ": " + tmpl.error_message());
-    return out;
 }
 
 /// Simulates C struct layout: members of given size and alignment, in order.
@@ -155,6 +124,7 @@ Layout layout_of(const Spec& s) {
 }
 
 GeneratedFiles generate(const Spec& s) {
+    if (s.kind == SpecKind::kCoils) return generate_coils(s);
     const Precision p = s.precision;
     const Layout layout = layout_of(s);
     const std::string spec_file = fs::path(s.file).filename().string();

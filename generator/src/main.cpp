@@ -1,7 +1,10 @@
 // magmpc: the generator's command line.
 //
-//   magmpc generate SPEC.yaml -o DIR     writes DIR/<name>.h, <name>.c, <name>.json
-//   magmpc check SPEC.yaml               validates only
+//   magmpc generate SPEC.yaml -o DIR [--data-dir D]   writes DIR/<name>.h, <name>.c, <name>.json
+//   magmpc check SPEC.yaml [--data-dir D]              validates only
+//
+// A spec is an MPC problem (the solver) or a coil system (`coils:`, the coil-current mapping); calibration
+// files of a coil spec are found in --data-dir, or next to the spec.
 //
 // Exit status: 0 on success, 2 on an invalid spec ("FILE:LINE:COL: error: …", nothing written),
 // 1 on an I/O failure.
@@ -23,12 +26,15 @@ int main(int argc, char** argv) {
     generate->add_option("-o,--output", out_dir, "output directory")->required();
     std::string expect_name;
     generate->add_option("--expect-name", expect_name, "fail unless the spec's name is this (for build systems)");
+    std::string data_dir;
+    generate->add_option("--data-dir", data_dir, "folder of the calibration files a coil spec names (default: the spec's)");
     auto* check = app.add_subcommand("check", "validate a spec without writing anything");
     check->add_option("spec", spec_path, "spec file (YAML)")->required();
+    check->add_option("--data-dir", data_dir, "folder of the calibration files a coil spec names (default: the spec's)");
     CLI11_PARSE(app, argc, argv);
 
     try {
-        const magmpc::gen::Spec spec = magmpc::gen::load_spec(spec_path);
+        const magmpc::gen::Spec spec = magmpc::gen::load_spec(spec_path, data_dir);
         if (check->parsed()) {
             std::cout << spec_path << ": ok\n";
             return 0;

@@ -1,38 +1,31 @@
-// The problem spec a control engineer writes (YAML), parsed and validated.
+// The problem spec a control engineer writes (YAML), parsed and validated: an MPC problem (model, horizon,
+// weights, constraints, solver) or a coil system (`coils:`, see coil_spec.h).
 //
 // Every error names the file, line and column of the offending node: "FILE:LINE:COL: error: …".
 #pragma once
 
 #include <array>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "coil_spec.h"
+#include "spec_types.h"
+
 namespace magmpc::gen {
 
-/// A spec error with its position (1-based line and column).
-class SpecError : public std::runtime_error {
-public:
-    SpecError(const std::string& file, int line, int column, const std::string& message)
-        : std::runtime_error(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + message) {}
-};
-
-enum class Precision { kFloat32, kFloat64 };
 enum class ModelType { kUnicycle, kLtv, kLti };
 enum class TerminalSet { kNone, kBox, kEllipsoid };
 
-using Matrix = std::vector<std::vector<double>>;  // row-major, square for weights
-
-struct Interval {
-    double lo;
-    double hi;
-};
+/// What a spec file describes; each kind generates its own files.
+enum class SpecKind { kMpc, kCoils };
 
 struct Spec {
     std::string file;     ///< path as given
     std::string text;     ///< the spec's bytes (hashed into the generated files)
     std::string name;     ///< C prefix
+    SpecKind kind = SpecKind::kMpc;
+    CoilSpec coils;       ///< kind == kCoils
     Precision precision = Precision::kFloat32;
     std::string length_unit = "mm";
     ModelType model = ModelType::kUnicycle;
@@ -71,9 +64,11 @@ struct Spec {
 };
 
 /// Parses and validates a spec file. Throws SpecError.
-Spec load_spec(const std::string& path);
+/// Calibration files named in a coil spec are read relative to `data_dir`, or to the spec's folder when it
+/// is empty.
+Spec load_spec(const std::string& path, const std::string& data_dir = "");
 
 /// Parses and validates spec text; `file` names it in errors.
-Spec parse_spec(const std::string& text, const std::string& file);
+Spec parse_spec(const std::string& text, const std::string& file, const std::string& data_dir = "");
 
 }  // namespace magmpc::gen

@@ -1,0 +1,172 @@
+#include "coil_spec.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "yaml_reader.h"
+
+namespace magmpc::gen {
+
+namespace {
+
+using detail::Reader;
+
+std::array<double, 3> vec3(const Reader& r, const YAML::Node& node, const std::string& path) {
+    const auto v = r.numbers(node, path, 3);
+    return {v[0], v[1], v[2]};
+}
+
+/// A number or a list of `count` numbers, each positive.
+std::vector<double> per_coil(const Reader& r, const YAML::Node& node, const std::string& path, int count) {
+    std::vector<double> out;
+    if (node.IsSequence()) out = r.numbers(node, path, static_cast<std::size_t>(count));
+    else out.assign(static_cast<std::size_t>(count), r.number(node, path));
+    for (double v : out)
+        if (!(v > 0)) r.fail(node, "'" + path + "' must be positive");
+    return out;
+}
+
+double positive(const Reader& r, const YAML::Node& map, const char* key, const std::string& path, double fallback) {
+    if (!map[key]) return fallback;
+    const double v = r.number(map[key], path + "." + key);
+    if (!(v > 0)) r.fail(map[key], "'" + path + "." + key + "' must be positive");
+    return v;
+}
+
+double box_distance(const std::array<double, 3>& p, const std::array<double, 3>& lo, const std::array<double, 3>& hi) {
+    double d2 = 0;
+    for (std::size_t a = 0; a < 3; ++a) {
+        const double d = std::max({lo[a] - p[a], 0.0, p[a] - hi[a]});
+        d2 += d * d;
+    }
+    return std::sqrt(d2);
+}
+
+void parse_model(const Reader& r, const YAML::Node& m, const std::string& data_dir, CoilSpec& c) {
+    const std::string type = r.choice(r.required(m, "type", "coils.model"), "coils.model.type", {"dipole", "grid"});
+    if (type == "dipole") {
+        r.check_keys(m, "coils.model", {"type", "dipoles"});
+        c.model = FieldModel::kDipole;
+        const YAML::Node list = r.required(m, "dipoles", "coils.model");
+        if (!list.IsSequence() || static_cast<int>(list.size()) != c.count)
+            r.fail(list, "'coils.model.dipoles' must list " + std::to_string(c.count) + " dipoles (coils.count)");
+        for (std::size_t e = 0; e < list.size(); ++e) {
+            const std::string path = "coils.model.dipoles[" + std::to_string(e) + "]";
+            r.check_keys(list[e], path, {"position", "moment"});
+            Dipole d{vec3(r, r.required(list[e], "position", path), path + ".position"),
+                     vec3(r, r.required(list[e], "moment", path), path + ".moment")};
+            if (d.moment[0] == 0 && d.moment[1] == 0 && d.moment[2] == 0) r.fail(list[e]["moment"], "'" + path + ".moment' is zero");
+            c.dipoles.push_back(d);
+        }
+        return;
+    }
+    r.check_keys(m, "coils.model", {"type", "files", "degree"});
+    c.model = FieldModel::kGrid;
+    const YAML::Node files = r.required(m, "files", "coils.model");
+    if (!files.IsSequence() || static_cast<int>(files.size()) != c.count)
+        r.fail(files, "'coils.model.files' must list " + std::to_string(c.count) + " calibration files (coils.count)");
+    if (const YAML::Node d = m["degree"]) {
+        if (d.IsScalar() && d.Scalar() == "auto") c.degree = 0;
+        else {
+            c.degree = r.integer(d, "coils.model.degree");
+            if (c.degree < 1 || c.degree > 8) r.fail(d, "'coils.model.degree' must be 1..8 or auto");
+        }
+    }
+    for (std::size_t e = 0; e < files.size(); ++e) {
+        if (!files[e].IsScalar()) r.fail(files[e], "'coils.model.files[" + std::to_string(e) + "]' must be a file name");
+        const std::string path = (std::filesystem::path(data_dir) / files[e].Scalar()).string();
+        if (!std::filesystem::exists(path)) r.fail(files[e], "calibration file '" + path + "' does not exist");
+        std::string text;
+        c.grids.push_back(read_calibration(path, &text));
+        c.data_text += text;
+        const CalibrationGrid& g = c.grids.back();
+        const CalibrationGrid& g0 = c.grids.front();
+        if (g.n != g0.n || g.lo != g0.lo || g.hi != g0.hi)
+            r.fail(files[e], "calibration file '" + path + "' has a different grid from '" + g0.file + "'");
+    }
+    c.fit = fit_field(c.grids, c.degree);
+}
+
+void parse_workspace(const Reader& r, const YAML::Node& coils, CoilSpec& c) {
+    const YAML::Node w = coils["workspace"];
+    if (!w) {
+        if (c.model == FieldModel::kDipole) r.required(coils, "workspace", "coils");
+        c.ws_min = c.grids.front().lo;
+        c.ws_max = c.grids.front().hi;
+        return;
+    }
+    r.check_keys(w, "coils.workspace", {"min", "max"});
+    c.ws_min = vec3(r, r.required(w, "min", "coils.workspace"), "coils.workspace.min");
+    c.ws_max = vec3(r, r.required(w, "max", "coils.workspace"), "coils.workspace.max");
+    for (std::size_t a = 0; a < 3; ++a) {
+        if (!(c.ws_min[a] < c.ws_max[a])) r.fail(w, "'coils.workspace' is empty along axis " + std::to_string(a));
+        if (c.model == FieldModel::kGrid && (c.ws_min[a] < c.grids.front().lo[a] - 1e-12 || c.ws_max[a] > c.grids.front().hi[a] + 1e-12))
+            r.fail(w, "'coils.workspace' reaches outside the calibrated grid of '" + c.grids.front().file + "'");
+    }
+    for (std::size_t e = 0; e < c.dipoles.size(); ++e)
+        if (box_distance(c.dipoles[e].position, c.ws_min, c.ws_max) < 1e-4)
+            r.fail(coils["model"]["dipoles"][e], "dipole " + std::to_string(e) + " is within 0.1 mm of the workspace: its field is singular there");
+}
+
+void parse_mapping(const Reader& r, const YAML::Node& m, CoilSpec& c) {
+    r.check_keys(m, "coils.mapping", {"mode", "field_weight", "gradient_weight"});
+    const std::string mode = r.choice(r.required(m, "mode", "coils.mapping"), "coils.mapping.mode",
+                                      {"field", "field_zero_gradient", "field_gradient"});
+    c.mode = mode == "field" ? MappingMode::kField
+                             : (mode == "field_zero_gradient" ? MappingMode::kFieldZeroGradient : MappingMode::kFieldGradient);
+    c.field_weight = positive(r, m, "field_weight", "coils.mapping", 1.0);
+    c.gradient_weight = positive(r, m, "gradient_weight", "coils.mapping", 1.0);
+    if (c.mode != MappingMode::kField && c.count < 8)
+        r.fail(m["mode"], "'coils.mapping.mode: " + mode + "' needs at least 8 coils (3 field + 5 gradient rows), the system has " +
+                              std::to_string(c.count));
+}
+
+void parse_rolling(const Reader& r, const YAML::Node& n, CoilSpec& c) {
+    r.check_keys(n, "coils.rolling", {"field", "perimeter", "slip", "step_out", "frequency_margin"});
+    c.roll_field = positive(r, n, "field", "coils.rolling", c.roll_field);
+    c.perimeter = positive(r, n, "perimeter", "coils.rolling", c.perimeter);
+    c.slip = positive(r, n, "slip", "coils.rolling", c.slip);
+    if (c.slip > 1) r.fail(n["slip"], "'coils.rolling.slip' is a slip factor η ≤ 1 (speed = η · perimeter · f)");
+    if (const YAML::Node so = n["step_out"]) {
+        r.check_keys(so, "coils.rolling.step_out", {"frequency", "field"});
+        c.step_out_frequency = positive(r, so, "frequency", "coils.rolling.step_out", c.step_out_frequency);
+        c.step_out_field = positive(r, so, "field", "coils.rolling.step_out", c.step_out_field);
+    }
+    c.frequency_margin = positive(r, n, "frequency_margin", "coils.rolling", c.frequency_margin);
+    if (c.frequency_margin > 1) r.fail(n["frequency_margin"], "'coils.rolling.frequency_margin' must be at most 1");
+    // The waveform is sampled at the tick rate: keep at least 4 samples per turn at the highest frequency.
+    const double f_max = c.frequency_margin * c.step_out_frequency * c.roll_field / c.step_out_field;
+    if (f_max > c.tick_rate / 4)
+        r.fail(n, "the rolling field can reach " + Reader::number_text(f_max) + " Hz, more than a quarter of the " +
+                      Reader::number_text(c.tick_rate) + " Hz tick: lower the step-out frequency or the field");
+}
+
+}  // namespace
+
+void parse_coils(const Reader& r, const YAML::Node& coils, const std::string& data_dir, CoilSpec& c) {
+    r.check_keys(coils, "coils", {"count", "model", "offset_field", "current_limit", "power", "workspace", "mapping",
+                                  "tick_rate", "fault_ramp_time", "rolling"});
+    c.count = r.integer(r.required(coils, "count", "coils"), "coils.count");
+    if (c.count < 3 || c.count > 16) r.fail(coils["count"], "'coils.count' must be 3..16");
+    parse_model(r, r.required(coils, "model", "coils"), data_dir, c);
+    if (coils["offset_field"]) c.offset = vec3(r, coils["offset_field"], "coils.offset_field");
+    c.current_max = per_coil(r, r.required(coils, "current_limit", "coils"), "coils.current_limit", c.count);
+    c.resistance.assign(static_cast<std::size_t>(c.count), 1.0);
+    if (const YAML::Node p = coils["power"]) {
+        r.check_keys(p, "coils.power", {"limit", "resistance"});
+        c.power_max = positive(r, p, "limit", "coils.power", 0.0);
+        if (c.power_max == 0) r.required(p, "limit", "coils.power");
+        c.resistance = per_coil(r, r.required(p, "resistance", "coils.power"), "coils.power.resistance", c.count);
+    }
+    parse_workspace(r, coils, c);
+    parse_mapping(r, r.required(coils, "mapping", "coils"), c);
+    c.tick_rate = positive(r, coils, "tick_rate", "coils", c.tick_rate);
+    c.fault_ramp_time = positive(r, coils, "fault_ramp_time", "coils", c.fault_ramp_time);
+    if (coils["rolling"]) parse_rolling(r, coils["rolling"], c);
+    else {
+        const double f_max = c.frequency_margin * c.step_out_frequency * c.roll_field / c.step_out_field;
+        if (f_max > c.tick_rate / 4) r.fail(coils, "the default rolling field is too fast for 'coils.tick_rate'");
+    }
+}
+
+}  // namespace magmpc::gen

@@ -1,0 +1,25 @@
+// Helpers shared by the emitters: C literals of the spec's precision, names, template rendering.
+#pragma once
+
+#include <kainjow/mustache.hpp>
+
+#include <string>
+#include <vector>
+
+#include "spec_types.h"
+
+namespace magmpc::gen {
+
+/// A C literal of the precision: the value rounded to float and written with 9 significant digits
+/// (float32), or 17 (float64), so that the literal reads back as exactly that value.
+std::string c_literal(double value, Precision p);
+
+/// Comma-separated C literals.
+std::string literals(const std::vector<double>& values, Precision p);
+
+std::string upper(std::string s);
+
+/// Renders an embedded template; the output is C, so nothing is escaped.
+std::string render(const std::string& template_name, const kainjow::mustache::data& context);
+
+}  // namespace magmpc::gen

@@ -1,0 +1,474 @@
+/*
+ * magmpc runtime: coil-current mapping and rolling-field generation (shared/DESIGN.md §2), instantiated by a
+ * generated coil file for its sizes and precision.
+ *
+ * Before including, the generated .c defines:
+ *   MAGMPC_REAL_IS_FLOAT     1 float32, 0 float64 (then includes magmpc/real.h)
+ *   MAGMPC_COILS_NC          number of coils (3..16)
+ *   MAGMPC_COILS_MODEL_POLY  1: fitted polynomial field model (from a calibration grid), 0: point dipoles
+ *   MAGMPC_COILS_DEGREE      total degree of the polynomial model (POLY only)
+ *   MAGMPC_COILS_NT          number of basis terms, (D+1)(D+2)(D+3)/6 (1 for dipoles)
+ *   MAGMPC_COILS_MAP_ROWS    rows the mapping satisfies: 3 (field only) or 8 (field and gradient)
+ *   MAGMPC_COILS_WS_T        the generated workspace type (fields: MAGMPC_COILS_FIELDS)
+ *
+ * Units: SI throughout — positions m, field T, gradient T/m, currents A, power W, time s.
+ *
+ * The mapping solves the weighted rows W A I = y for minimum power Σ R_e i_e² (all coils free: an LQ
+ * factorisation of W A D^½, D = diag(1/R_e)). When a coil goes over its limit it uses the null space: the
+ * offending coils are held at their limits and the rest re-solved (redistribution; at most NC rounds).
+ * When even that fails, the whole request is scaled down — field direction kept — by bisection on the scale
+ * (MAGMPC_COILS_BISECTIONS steps), starting from the exact scale of the plain minimum-power solution.
+ */
+#ifndef MAGMPC_COILS_IMPL_H
+#define MAGMPC_COILS_IMPL_H
+
+#include "magmpc/coils_layout.h"
+
+#if !defined(MAGMPC_COILS_NC) || !defined(MAGMPC_COILS_NT) || !defined(MAGMPC_COILS_MAP_ROWS) || \
+    !defined(MAGMPC_COILS_WS_T) || !defined(MAGMPC_COILS_MODEL_POLY)
+#error "define MAGMPC_COILS_NC, _NT, _MAP_ROWS, _MODEL_POLY and _WS_T before including magmpc/coils_impl.h"
+#endif
+#if MAGMPC_COILS_MAP_ROWS != 3 && MAGMPC_COILS_MAP_ROWS != 8
+#error "MAGMPC_COILS_MAP_ROWS must be 3 or 8"
+#endif
+#if MAGMPC_COILS_NC < MAGMPC_COILS_MAP_ROWS
+#error "the mapping needs at least as many coils as rows"
+#endif
+
+/* Bisection steps on the request's scale when the limits bind: the scale is found to 2^-12 of its bracket. */
+#ifndef MAGMPC_COILS_BISECTIONS
+#define MAGMPC_COILS_BISECTIONS 12
+#endif
+
+#define MAGMPC_COILS_TWO_PI MAGMPC_R(6.283185307179586)
+
+/* Constant data of one coil system (in flash). */
+typedef struct magmpc_coils_data {
+    magmpc_real ws_min[3]; /* calibrated workspace [m] */
+    magmpc_real ws_max[3];
+#if MAGMPC_COILS_MODEL_POLY
+    magmpc_real center[3];   /* model coordinates s = (p − center) · inv_half, in [−1, 1] on the grid */
+    magmpc_real inv_half[3]; /* [1/m] */
+    magmpc_real coef[MAGMPC_COILS_NC][3][MAGMPC_COILS_NT]; /* unit-current field of each coil [T/A] */
+#else
+    magmpc_real dipole_position[MAGMPC_COILS_NC][3]; /* [m] */
+    magmpc_real dipole_moment[MAGMPC_COILS_NC][3];   /* per ampere, μ0/4π included [T·m³/A] */
+#endif
+    magmpc_real offset[3];                       /* field with all currents zero [T] */
+    magmpc_real current_max[MAGMPC_COILS_NC];    /* |i_e| ≤ current_max[e] [A] */
+    magmpc_real resistance[MAGMPC_COILS_NC];     /* [Ω] (1 when no power limit is given) */
+    magmpc_real sqrt_conductance[MAGMPC_COILS_NC]; /* 1/√R_e [Ω^-½] */
+    magmpc_real power_max;                       /* Σ R_e i_e² ≤ power_max [W]; 0: no limit */
+    magmpc_real row_weight[MAGMPC_COILS_ROWS];   /* weight of each row of A (normalised units) */
+    magmpc_real ramp_step[MAGMPC_COILS_NC];      /* fault ramp toward zero per call [A] */
+    magmpc_real rank_tolerance;                  /* a row remainder below this × the largest row: rank lost */
+    magmpc_real roll_field;                      /* rotating-field magnitude B0 requested [T] */
+    magmpc_real roll_distance_per_turn;          /* η · perimeter [m] */
+    magmpc_real step_out_per_tesla;              /* step-out frequency per tesla of field [Hz/T] */
+    magmpc_real frequency_margin;                /* the frequency stays below this fraction of step-out */
+    magmpc_real tick_period;                     /* time between two roll calls [s] */
+} magmpc_coils_data;
+
+typedef MAGMPC_COILS_WS_T magmpc_coils_ws;
+
+static int magmpc_coils_inside(const magmpc_coils_data* d, const magmpc_real p[3]) {
+    int i;
+    for (i = 0; i < 3; ++i)
+        if (!magmpc_is_finite(p[i]) || p[i] < d->ws_min[i] || p[i] > d->ws_max[i]) return 0;
+    return 1;
+}
+
+#if MAGMPC_COILS_MODEL_POLY
+/* Monomials x^i y^j z^k with i + j + k ≤ D (i outermost, then j, then k) and their derivatives. */
+static void magmpc_coils_basis(const magmpc_coils_data* d, magmpc_coils_ws* ws, const magmpc_real p[3]) {
+    magmpc_real pw[3][MAGMPC_COILS_DEGREE + 1];  /* powers of each normalised coordinate */
+    magmpc_real dpw[3][MAGMPC_COILS_DEGREE + 1]; /* their derivatives with respect to p (chain rule) */
+    int axis, e, i, j, k, t = 0;
+    for (axis = 0; axis < 3; ++axis) {
+        const magmpc_real s = (p[axis] - d->center[axis]) * d->inv_half[axis];
+        pw[axis][0] = MAGMPC_R(1.0);
+        dpw[axis][0] = MAGMPC_R(0.0);
+        for (e = 1; e <= MAGMPC_COILS_DEGREE; ++e) {
+            pw[axis][e] = pw[axis][e - 1] * s;
+            dpw[axis][e] = (magmpc_real)e * pw[axis][e - 1] * d->inv_half[axis];
+        }
+    }
+    for (i = 0; i <= MAGMPC_COILS_DEGREE; ++i)
+        for (j = 0; i + j <= MAGMPC_COILS_DEGREE; ++j)
+            for (k = 0; i + j + k <= MAGMPC_COILS_DEGREE; ++k, ++t) {
+                const magmpc_real yz = pw[1][j] * pw[2][k];
+                ws->basis[0][t] = pw[0][i] * yz;
+                ws->basis[1][t] = dpw[0][i] * yz;
+                ws->basis[2][t] = pw[0][i] * dpw[1][j] * pw[2][k];
+                ws->basis[3][t] = pw[0][i] * pw[1][j] * dpw[2][k];
+            }
+}
+
+static magmpc_real magmpc_coils_dot(const magmpc_real* a, const magmpc_real* b) {
+    magmpc_real sum = MAGMPC_R(0.0);
+    int t;
+    for (t = 0; t < MAGMPC_COILS_NT; ++t) sum += a[t] * b[t];
+    return sum;
+}
+
+/* Fills ws->A at p from the polynomial model. */
+static void magmpc_coils_model(const magmpc_coils_data* d, magmpc_coils_ws* ws, const magmpc_real p[3]) {
+    int e, c;
+    magmpc_coils_basis(d, ws, p);
+    for (e = 0; e < MAGMPC_COILS_NC; ++e) {
+        for (c = 0; c < 3; ++c) ws->A[MAGMPC_COILS_ROW_BX + c][e] = magmpc_coils_dot(d->coef[e][c], ws->basis[0]);
+        ws->A[MAGMPC_COILS_ROW_DXBX][e] = magmpc_coils_dot(d->coef[e][0], ws->basis[1]);
+        ws->A[MAGMPC_COILS_ROW_DYBX][e] = magmpc_coils_dot(d->coef[e][0], ws->basis[2]);
+        ws->A[MAGMPC_COILS_ROW_DZBX][e] = magmpc_coils_dot(d->coef[e][0], ws->basis[3]);
+        ws->A[MAGMPC_COILS_ROW_DYBY][e] = magmpc_coils_dot(d->coef[e][1], ws->basis[2]);
+        ws->A[MAGMPC_COILS_ROW_DZBY][e] = magmpc_coils_dot(d->coef[e][1], ws->basis[3]);
+    }
+}
+#else
+/* Fills ws->A at p from the point dipoles (DESIGN §2); the generator keeps every dipole outside the
+   workspace, so |r| > 0 here. */
+static void magmpc_coils_model(const magmpc_coils_data* d, magmpc_coils_ws* ws, const magmpc_real p[3]) {
+    static const int grad_i[MAGMPC_COILS_GRADIENT_ROWS] = {0, 0, 0, 1, 1}; /* row → (i, j) of ∂B_i/∂r_j */
+    static const int grad_j[MAGMPC_COILS_GRADIENT_ROWS] = {0, 1, 2, 1, 2};
+    int e, i, g;
+    for (e = 0; e < MAGMPC_COILS_NC; ++e) {
+        const magmpc_real* m = d->dipole_moment[e];
+        magmpc_real r[3], u[3], r2 = MAGMPC_R(0.0), inv_r, inv_r3, mu = MAGMPC_R(0.0);
+        for (i = 0; i < 3; ++i) {
+            r[i] = p[i] - d->dipole_position[e][i];
+            r2 += r[i] * r[i];
+        }
+        inv_r = MAGMPC_R(1.0) / MAGMPC_SQRT(r2);
+        inv_r3 = inv_r * inv_r * inv_r;
+        for (i = 0; i < 3; ++i) {
+            u[i] = r[i] * inv_r;
+            mu += m[i] * u[i];
+        }
+        for (i = 0; i < 3; ++i) ws->A[MAGMPC_COILS_ROW_BX + i][e] = (MAGMPC_R(3.0) * mu * u[i] - m[i]) * inv_r3;
+        for (g = 0; g < MAGMPC_COILS_GRADIENT_ROWS; ++g) {
+            const int a = grad_i[g], b = grad_j[g];
+            const magmpc_real delta = a == b ? MAGMPC_R(1.0) : MAGMPC_R(0.0);
+            ws->A[MAGMPC_COILS_ROW_DXBX + g][e] =
+                MAGMPC_R(3.0) * inv_r3 * inv_r *
+                (mu * (delta - MAGMPC_R(5.0) * u[a] * u[b]) + m[a] * u[b] + m[b] * u[a]);
+        }
+    }
+}
+#endif
+
+/* Field and gradient rows produced by currents I at the position of ws->A (offset field included). */
+static void magmpc_coils_apply(const magmpc_coils_data* d, const magmpc_coils_ws* ws, const magmpc_real I[],
+                               magmpc_real out[MAGMPC_COILS_ROWS]) {
+    int r, e;
+    for (r = 0; r < MAGMPC_COILS_ROWS; ++r) {
+        magmpc_real sum = r < MAGMPC_COILS_FIELD_ROWS ? d->offset[r] : MAGMPC_R(0.0);
+        for (e = 0; e < MAGMPC_COILS_NC; ++e) sum += ws->A[r][e] * I[e];
+        out[r] = sum;
+    }
+}
+
+/* All coils free again. */
+static void magmpc_coils_free_all(magmpc_coils_ws* ws) {
+    int e;
+    for (e = 0; e < MAGMPC_COILS_NC; ++e) ws->fixed[e] = 0;
+}
+
+/*
+ * LQ factorisation of the free coils' scaled rows, W A D^½ = L Q (D = diag(1/R_e)): Q's rows orthonormal in
+ * ws->M, L lower triangular in ws->gram, by Gram–Schmidt with a second orthogonalisation pass, so that the
+ * condition number is not squared (as it would be in the normal equations). Returns 0 when the free coils no
+ * longer span the rows: a row's remainder below rank_tolerance × the largest row norm.
+ */
+static int magmpc_coils_factor(const magmpc_coils_data* d, magmpc_coils_ws* ws) {
+    magmpc_real norm_max = MAGMPC_R(0.0);
+    int r, k, e, pass;
+    for (r = 0; r < MAGMPC_COILS_MAP_ROWS; ++r) {
+        magmpc_real* q = ws->M[r];
+        magmpc_real norm2 = MAGMPC_R(0.0), norm;
+        for (e = 0; e < MAGMPC_COILS_NC; ++e) {
+            q[e] = ws->fixed[e] ? MAGMPC_R(0.0) : d->row_weight[r] * ws->A[r][e] * d->sqrt_conductance[e];
+            norm2 += q[e] * q[e];
+        }
+        norm_max = magmpc_max(norm_max, MAGMPC_SQRT(norm2));
+        for (k = 0; k < r; ++k) ws->gram[r][k] = MAGMPC_R(0.0);
+        for (pass = 0; pass < 2; ++pass)
+            for (k = 0; k < r; ++k) {
+                magmpc_real h = MAGMPC_R(0.0);
+                for (e = 0; e < MAGMPC_COILS_NC; ++e) h += q[e] * ws->M[k][e];
+                for (e = 0; e < MAGMPC_COILS_NC; ++e) q[e] -= h * ws->M[k][e];
+                ws->gram[r][k] += h;
+            }
+        norm2 = MAGMPC_R(0.0);
+        for (e = 0; e < MAGMPC_COILS_NC; ++e) norm2 += q[e] * q[e];
+        norm = MAGMPC_SQRT(norm2);
+        if (!(norm > d->rank_tolerance * norm_max)) return 0;
+        ws->gram[r][r] = norm;
+        for (e = 0; e < MAGMPC_COILS_NC; ++e) q[e] /= norm;
+    }
+    return 1;
+}
+
+/*
+ * Minimum-power currents of the free coils for the weighted right-hand side y, the fixed coils at the values
+ * I already holds: L w = y − W A_fixed I_fixed, I_free = D^½ Qᵀ w. Needs magmpc_coils_factor first.
+ */
+static void magmpc_coils_solve(const magmpc_coils_data* d, const magmpc_coils_ws* ws,
+                               const magmpc_real y[MAGMPC_COILS_MAP_ROWS], magmpc_real I[]) {
+    magmpc_real w[MAGMPC_COILS_MAP_ROWS];
+    int r, k, e;
+    for (r = 0; r < MAGMPC_COILS_MAP_ROWS; ++r) {
+        magmpc_real sum = y[r];
+        for (e = 0; e < MAGMPC_COILS_NC; ++e)
+            if (ws->fixed[e]) sum -= d->row_weight[r] * ws->A[r][e] * I[e];
+        for (k = 0; k < r; ++k) sum -= ws->gram[r][k] * w[k];
+        w[r] = sum / ws->gram[r][r];
+    }
+    for (e = 0; e < MAGMPC_COILS_NC; ++e) {
+        magmpc_real sum = MAGMPC_R(0.0);
+        if (ws->fixed[e]) continue;
+        for (r = 0; r < MAGMPC_COILS_MAP_ROWS; ++r) sum += ws->M[r][e] * w[r];
+        I[e] = d->sqrt_conductance[e] * sum;
+    }
+}
+
+static magmpc_real magmpc_coils_power(const magmpc_coils_data* d, const magmpc_real I[]) {
+    magmpc_real p = MAGMPC_R(0.0);
+    int e;
+    for (e = 0; e < MAGMPC_COILS_NC; ++e) p += d->resistance[e] * I[e] * I[e];
+    return p;
+}
+
+static int magmpc_coils_power_ok(const magmpc_coils_data* d, const magmpc_real I[]) {
+    return d->power_max <= MAGMPC_R(0.0) || magmpc_coils_power(d, I) <= d->power_max;
+}
+
+/*
+ * Redistribution: currents for y within the limits, using the null space — coils over their limit are held
+ * there and the others re-solved, at most NC rounds. Returns 1 and the currents in ws->trial when it
+ * succeeds, 0 when the held coils leave the rest unable to produce y. Leaves ws->fixed as it ended.
+ */
+static int magmpc_coils_redistribute(const magmpc_coils_data* d, magmpc_coils_ws* ws,
+                                     const magmpc_real y[MAGMPC_COILS_MAP_ROWS]) {
+    int round, e;
+    magmpc_coils_free_all(ws);
+    for (round = 0; round <= MAGMPC_COILS_NC; ++round) {
+        int clipped = 0;
+        if (!magmpc_coils_factor(d, ws)) return 0;
+        magmpc_coils_solve(d, ws, y, ws->trial);
+        for (e = 0; e < MAGMPC_COILS_NC; ++e) {
+            const magmpc_real limit = d->current_max[e];
+            if (ws->fixed[e] || MAGMPC_FABS(ws->trial[e]) <= limit) continue;
+            ws->trial[e] = ws->trial[e] > MAGMPC_R(0.0) ? limit : -limit;
+            ws->fixed[e] = 1;
+            clipped = 1;
+        }
+        if (!clipped) return magmpc_coils_power_ok(d, ws->trial);
+    }
+    return 0;
+}
+
+/*
+ * Largest s in [0, 1] for which the currents s·a − c keep every limit (and the power limit): each coil
+ * gives an interval of s, their intersection is an interval. Returns −1 when even s = 0 breaks a limit.
+ */
+static magmpc_real magmpc_coils_linear_scale(const magmpc_coils_data* d, const magmpc_real a[], const magmpc_real c[]) {
+    magmpc_real lo = MAGMPC_R(0.0), hi = MAGMPC_R(1.0);
+    int e;
+    for (e = 0; e < MAGMPC_COILS_NC; ++e) {
+        const magmpc_real limit = d->current_max[e];
+        if (MAGMPC_FABS(a[e]) <= MAGMPC_REAL_EPSILON * limit) {
+            if (MAGMPC_FABS(c[e]) > limit) return MAGMPC_R(-1.0);
+            continue;
+        }
+        {
+            const magmpc_real s1 = (c[e] - limit) / a[e], s2 = (c[e] + limit) / a[e];
+            lo = magmpc_max(lo, magmpc_min(s1, s2));
+            hi = magmpc_min(hi, magmpc_max(s1, s2));
+        }
+    }
+    if (d->power_max > MAGMPC_R(0.0)) {
+        /* Σ R (s a − c)² ≤ P: q2 s² − 2 q1 s + q0 ≤ P */
+        magmpc_real q2 = MAGMPC_R(0.0), q1 = MAGMPC_R(0.0), q0 = MAGMPC_R(0.0), disc;
+        for (e = 0; e < MAGMPC_COILS_NC; ++e) {
+            q2 += d->resistance[e] * a[e] * a[e];
+            q1 += d->resistance[e] * a[e] * c[e];
+            q0 += d->resistance[e] * c[e] * c[e];
+        }
+        if (q0 > d->power_max) return MAGMPC_R(-1.0);
+        if (q2 > MAGMPC_R(0.0)) {
+            disc = q1 * q1 - q2 * (q0 - d->power_max);
+            hi = magmpc_min(hi, (q1 + MAGMPC_SQRT(magmpc_max(disc, MAGMPC_R(0.0)))) / q2);
+        }
+    }
+    return lo <= hi ? hi : MAGMPC_R(-1.0);
+}
+
+/* The currents of the last call ramped one step toward zero (the safe state), and handed out. */
+static void magmpc_coils_ramp_down(const magmpc_coils_data* d, magmpc_coils_ws* ws, magmpc_real out[]) {
+    int e;
+    for (e = 0; e < MAGMPC_COILS_NC; ++e) {
+        const magmpc_real step = d->ramp_step[e];
+        magmpc_real c = ws->currents[e];
+        if (!magmpc_is_finite(c)) c = MAGMPC_R(0.0);
+        c = magmpc_clamp(c, -d->current_max[e], d->current_max[e]);
+        c = c > step ? c - step : (c < -step ? c + step : MAGMPC_R(0.0));
+        ws->currents[e] = c;
+        if (out) out[e] = c;
+    }
+}
+
+/* Clamps currents into their limits, remembers and hands them out. */
+static void magmpc_coils_commit(const magmpc_coils_data* d, magmpc_coils_ws* ws, const magmpc_real I[],
+                                magmpc_real out[]) {
+    int e;
+    for (e = 0; e < MAGMPC_COILS_NC; ++e) {
+        ws->currents[e] = magmpc_clamp(I[e], -d->current_max[e], d->current_max[e]);
+        out[e] = ws->currents[e];
+    }
+}
+
+/* Weighted right-hand side s·(target − offset) − (1 − s)·offset = s·target − offset on the mapping rows. */
+static void magmpc_coils_rhs(const magmpc_coils_data* d, const magmpc_real target[MAGMPC_COILS_ROWS], magmpc_real s,
+                             magmpc_real y[MAGMPC_COILS_MAP_ROWS]) {
+    int r;
+    for (r = 0; r < MAGMPC_COILS_MAP_ROWS; ++r) {
+        const magmpc_real offset = r < MAGMPC_COILS_FIELD_ROWS ? d->offset[r] : MAGMPC_R(0.0);
+        y[r] = d->row_weight[r] * (s * target[r] - offset);
+    }
+}
+
+/*
+ * Currents for the requested field and gradient rows `target` at p (p already checked). Writes the
+ * currents into I and the scale applied to the request into *scale (1: exact). Returns a MAGMPC_COILS_*
+ * outcome; on MAGMPC_COILS_SINGULAR, I is untouched.
+ */
+static int magmpc_coils_map(const magmpc_coils_data* d, magmpc_coils_ws* ws, const magmpc_real p[3],
+                            const magmpc_real target[MAGMPC_COILS_ROWS], magmpc_real I[], magmpc_real* scale,
+                            int* used_null_space) {
+    magmpc_real a[MAGMPC_COILS_NC], c[MAGMPC_COILS_NC], y[MAGMPC_COILS_MAP_ROWS];
+    magmpc_real lo, hi, s_lin;
+    int e, step;
+    magmpc_coils_model(d, ws, p);
+    magmpc_coils_free_all(ws);
+    *used_null_space = 0;
+    if (!magmpc_coils_factor(d, ws)) return MAGMPC_COILS_SINGULAR;
+    magmpc_coils_rhs(d, target, MAGMPC_R(1.0), y);
+    magmpc_coils_solve(d, ws, y, a); /* a − c: currents of the whole request */
+    magmpc_coils_rhs(d, target, MAGMPC_R(0.0), y);
+    magmpc_coils_solve(d, ws, y, c); /* −c: currents that cancel the offset */
+    for (e = 0; e < MAGMPC_COILS_NC; ++e) {
+        a[e] -= c[e];
+        c[e] = -c[e];
+    }
+    s_lin = magmpc_coils_linear_scale(d, a, c);
+    lo = magmpc_max(s_lin, MAGMPC_R(0.0));
+    for (e = 0; e < MAGMPC_COILS_NC; ++e) I[e] = lo * a[e] - c[e];
+    *scale = s_lin < MAGMPC_R(0.0) ? MAGMPC_R(0.0) : lo;
+    if (s_lin >= MAGMPC_R(1.0)) return MAGMPC_COILS_OK;
+    if (MAGMPC_COILS_NC == MAGMPC_COILS_MAP_ROWS || s_lin < MAGMPC_R(0.0)) return MAGMPC_COILS_SATURATED;
+    /* the null space: first the whole request, then bisection on the scale between lo (feasible) and hi */
+    magmpc_coils_rhs(d, target, MAGMPC_R(1.0), y);
+    if (magmpc_coils_redistribute(d, ws, y)) {
+        for (e = 0; e < MAGMPC_COILS_NC; ++e) I[e] = ws->trial[e];
+        *scale = MAGMPC_R(1.0);
+        *used_null_space = 1;
+        return MAGMPC_COILS_OK;
+    }
+    hi = MAGMPC_R(1.0);
+    for (step = 0; step < MAGMPC_COILS_BISECTIONS; ++step) {
+        const magmpc_real mid = MAGMPC_R(0.5) * (lo + hi);
+        magmpc_coils_rhs(d, target, mid, y);
+        if (magmpc_coils_redistribute(d, ws, y)) {
+            lo = mid;
+            for (e = 0; e < MAGMPC_COILS_NC; ++e) I[e] = ws->trial[e];
+            *used_null_space = 1;
+        } else {
+            hi = mid;
+        }
+    }
+    *scale = lo;
+    return MAGMPC_COILS_SATURATED;
+}
+
+/* What one rolling-field tick decided. */
+typedef struct magmpc_coils_roll_state {
+    magmpc_real amplitude; /* B0 held over the whole turn [T] */
+    magmpc_real frequency; /* rotation frequency [Hz], signed like the speed */
+    int saturated;         /* amplitude below the requested B0 (coil or power limit over a turn) */
+    int capped;            /* frequency held below step-out */
+} magmpc_coils_roll_state;
+
+/*
+ * Largest fraction s ≤ 1 of the rotating field that fits every limit over a whole turn: the currents are
+ * s(cos φ I_c + sin φ I_s) + I_0, whose per-coil peak is s·√(I_c² + I_s²) + |I_0|.
+ */
+static magmpc_real magmpc_coils_turn_scale(const magmpc_coils_data* d, const magmpc_real Ic[], const magmpc_real Is[],
+                                           const magmpc_real I0[]) {
+    magmpc_real s = MAGMPC_R(1.0), q2 = MAGMPC_R(0.0), q1 = MAGMPC_R(0.0), q0 = MAGMPC_R(0.0);
+    int e;
+    for (e = 0; e < MAGMPC_COILS_NC; ++e) {
+        const magmpc_real peak = MAGMPC_SQRT(Ic[e] * Ic[e] + Is[e] * Is[e]);
+        const magmpc_real room = d->current_max[e] - MAGMPC_FABS(I0[e]);
+        if (room <= MAGMPC_R(0.0)) return MAGMPC_R(0.0);
+        if (peak * s > room) s = room / peak;
+        q2 += d->resistance[e] * peak * peak;
+        q1 += d->resistance[e] * peak * MAGMPC_FABS(I0[e]);
+        q0 += d->resistance[e] * I0[e] * I0[e];
+    }
+    if (d->power_max > MAGMPC_R(0.0) && q2 > MAGMPC_R(0.0)) {
+        /* bound on the power over a turn: Σ R (s·peak + |I_0|)² ≤ P */
+        const magmpc_real disc = q1 * q1 - q2 * (q0 - d->power_max);
+        if (q0 >= d->power_max || disc < MAGMPC_R(0.0)) return MAGMPC_R(0.0);
+        s = magmpc_min(s, (MAGMPC_SQRT(disc) - q1) / q2);
+    }
+    return magmpc_max(s, MAGMPC_R(0.0));
+}
+
+/*
+ * One rolling-field tick at p: B(t) = B0 [cos φ ẑ + sin φ h], h = (cos θ, sin θ, 0). The phase advances by
+ * 2π f·tick_period with f = v / (η·perimeter), held below margin × step-out for the amplitude that fits, so
+ * φ is continuous whatever v and θ do. A positive v turns the field from ẑ toward h, i.e. about the rolling
+ * axis a = ẑ × h, which rolls the robot along +h. Returns MAGMPC_COILS_OK, _SATURATED or _SINGULAR.
+ */
+static int magmpc_coils_roll(const magmpc_coils_data* d, magmpc_coils_ws* ws, const magmpc_real p[3], magmpc_real v,
+                             magmpc_real theta, magmpc_real I[], magmpc_coils_roll_state* st) {
+    magmpc_real Ic[MAGMPC_COILS_NC], Is[MAGMPC_COILS_NC], I0[MAGMPC_COILS_NC];
+    magmpc_real target[MAGMPC_COILS_ROWS] = {0}, y[MAGMPC_COILS_MAP_ROWS];
+    magmpc_real s, f, f_cap, cphi, sphi;
+    const magmpc_real B0 = d->roll_field;
+    int e;
+    magmpc_coils_model(d, ws, p);
+    magmpc_coils_free_all(ws);
+    if (!magmpc_coils_factor(d, ws)) return MAGMPC_COILS_SINGULAR;
+    magmpc_coils_rhs(d, target, MAGMPC_R(0.0), y);
+    magmpc_coils_solve(d, ws, y, I0); /* cancels the offset */
+    target[MAGMPC_COILS_ROW_BZ] = B0;
+    magmpc_coils_rhs(d, target, MAGMPC_R(1.0), y);
+    magmpc_coils_solve(d, ws, y, Ic);
+    target[MAGMPC_COILS_ROW_BX] = B0 * MAGMPC_COS(theta);
+    target[MAGMPC_COILS_ROW_BY] = B0 * MAGMPC_SIN(theta);
+    target[MAGMPC_COILS_ROW_BZ] = MAGMPC_R(0.0);
+    magmpc_coils_rhs(d, target, MAGMPC_R(1.0), y);
+    magmpc_coils_solve(d, ws, y, Is);
+    for (e = 0; e < MAGMPC_COILS_NC; ++e) {
+        Ic[e] -= I0[e];
+        Is[e] -= I0[e];
+    }
+    s = magmpc_coils_turn_scale(d, Ic, Is, I0);
+    st->amplitude = s * B0;
+    st->saturated = s < MAGMPC_R(1.0);
+    f = v / d->roll_distance_per_turn;
+    f_cap = d->frequency_margin * d->step_out_per_tesla * st->amplitude;
+    st->capped = f > f_cap || f < -f_cap;
+    st->frequency = magmpc_clamp(f, -f_cap, f_cap);
+    ws->phase += MAGMPC_COILS_TWO_PI * st->frequency * d->tick_period;
+    if (!magmpc_is_finite(ws->phase)) ws->phase = MAGMPC_R(0.0);
+    if (ws->phase >= MAGMPC_COILS_TWO_PI) ws->phase -= MAGMPC_COILS_TWO_PI;
+    if (ws->phase < MAGMPC_R(0.0)) ws->phase += MAGMPC_COILS_TWO_PI;
+    cphi = MAGMPC_COS(ws->phase);
+    sphi = MAGMPC_SIN(ws->phase);
+    for (e = 0; e < MAGMPC_COILS_NC; ++e) I[e] = s * (cphi * Ic[e] + sphi * Is[e]) + I0[e];
+    return st->saturated ? MAGMPC_COILS_SATURATED : MAGMPC_COILS_OK;
+}
+
+#endif /* MAGMPC_COILS_IMPL_H */

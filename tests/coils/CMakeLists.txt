@@ -1,0 +1,36 @@
+# Coil-current mapping tests (label coils): generated mappings against independent host models.
+set(coil_specs ${CMAKE_CURRENT_SOURCE_DIR}/specs)
+foreach(name dipole8_zg_f64 dipole8_zg_f32 dipole8_fo_f64 dipole8_fo_f32 dipole8_fg_f64)
+  magmpc_add_solver(${name} SPEC ${coil_specs}/${name}.yaml)
+endforeach()
+set(coil_mappings dipole8_zg_f64 dipole8_zg_f32 dipole8_fo_f64 dipole8_fo_f32 dipole8_fg_f64)
+
+set(mfg100_dir ${MAGMPC_SHARED_DIR}/calibration/mfg-100)
+set(have_mfg100 0)
+if(EXISTS ${mfg100_dir}/coil0.txt)
+  set(have_mfg100 1)
+  file(GLOB mfg100_files ${mfg100_dir}/coil*.txt)
+  magmpc_add_solver(mfg100 SPEC ${PROJECT_SOURCE_DIR}/examples/coils/mfg100.yaml DATA_DIR ${mfg100_dir}
+    DEPENDS ${mfg100_files})
+  foreach(name mfg100_zg_f64 mfg100_fo_f64)
+    magmpc_add_solver(${name} SPEC ${coil_specs}/${name}.yaml DATA_DIR ${mfg100_dir} DEPENDS ${mfg100_files})
+  endforeach()
+  list(APPEND coil_mappings mfg100 mfg100_zg_f64 mfg100_fo_f64)
+else()
+  message(STATUS "MFG-100 calibration not found in ${mfg100_dir}: the grid-model coil tests will skip")
+endif()
+set(MAGMPC_COIL_MAPPINGS ${coil_mappings} PARENT_SCOPE)
+set(MAGMPC_HAVE_MFG100 ${have_mfg100} PARENT_SCOPE)
+
+add_library(coils_host_model STATIC host_field_model.cpp)
+target_include_directories(coils_host_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(coils_host_model PUBLIC Eigen3::Eigen yaml-cpp PRIVATE magmpc_sanitizers)
+magmpc_strict_cxx(coils_host_model)
+
+add_executable(test_coils test_coils.cpp)
+target_compile_definitions(test_coils PRIVATE MAGMPC_HAVE_MFG100=${have_mfg100} MAGMPC_MFG100_DIR="${mfg100_dir}"
+  MAGMPC_COIL_SPECS="${coil_specs}" MAGMPC_EXAMPLE_COILS="${PROJECT_SOURCE_DIR}/examples/coils"
+  MAGMPC_GENERATED_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+target_link_libraries(test_coils PRIVATE ${coil_mappings} coils_host_model nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main magmpc_sanitizers)
+magmpc_strict_cxx(test_coils)
+gtest_discover_tests(test_coils PROPERTIES LABELS coils)

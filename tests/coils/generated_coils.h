@@ -1,0 +1,119 @@
+// One C++ interface over every generated coil mapping the tests link (different prefixes and precisions),
+// so that each property is written once and run against all of them.
+#pragma once
+
+#include <Eigen/Dense>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace magmpc::coils_test {
+
+struct MapResult {
+    int status;
+    Eigen::VectorXd currents;
+    Eigen::Vector3d field;           // reported achieved field
+    Eigen::Matrix<double, 5, 1> gradient;
+    double scale;
+    bool saturated, null_space;
+};
+
+struct RollResult {
+    int status;
+    Eigen::VectorXd currents;
+    Eigen::Vector3d field;
+    double amplitude, frequency, phase;
+    bool saturated, capped;
+};
+
+class CoilMapping {
+public:
+    virtual ~CoilMapping() = default;
+    virtual std::string name() const = 0;
+    virtual bool is_float() const = 0;
+    virtual int coils() const = 0;
+    virtual void init() = 0;
+    virtual MapResult currents(const Eigen::Vector3d& p, const Eigen::Vector3d& field, const double* gradient) = 0;
+    virtual RollResult roll(const Eigen::Vector3d& p, double v, double theta) = 0;
+    virtual int actuation(const Eigen::Vector3d& p, Eigen::MatrixXd& A) = 0;
+    virtual double current_max(int e) const = 0;
+    /// The raw C call with NULL / non-finite arguments, for the bad-input tests.
+    virtual int currents_raw(const double* p, const double* field, bool null_out) = 0;
+};
+
+/// Binds a generated prefix (and its upper-case form): MAGMPC_BIND_COILS(mfg100, MFG100) defines make_mfg100().
+#define MAGMPC_BIND_COILS(P, U)                                                                                       \
+    class P##_binding final : public ::magmpc::coils_test::CoilMapping {                                          \
+    public:                                                                                                        \
+        using real = P##_real;                                                                                     \
+        std::string name() const override { return #P; }                                                           \
+        bool is_float() const override { return sizeof(real) == sizeof(float); }                                   \
+        int coils() const override { return U##_NUM_COILS; }                                                       \
+        void init() override { P##_init(ws_.get()); }                                                              \
+        ::magmpc::coils_test::MapResult currents(const Eigen::Vector3d& p, const Eigen::Vector3d& field,           \
+                                                 const double* gradient) override {                                \
+            real pr[3], fr[3], gr[5], I[U##_NUM_COILS];                                                            \
+            for (int i = 0; i < 3; ++i) {                                                                          \
+                pr[i] = static_cast<real>(p(i));                                                                   \
+                fr[i] = static_cast<real>(field(i));                                                               \
+            }                                                                                                      \
+            for (int i = 0; i < 5; ++i) gr[i] = gradient ? static_cast<real>(gradient[i]) : real(0);               \
+            P##_result res;                                                                                        \
+            ::magmpc::coils_test::MapResult out;                                                                   \
+            out.status = P##_currents(ws_.get(), pr, fr, gradient ? gr : nullptr, I, &res);                        \
+            out.currents.resize(U##_NUM_COILS);                                                                    \
+            for (int e = 0; e < U##_NUM_COILS; ++e) out.currents(e) = I[e];                                        \
+            for (int i = 0; i < 3; ++i) out.field(i) = res.field[i];                                               \
+            for (int i = 0; i < 5; ++i) out.gradient(i) = res.gradient[i];                                         \
+            out.scale = res.scale;                                                                                 \
+            out.saturated = res.saturated != 0;                                                                    \
+            out.null_space = res.used_null_space != 0;                                                             \
+            return out;                                                                                            \
+        }                                                                                                          \
+        ::magmpc::coils_test::RollResult roll(const Eigen::Vector3d& p, double v, double theta) override {        \
+            real pr[3] = {static_cast<real>(p(0)), static_cast<real>(p(1)), static_cast<real>(p(2))};             \
+            real I[U##_NUM_COILS];                                                                                 \
+            P##_roll_info info;                                                                                    \
+            ::magmpc::coils_test::RollResult out;                                                                  \
+            out.status = P##_roll(ws_.get(), pr, static_cast<real>(v), static_cast<real>(theta), I, &info);        \
+            out.currents.resize(U##_NUM_COILS);                                                                    \
+            for (int e = 0; e < U##_NUM_COILS; ++e) out.currents(e) = I[e];                                        \
+            for (int i = 0; i < 3; ++i) out.field(i) = info.field[i];                                              \
+            out.amplitude = info.amplitude;                                                                        \
+            out.frequency = info.frequency;                                                                        \
+            out.phase = info.phase;                                                                                \
+            out.saturated = info.saturated != 0;                                                                   \
+            out.capped = info.frequency_capped != 0;                                                               \
+            return out;                                                                                            \
+        }                                                                                                          \
+        int actuation(const Eigen::Vector3d& p, Eigen::MatrixXd& A) override {                                     \
+            real pr[3] = {static_cast<real>(p(0)), static_cast<real>(p(1)), static_cast<real>(p(2))};             \
+            real M[U##_ROWS][U##_NUM_COILS];                                                                       \
+            const int status = P##_actuation_matrix(ws_.get(), pr, M);                                             \
+            A.resize(U##_ROWS, U##_NUM_COILS);                                                                     \
+            for (int r = 0; r < U##_ROWS; ++r)                                                                     \
+                for (int e = 0; e < U##_NUM_COILS; ++e) A(r, e) = M[r][e];                                         \
+            return status;                                                                                         \
+        }                                                                                                          \
+        double current_max(int e) const override { return P##_current_max(e); }                                    \
+        int currents_raw(const double* p, const double* field, bool null_out) override {                          \
+            real pr[3], fr[3], I[U##_NUM_COILS];                                                                   \
+            for (int i = 0; i < 3; ++i) {                                                                          \
+                pr[i] = p ? static_cast<real>(p[i]) : real(0);                                                     \
+                fr[i] = field ? static_cast<real>(field[i]) : real(0);                                             \
+            }                                                                                                      \
+            return P##_currents(ws_.get(), p ? pr : nullptr, field ? fr : nullptr, nullptr, null_out ? nullptr : I, \
+                                nullptr);                                                                          \
+        }                                                                                                          \
+        P##_workspace& workspace() { return *ws_; }                                                                \
+                                                                                                                   \
+    private:                                                                                                       \
+        std::unique_ptr<P##_workspace> ws_ = std::make_unique<P##_workspace>();                                    \
+    };                                                                                                             \
+    inline std::unique_ptr<::magmpc::coils_test::CoilMapping> make_##P() {                                        \
+        auto m = std::make_unique<P##_binding>();                                                                  \
+        m->init();                                                                                                 \
+        return m;                                                                                                  \
+    }
+
+}  // namespace magmpc::coils_test

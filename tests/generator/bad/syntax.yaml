@@ -1,4 +1,4 @@
-# expect: syntax.yaml:[0-9]+:[0-9]+: error: YAML syntax
+# expect: syntax.yaml:7:12: error: YAML syntax
 name: bad
 precision: float64
 model:

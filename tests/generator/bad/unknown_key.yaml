@@ -1,4 +1,4 @@
-# expect: unknown_key.yaml:6:1: error: unknown key 'horizn' \(did you mean 'horizon'\?\)
+# expect: unknown_key.yaml:6:1: error: unknown key 'horizn' (did you mean 'horizon'?)
 name: bad
 precision: float64
 model:

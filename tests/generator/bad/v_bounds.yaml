@@ -1,4 +1,4 @@
-# expect: v_bounds.yaml:12:8: error: 'constraints.input.v' is \[1, 0\]: the lower bound exceeds the upper
+# expect: v_bounds.yaml:12:8: error: 'constraints.input.v' is [1, 0]: the lower bound exceeds the upper
 name: bad
 precision: float64
 model:

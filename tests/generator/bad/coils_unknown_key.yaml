@@ -1,0 +1,9 @@
+# expect: coils_unknown_key.yaml:7:3: error: unknown key 'curent_limit' in 'coils' (did you mean 'current_limit'?)
+name: bad
+coils:
+  count: 3
+  model: {type: dipole, dipoles: [{position: [0.05, 0, 0], moment: [1e-7, 0, 0]}, {position: [0, 0.05, 0], moment: [0, 1e-7, 0]}, {position: [0, 0, -0.05], moment: [0, 0, 1e-7]}]}
+  current_limit: 8
+  curent_limit: 8
+  workspace: {min: [-0.005, -0.005, -0.005], max: [0.005, 0.005, 0.005]}
+  mapping: {mode: field}

@@ -33,6 +33,7 @@ add_subdirectory(runtime)
 add_subdirectory(generator)
 add_executable(magmpc::magmpc ALIAS magmpc)
 add_subdirectory(tests)
+add_subdirectory(examples/coils)
 
 # Package: find_package(magmpc) works on the build tree and on the install tree.
 include(CMakePackageConfigHelpers)

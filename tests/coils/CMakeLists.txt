@@ -21,6 +21,16 @@ else()
 endif()
 set(MAGMPC_COIL_MAPPINGS ${coil_mappings} PARENT_SCOPE)
 set(MAGMPC_HAVE_MFG100 ${have_mfg100} PARENT_SCOPE)
+# float32 mappings the target build runs on the M4F
+set(target_coils dipole8_zg_f32)
+if(have_mfg100)
+  list(APPEND target_coils mfg100)
+endif()
+set(MAGMPC_TARGET_COIL_NAMES ${target_coils} PARENT_SCOPE)
+
+if(NOT MAGMPC_BUILD_TESTS)
+  return()
+endif()
 
 add_library(coils_host_model STATIC host_field_model.cpp)
 target_include_directories(coils_host_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -34,3 +44,13 @@ target_compile_definitions(test_coils PRIVATE MAGMPC_HAVE_MFG100=${have_mfg100} 
 target_link_libraries(test_coils PRIVATE ${coil_mappings} coils_host_model nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main magmpc_sanitizers)
 magmpc_strict_cxx(test_coils)
 gtest_discover_tests(test_coils PROPERTIES LABELS coils)
+
+if(MAGMPC_ENABLE_CROSS AND have_mfg100)
+  add_executable(coils_target_check coils_target_check.cpp)
+  target_include_directories(coils_target_check PRIVATE ${PROJECT_SOURCE_DIR}/tests/target)
+  target_link_libraries(coils_target_check PRIVATE mfg100 magmpc_sanitizers)
+  magmpc_strict_cxx(coils_target_check)
+  add_test(NAME coils_qemu_mfg100
+    COMMAND coils_target_check ${CMAKE_BINARY_DIR}/target/mfg100_coils.elf --workdir ${CMAKE_CURRENT_BINARY_DIR}/qemu)
+  set_tests_properties(coils_qemu_mfg100 PROPERTIES LABELS "coils;qemu" TIMEOUT 600)
+endif()

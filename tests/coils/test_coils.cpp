@@ -147,8 +147,10 @@ TEST_P(Coils, ActuationMatrixMatchesTheHostModel) {
     EXPECT_LT(worst, mapping_->is_float() ? 1e-5 : 1e-10);
 }
 
-TEST_P(Coils, FittedModelFollowsTheRawMapsBetweenGridPoints) {
-    if (!raw_) GTEST_SKIP() << c_->label << " is not a grid model";
+class CoilsGrid : public Coils {};
+class CoilsZeroGradient : public Coils {};
+
+TEST_P(CoilsGrid, FittedModelFollowsTheRawMapsBetweenGridPoints) {
     std::mt19937_64 rng(16);
     double worst_field = 0, worst_gradient = 0;
     for (int i = 0; i < 2000; ++i) {
@@ -195,8 +197,7 @@ TEST_P(Coils, FeasibleRequestsAreProducedExactly) {
     EXPECT_LE(worst, tol_) << "field of the generated currents, by the host model, against the request";
 }
 
-TEST_P(Coils, ZeroGradientModeLeavesAThousandthOfTheFieldOnlyGradient) {
-    if (c_->field_only_twin.empty()) GTEST_SKIP() << c_->label << " has no field-only twin";
+TEST_P(CoilsZeroGradient, LeavesAThousandthOfTheGradientOfFieldOnlyMode) {
     auto twin = find_case(c_->field_only_twin).make();
     std::mt19937_64 rng(13);
     double worst_ratio = 0;
@@ -366,20 +367,27 @@ TEST_P(Coils, RollingAmplitudeIsTheLargestThatFitsAWholeTurn) {
     RecordProperty("saturated_positions", saturated);
 }
 
-std::vector<std::string> case_labels() {
+std::vector<std::string> case_labels(const std::function<bool(const Case&)>& keep) {
     std::vector<std::string> out;
-    for (const auto& c : all_cases()) out.push_back(c.label);
+    for (const auto& c : all_cases())
+        if (keep(c)) out.push_back(c.label);
     return out;
 }
 
-INSTANTIATE_TEST_SUITE_P(Generated, Coils, ::testing::ValuesIn(case_labels()),
-                         [](const ::testing::TestParamInfo<std::string>& param) { return param.param; });
+std::string label_name(const ::testing::TestParamInfo<std::string>& param) { return param.param; }
+
+INSTANTIATE_TEST_SUITE_P(Generated, Coils, ::testing::ValuesIn(case_labels([](const Case&) { return true; })), label_name);
+INSTANTIATE_TEST_SUITE_P(Generated, CoilsZeroGradient,
+                         ::testing::ValuesIn(case_labels([](const Case& c) { return !c.field_only_twin.empty(); })), label_name);
+// Without the MFG-100 data there is no grid case: the suite is then empty, not failing (CoilsData says why).
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(CoilsGrid);
+INSTANTIATE_TEST_SUITE_P(Generated, CoilsGrid, ::testing::ValuesIn(case_labels([](const Case& c) { return c.grid; })), label_name);
 
 TEST(CoilsData, Mfg100CalibrationIsPresent) {
 #if !MAGMPC_HAVE_MFG100
     GTEST_SKIP() << "MFG-100 calibration not found at " MAGMPC_MFG100_DIR " (set MAGMPC_SHARED_DIR): grid tests skipped";
 #else
-    SUCCEED();
+    EXPECT_EQ(case_labels([](const Case& c) { return c.grid; }).size(), 3u) << "the grid cases are built with the data";
 #endif
 }
 

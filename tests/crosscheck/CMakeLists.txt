@@ -94,17 +94,25 @@ if(MAGMPC_ENABLE_CROSS)
     list(APPEND target_solvers "${s}:${dir}/${s}_generated")
   endforeach()
   string(REPLACE ";" "|" target_solvers_arg "${target_solvers}")
+  # float32 coil mappings (tests/coils, defined before this folder)
+  set(target_coils "")
+  foreach(s IN LISTS MAGMPC_TARGET_COIL_NAMES)
+    get_target_property(dir ${s} BINARY_DIR)
+    list(APPEND target_coils "${s}:${dir}/${s}_generated")
+  endforeach()
+  string(REPLACE ";" "|" target_coils_arg "${target_coils}")
   ExternalProject_Add(magmpc_target
     SOURCE_DIR ${PROJECT_SOURCE_DIR}/tests/target
     BINARY_DIR ${CMAKE_BINARY_DIR}/target
     LIST_SEPARATOR |
     CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/arm-none-eabi.cmake -DCMAKE_BUILD_TYPE=Release
                -DMAGMPC_TARGET_SOLVERS=${target_solvers_arg}
+               -DMAGMPC_TARGET_COILS=${target_coils_arg}
                -DMAGMPC_RUNTIME_INCLUDE=${PROJECT_SOURCE_DIR}/runtime/include
                -DMAGMPC_BOARD_DIR=${PROJECT_SOURCE_DIR}/firmware/boards/netduinoplus2
     BUILD_ALWAYS ON
     INSTALL_COMMAND ""
-    DEPENDS ${MAGMPC_TARGET_SOLVER_NAMES})
+    DEPENDS ${MAGMPC_TARGET_SOLVER_NAMES} ${MAGMPC_TARGET_COIL_NAMES})
   if(MAGMPC_BUILD_TESTS)
     # ≥ 200 float32 instances on the Cortex-M4F every run: benchmark (40), paper (60), 150 random/degenerate.
     add_test(NAME crosscheck_qemu_bench_n4_r0_f32

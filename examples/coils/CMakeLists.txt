@@ -1,0 +1,12 @@
+# Coil-system examples: the MFG-100 mapping from its measured maps (needs ../shared/calibration/mfg-100).
+set(mfg100_dir ${MAGMPC_SHARED_DIR}/calibration/mfg-100)
+if(NOT EXISTS ${mfg100_dir}/coil0.txt)
+  message(STATUS "MFG-100 calibration not found in ${mfg100_dir}: examples/coils skipped")
+  return()
+endif()
+file(GLOB mfg100_files ${mfg100_dir}/coil*.txt)
+magmpc_add_solver(mfg100_capacity SPEC ${CMAKE_CURRENT_SOURCE_DIR}/mfg100_capacity.yaml DATA_DIR ${mfg100_dir}
+  DEPENDS ${mfg100_files})
+add_executable(mfg100_capacity_report mfg100_capacity.cpp)
+target_link_libraries(mfg100_capacity_report PRIVATE mfg100_capacity magmpc_sanitizers)
+magmpc_strict_cxx(mfg100_capacity_report)

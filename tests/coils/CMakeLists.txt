@@ -1,9 +1,9 @@
 # Coil-current mapping tests (label coils): generated mappings against independent host models.
 set(coil_specs ${CMAKE_CURRENT_SOURCE_DIR}/specs)
-foreach(name dipole8_zg_f64 dipole8_zg_f32 dipole8_fo_f64 dipole8_fo_f32 dipole8_fg_f64)
+foreach(name dipole8_zg_f64 dipole8_zg_f32 dipole8_fo_f64 dipole8_fo_f32 dipole8_fg_f64 dipole8_pw_f32)
   magmpc_add_solver(${name} SPEC ${coil_specs}/${name}.yaml)
 endforeach()
-set(coil_mappings dipole8_zg_f64 dipole8_zg_f32 dipole8_fo_f64 dipole8_fo_f32 dipole8_fg_f64)
+set(coil_mappings dipole8_zg_f64 dipole8_zg_f32 dipole8_fo_f64 dipole8_fo_f32 dipole8_fg_f64 dipole8_pw_f32)
 
 set(mfg100_dir ${MAGMPC_SHARED_DIR}/calibration/mfg-100)
 set(have_mfg100 0)

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "dipole8_fg_f64.h"
+#include "dipole8_pw_f32.h"
 #include "dipole8_fo_f32.h"
 #include "dipole8_fo_f64.h"
 #include "dipole8_zg_f32.h"
@@ -29,6 +30,7 @@ MAGMPC_BIND_COILS(dipole8_zg_f32, DIPOLE8_ZG_F32)
 MAGMPC_BIND_COILS(dipole8_fo_f64, DIPOLE8_FO_F64)
 MAGMPC_BIND_COILS(dipole8_fo_f32, DIPOLE8_FO_F32)
 MAGMPC_BIND_COILS(dipole8_fg_f64, DIPOLE8_FG_F64)
+MAGMPC_BIND_COILS(dipole8_pw_f32, DIPOLE8_PW_F32)
 #if MAGMPC_HAVE_MFG100
 MAGMPC_BIND_COILS(mfg100, MFG100)
 MAGMPC_BIND_COILS(mfg100_zg_f64, MFG100_ZG_F64)
@@ -59,6 +61,7 @@ std::vector<Case> all_cases() {
         {"dipole8_fo_f64", make_dipole8_fo_f64, "dipole8_fo_f64.yaml", false, "field", ""},
         {"dipole8_fo_f32", make_dipole8_fo_f32, "dipole8_fo_f32.yaml", false, "field", ""},
         {"dipole8_fg_f64", make_dipole8_fg_f64, "dipole8_fg_f64.yaml", false, "field_gradient", ""},
+        {"dipole8_pw_f32", make_dipole8_pw_f32, "dipole8_pw_f32.yaml", false, "field", ""},
     };
 #if MAGMPC_HAVE_MFG100
     v.push_back({"mfg100", make_mfg100, "mfg100.yaml", true, "field_zero_gradient", ""});
@@ -102,6 +105,11 @@ protected:
         if (c_->grid) raw_ = load_host_model(spec_path(*c_), MAGMPC_MFG100_DIR, GridVariant::kInterp);
         ws_ = workspace_of(*c_);
         limits_ = spec_current_limits(spec_path(*c_));
+        const YAML::Node power = YAML::LoadFile(spec_path(*c_))["coils"]["power"];
+        if (power) {
+            power_limit_ = power["limit"].as<double>();
+            resistance_ = power["resistance"].as<std::vector<double>>();
+        }
         tol_ = mapping_->is_float() ? 1e-3 : 1e-4;
     }
     Vec3 random_point(std::mt19937_64& rng) const {
@@ -116,9 +124,14 @@ protected:
         return v.normalized();
     }
     void expect_within_limits(const Eigen::VectorXd& I) const {
+        double power = 0;
         for (int e = 0; e < I.size(); ++e) {
             ASSERT_TRUE(std::isfinite(I(e)));
             ASSERT_LE(std::abs(I(e)), limits_[static_cast<std::size_t>(e)]) << "coil " << e;
+            if (power_limit_ > 0) power += resistance_[static_cast<std::size_t>(e)] * I(e) * I(e);
+        }
+        if (power_limit_ > 0) {
+            ASSERT_LE(power, power_limit_ * (1 + 1e-5)) << "total power";
         }
     }
 
@@ -128,6 +141,8 @@ protected:
     std::unique_ptr<HostFieldModel> raw_;   // grids: tricubic interpolation of the raw maps
     Workspace ws_;
     std::vector<double> limits_;
+    double power_limit_ = 0;  // W, 0: none
+    std::vector<double> resistance_;
     double tol_ = 0;
 };
 
@@ -219,7 +234,10 @@ TEST_P(CoilsZeroGradient, LeavesAThousandthOfTheGradientOfFieldOnlyMode) {
 }
 
 TEST_P(Coils, RandomRequestsNeverBreakALimitAndKeepTheDirection) {
-    const int count = c_->label == "mfg100" || c_->label == "dipole8_zg_f32" || c_->label == "dipole8_fo_f32" ? 100000 : 20000;
+    const int count = c_->label == "mfg100" || c_->label == "dipole8_zg_f32" || c_->label == "dipole8_fo_f32" ||
+                              c_->label == "dipole8_pw_f32"
+                          ? 100000
+                          : 20000;
     std::mt19937_64 rng(14);
     std::uniform_real_distribution<double> magnitude(0, 0.06);
     int saturated = 0, null_space = 0;
@@ -245,6 +263,8 @@ TEST_P(Coils, RandomRequestsNeverBreakALimitAndKeepTheDirection) {
     RecordProperty("saturated", saturated);
     RecordProperty("null_space_used", null_space);
     RecordProperty("worst_direction_error_deg", std::to_string(worst_angle / kDegree));
+    std::printf("%s: %d requests, %d saturated, %d used the null space, worst direction error %.2e deg, report %.2e\n",
+                c_->label.c_str(), count, saturated, null_space, worst_angle / kDegree, worst_report);
     EXPECT_GT(saturated, count / 10) << "the request range must exercise saturation";
     EXPECT_LE(worst_angle, 0.5 * kDegree);
     EXPECT_LE(worst_report, c_->grid ? 5e-3 : tol_) << "reported achieved field against the host model";

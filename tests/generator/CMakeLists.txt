@@ -5,7 +5,8 @@ magmpc_add_solver(gen_test SPEC ${CMAKE_CURRENT_SOURCE_DIR}/specs/valid.yaml)
 add_test(NAME generator_cli
   COMMAND ${CMAKE_COMMAND} -DMAGMPC=$<TARGET_FILE:magmpc> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -DEXAMPLE=${PROJECT_SOURCE_DIR}/examples/rodbot/rodbot_mpc.yaml
-          -DGOLDEN=${PROJECT_SOURCE_DIR}/tests/golden -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+          -DGOLDEN=${PROJECT_SOURCE_DIR}/tests/golden -DCOIL_SPEC=${PROJECT_SOURCE_DIR}/tests/coils/specs/dipole8_zg_f64.yaml
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
 set_tests_properties(generator_cli PROPERTIES LABELS generator)
 
 add_executable(test_generated_api test_generated_api.cpp)

@@ -34,6 +34,10 @@ add_subdirectory(generator)
 add_executable(magmpc::magmpc ALIAS magmpc)
 add_subdirectory(tests)
 add_subdirectory(examples/coils)
+add_subdirectory(examples/rodbot/sim)
+if(MAGMPC_BUILD_TESTS)
+  add_subdirectory(tests/simulation)
+endif()
 
 # Package: find_package(magmpc) works on the build tree and on the install tree.
 include(CMakePackageConfigHelpers)

@@ -149,7 +149,9 @@ GeneratedFiles generate(const Spec& s) {
     {
         std::ostringstream t;
         t << s.sample_time;
-        ctx.set("sample_time", t.str());
+        std::string text = t.str();
+        if (text.find_first_of(".e") == std::string::npos) text += ".0";  // a double constant in C
+        ctx.set("sample_time", text);
     }
     ctx.set("sample_time_c", c_literal(s.sample_time, p));
     ctx.set("Q", matrix_rows(s.Q, p));

@@ -100,22 +100,45 @@ TEST(GeneratedApi, CommandStaysInBoundsAfterOneIteration) {
     }
 }
 
-TEST(GeneratedApi, InfeasibleWhenInsideAnObstacle) {
+TEST(GeneratedApi, HardObstaclesAroundTheRobotAreInfeasibleAndGiveTheStopCommand) {
+    static gen_test_workspace ws;
+    ASSERT_EQ(gen_test_init(&ws, nullptr), GEN_TEST_OK);
+    double x[GEN_TEST_N + 1], y[GEN_TEST_N + 1], th[GEN_TEST_N + 1];
+    for (int k = 0; k <= GEN_TEST_N; ++k) {
+        x[k] = 0.5 * k;
+        y[k] = 0.0;
+        th[k] = 0.0;
+    }
+    ASSERT_EQ(gen_test_set_reference(&ws, x, y, th), GEN_TEST_OK);
+    // A large disc on the whole reference: no input sequence leaves its boundary within the horizon.
+    const double cx[1] = {1.0}, cy[1] = {0.0}, r[1] = {2.5};
+    ASSERT_EQ(gen_test_set_obstacles(&ws, 1, cx, cy, r), GEN_TEST_OK);
+    const double state[3] = {0.0, 0.0, 0.0};
+    gen_test_info info;
+    ASSERT_EQ(gen_test_solve(&ws, state, &info), GEN_TEST_OK);
+    EXPECT_EQ(info.status, GEN_TEST_PRIMAL_INFEASIBLE);
+    double u[2];
+    gen_test_get_command(&ws, u);
+    EXPECT_EQ(u[0], 0.0) << "an infeasible solve gives the stop command";
+    EXPECT_EQ(u[1], 0.0);
+}
+
+TEST(GeneratedApi, SoftObstaclesStillSteerARobotInsideOneOutward) {
+    // rodbot_mpc's obstacles are soft (exact penalty): inside a disc the problem stays solvable and the
+    // command turns away from the centre.
     static rodbot_mpc_workspace ws;
     ASSERT_EQ(rodbot_mpc_init(&ws, nullptr), RODBOT_MPC_OK);
     set_line(ws);
-    // A large disc on the whole reference: no input sequence leaves its boundary within the horizon.
-    const float cx[1] = {1.0f}, cy[1] = {0.0f}, r[1] = {2.5f};
+    const float cx[1] = {0.6f}, cy[1] = {-0.3f}, r[1] = {0.3f};  // the robot at the origin is within r + r_R
     ASSERT_EQ(rodbot_mpc_set_obstacles(&ws, 1, cx, cy, r), RODBOT_MPC_OK);
     const float state[3] = {0.0f, 0.0f, 0.0f};
     rodbot_mpc_info info;
     ASSERT_EQ(rodbot_mpc_solve(&ws, state, &info), RODBOT_MPC_OK);
-    EXPECT_EQ(info.status, RODBOT_MPC_PRIMAL_INFEASIBLE);
+    EXPECT_NE(info.status, RODBOT_MPC_PRIMAL_INFEASIBLE);
     float u[2];
     rodbot_mpc_get_command(&ws, u);
     EXPECT_TRUE(std::isfinite(u[0]) && std::isfinite(u[1]));
-    EXPECT_GE(u[0], 0.0f);
-    EXPECT_LE(u[0], 1.0f);
+    EXPECT_GT(u[1], 0.0f) << "turn left, away from the obstacle on the right";
 }
 
 TEST(GeneratedApi, TwoSolversOfDifferentPrecisionInOneProgram) {

@@ -1,0 +1,60 @@
+// What the controller drives: the MPC solver (a generated one) and the field tick (ideal, or through the
+// generated MFG-100 coil mapping). Units at this interface: mm, rad, s, mT.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scenario.h"
+
+namespace rodbot {
+
+struct MpcOutput {
+    int error;       // the solve call's return code (0: ran)
+    int status;      // the solver's outcome (info.status)
+    int iterations;
+    double v, omega; // the command, always within the bounds
+};
+
+class MpcSolver {
+public:
+    virtual ~MpcSolver() = default;
+    virtual int horizon() const = 0;
+    virtual double sample_time() const = 0;
+    virtual int max_obstacles() const = 0;
+    /// Status codes of the generated solver (the same values for every solver).
+    virtual int status_solved() const = 0;
+    virtual int status_infeasible() const = 0;
+    virtual void reset() = 0;
+    /// reference: N+1 samples (x, y, θ); obstacles: centre and radius; state: measured (x, y, θ).
+    virtual MpcOutput solve(const std::vector<std::array<double, 3>>& reference, const std::vector<Obstacle>& obstacles,
+                            const std::array<double, 3>& state) = 0;
+};
+
+/// "rodbot_mpc" (N = 4, T_s = 1 s) or "rodbot_mpc_fast" (N = 40, T_s = 0.1 s); throws for another name.
+std::unique_ptr<MpcSolver> make_solver(const std::string& name);
+
+struct FieldTick {
+    int status;          // 0 ok, 1 saturated, > 1 fault (currents ramping down)
+    double frequency;    // Hz, signed
+    double amplitude;    // mT held over the turn
+    bool capped;         // frequency held below step-out
+};
+
+/// One field tick every 10 ms: the rolling field for speed v [mm/s] and heading θ at the robot's position.
+class FieldDriver {
+public:
+    virtual ~FieldDriver() = default;
+    /// slip_scale = η assumed by the driver / η estimated: the speed is scaled by it before the mapping.
+    virtual FieldTick tick(double x, double y, double v, double theta) = 0;
+};
+
+/// An ideal field: the plant's nominal amplitude everywhere, f = v / (η_controller · perimeter) capped below step-out.
+std::unique_ptr<FieldDriver> make_ideal_field(const Scenario& s);
+
+/// The generated MFG-100 coil mapping (examples/coils/mfg100.yaml); nullptr when it is not built (no data).
+std::unique_ptr<FieldDriver> make_mfg100_field();
+
+}  // namespace rodbot

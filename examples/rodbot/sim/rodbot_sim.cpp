@@ -1,0 +1,62 @@
+// rodbot_sim SCENARIO.yaml -o DIR [--seeds K] [--ideal] [--no-plots]
+//
+// Runs a closed-loop scenario of the RodBot with the generated MPC solver; writes DIR/timeseries.csv (seed 0),
+// DIR/metrics.json (every seed and the aggregate), and DIR/{trajectory,inputs,error}.png through gnuplot.
+// Exit status: 0 ok, 2 bad scenario, 1 other failure.
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "report.h"
+#include "spec_types.h"
+#include "scenario.h"
+#include "simulation.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"rodbot_sim: closed-loop RodBot simulation with the generated MPC solver"};
+    std::string scenario_path, out_dir;
+    int seeds = 1;
+    bool ideal = false, no_plots = false;
+    app.add_option("scenario", scenario_path, "scenario file (YAML)")->required();
+    app.add_option("-o,--output", out_dir, "output directory")->required();
+    app.add_option("--seeds", seeds, "noise seeds to run (metrics: mean, SD, worst)")->check(CLI::Range(1, 1000));
+    app.add_flag("--ideal", ideal, "no noise, latency, slip or lag mismatch");
+    app.add_flag("--no-plots", no_plots, "skip gnuplot");
+    CLI11_PARSE(app, argc, argv);
+    try {
+        rodbot::Scenario s = rodbot::load_scenario(scenario_path);
+        if (ideal) s = rodbot::ideal(s);
+        std::filesystem::create_directories(out_dir);
+        std::vector<rodbot::Metrics> all;
+        nlohmann::ordered_json per_seed = nlohmann::ordered_json::array();
+        for (int seed = 0; seed < seeds; ++seed) {
+            const rodbot::RunResult run = rodbot::simulate(s, static_cast<std::uint64_t>(seed) + 1);
+            all.push_back(run.metrics);
+            per_seed.push_back(rodbot::metrics_json(run.metrics));
+            if (seed == 0) {
+                rodbot::write_csv(run, out_dir + "/timeseries.csv");
+                if (!no_plots && !rodbot::write_plots(s, out_dir + "/timeseries.csv", out_dir)) return 1;
+            }
+        }
+        nlohmann::ordered_json doc = {{"scenario", s.name}, {"solver", s.solver}, {"replan_rate_hz", s.replan_rate},
+                                      {"coils", s.coils}, {"ideal", ideal}, {"aggregate", rodbot::aggregate(all)},
+                                      {"per_seed", per_seed}};
+        std::ofstream(out_dir + "/metrics.json") << doc.dump(2) << "\n";
+        const auto& a = doc["aggregate"];
+        std::printf("%s (%s, %g Hz%s%s, %d seed%s): RMS %.1f µm (SD %.1f), peak lateral %.1f µm", s.name.c_str(),
+                    s.solver.c_str(), s.replan_rate, s.coils ? ", MFG-100 coils" : "", ideal ? ", ideal" : "", seeds,
+                    seeds > 1 ? "s" : "", a["rms_error_um"]["mean"].get<double>(), a["sd_error_um"]["mean"].get<double>(),
+                    a["peak_lateral_um"]["mean"].get<double>());
+        if (a.contains("min_clearance_um")) std::printf(", min clearance %.1f µm (worst seed)", a["min_clearance_um"]["worst"].get<double>());
+        std::printf(", input violations %g\n", a["input_violations"]["worst"].get<double>());
+    } catch (const magmpc::gen::SpecError& e) {
+        std::cerr << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "rodbot_sim: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,61 @@
+// A closed-loop scenario (YAML in examples/rodbot/): path, obstacles, plant, vision, controller settings.
+// Units: mm, rad, s; the field in mT.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "reference_path.h"
+
+namespace rodbot {
+
+struct Obstacle {
+    double x, y, radius;      // mm
+    double appear_at = 0.0;   // s: the obstacle is known (and there) from this time on
+};
+
+struct PlantSpec {
+    double slip = 0.7;                 // true η: speed = η · perimeter · f (unknown to the controller)
+    double perimeter = 0.22;           // mm: the 50 × 60 µm cross-section
+    double step_out_frequency = 10.0;  // Hz at step_out_field; scales with the field held
+    double step_out_field = 10.0;      // mT
+    double field = 10.0;               // mT held when the coil mapping is not simulated
+    double heading_lag = 0.2;          // s: first-order lag of the heading behind the field's rotation plane
+    double frequency_margin = 0.9;     // the field tick keeps f below this fraction of step-out
+};
+
+struct VisionSpec {
+    double rate = 30.0;               // Hz
+    double position_noise = 0.005;    // mm, 1 σ per axis
+    double heading_noise = 0.0175;    // rad, 1 σ (1°)
+    double latency = 0.05;            // s from exposure to the pose reaching the board
+};
+
+struct Scenario {
+    std::string file;
+    std::string name;
+    std::string solver = "rodbot_mpc";  // the generated solver it runs
+    double duration = 120.0;            // s
+    double replan_rate = 1.0;           // Hz
+    PathSpec path;
+    double initial_offset[3] = {0.2, -0.2, 0.1};  // mm, mm, rad from the reference at t = 0
+    std::vector<Obstacle> obstacles;
+    double robot_radius = 0.25;         // mm (500 µm wide)
+    PlantSpec plant;
+    double controller_slip = 0.8;       // the η the controller (and the coil mapping) assume at the start
+    bool estimate_slip = true;          // re-estimate η from the measured against the commanded travel
+    bool compensate_latency = true;     // predict the pose over the vision latency with the command in force
+    VisionSpec vision;
+    bool coils = false;                 // drive the field through the generated MFG-100 mapping
+    double transient = 10.0;            // s excluded from the steady-state metrics
+    double field_tick = 0.01;           // s (100 Hz)
+    double plant_step = 0.001;          // s
+};
+
+/// Reads a scenario; errors name FILE:LINE:COL (std::runtime_error).
+Scenario load_scenario(const std::string& path);
+
+/// The scenario without any disturbance: no noise, no latency, no slip or lag mismatch.
+Scenario ideal(Scenario s);
+
+}  // namespace rodbot

@@ -1,0 +1,199 @@
+#include "simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <random>
+#include <stdexcept>
+
+namespace rodbot {
+
+namespace {
+
+constexpr double kVMax = 1.0, kOmegaMax = 0.39269908169872414;  // the RodBot's input bounds (mm/s, rad/s)
+
+struct Pose {
+    double t, x, y, theta;
+};
+
+/// Mean rotation rate of a magnetic rotor driven at f above its step-out frequency f_so: f − √(f² − f_so²).
+double synchronous_rate(double f, double f_so) {
+    const double a = std::abs(f);
+    if (a <= f_so) return f;
+    return std::copysign(a - std::sqrt(a * a - f_so * f_so), f);
+}
+
+double clearance(const Scenario& s, double t, double x, double y) {
+    double best = INFINITY;
+    for (const Obstacle& o : s.obstacles)
+        if (t >= o.appear_at) best = std::min(best, std::hypot(x - o.x, y - o.y) - o.radius - s.robot_radius);
+    return best;
+}
+
+bool near_obstacle(const Scenario& s, double t, double x, double y) {
+    for (const Obstacle& o : s.obstacles)
+        if (t >= o.appear_at && std::hypot(x - o.x, y - o.y) < 2 * (o.radius + s.robot_radius)) return true;
+    return false;
+}
+
+Metrics compute_metrics(const Scenario& s, const RunResult& run) {
+    Metrics m;
+    double sum = 0, sum2 = 0, near2 = 0, away2 = 0;
+    int count = 0, near = 0, away = 0;
+    double last_omega_near = 0;
+    for (const Sample& q : run.samples) {
+        for (double v : {q.x, q.y, q.theta, q.v_cmd, q.omega_cmd}) m.finite = m.finite && std::isfinite(v);
+        m.min_clearance = std::min(m.min_clearance, q.clearance);
+        if (q.t < s.transient) continue;
+        sum += q.error;
+        sum2 += q.error * q.error;
+        ++count;
+        m.peak_lateral = std::max(m.peak_lateral, q.lateral);
+        if (near_obstacle(s, q.t, q.x, q.y)) {
+            near2 += q.error * q.error;
+            ++near;
+        } else {
+            away2 += q.error * q.error;
+            ++away;
+        }
+    }
+    if (count > 0) {
+        const double mean = sum / count;
+        m.rms_error = std::sqrt(sum2 / count);
+        m.sd_error = std::sqrt(std::max(0.0, sum2 / count - mean * mean));
+    }
+    m.rms_error_near_obstacle = near > 0 ? std::sqrt(near2 / near) : 0;
+    m.rms_error_away = away > 0 ? std::sqrt(away2 / away) : 0;
+    double iter_sum = 0;
+    for (const Replan& r : run.replans) {
+        ++m.replans;
+        if (r.v < -1e-6 || r.v > kVMax + 1e-6 || std::abs(r.omega) > kOmegaMax + 1e-6 || !std::isfinite(r.v) ||
+            !std::isfinite(r.omega))
+            ++m.input_violations;
+        if (r.status == 3) ++m.infeasible;  // MAGMPC_STATUS_PRIMAL_INFEASIBLE
+        if (r.inside_boundary) ++m.inside_boundary_replans;
+        if (r.status != 0) ++m.not_solved;
+        m.iterations_max = std::max(m.iterations_max, r.iterations);
+        iter_sum += r.iterations;
+        // ω reversing sign while near an obstacle: the oscillation the paper saw
+        const Sample* at = nullptr;
+        for (const Sample& q : run.samples)
+            if (q.t >= r.t) {
+                at = &q;
+                break;
+            }
+        if (at && near_obstacle(s, r.t, at->x, at->y)) {
+            if (last_omega_near != 0 && r.omega * last_omega_near < 0 && std::abs(r.omega) > 0.05 * kOmegaMax)
+                ++m.omega_sign_changes_near_obstacle;
+            if (std::abs(r.omega) > 0.05 * kOmegaMax) last_omega_near = r.omega;
+        }
+    }
+    m.iterations_mean = m.replans > 0 ? iter_sum / m.replans : 0;
+    return m;
+}
+
+}  // namespace
+
+RunResult simulate(const Scenario& s, std::uint64_t seed) {
+    const auto solver = make_solver(s.solver);
+    std::unique_ptr<FieldDriver> field = s.coils ? make_mfg100_field() : make_ideal_field(s);
+    if (!field) throw std::runtime_error(s.file + ": 'coils: true' needs the MFG-100 mapping (built only with the shared calibration data)");
+    const int N = solver->horizon();
+    const double Ts = solver->sample_time();
+    const ReferencePath path(s.path, s.duration + (N + 2) * Ts + 1.0);
+
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    const PathSample r0 = path.at(0);
+    double x = r0.x + s.initial_offset[0], y = r0.y + s.initial_offset[1], theta = r0.theta + s.initial_offset[2];
+    double field_plane = theta;  // heading of the field's rotation plane
+    double frequency = 0, amplitude = s.plant.field;
+    double v_cmd = 0, omega_cmd = 0;
+    std::deque<Pose> in_flight;  // measurements taken, not yet delivered
+    Pose latest{0, x, y, theta};  // latest delivered measurement
+    double next_frame = 0, next_replan = 0, next_tick = 0;
+    // Slip estimate: η̂ starts at the controller's η; the field is asked for v · η_c / η̂ so that the robot
+    // makes v if η̂ is right. Updated at each replan from the measured travel against the commanded one.
+    double slip_hat = s.controller_slip, commanded_travel = 0;
+    Pose last_replan_pose = latest;
+
+    RunResult run;
+    const auto steps = static_cast<long>(std::llround(s.duration / s.plant_step));
+    for (long i = 0; i <= steps; ++i) {
+        const double t = i * s.plant_step;
+        if (t + 1e-9 >= next_frame) {  // the camera takes a frame
+            in_flight.push_back({t, x + s.vision.position_noise * gauss(rng), y + s.vision.position_noise * gauss(rng),
+                                 theta + s.vision.heading_noise * gauss(rng)});
+            next_frame += 1.0 / s.vision.rate;
+        }
+        while (!in_flight.empty() && in_flight.front().t + s.vision.latency <= t + 1e-9) {
+            latest = in_flight.front();
+            in_flight.pop_front();
+        }
+        if (t + 1e-9 >= next_tick) {  // field tick (100 Hz)
+            if (t + 1e-9 >= next_replan) {
+                std::vector<std::array<double, 3>> ref;
+                for (int k = 0; k <= N; ++k) {
+                    const PathSample p = path.at(t + k * Ts);
+                    ref.push_back({p.x, p.y, p.theta});
+                }
+                std::vector<Obstacle> known;
+                for (const Obstacle& o : s.obstacles)
+                    if (t + 1e-9 >= o.appear_at) known.push_back(o);
+                if (s.estimate_slip && commanded_travel > 0.1) {
+                    const double measured = std::hypot(latest.x - last_replan_pose.x, latest.y - last_replan_pose.y);
+                    const double ratio = std::clamp(measured / commanded_travel, 0.5, 1.5);
+                    slip_hat = std::clamp(slip_hat * std::pow(ratio, 0.5), 0.3, 1.0);
+                }
+                if (commanded_travel > 0.1 || !s.estimate_slip) {
+                    last_replan_pose = latest;
+                    commanded_travel = 0;
+                }
+                Pose now = latest;
+                if (s.compensate_latency) {  // the pose is (t − t_frame) old: roll it forward with the command
+                    const double age = t - latest.t;
+                    now.theta += omega_cmd * age;
+                    now.x += v_cmd * age * std::cos(0.5 * (latest.theta + now.theta));
+                    now.y += v_cmd * age * std::sin(0.5 * (latest.theta + now.theta));
+                }
+                // the measured heading, unwrapped next to the reference's
+                const double measured_theta = ref[0][2] + std::remainder(now.theta - ref[0][2], 2 * M_PI);
+                const MpcOutput out = solver->solve(ref, known, {now.x, now.y, measured_theta});
+                v_cmd = out.v;
+                omega_cmd = out.omega;
+                run.replans.push_back({t, out.error != 0 ? 4 : out.status, out.iterations, out.v, out.omega,
+                                       clearance(s, t, now.x, now.y) < 0});
+                next_replan += 1.0 / s.replan_rate;
+            }
+            // The field's rotation plane turns at the commanded ω and is never reset: the robot's heading
+            // follows it (with the plant's lag), and the MPC closes the loop on the measured heading.
+            field_plane += omega_cmd * s.field_tick;
+            const FieldTick ft = field->tick(x, y, v_cmd * s.controller_slip / slip_hat, field_plane);
+            commanded_travel += v_cmd * s.field_tick;
+            frequency = ft.frequency;
+            amplitude = ft.amplitude;
+            const PathSample p = path.at(t);
+            run.samples.push_back({t, x, y, theta, p.x, p.y, p.theta, v_cmd, omega_cmd, frequency, amplitude,
+                                   std::hypot(x - p.x, y - p.y), path.distance_to_path(x, y), clearance(s, t, x, y)});
+            if (ft.status == 1) ++run.metrics.field_saturated_ticks;
+            if (ft.status > 1) ++run.metrics.field_fault_ticks;
+            if (ft.capped) ++run.metrics.frequency_capped_ticks;
+            next_tick += s.field_tick;
+        }
+        // plant: rolling at η·perimeter·(synchronous rate), heading lagging the field plane
+        const double f_so = s.plant.step_out_frequency * amplitude / s.plant.step_out_field;
+        const double v = s.plant.slip * s.plant.perimeter * synchronous_rate(frequency, f_so);
+        const double dtheta = std::remainder(field_plane - theta, 2 * M_PI);
+        theta += s.plant.heading_lag > 0 ? dtheta * (1 - std::exp(-s.plant_step / s.plant.heading_lag)) : dtheta;
+        x += v * std::cos(theta) * s.plant_step;
+        y += v * std::sin(theta) * s.plant_step;
+    }
+    const Metrics counters = run.metrics;
+    run.metrics = compute_metrics(s, run);
+    run.metrics.field_saturated_ticks = counters.field_saturated_ticks;
+    run.metrics.field_fault_ticks = counters.field_fault_ticks;
+    run.metrics.frequency_capped_ticks = counters.frequency_capped_ticks;
+    return run;
+}
+
+}  // namespace rodbot

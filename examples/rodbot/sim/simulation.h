@@ -1,0 +1,61 @@
+// The closed loop: plant (1 ms steps), vision (30 Hz, noise, latency), field tick (100 Hz), MPC replans.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "actuation.h"
+#include "reference_path.h"
+#include "scenario.h"
+
+namespace rodbot {
+
+/// One row of the time series, every field tick.
+struct Sample {
+    double t;
+    double x, y, theta;        // true pose
+    double xr, yr, thetar;     // reference
+    double v_cmd, omega_cmd;   // MPC command in force
+    double frequency, amplitude;
+    double error;              // ‖p − p_r‖ [mm]
+    double lateral;            // distance to the path [mm]
+    double clearance;          // to the nearest obstacle boundary r_O + r_R [mm] (+inf without obstacles)
+};
+
+struct Replan {
+    double t;
+    int status, iterations;
+    double v, omega;
+    bool inside_boundary;  // the measured pose was inside a known obstacle's boundary
+};
+
+struct Metrics {
+    double rms_error = 0, sd_error = 0;      // after the transient [mm]
+    double peak_lateral = 0;                 // after the transient [mm]
+    double min_clearance = INFINITY;         // [mm], negative = inside a boundary
+    double rms_error_near_obstacle = 0;      // within 2 boundary radii of an obstacle (after the transient)
+    double rms_error_away = 0;               // elsewhere
+    int input_violations = 0;                // commands outside the input bounds
+    int replans = 0, infeasible = 0, not_solved = 0;
+    int inside_boundary_replans = 0;         // replans with the measured robot inside an obstacle boundary
+                                             // (the soft obstacle constraints are what still steer it out)
+    int iterations_max = 0;
+    double iterations_mean = 0;
+    int field_saturated_ticks = 0, field_fault_ticks = 0, frequency_capped_ticks = 0;
+    int omega_sign_changes_near_obstacle = 0;  // oscillation while passing an obstacle
+    bool finite = true;                      // no NaN anywhere
+};
+
+struct RunResult {
+    std::vector<Sample> samples;
+    std::vector<Replan> replans;
+    Metrics metrics;
+};
+
+/// Runs the scenario once with the given noise seed.
+RunResult simulate(const Scenario& s, std::uint64_t seed);
+
+}  // namespace rodbot

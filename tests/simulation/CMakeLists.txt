@@ -1,0 +1,14 @@
+# Closed-loop simulation tests (label simulation).
+add_executable(test_simulation test_simulation.cpp)
+target_compile_definitions(test_simulation PRIVATE RODBOT_SCENARIOS="${PROJECT_SOURCE_DIR}/examples/rodbot"
+  RODBOT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(test_simulation PRIVATE rodbot_sim_core GTest::gtest GTest::gtest_main magmpc_sanitizers)
+magmpc_strict_cxx(test_simulation)
+gtest_discover_tests(test_simulation PROPERTIES LABELS simulation DISCOVERY_TIMEOUT 60)
+
+# The runner as a user calls it: a scenario in, CSV, metrics and plots out; a bad scenario exits 2.
+add_test(NAME simulation_cli
+  COMMAND ${CMAKE_COMMAND} -DSIM=$<TARGET_FILE:rodbot_sim> -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/rodbot/obstacle.yaml
+          -DBAD=${CMAKE_CURRENT_SOURCE_DIR}/bad_scenario.yaml -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_sim_cli.cmake)
+set_tests_properties(simulation_cli PROPERTIES LABELS simulation)

@@ -15,3 +15,7 @@ magmpc_strict_cxx(rodbot_sim_core)
 add_executable(rodbot_sim rodbot_sim.cpp)
 target_link_libraries(rodbot_sim PRIVATE rodbot_sim_core CLI11::CLI11 magmpc_sanitizers)
 magmpc_strict_cxx(rodbot_sim)
+
+add_executable(rodbot_report rodbot_report.cpp)
+target_link_libraries(rodbot_report PRIVATE nlohmann_json::nlohmann_json magmpc_sanitizers)
+magmpc_strict_cxx(rodbot_report)

@@ -34,9 +34,11 @@ add_subdirectory(generator)
 add_executable(magmpc::magmpc ALIAS magmpc)
 add_subdirectory(tests)
 add_subdirectory(examples/coils)
+add_subdirectory(firmware)
 add_subdirectory(examples/rodbot/sim)
 if(MAGMPC_BUILD_TESTS)
   add_subdirectory(tests/simulation)
+  add_subdirectory(tests/firmware)
 endif()
 
 # Package: find_package(magmpc) works on the build tree and on the install tree.

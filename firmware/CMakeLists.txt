@@ -1,0 +1,56 @@
+# The coil driver firmware: protocol (nanopb + COBS/CRC framing), HAL, control application, host HAL; the
+# Cortex-M4F build is in boards/ (an external project with the cross toolchain, see tests/target).
+set(MAGMPC_NANOPB_SOURCE_DIR "${PROJECT_SOURCE_DIR}/.deps/nanopb-0.4.7" CACHE PATH
+  "nanopb runtime sources (Debian's source package; scripts/install-deps.sh unpacks it)")
+if(NOT EXISTS "${MAGMPC_NANOPB_SOURCE_DIR}/pb_decode.c")
+  message(FATAL_ERROR "nanopb sources not found in ${MAGMPC_NANOPB_SOURCE_DIR}: run scripts/install-deps.sh "
+                      "(it unpacks Debian's nanopb source package into .deps/) or set MAGMPC_NANOPB_SOURCE_DIR")
+endif()
+find_program(MAGMPC_NANOPB_GENERATOR nanopb_generator.py REQUIRED)
+
+# The messages, generated from the .proto at build time.
+set(proto ${CMAKE_CURRENT_SOURCE_DIR}/protocol/magmpc_link.proto)
+set(pb_out ${CMAKE_CURRENT_BINARY_DIR}/protocol)
+add_custom_command(OUTPUT ${pb_out}/magmpc_link.pb.c ${pb_out}/magmpc_link.pb.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${pb_out}
+  COMMAND ${MAGMPC_NANOPB_GENERATOR} -q -I ${CMAKE_CURRENT_SOURCE_DIR}/protocol -D ${pb_out} ${proto}
+  DEPENDS ${proto} ${CMAKE_CURRENT_SOURCE_DIR}/protocol/magmpc_link.options
+  COMMENT "nanopb: generating the link messages" VERBATIM)
+set(MAGMPC_LINK_PB_DIR ${pb_out} CACHE INTERNAL "")
+
+# nanopb's runtime (third-party: its own warnings, not ours)
+add_library(magmpc_nanopb STATIC ${MAGMPC_NANOPB_SOURCE_DIR}/pb_common.c ${MAGMPC_NANOPB_SOURCE_DIR}/pb_encode.c
+  ${MAGMPC_NANOPB_SOURCE_DIR}/pb_decode.c ${pb_out}/magmpc_link.pb.c)
+target_include_directories(magmpc_nanopb PUBLIC ${MAGMPC_NANOPB_SOURCE_DIR} ${pb_out})
+target_link_libraries(magmpc_nanopb PRIVATE magmpc_sanitizers)
+
+add_library(magmpc_link_c STATIC protocol/link_frame.c)
+target_include_directories(magmpc_link_c PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/protocol)
+target_link_libraries(magmpc_link_c PUBLIC magmpc_nanopb PRIVATE magmpc_sanitizers)
+magmpc_strict_c(magmpc_link_c)
+
+# The application on the host HAL, with the RodBot solver and the coil mapping the firmware uses.
+if(TARGET mfg100)
+  set(MAGMPC_FIRMWARE_COILS mfg100 CACHE INTERNAL "")
+else()
+  set(MAGMPC_FIRMWARE_COILS dipole8_zg_f32 CACHE INTERNAL "")
+endif()
+string(TOUPPER ${MAGMPC_FIRMWARE_COILS} coils_upper)
+set(MAGMPC_APP_DEFINITIONS MAGMPC_APP_MPC=rodbot_mpc MAGMPC_APP_MPC_U=RODBOT_MPC MAGMPC_APP_MPC_HEADER="rodbot_mpc.h"
+  MAGMPC_APP_COILS=${MAGMPC_FIRMWARE_COILS} MAGMPC_APP_COILS_U=${coils_upper}
+  MAGMPC_APP_COILS_HEADER="${MAGMPC_FIRMWARE_COILS}.h" CACHE INTERNAL "")
+add_library(magmpc_app_host STATIC app/app.c hal/host_hal.c)
+target_include_directories(magmpc_app_host PUBLIC app hal)
+target_compile_definitions(magmpc_app_host PUBLIC ${MAGMPC_APP_DEFINITIONS})
+target_link_libraries(magmpc_app_host PUBLIC magmpc_link_c rodbot_mpc ${MAGMPC_FIRMWARE_COILS} PRIVATE magmpc_sanitizers)
+magmpc_strict_c(magmpc_app_host)
+
+# magmpc::link, the host library of the protocol, and its CLI.
+add_library(magmpc_link host/link.cpp)
+add_library(magmpc::link ALIAS magmpc_link)
+target_include_directories(magmpc_link PUBLIC host)
+target_link_libraries(magmpc_link PUBLIC magmpc_link_c PRIVATE nlohmann_json::nlohmann_json magmpc_sanitizers)
+magmpc_strict_cxx(magmpc_link)
+add_executable(magmpc-link host/magmpc_link_cli.cpp)
+target_link_libraries(magmpc-link PRIVATE magmpc_link CLI11::CLI11 magmpc_sanitizers)
+magmpc_strict_cxx(magmpc-link)

@@ -1,0 +1,29 @@
+/*
+ * The HAL on the host, for tests: virtual milliseconds the test advances, a receive queue the test fills,
+ * the transmitted bytes and the last currents recorded, a watchdog that counts kicks.
+ */
+#ifndef MAGMPC_HOST_HAL_H
+#define MAGMPC_HOST_HAL_H
+
+#include "hal.h"
+
+#define MAGMPC_HOST_HAL_RX 8192
+#define MAGMPC_HOST_HAL_TX 65536
+
+typedef struct magmpc_host_hal {
+    magmpc_hal hal;
+    uint32_t now_ms;
+    uint8_t rx[MAGMPC_HOST_HAL_RX];
+    size_t rx_head, rx_tail;
+    uint8_t tx[MAGMPC_HOST_HAL_TX];
+    size_t tx_length;
+    float currents[MAGMPC_HAL_COILS];
+    uint32_t set_currents_calls, watchdog_kicks, counter;
+} magmpc_host_hal;
+
+void magmpc_host_hal_init(magmpc_host_hal* h);
+
+/* Queues bytes as if received on the serial port; returns how many fitted. */
+size_t magmpc_host_hal_inject(magmpc_host_hal* h, const uint8_t* data, size_t length);
+
+#endif /* MAGMPC_HOST_HAL_H */

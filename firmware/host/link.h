@@ -1,0 +1,47 @@
+// magmpc::link — the host side of the board protocol (for a vision PC program): building frames,
+// encoding them for the serial line, and receiving the board's frames from a byte stream.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+extern "C" {
+#include "link_frame.h"
+}
+
+namespace magmpc::link {
+
+using Frame = magmpc_link_Frame;
+
+Frame pose(std::uint32_t stamp_ms, float x, float y, float theta);
+/// Reference samples (x, y, θ) from index first; restart starts a new reference (first must be 0).
+Frame reference(std::uint32_t first, const std::vector<std::array<float, 3>>& samples, bool restart);
+Frame obstacles(const std::vector<std::array<float, 3>>& discs);
+Frame arm(bool armed);
+Frame params(std::uint32_t pose_timeout_ms, std::uint32_t replan_period_ms, std::uint32_t telemetry_period_ms);
+
+/// Wire bytes of a frame (version and sequence number set here), delimiter included. Throws on overflow.
+std::vector<std::uint8_t> encode(Frame frame, std::uint32_t seq);
+
+/// Byte-stream receiver: frames out, every rejected frame counted by reason.
+class Receiver {
+public:
+    Receiver() { magmpc_link_rx_init(&rx_); }
+    /// Feeds bytes; returns the complete frames among them.
+    std::vector<Frame> push(const std::uint8_t* data, std::size_t length);
+    std::vector<Frame> push(const std::vector<std::uint8_t>& bytes) { return push(bytes.data(), bytes.size()); }
+    std::uint64_t rejected() const { return rejected_; }
+    std::uint64_t rejected(magmpc_link_event kind) const { return by_kind_[static_cast<std::size_t>(-kind - 1)]; }
+
+private:
+    magmpc_link_rx rx_{};
+    std::uint64_t rejected_ = 0;
+    std::uint64_t by_kind_[MAGMPC_LINK_ERROR_KINDS] = {};
+};
+
+/// A frame as one line of JSON (for logs and the CLI).
+std::string to_json(const Frame& frame);
+
+}  // namespace magmpc::link

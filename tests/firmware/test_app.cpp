@@ -1,0 +1,300 @@
+// The control application on the host HAL (label firmware): boot state, tick scheduling, the loop closing,
+// timeouts and the ramp-down, arm/disarm, the reference ring, and every kind of bad frame.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <random>
+
+#include "link.h"
+
+extern "C" {
+#include <pb_encode.h>
+
+#include "app.h"
+#include "host_hal.h"
+}
+
+namespace {
+
+namespace link = magmpc::link;
+
+class App : public ::testing::Test {
+protected:
+    void SetUp() override {
+        magmpc_host_hal_init(hal_.get());
+        magmpc_app_init(app_.get(), &hal_->hal);
+    }
+    void send(const link::Frame& f) { inject(link::encode(f, seq_++)); }
+    void inject(const std::vector<std::uint8_t>& bytes) {
+        ASSERT_EQ(magmpc_host_hal_inject(hal_.get(), bytes.data(), bytes.size()), bytes.size());
+    }
+    /// Advances board time by `ms`, ticking every 10 ms and polling in between, as the board does.
+    void run(std::uint32_t ms) {
+        for (std::uint32_t t = 0; t < ms; t += 10) {
+            hal_->now_ms += 10;
+            magmpc_app_tick(app_.get());
+            magmpc_app_poll(app_.get());
+            check_outputs();
+        }
+    }
+    /// Polls until every injected byte has been read.
+    void drain() {
+        while (hal_->rx_head != hal_->rx_tail) magmpc_app_poll(app_.get());
+    }
+    void check_outputs() const {
+        for (int e = 0; e < MAGMPC_HAL_COILS; ++e) {
+            ASSERT_TRUE(std::isfinite(hal_->currents[e]));
+            ASSERT_LE(std::abs(hal_->currents[e]), 8.0f);
+        }
+    }
+    double max_current() const {
+        double m = 0;
+        for (float c : hal_->currents) m = std::max(m, static_cast<double>(std::abs(c)));
+        return m;
+    }
+    /// A straight reference along +x at 0.5 mm/s from (−2, 0), samples at 1 s.
+    void send_line(std::uint32_t first, int count, bool restart) {
+        for (int done = 0; done < count; done += 16) {
+            std::vector<std::array<float, 3>> s;
+            for (int i = done; i < std::min(count, done + 16); ++i)
+                s.push_back({-2.0f + 0.5f * static_cast<float>(first + static_cast<std::uint32_t>(i)), 0.0f, 0.0f});
+            send(link::reference(first + static_cast<std::uint32_t>(done), s, restart && done == 0));
+        }
+    }
+    std::vector<link::Frame> board_frames() {
+        link::Receiver rx;
+        auto frames = rx.push(hal_->tx, hal_->tx_length);
+        EXPECT_EQ(rx.rejected(), 0u) << "the board sent a malformed frame";
+        return frames;
+    }
+    link::Frame last_telemetry() {
+        const auto frames = board_frames();
+        for (auto it = frames.rbegin(); it != frames.rend(); ++it)
+            if (it->which_payload == magmpc_link_Frame_telemetry_tag) return *it;
+        ADD_FAILURE() << "no telemetry";
+        return {};
+    }
+    void arm_on_line() {
+        send_line(0, 40, true);
+        send(link::pose(0, -2.0f, 0.05f, 0.0f));
+        send(link::arm(true));
+        run(20);
+    }
+
+    std::unique_ptr<magmpc_host_hal> hal_ = std::make_unique<magmpc_host_hal>();
+    std::unique_ptr<magmpc_app> app_ = std::make_unique<magmpc_app>();
+    std::uint32_t seq_ = 1;
+};
+
+TEST_F(App, BootsDisarmedWithZeroCurrentsAndSaysReady) {
+    EXPECT_EQ(app_->armed, 0);
+    EXPECT_EQ(max_current(), 0.0);
+    EXPECT_GE(hal_->set_currents_calls, 1u);
+    const auto frames = board_frames();
+    ASSERT_FALSE(frames.empty());
+    EXPECT_EQ(frames.front().which_payload, magmpc_link_Frame_ready_tag);
+    EXPECT_EQ(frames.front().payload.ready.protocol, MAGMPC_LINK_VERSION);
+    run(500);  // without arming nothing moves
+    EXPECT_EQ(max_current(), 0.0);
+    EXPECT_EQ(app_->replans, 0u);
+}
+
+TEST_F(App, ArmedWithPoseAndReferenceTheLoopRunsAtTheTickRate) {
+    arm_on_line();
+    for (int s = 0; s < 91; ++s) {  // poses at 30 Hz for 3 s
+        send(link::pose(hal_->now_ms, -2.0f + 0.0005f * static_cast<float>(hal_->now_ms) * 0.5f, 0.05f, 0.0f));
+        run(33);
+    }
+    EXPECT_GT(max_current(), 0.1) << "the rolling field is on";
+    EXPECT_GE(app_->replans, 3u);  // 1 Hz
+    EXPECT_LE(app_->replans, 4u);
+    EXPECT_EQ(app_->missed_ticks, 0u);
+    EXPECT_EQ(app_->faults, 0u);
+    EXPECT_GT(app_->v_cmd, 0.0f);
+    const auto t = last_telemetry();
+    EXPECT_TRUE(t.payload.telemetry.armed);
+    EXPECT_EQ(t.payload.telemetry.currents_count, 8);
+    EXPECT_EQ(t.payload.telemetry.mpc_status, 0);
+}
+
+TEST_F(App, AStalePoseRampsTheFieldToZeroWithin100msAndLatchesUntilRearmed) {
+    arm_on_line();
+    send(link::pose(hal_->now_ms, -2.0f, 0.05f, 0.0f));
+    run(100);
+    ASSERT_GT(max_current(), 0.1);
+    run(120);  // 210 ms since the pose arrived: past the 200 ms timeout
+    EXPECT_TRUE(app_->faults & MAGMPC_APP_FAULT_POSE_TIMEOUT);
+    run(100);
+    EXPECT_EQ(max_current(), 0.0) << "zero within 100 ms of the fault";
+    send(link::pose(hal_->now_ms, -2.0f, 0.05f, 0.0f));  // a fresh pose alone does not clear the latch
+    run(200);
+    EXPECT_TRUE(app_->faults & MAGMPC_APP_FAULT_POSE_TIMEOUT);
+    EXPECT_EQ(max_current(), 0.0);
+    send(link::arm(true));
+    send(link::pose(hal_->now_ms, -2.0f, 0.05f, 0.0f));
+    run(50);
+    EXPECT_EQ(app_->faults, 0u);
+    EXPECT_GT(max_current(), 0.1);
+}
+
+TEST_F(App, DisarmRampsDownAndStopsReplanning) {
+    arm_on_line();
+    send(link::pose(hal_->now_ms, -2.0f, 0.05f, 0.0f));
+    run(100);
+    const std::uint32_t replans = app_->replans;
+    send(link::arm(false));
+    run(110);
+    EXPECT_EQ(max_current(), 0.0);
+    send(link::pose(hal_->now_ms, -2.0f, 0.05f, 0.0f));
+    run(1500);
+    EXPECT_EQ(app_->replans, replans);
+}
+
+TEST_F(App, TheReferenceRingKeepsItsLimitAndRunsOutGracefully) {
+    send_line(0, 100, true);  // more than the ring holds: the oldest go
+    drain();
+    EXPECT_EQ(app_->ring_count, static_cast<std::uint32_t>(MAGMPC_APP_RING));
+    EXPECT_EQ(app_->ring_first_index, 100u - MAGMPC_APP_RING);
+    const std::uint32_t rejected = app_->rejected_frames;
+    send(link::reference(200, {{0.0f, 0.0f, 0.0f}}, false));  // a gap
+    magmpc_app_poll(app_.get());
+    EXPECT_EQ(app_->rejected_frames, rejected + 1);
+    // A short reference: the board stops at its end instead of extrapolating.
+    send_line(0, 6, true);
+    send(link::pose(hal_->now_ms, -2.0f, 0.0f, 0.0f));
+    send(link::arm(true));
+    for (int s = 0; s < 240; ++s) {
+        send(link::pose(hal_->now_ms, -2.0f, 0.0f, 0.0f));
+        run(30);
+    }
+    EXPECT_TRUE(app_->flags & MAGMPC_APP_FLAG_REFERENCE_END);
+    EXPECT_EQ(app_->v_cmd, 0.0f);
+    EXPECT_EQ(app_->faults, 0u);
+}
+
+TEST_F(App, EveryKindOfBadFrameIsRejectedCountedAndChangesNothing) {
+    send(link::pose(0, 1.0f, 2.0f, 0.5f));
+    magmpc_app_poll(app_.get());
+    ASSERT_EQ(app_->accepted_frames, 1u);
+    const magmpc_app_settings settings = app_->settings;
+    auto good = link::encode(link::pose(0, 3.0f, 3.0f, 0.0f), 99);
+    std::vector<std::vector<std::uint8_t>> bad;
+    {
+        auto f = good;  // a changed payload byte (never to the delimiter): CRC
+        f[3] = f[3] == 0x55 ? 0x56 : 0x55;
+        bad.push_back(f);
+    }
+    bad.push_back(std::vector<std::uint8_t>(good.begin(), good.begin() + 5));  // truncated (then a delimiter)
+    bad.back().push_back(0);
+    bad.push_back(std::vector<std::uint8_t>(600, 0x11));  // oversized
+    bad.back().push_back(0);
+    {
+        link::Frame f;
+        std::memset(&f, 0, sizeof f);  // no payload: unknown type
+        bad.push_back(link::encode(f, 5));
+    }
+    {
+        // another protocol version: encode by hand with version 2
+        link::Frame f = link::pose(0, 3.0f, 3.0f, 0.0f);
+        std::uint8_t payload[MAGMPC_LINK_MAX_PAYLOAD];
+        pb_ostream_t s = pb_ostream_from_buffer(payload, sizeof payload);
+        f.version = 2;
+        ASSERT_TRUE(pb_encode(&s, magmpc_link_Frame_fields, &f));
+        std::size_t n = s.bytes_written;
+        const std::uint32_t crc = magmpc_link_crc32(payload, n);
+        for (int b = 0; b < 4; ++b) payload[n++] = static_cast<std::uint8_t>(crc >> (8 * b));
+        std::vector<std::uint8_t> wire(MAGMPC_LINK_MAX_WIRE);
+        wire.resize(magmpc_link_cobs_encode(payload, n, wire.data(), wire.size()));
+        wire.push_back(0);
+        bad.push_back(wire);
+    }
+    bad.push_back(link::encode(link::pose(0, std::nanf(""), 0.0f, 0.0f), 6));              // NaN
+    bad.push_back(link::encode(link::pose(0, 1e6f, 0.0f, 0.0f), 7));                       // out of range
+    bad.push_back(link::encode(link::obstacles({{0, 0, 1}, {1, 1, 1}, {2, 2, 1}}), 8));    // over the maximum
+    bad.push_back(link::encode(link::obstacles({{0, 0, -1}}), 9));                         // negative radius
+    bad.push_back(link::encode(link::params(5, 1000, 100), 10));                          // timeout too short
+    bad.push_back(link::encode(link::reference(3, {{0, 0, 0}}, true), 11));                // restart not at 0
+    {
+        link::Frame f;
+        std::memset(&f, 0, sizeof f);
+        f.which_payload = magmpc_link_Frame_telemetry_tag;  // board-to-host type
+        bad.push_back(link::encode(f, 12));
+    }
+    bad.push_back({0x03, 0x00});  // COBS code running past the frame
+    {
+        // a correct CRC over bytes that are no Frame
+        std::uint8_t payload[8] = {0xFF, 0xFF, 0xFF, 0x7F};
+        const std::uint32_t crc = magmpc_link_crc32(payload, 4);
+        for (int b = 0; b < 4; ++b) payload[4 + b] = static_cast<std::uint8_t>(crc >> (8 * b));
+        std::vector<std::uint8_t> wire(32);
+        wire.resize(magmpc_link_cobs_encode(payload, 8, wire.data(), wire.size()));
+        wire.push_back(0);
+        bad.push_back(wire);
+    }
+    std::uint32_t rejected = app_->rejected_frames;
+    for (std::size_t i = 0; i < bad.size(); ++i) {
+        inject(bad[i]);
+        magmpc_app_poll(app_.get());
+        EXPECT_EQ(app_->rejected_frames, ++rejected) << "bad frame " << i;
+        EXPECT_EQ(app_->pose[0], 1.0f) << "bad frame " << i << " changed the pose";
+        EXPECT_EQ(app_->num_obstacles, 0);
+        EXPECT_EQ(app_->settings.pose_timeout_ms, settings.pose_timeout_ms);
+        EXPECT_EQ(app_->armed, 0);
+    }
+    for (int kind = 0; kind < MAGMPC_LINK_ERROR_KINDS + 2; ++kind) {
+        if (kind != -MAGMPC_LINK_ERR_SHORT - 1) {
+            EXPECT_GT(app_->rejected_by_kind[kind], 0u) << "kind " << kind;
+        }
+    }
+    inject(good);  // and the link still works
+    magmpc_app_poll(app_.get());
+    EXPECT_EQ(app_->pose[0], 3.0f);
+    hal_->now_ms += 200;  // the next telemetry reports the count
+    magmpc_app_poll(app_.get());
+    EXPECT_EQ(last_telemetry().payload.telemetry.rejected_frames, rejected);
+}
+
+TEST_F(App, FramesSplitOrMergedAtAnyByteArriveWhole) {
+    std::vector<std::uint8_t> stream;
+    for (int i = 0; i < 20; ++i) {
+        const auto f = link::encode(link::pose(0, static_cast<float>(i), 0.0f, 0.0f), static_cast<std::uint32_t>(i));
+        stream.insert(stream.end(), f.begin(), f.end());
+    }
+    // byte by byte, with ticks in between
+    for (std::size_t i = 0; i < stream.size(); ++i) {
+        magmpc_app_receive(app_.get(), stream[i]);
+        if (i % 7 == 0) {
+            hal_->now_ms += 10;
+            magmpc_app_tick(app_.get());
+        }
+    }
+    EXPECT_EQ(app_->accepted_frames, 20u);
+    EXPECT_EQ(app_->rejected_frames, 0u);
+    EXPECT_EQ(app_->pose[0], 19.0f);
+    // all at once
+    inject(stream);
+    magmpc_app_poll(app_.get());
+    EXPECT_EQ(app_->accepted_frames, 40u);
+}
+
+TEST_F(App, RandomBytesNeverReachTheOutputsAsNaNOrOverTheLimits) {
+    arm_on_line();
+    const std::uint32_t accepted = app_->accepted_frames;
+    std::mt19937 rng(3);
+    std::uniform_int_distribution<int> byte(0, 255);
+    for (int round = 0; round < 300; ++round) {
+        std::vector<std::uint8_t> noise(static_cast<std::size_t>(byte(rng)));
+        for (auto& b : noise) b = static_cast<std::uint8_t>(byte(rng) < 16 ? 0 : byte(rng));
+        inject(noise);
+        // and valid frames with extreme but accepted values
+        send(link::pose(hal_->now_ms, std::uniform_real_distribution<float>(-6, 6)(rng),
+                        std::uniform_real_distribution<float>(-6, 6)(rng), std::uniform_real_distribution<float>(-100, 100)(rng)));
+        run(30);
+    }
+    EXPECT_GT(app_->rejected_frames, 0u);
+    EXPECT_EQ(app_->accepted_frames, accepted + 300u) << "every valid frame after the noise arrives (leading delimiter)";
+}
+
+}  // namespace

@@ -21,7 +21,7 @@ set(MAGMPC_LINK_PB_DIR ${pb_out} CACHE INTERNAL "")
 # nanopb's runtime (third-party: its own warnings, not ours)
 add_library(magmpc_nanopb STATIC ${MAGMPC_NANOPB_SOURCE_DIR}/pb_common.c ${MAGMPC_NANOPB_SOURCE_DIR}/pb_encode.c
   ${MAGMPC_NANOPB_SOURCE_DIR}/pb_decode.c ${pb_out}/magmpc_link.pb.c)
-target_include_directories(magmpc_nanopb PUBLIC ${MAGMPC_NANOPB_SOURCE_DIR} ${pb_out})
+target_include_directories(magmpc_nanopb SYSTEM PUBLIC ${MAGMPC_NANOPB_SOURCE_DIR} ${pb_out})
 target_link_libraries(magmpc_nanopb PRIVATE magmpc_sanitizers)
 
 add_library(magmpc_link_c STATIC protocol/link_frame.c)
@@ -54,3 +54,25 @@ magmpc_strict_cxx(magmpc_link)
 add_executable(magmpc-link host/magmpc_link_cli.cpp)
 target_link_libraries(magmpc-link PRIVATE magmpc_link CLI11::CLI11 magmpc_sanitizers)
 magmpc_strict_cxx(magmpc-link)
+
+# The firmware ELF for the netduinoplus2 (Cortex-M4F), with the size budgets of the RodBot firmware:
+# N = 4 solver + 8-coil mapping + protocol within 64 KiB of flash and 32 KiB of RAM.
+if(MAGMPC_ENABLE_CROSS)
+  include(ExternalProject)
+  get_target_property(mpc_dir rodbot_mpc BINARY_DIR)
+  get_target_property(coils_dir ${MAGMPC_FIRMWARE_COILS} BINARY_DIR)
+  ExternalProject_Add(magmpc_firmware
+    SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/boards/netduinoplus2
+    BINARY_DIR ${CMAKE_BINARY_DIR}/firmware_target
+    CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/arm-none-eabi.cmake -DCMAKE_BUILD_TYPE=Release
+               -DMAGMPC_FW_MPC=rodbot_mpc -DMAGMPC_FW_MPC_DIR=${mpc_dir}/rodbot_mpc_generated
+               -DMAGMPC_FW_COILS=${MAGMPC_FIRMWARE_COILS}
+               -DMAGMPC_FW_COILS_DIR=${coils_dir}/${MAGMPC_FIRMWARE_COILS}_generated
+               -DMAGMPC_NANOPB_DIR=${MAGMPC_NANOPB_SOURCE_DIR} -DMAGMPC_PB_DIR=${MAGMPC_LINK_PB_DIR}
+               -DMAGMPC_FIRMWARE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DMAGMPC_RUNTIME_INCLUDE=${PROJECT_SOURCE_DIR}/runtime/include
+               -DMAGMPC_FLASH_BUDGET=65536 -DMAGMPC_RAM_BUDGET=32768
+    BUILD_ALWAYS ON
+    INSTALL_COMMAND ""
+    DEPENDS rodbot_mpc ${MAGMPC_FIRMWARE_COILS} magmpc_nanopb)
+  set(MAGMPC_FIRMWARE_ELF ${CMAKE_BINARY_DIR}/firmware_target/magmpc_firmware.elf CACHE INTERNAL "")
+endif()

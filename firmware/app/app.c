@@ -116,6 +116,8 @@ static void app_replan(magmpc_app* app, uint32_t now) {
         th[k] = r[2];
     }
     app->flags &= ~MAGMPC_APP_FLAG_REFERENCE_END;
+    for (k = 0; k < 3; ++k) app->replan_state[k] = (float)state[k];
+    app->replan_reference_ms = now - app->reference_start_ms;
     t0 = app->hal->counter(app->hal->context);
     if (MAGMPC_APP_M(_set_reference)(&app->mpc, x, y, th) != MAGMPC_APP_MU(_OK) ||
         MAGMPC_APP_M(_solve)(&app->mpc, state, &app->info) != MAGMPC_APP_MU(_OK)) {
@@ -151,6 +153,9 @@ static void app_send_telemetry(magmpc_app* app, uint32_t now) {
     t->replans = app->replans;
     t->missed_ticks = app->missed_ticks;
     t->last_seq = app->last_seq;
+    t->replan_state_count = 3;
+    for (e = 0; e < 3; ++e) t->replan_state[e] = app->replan_state[e];
+    t->replan_reference_ms = app->replan_reference_ms;
     app_send(app);
 }
 

@@ -77,6 +77,8 @@ typedef struct magmpc_app {
     MAGMPC_APP_M(_info) info;
     MAGMPC_APP_C(_workspace) coils;
     uint32_t solve_instructions, replans, next_replan_ms, next_telemetry_ms;
+    float replan_state[3];            /* the last replan's state and its time since the reference start */
+    uint32_t replan_reference_ms;
     /* link */
     magmpc_link_rx rx;
     magmpc_link_Frame frame;          /* scratch for a received or sent frame */

@@ -10,6 +10,8 @@ extern uint32_t _data_load, _data_start, _data_end, _bss_start, _bss_end, _stack
 int main(void);
 void magmpc_reset_handler(void);
 void magmpc_fault_handler(void);
+/* The 100 Hz tick of an application; a program that enables SysTick defines it. */
+void magmpc_systick_handler(void) __attribute__((weak, alias("magmpc_fault_handler")));
 
 /* CPACR: full access to CP10 and CP11 (the single-precision FPU). */
 #define SCB_CPACR (*(volatile uint32_t*)0xE000ED88u)
@@ -32,7 +34,7 @@ __attribute__((section(".isr_vector"), used)) static const vector_t vectors[16] 
     magmpc_fault_handler, /* DebugMonitor */
     0,
     magmpc_fault_handler, /* PendSV */
-    magmpc_fault_handler, /* SysTick */
+    magmpc_systick_handler, /* SysTick */
 };
 
 void magmpc_reset_handler(void) {

@@ -1,0 +1,42 @@
+# The coil driver firmware for the netduinoplus2 (arm-none-eabi). Configured by the host build as an external
+# project with cmake/arm-none-eabi.cmake and the generated sources:
+#   MAGMPC_FW_MPC / MAGMPC_FW_MPC_DIR        generated RodBot solver (prefix, folder)
+#   MAGMPC_FW_COILS / MAGMPC_FW_COILS_DIR    generated coil mapping (prefix, folder)
+#   MAGMPC_NANOPB_DIR, MAGMPC_PB_DIR         nanopb runtime sources, generated link messages
+#   MAGMPC_FIRMWARE_DIR, MAGMPC_RUNTIME_INCLUDE
+#   MAGMPC_FLASH_BUDGET, MAGMPC_RAM_BUDGET   bytes; the build fails above them
+cmake_minimum_required(VERSION 3.20)
+project(magmpc_firmware C)
+
+set(strict -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror -Wvla)
+set(fw ${MAGMPC_FIRMWARE_DIR})
+set(board ${fw}/boards/netduinoplus2)
+string(TOUPPER ${MAGMPC_FW_MPC} mpc_upper)
+string(TOUPPER ${MAGMPC_FW_COILS} coils_upper)
+
+add_library(fw_nanopb STATIC ${MAGMPC_NANOPB_DIR}/pb_common.c ${MAGMPC_NANOPB_DIR}/pb_encode.c
+  ${MAGMPC_NANOPB_DIR}/pb_decode.c ${MAGMPC_PB_DIR}/magmpc_link.pb.c)
+# third-party headers: their warnings are not ours
+target_include_directories(fw_nanopb SYSTEM PUBLIC ${MAGMPC_NANOPB_DIR} ${MAGMPC_PB_DIR})
+target_compile_options(fw_nanopb PRIVATE -O2 -fstack-usage)
+
+add_executable(magmpc_firmware.elf ${board}/firmware_main.c ${board}/board_hal.c ${board}/usart.c ${board}/startup.c
+  ${board}/semihosting.c ${board}/timer.c ${fw}/app/app.c ${fw}/protocol/link_frame.c
+  ${MAGMPC_FW_MPC_DIR}/${MAGMPC_FW_MPC}.c ${MAGMPC_FW_COILS_DIR}/${MAGMPC_FW_COILS}.c)
+target_include_directories(magmpc_firmware.elf PRIVATE ${board} ${fw}/app ${fw}/hal ${fw}/protocol ${MAGMPC_FW_MPC_DIR}
+  ${MAGMPC_FW_COILS_DIR} ${MAGMPC_RUNTIME_INCLUDE})
+target_compile_definitions(magmpc_firmware.elf PRIVATE MAGMPC_APP_MPC=${MAGMPC_FW_MPC} MAGMPC_APP_MPC_U=${mpc_upper}
+  MAGMPC_APP_MPC_HEADER="${MAGMPC_FW_MPC}.h" MAGMPC_APP_COILS=${MAGMPC_FW_COILS} MAGMPC_APP_COILS_U=${coils_upper}
+  MAGMPC_APP_COILS_HEADER="${MAGMPC_FW_COILS}.h")
+target_compile_options(magmpc_firmware.elf PRIVATE ${strict} -O2 -ffp-contract=off -fno-math-errno -fstack-usage
+  -ffunction-sections -fdata-sections)
+target_link_libraries(magmpc_firmware.elf PRIVATE fw_nanopb m)
+target_link_options(magmpc_firmware.elf PRIVATE -nostartfiles --specs=nano.specs --specs=nosys.specs
+  -T${board}/netduinoplus2.ld -Wl,-Map=magmpc_firmware.map -Wl,--gc-sections)
+set_target_properties(magmpc_firmware.elf PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+add_custom_command(TARGET magmpc_firmware.elf POST_BUILD
+  COMMAND ${CMAKE_OBJCOPY} -O binary magmpc_firmware.elf magmpc_firmware.bin
+  COMMAND ${CMAKE_COMMAND} -DSIZE=${CMAKE_SIZE} -DELF=magmpc_firmware.elf -DOUT=magmpc_firmware.size.md
+          -DSTACK_DIR=${CMAKE_CURRENT_BINARY_DIR} -DFLASH_BUDGET=${MAGMPC_FLASH_BUDGET} -DRAM_BUDGET=${MAGMPC_RAM_BUDGET}
+          -P ${board}/size_report.cmake
+  VERBATIM)

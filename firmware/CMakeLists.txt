@@ -55,24 +55,46 @@ add_executable(magmpc-link host/magmpc_link_cli.cpp)
 target_link_libraries(magmpc-link PRIVATE magmpc_link CLI11::CLI11 magmpc_sanitizers)
 magmpc_strict_cxx(magmpc-link)
 
-# The firmware ELF for the netduinoplus2 (Cortex-M4F), with the size budgets of the RodBot firmware:
-# N = 4 solver + 8-coil mapping + protocol within 64 KiB of flash and 32 KiB of RAM.
-if(MAGMPC_ENABLE_CROSS)
+# magmpc_add_firmware(NAME MPC solver_target COILS mapping_target [FLASH_BUDGET bytes] [RAM_BUDGET bytes])
+#
+# Builds the coil driver firmware for the netduinoplus2 (Cortex-M4F) from two generated targets (made with
+# magmpc_add_solver from an MPC spec and a coil spec): NAME.elf, NAME.bin and NAME.size.md in
+# ${CMAKE_BINARY_DIR}/NAME, the build failing above the budgets. Sets NAME_ELF in the parent scope.
+function(magmpc_add_firmware name)
+  cmake_parse_arguments(ARG "" "MPC;COILS;FLASH_BUDGET;RAM_BUDGET" "" ${ARGN})
+  if(NOT ARG_MPC OR NOT ARG_COILS)
+    message(FATAL_ERROR "magmpc_add_firmware(${name}): MPC and COILS are required")
+  endif()
+  if(NOT ARG_FLASH_BUDGET)
+    set(ARG_FLASH_BUDGET 1048576)
+  endif()
+  if(NOT ARG_RAM_BUDGET)
+    set(ARG_RAM_BUDGET 131072)
+  endif()
   include(ExternalProject)
-  get_target_property(mpc_dir rodbot_mpc BINARY_DIR)
-  get_target_property(coils_dir ${MAGMPC_FIRMWARE_COILS} BINARY_DIR)
-  ExternalProject_Add(magmpc_firmware
-    SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/boards/netduinoplus2
-    BINARY_DIR ${CMAKE_BINARY_DIR}/firmware_target
+  get_target_property(mpc_dir ${ARG_MPC} BINARY_DIR)
+  get_target_property(coils_dir ${ARG_COILS} BINARY_DIR)
+  ExternalProject_Add(${name}
+    SOURCE_DIR ${MAGMPC_FIRMWARE_SOURCE_DIR}/boards/netduinoplus2
+    BINARY_DIR ${CMAKE_BINARY_DIR}/${name}
     CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/arm-none-eabi.cmake -DCMAKE_BUILD_TYPE=Release
-               -DMAGMPC_FW_MPC=rodbot_mpc -DMAGMPC_FW_MPC_DIR=${mpc_dir}/rodbot_mpc_generated
-               -DMAGMPC_FW_COILS=${MAGMPC_FIRMWARE_COILS}
-               -DMAGMPC_FW_COILS_DIR=${coils_dir}/${MAGMPC_FIRMWARE_COILS}_generated
+               -DMAGMPC_FW_NAME=${name}
+               -DMAGMPC_FW_MPC=${ARG_MPC} -DMAGMPC_FW_MPC_DIR=${mpc_dir}/${ARG_MPC}_generated
+               -DMAGMPC_FW_COILS=${ARG_COILS} -DMAGMPC_FW_COILS_DIR=${coils_dir}/${ARG_COILS}_generated
                -DMAGMPC_NANOPB_DIR=${MAGMPC_NANOPB_SOURCE_DIR} -DMAGMPC_PB_DIR=${MAGMPC_LINK_PB_DIR}
-               -DMAGMPC_FIRMWARE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DMAGMPC_RUNTIME_INCLUDE=${PROJECT_SOURCE_DIR}/runtime/include
-               -DMAGMPC_FLASH_BUDGET=65536 -DMAGMPC_RAM_BUDGET=32768
+               -DMAGMPC_FIRMWARE_DIR=${MAGMPC_FIRMWARE_SOURCE_DIR}
+               -DMAGMPC_RUNTIME_INCLUDE=${PROJECT_SOURCE_DIR}/runtime/include
+               -DMAGMPC_FLASH_BUDGET=${ARG_FLASH_BUDGET} -DMAGMPC_RAM_BUDGET=${ARG_RAM_BUDGET}
     BUILD_ALWAYS ON
     INSTALL_COMMAND ""
-    DEPENDS rodbot_mpc ${MAGMPC_FIRMWARE_COILS} magmpc_nanopb)
-  set(MAGMPC_FIRMWARE_ELF ${CMAKE_BINARY_DIR}/firmware_target/magmpc_firmware.elf CACHE INTERNAL "")
+    DEPENDS ${ARG_MPC} ${ARG_COILS} magmpc_nanopb)
+  set(${name}_ELF ${CMAKE_BINARY_DIR}/${name}/${name}.elf PARENT_SCOPE)
+endfunction()
+set(MAGMPC_FIRMWARE_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "")
+
+# The RodBot firmware: the N = 4 solver, the 8-coil mapping and the protocol within 64 KiB of flash and
+# 32 KiB of RAM.
+if(MAGMPC_ENABLE_CROSS)
+  magmpc_add_firmware(rodbot_firmware MPC rodbot_mpc COILS ${MAGMPC_FIRMWARE_COILS} FLASH_BUDGET 65536 RAM_BUDGET 32768)
+  set(MAGMPC_FIRMWARE_ELF ${rodbot_firmware_ELF} CACHE INTERNAL "")
 endif()

@@ -10,7 +10,42 @@ if(MAGMPC_ENABLE_CROSS)
   add_executable(firmware_qemu_e2e qemu_e2e.cpp)
   target_link_libraries(firmware_qemu_e2e PRIVATE magmpc_link rodbot_mpc magmpc_sanitizers)
   magmpc_strict_cxx(firmware_qemu_e2e)
-  add_dependencies(firmware_qemu_e2e magmpc_firmware)
+  add_dependencies(firmware_qemu_e2e rodbot_firmware)
   add_test(NAME firmware_qemu_e2e COMMAND firmware_qemu_e2e ${MAGMPC_FIRMWARE_ELF} ${CMAKE_CURRENT_BINARY_DIR}/qemu_e2e)
   set_tests_properties(firmware_qemu_e2e PROPERTIES LABELS "firmware;qemu" TIMEOUT 300)
+endif()
+
+# libFuzzer target of the frame parser and decoder (sanitizer configuration; needs clang and
+# libclang-rt-14-dev): a bounded run in the suite; a longer one by hand, e.g.
+#   build/sanitize/tests/firmware/fuzz_link -max_total_time=3600 build/sanitize/tests/firmware/fuzz_corpus tests/firmware/corpus
+if(MAGMPC_SANITIZE)
+  find_program(MAGMPC_CLANG clang REQUIRED)
+  get_target_property(mpc_dir rodbot_mpc BINARY_DIR)
+  get_target_property(coils_dir ${MAGMPC_FIRMWARE_COILS} BINARY_DIR)
+  set(fw ${PROJECT_SOURCE_DIR}/firmware)
+  set(fuzz_sources ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_link.c ${fw}/app/app.c ${fw}/hal/host_hal.c ${fw}/protocol/link_frame.c
+    ${MAGMPC_NANOPB_SOURCE_DIR}/pb_common.c ${MAGMPC_NANOPB_SOURCE_DIR}/pb_encode.c ${MAGMPC_NANOPB_SOURCE_DIR}/pb_decode.c
+    ${MAGMPC_LINK_PB_DIR}/magmpc_link.pb.c ${mpc_dir}/rodbot_mpc_generated/rodbot_mpc.c
+    ${coils_dir}/${MAGMPC_FIRMWARE_COILS}_generated/${MAGMPC_FIRMWARE_COILS}.c)
+  set(fuzz_flags -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+  foreach(d ${MAGMPC_APP_DEFINITIONS})
+    list(APPEND fuzz_flags -D${d})
+  endforeach()
+  foreach(i ${fw}/app ${fw}/hal ${fw}/protocol ${MAGMPC_LINK_PB_DIR} ${MAGMPC_NANOPB_SOURCE_DIR}
+      ${mpc_dir}/rodbot_mpc_generated ${coils_dir}/${MAGMPC_FIRMWARE_COILS}_generated ${PROJECT_SOURCE_DIR}/runtime/include)
+    list(APPEND fuzz_flags -I${i})
+  endforeach()
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fuzz_link
+    COMMAND ${MAGMPC_CLANG} ${fuzz_flags} ${fuzz_sources} -lm -o ${CMAKE_CURRENT_BINARY_DIR}/fuzz_link
+    DEPENDS ${fuzz_sources} COMMENT "clang: building the libFuzzer target fuzz_link" VERBATIM)
+  add_custom_target(magmpc_fuzz_link ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/fuzz_link)
+  add_dependencies(magmpc_fuzz_link magmpc_nanopb rodbot_mpc ${MAGMPC_FIRMWARE_COILS})
+  add_test(NAME firmware_fuzz_link
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
+            ${CMAKE_CURRENT_BINARY_DIR}/fuzz_link -runs=50000 -max_len=700 -seed=1 -max_total_time=120
+            ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+  set_tests_properties(firmware_fuzz_link PROPERTIES LABELS firmware TIMEOUT 300
+    FIXTURES_REQUIRED fuzz_corpus)
+  add_test(NAME firmware_fuzz_corpus_dir COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
+  set_tests_properties(firmware_fuzz_corpus_dir PROPERTIES FIXTURES_SETUP fuzz_corpus LABELS firmware)
 endif()

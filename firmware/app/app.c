@@ -37,7 +37,7 @@ void magmpc_app_init(magmpc_app* app, const magmpc_hal* hal) {
     MAGMPC_APP_C(_init)(&app->coils);
     magmpc_link_rx_init(&app->rx);
     hal->set_currents(hal->context, app->currents);
-    app->last_tick_ms = hal->millis(hal->context);
+    app->last_tick_count = hal->counter(hal->context);
     app->frame.which_payload = magmpc_link_Frame_ready_tag;
     app->frame.payload.ready.protocol = MAGMPC_LINK_VERSION;
     memcpy(app->frame.payload.ready.firmware, banner, sizeof banner);
@@ -58,11 +58,14 @@ static void app_output(magmpc_app* app, const coil_real* I) {
 
 void magmpc_app_tick(magmpc_app* app) {
     const uint32_t now = app->hal->millis(app->hal->context);
+    const uint32_t count = app->hal->counter(app->hal->context);
+    const uint32_t period = app->hal->counter_hz / (1000u / MAGMPC_APP_TICK_MS);
+    const uint32_t gap = count - app->last_tick_count;
     coil_real I[MAGMPC_APP_COILS_N];
-    const uint32_t gap = now - app->last_tick_ms;
     ++app->ticks;
-    if (app->ticks > 1 && gap > MAGMPC_APP_TICK_MS + MAGMPC_APP_TICK_MS / 2) app->missed_ticks += gap / MAGMPC_APP_TICK_MS - 1u;
-    app->last_tick_ms = now;
+    /* ticks skipped, by the HAL's counter rather than the tick's own clock (rounded to whole periods) */
+    if (app->ticks > 1 && gap > period + period / 2u) app->missed_ticks += (gap + period / 2u) / period - 1u;
+    app->last_tick_count = count;
     if (app->armed && app->have_pose && now - app->pose_ms > app->settings.pose_timeout_ms)
         app->faults |= MAGMPC_APP_FAULT_POSE_TIMEOUT;
     if (app->armed && !app->have_pose) app->flags |= MAGMPC_APP_FLAG_NO_POSE;
@@ -156,6 +159,7 @@ static void app_send_telemetry(magmpc_app* app, uint32_t now) {
     t->replan_state_count = 3;
     for (e = 0; e < 3; ++e) t->replan_state[e] = app->replan_state[e];
     t->replan_reference_ms = app->replan_reference_ms;
+    t->reference_start_ms = app->reference_start_ms;
     app_send(app);
 }
 

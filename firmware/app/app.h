@@ -64,7 +64,7 @@ typedef struct magmpc_app {
     float field_plane;                /* heading of the field's rotation plane [rad] (tick only) */
     float currents[MAGMPC_HAL_COILS]; /* last currents handed to the HAL [A] */
     float field[3];
-    uint32_t ticks, missed_ticks, last_tick_ms;
+    uint32_t ticks, missed_ticks, last_tick_count; /* late ticks, by the HAL's independent counter */
     /* reference ring: sample index first_index + i at ring[(head + i) % RING] */
     float ring[MAGMPC_APP_RING][3];
     uint32_t ring_head, ring_count, ring_first_index;

@@ -24,8 +24,10 @@ typedef struct magmpc_hal {
     void (*serial_write)(void* context, const uint8_t* data, size_t length);
     /* Restarts the watchdog countdown; a loop that stops calling it resets the board. */
     void (*watchdog_kick)(void* context);
-    /* Free-running counter of instructions (QEMU -icount) or cycles, for the solve-time telemetry. */
+    /* Free-running counter of instructions (QEMU -icount), nanoseconds (QEMU) or cycles, independent of the
+       tick: for the solve-time telemetry and to detect a late tick. */
     uint32_t (*counter)(void* context);
+    uint32_t counter_hz; /* counts per second of `counter` (wall time) */
 } magmpc_hal;
 
 #endif /* MAGMPC_HAL_H */

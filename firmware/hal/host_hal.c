@@ -26,7 +26,11 @@ static void host_serial_write(void* c, const uint8_t* data, size_t length) {
 
 static void host_watchdog_kick(void* c) { ++((magmpc_host_hal*)c)->watchdog_kicks; }
 
-static uint32_t host_counter(void* c) { return ((magmpc_host_hal*)c)->counter; }
+/* microseconds of virtual time, plus what a test adds (a solve that "takes" time) */
+static uint32_t host_counter(void* c) {
+    const magmpc_host_hal* h = (const magmpc_host_hal*)c;
+    return h->now_ms * 1000u + h->counter;
+}
 
 void magmpc_host_hal_init(magmpc_host_hal* h) {
     memset(h, 0, sizeof *h);
@@ -37,6 +41,7 @@ void magmpc_host_hal_init(magmpc_host_hal* h) {
     h->hal.serial_write = host_serial_write;
     h->hal.watchdog_kick = host_watchdog_kick;
     h->hal.counter = host_counter;
+    h->hal.counter_hz = 1000000u;
 }
 
 size_t magmpc_host_hal_inject(magmpc_host_hal* h, const uint8_t* data, size_t length) {

@@ -8,12 +8,6 @@
 //   - each bad frame is counted exactly once and the loop keeps running.
 // QEMU runs without -icount here: QEMU 7.2 never raises SysTick under a fixed icount shift.
 //   firmware_qemu_e2e ELF WORKDIR
-#include <fcntl.h>
-#include <poll.h>
-#include <signal.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -24,6 +18,7 @@
 #include <vector>
 
 #include "link.h"
+#include "qemu_board.h"
 #include "rodbot_mpc.h"
 
 namespace {
@@ -38,73 +33,7 @@ void check(bool ok, const std::string& what) {
     if (!ok) ++failures;
 }
 
-class Board {
-public:
-    Board(const std::string& elf, const std::string& dir) {
-        std::filesystem::create_directories(dir);
-        const std::string in = dir + "/serial.in", out = dir + "/serial.out";
-        std::filesystem::remove(in);
-        std::filesystem::remove(out);
-        if (mkfifo(in.c_str(), 0600) != 0 || mkfifo(out.c_str(), 0600) != 0) throw std::runtime_error("mkfifo failed");
-        pid_ = fork();
-        if (pid_ == 0) {
-            const std::string chardev = "pipe,id=s0,path=" + dir + "/serial";
-            execlp("timeout", "timeout", "300", "qemu-system-arm", "-M", "netduinoplus2", "-nographic", "-monitor", "none",
-                   "-chardev", chardev.c_str(), "-serial", "chardev:s0", "-semihosting-config", "enable=on,target=native",
-                   "-kernel", elf.c_str(), static_cast<char*>(nullptr));
-            _exit(127);
-        }
-        wr_ = open(in.c_str(), O_WRONLY);
-        rd_ = open(out.c_str(), O_RDONLY | O_NONBLOCK);
-        if (wr_ < 0 || rd_ < 0) throw std::runtime_error("cannot open the serial pipes");
-    }
-    ~Board() {
-        if (pid_ > 0) {
-            kill(pid_, SIGTERM);
-            waitpid(pid_, nullptr, 0);
-        }
-        if (wr_ >= 0) close(wr_);
-        if (rd_ >= 0) close(rd_);
-    }
-    void send(const std::vector<std::uint8_t>& bytes) {
-        std::size_t done = 0;
-        while (done < bytes.size()) {
-            const ssize_t n = write(wr_, bytes.data() + done, bytes.size() - done);
-            if (n <= 0) throw std::runtime_error("serial write failed");
-            done += static_cast<std::size_t>(n);
-        }
-    }
-    void send(const link::Frame& f) { send(link::encode(f, seq_++)); }
-    /// Next frame from the board, or false after timeout_ms of wall time.
-    bool next(link::Frame& out, int timeout_ms) {
-        for (;;) {
-            if (!pending_.empty()) {
-                out = pending_.front();
-                pending_.erase(pending_.begin());
-                return true;
-            }
-            pollfd p{rd_, POLLIN, 0};
-            if (poll(&p, 1, timeout_ms) <= 0) return false;
-            std::uint8_t buf[512];
-            const ssize_t n = read(rd_, buf, sizeof buf);
-            if (n <= 0) continue;
-            for (auto& f : rx_.push(buf, static_cast<std::size_t>(n))) pending_.push_back(f);
-        }
-    }
-    bool next_telemetry(link::Frame& out) {
-        while (next(out, 5000))
-            if (out.which_payload == magmpc_link_Frame_telemetry_tag) return true;
-        return false;
-    }
-    std::uint64_t rejected_from_board() const { return rx_.rejected(); }
-
-private:
-    pid_t pid_ = -1;
-    int wr_ = -1, rd_ = -1;
-    std::uint32_t seq_ = 1;
-    link::Receiver rx_;
-    std::vector<link::Frame> pending_;
-};
+using Board = link::QemuBoard;
 
 /// The benchmark circle (shared/BENCHMARK.md): radius 2 mm, 0.5 mm/s, samples at 1 s.
 std::array<float, 3> circle(int k) {
@@ -149,8 +78,7 @@ int main(int argc, char** argv) {
     try {
         Board board(argv[1], argv[2]);
         link::Frame f;
-        bool ready = false;
-        while (!ready && board.next(f, 20000)) ready = f.which_payload == magmpc_link_Frame_ready_tag;
+        const bool ready = board.wait_ready(20000);
         check(ready, "the firmware boots and sends its ready frame");
         if (!ready) return 1;
 

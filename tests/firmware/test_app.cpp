@@ -119,6 +119,15 @@ TEST_F(App, ArmedWithPoseAndReferenceTheLoopRunsAtTheTickRate) {
     EXPECT_EQ(t.payload.telemetry.mpc_status, 0);
 }
 
+TEST_F(App, ALateTickIsCountedAsMissed) {
+    run(100);
+    EXPECT_EQ(app_->missed_ticks, 0u);
+    hal_->now_ms += 30;  // the next tick comes 30 ms after the last: 2 periods skipped
+    magmpc_app_tick(app_.get());
+    run(50);
+    EXPECT_EQ(app_->missed_ticks, 2u);
+}
+
 TEST_F(App, AStalePoseRampsTheFieldToZeroWithin100msAndLatchesUntilRearmed) {
     arm_on_line();
     send(link::pose(hal_->now_ms, -2.0f, 0.05f, 0.0f));

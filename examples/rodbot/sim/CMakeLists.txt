@@ -2,7 +2,7 @@
 magmpc_add_solver(rodbot_mpc_fast SPEC ${CMAKE_CURRENT_SOURCE_DIR}/../rodbot_mpc_fast.yaml)
 add_library(rodbot_sim_core STATIC reference_path.cpp scenario.cpp actuation.cpp simulation.cpp report.cpp)
 target_include_directories(rodbot_sim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rodbot_sim_core PUBLIC rodbot_mpc rodbot_mpc_fast magmpc_generator nlohmann_json::nlohmann_json
+target_link_libraries(rodbot_sim_core PUBLIC rodbot_mpc rodbot_mpc_fast magmpc_generator magmpc_link nlohmann_json::nlohmann_json
   PRIVATE magmpc_sanitizers)
 if(TARGET mfg100)
   target_link_libraries(rodbot_sim_core PRIVATE mfg100)

@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
         }
         std::string name = m["scenario"].get<std::string>() + " (" + m["solver"].get<std::string>() + ", " +
                            std::to_string(static_cast<int>(m["replan_rate_hz"].get<double>())) + " Hz" +
-                           (m["coils"].get<bool>() ? ", MFG-100 coils" : "") + (m["ideal"].get<bool>() ? ", no disturbances" : "") + ")";
+                           (m["coils"].get<bool>() ? ", MFG-100 coils" : "") + (m["ideal"].get<bool>() ? ", no disturbances" : "") +
+                           (m.value("firmware", false) ? ", firmware in QEMU" : "") + ")";
         std::printf("| %s | %d | %s | %.1f | %s | %s | %s | %.0f | %.1f |\n", name.c_str(), a["seeds"].get<int>(), ms("rms_error_um").c_str(),
                     a["sd_error_um"]["mean"].get<double>(), ms("peak_lateral_um").c_str(), clearance.c_str(), near.c_str(),
                     a["input_violations"]["worst"].get<double>(), a["not_solved"]["mean"].get<double>());

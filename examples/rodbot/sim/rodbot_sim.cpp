@@ -19,11 +19,13 @@ int main(int argc, char** argv) {
     std::string scenario_path, out_dir;
     int seeds = 1;
     bool ideal = false, no_plots = false;
+    std::string firmware;
     app.add_option("scenario", scenario_path, "scenario file (YAML)")->required();
     app.add_option("-o,--output", out_dir, "output directory")->required();
     app.add_option("--seeds", seeds, "noise seeds to run (metrics: mean, SD, worst)")->check(CLI::Range(1, 1000));
     app.add_flag("--ideal", ideal, "no noise, latency, slip or lag mismatch");
     app.add_flag("--no-plots", no_plots, "skip gnuplot");
+    app.add_option("--firmware", firmware, "run with this coil driver firmware ELF in QEMU in the loop (one seed, real time)");
     CLI11_PARSE(app, argc, argv);
     try {
         rodbot::Scenario s = rodbot::load_scenario(scenario_path);
@@ -32,7 +34,9 @@ int main(int argc, char** argv) {
         std::vector<rodbot::Metrics> all;
         nlohmann::ordered_json per_seed = nlohmann::ordered_json::array();
         for (int seed = 0; seed < seeds; ++seed) {
-            const rodbot::RunResult run = rodbot::simulate(s, static_cast<std::uint64_t>(seed) + 1);
+            const rodbot::RunResult run =
+                firmware.empty() ? rodbot::simulate(s, static_cast<std::uint64_t>(seed) + 1)
+                                 : rodbot::simulate_with_firmware(s, static_cast<std::uint64_t>(seed) + 1, firmware, out_dir + "/qemu");
             all.push_back(run.metrics);
             per_seed.push_back(rodbot::metrics_json(run.metrics));
             if (seed == 0) {
@@ -41,12 +45,14 @@ int main(int argc, char** argv) {
             }
         }
         nlohmann::ordered_json doc = {{"scenario", s.name}, {"solver", s.solver}, {"replan_rate_hz", s.replan_rate},
-                                      {"coils", s.coils}, {"ideal", ideal}, {"aggregate", rodbot::aggregate(all)},
+                                      {"coils", s.coils}, {"ideal", ideal}, {"firmware", !firmware.empty()},
+                                      {"aggregate", rodbot::aggregate(all)},
                                       {"per_seed", per_seed}};
         std::ofstream(out_dir + "/metrics.json") << doc.dump(2) << "\n";
         const auto& a = doc["aggregate"];
-        std::printf("%s (%s, %g Hz%s%s, %d seed%s): RMS %.1f µm (SD %.1f), peak lateral %.1f µm", s.name.c_str(),
-                    s.solver.c_str(), s.replan_rate, s.coils ? ", MFG-100 coils" : "", ideal ? ", ideal" : "", seeds,
+        std::printf("%s (%s, %g Hz%s%s%s, %d seed%s): RMS %.1f µm (SD %.1f), peak lateral %.1f µm", s.name.c_str(),
+                    s.solver.c_str(), s.replan_rate, s.coils ? ", MFG-100 coils" : "", ideal ? ", ideal" : "",
+                    firmware.empty() ? "" : ", firmware in QEMU", seeds,
                     seeds > 1 ? "s" : "", a["rms_error_um"]["mean"].get<double>(), a["sd_error_um"]["mean"].get<double>(),
                     a["peak_lateral_um"]["mean"].get<double>());
         if (a.contains("min_clearance_um")) std::printf(", min clearance %.1f µm (worst seed)", a["min_clearance_um"]["worst"].get<double>());

@@ -1,5 +1,7 @@
 #include "simulation.h"
 
+#include "qemu_board.h"
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -35,6 +37,8 @@ bool near_obstacle(const Scenario& s, double t, double x, double y) {
         if (t >= o.appear_at && std::hypot(x - o.x, y - o.y) < 2 * (o.radius + s.robot_radius)) return true;
     return false;
 }
+
+}  // namespace
 
 Metrics compute_metrics(const Scenario& s, const RunResult& run) {
     Metrics m;
@@ -92,7 +96,14 @@ Metrics compute_metrics(const Scenario& s, const RunResult& run) {
     return m;
 }
 
-}  // namespace
+void Plant::step(const Scenario& s, double frequency, double amplitude_mT, double field_plane, double dt) {
+    const double f_so = s.plant.step_out_frequency * amplitude_mT / s.plant.step_out_field;
+    const double v = s.plant.slip * s.plant.perimeter * synchronous_rate(frequency, f_so);
+    const double dtheta = std::remainder(field_plane - theta, 2 * M_PI);
+    theta += s.plant.heading_lag > 0 ? dtheta * (1 - std::exp(-dt / s.plant.heading_lag)) : dtheta;
+    x += v * std::cos(theta) * dt;
+    y += v * std::sin(theta) * dt;
+}
 
 RunResult simulate(const Scenario& s, std::uint64_t seed) {
     const auto solver = make_solver(s.solver);
@@ -180,19 +191,124 @@ RunResult simulate(const Scenario& s, std::uint64_t seed) {
             if (ft.capped) ++run.metrics.frequency_capped_ticks;
             next_tick += s.field_tick;
         }
-        // plant: rolling at η·perimeter·(synchronous rate), heading lagging the field plane
-        const double f_so = s.plant.step_out_frequency * amplitude / s.plant.step_out_field;
-        const double v = s.plant.slip * s.plant.perimeter * synchronous_rate(frequency, f_so);
-        const double dtheta = std::remainder(field_plane - theta, 2 * M_PI);
-        theta += s.plant.heading_lag > 0 ? dtheta * (1 - std::exp(-s.plant_step / s.plant.heading_lag)) : dtheta;
-        x += v * std::cos(theta) * s.plant_step;
-        y += v * std::sin(theta) * s.plant_step;
+        Plant plant{x, y, theta};
+        plant.step(s, frequency, amplitude, field_plane, s.plant_step);
+        x = plant.x;
+        y = plant.y;
+        theta = plant.theta;
     }
     const Metrics counters = run.metrics;
     run.metrics = compute_metrics(s, run);
     run.metrics.field_saturated_ticks = counters.field_saturated_ticks;
     run.metrics.field_fault_ticks = counters.field_fault_ticks;
     run.metrics.frequency_capped_ticks = counters.frequency_capped_ticks;
+    return run;
+}
+
+}  // namespace rodbot
+
+// ---- the firmware in the loop ----
+
+namespace rodbot {
+
+namespace {
+
+/// The scenario's reference as the board takes it: samples at the solver's T_s, uploaded in segments.
+class ReferenceUploader {
+public:
+    ReferenceUploader(const ReferencePath& path, double Ts) : path_(path), Ts_(Ts) {}
+    /// Sends segments until the board holds the reference up to `ahead` samples past index `now_index`.
+    void top_up(magmpc::link::QemuBoard& board, std::uint32_t now_index, std::uint32_t ahead) {
+        while (next_ < now_index + ahead) {
+            std::vector<std::array<float, 3>> s;
+            for (std::uint32_t k = next_; k < next_ + 16; ++k) {
+                const PathSample p = path_.at(k * Ts_);
+                s.push_back({static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.theta)});
+            }
+            board.send(magmpc::link::reference(next_, s, next_ == 0));
+            next_ += 16;
+        }
+    }
+
+private:
+    const ReferencePath& path_;
+    double Ts_;
+    std::uint32_t next_ = 0;
+};
+
+}  // namespace
+
+RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const std::string& elf, const std::string& workdir) {
+    namespace link = magmpc::link;
+    if (s.solver != "rodbot_mpc") throw std::runtime_error(s.file + ": the firmware runs rodbot_mpc; this scenario asks for " + s.solver);
+    for (const Obstacle& o : s.obstacles)
+        if (o.appear_at > 0) throw std::runtime_error(s.file + ": obstacles appearing later are not sent to the firmware");
+    const double Ts = 1.0;  // rodbot_mpc's sample time
+    const ReferencePath path(s.path, s.duration + 80.0);
+    link::QemuBoard board(elf, workdir);
+    if (!board.wait_ready(20000)) throw std::runtime_error("the firmware did not send its ready frame");
+    board.send(link::params(200, static_cast<std::uint32_t>(std::lround(1000.0 / s.replan_rate)),
+                            static_cast<std::uint32_t>(std::lround(1000.0 / s.vision.rate))));
+    ReferenceUploader uploader(path, Ts);
+    uploader.top_up(board, 0, 48);
+    std::vector<std::array<float, 3>> discs;
+    for (const Obstacle& o : s.obstacles) discs.push_back({static_cast<float>(o.x), static_cast<float>(o.y), static_cast<float>(o.radius)});
+    board.send(link::obstacles(discs));
+
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    const PathSample r0 = path.at(0);
+    Plant plant{r0.x + s.initial_offset[0], r0.y + s.initial_offset[1], r0.theta + s.initial_offset[2]};
+    std::deque<Pose> history;  // true poses, for the measurement `latency` ago
+    auto measure = [&](double t) {
+        Pose p{t, plant.x, plant.y, plant.theta};
+        for (const Pose& h : history)
+            if (h.t <= t - s.vision.latency) p = h;
+        return link::pose(0, static_cast<float>(p.x + s.vision.position_noise * gauss(rng)),
+                          static_cast<float>(p.y + s.vision.position_noise * gauss(rng)),
+                          static_cast<float>(p.theta + s.vision.heading_noise * gauss(rng)));
+    };
+    board.send(measure(0));
+    board.send(link::arm(true));
+
+    RunResult run;
+    double t_prev = -1, v = 0, omega = 0, field_plane = plant.theta;
+    std::uint32_t replans = 0;
+    bool seen_armed = false;
+    link::Frame f;
+    while (board.next_telemetry(f)) {
+        const auto& tm = f.payload.telemetry;
+        if (tm.armed) seen_armed = true;
+        if (!tm.armed && seen_armed) throw std::runtime_error("the firmware disarmed (faults " + std::to_string(tm.faults) + ")");
+        if (!seen_armed) continue;  // frames from before the arm frame arrived
+        const double t = 1e-3 * static_cast<double>(tm.time_ms - tm.reference_start_ms);
+        if (t_prev < 0) t_prev = t;
+        // the plant between two telemetry frames, under the command in force (ideal field at the plant's B0)
+        const double cap = s.plant.frequency_margin * s.plant.step_out_frequency * s.plant.field / s.plant.step_out_field;
+        for (double tau = t_prev; tau < t; tau += s.plant_step) {
+            const double dt = std::min(s.plant_step, t - tau);
+            field_plane += omega * dt;
+            plant.step(s, std::clamp(v / (s.controller_slip * s.plant.perimeter), -cap, cap), s.plant.field, field_plane, dt);
+            history.push_back({tau + dt, plant.x, plant.y, plant.theta});
+            while (!history.empty() && history.front().t < tau - 1.0) history.pop_front();
+        }
+        t_prev = t;
+        v = tm.v;
+        omega = tm.omega;
+        if (tm.replans > replans) {
+            replans = tm.replans;
+            run.replans.push_back({t, tm.mpc_status, tm.iterations, v, omega, clearance(s, t, plant.x, plant.y) < 0});
+        }
+        const PathSample p = path.at(t);
+        run.samples.push_back({t, plant.x, plant.y, plant.theta, p.x, p.y, p.theta, v, omega,
+                               v / (s.controller_slip * s.plant.perimeter), s.plant.field, std::hypot(plant.x - p.x, plant.y - p.y),
+                               path.distance_to_path(plant.x, plant.y), clearance(s, t, plant.x, plant.y)});
+        if (t >= s.duration) break;
+        board.send(measure(t));
+        uploader.top_up(board, static_cast<std::uint32_t>(t / Ts), 40);
+    }
+    if (run.samples.empty() || run.samples.back().t < s.duration) throw std::runtime_error("the firmware stopped sending telemetry");
+    run.metrics = compute_metrics(s, run);
     return run;
 }
 

@@ -58,4 +58,19 @@ struct RunResult {
 /// Runs the scenario once with the given noise seed.
 RunResult simulate(const Scenario& s, std::uint64_t seed);
 
+/// Runs the scenario with the coil driver firmware in the loop: the ELF in QEMU gets the reference, the
+/// obstacles and the poses over its serial link and commands the robot; the plant and the vision are the
+/// same as in simulate(). Board time follows wall time, so a run takes as long as the scenario.
+RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const std::string& elf, const std::string& workdir);
+
+/// The robot: rolls at η·perimeter·(mean rotation rate of the field at frequency f, above step-out the
+/// rotor's f − √(f² − f_so²)), its heading following the field's plane with the plant's lag.
+struct Plant {
+    double x, y, theta;
+    void step(const Scenario& s, double frequency, double amplitude_mT, double field_plane, double dt);
+};
+
+/// The run's metrics from its samples and replans.
+Metrics compute_metrics(const Scenario& s, const RunResult& run);
+
 }  // namespace rodbot

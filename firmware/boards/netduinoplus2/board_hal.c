@@ -58,8 +58,10 @@ static uint32_t board_counter(void* c) {
     return timer_now();
 }
 
+/* TIM2 counts at 1 GHz in QEMU's model (84 MHz on a real STM32F405 with its APB1 timer clock). */
+#define BOARD_COUNTER_HZ 1000000000u
 static const magmpc_hal board_hal = {0, board_set_currents, board_millis, board_serial_read, board_serial_write,
-                                     board_watchdog_kick, board_counter};
+                                     board_watchdog_kick, board_counter, BOARD_COUNTER_HZ};
 
 const magmpc_hal* board_hal_init(void) {
     usart1_init(115200u, BOARD_CORE_HZ / 2u);

@@ -1,0 +1,41 @@
+// A firmware ELF running in QEMU (netduinoplus2, USART1 on a pipe pair), driven over the magmpc link:
+// for the end-to-end tests and for running a simulation with the firmware in the loop. QEMU runs without
+// -icount (QEMU 7.2 never raises SysTick under a fixed icount shift), so board time follows wall time.
+#pragma once
+
+#include <sys/types.h>
+
+#include <string>
+#include <vector>
+
+#include "link.h"
+
+namespace magmpc::link {
+
+class QemuBoard {
+public:
+    /// Starts QEMU on `elf` with its serial pipes in `workdir`; throws when that fails.
+    QemuBoard(const std::string& elf, const std::string& workdir);
+    ~QemuBoard();
+    QemuBoard(const QemuBoard&) = delete;
+    QemuBoard& operator=(const QemuBoard&) = delete;
+
+    void send(const std::vector<std::uint8_t>& bytes);
+    void send(const Frame& frame) { send(encode(frame, seq_++)); }
+    /// The next frame from the board; false after `timeout_ms` of wall time without one.
+    bool next(Frame& out, int timeout_ms);
+    /// The next telemetry frame (skipping others); false after 5 s without one.
+    bool next_telemetry(Frame& out);
+    /// Waits for the ready frame; false after `timeout_ms`.
+    bool wait_ready(int timeout_ms);
+    std::uint64_t rejected_from_board() const { return rx_.rejected(); }
+
+private:
+    pid_t pid_ = -1;
+    int wr_ = -1, rd_ = -1;
+    std::uint32_t seq_ = 1;
+    Receiver rx_;
+    std::vector<Frame> pending_;
+};
+
+}  // namespace magmpc::link

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds (which generates the RodBot solvers and the MFG-100 coil
 # mapping from their specs), runs the paper's two experiments in closed-loop simulation over 20 noise seeds
-# (at 1 Hz as in the paper, and the fast-replanning variant at 10 Hz), prints the metric table next to the
-# paper's figures and writes the plots to results/. Then the supporting checks: the MFG-100 field capacity,
+# (at 1 Hz as in the paper, and the fast-replanning variant at 10 Hz) and the loop once more with the coil
+# driver firmware in QEMU in the loop, prints the metric table next to the paper's figures and writes the
+# plots to results/. Then the supporting checks: the MFG-100 field capacity,
 # the reference solver on the Maros–Meszaros set, and the RodBot solver against the reference solver on the
 # host and on the Cortex-M4F in QEMU.
 set -euo pipefail
@@ -32,6 +33,12 @@ for s in loop obstacle; do
   "$sim/rodbot_sim" "$root/examples/rodbot/$s.yaml" -o "$out/${s}_ideal" --ideal --no-plots
   dirs+=("$out/${s}_ideal")
 done
+firmware="$root/build/release/rodbot_firmware/rodbot_firmware.elf"
+if [ -f "$firmware" ]; then
+  echo "=== The loop scenario with the coil driver firmware in QEMU in the loop (real time: 2 minutes)"
+  "$sim/rodbot_sim" "$root/examples/rodbot/loop.yaml" -o "$out/loop_firmware" --firmware "$firmware"
+  dirs+=("$out/loop_firmware")
+fi
 echo
 "$sim/rodbot_report" "${dirs[@]}" | tee "$out/table.md"
 

@@ -1,5 +1,6 @@
 #include "app.h"
 
+#include <math.h>
 #include <string.h>
 
 #define APP_SAMPLE_MS ((uint32_t)(MAGMPC_APP_MU(_SAMPLE_TIME) * 1000.0 + 0.5))
@@ -7,6 +8,10 @@
 #define APP_MAX_BYTES_PER_POLL 1024 /* bounds the time one poll spends on received bytes */
 #define APP_POSITION_LIMIT 1e4f     /* mm: anything beyond is not a pose of this robot */
 #define APP_ANGLE_LIMIT 1e3f        /* rad */
+#define APP_MAX_POSE_AGE_MS 500.0f  /* older stamps are not believed: no latency compensation beyond this */
+#define APP_SLIP_MIN_TRAVEL 0.1f    /* mm of commanded travel before the slip estimate is updated */
+#define APP_SLIP_SCALE_MIN 0.5f
+#define APP_SLIP_SCALE_MAX 3.0f
 
 typedef MAGMPC_APP_M(_real) mpc_real;
 typedef MAGMPC_APP_C(_real) coil_real;
@@ -36,6 +41,7 @@ void magmpc_app_init(magmpc_app* app, const magmpc_hal* hal) {
     MAGMPC_APP_M(_init)(&app->mpc, 0);
     MAGMPC_APP_C(_init)(&app->coils);
     magmpc_link_rx_init(&app->rx);
+    app->slip_scale = 1.0f;
     hal->set_currents(hal->context, app->currents);
     app->last_tick_count = hal->counter(hal->context);
     app->frame.which_payload = magmpc_link_Frame_ready_tag;
@@ -73,16 +79,21 @@ void magmpc_app_tick(magmpc_app* app) {
     if (!app->armed || app->faults || !app->have_pose) {
         MAGMPC_APP_C(_ramp_down)(&app->coils, I);
         app->field[0] = app->field[1] = app->field[2] = 0.0f;
+        app->frequency = app->amplitude = 0.0f;
     } else {
         const coil_real p[3] = {(coil_real)(1e-3f * app->pose[0]), (coil_real)(1e-3f * app->pose[1]), 0};
         MAGMPC_APP_C(_roll_info) info;
         int status;
         app->field_plane += app->omega_cmd * APP_TICK_S;
-        status = MAGMPC_APP_C(_roll)(&app->coils, p, (coil_real)(1e-3f * app->v_cmd), (coil_real)app->field_plane, I, &info);
+        app->commanded_travel += app->v_cmd * APP_TICK_S;
+        status = MAGMPC_APP_C(_roll)(&app->coils, p, (coil_real)(1e-3f * app->v_cmd * app->slip_scale),
+                                     (coil_real)app->field_plane, I, &info);
         if (status != MAGMPC_APP_CU(_OK) && status != MAGMPC_APP_CU(_SATURATED)) app->faults |= MAGMPC_APP_FAULT_COILS;
         app->field[0] = (float)info.field[0];
         app->field[1] = (float)info.field[1];
         app->field[2] = (float)info.field[2];
+        app->frequency = (float)info.frequency;
+        app->amplitude = (float)info.amplitude;
     }
     app_output(app, I);
 }
@@ -101,9 +112,36 @@ static int app_reference_at(const magmpc_app* app, uint32_t t_ms, mpc_real out[3
     return 1;
 }
 
+/* The slip estimate: the measured travel since the previous replan against the commanded one. */
+static void app_update_slip(magmpc_app* app) {
+    const float dx = app->pose[0] - app->replan_pose[0], dy = app->pose[1] - app->replan_pose[1];
+    if (app->have_replan_pose && app->commanded_travel > APP_SLIP_MIN_TRAVEL) {
+        float ratio = sqrtf(dx * dx + dy * dy) / app->commanded_travel;
+        ratio = ratio < 0.5f ? 0.5f : (ratio > 1.5f ? 1.5f : ratio);
+        app->slip_scale /= sqrtf(ratio); /* half the correction at a time: noise averages out */
+        if (app->slip_scale < APP_SLIP_SCALE_MIN) app->slip_scale = APP_SLIP_SCALE_MIN;
+        if (app->slip_scale > APP_SLIP_SCALE_MAX) app->slip_scale = APP_SLIP_SCALE_MAX;
+    }
+    if (app->commanded_travel > APP_SLIP_MIN_TRAVEL || !app->have_replan_pose) {
+        app->replan_pose[0] = app->pose[0];
+        app->replan_pose[1] = app->pose[1];
+        app->have_replan_pose = 1;
+        app->commanded_travel = 0.0f;
+    }
+}
+
+/* The state to plan from: the last pose rolled forward over its age with the command in force. */
+static void app_current_state(const magmpc_app* app, uint32_t now, mpc_real state[3]) {
+    const float age = 1e-3f * (app->pose_age_ms + (float)(now - app->pose_ms));
+    const float th = app->pose[2] + app->omega_cmd * age;
+    const float mid = 0.5f * (app->pose[2] + th);
+    state[0] = (mpc_real)(app->pose[0] + app->v_cmd * age * cosf(mid));
+    state[1] = (mpc_real)(app->pose[1] + app->v_cmd * age * sinf(mid));
+    state[2] = (mpc_real)th;
+}
+
 static void app_replan(magmpc_app* app, uint32_t now) {
-    mpc_real x[MAGMPC_APP_N + 1], y[MAGMPC_APP_N + 1], th[MAGMPC_APP_N + 1], u[2], r[3];
-    const mpc_real state[3] = {(mpc_real)app->pose[0], (mpc_real)app->pose[1], (mpc_real)app->pose[2]};
+    mpc_real x[MAGMPC_APP_N + 1], y[MAGMPC_APP_N + 1], th[MAGMPC_APP_N + 1], u[2], r[3], state[3];
     uint32_t t0;
     int k;
     app->next_replan_ms = now + app->settings.replan_period_ms;
@@ -119,6 +157,8 @@ static void app_replan(magmpc_app* app, uint32_t now) {
         th[k] = r[2];
     }
     app->flags &= ~MAGMPC_APP_FLAG_REFERENCE_END;
+    app_update_slip(app);
+    app_current_state(app, now, state);
     for (k = 0; k < 3; ++k) app->replan_state[k] = (float)state[k];
     app->replan_reference_ms = now - app->reference_start_ms;
     t0 = app->hal->counter(app->hal->context);
@@ -160,6 +200,9 @@ static void app_send_telemetry(magmpc_app* app, uint32_t now) {
     for (e = 0; e < 3; ++e) t->replan_state[e] = app->replan_state[e];
     t->replan_reference_ms = app->replan_reference_ms;
     t->reference_start_ms = app->reference_start_ms;
+    t->frequency = app->frequency;
+    t->amplitude = app->amplitude;
+    t->slip_scale = app->slip_scale;
     app_send(app);
 }
 
@@ -245,6 +288,10 @@ static int app_handle(magmpc_app* app, uint32_t now, int* kind) {
             app->pose[1] = p->y;
             app->pose[2] = p->theta;
             app->pose_ms = now;
+            /* a stamp in the past (board time of the exposure) tells the pose's age; otherwise none */
+            app->pose_age_ms = p->stamp_ms != 0 && p->stamp_ms <= now && (float)(now - p->stamp_ms) < APP_MAX_POSE_AGE_MS
+                                   ? (float)(now - p->stamp_ms)
+                                   : 0.0f;
             if (!app->have_pose) app->field_plane = p->theta;
             app->have_pose = 1;
             return 1;

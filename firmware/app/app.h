@@ -62,8 +62,16 @@ typedef struct magmpc_app {
     volatile uint32_t pose_ms;        /* board time it arrived */
     volatile int have_pose;
     float field_plane;                /* heading of the field's rotation plane [rad] (tick only) */
+    volatile float pose_age_ms;       /* age of the last pose when it arrived (from its stamp) [ms] */
+    /* slip estimate: the field is asked for v · slip_scale so that the robot makes v; at each replan the
+       measured travel since the previous replan against the commanded travel corrects it */
+    float slip_scale;
+    volatile float commanded_travel;  /* [mm] since the last replan (tick) */
+    float replan_pose[2];
+    int have_replan_pose;
     float currents[MAGMPC_HAL_COILS]; /* last currents handed to the HAL [A] */
     float field[3];
+    float frequency, amplitude;       /* of the last tick's rolling field [Hz, T] */
     uint32_t ticks, missed_ticks, last_tick_count; /* late ticks, by the HAL's independent counter */
     /* reference ring: sample index first_index + i at ring[(head + i) % RING] */
     float ring[MAGMPC_APP_RING][3];

@@ -260,19 +260,21 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
     const PathSample r0 = path.at(0);
     Plant plant{r0.x + s.initial_offset[0], r0.y + s.initial_offset[1], r0.theta + s.initial_offset[2]};
     std::deque<Pose> history;  // true poses, for the measurement `latency` ago
-    auto measure = [&](double t) {
+    // a pose taken `latency` ago, stamped with the board time of its exposure
+    auto measure = [&](double t, std::uint32_t board_ms) {
         Pose p{t, plant.x, plant.y, plant.theta};
         for (const Pose& h : history)
             if (h.t <= t - s.vision.latency) p = h;
-        return link::pose(0, static_cast<float>(p.x + s.vision.position_noise * gauss(rng)),
+        const auto latency_ms = static_cast<std::uint32_t>(std::lround(1e3 * (t - p.t)));
+        return link::pose(board_ms > latency_ms ? board_ms - latency_ms : 0, static_cast<float>(p.x + s.vision.position_noise * gauss(rng)),
                           static_cast<float>(p.y + s.vision.position_noise * gauss(rng)),
                           static_cast<float>(p.theta + s.vision.heading_noise * gauss(rng)));
     };
-    board.send(measure(0));
+    board.send(measure(0, 0));
     board.send(link::arm(true));
 
     RunResult run;
-    double t_prev = -1, v = 0, omega = 0, field_plane = plant.theta;
+    double t_prev = -1, v = 0, omega = 0, frequency = 0, amplitude = s.plant.field, field_plane = plant.theta;
     std::uint32_t replans = 0;
     bool seen_armed = false;
     link::Frame f;
@@ -283,28 +285,30 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
         if (!seen_armed) continue;  // frames from before the arm frame arrived
         const double t = 1e-3 * static_cast<double>(tm.time_ms - tm.reference_start_ms);
         if (t_prev < 0) t_prev = t;
-        // the plant between two telemetry frames, under the command in force (ideal field at the plant's B0)
-        const double cap = s.plant.frequency_margin * s.plant.step_out_frequency * s.plant.field / s.plant.step_out_field;
+        // the plant between two telemetry frames, in the field the board made (frequency, amplitude of its
+        // coil mapping) turning at the commanded ω
         for (double tau = t_prev; tau < t; tau += s.plant_step) {
             const double dt = std::min(s.plant_step, t - tau);
             field_plane += omega * dt;
-            plant.step(s, std::clamp(v / (s.controller_slip * s.plant.perimeter), -cap, cap), s.plant.field, field_plane, dt);
+            plant.step(s, frequency, amplitude, field_plane, dt);
             history.push_back({tau + dt, plant.x, plant.y, plant.theta});
             while (!history.empty() && history.front().t < tau - 1.0) history.pop_front();
         }
         t_prev = t;
         v = tm.v;
         omega = tm.omega;
+        frequency = tm.frequency;
+        amplitude = 1e3 * tm.amplitude;
         if (tm.replans > replans) {
             replans = tm.replans;
             run.replans.push_back({t, tm.mpc_status, tm.iterations, v, omega, clearance(s, t, plant.x, plant.y) < 0});
         }
         const PathSample p = path.at(t);
-        run.samples.push_back({t, plant.x, plant.y, plant.theta, p.x, p.y, p.theta, v, omega,
-                               v / (s.controller_slip * s.plant.perimeter), s.plant.field, std::hypot(plant.x - p.x, plant.y - p.y),
+        run.samples.push_back({t, plant.x, plant.y, plant.theta, p.x, p.y, p.theta, v, omega, frequency, amplitude,
+                               std::hypot(plant.x - p.x, plant.y - p.y),
                                path.distance_to_path(plant.x, plant.y), clearance(s, t, plant.x, plant.y)});
         if (t >= s.duration) break;
-        board.send(measure(t));
+        board.send(measure(t, tm.time_ms));
         uploader.top_up(board, static_cast<std::uint32_t>(t / Ts), 40);
     }
     if (run.samples.empty() || run.samples.back().t < s.duration) throw std::runtime_error("the firmware stopped sending telemetry");

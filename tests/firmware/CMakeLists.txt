@@ -12,7 +12,8 @@ if(MAGMPC_ENABLE_CROSS)
   magmpc_strict_cxx(firmware_qemu_e2e)
   add_dependencies(firmware_qemu_e2e rodbot_firmware)
   add_test(NAME firmware_qemu_e2e COMMAND firmware_qemu_e2e ${MAGMPC_FIRMWARE_ELF} ${CMAKE_CURRENT_BINARY_DIR}/qemu_e2e)
-  set_tests_properties(firmware_qemu_e2e PROPERTIES LABELS "firmware;qemu" TIMEOUT 300)
+  # alone: QEMU runs in real time and a loaded host makes its ticks late
+  set_tests_properties(firmware_qemu_e2e PROPERTIES LABELS "firmware;qemu" TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
 
 # libFuzzer target of the frame parser and decoder (sanitizer configuration; needs clang and

@@ -39,6 +39,7 @@ nlohmann::ordered_json metrics_json(const Metrics& m) {
             {"field_fault_ticks", m.field_fault_ticks},
             {"frequency_capped_ticks", m.frequency_capped_ticks},
             {"omega_sign_changes_near_obstacle", m.omega_sign_changes_near_obstacle},
+            {"firmware_faults", m.firmware_faults},
             {"finite", m.finite}};
 }
 

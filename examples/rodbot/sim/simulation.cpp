@@ -276,13 +276,22 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
     RunResult run;
     double t_prev = -1, v = 0, omega = 0, frequency = 0, amplitude = s.plant.field, field_plane = plant.theta;
     std::uint32_t replans = 0;
-    bool seen_armed = false;
+    bool seen_armed = false, faulted = false;
+    int firmware_faults = 0;
     link::Frame f;
     while (board.next_telemetry(f)) {
         const auto& tm = f.payload.telemetry;
         if (tm.armed) seen_armed = true;
         if (!tm.armed && seen_armed) throw std::runtime_error("the firmware disarmed (faults " + std::to_string(tm.faults) + ")");
         if (!seen_armed) continue;  // frames from before the arm frame arrived
+        if (tm.faults & 0x0Fu) {    // a latched fault (pose timeout when the host fell behind): count, re-arm
+            if (!faulted) ++firmware_faults;
+            faulted = true;
+            board.send(link::arm(true));
+            field_plane = plant.theta;  // re-arming sets the board's field plane to the measured heading
+        } else {
+            faulted = false;
+        }
         const double t = 1e-3 * static_cast<double>(tm.time_ms - tm.reference_start_ms);
         if (t_prev < 0) t_prev = t;
         // the plant between two telemetry frames, in the field the board made (frequency, amplitude of its
@@ -313,6 +322,7 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
     }
     if (run.samples.empty() || run.samples.back().t < s.duration) throw std::runtime_error("the firmware stopped sending telemetry");
     run.metrics = compute_metrics(s, run);
+    run.metrics.firmware_faults = firmware_faults;
     return run;
 }
 

@@ -46,6 +46,7 @@ struct Metrics {
     double iterations_mean = 0;
     int field_saturated_ticks = 0, field_fault_ticks = 0, frequency_capped_ticks = 0;
     int omega_sign_changes_near_obstacle = 0;  // oscillation while passing an obstacle
+    int firmware_faults = 0;                 // firmware in the loop: latched faults (each re-armed by the host)
     bool finite = true;                      // no NaN anywhere
 };
 

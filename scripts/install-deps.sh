@@ -35,7 +35,9 @@ fetch_nanopb_source() {
   command -v dpkg-source >/dev/null || { echo "install-deps: dpkg-source (dpkg-dev) is needed to unpack nanopb" >&2; return 1; }
   local work
   work="$(mktemp -d)"
+  chmod 755 "$work"  # apt's download sandbox user (_apt) must reach the lists and the download folder
   mkdir -p "$work/lists/partial" "$deps_dir"
+  chmod -R a+rwX "$work"
   printf 'deb-src http://deb.debian.org/debian bookworm main\n' > "$work/sources.list"
   local opts=(-o "Dir::Etc::SourceList=$work/sources.list" -o Dir::Etc::SourceParts=/dev/null -o "Dir::State::Lists=$work/lists")
   apt-get "${opts[@]}" -q update >/dev/null

@@ -59,22 +59,6 @@ std::vector<double> soft_x(const Spec& s) {
     return w;
 }
 
-/// Simulates C struct layout: members of given size and alignment, in order.
-class StructLayout {
-public:
-    void add(std::size_t size, std::size_t align, std::size_t count = 1) {
-        if (count == 0) return;
-        offset_ = (offset_ + align - 1) / align * align + size * count;
-        max_align_ = std::max(max_align_, align);
-    }
-    std::size_t size() const { return (offset_ + max_align_ - 1) / max_align_ * max_align_; }
-    std::size_t align() const { return max_align_; }
-
-private:
-    std::size_t offset_ = 0;
-    std::size_t max_align_ = 1;
-};
-
 }  // namespace
 
 std::string fnv1a64(const std::string& text) {

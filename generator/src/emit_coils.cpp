@@ -66,9 +66,10 @@ std::string number(double v) {
 std::size_t workspace_bytes(const CoilSpec& c, std::size_t r, int terms) {
     const auto nc = static_cast<std::size_t>(c.count), nt = static_cast<std::size_t>(terms);
     // MAGMPC_COILS_FIELDS: currents, phase, basis, A, M, gram, trial (reals), then fixed (bytes).
-    const std::size_t reals = nc + 1 + 4 * nt + 8 * nc + 8 * nc + 64 + nc;
-    const std::size_t bytes = reals * r + nc;
-    return (bytes + r - 1) / r * r;
+    StructLayout ws;
+    ws.add(r, r, nc + 1 + 4 * nt + 8 * nc + 8 * nc + 64 + nc);
+    ws.add(1, 1, nc);
+    return ws.size();
 }
 
 std::size_t constant_bytes(const CoilSpec& c, std::size_t r, int terms) {

@@ -69,6 +69,7 @@ Metrics compute_metrics(const Scenario& s, const RunResult& run) {
     m.rms_error_near_obstacle = near > 0 ? std::sqrt(near2 / near) : 0;
     m.rms_error_away = away > 0 ? std::sqrt(away2 / away) : 0;
     double iter_sum = 0;
+    std::size_t at = 0;
     for (const Replan& r : run.replans) {
         ++m.replans;
         if (r.v < -1e-6 || r.v > kVMax + 1e-6 || std::abs(r.omega) > kOmegaMax + 1e-6 || !std::isfinite(r.v) ||
@@ -79,14 +80,10 @@ Metrics compute_metrics(const Scenario& s, const RunResult& run) {
         if (r.status != 0) ++m.not_solved;
         m.iterations_max = std::max(m.iterations_max, r.iterations);
         iter_sum += r.iterations;
-        // ω reversing sign while near an obstacle: the oscillation the paper saw
-        const Sample* at = nullptr;
-        for (const Sample& q : run.samples)
-            if (q.t >= r.t) {
-                at = &q;
-                break;
-            }
-        if (at && near_obstacle(s, r.t, at->x, at->y)) {
+        // ω reversing sign while near an obstacle: the oscillation the paper saw (replans and samples are
+        // both in time order, so one pass finds each replan's sample)
+        while (at < run.samples.size() && run.samples[at].t < r.t) ++at;
+        if (at < run.samples.size() && near_obstacle(s, r.t, run.samples[at].x, run.samples[at].y)) {
             if (last_omega_near != 0 && r.omega * last_omega_near < 0 && std::abs(r.omega) > 0.05 * kOmegaMax)
                 ++m.omega_sign_changes_near_obstacle;
             if (std::abs(r.omega) > 0.05 * kOmegaMax) last_omega_near = r.omega;

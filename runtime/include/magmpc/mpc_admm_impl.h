@@ -83,17 +83,17 @@ static magmpc_real magmpc_admm_row_rho(magmpc_real rho, magmpc_real lo, magmpc_r
 /* out = Mᵀ v for an r×c row-major matrix M (r rows of length c). */
 static inline void magmpc_admm_mtv(int r, int c, const magmpc_real* M, const magmpc_real* v, magmpc_real* out) {
     int i, j;
-    for (j = 0; j < c; ++j) out[j] = MAGMPC_R(0.0);
-    for (i = 0; i < r; ++i)
-        for (j = 0; j < c; ++j) out[j] += M[i * c + j] * v[i];
+    MAGMPC_UNROLL for (j = 0; j < c; ++j) out[j] = MAGMPC_R(0.0);
+    MAGMPC_UNROLL for (i = 0; i < r; ++i)
+        MAGMPC_UNROLL for (j = 0; j < c; ++j) out[j] += M[i * c + j] * v[i];
 }
 
 /* out = M v. */
 static inline void magmpc_admm_mv(int r, int c, const magmpc_real* M, const magmpc_real* v, magmpc_real* out) {
     int i, j;
-    for (i = 0; i < r; ++i) {
+    MAGMPC_UNROLL for (i = 0; i < r; ++i) {
         magmpc_real acc = MAGMPC_R(0.0);
-        for (j = 0; j < c; ++j) acc += M[i * c + j] * v[j];
+        MAGMPC_UNROLL for (j = 0; j < c; ++j) acc += M[i * c + j] * v[j];
         out[i] = acc;
     }
 }
@@ -101,18 +101,18 @@ static inline void magmpc_admm_mv(int r, int c, const magmpc_real* M, const magm
 /* In-place Cholesky of an n×n SPD matrix (lower factor). Returns 0 on a non-positive pivot. */
 static int magmpc_admm_cholesky(int n, magmpc_real* M) {
     int i, j, k;
-    for (j = 0; j < n; ++j) {
+    MAGMPC_UNROLL for (j = 0; j < n; ++j) {
         magmpc_real diag = M[j * n + j];
         for (k = 0; k < j; ++k) diag -= M[j * n + k] * M[j * n + k];
         if (!(diag > MAGMPC_R(0.0))) return 0;
         diag = MAGMPC_SQRT(diag);
         M[j * n + j] = diag;
-        for (i = j + 1; i < n; ++i) {
+        MAGMPC_UNROLL for (i = j + 1; i < n; ++i) {
             magmpc_real v = M[i * n + j];
             for (k = 0; k < j; ++k) v -= M[i * n + k] * M[j * n + k];
             M[i * n + j] = v / diag;
         }
-        for (i = 0; i < j; ++i) M[i * n + j] = MAGMPC_R(0.0);
+        MAGMPC_UNROLL for (i = 0; i < j; ++i) M[i * n + j] = MAGMPC_R(0.0);
     }
     return 1;
 }
@@ -120,17 +120,38 @@ static int magmpc_admm_cholesky(int n, magmpc_real* M) {
 /* b ← (L Lᵀ)⁻¹ b. */
 static inline void magmpc_admm_cholesky_solve(int n, const magmpc_real* L, magmpc_real* b) {
     int i, k;
-    for (i = 0; i < n; ++i) {
-        for (k = 0; k < i; ++k) b[i] -= L[i * n + k] * b[k];
+    MAGMPC_UNROLL for (i = 0; i < n; ++i) {
+        MAGMPC_UNROLL for (k = 0; k < i; ++k) b[i] -= L[i * n + k] * b[k];
         b[i] /= L[i * n + i];
     }
-    for (i = n - 1; i >= 0; --i) {
-        for (k = i + 1; k < n; ++k) b[i] -= L[k * n + i] * b[k];
+    MAGMPC_UNROLL for (i = n - 1; i >= 0; --i) {
+        MAGMPC_UNROLL for (k = i + 1; k < n; ++k) b[i] -= L[k * n + i] * b[k];
         b[i] /= L[i * n + i];
     }
 }
 
-/* Riccati factorisation of the step's LQR problem for the current ρ and σ. Returns 0 on failure. */
+/* Q̄_k = (P at the last stage, Q otherwise) + σI + Σ_r ρ_r g_r g_rᵀ over stage k's state rows: the Hessian of
+   x_{k+1} in the step's LQR problem. */
+static void magmpc_admm_stage_hessian(const MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc_real sigma, int k,
+                                      magmpc_real Qbar[MAGMPC_NX][MAGMPC_NX]) {
+    const magmpc_real(*W)[MAGMPC_NX] = k == MAGMPC_N - 1 ? c->P : c->Q;
+    int i, j, r;
+    for (i = 0; i < MAGMPC_NX; ++i)
+        MAGMPC_UNROLL for (j = 0; j < MAGMPC_NX; ++j) Qbar[i][j] = W[i][j] + (i == j ? sigma : MAGMPC_R(0.0));
+    for (r = 0; r < MAGMPC_NCX; ++r) {
+        const magmpc_real rho = w->rhox[k][r];
+        if (rho == MAGMPC_R(0.0)) continue;
+        for (i = 0; i < MAGMPC_NX; ++i)
+            MAGMPC_UNROLL for (j = 0; j < MAGMPC_NX; ++j) Qbar[i][j] += rho * w->G[k][r][i] * w->G[k][r][j];
+    }
+}
+
+/*
+ * Riccati factorisation of the step's LQR problem for the current ρ and σ, backward from S_{N-1} = Q̄_{N-1}:
+ *   M_k = R + σI + Σ ρ f fᵀ + B_kᵀ S_k B_k = L_k L_kᵀ,   K_k = −M_k⁻¹ B_kᵀ S_k A_k,
+ *   S_{k-1} = Q̄_{k-1} + A_kᵀ S_k A_k + (A_kᵀ S_k B_k) K_k.
+ * Only the innermost products are unrolled (the rest runs 2–3 times per solve). Returns 0 on failure.
+ */
 static int magmpc_admm_factor(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc_real sigma) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
     magmpc_real Qbar[NX][NX];
@@ -141,44 +162,31 @@ static int magmpc_admm_factor(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc
         for (r = 0; r < NCU; ++r) w->rhou[k][r] = magmpc_admm_row_rho(w->rho, w->lu[k][r], w->uu[k][r]);
         for (r = 0; r < NCX; ++r) w->rhox[k][r] = magmpc_admm_row_rho(w->rho, w->lx[k][r], w->ux[k][r]);
     }
+    magmpc_admm_stage_hessian(w, c, sigma, N - 1, w->S[N - 1]);
     for (k = N - 1; k >= 0; --k) {
-        /* Q̄ of x_{k+1}, only needed to start the recursion (k = N-1) and inside it (below). */
-        if (k == N - 1) {
-            for (i = 0; i < NX; ++i)
-                for (j = 0; j < NX; ++j) Qbar[i][j] = c->P[i][j] + (i == j ? sigma : MAGMPC_R(0.0));
-            for (r = 0; r < NCX; ++r) {
-                const magmpc_real rho = w->rhox[k][r];
-                if (rho == MAGMPC_R(0.0)) continue;
-                for (i = 0; i < NX; ++i)
-                    for (j = 0; j < NX; ++j) Qbar[i][j] += rho * w->G[k][r][i] * w->G[k][r][j];
-            }
-            for (i = 0; i < NX; ++i)
-                for (j = 0; j < NX; ++j) w->S[k][i][j] = Qbar[i][j];
-        }
-        /* M = R̄_k + Bᵀ S B, with S B and S A kept for the gain and the next S. */
         for (i = 0; i < NX; ++i) {
             for (j = 0; j < NU; ++j) {
                 magmpc_real acc = MAGMPC_R(0.0);
-                for (l = 0; l < NX; ++l) acc += w->S[k][i][l] * w->B[k][l][j];
+                MAGMPC_UNROLL for (l = 0; l < NX; ++l) acc += w->S[k][i][l] * w->B[k][l][j];
                 SB[i][j] = acc;
             }
             for (j = 0; j < NX; ++j) {
                 magmpc_real acc = MAGMPC_R(0.0);
-                for (l = 0; l < NX; ++l) acc += w->S[k][i][l] * w->A[k][l][j];
+                MAGMPC_UNROLL for (l = 0; l < NX; ++l) acc += w->S[k][i][l] * w->A[k][l][j];
                 SA[i][j] = acc;
             }
         }
         for (i = 0; i < NU; ++i)
             for (j = 0; j < NU; ++j) {
                 magmpc_real acc = c->R[i][j] + (i == j ? sigma : MAGMPC_R(0.0));
-                for (l = 0; l < NX; ++l) acc += w->B[k][l][i] * SB[l][j];
+                MAGMPC_UNROLL for (l = 0; l < NX; ++l) acc += w->B[k][l][i] * SB[l][j];
                 w->L[k][i][j] = acc;
             }
         for (r = 0; r < NCU; ++r) {
             const magmpc_real rho = w->rhou[k][r];
             if (rho == MAGMPC_R(0.0)) continue;
             for (i = 0; i < NU; ++i)
-                for (j = 0; j < NU; ++j) w->L[k][i][j] += rho * w->F[k][r][i] * w->F[k][r][j];
+                MAGMPC_UNROLL for (j = 0; j < NU; ++j) w->L[k][i][j] += rho * w->F[k][r][i] * w->F[k][r][j];
         }
         if (!magmpc_admm_cholesky(NU, &w->L[k][0][0])) return 0;
         /* K = −M⁻¹ Bᵀ S A, column by column. */
@@ -186,34 +194,31 @@ static int magmpc_admm_factor(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc
             magmpc_real col[NU];
             for (i = 0; i < NU; ++i) {
                 magmpc_real acc = MAGMPC_R(0.0);
-                for (l = 0; l < NX; ++l) acc += w->B[k][l][i] * SA[l][j];
+                MAGMPC_UNROLL for (l = 0; l < NX; ++l) acc += w->B[k][l][i] * SA[l][j];
                 col[i] = acc;
             }
             magmpc_admm_cholesky_solve(NU, &w->L[k][0][0], col);
             for (i = 0; i < NU; ++i) w->K[k][i][j] = -col[i];
         }
         if (k == 0) break;
-        /* S_{k-1} = Q̄_{k-1} + Aᵀ S A + (Aᵀ S B) K, symmetrised. */
-        for (i = 0; i < NX; ++i)
-            for (j = 0; j < NX; ++j) Qbar[i][j] = c->Q[i][j] + (i == j ? sigma : MAGMPC_R(0.0));
-        for (r = 0; r < NCX; ++r) {
-            const magmpc_real rho = w->rhox[k - 1][r];
-            if (rho == MAGMPC_R(0.0)) continue;
+        /* SB becomes Aᵀ S B, then S_{k-1}, symmetrised. */
+        {
+            magmpc_real ATSB[NX][NU];
             for (i = 0; i < NX; ++i)
-                for (j = 0; j < NX; ++j) Qbar[i][j] += rho * w->G[k - 1][r][i] * w->G[k - 1][r][j];
-        }
-        for (i = 0; i < NX; ++i)
-            for (j = 0; j < NX; ++j) {
-                magmpc_real acc = Qbar[i][j];
-                for (l = 0; l < NX; ++l) acc += w->A[k][l][i] * SA[l][j];
-                for (l = 0; l < NU; ++l) {
-                    magmpc_real atsb = MAGMPC_R(0.0);
-                    int m;
-                    for (m = 0; m < NX; ++m) atsb += w->A[k][m][i] * SB[m][l];
-                    acc += atsb * w->K[k][l][j];
+                for (j = 0; j < NU; ++j) {
+                    magmpc_real acc = MAGMPC_R(0.0);
+                    MAGMPC_UNROLL for (l = 0; l < NX; ++l) acc += w->A[k][l][i] * SB[l][j];
+                    ATSB[i][j] = acc;
                 }
-                w->S[k - 1][i][j] = acc;
-            }
+            magmpc_admm_stage_hessian(w, c, sigma, k - 1, Qbar);
+            for (i = 0; i < NX; ++i)
+                for (j = 0; j < NX; ++j) {
+                    magmpc_real acc = Qbar[i][j];
+                    MAGMPC_UNROLL for (l = 0; l < NX; ++l) acc += w->A[k][l][i] * SA[l][j];
+                    MAGMPC_UNROLL for (l = 0; l < NU; ++l) acc += ATSB[i][l] * w->K[k][l][j];
+                    w->S[k - 1][i][j] = acc;
+                }
+        }
         for (i = 0; i < NX; ++i)
             for (j = 0; j < i; ++j) {
                 const magmpc_real avg = MAGMPC_R(0.5) * (w->S[k - 1][i][j] + w->S[k - 1][j][i]);
@@ -228,17 +233,17 @@ static int magmpc_admm_factor(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc
 static void magmpc_admm_linear_terms(const MAGMPC_WS_T* w, magmpc_real sigma, int k, magmpc_real* ru,
                                      magmpc_real* qx) {
     int i, r;
-    for (i = 0; i < MAGMPC_NU; ++i) ru[i] = -sigma * w->u[k][i];
-    for (i = 0; i < MAGMPC_NX; ++i) qx[i] = -sigma * w->x[k][i];
-    for (r = 0; r < MAGMPC_NCU; ++r) {
+    MAGMPC_UNROLL for (i = 0; i < MAGMPC_NU; ++i) ru[i] = -sigma * w->u[k][i];
+    MAGMPC_UNROLL for (i = 0; i < MAGMPC_NX; ++i) qx[i] = -sigma * w->x[k][i];
+    MAGMPC_UNROLL for (r = 0; r < MAGMPC_NCU; ++r) {
         const magmpc_real rho = w->rhou[k][r];
         if (rho == MAGMPC_R(0.0)) continue;
-        for (i = 0; i < MAGMPC_NU; ++i) ru[i] += w->F[k][r][i] * (w->yu[k][r] - rho * w->vu[k][r]);
+        MAGMPC_UNROLL for (i = 0; i < MAGMPC_NU; ++i) ru[i] += w->F[k][r][i] * (w->yu[k][r] - rho * w->vu[k][r]);
     }
-    for (r = 0; r < MAGMPC_NCX; ++r) {
+    MAGMPC_UNROLL for (r = 0; r < MAGMPC_NCX; ++r) {
         const magmpc_real rho = w->rhox[k][r];
         if (rho == MAGMPC_R(0.0)) continue;
-        for (i = 0; i < MAGMPC_NX; ++i) qx[i] += w->G[k][r][i] * (w->yx[k][r] - rho * w->vx[k][r]);
+        MAGMPC_UNROLL for (i = 0; i < MAGMPC_NX; ++i) qx[i] += w->G[k][r][i] * (w->yx[k][r] - rho * w->vx[k][r]);
     }
 }
 
@@ -257,24 +262,24 @@ static void magmpc_admm_step(MAGMPC_WS_T* w, magmpc_real sigma) {
     for (k = N - 1; k >= 0; --k) {
         /* s[k] is complete here: the value gradient of x_{k+1}. */
         magmpc_admm_mtv(NX, NU, &w->B[k][0][0], w->s[k], h);
-        for (i = 0; i < NU; ++i) {
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i) {
             h[i] += w->d[k][i];
             w->d[k][i] = -h[i];
         }
         magmpc_admm_cholesky_solve(NU, &w->L[k][0][0], w->d[k]);
         if (k == 0) break;
         magmpc_admm_mtv(NX, NX, &w->A[k][0][0], w->s[k], tmp);
-        for (i = 0; i < NX; ++i) w->s[k - 1][i] += tmp[i];
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->s[k - 1][i] += tmp[i];
         magmpc_admm_mtv(NU, NX, &w->K[k][0][0], h, tmp);
-        for (i = 0; i < NX; ++i) w->s[k - 1][i] += tmp[i];
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->s[k - 1][i] += tmp[i];
     }
-    for (i = 0; i < NX; ++i) xprev[i] = w->x0[i];
+    MAGMPC_UNROLL for (i = 0; i < NX; ++i) xprev[i] = w->x0[i];
     for (k = 0; k < N; ++k) {
         magmpc_admm_mv(NU, NX, &w->K[k][0][0], xprev, w->ut[k]);
-        for (i = 0; i < NU; ++i) w->ut[k][i] += w->d[k][i];
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->ut[k][i] += w->d[k][i];
         magmpc_admm_mv(NX, NX, &w->A[k][0][0], xprev, w->xt[k]);
         magmpc_admm_mv(NX, NU, &w->B[k][0][0], w->ut[k], tmp);
-        for (i = 0; i < NX; ++i) {
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) {
             w->xt[k][i] += tmp[i];
             xprev[i] = w->xt[k][i];
         }
@@ -311,7 +316,7 @@ static magmpc_real magmpc_admm_update(MAGMPC_WS_T* w, const magmpc_admm_costs* c
     for (k = 0; k < N; ++k) {
         magmpc_admm_mv(NCU, NU, &w->F[k][0][0], w->ut[k], cu);
         magmpc_admm_mv(NCX, NX, &w->G[k][0][0], w->xt[k], cx);
-        for (r = 0; r < NCU; ++r) {
+        MAGMPC_UNROLL for (r = 0; r < NCU; ++r) {
             const magmpc_real rho = w->rhou[k][r];
             if (rho == MAGMPC_R(0.0)) {
                 w->vu[k][r] = cu[r];
@@ -322,7 +327,7 @@ static magmpc_real magmpc_admm_update(MAGMPC_WS_T* w, const magmpc_admm_costs* c
                 gap = magmpc_max(gap, MAGMPC_FABS(cu[r] - w->vu[k][r]));
             }
         }
-        for (r = 0; r < NCX; ++r) {
+        MAGMPC_UNROLL for (r = 0; r < NCX; ++r) {
             const magmpc_real rho = w->rhox[k][r];
             if (rho == MAGMPC_R(0.0)) {
                 w->vx[k][r] = cx[r];
@@ -333,8 +338,8 @@ static magmpc_real magmpc_admm_update(MAGMPC_WS_T* w, const magmpc_admm_costs* c
                 gap = magmpc_max(gap, MAGMPC_FABS(cx[r] - w->vx[k][r]));
             }
         }
-        for (i = 0; i < NU; ++i) w->u[k][i] = alpha * w->ut[k][i] + beta * w->u[k][i];
-        for (i = 0; i < NX; ++i) w->x[k][i] = alpha * w->xt[k][i] + beta * w->x[k][i];
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->u[k][i] = alpha * w->ut[k][i] + beta * w->u[k][i];
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->x[k][i] = alpha * w->xt[k][i] + beta * w->x[k][i];
     }
     return gap;
 }
@@ -351,16 +356,16 @@ static magmpc_real magmpc_admm_reduced_gradient(const MAGMPC_WS_T* w, const magm
     magmpc_real tmp[NX];
     magmpc_real worst = MAGMPC_R(0.0);
     int k, i;
-    for (i = 0; i < NX; ++i) lambda[i] = gx[(N - 1) * NX + i];
+    MAGMPC_UNROLL for (i = 0; i < NX; ++i) lambda[i] = gx[(N - 1) * NX + i];
     for (k = N - 1; k >= 0; --k) {
         magmpc_real bl[NU];
         magmpc_admm_mtv(NX, NU, &w->B[k][0][0], lambda, bl);
-        for (i = 0; i < NU; ++i) worst = magmpc_max(worst, MAGMPC_FABS(gu[k * NU + i] + bl[i]));
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i) worst = magmpc_max(worst, MAGMPC_FABS(gu[k * NU + i] + bl[i]));
         if (k == 0) break;
         magmpc_admm_mtv(NX, NX, &w->A[k][0][0], lambda, tmp);
-        for (i = 0; i < NX; ++i) lambda[i] = gx[(k - 1) * NX + i] + tmp[i];
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) lambda[i] = gx[(k - 1) * NX + i] + tmp[i];
     }
-    for (i = 0; i < NX; ++i) lambda1[i] = lambda[i];
+    MAGMPC_UNROLL for (i = 0; i < NX; ++i) lambda1[i] = lambda[i];
     return worst;
 }
 
@@ -377,7 +382,7 @@ static void magmpc_admm_ct(const MAGMPC_WS_T* w, const magmpc_real* yu, const ma
 static magmpc_real magmpc_admm_norm(int n, const magmpc_real* v) {
     magmpc_real worst = MAGMPC_R(0.0);
     int i;
-    for (i = 0; i < n; ++i) worst = magmpc_max(worst, MAGMPC_FABS(v[i]));
+    MAGMPC_UNROLL for (i = 0; i < n; ++i) worst = magmpc_max(worst, MAGMPC_FABS(v[i]));
     return worst;
 }
 
@@ -389,8 +394,8 @@ static magmpc_real magmpc_admm_cost(const MAGMPC_WS_T* w, const magmpc_admm_cost
     for (k = 0; k < MAGMPC_N; ++k) {
         magmpc_admm_mv(MAGMPC_NU, MAGMPC_NU, &c->R[0][0], w->u[k], hu[k]);
         magmpc_admm_mv(MAGMPC_NX, MAGMPC_NX, k == MAGMPC_N - 1 ? &c->P[0][0] : &c->Q[0][0], w->x[k], hx[k]);
-        for (i = 0; i < MAGMPC_NU; ++i) total += MAGMPC_R(0.5) * w->u[k][i] * hu[k][i];
-        for (i = 0; i < MAGMPC_NX; ++i) total += MAGMPC_R(0.5) * w->x[k][i] * hx[k][i];
+        MAGMPC_UNROLL for (i = 0; i < MAGMPC_NU; ++i) total += MAGMPC_R(0.5) * w->u[k][i] * hu[k][i];
+        MAGMPC_UNROLL for (i = 0; i < MAGMPC_NX; ++i) total += MAGMPC_R(0.5) * w->x[k][i] * hx[k][i];
     }
     return total;
 }
@@ -400,7 +405,7 @@ static inline magmpc_real magmpc_admm_group_residual(int n, const magmpc_real* c
                                               const magmpc_real* hi, magmpc_real* scale) {
     magmpc_real worst = MAGMPC_R(0.0);
     int r;
-    for (r = 0; r < n; ++r) {
+    MAGMPC_UNROLL for (r = 0; r < n; ++r) {
         if (magmpc_admm_row_is_inert(lo[r], hi[r])) continue;
         worst = magmpc_max(worst, MAGMPC_FABS(c[r] - v[r]));
         *scale = magmpc_max(*scale, magmpc_max(MAGMPC_FABS(c[r]), MAGMPC_FABS(v[r])));

@@ -4,6 +4,9 @@ find_package(yaml-cpp REQUIRED)
 set(MAGMPC_TEMPLATES
   ${PROJECT_SOURCE_DIR}/templates/unicycle_solver.h.mustache
   ${PROJECT_SOURCE_DIR}/templates/unicycle_solver.c.mustache
+  ${PROJECT_SOURCE_DIR}/templates/solver_types.h.mustache
+  ${PROJECT_SOURCE_DIR}/templates/linear_solver.h.mustache
+  ${PROJECT_SOURCE_DIR}/templates/linear_solver.c.mustache
   ${PROJECT_SOURCE_DIR}/templates/coils.h.mustache
   ${PROJECT_SOURCE_DIR}/templates/coils.c.mustache)
 set(_embedded "${CMAKE_CURRENT_BINARY_DIR}/templates_embedded.cpp")
@@ -16,7 +19,7 @@ add_custom_command(OUTPUT ${_embedded}
   VERBATIM)
 
 add_library(magmpc_generator STATIC src/spec.cpp src/coil_spec.cpp src/calibration.cpp src/coil_model.cpp
-  src/emit.cpp src/emit_coils.cpp src/emit_util.cpp ${_embedded})
+  src/spec_linear.cpp src/emit.cpp src/emit_coils.cpp src/emit_util.cpp ${_embedded})
 target_include_directories(magmpc_generator PUBLIC src)
 target_link_libraries(magmpc_generator PUBLIC yaml-cpp Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE magmpc_sanitizers)
 magmpc_strict_cxx(magmpc_generator)

@@ -1,6 +1,7 @@
 #include "spec.h"
 
 #include "coil_spec.h"
+#include "spec_parts.h"
 #include "yaml_reader.h"
 
 #include <yaml-cpp/yaml.h>
@@ -20,6 +21,50 @@ namespace {
 
 using detail::Reader;
 using detail::is_prefix_name;
+using detail::parse_linear;
+using detail::parse_solver;
+using detail::parse_terminal;
+
+}  // namespace
+
+namespace detail {
+
+void parse_terminal(const Reader& r, const YAML::Node& constraints, int nx, Spec& s) {
+    const YAML::Node t = constraints["terminal"];
+    if (!t) return;
+    r.check_keys(t, "constraints.terminal", {"type", "half_widths", "alpha", "soft"});
+    const std::string type = r.choice(r.required(t, "type", "constraints.terminal"), "constraints.terminal.type",
+                                      {"none", "box", "ellipsoid"});
+    auto refuse = [&](const char* key, const char* why) {
+        if (t[key]) r.fail(t[key], std::string("'constraints.terminal.") + key + "' " + why);
+    };
+    if (type == "box") {
+        s.terminal = TerminalSet::kBox;
+        refuse("alpha", "belongs to an ellipsoid terminal set");
+        const auto hw = r.numbers(r.required(t, "half_widths", "constraints.terminal"), "constraints.terminal.half_widths",
+                                  static_cast<std::size_t>(nx));
+        for (double h : hw)
+            if (!(h > 0)) r.fail(t["half_widths"], "'constraints.terminal.half_widths' must be positive");
+        s.terminal_half_widths = hw;
+    } else if (type == "ellipsoid") {
+        s.terminal = TerminalSet::kEllipsoid;
+        refuse("half_widths", "belongs to a box terminal set");
+        s.terminal_alpha = r.number(r.required(t, "alpha", "constraints.terminal"), "constraints.terminal.alpha");
+        if (!(s.terminal_alpha > 0))
+            r.fail(t["alpha"], "'constraints.terminal.alpha' must be positive: the set is x̃ᵀ P x̃ ≤ alpha");
+    } else {
+        refuse("half_widths", "needs 'type: box'");
+        refuse("alpha", "needs 'type: ellipsoid'");
+    }
+    s.soft_terminal = r.soft(t, "constraints.terminal");
+    if (s.terminal == TerminalSet::kEllipsoid && s.soft_terminal > 0)
+        r.fail(t["soft"], "'constraints.terminal.soft' is not available for an ellipsoid (only hard ellipsoids are "
+                          "verified against the reference solver); use a box, or a hard ellipsoid");
+}
+
+}  // namespace detail
+
+namespace {
 
 void parse_constraints(const Reader& r, const YAML::Node& c, Spec& s) {
     r.check_keys(c, "constraints", {"input", "turning", "workspace", "obstacles", "terminal"});
@@ -55,27 +100,12 @@ void parse_constraints(const Reader& r, const YAML::Node& c, Spec& s) {
         if (s.safety_margin < 0) r.fail(o["safety_margin"], "'constraints.obstacles.safety_margin' must not be negative");
         s.soft_obstacles = r.soft(o, "constraints.obstacles");
     }
-    if (const YAML::Node t = c["terminal"]) {
-        r.check_keys(t, "constraints.terminal", {"type", "half_widths", "soft"});
-        const std::string type = r.choice(r.required(t, "type", "constraints.terminal"), "constraints.terminal.type",
-                                          {"none", "box", "ellipsoid"});
-        if (type == "ellipsoid")
-            r.fail(t["type"], "'constraints.terminal.type: ellipsoid' is not supported by this version of magmpc "
-                              "(the reference QP solver cannot check it); use box or none");
-        if (type == "box") {
-            s.terminal = TerminalSet::kBox;
-            const auto hw = r.numbers(r.required(t, "half_widths", "constraints.terminal"), "constraints.terminal.half_widths", 3);
-            for (int i = 0; i < 3; ++i) {
-                if (!(hw[static_cast<std::size_t>(i)] > 0))
-                    r.fail(t["half_widths"], "'constraints.terminal.half_widths' must be positive");
-                s.terminal_half_widths[static_cast<std::size_t>(i)] = hw[static_cast<std::size_t>(i)];
-            }
-        }
-        s.soft_terminal = r.soft(t, "constraints.terminal");
-    }
+    parse_terminal(r, c, 3, s);
 }
 
-void parse_solver(const Reader& r, const YAML::Node& n, Spec& s) {
+}  // namespace
+
+void detail::parse_solver(const Reader& r, const YAML::Node& n, Spec& s) {
     r.check_keys(n, "solver", {"method", "max_iterations", "eps_abs", "eps_rel", "rho", "sigma", "alpha", "warm_start",
                                "adaptive_rho", "polish", "check_every"});
     if (n["method"]) s.method = r.choice(n["method"], "solver.method", {"admm_riccati"});
@@ -102,7 +132,6 @@ void parse_solver(const Reader& r, const YAML::Node& n, Spec& s) {
     if (s.check_every < 1) r.fail(n["check_every"], "'solver.check_every' must be at least 1");
 }
 
-}  // namespace
 
 Spec parse_spec(const std::string& text, const std::string& file, const std::string& data_dir) {
     const Reader r(file);
@@ -141,10 +170,13 @@ Spec parse_spec(const std::string& text, const std::string& file, const std::str
     if (root["length_unit"]) s.length_unit = r.choice(root["length_unit"], "length_unit", {"m", "mm"});
 
     const YAML::Node model = r.required(root, "model", "");
-    r.check_keys(model, "model", {"type"});
+    r.expect_map(model, "model");
     const std::string type = r.choice(r.required(model, "type", "model"), "model.type", {"unicycle", "ltv", "lti"});
-    if (type != "unicycle")
-        r.fail(model["type"], "'model.type: " + type + "' is not supported by this version of magmpc (only unicycle)");
+    if (type != "unicycle") {
+        parse_linear(r, root, type == "ltv" ? ModelType::kLtv : ModelType::kLti, s);
+        return s;
+    }
+    r.check_keys(model, "model", {"type"});
     s.model = ModelType::kUnicycle;
 
     s.horizon = r.integer(r.required(root, "horizon", ""), "horizon");

@@ -29,9 +29,13 @@ struct Spec {
     Precision precision = Precision::kFloat32;
     std::string length_unit = "mm";
     ModelType model = ModelType::kUnicycle;
+    int nx = 3;  ///< state dimension (3 for the unicycle)
+    int nu = 2;  ///< input dimension (2 for the unicycle)
+    Matrix A, B; ///< lti: the dynamics x_{k+1} = A x_k + B u_k (nx×nx, nx×nu)
     int horizon = 4;
     double sample_time = 1.0;
     Matrix Q, R, P;
+    bool P_from_riccati = false;  ///< lti with `P: riccati`: P solves the discrete algebraic Riccati equation
 
     Interval v{0.0, 1.0};
     Interval omega{-0.39269908169872414, 0.39269908169872414};
@@ -44,8 +48,13 @@ struct Spec {
     double safety_margin = 0.0;
     double soft_obstacles = 0.0;
     TerminalSet terminal = TerminalSet::kNone;
-    std::array<double, 3> terminal_half_widths{0, 0, 0};
+    std::vector<double> terminal_half_widths;  ///< box: one per state
+    double terminal_alpha = 0.0;               ///< ellipsoid: x̃ᵀ P x̃ ≤ α
     double soft_terminal = 0.0;
+
+    // Linear models (ltv, lti): bounds on every input and state (±infinity where there is none).
+    std::vector<double> u_lo, u_hi, x_lo, x_hi;
+    double soft_state = 0.0;
 
     // Solver.
     std::string method = "admm_riccati";
@@ -61,6 +70,7 @@ struct Spec {
     int check_every = 5;
 
     bool has_workspace() const { return workspace_x.has_value(); }
+    bool is_linear() const { return model != ModelType::kUnicycle; }
 };
 
 /// Parses and validates a spec file. Throws SpecError.

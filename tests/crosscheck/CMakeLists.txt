@@ -1,17 +1,27 @@
 # The cross-check harness: the host QP model (built independently of the generated C), the instance
 # families, and one NAME_crosscheck executable per generated solver (magmpc_add_solver(... CROSSCHECK)).
-add_library(magmpc_crosscheck_core STATIC host_qp_model.cpp instances.cpp)
+add_library(magmpc_crosscheck_core STATIC host_qp_model.cpp instances.cpp linear_qp_model.cpp)
 target_include_directories(magmpc_crosscheck_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(magmpc_crosscheck_core PUBLIC magmpc_reference magmpc_generator PRIVATE magmpc_sanitizers)
 magmpc_strict_cxx(magmpc_crosscheck_core)
 
 set(MAGMPC_CROSSCHECK_MAIN ${CMAKE_CURRENT_SOURCE_DIR}/crosscheck_main.cpp CACHE INTERNAL "")
+set(MAGMPC_LINEAR_CROSSCHECK_MAIN ${CMAKE_CURRENT_SOURCE_DIR}/linear_crosscheck_main.cpp CACHE INTERNAL "")
 
-# magmpc_add_crosscheck(NAME): the harness for the generated solver NAME (called by magmpc_add_solver).
+# magmpc_add_crosscheck(NAME): the harness for the generated solver NAME (called by magmpc_add_solver):
+# the unicycle one, or the linear-model one for a spec whose model type is ltv or lti.
 function(magmpc_add_crosscheck name)
   get_target_property(spec ${name} MAGMPC_SPEC)
   string(TOUPPER ${name} upper)
-  add_executable(${name}_crosscheck ${MAGMPC_CROSSCHECK_MAIN})
+  file(STRINGS ${spec} linear_model REGEX "^[ \t]+type:[ \t]*(ltv|lti)[ \t]*(#.*)?$")
+  if(linear_model)
+    add_executable(${name}_crosscheck ${MAGMPC_LINEAR_CROSSCHECK_MAIN})
+    if(linear_model MATCHES "ltv")
+      target_compile_definitions(${name}_crosscheck PRIVATE MAGMPC_CC_LTV=1)
+    endif()
+  else()
+    add_executable(${name}_crosscheck ${MAGMPC_CROSSCHECK_MAIN})
+  endif()
   target_compile_definitions(${name}_crosscheck PRIVATE MAGMPC_CC_PREFIX=${name} MAGMPC_CC_UPPER=${upper}
     MAGMPC_CC_HEADER="${name}.h" MAGMPC_CC_SPEC="${spec}")
   target_link_libraries(${name}_crosscheck PRIVATE ${name} magmpc_crosscheck_core CLI11::CLI11 fmt::fmt
@@ -55,6 +65,11 @@ endforeach()
 
 # The RodBot example spec (float32, N = 4, two obstacle slots) with its own harness.
 magmpc_add_solver(rodbot_mpc SPEC ${PROJECT_SOURCE_DIR}/examples/rodbot/rodbot_mpc.yaml CROSSCHECK)
+
+# The linear models: the examples (lti with a Riccati P and an ellipsoidal terminal set, float32; ltv with
+# soft state bounds and a terminal box, float64) and their precision twins.
+magmpc_add_solver(dint SPEC ${PROJECT_SOURCE_DIR}/examples/linear/double_integrator.yaml CROSSCHECK)
+magmpc_add_solver(lateral SPEC ${PROJECT_SOURCE_DIR}/examples/linear/lateral_ltv.yaml CROSSCHECK)
 
 if(MAGMPC_BUILD_TESTS)
   # ≥ 2000 host instances every run: the benchmark problem at N = 4 (R = 0, the paper's) in both precisions. Fixed seeds, so a failure replays; --dump-failures writes it for tests/crosscheck/regressions.

@@ -89,7 +89,7 @@ int rt_solve_line(double dy, double u[2], int* iterations) {
     w.num_obstacles = 0;
     w.rho = 0.0;
     w.warm = 0;
-    if (!magmpc_unicycle_build(&w, &data, state)) return -1;
+    if (!magmpc_unicycle_build(&w, &data, &costs, state)) return -1;
     magmpc_admm_solve(&w, &costs, &settings, &info);
     magmpc_unicycle_command(&w, &data, u);
     *iterations = info.iterations;

@@ -14,6 +14,10 @@
  *   z ← αz̃ + (1−α)z,  v ← Π(αCz̃ + (1−α)v + y/ρ),  y ← y + ρ(αCz̃ + (1−α)v_old − v)
  * σ > 0 makes every Riccati pivot positive definite, so R = 0 (H only positive semidefinite) is fine.
  * Soft rows replace the projection Π by the proximal map of the exact penalty w·dist(·, [l, u]).
+ * An ellipsoidal terminal set x̃_Nᵀ P x̃_N ≤ α enters as MAGMPC_ELLIPSOID_COUNT state rows of the last stage,
+ * g_i = the rows of a square root of P, whose v is projected onto the ball ‖v‖ ≤ √α as a group (P = GᵀG).
+ * Their bounds are ±√α: every row-wise test (residuals, certificate) then sees the box around the ball, a
+ * valid relaxation of it.
  * Rows with no finite bound get ρ_i = 0 and are skipped; equality rows get ρ_i = 1e3·ρ.
  *
  * Instantiation (only the generated .c includes this file): before including it define MAGMPC_REAL_IS_FLOAT, MAGMPC_N, MAGMPC_NX, MAGMPC_NU,
@@ -40,10 +44,15 @@
    its Riccati pivots lose digits as the penalty grows). */
 #if MAGMPC_REAL_IS_FLOAT
 #define MAGMPC_POLISH_RHO MAGMPC_R(1e4)
+/* A rejected float32 polish is tried once more at this lower penalty: its Riccati steps keep more digits when
+   the weights are small (R = 1e-2 next to 1e4 leaves float32 little), at the price of slower multiplier steps.
+   Measured on the linear double-integrator example: 14 → 4 of 200 cross-check failures; at 1e2 alone the
+   unicycle's obstacle-on-reference cases lose accuracy instead. */
+#define MAGMPC_POLISH_RHO_RETRY MAGMPC_R(1e2)
 #define MAGMPC_POLISH_ACCEPT_SCALE MAGMPC_R(0.1)
 #else
 #define MAGMPC_POLISH_ACCEPT_SCALE MAGMPC_R(1e-3)
-#define MAGMPC_POLISH_RHO MAGMPC_R(1e6)
+#define MAGMPC_POLISH_RHO MAGMPC_R(1e4)
 #endif
 #define MAGMPC_POLISH_ITERATIONS 8
 /* Before convergence, polishing is tried from this iteration on once the residuals are within this factor of
@@ -57,6 +66,12 @@
 /* A rejected polish tightens the ADMM tolerance tenfold, down to this fraction of the settings' one. */
 #define MAGMPC_TIGHTEST_TOLERANCE_SCALE MAGMPC_R(1e-3)
 
+/* The ellipsoid rows: MAGMPC_ELLIPSOID_FIRST .. + MAGMPC_ELLIPSOID_COUNT − 1 of the last stage's state rows. */
+#ifndef MAGMPC_ELLIPSOID_COUNT
+#define MAGMPC_ELLIPSOID_COUNT 0
+#define MAGMPC_ELLIPSOID_FIRST 0
+#endif
+
 #if !defined(MAGMPC_N) || !defined(MAGMPC_NX) || !defined(MAGMPC_NU) || !defined(MAGMPC_NCU) || \
     !defined(MAGMPC_NCX) || !defined(MAGMPC_WS_T) || !defined(MAGMPC_SETTINGS_T) || !defined(MAGMPC_INFO_T)
 #error "magmpc/mpc_admm.h: define the sizes and type names before including it (see the header comment)"
@@ -69,7 +84,29 @@ typedef struct magmpc_admm_costs {
     magmpc_real R[MAGMPC_NU][MAGMPC_NU];
     magmpc_real soft_u[MAGMPC_NCU]; /* exact-penalty weight of each input row, 0 = hard */
     magmpc_real soft_x[MAGMPC_NCX]; /* the same for each state row */
+    magmpc_real ellipsoid_radius;   /* √α of the terminal ellipsoid (unused without one) */
 } magmpc_admm_costs;
+
+/* 1 for the rows of stage k handled as the ellipsoid group. */
+static int magmpc_admm_is_ellipsoid_row(int k, int r) {
+    return MAGMPC_ELLIPSOID_COUNT > 0 && k == MAGMPC_N - 1 && r >= MAGMPC_ELLIPSOID_FIRST &&
+           r < MAGMPC_ELLIPSOID_FIRST + MAGMPC_ELLIPSOID_COUNT;
+}
+
+/* v ← the point of the ball ‖·‖ ≤ radius nearest to t, and y ← ρ(t − v) unless y is NULL. t, v, y have
+   MAGMPC_ELLIPSOID_COUNT entries; ρ is the same for every row of the group. */
+static void magmpc_admm_ball_update(const magmpc_real* t, magmpc_real radius, magmpc_real rho, magmpc_real* v,
+                                    magmpc_real* y) {
+    magmpc_real norm2 = MAGMPC_R(0.0);
+    magmpc_real scale = MAGMPC_R(1.0);
+    int i;
+    for (i = 0; i < MAGMPC_ELLIPSOID_COUNT; ++i) norm2 += t[i] * t[i];
+    if (norm2 > radius * radius) scale = radius / MAGMPC_SQRT(norm2);
+    for (i = 0; i < MAGMPC_ELLIPSOID_COUNT; ++i) {
+        v[i] = scale * t[i];
+        if (y) y[i] = rho * (t[i] - v[i]);
+    }
+}
 
 static int magmpc_admm_row_is_inert(magmpc_real lo, magmpc_real hi) {
     return lo <= -MAGMPC_INFINITY_BOUND && hi >= MAGMPC_INFINITY_BOUND;
@@ -303,6 +340,21 @@ static void magmpc_admm_update_row(magmpc_real relaxed, magmpc_real lo, magmpc_r
     *y = rho * (t - p);
 }
 
+/* The splitting/dual update of the ellipsoid group (last stage), cx = G x̃_N; gap grows to max |cx − v|. */
+static void magmpc_admm_update_ellipsoid(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const magmpc_real* cx,
+                                         magmpc_real alpha, magmpc_real* gap) {
+    enum { E0 = MAGMPC_ELLIPSOID_FIRST, NE = MAGMPC_ELLIPSOID_COUNT > 0 ? MAGMPC_ELLIPSOID_COUNT : 1 };
+    const int k = MAGMPC_N - 1;
+    const magmpc_real rho = w->rhox[k][E0];
+    magmpc_real t[NE];
+    int i;
+    if (rho == MAGMPC_R(0.0)) return;
+    for (i = 0; i < MAGMPC_ELLIPSOID_COUNT; ++i)
+        t[i] = alpha * cx[E0 + i] + (MAGMPC_R(1.0) - alpha) * w->vx[k][E0 + i] + w->yx[k][E0 + i] / rho;
+    magmpc_admm_ball_update(t, c->ellipsoid_radius, rho, &w->vx[k][E0], &w->yx[k][E0]);
+    for (i = 0; i < MAGMPC_ELLIPSOID_COUNT; ++i) *gap = magmpc_max(*gap, MAGMPC_FABS(cx[E0 + i] - w->vx[k][E0 + i]));
+}
+
 /* z ← αz̃ + (1−α)z and the splitting/dual update of every row. Returns max |Cz̃ − v| over the rows. */
 static magmpc_real magmpc_admm_update(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc_real alpha) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
@@ -329,6 +381,7 @@ static magmpc_real magmpc_admm_update(MAGMPC_WS_T* w, const magmpc_admm_costs* c
         }
         MAGMPC_UNROLL for (r = 0; r < NCX; ++r) {
             const magmpc_real rho = w->rhox[k][r];
+            if (magmpc_admm_is_ellipsoid_row(k, r)) continue; /* a group, below */
             if (rho == MAGMPC_R(0.0)) {
                 w->vx[k][r] = cx[r];
                 w->yx[k][r] = MAGMPC_R(0.0);
@@ -338,6 +391,7 @@ static magmpc_real magmpc_admm_update(MAGMPC_WS_T* w, const magmpc_admm_costs* c
                 gap = magmpc_max(gap, MAGMPC_FABS(cx[r] - w->vx[k][r]));
             }
         }
+        if (MAGMPC_ELLIPSOID_COUNT > 0 && k == N - 1) magmpc_admm_update_ellipsoid(w, c, cx, alpha, &gap);
         MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->u[k][i] = alpha * w->ut[k][i] + beta * w->u[k][i];
         MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->x[k][i] = alpha * w->xt[k][i] + beta * w->x[k][i];
     }
@@ -471,7 +525,14 @@ static int magmpc_admm_primal_infeasible(MAGMPC_WS_T* w, const magmpc_admm_costs
     for (k = 0; k < N; ++k) {
         norm = magmpc_max(norm, magmpc_max(magmpc_admm_norm(NCU, w->dyu[k]), magmpc_admm_norm(NCX, w->dyx[k])));
         for (r = 0; r < NCU; ++r) support += magmpc_admm_support(w->lu[k][r], w->uu[k][r], w->dyu[k][r]);
-        for (r = 0; r < NCX; ++r) support += magmpc_admm_support(w->lx[k][r], w->ux[k][r], w->dyx[k][r]);
+        for (r = 0; r < NCX; ++r)
+            if (!magmpc_admm_is_ellipsoid_row(k, r)) support += magmpc_admm_support(w->lx[k][r], w->ux[k][r], w->dyx[k][r]);
+    }
+    if (MAGMPC_ELLIPSOID_COUNT > 0) {
+        /* The ball's support function: sup over ‖v‖ ≤ radius of dyᵀv = radius·‖dy‖. */
+        magmpc_real norm2 = MAGMPC_R(0.0);
+        for (r = 0; r < MAGMPC_ELLIPSOID_COUNT; ++r) norm2 += w->dyx[N - 1][MAGMPC_ELLIPSOID_FIRST + r] * w->dyx[N - 1][MAGMPC_ELLIPSOID_FIRST + r];
+        support += c->ellipsoid_radius * MAGMPC_SQRT(norm2);
     }
     if (!(norm > MAGMPC_R(0.0))) return 0;
     magmpc_admm_ct(w, &w->dyu[0][0], &w->dyx[0][0], gu, gx);
@@ -554,7 +615,7 @@ static int magmpc_admm_converged(const MAGMPC_INFO_T* info, const MAGMPC_SETTING
 }
 
 /* v ← Π(Cz): the splitting variable of an iterate whose z is to be judged on its own. */
-static void magmpc_admm_project_rows(MAGMPC_WS_T* w) {
+static void magmpc_admm_project_rows(MAGMPC_WS_T* w, const magmpc_admm_costs* c) {
     magmpc_real cu[MAGMPC_NCU];
     magmpc_real cx[MAGMPC_NCX];
     int k, r;
@@ -563,6 +624,12 @@ static void magmpc_admm_project_rows(MAGMPC_WS_T* w) {
         magmpc_admm_mv(MAGMPC_NCX, MAGMPC_NX, &w->G[k][0][0], w->x[k], cx);
         for (r = 0; r < MAGMPC_NCU; ++r) w->vu[k][r] = magmpc_clamp(cu[r], w->lu[k][r], w->uu[k][r]);
         for (r = 0; r < MAGMPC_NCX; ++r) w->vx[k][r] = magmpc_clamp(cx[r], w->lx[k][r], w->ux[k][r]);
+    }
+    if (MAGMPC_ELLIPSOID_COUNT > 0) {
+        k = MAGMPC_N - 1;
+        magmpc_admm_mv(MAGMPC_NCX, MAGMPC_NX, &w->G[k][0][0], w->x[k], cx);
+        magmpc_admm_ball_update(cx + MAGMPC_ELLIPSOID_FIRST, c->ellipsoid_radius, MAGMPC_R(1.0),
+                                &w->vx[k][MAGMPC_ELLIPSOID_FIRST], 0);
     }
 }
 
@@ -594,14 +661,31 @@ static int magmpc_admm_dual_sign_ok(magmpc_real y, magmpc_real lo, magmpc_real h
     return 1;
 }
 
+/* 1 when the ellipsoid looks active at the iterate (OSQP's active-set rule for the group): ‖y‖ > radius − ‖Gx‖.
+   Reads y from the polish copy (pyx), which holds it while the rows' bounds are changed. */
+static int magmpc_admm_ellipsoid_active(const MAGMPC_WS_T* w, const magmpc_admm_costs* c) {
+    magmpc_real cx[MAGMPC_NCX];
+    magmpc_real gx2 = MAGMPC_R(0.0), y2 = MAGMPC_R(0.0);
+    int i;
+    if (MAGMPC_ELLIPSOID_COUNT == 0) return 0;
+    magmpc_admm_mv(MAGMPC_NCX, MAGMPC_NX, &w->G[MAGMPC_N - 1][0][0], w->x[MAGMPC_N - 1], cx);
+    for (i = 0; i < MAGMPC_ELLIPSOID_COUNT; ++i) {
+        const magmpc_real y = w->pyx[MAGMPC_N - 1][MAGMPC_ELLIPSOID_FIRST + i];
+        gx2 += cx[MAGMPC_ELLIPSOID_FIRST + i] * cx[MAGMPC_ELLIPSOID_FIRST + i];
+        y2 += y * y;
+    }
+    return MAGMPC_SQRT(y2) > c->ellipsoid_radius - MAGMPC_SQRT(gx2);
+}
+
 /*
  * Solution polishing: guess the active set from (z, y), then solve the equality-constrained QP on it by a
  * few method-of-multipliers steps that reuse the Riccati step with a large penalty on the active rows.
  * Accepted only when the polished point is at least as good in both residuals and its duals have the right
  * signs; otherwise the ADMM iterate is restored. Returns 1 when accepted.
  */
-static int magmpc_admm_polish(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const MAGMPC_SETTINGS_T* settings,
-                              MAGMPC_INFO_T* info, magmpc_real scale_p_admm, magmpc_real scale_d_admm) {
+static int magmpc_admm_polish_at(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const MAGMPC_SETTINGS_T* settings,
+                                 MAGMPC_INFO_T* info, magmpc_real scale_p_admm, magmpc_real scale_d_admm,
+                                 magmpc_real polish_rho) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
     const magmpc_real rho_saved = w->rho;
     const magmpc_real primal_before = info->primal_residual;
@@ -626,11 +710,21 @@ static int magmpc_admm_polish(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const 
             w->pyx[k][r] = w->yx[k][r];
             w->plx[k][r] = w->lx[k][r];
             w->pux[k][r] = w->ux[k][r];
-            ok = ok && magmpc_admm_polish_row(cx[r], c->soft_x[r], &w->lx[k][r], &w->ux[k][r], &w->yx[k][r]);
+            if (magmpc_admm_is_ellipsoid_row(k, r)) {
+                /* Inactive (decided for the group below): no bound while polishing. */
+                w->lx[k][r] = -MAGMPC_INFINITY_BOUND;
+                w->ux[k][r] = MAGMPC_INFINITY_BOUND;
+                w->yx[k][r] = MAGMPC_R(0.0);
+            } else {
+                ok = ok && magmpc_admm_polish_row(cx[r], c->soft_x[r], &w->lx[k][r], &w->ux[k][r], &w->yx[k][r]);
+            }
             w->vx[k][r] = w->lx[k][r];
         }
     }
-    w->rho = MAGMPC_POLISH_RHO / MAGMPC_RHO_EQUALITY_SCALE; /* active rows are equalities: they get POLISH_RHO */
+    /* The ellipsoid is not a polyhedral active set: polish only iterates it does not hold (the rows' rule
+       below, for the group: active when radius − ‖Gx‖ < ‖y‖). */
+    ok = ok && !magmpc_admm_ellipsoid_active(w, c);
+    w->rho = polish_rho / MAGMPC_RHO_EQUALITY_SCALE; /* active rows are equalities: they get polish_rho */
     ok = ok && magmpc_admm_factor(w, c, settings->sigma);
     for (it = 0; ok && it < MAGMPC_POLISH_ITERATIONS; ++it) {
         magmpc_real gap;
@@ -652,7 +746,7 @@ static int magmpc_admm_polish(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const 
     }
     w->rho = rho_saved;
     if (ok) {
-        magmpc_admm_project_rows(w);
+        magmpc_admm_project_rows(w, c);
         magmpc_admm_residuals(w, c, info, &scale_p, &scale_d);
         for (k = 0; k < N && ok; ++k) {
             for (r = 0; r < NCU; ++r) ok = ok && magmpc_admm_dual_sign_ok(w->yu[k][r], w->lu[k][r], w->uu[k][r], settings->eps_abs);
@@ -677,8 +771,18 @@ static int magmpc_admm_polish(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const 
         for (r = 0; r < NCU; ++r) w->yu[k][r] = w->pyu[k][r];
         for (r = 0; r < NCX; ++r) w->yx[k][r] = w->pyx[k][r];
     }
-    magmpc_admm_project_rows(w);
+    magmpc_admm_project_rows(w, c);
     magmpc_admm_residuals(w, c, info, &scale_p, &scale_d);
+    return 0;
+}
+
+/* Polishing at MAGMPC_POLISH_RHO, and for float32 once more at MAGMPC_POLISH_RHO_RETRY. Returns 1 when accepted. */
+static int magmpc_admm_polish(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const MAGMPC_SETTINGS_T* settings,
+                              MAGMPC_INFO_T* info, magmpc_real scale_p_admm, magmpc_real scale_d_admm) {
+    if (magmpc_admm_polish_at(w, c, settings, info, scale_p_admm, scale_d_admm, MAGMPC_POLISH_RHO)) return 1;
+#ifdef MAGMPC_POLISH_RHO_RETRY
+    if (magmpc_admm_polish_at(w, c, settings, info, scale_p_admm, scale_d_admm, MAGMPC_POLISH_RHO_RETRY)) return 1;
+#endif
     return 0;
 }
 

@@ -8,7 +8,8 @@
  *   input rows  (per stage):  v box, ω box, and optionally the turning pair ±ω − κ v ≤ 0 (no turning on the
  *                              spot), each row scaled to unit norm;
  *   state rows  (per stage):  workspace box on x and y, one half-space per obstacle slot (paper eqs. 7–9),
- *                              and the terminal box on the last stage.
+ *                              the terminal box on the last stage, then the terminal ellipsoid's rows
+ *                              (MAGMPC_ELLIPSOID_COUNT of them, non-zero on the last stage only).
  *
  * The algorithm is in magmpc/unicycle_impl.h, instantiated by the generated .c after magmpc/mpc_admm_impl.h, with MAGMPC_UNICYCLE_TURNING (0/1),
  * MAGMPC_UNICYCLE_WORKSPACE (0/1), MAGMPC_MAX_OBSTACLES (≥ 0) and MAGMPC_UNICYCLE_TERMINAL_BOX (0/1)
@@ -19,9 +20,11 @@
 
 /* Row counts of the layout above (a stage needs at least one row of each kind: C99 has no empty arrays). */
 #define MAGMPC_UNICYCLE_NCU(turning) (2 + 2 * (turning))
-#define MAGMPC_UNICYCLE_NCX_RAW(workspace, obstacles, terminal) (2 * (workspace) + (obstacles) + 3 * (terminal))
-#define MAGMPC_UNICYCLE_NCX(workspace, obstacles, terminal) \
-    (MAGMPC_UNICYCLE_NCX_RAW(workspace, obstacles, terminal) > 0 ? MAGMPC_UNICYCLE_NCX_RAW(workspace, obstacles, terminal) : 1)
+#define MAGMPC_UNICYCLE_NCX_RAW(workspace, obstacles, terminal, ellipsoid) \
+    (2 * (workspace) + (obstacles) + 3 * (terminal) + (ellipsoid))
+#define MAGMPC_UNICYCLE_NCX(workspace, obstacles, terminal, ellipsoid)              \
+    (MAGMPC_UNICYCLE_NCX_RAW(workspace, obstacles, terminal, ellipsoid) > 0          \
+         ? MAGMPC_UNICYCLE_NCX_RAW(workspace, obstacles, terminal, ellipsoid) : 1)
 
 /* The reference, the obstacles and what the solve derived from them, as a workspace field list. */
 #define MAGMPC_UNICYCLE_FIELDS(real, N, MAX_OBSTACLES)                                                     \

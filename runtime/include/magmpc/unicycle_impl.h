@@ -27,6 +27,7 @@ typedef struct magmpc_unicycle_data {
     magmpc_real x_min, x_max, y_min, y_max; /* workspace for the robot centre [length] */
     magmpc_real clearance;            /* robot radius + safety margin [length] */
     magmpc_real terminal[3];          /* terminal box half-widths on the deviation [length, length, rad] */
+    magmpc_real root_p[MAGMPC_ELLIPSOID_COUNT > 0 ? MAGMPC_ELLIPSOID_COUNT : 1][3]; /* terminal ellipsoid rows */
 } magmpc_unicycle_data;
 
 /* Wraps an angle of magnitude ≤ MAGMPC_MAX_ANGLE into (−π, π]. */
@@ -83,7 +84,13 @@ static void magmpc_unicycle_set_row(magmpc_real* row, int n, const magmpc_real* 
  * set_obstacles refuse non-finite values), so only the state is checked here. Returns 0 for a non-finite
  * state or a heading beyond MAGMPC_MAX_ANGLE; nothing is changed then.
  */
-static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, const magmpc_real state[3]) {
+#if MAGMPC_ELLIPSOID_COUNT > 0 && \
+    MAGMPC_ELLIPSOID_FIRST != 2 * MAGMPC_UNICYCLE_WORKSPACE + MAGMPC_MAX_OBSTACLES + 3 * MAGMPC_UNICYCLE_TERMINAL_BOX
+#error "magmpc/unicycle_impl.h: the ellipsoid rows follow the workspace, obstacle and terminal-box rows"
+#endif
+
+static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, const magmpc_admm_costs* c,
+                                 const magmpc_real state[3]) {
     enum { N = MAGMPC_N, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
     const magmpc_real T = d->sample_time;
     const magmpc_real inf = MAGMPC_INFINITY_BOUND;
@@ -164,7 +171,15 @@ static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, 
                 w->lx[k][r + j] = -d->terminal[j];
                 w->ux[k][r + j] = d->terminal[j];
             }
+        r += 3;
 #endif
+        /* The terminal ellipsoid's rows (MAGMPC_ELLIPSOID_FIRST = r here): ‖G x̃_N‖ ≤ radius. */
+        if (MAGMPC_ELLIPSOID_COUNT > 0 && k == N - 1)
+            for (j = 0; j < MAGMPC_ELLIPSOID_COUNT; ++j) {
+                magmpc_unicycle_set_row(w->G[k][r + j], 3, d->root_p[j]);
+                w->lx[k][r + j] = -c->ellipsoid_radius;
+                w->ux[k][r + j] = c->ellipsoid_radius;
+            }
     }
     return 1;
 }

@@ -1,0 +1,182 @@
+// The linear models of an MPC spec: `ltv` (nx, nu given; A_k, B_k set at run time) and `lti` (A, B in the
+// spec; P may come from the discrete algebraic Riccati equation). They regulate the state to the origin of
+// the user's coordinates: x_{k+1} = A_k x_k + B_k u_k, box bounds on every input and state (per stage at run
+// time if the user wishes), and a terminal set.
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <limits>
+
+#include "spec_parts.h"
+
+namespace magmpc::gen::detail {
+
+namespace {
+
+constexpr int kMaxDimension = 12;  // stage matrices are dense on the board: keep them stage-sized
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Eigen::MatrixXd to_eigen(const Matrix& m) {
+    const auto rows = static_cast<Eigen::Index>(m.size());
+    const auto cols = rows ? static_cast<Eigen::Index>(m[0].size()) : 0;
+    Eigen::MatrixXd e(rows, cols);
+    for (Eigen::Index i = 0; i < rows; ++i)
+        for (Eigen::Index j = 0; j < cols; ++j) e(i, j) = m[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+    return e;
+}
+
+Matrix from_eigen(const Eigen::MatrixXd& e) {
+    Matrix m(static_cast<std::size_t>(e.rows()), std::vector<double>(static_cast<std::size_t>(e.cols())));
+    for (Eigen::Index i = 0; i < e.rows(); ++i)
+        for (Eigen::Index j = 0; j < e.cols(); ++j) m[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = e(i, j);
+    return m;
+}
+
+/// A dense matrix: a list of `rows` lists of equal length (`cols` of them when cols > 0).
+Matrix matrix(const Reader& r, const YAML::Node& node, const std::string& path, std::size_t rows, std::size_t cols) {
+    if (!node.IsSequence() || node.size() == 0 || (rows > 0 && node.size() != rows))
+        r.fail(node, "'" + path + "' must be a list of " + (rows ? std::to_string(rows) + " " : "") + "rows");
+    if (!node[0].IsSequence() || node[0].size() == 0) r.fail(node, "'" + path + "' must be a list of rows (lists of numbers)");
+    const std::size_t width = cols > 0 ? cols : node[0].size();
+    Matrix m;
+    for (std::size_t i = 0; i < node.size(); ++i) m.push_back(r.numbers(node[i], path + "[" + std::to_string(i) + "]", width));
+    return m;
+}
+
+/// A bound: a number, or .inf / -.inf for none (on the side it is given).
+double bound(const Reader& r, const YAML::Node& node, const std::string& path, bool upper) {
+    if (node.IsScalar()) {
+        const std::string t = node.Scalar();
+        if (t == (upper ? ".inf" : "-.inf") || (upper && t == "+.inf")) return upper ? kInf : -kInf;
+        if (t == ".inf" || t == "-.inf" || t == "+.inf")
+            r.fail(node, "'" + path + "' is " + t + ": a " + (upper ? "upper" : "lower") + " bound of that sign excludes everything");
+    }
+    return r.number(node, path);
+}
+
+/// `lower` / `upper` lists of n bounds of a group (absent group or side: unbounded).
+void bounds(const Reader& r, const YAML::Node& group, const std::string& path, std::size_t n, std::vector<double>& lo,
+            std::vector<double>& hi) {
+    lo.assign(n, -kInf);
+    hi.assign(n, kInf);
+    if (!group) return;
+    r.check_keys(group, path, {"lower", "upper", "soft"});
+    for (const bool upper : {false, true}) {
+        const char* key = upper ? "upper" : "lower";
+        const YAML::Node list = group[key];
+        if (!list) continue;
+        if (!list.IsSequence() || list.size() != n)
+            r.fail(list, "'" + path + "." + key + "' must be a list of " + std::to_string(n) + " bounds (numbers or " +
+                             (upper ? ".inf" : "-.inf") + ")");
+        for (std::size_t i = 0; i < n; ++i)
+            (upper ? hi : lo)[i] = bound(r, list[i], path + "." + key + "[" + std::to_string(i) + "]", upper);
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        if (lo[i] > hi[i])
+            r.fail(group["lower"], "'" + path + "' entry " + std::to_string(i) + ": the lower bound " + Reader::number_text(lo[i]) +
+                                       " exceeds the upper bound " + Reader::number_text(hi[i]));
+}
+
+void reject_unicycle_keys(const Reader& r, const YAML::Node& root, const YAML::Node& constraints) {
+    if (root["length_unit"])
+        r.fail(root["length_unit"], "'length_unit' belongs to the unicycle model (a linear model's units are the user's)");
+    if (!constraints) return;
+    for (const char* key : {"turning", "workspace", "obstacles"})
+        if (constraints[key])
+            r.fail(constraints[key], std::string("'constraints.") + key +
+                                         "' belongs to the unicycle model; a linear model has 'input', 'state' and 'terminal'");
+}
+
+}  // namespace
+
+Matrix solve_dare(const Matrix& A_, const Matrix& B_, const Matrix& Q_, const Matrix& R_) {
+    const Eigen::MatrixXd A = to_eigen(A_), B = to_eigen(B_), Q = to_eigen(Q_), R = to_eigen(R_);
+    Eigen::MatrixXd P = Q;
+    // Value iteration: slow near marginal stability but simple and exact at its fixed point; the closed-loop
+    // spectral radius is checked afterwards, so a non-stabilising limit is never returned.
+    for (int it = 0; it < 200000; ++it) {
+        const Eigen::MatrixXd M = R + B.transpose() * P * B;
+        Eigen::LDLT<Eigen::MatrixXd> ldlt(M);
+        if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-12 * std::max(1.0, M.norm())))
+            throw std::runtime_error("R + BᵀPB is singular during the Riccati iteration (R = 0 needs B of full column rank)");
+        const Eigen::MatrixXd K = ldlt.solve(B.transpose() * P * A);
+        Eigen::MatrixXd next = Q + A.transpose() * P * (A - B * K);
+        next = 0.5 * (next + next.transpose());
+        if (!next.allFinite() || next.norm() > 1e12)
+            throw std::runtime_error("the Riccati iteration diverges: (A, B) is not stabilisable");
+        const double change = (next - P).norm();
+        P = next;
+        if (change <= 1e-13 * std::max(1.0, P.norm())) {
+            const Eigen::MatrixXd closed = A - B * ldlt.solve(B.transpose() * P * A);
+            const double radius = closed.eigenvalues().cwiseAbs().maxCoeff();
+            if (!(radius < 1.0 - 1e-9))
+                throw std::runtime_error("the Riccati solution does not stabilise (A, B): closed-loop spectral radius " +
+                                         Reader::number_text(radius) + " (is (Q, A) detectable?)");
+            return from_eigen(P);
+        }
+    }
+    throw std::runtime_error("the Riccati iteration did not converge in 200000 steps");
+}
+
+void parse_linear(const Reader& r, const YAML::Node& root, ModelType model, Spec& s) {
+    const YAML::Node m = root["model"];
+    s.model = model;
+    if (model == ModelType::kLti) {
+        r.check_keys(m, "model", {"type", "A", "B"});
+        s.A = matrix(r, r.required(m, "A", "model"), "model.A", 0, 0);
+        s.nx = static_cast<int>(s.A.size());
+        if (s.A[0].size() != s.A.size()) r.fail(m["A"], "'model.A' must be square (nx×nx)");
+        s.B = matrix(r, r.required(m, "B", "model"), "model.B", s.A.size(), 0);
+        s.nu = static_cast<int>(s.B[0].size());
+    } else {
+        r.check_keys(m, "model", {"type", "nx", "nu"});
+        s.nx = r.integer(r.required(m, "nx", "model"), "model.nx");
+        s.nu = r.integer(r.required(m, "nu", "model"), "model.nu");
+    }
+    if (s.nx < 1 || s.nx > kMaxDimension)
+        r.fail(model == ModelType::kLti ? m["A"] : m["nx"], "the state dimension must be 1.." + std::to_string(kMaxDimension));
+    if (s.nu < 1 || s.nu > kMaxDimension)
+        r.fail(model == ModelType::kLti ? m["B"] : m["nu"], "the input dimension must be 1.." + std::to_string(kMaxDimension));
+    r.check_keys(root, "", {"name", "precision", "length_unit", "model", "horizon", "sample_time", "weights",
+                            "constraints", "solver"});
+    reject_unicycle_keys(r, root, root["constraints"]);
+
+    s.horizon = r.integer(r.required(root, "horizon", ""), "horizon");
+    if (s.horizon < 1 || s.horizon > 500) r.fail(root["horizon"], "'horizon' must be 1..500");
+    s.sample_time = r.number(r.required(root, "sample_time", ""), "sample_time");
+    if (!(s.sample_time > 0)) r.fail(root["sample_time"], "'sample_time' must be positive");
+
+    const YAML::Node w = r.required(root, "weights", "");
+    r.check_keys(w, "weights", {"Q", "R", "P"});
+    s.Q = r.weight(r.required(w, "Q", "weights"), "weights.Q", s.nx, true);
+    const auto nu = static_cast<std::size_t>(s.nu);
+    s.R = w["R"] ? r.weight(w["R"], "weights.R", s.nu, true) : Matrix(nu, std::vector<double>(nu, 0.0));
+    if (w["P"] && w["P"].IsScalar() && w["P"].Scalar() == "riccati") {
+        if (model != ModelType::kLti)
+            r.fail(w["P"], "'weights.P: riccati' needs the dynamics in the spec (model lti); give P for ltv");
+        try {
+            s.P = solve_dare(s.A, s.B, s.Q, s.R);
+        } catch (const std::runtime_error& e) {
+            r.fail(w["P"], std::string("'weights.P: riccati': ") + e.what());
+        }
+        s.P_from_riccati = true;
+    } else {
+        s.P = w["P"] ? r.weight(w["P"], "weights.P", s.nx, true) : s.Q;
+    }
+
+    const YAML::Node c = root["constraints"];
+    if (c) r.check_keys(c, "constraints", {"input", "state", "terminal"});
+    bounds(r, c ? c["input"] : YAML::Node(), "constraints.input", nu, s.u_lo, s.u_hi);
+    bounds(r, c ? c["state"] : YAML::Node(), "constraints.state", static_cast<std::size_t>(s.nx), s.x_lo, s.x_hi);
+    if (c && c["input"]) s.soft_input = r.soft(c["input"], "constraints.input");
+    if (c && c["state"]) s.soft_state = r.soft(c["state"], "constraints.state");
+    if (c) parse_terminal(r, c, s.nx, s);
+    if (s.terminal == TerminalSet::kBox)
+        for (std::size_t i = 0; i < s.terminal_half_widths.size(); ++i)
+            if (s.terminal_half_widths[i] < s.x_lo[i] || -s.terminal_half_widths[i] > s.x_hi[i])
+                r.fail(c["terminal"]["half_widths"], "'constraints.terminal.half_widths' entry " + std::to_string(i) +
+                                                         " leaves no terminal state inside 'constraints.state'");
+    if (root["solver"]) parse_solver(r, root["solver"], s);
+}
+
+}  // namespace magmpc::gen::detail

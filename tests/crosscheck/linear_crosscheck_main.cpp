@@ -1,0 +1,384 @@
+// NAME_crosscheck for a generated linear-model solver (model ltv or lti): the generated C against the
+// reference solver on many instances.
+//
+//   NAME_crosscheck [--cases N] [--seed S] [--json FILE] [--verbose]
+//
+// Each instance is loaded into the generated solver as a user would (set_dynamics for ltv, set_bounds when
+// it has run-time bounds, solve) and built again on the host by linear_qp_model.cpp (Eigen), solved by the
+// reference solver — through the Lagrangian bisection when the spec has an ellipsoidal terminal set.
+// Pass: the same status (solved vs. primal infeasible), ‖U − U*‖∞ and the hard violation of U after an exact
+// rollout within the precision's tolerances, and the input to apply inside its bounds whatever the outcome.
+// Families: regulation from random states, saturating ones, closed loops with warm start, and degenerate
+// cases (zero state, equality input bounds, random per-stage bounds, an unreachable state bound).
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "linear_qp_model.h"
+#include MAGMPC_CC_HEADER
+
+#define CC_CAT2(a, b) a##b
+#define CC_CAT(a, b) CC_CAT2(a, b)
+#define CC(name) CC_CAT(MAGMPC_CC_PREFIX, name)
+#define CCU(name) CC_CAT(MAGMPC_CC_UPPER, name)
+
+namespace {
+
+using namespace magmpc::crosscheck;
+using Real = CC(_real);
+using json = nlohmann::ordered_json;
+constexpr int N = CCU(_N), NX = CCU(_NX), NU = CCU(_NU);
+constexpr bool kFloat32 = sizeof(Real) == sizeof(float);
+constexpr double kTolU = kFloat32 ? 1e-3 : 1e-4;
+constexpr double kTolViolation = kFloat32 ? 1e-4 : 1e-5;
+
+struct Sequence {
+    std::string family;
+    std::vector<LinearInstance> steps;
+};
+
+Eigen::MatrixXd spec_matrix(const magmpc::gen::Matrix& m) {
+    Eigen::MatrixXd e(static_cast<Eigen::Index>(m.size()), static_cast<Eigen::Index>(m[0].size()));
+    for (Eigen::Index i = 0; i < e.rows(); ++i)
+        for (Eigen::Index j = 0; j < e.cols(); ++j) e(i, j) = m[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+    return e;
+}
+
+class Generator {
+public:
+    Generator(const magmpc::gen::Spec& spec, unsigned seed) : s_(spec), rng_(seed) {}
+
+    /// The dynamics of one instance: the spec's (lti) or a random, smoothly time-varying pair around a
+    /// random nominal one (ltv): A_k = I + T·(M + δ_k), B_k = T·(B0 + δ'_k).
+    void dynamics(LinearInstance& in) {
+        in.A.clear();
+        in.B.clear();
+        if (s_.model == magmpc::gen::ModelType::kLti) {
+            in.A.assign(N, spec_matrix(s_.A));
+            in.B.assign(N, spec_matrix(s_.B));
+            return;
+        }
+        std::normal_distribution<double> g(0.0, 1.0);
+        const double T = s_.sample_time;
+        Eigen::MatrixXd M(NX, NX), B0(NX, NU), dM(NX, NX), dB(NX, NU);
+        for (int i = 0; i < NX; ++i)
+            for (int j = 0; j < NX; ++j) {
+                M(i, j) = 0.5 * g(rng_);
+                dM(i, j) = 0.2 * g(rng_);
+            }
+        for (int i = 0; i < NX; ++i)
+            for (int j = 0; j < NU; ++j) {
+                B0(i, j) = g(rng_);
+                dB(i, j) = 0.2 * g(rng_);
+            }
+        const double phase = std::uniform_real_distribution<double>(0, 6.28)(rng_);
+        for (int k = 0; k < N; ++k) {
+            const double w = std::sin(phase + 0.3 * k);
+            in.A.push_back(Eigen::MatrixXd::Identity(NX, NX) + T * (M + w * dM));
+            in.B.push_back(T * (B0 + w * dB));
+        }
+    }
+
+    /// A state drawn inside the state bounds (scaled by `scale`; unbounded states get N(0, 1)·scale).
+    Eigen::VectorXd state(double scale) {
+        Eigen::VectorXd x(NX);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        std::normal_distribution<double> g(0.0, 1.0);
+        for (int i = 0; i < NX; ++i) {
+            const double lo = s_.x_lo[static_cast<std::size_t>(i)], hi = s_.x_hi[static_cast<std::size_t>(i)];
+            if (std::isinf(lo) || std::isinf(hi)) x[i] = scale * g(rng_);
+            else x[i] = 0.5 * (lo + hi) + scale * 0.5 * (hi - lo) * u(rng_);
+        }
+        return x;
+    }
+
+    /// Random per-stage bounds inside the spec's (or around 0 where the spec has none).
+    StageBounds random_bounds(bool equality_inputs) {
+        StageBounds b;
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        auto pick = [&](double lo, double hi, double& out_lo, double& out_hi, bool equal) {
+            if (std::isinf(lo)) lo = -2.0;
+            if (std::isinf(hi)) hi = 2.0;
+            const double a = lo + (hi - lo) * (0.0 + 0.45 * u(rng_));
+            const double c = hi - (hi - lo) * (0.0 + 0.45 * u(rng_));
+            out_lo = equal ? 0.5 * (a + c) : a;
+            out_hi = equal ? 0.5 * (a + c) : c;
+        };
+        for (int k = 0; k < N; ++k) {
+            std::vector<double> ul(NU), uh(NU), xl(NX), xh(NX);
+            for (int i = 0; i < NU; ++i)
+                pick(s_.u_lo[static_cast<std::size_t>(i)], s_.u_hi[static_cast<std::size_t>(i)], ul[static_cast<std::size_t>(i)],
+                     uh[static_cast<std::size_t>(i)], equality_inputs && i == 0);
+            for (int i = 0; i < NX; ++i) {
+                const double lo = s_.x_lo[static_cast<std::size_t>(i)], hi = s_.x_hi[static_cast<std::size_t>(i)];
+                // State bounds stay the spec's (they meet the terminal box, as set_bounds requires).
+                if (std::isinf(lo) && std::isinf(hi)) {
+                    xl[static_cast<std::size_t>(i)] = -std::numeric_limits<double>::infinity();
+                    xh[static_cast<std::size_t>(i)] = std::numeric_limits<double>::infinity();
+                } else {
+                    xl[static_cast<std::size_t>(i)] = lo;
+                    xh[static_cast<std::size_t>(i)] = hi;
+                }
+            }
+            b.u_lo.push_back(ul);
+            b.u_hi.push_back(uh);
+            b.x_lo.push_back(xl);
+            b.x_hi.push_back(xh);
+        }
+        return b;
+    }
+
+    std::mt19937& rng() { return rng_; }
+
+private:
+    const magmpc::gen::Spec& s_;
+    std::mt19937 rng_;
+};
+
+struct Outcome {
+    bool pass = true;
+    std::string reason, ref_status, gen_status;
+    double u_error = 0, violation = 0;
+    int iterations = 0;
+    std::string detail;
+};
+
+const char* gen_status_name(int s) {
+    switch (s) {
+        case MAGMPC_STATUS_SOLVED: return "solved";
+        case MAGMPC_STATUS_MAX_ITERATIONS: return "max_iterations";
+        case MAGMPC_STATUS_PRIMAL_INFEASIBLE: return "primal_infeasible";
+        case MAGMPC_STATUS_BAD_INPUT: return "bad_input";
+        case MAGMPC_STATUS_NUMERICAL_ERROR: return "numerical_error";
+        default: return "not_solved";
+    }
+}
+
+/// Loads the instance into the generated solver as the board would. Returns the first failing call's code.
+int solve_generated(CC(_workspace) & ws, const LinearInstance& in, CC(_info) & info) {
+    int rc = 0;
+#if defined(MAGMPC_CC_LTV)
+    static Real A[N][NX][NX], B[N][NX][NU];
+    for (int k = 0; k < N; ++k)
+        for (int i = 0; i < NX; ++i) {
+            for (int j = 0; j < NX; ++j) A[k][i][j] = static_cast<Real>(in.A[static_cast<std::size_t>(k)](i, j));
+            for (int j = 0; j < NU; ++j) B[k][i][j] = static_cast<Real>(in.B[static_cast<std::size_t>(k)](i, j));
+        }
+    rc = CC(_set_dynamics)(&ws, A, B);
+    if (rc != 0) return rc;
+#endif
+    if (in.bounds) {
+        static Real ul[N][NU], uh[N][NU], xl[N][NX], xh[N][NX];
+        auto real = [](double v) { return std::isinf(v) ? static_cast<Real>(v > 0 ? 1e30 : -1e30) : static_cast<Real>(v); };
+        for (std::size_t k = 0; k < static_cast<std::size_t>(N); ++k) {
+            for (std::size_t i = 0; i < static_cast<std::size_t>(NU); ++i) {
+                ul[k][i] = real(in.bounds->u_lo[k][i]);
+                uh[k][i] = real(in.bounds->u_hi[k][i]);
+            }
+            for (std::size_t i = 0; i < static_cast<std::size_t>(NX); ++i) {
+                xl[k][i] = real(in.bounds->x_lo[k][i]);
+                xh[k][i] = real(in.bounds->x_hi[k][i]);
+            }
+        }
+        rc = CC(_set_bounds)(&ws, ul, uh, xl, xh);
+        if (rc != 0) return rc;
+    }
+    Real x0[NX];
+    for (int i = 0; i < NX; ++i) x0[i] = static_cast<Real>(in.x0[i]);
+    return CC(_solve)(&ws, x0, &info);
+}
+
+Outcome check(const magmpc::gen::Spec& spec, CC(_workspace) & ws, const LinearInstance& in) {
+    Outcome o;
+    const LinearQp host = build_linear_qp(spec, in);
+    const LinearReference ref = solve_linear_reference(spec, host);
+    CC(_info) info{};
+    const int rc = solve_generated(ws, in, info);
+    o.ref_status = magmpc::reference::status_name(ref.result.status);
+    o.gen_status = rc == 0 ? gen_status_name(info.status) : "bad_input";
+    o.iterations = info.iterations;
+    o.detail = fmt::format("rp {:.2e} rd {:.2e} rho {:.2e} polished {} mu {:.3e}", static_cast<double>(info.primal_residual),
+                           static_cast<double>(info.dual_residual), static_cast<double>(info.rho), info.polished, ref.mu);
+    // The input to apply is inside the first stage's bounds whatever happened.
+    Real u0[NU];
+    CC(_get_input)(&ws, u0);
+    for (int i = 0; i < NU; ++i) {
+        const double lo = in.bounds ? in.bounds->u_lo[0][static_cast<std::size_t>(i)] : spec.u_lo[static_cast<std::size_t>(i)];
+        const double hi = in.bounds ? in.bounds->u_hi[0][static_cast<std::size_t>(i)] : spec.u_hi[static_cast<std::size_t>(i)];
+        const double v = static_cast<double>(u0[i]);
+        if (!std::isfinite(v) || v < lo - 1e-6 * std::max(1.0, std::abs(lo)) || v > hi + 1e-6 * std::max(1.0, std::abs(hi))) {
+            o.pass = false;
+            o.reason = fmt::format("get_input {} = {} outside [{}, {}]", i, v, lo, hi);
+            return o;
+        }
+    }
+    const auto status = ref.result.status;
+    if (status == magmpc::reference::Status::kPrimalInfeasible) {
+        // An ellipsoid out of reach is certified only through the box around it, so the generated solver may
+        // then stop at the iteration cap; it must not call the problem solved.
+        const bool ok = rc == 0 && (info.status == MAGMPC_STATUS_PRIMAL_INFEASIBLE ||
+                                    (ref.ellipsoid_infeasible && info.status == MAGMPC_STATUS_MAX_ITERATIONS));
+        if (!ok) {
+            o.pass = false;
+            o.reason = "reference infeasible, generated " + o.gen_status;
+        }
+        return o;
+    }
+    if (status != magmpc::reference::Status::kSolved) {
+        o.pass = false;
+        o.reason = "reference solver: " + o.ref_status;
+        return o;
+    }
+    if (rc != 0 || info.status != MAGMPC_STATUS_SOLVED) {
+        o.pass = false;
+        o.reason = "reference solved, generated " + o.gen_status;
+    }
+    if (rc != 0) return o;
+    Real x[N + 1][NX];
+    Real u[N][NU];
+    CC(_get_trajectory)(&ws, x, u);
+    Eigen::VectorXd U(N * NU);
+    for (int k = 0; k < N; ++k)
+        for (int i = 0; i < NU; ++i) U[NU * k + i] = static_cast<double>(u[k][i]);
+    o.u_error = (U - ref.result.x.head(N * NU)).lpNorm<Eigen::Infinity>();
+    o.violation = linear_violation(spec, host, in, U);
+    if (o.pass && o.u_error > kTolU) {
+        o.pass = false;
+        o.reason = fmt::format("|U - U*| = {:.3e} > {:.0e}", o.u_error, kTolU);
+    }
+    if (o.pass && o.violation > kTolViolation) {
+        o.pass = false;
+        o.reason = fmt::format("violation {:.3e} > {:.0e}", o.violation, kTolViolation);
+    }
+    return o;
+}
+
+std::vector<Sequence> instances(const magmpc::gen::Spec& spec, Generator& gen, int cases) {
+    std::vector<Sequence> out;
+    const int regulation = cases * 2 / 5, saturating = cases / 5, degenerate = cases - regulation - saturating - cases / 5;
+    for (int c = 0; c < regulation; ++c) {
+        LinearInstance in;
+        gen.dynamics(in);
+        in.x0 = gen.state(0.8);
+        out.push_back({"regulation", {in}});
+    }
+    for (int c = 0; c < saturating; ++c) {
+        LinearInstance in;
+        gen.dynamics(in);
+        in.x0 = gen.state(3.0);
+        out.push_back({"saturating", {in}});
+    }
+    // Closed loops: the plant is the model itself, driven by the reference solver's first input.
+    for (int c = 0; c < cases / 5 / 20 + 1; ++c) {
+        Sequence seq{"closed_loop", {}};
+        LinearInstance in;
+        gen.dynamics(in);
+        in.x0 = gen.state(0.9);
+        for (int t = 0; t < 20; ++t) {
+            seq.steps.push_back(in);
+            const LinearQp host = build_linear_qp(spec, in);
+            const LinearReference ref = solve_linear_reference(spec, host);
+            if (ref.result.status != magmpc::reference::Status::kSolved) break;
+            in.x0 = in.A[0] * in.x0 + in.B[0] * ref.result.x.head(NU);
+            std::rotate(in.A.begin(), in.A.begin() + 1, in.A.end());
+            std::rotate(in.B.begin(), in.B.begin() + 1, in.B.end());
+        }
+        out.push_back(seq);
+    }
+    for (int c = 0; c < degenerate; ++c) {
+        LinearInstance in;
+        gen.dynamics(in);
+        switch (c % 4) {
+            case 0: in.x0 = Eigen::VectorXd::Zero(NX); break;  // at the origin: nothing to do
+            case 1:
+                in.x0 = gen.state(0.5);
+                in.bounds = gen.random_bounds(true);  // an equality input bound
+                break;
+            case 2:
+                in.x0 = gen.state(0.5);
+                in.bounds = gen.random_bounds(false);
+                break;
+            default:
+                in.x0 = gen.state(0.5);
+                for (int i = 0; i < NX; ++i) {
+                    // Far outside a bounded state: x_1 cannot be brought inside (hard bounds: infeasible).
+                    const double lo = spec.x_lo[static_cast<std::size_t>(i)], hi = spec.x_hi[static_cast<std::size_t>(i)];
+                    if (!std::isinf(hi) && !std::isinf(lo)) {
+                        in.x0[i] = hi + 20.0 * (hi - lo);
+                        break;
+                    }
+                }
+        }
+        out.push_back({"degenerate", {in}});
+    }
+    return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Cross-check " MAGMPC_CC_HEADER " against the reference solver"};
+    int cases = 500;
+    unsigned seed = 1;
+    std::string json_file;
+    bool verbose = false;
+    app.add_option("--cases", cases, "instances (closed loops count 20 each)");
+    app.add_option("--seed", seed, "random seed");
+    app.add_option("--json", json_file, "write a JSON report");
+    app.add_flag("--verbose", verbose, "print every instance's outcome");
+    CLI11_PARSE(app, argc, argv);
+
+    const magmpc::gen::Spec spec = magmpc::gen::load_spec(MAGMPC_CC_SPEC);
+    Generator gen(spec, seed);
+    const auto sequences = instances(spec, gen, cases);
+    struct Stats {
+        int cases = 0, failures = 0, max_it = 0;
+        long total_it = 0;
+        double worst_u = 0, worst_v = 0;
+    };
+    std::map<std::string, Stats> stats;
+    json failures = json::array();
+    int total = 0, failed = 0;
+    static CC(_workspace) ws;
+    for (const auto& seq : sequences) {
+        CC(_init)(&ws, nullptr);
+        for (std::size_t t = 0; t < seq.steps.size(); ++t) {
+            const Outcome o = check(spec, ws, seq.steps[t]);
+            if (verbose)
+                fmt::print("{} step {}: ref {} gen {} it {} |U-U*| {:.3e} viol {:.3e} {}\n", seq.family, t, o.ref_status,
+                           o.gen_status, o.iterations, o.u_error, o.violation, o.detail);
+            auto& st = stats[seq.family];
+            ++st.cases;
+            ++total;
+            st.worst_u = std::max(st.worst_u, o.u_error);
+            st.worst_v = std::max(st.worst_v, o.violation);
+            st.max_it = std::max(st.max_it, o.iterations);
+            st.total_it += o.iterations;
+            if (o.pass) continue;
+            ++st.failures;
+            ++failed;
+            if (failures.size() < 20) std::cerr << "FAIL " << seq.family << " step " << t << ": " << o.reason << "\n";
+            failures.push_back({{"family", seq.family}, {"step", t}, {"reason", o.reason}});
+        }
+    }
+    fmt::print("{:<12} {:>6} {:>8} {:>11} {:>11} {:>9} {:>9}\n", "family", "cases", "failures", "max|U-U*|",
+               "max viol", "mean it", "max it");
+    json report = {{"solver", MAGMPC_CC_HEADER}, {"precision", kFloat32 ? "float32" : "float64"},
+                   {"tolerance_u", kTolU}, {"tolerance_violation", kTolViolation}, {"families", json::object()}};
+    for (const auto& [family, st] : stats) {
+        fmt::print("{:<12} {:>6} {:>8} {:>11.3e} {:>11.3e} {:>9.1f} {:>9}\n", family, st.cases, st.failures, st.worst_u,
+                   st.worst_v, st.cases ? static_cast<double>(st.total_it) / st.cases : 0.0, st.max_it);
+        report["families"][family] = {{"cases", st.cases}, {"failures", st.failures}, {"max_u_error", st.worst_u},
+                                      {"max_violation", st.worst_v}, {"max_iterations", st.max_it}};
+    }
+    report["failures"] = failures;
+    if (!json_file.empty()) std::ofstream(json_file) << report.dump(2) << "\n";
+    fmt::print("{}: {} passed, {} failed\n", MAGMPC_CC_HEADER, total - failed, failed);
+    return failed == 0 ? 0 : 1;
+}

@@ -1,0 +1,212 @@
+#include "linear_qp_model.h"
+
+#include <cmath>
+
+namespace magmpc::crosscheck {
+
+namespace {
+
+constexpr double kInf = reference::kInfinity;
+
+Eigen::MatrixXd eigen(const gen::Matrix& m) {
+    Eigen::MatrixXd e(static_cast<Eigen::Index>(m.size()), static_cast<Eigen::Index>(m.empty() ? 0 : m[0].size()));
+    for (Eigen::Index i = 0; i < e.rows(); ++i)
+        for (Eigen::Index j = 0; j < e.cols(); ++j) e(i, j) = m[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+    return e;
+}
+
+double bound(double v) { return std::isinf(v) ? (v > 0 ? kInf : -kInf) : v; }
+
+reference::Result solve_tight(const reference::QpProblem& qp) {
+    reference::Settings settings;
+    settings.eps_abs = settings.eps_rel = 1e-11;
+    auto r = reference::solve(qp, settings);
+    if (r.status == reference::Status::kSolved || r.status == reference::Status::kPrimalInfeasible) return r;
+    return reference::solve(qp);
+}
+
+}  // namespace
+
+LinearQp build_linear_qp(const gen::Spec& s, const LinearInstance& in) {
+    LinearQp h;
+    const int N = s.horizon, nx = s.nx, nu = s.nu;
+    h.N = N;
+    h.nx = nx;
+    h.nu = nu;
+    const int nz = N * (nu + nx);
+    auto u_index = [&](int k, int i) { return nu * k + i; };
+    auto x_index = [&](int k, int i) { return N * nu + nx * (k - 1) + i; };  // x_k, k = 1..N
+    h.terminal_index = x_index(N, 0);
+
+    for (int k = 0; k < N; ++k) {
+        const auto K = static_cast<std::size_t>(k);
+        for (int i = 0; i < nu; ++i) {
+            const auto I = static_cast<std::size_t>(i);
+            const double lo = in.bounds ? in.bounds->u_lo[K][I] : s.u_lo[I];
+            const double hi = in.bounds ? in.bounds->u_hi[K][I] : s.u_hi[I];
+            if (!std::isinf(lo) || !std::isinf(hi)) h.rows.push_back({u_index(k, i), bound(lo), bound(hi), s.soft_input});
+        }
+        for (int i = 0; i < nx; ++i) {
+            const auto I = static_cast<std::size_t>(i);
+            double lo = in.bounds ? in.bounds->x_lo[K][I] : s.x_lo[I];
+            double hi = in.bounds ? in.bounds->x_hi[K][I] : s.x_hi[I];
+            if (k == N - 1 && s.terminal == gen::TerminalSet::kBox) {
+                // The generated solver intersects the terminal box with the last stage's row; so does this.
+                lo = std::max(lo, -s.terminal_half_widths[I]);
+                hi = std::min(hi, s.terminal_half_widths[I]);
+            }
+            if (!std::isinf(lo) || !std::isinf(hi)) h.rows.push_back({x_index(k + 1, i), bound(lo), bound(hi), s.soft_state});
+        }
+    }
+
+    int num_soft = 0;
+    for (const auto& r : h.rows) num_soft += r.weight > 0 ? 1 : 0;
+    const int n = nz + num_soft;
+    std::vector<Eigen::Triplet<double>> tA;
+    std::vector<double> lo, hi;
+    int row = 0;
+    for (int k = 0; k < N; ++k) {
+        // x_{k+1} − A_k x_k − B_k u_k = 0 (A_0 x_0 on the right-hand side for k = 0).
+        const Eigen::MatrixXd& A = in.A[static_cast<std::size_t>(k)];
+        const Eigen::MatrixXd& B = in.B[static_cast<std::size_t>(k)];
+        const Eigen::VectorXd rhs = k == 0 ? Eigen::VectorXd(A * in.x0) : Eigen::VectorXd::Zero(nx);
+        for (int i = 0; i < nx; ++i) {
+            tA.emplace_back(row + i, x_index(k + 1, i), 1.0);
+            for (int j = 0; j < nu; ++j) tA.emplace_back(row + i, u_index(k, j), -B(i, j));
+            if (k > 0)
+                for (int j = 0; j < nx; ++j) tA.emplace_back(row + i, x_index(k, j), -A(i, j));
+            lo.push_back(rhs[i]);
+            hi.push_back(rhs[i]);
+        }
+        row += nx;
+    }
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
+    int slack = nz;
+    for (const auto& r : h.rows) {
+        if (r.weight > 0) {
+            // w·dist(z_i, [lo, hi]) as  z_i + s ≥ lo,  z_i − s ≤ hi,  s ≥ 0, cost w·s.
+            tA.emplace_back(row, r.index, 1.0);
+            tA.emplace_back(row, slack, 1.0);
+            lo.push_back(r.lo);
+            hi.push_back(kInf);
+            ++row;
+            tA.emplace_back(row, r.index, 1.0);
+            tA.emplace_back(row, slack, -1.0);
+            lo.push_back(-kInf);
+            hi.push_back(r.hi);
+            ++row;
+            q[slack++] = r.weight;
+        } else {
+            tA.emplace_back(row, r.index, 1.0);
+            lo.push_back(r.lo);
+            hi.push_back(r.hi);
+            ++row;
+        }
+    }
+    std::vector<Eigen::Triplet<double>> tP;
+    const Eigen::MatrixXd Q = eigen(s.Q), P = eigen(s.P), R = eigen(s.R);
+    for (int k = 0; k < N; ++k)
+        for (int i = 0; i < nu; ++i)
+            for (int j = 0; j < nu; ++j)
+                if (R(i, j) != 0) tP.emplace_back(u_index(k, i), u_index(k, j), R(i, j));
+    for (int k = 1; k <= N; ++k) {
+        const Eigen::MatrixXd& W = k == N ? P : Q;
+        for (int i = 0; i < nx; ++i)
+            for (int j = 0; j < nx; ++j)
+                if (W(i, j) != 0) tP.emplace_back(x_index(k, i), x_index(k, j), W(i, j));
+    }
+    auto& qp = h.qp;
+    qp.P.resize(n, n);
+    qp.P.setFromTriplets(tP.begin(), tP.end());
+    qp.q = q;
+    qp.A.resize(row, n);
+    qp.A.setFromTriplets(tA.begin(), tA.end());
+    qp.l = Eigen::Map<Eigen::VectorXd>(lo.data(), row);
+    qp.u = Eigen::Map<Eigen::VectorXd>(hi.data(), row);
+    qp.lb = Eigen::VectorXd::Constant(n, -kInf);
+    qp.ub = Eigen::VectorXd::Constant(n, kInf);
+    for (int j = nz; j < n; ++j) qp.lb[j] = 0.0;
+    return h;
+}
+
+Eigen::VectorXd rollout(const LinearQp& h, const LinearInstance& in, const Eigen::VectorXd& U) {
+    Eigen::VectorXd X(h.N * h.nx);
+    Eigen::VectorXd x = in.x0;
+    for (int k = 0; k < h.N; ++k) {
+        x = in.A[static_cast<std::size_t>(k)] * x + in.B[static_cast<std::size_t>(k)] * U.segment(h.nu * k, h.nu);
+        X.segment(h.nx * k, h.nx) = x;
+    }
+    return X;
+}
+
+double linear_violation(const gen::Spec& s, const LinearQp& h, const LinearInstance& in, const Eigen::VectorXd& U) {
+    Eigen::VectorXd z(h.N * (h.nu + h.nx));
+    z.head(h.N * h.nu) = U;
+    z.tail(h.N * h.nx) = rollout(h, in, U);
+    double worst = 0.0;
+    for (const auto& r : h.rows)
+        if (r.weight == 0) worst = std::max({worst, z[r.index] - r.hi, r.lo - z[r.index]});
+    if (s.terminal == gen::TerminalSet::kEllipsoid) {
+        const Eigen::VectorXd xN = z.segment(h.terminal_index, h.nx);
+        const double value = xN.dot(eigen(s.P) * xN);
+        worst = std::max(worst, std::sqrt(std::max(0.0, value)) - std::sqrt(s.terminal_alpha));
+    }
+    return worst;
+}
+
+LinearReference solve_linear_reference(const gen::Spec& s, const LinearQp& h) {
+    LinearReference out;
+    if (s.terminal != gen::TerminalSet::kEllipsoid) {
+        out.result = solve_tight(h.qp);
+        return out;
+    }
+    const Eigen::MatrixXd P = eigen(s.P);
+    // Solves the QP with P(1 + μ) on x_N; returns x_Nᵀ P x_N − α (+inf when the QP itself is infeasible).
+    auto excess = [&](double mu, reference::Result& r) {
+        reference::QpProblem qp = h.qp;
+        std::vector<Eigen::Triplet<double>> extra;
+        for (int i = 0; i < h.nx; ++i)
+            for (int j = 0; j < h.nx; ++j)
+                if (P(i, j) != 0) extra.emplace_back(h.terminal_index + i, h.terminal_index + j, mu * P(i, j));
+        reference::SparseMatrix add(qp.P.rows(), qp.P.cols());
+        add.setFromTriplets(extra.begin(), extra.end());
+        qp.P = qp.P + add;
+        r = solve_tight(qp);
+        if (r.status != reference::Status::kSolved) return kInf;
+        const Eigen::VectorXd xN = r.x.segment(h.terminal_index, h.nx);
+        return xN.dot(P * xN) - s.terminal_alpha;
+    };
+    reference::Result r;
+    if (excess(0.0, r) <= 0.0 || r.status != reference::Status::kSolved) {
+        out.result = r;  // the ellipsoid is inactive, or the rest is already infeasible
+        return out;
+    }
+    double lo = 0.0, hi = 1e-3;
+    reference::Result r_hi;
+    while (excess(hi, r_hi) > 0.0) {
+        lo = hi;
+        hi *= 10.0;
+        if (hi > 1e10) {
+            out.ellipsoid_infeasible = true;
+            out.result = r_hi;
+            out.result.status = reference::Status::kPrimalInfeasible;
+            return out;
+        }
+    }
+    // Bisection (geometric while the bracket spans decades) to a relative 1e-12 on μ.
+    for (int it = 0; it < 200 && hi - lo > 1e-12 * hi; ++it) {
+        const double mid = lo > 0 && hi / lo > 4.0 ? std::sqrt(lo * hi) : 0.5 * (lo + hi);
+        reference::Result r_mid;
+        if (excess(mid, r_mid) > 0.0) {
+            lo = mid;
+        } else {
+            hi = mid;
+            r_hi = r_mid;
+        }
+    }
+    out.mu = hi;
+    out.result = r_hi;
+    return out;
+}
+
+}  // namespace magmpc::crosscheck

@@ -1,0 +1,63 @@
+// The linear-model MPC QP (ltv, lti) built on the host, independently of the generated C: stage-wise
+// dynamics as equalities, bounds as rows, soft rows with slacks, and the terminal set. An ellipsoidal
+// terminal set makes it a QCQP; solve_linear_reference() solves that through its Lagrangian (below).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "magmpc/reference/qp_problem.h"
+#include "magmpc/reference/reference_solver.h"
+#include "spec.h"
+
+namespace magmpc::crosscheck {
+
+/// Run-time bounds of one instance: per stage, inputs (N×nu) and states x_1..x_N (N×nx).
+struct StageBounds {
+    std::vector<std::vector<double>> u_lo, u_hi, x_lo, x_hi;
+};
+
+/// One linear MPC problem: what the board receives before a solve.
+struct LinearInstance {
+    std::vector<Eigen::MatrixXd> A, B;  ///< N of each (lti: the spec's, repeated)
+    Eigen::VectorXd x0;
+    std::optional<StageBounds> bounds;  ///< replaces the spec's when set
+};
+
+struct LinearRow {
+    int index;  ///< into z
+    double lo, hi;
+    double weight;  ///< 0: hard
+};
+
+struct LinearQp {
+    reference::QpProblem qp;  ///< variables u_0..u_{N-1} (N·nu), x_1..x_N (N·nx), then one slack per soft row
+    int N = 0, nx = 0, nu = 0;
+    std::vector<LinearRow> rows;  ///< every bound row on z (the terminal box intersected in)
+    int terminal_index = 0;       ///< index of x_N in z
+};
+
+LinearQp build_linear_qp(const gen::Spec& spec, const LinearInstance& instance);
+
+/// x_1..x_N rolled out exactly from x0 with inputs U (N·nu), as one vector (N·nx).
+Eigen::VectorXd rollout(const LinearQp& host, const LinearInstance& in, const Eigen::VectorXd& U);
+
+/// Largest violation of the hard bound rows (and of the hard terminal ellipsoid, in units of x̃ᵀPx̃ − α scaled
+/// to √ form: √(x̃ᵀPx̃) − √α) when U is rolled out exactly.
+double linear_violation(const gen::Spec& spec, const LinearQp& host, const LinearInstance& in, const Eigen::VectorXd& U);
+
+/// The reference answer. Without an ellipsoid: the reference QP solver. With one: minimise the cost subject
+/// to x_Nᵀ P x_N ≤ α through its Lagrangian — for μ ≥ 0 the QP with P(1 + μ) on x_N is solved, and μ is found
+/// by bisection where the ellipsoid is met with equality (the constraint value decreases with μ; μ = 0 when
+/// the ellipsoid is inactive). `ellipsoid_infeasible` is set when no μ ≤ 1e10 brings x_N inside: the
+/// ellipsoid cannot be reached together with the other constraints.
+struct LinearReference {
+    reference::Result result;
+    double mu = 0.0;
+    bool ellipsoid_infeasible = false;
+};
+LinearReference solve_linear_reference(const gen::Spec& spec, const LinearQp& host);
+
+}  // namespace magmpc::crosscheck

@@ -21,8 +21,6 @@ constraints:
   state:
     lower: [-1, -0.6, -.inf]
     upper: [1, 0.6, .inf]
-    soft:
-      weight: 100
   terminal:
     type: box
     half_widths: [0.5, 0.3, 1]

@@ -59,7 +59,7 @@ void parse_terminal(const Reader& r, const YAML::Node& constraints, int nx, Spec
     s.soft_terminal = r.soft(t, "constraints.terminal");
     if (s.terminal == TerminalSet::kEllipsoid && s.soft_terminal > 0)
         r.fail(t["soft"], "'constraints.terminal.soft' is not available for an ellipsoid (only hard ellipsoids are "
-                          "verified against the reference solver); use a box, or a hard ellipsoid");
+                          "verified against the reference solver): use a box, or a hard ellipsoid");
 }
 
 }  // namespace detail

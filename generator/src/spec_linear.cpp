@@ -84,7 +84,7 @@ void reject_unicycle_keys(const Reader& r, const YAML::Node& root, const YAML::N
     for (const char* key : {"turning", "workspace", "obstacles"})
         if (constraints[key])
             r.fail(constraints[key], std::string("'constraints.") + key +
-                                         "' belongs to the unicycle model; a linear model has 'input', 'state' and 'terminal'");
+                                         "' belongs to the unicycle model (a linear model has 'input', 'state' and 'terminal')");
 }
 
 }  // namespace
@@ -153,7 +153,7 @@ void parse_linear(const Reader& r, const YAML::Node& root, ModelType model, Spec
     s.R = w["R"] ? r.weight(w["R"], "weights.R", s.nu, true) : Matrix(nu, std::vector<double>(nu, 0.0));
     if (w["P"] && w["P"].IsScalar() && w["P"].Scalar() == "riccati") {
         if (model != ModelType::kLti)
-            r.fail(w["P"], "'weights.P: riccati' needs the dynamics in the spec (model lti); give P for ltv");
+            r.fail(w["P"], "'weights.P: riccati' needs the dynamics in the spec (model lti): give P for ltv");
         try {
             s.P = solve_dare(s.A, s.B, s.Q, s.R);
         } catch (const std::runtime_error& e) {
@@ -171,6 +171,10 @@ void parse_linear(const Reader& r, const YAML::Node& root, ModelType model, Spec
     if (c && c["input"]) s.soft_input = r.soft(c["input"], "constraints.input");
     if (c && c["state"]) s.soft_state = r.soft(c["state"], "constraints.state");
     if (c) parse_terminal(r, c, s.nx, s);
+    if (s.terminal == TerminalSet::kBox && s.soft_terminal != s.soft_state)
+        r.fail(c["terminal"]["soft"] ? c["terminal"]["soft"] : c["terminal"],
+               "a linear model's terminal box is intersected with the last stage's state bounds and shares their "
+               "'soft' setting: give 'soft' on 'constraints.state' only");
     if (s.terminal == TerminalSet::kBox)
         for (std::size_t i = 0; i < s.terminal_half_widths.size(); ++i)
             if (s.terminal_half_widths[i] < s.x_lo[i] || -s.terminal_half_widths[i] > s.x_hi[i])

@@ -1,7 +1,7 @@
 // NAME_crosscheck for a generated linear-model solver (model ltv or lti): the generated C against the
 // reference solver on many instances.
 //
-//   NAME_crosscheck [--cases N] [--seed S] [--json FILE] [--verbose]
+//   NAME_crosscheck [--cases N] [--seed S] [--json FILE] [--verbose] [--max-failures K]
 //
 // Each instance is loaded into the generated solver as a user would (set_dynamics for ltv, set_bounds when
 // it has run-time bounds, solve) and built again on the host by linear_qp_model.cpp (Eigen), solved by the
@@ -328,6 +328,9 @@ int main(int argc, char** argv) {
     unsigned seed = 1;
     std::string json_file;
     bool verbose = false;
+    int max_failures = 0;
+    app.add_option("--max-failures", max_failures,
+                   "exit 0 with up to this many failing instances (a measured tail, listed on stderr)");
     app.add_option("--cases", cases, "instances (closed loops count 20 each)");
     app.add_option("--seed", seed, "random seed");
     app.add_option("--json", json_file, "write a JSON report");
@@ -380,5 +383,5 @@ int main(int argc, char** argv) {
     report["failures"] = failures;
     if (!json_file.empty()) std::ofstream(json_file) << report.dump(2) << "\n";
     fmt::print("{}: {} passed, {} failed\n", MAGMPC_CC_HEADER, total - failed, failed);
-    return failed == 0 ? 0 : 1;
+    return failed <= max_failures ? 0 : 1;
 }

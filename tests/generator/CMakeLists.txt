@@ -6,6 +6,7 @@ add_test(NAME generator_cli
   COMMAND ${CMAKE_COMMAND} -DMAGMPC=$<TARGET_FILE:magmpc> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli -DEXAMPLE=${PROJECT_SOURCE_DIR}/examples/rodbot/rodbot_mpc.yaml
           -DGOLDEN=${PROJECT_SOURCE_DIR}/tests/golden -DCOIL_SPEC=${PROJECT_SOURCE_DIR}/tests/coils/specs/dipole8_zg_f64.yaml
+          -DLINEAR_SPEC=${PROJECT_SOURCE_DIR}/examples/linear/double_integrator.yaml
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
 set_tests_properties(generator_cli PROPERTIES LABELS generator)
 
@@ -19,11 +20,16 @@ target_link_libraries(test_generated_api PRIVATE rodbot_mpc gen_test nlohmann_js
 magmpc_strict_cxx(test_generated_api)
 gtest_discover_tests(test_generated_api PROPERTIES LABELS generator)
 
+add_executable(test_linear_api test_linear_api.cpp)
+target_link_libraries(test_linear_api PRIVATE dint lateral GTest::gtest GTest::gtest_main magmpc_sanitizers)
+magmpc_strict_cxx(test_linear_api)
+gtest_discover_tests(test_linear_api PROPERTIES LABELS generator)
+
 # The generated C under the strict flags of DESIGN §4, compiled for the M4F (the host build already uses
 # them through magmpc_strict_c).
 find_program(MAGMPC_ARM_GCC arm-none-eabi-gcc)
 if(MAGMPC_ARM_GCC)
-  foreach(solver rodbot_mpc gen_test bench_n50_r0_f64 ${MAGMPC_COIL_MAPPINGS})
+  foreach(solver rodbot_mpc gen_test bench_n50_r0_f64 dint lateral ${MAGMPC_COIL_MAPPINGS})
     get_target_property(dir ${solver} BINARY_DIR)
     add_test(NAME generated_c_arm_${solver}
       COMMAND ${MAGMPC_ARM_GCC} -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror -Wvla

@@ -130,7 +130,7 @@ int rodbot_mpc_solve(rodbot_mpc_workspace* ws, const rodbot_mpc_real state[3], r
         ws->last_status = RODBOT_MPC_BAD_INPUT;
         return RODBOT_MPC_ERROR_NO_REFERENCE;
     }
-    if (!magmpc_unicycle_build(ws, &rodbot_mpc_data, state)) {
+    if (!magmpc_unicycle_build(ws, &rodbot_mpc_data, &rodbot_mpc_costs, state)) {
         ws->last_status = RODBOT_MPC_BAD_INPUT;
         ws->warm = 0;
         return RODBOT_MPC_ERROR_BAD_INPUT;

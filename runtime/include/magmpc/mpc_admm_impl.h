@@ -52,7 +52,7 @@
 #define MAGMPC_POLISH_ACCEPT_SCALE MAGMPC_R(0.1)
 #else
 #define MAGMPC_POLISH_ACCEPT_SCALE MAGMPC_R(1e-3)
-#define MAGMPC_POLISH_RHO MAGMPC_R(1e4)
+#define MAGMPC_POLISH_RHO MAGMPC_R(1e6)
 #endif
 #define MAGMPC_POLISH_ITERATIONS 8
 /* Before convergence, polishing is tried from this iteration on once the residuals are within this factor of

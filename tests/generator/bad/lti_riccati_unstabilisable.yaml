@@ -1,0 +1,12 @@
+# expect: lti_riccati_unstabilisable.yaml:12:6: error: 'weights.P: riccati': the Riccati iteration diverges: (A, B) is not stabilisable
+name: bad
+model:
+  type: lti
+  A: [[1.2, 0], [0, 1]]
+  B: [[0], [1]]
+horizon: 10
+sample_time: 0.1
+weights:
+  Q: [1, 1]
+  R: [1]
+  P: riccati

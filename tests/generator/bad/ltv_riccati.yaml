@@ -1,0 +1,11 @@
+# expect: ltv_riccati.yaml:11:6: error: 'weights.P: riccati' needs the dynamics in the spec (model lti): give P for ltv
+name: bad
+model:
+  type: ltv
+  nx: 2
+  nu: 1
+horizon: 10
+sample_time: 0.1
+weights:
+  Q: [1, 1]
+  P: riccati

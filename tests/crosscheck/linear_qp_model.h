@@ -10,6 +10,7 @@
 
 #include "magmpc/reference/qp_problem.h"
 #include "magmpc/reference/reference_solver.h"
+#include "ellipsoid_reference.h"
 #include "spec.h"
 
 namespace magmpc::crosscheck {
@@ -48,16 +49,8 @@ Eigen::VectorXd rollout(const LinearQp& host, const LinearInstance& in, const Ei
 /// to √ form: √(x̃ᵀPx̃) − √α) when U is rolled out exactly.
 double linear_violation(const gen::Spec& spec, const LinearQp& host, const LinearInstance& in, const Eigen::VectorXd& U);
 
-/// The reference answer. Without an ellipsoid: the reference QP solver. With one: minimise the cost subject
-/// to x_Nᵀ P x_N ≤ α through its Lagrangian — for μ ≥ 0 the QP with P(1 + μ) on x_N is solved, and μ is found
-/// by bisection where the ellipsoid is met with equality (the constraint value decreases with μ; μ = 0 when
-/// the ellipsoid is inactive). `ellipsoid_infeasible` is set when no μ ≤ 1e10 brings x_N inside: the
-/// ellipsoid cannot be reached together with the other constraints.
-struct LinearReference {
-    reference::Result result;
-    double mu = 0.0;
-    bool ellipsoid_infeasible = false;
-};
+/// The reference answer: the reference QP solver, through solve_with_terminal_ellipsoid() when the spec has an
+/// ellipsoidal terminal set.
 LinearReference solve_linear_reference(const gen::Spec& spec, const LinearQp& host);
 
 }  // namespace magmpc::crosscheck

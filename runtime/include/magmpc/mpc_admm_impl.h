@@ -677,6 +677,61 @@ static int magmpc_admm_ellipsoid_active(const MAGMPC_WS_T* w, const magmpc_admm_
     return MAGMPC_SQRT(y2) > c->ellipsoid_radius - MAGMPC_SQRT(gx2);
 }
 
+/* Re-linearisations of an active ellipsoid while polishing (each one a factorisation and multiplier steps). */
+#define MAGMPC_POLISH_TANGENT_ROUNDS 3
+
+enum { MAGMPC_ELLIPSOID_ROWS_ = MAGMPC_ELLIPSOID_COUNT > 0 ? MAGMPC_ELLIPSOID_COUNT : 1 };
+
+/*
+ * An active ellipsoid is polished on its tangent plane: the group's first row becomes nᵀG (n = Gx_N/‖Gx_N‖
+ * at the current x_N, from the rows kept in `rows`) held at the radius as an equality, the others inert.
+ * `first` sets the row's multiplier from the group's (nᵀy) and keeps the rows; later calls re-linearise at
+ * the new x_N. Returns 0 when x_N sits at the centre (no tangent).
+ */
+static int magmpc_admm_tangent_row(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc_real rows[][MAGMPC_NX], int first) {
+    enum { K = MAGMPC_N - 1, E0 = MAGMPC_ELLIPSOID_FIRST };
+    magmpc_real n[MAGMPC_ELLIPSOID_ROWS_];
+    magmpc_real norm2 = MAGMPC_R(0.0), y = MAGMPC_R(0.0), norm;
+    int i, j;
+    if (first)
+        for (i = 0; i < MAGMPC_ELLIPSOID_COUNT; ++i)
+            for (j = 0; j < MAGMPC_NX; ++j) rows[i][j] = w->G[K][E0 + i][j];
+    magmpc_admm_mv(MAGMPC_ELLIPSOID_COUNT, MAGMPC_NX, &rows[0][0], w->x[K], n);
+    for (i = 0; i < MAGMPC_ELLIPSOID_COUNT; ++i) norm2 += n[i] * n[i];
+    if (!(norm2 > MAGMPC_R(1e-12) * c->ellipsoid_radius * c->ellipsoid_radius)) return 0;
+    norm = MAGMPC_SQRT(norm2);
+    for (i = 0; i < MAGMPC_ELLIPSOID_COUNT; ++i) {
+        n[i] /= norm;
+        y += n[i] * w->pyx[K][E0 + i];
+    }
+    for (j = 0; j < MAGMPC_NX; ++j) {
+        magmpc_real g = MAGMPC_R(0.0);
+        for (i = 0; i < MAGMPC_ELLIPSOID_COUNT; ++i) g += n[i] * rows[i][j];
+        w->G[K][E0][j] = g;
+        for (i = 1; i < MAGMPC_ELLIPSOID_COUNT; ++i) w->G[K][E0 + i][j] = MAGMPC_R(0.0);
+    }
+    w->lx[K][E0] = w->ux[K][E0] = w->vx[K][E0] = c->ellipsoid_radius;
+    if (first) w->yx[K][E0] = y;
+    return 1;
+}
+
+/* Ends a tangent polish: the rows back, the tangent multiplier spread along n of the polished x_N.
+   Returns 0 when that multiplier has the wrong sign (the ellipsoid pushes outward: not active after all). */
+static int magmpc_admm_tangent_end(MAGMPC_WS_T* w, magmpc_real rows[][MAGMPC_NX], magmpc_real tol) {
+    enum { K = MAGMPC_N - 1, E0 = MAGMPC_ELLIPSOID_FIRST };
+    const magmpc_real y = w->yx[K][E0];
+    magmpc_real n[MAGMPC_ELLIPSOID_ROWS_];
+    magmpc_real norm2 = MAGMPC_R(0.0);
+    int i, j;
+    for (i = 0; i < MAGMPC_ELLIPSOID_COUNT; ++i)
+        for (j = 0; j < MAGMPC_NX; ++j) w->G[K][E0 + i][j] = rows[i][j];
+    magmpc_admm_mv(MAGMPC_ELLIPSOID_COUNT, MAGMPC_NX, &rows[0][0], w->x[K], n);
+    for (i = 0; i < MAGMPC_ELLIPSOID_COUNT; ++i) norm2 += n[i] * n[i];
+    if (!(norm2 > MAGMPC_R(0.0))) return 0;
+    for (i = 0; i < MAGMPC_ELLIPSOID_COUNT; ++i) w->yx[K][E0 + i] = y * n[i] / MAGMPC_SQRT(norm2);
+    return y >= -tol;
+}
+
 /*
  * Solution polishing: guess the active set from (z, y), then solve the equality-constrained QP on it by a
  * few method-of-multipliers steps that reuse the Riccati step with a large penalty on the active rows.
@@ -693,7 +748,8 @@ static int magmpc_admm_polish_at(MAGMPC_WS_T* w, const magmpc_admm_costs* c, con
     magmpc_real cu[NCU];
     magmpc_real cx[NCX];
     magmpc_real scale_p, scale_d;
-    int k, i, r, it, ok = 1;
+    magmpc_real ellipsoid_rows[MAGMPC_ELLIPSOID_ROWS_][NX];
+    int k, i, r, it, round, ellipsoid_active, ok = 1;
     for (k = 0; k < N; ++k) {
         for (i = 0; i < NU; ++i) w->pu[k][i] = w->u[k][i];
         for (i = 0; i < NX; ++i) w->px[k][i] = w->x[k][i];
@@ -721,19 +777,24 @@ static int magmpc_admm_polish_at(MAGMPC_WS_T* w, const magmpc_admm_costs* c, con
             w->vx[k][r] = w->lx[k][r];
         }
     }
-    /* The ellipsoid is not a polyhedral active set: polish only iterates it does not hold (the rows' rule
-       below, for the group: active when radius − ‖Gx‖ < ‖y‖). */
-    ok = ok && !magmpc_admm_ellipsoid_active(w, c);
+    /* The ellipsoid is not polyhedral: active (the rows' rule for the group, radius − ‖Gx‖ < ‖y‖), it is
+       polished on its tangent plane, re-linearised a few times; inactive, it is left out. */
+    ellipsoid_active = magmpc_admm_ellipsoid_active(w, c);
+    if (ellipsoid_active) ok = ok && magmpc_admm_tangent_row(w, c, ellipsoid_rows, 1);
     w->rho = polish_rho / MAGMPC_RHO_EQUALITY_SCALE; /* active rows are equalities: they get polish_rho */
-    ok = ok && magmpc_admm_factor(w, c, settings->sigma);
-    for (it = 0; ok && it < MAGMPC_POLISH_ITERATIONS; ++it) {
-        magmpc_real gap;
-        magmpc_admm_step(w, settings->sigma);
-        /* α = 1 and v fixed at the bound: the update is y ← y + ρ(Cz̃ − b), the method of multipliers,
-           done once the active rows are met far inside the tolerance. */
-        gap = magmpc_admm_update(w, c, MAGMPC_R(1.0));
-        if (it > 0 && gap <= MAGMPC_R(0.01) * MAGMPC_POLISH_ACCEPT_SCALE * settings->eps_abs) break;
+    for (round = 0; ok && round < (ellipsoid_active ? MAGMPC_POLISH_TANGENT_ROUNDS : 1); ++round) {
+        if (round > 0) ok = magmpc_admm_tangent_row(w, c, ellipsoid_rows, 0);
+        ok = ok && magmpc_admm_factor(w, c, settings->sigma);
+        for (it = 0; ok && it < MAGMPC_POLISH_ITERATIONS; ++it) {
+            magmpc_real gap;
+            magmpc_admm_step(w, settings->sigma);
+            /* α = 1 and v fixed at the bound: the update is y ← y + ρ(Cz̃ − b), the method of multipliers,
+               done once the active rows are met far inside the tolerance. */
+            gap = magmpc_admm_update(w, c, MAGMPC_R(1.0));
+            if (it > 0 && gap <= MAGMPC_R(0.01) * MAGMPC_POLISH_ACCEPT_SCALE * settings->eps_abs) break;
+        }
     }
+    if (ellipsoid_active) ok = magmpc_admm_tangent_end(w, ellipsoid_rows, settings->eps_abs) && ok;
     for (k = 0; k < N; ++k) {
         for (r = 0; r < NCU; ++r) {
             w->lu[k][r] = w->plu[k][r];

@@ -171,7 +171,7 @@ data common_context(const Spec& s, const Layout& layout) {
     ctx.set("version", kVersion);
     ctx.set("spec_file", fs::path(s.file).filename().string());
     ctx.set("spec_hash", fnv1a64(s.text));
-    ctx.set("runtime_abi", "1");
+    ctx.set("runtime_abi", std::to_string(kRuntimeAbi));
     ctx.set("real", p == Precision::kFloat32 ? "float" : "double");
     ctx.set("real_is_float", p == Precision::kFloat32 ? "1" : "0");
     ctx.set("N", std::to_string(s.horizon));
@@ -223,6 +223,7 @@ void linear_context(const Spec& s, data& ctx) {
     const Precision p = s.precision;
     ctx.set("model_kind", s.model == ModelType::kLtv ? "time-varying (ltv)" : "time-invariant (lti)");
     ctx.set("ltv", s.model == ModelType::kLtv);
+    ctx.set("dynamics_text", s.model == ModelType::kLtv ? "x_{k+1} = A_k x_k + B_k u_k" : "x_{k+1} = A x_k + B u_k (A, B of the spec)");
     ctx.set("lti", s.model == ModelType::kLti);
     ctx.set("residual_units", "the units of the bounded quantity");
     ctx.set("no_bound", "1e30");
@@ -295,7 +296,7 @@ GeneratedFiles generate(const Spec& s) {
     files[s.name + ".c"] = render(base + ".c.mustache", ctx);
 
     nlohmann::ordered_json manifest = {
-        {"generator", {{"name", "magmpc"}, {"version", kVersion}, {"runtime_abi", 1}}},
+        {"generator", {{"name", "magmpc"}, {"version", kVersion}, {"runtime_abi", kRuntimeAbi}}},
         {"spec", {{"file", spec_file}, {"fnv1a64", fnv1a64(s.text)}}},
         {"name", s.name},
         {"precision", p == Precision::kFloat32 ? "float32" : "float64"},

@@ -21,6 +21,7 @@ namespace {
 
 using detail::Reader;
 using detail::is_prefix_name;
+using detail::parse_horizon;
 using detail::parse_linear;
 using detail::parse_solver;
 using detail::parse_terminal;
@@ -28,6 +29,13 @@ using detail::parse_terminal;
 }  // namespace
 
 namespace detail {
+
+void parse_horizon(const Reader& r, const YAML::Node& root, Spec& s) {
+    s.horizon = r.integer(r.required(root, "horizon", ""), "horizon");
+    if (s.horizon < 1 || s.horizon > 500) r.fail(root["horizon"], "'horizon' must be 1..500");
+    s.sample_time = r.number(r.required(root, "sample_time", ""), "sample_time");
+    if (!(s.sample_time > 0)) r.fail(root["sample_time"], "'sample_time' must be positive");
+}
 
 void parse_terminal(const Reader& r, const YAML::Node& constraints, int nx, Spec& s) {
     const YAML::Node t = constraints["terminal"];
@@ -179,10 +187,7 @@ Spec parse_spec(const std::string& text, const std::string& file, const std::str
     r.check_keys(model, "model", {"type"});
     s.model = ModelType::kUnicycle;
 
-    s.horizon = r.integer(r.required(root, "horizon", ""), "horizon");
-    if (s.horizon < 1 || s.horizon > 500) r.fail(root["horizon"], "'horizon' must be 1..500");
-    s.sample_time = r.number(r.required(root, "sample_time", ""), "sample_time");
-    if (!(s.sample_time > 0)) r.fail(root["sample_time"], "'sample_time' must be positive");
+    parse_horizon(r, root, s);
 
     const YAML::Node w = r.required(root, "weights", "");
     r.check_keys(w, "weights", {"Q", "R", "P"});

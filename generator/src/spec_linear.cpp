@@ -141,10 +141,7 @@ void parse_linear(const Reader& r, const YAML::Node& root, ModelType model, Spec
                             "constraints", "solver"});
     reject_unicycle_keys(r, root, root["constraints"]);
 
-    s.horizon = r.integer(r.required(root, "horizon", ""), "horizon");
-    if (s.horizon < 1 || s.horizon > 500) r.fail(root["horizon"], "'horizon' must be 1..500");
-    s.sample_time = r.number(r.required(root, "sample_time", ""), "sample_time");
-    if (!(s.sample_time > 0)) r.fail(root["sample_time"], "'sample_time' must be positive");
+    parse_horizon(r, root, s);
 
     const YAML::Node w = r.required(root, "weights", "");
     r.check_keys(w, "weights", {"Q", "R", "P"});

@@ -7,6 +7,9 @@
 
 namespace magmpc::gen::detail {
 
+/// `horizon` (1..500) and `sample_time` (> 0), into s.
+void parse_horizon(const Reader& r, const YAML::Node& root, Spec& s);
+
 /// `constraints.terminal` (none | box with nx half-widths | ellipsoid x̃ᵀ P x̃ ≤ alpha), into s.
 void parse_terminal(const Reader& r, const YAML::Node& constraints, int nx, Spec& s);
 

@@ -30,6 +30,7 @@
 #include "host_qp_model.h"
 #include "instances.h"
 #include "magmpc/reference/reference_solver.h"
+#include "status_names.h"
 
 namespace {
 
@@ -50,16 +51,6 @@ struct Outcome {
     std::string detail;
 };
 
-const char* gen_status_name(int s) {
-    switch (s) {
-        case MAGMPC_STATUS_SOLVED: return "solved";
-        case MAGMPC_STATUS_MAX_ITERATIONS: return "max_iterations";
-        case MAGMPC_STATUS_PRIMAL_INFEASIBLE: return "primal_infeasible";
-        case MAGMPC_STATUS_BAD_INPUT: return "bad_input";
-        case MAGMPC_STATUS_NUMERICAL_ERROR: return "numerical_error";
-        default: return "not_solved";
-    }
-}
 
 json instance_json(const Instance& in) {
     json j;
@@ -132,7 +123,7 @@ public:
         CC(_info) info{};
         const int rc = solve_generated(ws, in, info);
         o.ref_status = magmpc::reference::status_name(ref.status);
-        o.gen_status = rc == 0 ? gen_status_name(info.status) : "bad_input";
+        o.gen_status = rc == 0 ? generated_status_name(info.status) : "bad_input";
         o.iterations = info.iterations;
         o.detail = fmt::format("rp {:.2e} rd {:.2e} rho {:.2e} polished {} ellipsoid_mu {:.3e}",
                                static_cast<double>(info.primal_residual), static_cast<double>(info.dual_residual),
@@ -191,7 +182,7 @@ public:
         const LinearReference full = reference_full(host);
         const auto& ref = full.result;
         o.ref_status = magmpc::reference::status_name(ref.status);
-        o.gen_status = gen_status_name(t.status);
+        o.gen_status = generated_status_name(t.status);
         o.iterations = t.iterations;
         o.detail = fmt::format("target: {} instructions per replan, {} in solve", t.replan_instructions, t.solve_instructions);
         const int N = spec_.horizon;

@@ -21,6 +21,7 @@
 #include <random>
 
 #include "linear_qp_model.h"
+#include "status_names.h"
 #include MAGMPC_CC_HEADER
 
 #define CC_CAT2(a, b) a##b
@@ -149,16 +150,6 @@ struct Outcome {
     std::string detail;
 };
 
-const char* gen_status_name(int s) {
-    switch (s) {
-        case MAGMPC_STATUS_SOLVED: return "solved";
-        case MAGMPC_STATUS_MAX_ITERATIONS: return "max_iterations";
-        case MAGMPC_STATUS_PRIMAL_INFEASIBLE: return "primal_infeasible";
-        case MAGMPC_STATUS_BAD_INPUT: return "bad_input";
-        case MAGMPC_STATUS_NUMERICAL_ERROR: return "numerical_error";
-        default: return "not_solved";
-    }
-}
 
 /// Loads the instance into the generated solver as the board would. Returns the first failing call's code.
 int solve_generated(CC(_workspace) & ws, const LinearInstance& in, CC(_info) & info) {
@@ -201,7 +192,7 @@ Outcome check(const magmpc::gen::Spec& spec, CC(_workspace) & ws, const LinearIn
     CC(_info) info{};
     const int rc = solve_generated(ws, in, info);
     o.ref_status = magmpc::reference::status_name(ref.result.status);
-    o.gen_status = rc == 0 ? gen_status_name(info.status) : "bad_input";
+    o.gen_status = rc == 0 ? generated_status_name(info.status) : "bad_input";
     o.iterations = info.iterations;
     o.detail = fmt::format("rp {:.2e} rd {:.2e} rho {:.2e} polished {} mu {:.3e}", static_cast<double>(info.primal_residual),
                            static_cast<double>(info.dual_residual), static_cast<double>(info.rho), info.polished, ref.mu);

@@ -30,7 +30,7 @@
 #include "host_qp_model.h"
 #include "instances.h"
 #include "magmpc/reference/reference_solver.h"
-#include "status_names.h"
+#include "harness_report.h"
 
 namespace {
 
@@ -288,13 +288,6 @@ std::vector<TargetResult> run_on_target(const std::string& elf, const std::vecto
     return results;
 }
 
-struct FamilyStats {
-    int cases = 0, failures = 0;
-    double worst_u = 0, worst_violation = 0;
-    int max_iterations = 0;
-    long total_iterations = 0;
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -380,15 +373,9 @@ int main(int argc, char** argv) {
             if (verbose)
                 fmt::print("{} step {}: ref {} gen {} it {} |U-U*| {:.3e} viol {:.3e} {}\n", seq.name, t, o.ref_status,
                            o.gen_status, o.iterations, o.u_error, o.violation, o.detail);
-            auto& st = stats[seq.family];
-            ++st.cases;
+            stats[seq.family].add(o.u_error, o.violation, o.iterations, o.pass);
             ++total;
-            st.worst_u = std::max(st.worst_u, o.u_error);
-            st.worst_violation = std::max(st.worst_violation, o.violation);
-            st.max_iterations = std::max(st.max_iterations, o.iterations);
-            st.total_iterations += o.iterations;
             if (o.pass) continue;
-            ++st.failures;
             ++failed;
             json f = {{"family", seq.family}, {"sequence", seq.name}, {"step", t}, {"reason", o.reason},
                       {"reference_status", o.ref_status}, {"generated_status", o.gen_status},
@@ -404,17 +391,9 @@ int main(int argc, char** argv) {
             }
         }
     }
-    fmt::print("{:<12} {:>6} {:>8} {:>11} {:>11} {:>9} {:>9}\n", "family", "cases", "failures", "max|U-U*|",
-               "max viol", "mean it", "max it");
     json report = {{"solver", MAGMPC_CC_HEADER}, {"precision", kFloat32 ? "float32" : "float64"},
                    {"tolerance_u", kTolU}, {"tolerance_violation", kTolViolation}, {"families", json::object()}};
-    for (const auto& [family, st] : stats) {
-        fmt::print("{:<12} {:>6} {:>8} {:>11.3e} {:>11.3e} {:>9.1f} {:>9}\n", family, st.cases, st.failures, st.worst_u,
-                   st.worst_violation, st.cases ? static_cast<double>(st.total_iterations) / st.cases : 0.0,
-                   st.max_iterations);
-        report["families"][family] = {{"cases", st.cases}, {"failures", st.failures}, {"max_u_error", st.worst_u},
-                                      {"max_violation", st.worst_violation}, {"max_iterations", st.max_iterations}};
-    }
+    report_families(stats, report);
     report["failures"] = failures;
     if (!target.empty()) {
         // Instruction counts (QEMU -icount: retired instructions, not cycles) over the benchmark sequence.

@@ -15,6 +15,24 @@ int x_index(int N, int k, int i) { return 2 * N + 3 * (k - 1) + i; }  // x̃_k, 
 
 }  // namespace
 
+reference::QpProblem assemble_qp(int n, int num_free, const std::vector<Eigen::Triplet<double>>& P_triplets,
+                                 const std::vector<Eigen::Triplet<double>>& A_triplets, const Eigen::VectorXd& q,
+                                 std::vector<double> lo, std::vector<double> hi) {
+    const auto rows = static_cast<Eigen::Index>(lo.size());
+    reference::QpProblem qp;
+    qp.P.resize(n, n);
+    qp.P.setFromTriplets(P_triplets.begin(), P_triplets.end());
+    qp.q = q;
+    qp.A.resize(rows, n);
+    qp.A.setFromTriplets(A_triplets.begin(), A_triplets.end());
+    qp.l = Eigen::Map<Eigen::VectorXd>(lo.data(), rows);
+    qp.u = Eigen::Map<Eigen::VectorXd>(hi.data(), rows);
+    qp.lb = Eigen::VectorXd::Constant(n, -kInf);
+    qp.ub = Eigen::VectorXd::Constant(n, kInf);
+    for (int j = num_free; j < n; ++j) qp.lb[j] = 0.0;
+    return qp;
+}
+
 HostQp build_host_qp(const gen::Spec& s, const Instance& in) {
     HostQp h;
     const int N = s.horizon;
@@ -132,17 +150,7 @@ HostQp build_host_qp(const gen::Spec& s, const Instance& in) {
                 if (v != 0) tP.emplace_back(x_index(N, k, i), x_index(N, k, j), v);
             }
     }
-    auto& qp = h.qp;
-    qp.P.resize(n, n);
-    qp.P.setFromTriplets(tP.begin(), tP.end());
-    qp.q = q;
-    qp.A.resize(row, n);
-    qp.A.setFromTriplets(tA.begin(), tA.end());
-    qp.l = Eigen::Map<Eigen::VectorXd>(lo.data(), row);
-    qp.u = Eigen::Map<Eigen::VectorXd>(hi.data(), row);
-    qp.lb = Eigen::VectorXd::Constant(n, -kInf);
-    qp.ub = Eigen::VectorXd::Constant(n, kInf);
-    for (int j = nz; j < n; ++j) qp.lb[j] = 0.0;
+    h.qp = assemble_qp(n, nz, tP, tA, q, lo, hi);
     return h;
 }
 

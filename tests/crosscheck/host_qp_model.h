@@ -40,6 +40,12 @@ struct HostQp {
 
 HostQp build_host_qp(const gen::Spec& spec, const Instance& instance);
 
+/// The reference QP from its triplets and row bounds: n variables, of which those from num_free on are the
+/// soft rows' slacks (≥ 0); every row's bounds in lo/hi (both host models end this way).
+reference::QpProblem assemble_qp(int n, int num_free, const std::vector<Eigen::Triplet<double>>& P_triplets,
+                                 const std::vector<Eigen::Triplet<double>>& A_triplets, const Eigen::VectorXd& q,
+                                 std::vector<double> lo, std::vector<double> hi);
+
 /// Largest violation of the hard rows when the deviation inputs U (2N) are rolled out exactly through the
 /// linearised dynamics from x̃_0 (the QP's own model), in the rows' units (mm, rad, or rates).
 double hard_violation(const HostQp& host, const Eigen::VectorXd& U);

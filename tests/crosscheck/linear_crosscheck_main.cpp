@@ -21,7 +21,7 @@
 #include <random>
 
 #include "linear_qp_model.h"
-#include "status_names.h"
+#include "harness_report.h"
 #include MAGMPC_CC_HEADER
 
 #define CC_CAT2(a, b) a##b
@@ -331,12 +331,7 @@ int main(int argc, char** argv) {
     const magmpc::gen::Spec spec = magmpc::gen::load_spec(MAGMPC_CC_SPEC);
     Generator gen(spec, seed);
     const auto sequences = instances(spec, gen, cases);
-    struct Stats {
-        int cases = 0, failures = 0, max_it = 0;
-        long total_it = 0;
-        double worst_u = 0, worst_v = 0;
-    };
-    std::map<std::string, Stats> stats;
+    std::map<std::string, FamilyStats> stats;
     json failures = json::array();
     int total = 0, failed = 0;
     static CC(_workspace) ws;
@@ -347,30 +342,17 @@ int main(int argc, char** argv) {
             if (verbose)
                 fmt::print("{} step {}: ref {} gen {} it {} |U-U*| {:.3e} viol {:.3e} {}\n", seq.family, t, o.ref_status,
                            o.gen_status, o.iterations, o.u_error, o.violation, o.detail);
-            auto& st = stats[seq.family];
-            ++st.cases;
+            stats[seq.family].add(o.u_error, o.violation, o.iterations, o.pass);
             ++total;
-            st.worst_u = std::max(st.worst_u, o.u_error);
-            st.worst_v = std::max(st.worst_v, o.violation);
-            st.max_it = std::max(st.max_it, o.iterations);
-            st.total_it += o.iterations;
             if (o.pass) continue;
-            ++st.failures;
             ++failed;
             if (failures.size() < 20) std::cerr << "FAIL " << seq.family << " step " << t << ": " << o.reason << "\n";
             failures.push_back({{"family", seq.family}, {"step", t}, {"reason", o.reason}});
         }
     }
-    fmt::print("{:<12} {:>6} {:>8} {:>11} {:>11} {:>9} {:>9}\n", "family", "cases", "failures", "max|U-U*|",
-               "max viol", "mean it", "max it");
     json report = {{"solver", MAGMPC_CC_HEADER}, {"precision", kFloat32 ? "float32" : "float64"},
                    {"tolerance_u", kTolU}, {"tolerance_violation", kTolViolation}, {"families", json::object()}};
-    for (const auto& [family, st] : stats) {
-        fmt::print("{:<12} {:>6} {:>8} {:>11.3e} {:>11.3e} {:>9.1f} {:>9}\n", family, st.cases, st.failures, st.worst_u,
-                   st.worst_v, st.cases ? static_cast<double>(st.total_it) / st.cases : 0.0, st.max_it);
-        report["families"][family] = {{"cases", st.cases}, {"failures", st.failures}, {"max_u_error", st.worst_u},
-                                      {"max_violation", st.worst_v}, {"max_iterations", st.max_it}};
-    }
+    report_families(stats, report);
     report["failures"] = failures;
     if (!json_file.empty()) std::ofstream(json_file) << report.dump(2) << "\n";
     fmt::print("{}: {} passed, {} failed\n", MAGMPC_CC_HEADER, total - failed, failed);

@@ -109,17 +109,7 @@ LinearQp build_linear_qp(const gen::Spec& s, const LinearInstance& in) {
             for (int j = 0; j < nx; ++j)
                 if (W(i, j) != 0) tP.emplace_back(x_index(k, i), x_index(k, j), W(i, j));
     }
-    auto& qp = h.qp;
-    qp.P.resize(n, n);
-    qp.P.setFromTriplets(tP.begin(), tP.end());
-    qp.q = q;
-    qp.A.resize(row, n);
-    qp.A.setFromTriplets(tA.begin(), tA.end());
-    qp.l = Eigen::Map<Eigen::VectorXd>(lo.data(), row);
-    qp.u = Eigen::Map<Eigen::VectorXd>(hi.data(), row);
-    qp.lb = Eigen::VectorXd::Constant(n, -kInf);
-    qp.ub = Eigen::VectorXd::Constant(n, kInf);
-    for (int j = nz; j < n; ++j) qp.lb[j] = 0.0;
+    h.qp = assemble_qp(n, nz, tP, tA, q, lo, hi);
     return h;
 }
 

@@ -11,6 +11,7 @@
 #include "magmpc/reference/qp_problem.h"
 #include "magmpc/reference/reference_solver.h"
 #include "ellipsoid_reference.h"
+#include "host_qp_model.h"
 #include "spec.h"
 
 namespace magmpc::crosscheck {

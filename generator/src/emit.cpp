@@ -128,7 +128,7 @@ Layout layout_of(const Spec& s) {
     StructLayout ws;
     ws.add(r, r, N * NX * NX + N * NX * NU + NX + N * NCU * NU + 2 * N * NCU + N * NCX * NX + 2 * N * NCX);
     ws.add(r, r, N * NU + N * NX + 2 * N * NCU + 2 * N * NCX + N * NU + N * NX + N * NCU + N * NCX);
-    ws.add(r, r, N * NX * NX + N * NU * NX + N * NU * NU + N * NX + N * NU + N * NCU + N * NCX);
+    ws.add(r, r, N * NX * NX + N * NU * NX + N * NU * NU + N * NX + N * NU + N * NCU + N * NCX + NX + NU);  // .. scale_u
     ws.add(r, r, N * NU + N * NX + N * NCU + N * NCX + 2 * N * NCU + 2 * N * NCX + 1);  // polish copies, rho
     ws.add(4, 4);  // warm
     if (s.is_linear()) {
@@ -205,6 +205,7 @@ data common_context(const Spec& s, const Layout& layout) {
     ctx.set("eps_rel", c_literal(s.eps_rel, p));
     ctx.set("max_iterations", std::to_string(s.max_iterations));
     ctx.set("check_every", std::to_string(s.check_every));
+    ctx.set("scaling_iterations", std::to_string(s.scaling_iterations));
     ctx.set("warm_start", s.warm_start ? "1" : "0");
     ctx.set("adaptive_rho", s.adaptive_rho ? "1" : "0");
     ctx.set("polish", s.polish ? "1" : "0");

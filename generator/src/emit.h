@@ -13,7 +13,7 @@ inline constexpr const char* kVersion = "0.1.0";
 
 /// The MPC runtime's instantiation interface the generated files are written for (MAGMPC_RUNTIME_ABI in
 /// runtime/include/magmpc/mpc_layout.h). 2: the problem builders take the costs (terminal ellipsoid).
-inline constexpr int kRuntimeAbi = 2;
+inline constexpr int kRuntimeAbi = 3;
 
 /// Generated files by name, in memory (nothing is written until every file rendered).
 using GeneratedFiles = std::map<std::string, std::string>;

@@ -115,7 +115,7 @@ void parse_constraints(const Reader& r, const YAML::Node& c, Spec& s) {
 
 void detail::parse_solver(const Reader& r, const YAML::Node& n, Spec& s) {
     r.check_keys(n, "solver", {"method", "max_iterations", "eps_abs", "eps_rel", "rho", "sigma", "alpha", "warm_start",
-                               "adaptive_rho", "polish", "check_every"});
+                               "adaptive_rho", "polish", "check_every", "scaling_iterations"});
     if (n["method"]) s.method = r.choice(n["method"], "solver.method", {"admm_riccati"});
     if (n["max_iterations"]) s.max_iterations = r.integer(n["max_iterations"], "solver.max_iterations");
     if (s.max_iterations < 1) r.fail(n["max_iterations"], "'solver.max_iterations' must be at least 1");
@@ -138,6 +138,9 @@ void detail::parse_solver(const Reader& r, const YAML::Node& n, Spec& s) {
     if (n["polish"]) s.polish = r.boolean(n["polish"], "solver.polish");
     if (n["check_every"]) s.check_every = r.integer(n["check_every"], "solver.check_every");
     if (s.check_every < 1) r.fail(n["check_every"], "'solver.check_every' must be at least 1");
+    if (n["scaling_iterations"]) s.scaling_iterations = r.integer(n["scaling_iterations"], "solver.scaling_iterations");
+    if (s.scaling_iterations < 0 || s.scaling_iterations > 50)
+        r.fail(n["scaling_iterations"], "'solver.scaling_iterations' must be 0..50");
 }
 
 

@@ -20,6 +20,14 @@ enum class TerminalSet { kNone, kBox, kEllipsoid };
 /// What a spec file describes; each kind generates its own files.
 enum class SpecKind { kMpc, kCoils };
 
+// Default Ruiz passes of the on-board diagonal preconditioner (solver.scaling_iterations). Off for the
+// unicycle: its rows act on the position and the inputs, whose scales the spec's mm/rad units already balance
+// (measured on BENCHMARK.md's sequence: the same ADMM iterations, 30 % more instructions on the M4F). On for
+// ltv/lti, whose state scales are the user's (measured on the double-integrator example: 164 → 41 mean
+// iterations on the degenerate instances). One pass already reaches the fixed point for diagonal weights.
+inline constexpr int kUnicycleScalingIterations = 0;
+inline constexpr int kLinearScalingIterations = 2;
+
 struct Spec {
     std::string file;     ///< path as given
     std::string text;     ///< the spec's bytes (hashed into the generated files)
@@ -68,6 +76,7 @@ struct Spec {
     bool adaptive_rho = true;
     bool polish = true;
     int check_every = 5;
+    int scaling_iterations = kUnicycleScalingIterations;  // Ruiz passes of the on-board preconditioner (0: none)
 
     bool has_workspace() const { return workspace_x.has_value(); }
     bool is_linear() const { return model != ModelType::kUnicycle; }

@@ -163,8 +163,10 @@ void parse_linear(const Reader& r, const YAML::Node& root, ModelType model, Spec
 
     const YAML::Node c = root["constraints"];
     if (c) r.check_keys(c, "constraints", {"input", "state", "terminal"});
-    bounds(r, c ? c["input"] : YAML::Node(), "constraints.input", nu, s.u_lo, s.u_hi);
-    bounds(r, c ? c["state"] : YAML::Node(), "constraints.state", static_cast<std::size_t>(s.nx), s.x_lo, s.x_hi);
+    // No constraints at all is allowed: an undefined node (a default YAML::Node is a defined null).
+    const YAML::Node none(YAML::NodeType::Undefined);
+    bounds(r, c ? c["input"] : none, "constraints.input", nu, s.u_lo, s.u_hi);
+    bounds(r, c ? c["state"] : none, "constraints.state", static_cast<std::size_t>(s.nx), s.x_lo, s.x_hi);
     if (c && c["input"]) s.soft_input = r.soft(c["input"], "constraints.input");
     if (c && c["state"]) s.soft_state = r.soft(c["state"], "constraints.state");
     if (c) parse_terminal(r, c, s.nx, s);
@@ -177,6 +179,7 @@ void parse_linear(const Reader& r, const YAML::Node& root, ModelType model, Spec
             if (s.terminal_half_widths[i] < s.x_lo[i] || -s.terminal_half_widths[i] > s.x_hi[i])
                 r.fail(c["terminal"]["half_widths"], "'constraints.terminal.half_widths' entry " + std::to_string(i) +
                                                          " leaves no terminal state inside 'constraints.state'");
+    s.scaling_iterations = kLinearScalingIterations;
     if (root["solver"]) parse_solver(r, root["solver"], s);
 }
 

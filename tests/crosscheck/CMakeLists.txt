@@ -92,21 +92,22 @@ if(MAGMPC_BUILD_TESTS)
     set_tests_properties(crosscheck_${cfg} PROPERTIES LABELS crosscheck)
   endforeach()
   # The linear models. lateral (ltv, float64, hard bounds, terminal box): every instance passes. dint (lti,
-  # float32, Riccati P, ellipsoidal terminal set): 3 of 501 instances fail at this seed and the test allows
-  # exactly those — |U − U*| = 1.015e-3 against 1e-3 once, and twice a box-infeasible problem that the
-  # generated solver runs to the iteration cap instead of certifying (see the open work of issue 3).
+  # float32, Riccati P, ellipsoidal terminal set, preconditioned): 2 of 501 instances fail at this seed and the
+  # test allows exactly those — |U − U*| = 1.018e-3 against 1e-3 once, and once a box-infeasible problem that
+  # the generated solver runs to the iteration cap instead of certifying (see the open work of issue 3;
+  # 3 of 501 without the preconditioner).
   add_test(NAME crosscheck_lateral COMMAND lateral_crosscheck --cases 500 --seed 1
            --json ${CMAKE_CURRENT_BINARY_DIR}/lateral.json)
-  add_test(NAME crosscheck_dint COMMAND dint_crosscheck --cases 500 --seed 1 --max-failures 3
+  add_test(NAME crosscheck_dint COMMAND dint_crosscheck --cases 500 --seed 1 --max-failures 2
            --json ${CMAKE_CURRENT_BINARY_DIR}/dint.json)
   set_tests_properties(crosscheck_lateral crosscheck_dint PROPERTIES LABELS crosscheck)
   # Measured tails, allowed exactly (each failing instance is listed on stderr; see the open work of issue 3):
   # rodbot_mpc (soft obstacles, float32) 4 of 600 at seed 7 — |U − U*| 1.0e-2 and 1.2e-3 against 1e-3, two
-  # runs to the iteration cap; ell_n10_f64 (terminal ellipsoid) 4 of 400 at seed 1 — three |U − U*| of
-  # 1.0e-4 … 6.3e-4 against 1e-4 where the ellipsoid is active, one run to the iteration cap.
+  # runs to the iteration cap; ell_n10_f64 (terminal ellipsoid, preconditioned) 1 of 400 at seed 1 —
+  # |U − U*| = 5.1e-2 against 1e-4 on a random instance (4 of 400 without the preconditioner).
   add_test(NAME crosscheck_rodbot_mpc COMMAND rodbot_mpc_crosscheck --cases 500 --seed 7 --max-failures 4
            --json ${CMAKE_CURRENT_BINARY_DIR}/rodbot_mpc.json)
-  add_test(NAME crosscheck_ell_n10_f64 COMMAND ell_n10_f64_crosscheck --cases 300 --seed 1 --max-failures 4
+  add_test(NAME crosscheck_ell_n10_f64 COMMAND ell_n10_f64_crosscheck --cases 300 --seed 1 --max-failures 1
            --json ${CMAKE_CURRENT_BINARY_DIR}/ell_n10_f64.json)
   set_tests_properties(crosscheck_rodbot_mpc crosscheck_ell_n10_f64 PROPERTIES LABELS crosscheck)
   # Every dumped regression case replays with the solver it was found with.

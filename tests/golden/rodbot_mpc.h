@@ -17,8 +17,8 @@
 #include "magmpc/mpc_layout.h"
 #include "magmpc/unicycle.h"
 
-#if MAGMPC_RUNTIME_ABI != 2
-#error "rodbot_mpc.h was generated for magmpc runtime ABI 2; regenerate it for this runtime"
+#if MAGMPC_RUNTIME_ABI != 3
+#error "rodbot_mpc.h was generated for magmpc runtime ABI 3; regenerate it for this runtime"
 #endif
 
 #ifdef __cplusplus

@@ -1,6 +1,6 @@
 # Unit tests of the runtime's C building blocks (label runtime), through one instantiation compiled with the
 # strict C flags.
-add_library(magmpc_runtime_instance STATIC runtime_instance.c)
+add_library(magmpc_runtime_instance STATIC runtime_instance.c scaled_instance.c)
 target_link_libraries(magmpc_runtime_instance PUBLIC magmpc_runtime PRIVATE magmpc_sanitizers)
 magmpc_strict_c(magmpc_runtime_instance)
 

@@ -1,6 +1,8 @@
 /*
  * One instantiation of the runtime (float64, N = 2) with extern wrappers, so that GoogleTest can unit-test
- * the static C functions directly.
+ * the static C functions directly. Compiled twice: as is, and with RT_SCALING = 2 (the diagonal
+ * preconditioner on), which gives the whole-solve wrappers an rts_ prefix and leaves the building blocks to
+ * the first copy.
  */
 #include "runtime_instance.h"
 
@@ -31,12 +33,21 @@ typedef struct test_workspace {
 #define MAGMPC_UNICYCLE_TURNING 0
 #define MAGMPC_UNICYCLE_WORKSPACE 0
 #define MAGMPC_UNICYCLE_TERMINAL_BOX 0
+#ifndef RT_SCALING
+#define RT_SCALING 0
+#endif
+#define MAGMPC_SCALING_ITERATIONS RT_SCALING
 #define MAGMPC_WS_T test_workspace
 #define MAGMPC_SETTINGS_T test_settings
 #define MAGMPC_INFO_T test_info
 #include "magmpc/real.h"
 #include "magmpc/mpc_admm_impl.h"
 #include "magmpc/unicycle_impl.h"
+
+#if RT_SCALING
+#define RT_SOLVE(name) rts_##name
+#else
+#define RT_SOLVE(name) rt_##name
 
 double rt_wrap_angle(double a) { return magmpc_wrap_angle(a); }
 
@@ -60,10 +71,12 @@ void rt_update_row(double relaxed, double lo, double hi, double rho, double weig
 }
 
 int rt_is_finite(double x) { return magmpc_is_finite(x); }
+#endif
+
+static test_workspace w;
 
 /* A whole solve through the runtime: straight reference along x at 0.5 length/s, robot dy to the side. */
-int rt_solve_line(double dy, double u[2], int* iterations) {
-    static test_workspace w;
+int RT_SOLVE(solve_line)(double dy, double u[2], int* iterations) {
     static const magmpc_admm_costs costs = {
         .Q = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1000}},
         .P = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1000}},
@@ -95,3 +108,12 @@ int rt_solve_line(double dy, double u[2], int* iterations) {
     *iterations = info.iterations;
     return info.status;
 }
+
+#if RT_SCALING
+/* The preconditioner's scales of the last solve. */
+void RT_SOLVE(scales)(double scale_x[3], double scale_u[2]) {
+    int i;
+    for (i = 0; i < 3; ++i) scale_x[i] = w.scale_x[i];
+    for (i = 0; i < 2; ++i) scale_u[i] = w.scale_u[i];
+}
+#endif

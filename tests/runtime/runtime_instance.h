@@ -15,6 +15,9 @@ void rt_update_row(double relaxed, double lo, double hi, double rho, double weig
 int rt_is_finite(double x);
 /* Solves a 2-step problem on a straight reference with the robot dy to the side; returns the status. */
 int rt_solve_line(double dy, double u[2], int* iterations);
+/* The same two with the diagonal preconditioner on (2 Ruiz passes). */
+int rts_solve_line(double dy, double u[2], int* iterations);
+void rts_scales(double scale_x[3], double scale_u[2]);
 
 #ifdef __cplusplus
 }

@@ -125,4 +125,24 @@ TEST(Runtime, WholeSolveSteersBackToTheLine) {
     EXPECT_LE(u[1], 0.4);
 }
 
+// Ruiz equilibration on the board: with Q = P = diag(1, 1, 1000) and no cost on the inputs, the heading's
+// column is dominated by its weight, so one pass gives D_θ = 1/√1000 and the second keeps it (the scaled
+// column norm is 1); the positions and inputs, whose rows and dynamics entries are O(1), stay at 1. The
+// preconditioned solve must reach the same command as the plain one.
+TEST(Runtime, PreconditionerEquilibratesTheHeadingAndKeepsTheSolution) {
+    double u_plain[2], u_scaled[2], dx[3], du[2];
+    int iterations_plain = 0, iterations_scaled = 0;
+    ASSERT_EQ(rt_solve_line(0.1, u_plain, &iterations_plain), 0);
+    ASSERT_EQ(rts_solve_line(0.1, u_scaled, &iterations_scaled), 0);
+    rts_scales(dx, du);
+    EXPECT_NEAR(dx[2], 1.0 / std::sqrt(1000.0), 1e-12);
+    EXPECT_NEAR(dx[0], 1.0, 1e-12);
+    EXPECT_NEAR(dx[1], 1.0, 1e-12);
+    EXPECT_NEAR(du[0], 1.0, 1e-12);
+    EXPECT_NEAR(du[1], 1.0, 1e-12);
+    EXPECT_NEAR(u_scaled[0], u_plain[0], 1e-6);
+    EXPECT_NEAR(u_scaled[1], u_plain[1], 1e-6);
+    EXPECT_GT(iterations_scaled, 0);
+}
+
 }  // namespace

@@ -20,6 +20,14 @@
  * valid relaxation of it.
  * Rows with no finite bound get ρ_i = 0 and are skipped; equality rows get ρ_i = 1e3·ρ.
  *
+ * Diagonal preconditioning (MAGMPC_SCALING_ITERATIONS > 0): Ruiz equilibration of the QP's KKT matrix for
+ * this solve's A_k, B_k, computed on the board before the first factorisation. It gives one scale D_j per
+ * state and input component (the same at every stage) and, per row, E_r = 1/‖c_r ⊙ D‖∞. ADMM on the scaled
+ * problem with one ρ is ADMM on this one with ρ_r = ρ·E_r² (and σ_j = σ/D_j²), so the preconditioner enters
+ * as row weights on ρ and the iterates, residuals and tolerances stay in the problem's own units. σ is kept
+ * uniform: it only keeps the Riccati pivots positive. Polishing uses unweighted rows (its large penalty
+ * times a large weight would cost float32 its digits).
+ *
  * Instantiation (only the generated .c includes this file): before including it define MAGMPC_REAL_IS_FLOAT, MAGMPC_N, MAGMPC_NX, MAGMPC_NU,
  * MAGMPC_NCU, MAGMPC_NCX and the type names MAGMPC_WS_T (a struct holding MAGMPC_ADMM_FIELDS),
  * MAGMPC_SETTINGS_T and MAGMPC_INFO_T (the generated settings and info structs, whose field names this
@@ -65,6 +73,13 @@
 #endif
 /* A rejected polish tightens the ADMM tolerance tenfold, down to this fraction of the settings' one. */
 #define MAGMPC_TIGHTEST_TOLERANCE_SCALE MAGMPC_R(1e-3)
+
+/* Ruiz equilibration passes per solve (0: no preconditioning, the code folds away) and the range of a scale. */
+#ifndef MAGMPC_SCALING_ITERATIONS
+#define MAGMPC_SCALING_ITERATIONS 0
+#endif
+#define MAGMPC_SCALING_MIN MAGMPC_R(1e-4)
+#define MAGMPC_SCALING_MAX MAGMPC_R(1e4)
 
 /* The ellipsoid rows: MAGMPC_ELLIPSOID_FIRST .. + MAGMPC_ELLIPSOID_COUNT − 1 of the last stage's state rows. */
 #ifndef MAGMPC_ELLIPSOID_COUNT
@@ -167,6 +182,107 @@ static inline void magmpc_admm_cholesky_solve(int n, const magmpc_real* L, magmp
     }
 }
 
+/* ‖row ⊙ D‖∞ of a row of n entries. */
+static magmpc_real magmpc_admm_scaled_norm(int n, const magmpc_real* row, const magmpc_real* D) {
+    magmpc_real norm = MAGMPC_R(0.0);
+    int j;
+    for (j = 0; j < n; ++j) norm = magmpc_max(norm, MAGMPC_FABS(row[j]) * D[j]);
+    return norm;
+}
+
+/* The weight E_r² = 1/‖c_r ⊙ D‖∞² of a row on ρ (1 for a zero row). */
+static magmpc_real magmpc_admm_row_weight(int n, const magmpc_real* row, const magmpc_real* D) {
+    const magmpc_real norm = magmpc_admm_scaled_norm(n, row, D);
+    return norm > MAGMPC_R(0.0) ? MAGMPC_R(1.0) / (norm * norm) : MAGMPC_R(1.0);
+}
+
+/* colnorm_j ← max(colnorm_j, |c_rj| D_j / ‖c_r ⊙ D‖∞) over the rows that constrain anything: the column norms
+   of a row group once every row is equilibrated. */
+static void magmpc_admm_row_columns(int rows, int n, const magmpc_real* C, const magmpc_real* lo, const magmpc_real* hi,
+                                    const magmpc_real* D, magmpc_real* colnorm) {
+    int r, j;
+    for (r = 0; r < rows; ++r) {
+        const magmpc_real norm = magmpc_admm_scaled_norm(n, C + r * n, D);
+        if (magmpc_admm_row_is_inert(lo[r], hi[r]) || !(norm > MAGMPC_R(0.0))) continue;
+        for (j = 0; j < n; ++j) colnorm[j] = magmpc_max(colnorm[j], MAGMPC_FABS(C[r * n + j]) * D[j] / norm);
+    }
+}
+
+/* colnorm_j ← max over i of D_i |W_ij| D_j: a cost block's column norms after scaling. */
+static void magmpc_admm_cost_columns(int n, const magmpc_real* W, const magmpc_real* D, magmpc_real* colnorm) {
+    int i, j;
+    for (i = 0; i < n; ++i)
+        for (j = 0; j < n; ++j) colnorm[j] = magmpc_max(colnorm[j], D[i] * MAGMPC_FABS(W[i * n + j]) * D[j]);
+}
+
+/* The dynamics row i of stage k, x_{k+1,i} − A_k[i]·x_k − B_k[i]·u_k = 0, equilibrated: its entries' share of
+   the column norms (x_0 is data, not a variable, at k = 0). */
+static void magmpc_admm_dynamics_columns(const MAGMPC_WS_T* w, int k, int i, magmpc_real* col_x, magmpc_real* col_u) {
+    const magmpc_real norm = magmpc_max(w->scale_x[i], magmpc_max(k > 0 ? magmpc_admm_scaled_norm(MAGMPC_NX, w->A[k][i], w->scale_x) : MAGMPC_R(0.0),
+                                                                  magmpc_admm_scaled_norm(MAGMPC_NU, w->B[k][i], w->scale_u)));
+    int j;
+    col_x[i] = magmpc_max(col_x[i], w->scale_x[i] / norm);
+    if (k > 0)
+        for (j = 0; j < MAGMPC_NX; ++j) col_x[j] = magmpc_max(col_x[j], MAGMPC_FABS(w->A[k][i][j]) * w->scale_x[j] / norm);
+    for (j = 0; j < MAGMPC_NU; ++j) col_u[j] = magmpc_max(col_u[j], MAGMPC_FABS(w->B[k][i][j]) * w->scale_u[j] / norm);
+}
+
+/* D_j ← D_j / √colnorm_j within [MAGMPC_SCALING_MIN, MAGMPC_SCALING_MAX]; an empty column keeps its scale. */
+static void magmpc_admm_rescale(int n, const magmpc_real* colnorm, magmpc_real* D) {
+    int j;
+    for (j = 0; j < n; ++j)
+        if (colnorm[j] > MAGMPC_R(0.0))
+            D[j] = magmpc_clamp(D[j] / MAGMPC_SQRT(colnorm[j]), MAGMPC_SCALING_MIN, MAGMPC_SCALING_MAX);
+}
+
+/*
+ * Ruiz equilibration (Ruiz 2001, as in OSQP) of the KKT matrix [H Cᵀ Aᵀ; C 0 0; A 0 0] of this solve, with
+ * one scale per state and input component: each pass divides every column by the square root of its ∞-norm,
+ * taken over all stages, the rows (constraints and dynamics) equilibrated to unit ∞-norm in between.
+ * MAGMPC_SCALING_ITERATIONS passes, O(N) each; the result is w->scale_x, w->scale_u.
+ */
+static void magmpc_admm_equilibrate(MAGMPC_WS_T* w, const magmpc_admm_costs* c) {
+    int pass, k, i;
+    for (i = 0; i < MAGMPC_NX; ++i) w->scale_x[i] = MAGMPC_R(1.0);
+    for (i = 0; i < MAGMPC_NU; ++i) w->scale_u[i] = MAGMPC_R(1.0);
+    for (pass = 0; pass < MAGMPC_SCALING_ITERATIONS; ++pass) {
+        magmpc_real col_x[MAGMPC_NX];
+        magmpc_real col_u[MAGMPC_NU];
+        for (i = 0; i < MAGMPC_NX; ++i) col_x[i] = MAGMPC_R(0.0);
+        for (i = 0; i < MAGMPC_NU; ++i) col_u[i] = MAGMPC_R(0.0);
+        magmpc_admm_cost_columns(MAGMPC_NX, &c->Q[0][0], w->scale_x, col_x);
+        magmpc_admm_cost_columns(MAGMPC_NX, &c->P[0][0], w->scale_x, col_x);
+        magmpc_admm_cost_columns(MAGMPC_NU, &c->R[0][0], w->scale_u, col_u);
+        for (k = 0; k < MAGMPC_N; ++k) {
+            magmpc_admm_row_columns(MAGMPC_NCU, MAGMPC_NU, &w->F[k][0][0], w->lu[k], w->uu[k], w->scale_u, col_u);
+            magmpc_admm_row_columns(MAGMPC_NCX, MAGMPC_NX, &w->G[k][0][0], w->lx[k], w->ux[k], w->scale_x, col_x);
+            for (i = 0; i < MAGMPC_NX; ++i) magmpc_admm_dynamics_columns(w, k, i, col_x, col_u);
+        }
+        magmpc_admm_rescale(MAGMPC_NX, col_x, w->scale_x);
+        magmpc_admm_rescale(MAGMPC_NU, col_u, w->scale_u);
+    }
+}
+
+/* ρ_r of every row of stage k for the current ρ and bounds; `weighted` applies the preconditioner's E_r²
+   (the ellipsoid group shares its smallest: the ball projection needs one ρ). */
+static void magmpc_admm_stage_rho(MAGMPC_WS_T* w, int k, int weighted) {
+    int r;
+    for (r = 0; r < MAGMPC_NCU; ++r) w->rhou[k][r] = magmpc_admm_row_rho(w->rho, w->lu[k][r], w->uu[k][r]);
+    for (r = 0; r < MAGMPC_NCX; ++r) w->rhox[k][r] = magmpc_admm_row_rho(w->rho, w->lx[k][r], w->ux[k][r]);
+    if (MAGMPC_SCALING_ITERATIONS == 0 || !weighted) return;
+    {
+        magmpc_real group = MAGMPC_INFINITY_BOUND;
+        for (r = 0; r < MAGMPC_NCU; ++r) w->rhou[k][r] *= magmpc_admm_row_weight(MAGMPC_NU, w->F[k][r], w->scale_u);
+        for (r = 0; r < MAGMPC_NCX; ++r) {
+            const magmpc_real weight = magmpc_admm_row_weight(MAGMPC_NX, w->G[k][r], w->scale_x);
+            if (magmpc_admm_is_ellipsoid_row(k, r)) group = magmpc_min(group, weight);
+            else w->rhox[k][r] *= weight;
+        }
+        for (r = 0; r < MAGMPC_NCX; ++r)
+            if (magmpc_admm_is_ellipsoid_row(k, r)) w->rhox[k][r] *= group;
+    }
+}
+
 /* Q̄_k = (P at the last stage, Q otherwise) + σI + Σ_r ρ_r g_r g_rᵀ over stage k's state rows: the Hessian of
    x_{k+1} in the step's LQR problem. */
 static void magmpc_admm_stage_hessian(const MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc_real sigma, int k,
@@ -187,18 +303,16 @@ static void magmpc_admm_stage_hessian(const MAGMPC_WS_T* w, const magmpc_admm_co
  * Riccati factorisation of the step's LQR problem for the current ρ and σ, backward from S_{N-1} = Q̄_{N-1}:
  *   M_k = R + σI + Σ ρ f fᵀ + B_kᵀ S_k B_k = L_k L_kᵀ,   K_k = −M_k⁻¹ B_kᵀ S_k A_k,
  *   S_{k-1} = Q̄_{k-1} + A_kᵀ S_k A_k + (A_kᵀ S_k B_k) K_k.
- * Only the innermost products are unrolled (the rest runs 2–3 times per solve). Returns 0 on failure.
+ * Only the innermost products are unrolled (the rest runs 2–3 times per solve). `weighted`: the rows' ρ carry the
+ * preconditioner's weights (not while polishing). Returns 0 on failure.
  */
-static int magmpc_admm_factor(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc_real sigma) {
-    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
+static int magmpc_admm_factor(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc_real sigma, int weighted) {
+    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU };
     magmpc_real Qbar[NX][NX];
     magmpc_real SB[NX][NU];
     magmpc_real SA[NX][NX];
     int k, i, j, l, r;
-    for (k = 0; k < N; ++k) {
-        for (r = 0; r < NCU; ++r) w->rhou[k][r] = magmpc_admm_row_rho(w->rho, w->lu[k][r], w->uu[k][r]);
-        for (r = 0; r < NCX; ++r) w->rhox[k][r] = magmpc_admm_row_rho(w->rho, w->lx[k][r], w->ux[k][r]);
-    }
+    for (k = 0; k < N; ++k) magmpc_admm_stage_rho(w, k, weighted);
     magmpc_admm_stage_hessian(w, c, sigma, N - 1, w->S[N - 1]);
     for (k = N - 1; k >= 0; --k) {
         for (i = 0; i < NX; ++i) {
@@ -401,10 +515,11 @@ static magmpc_real magmpc_admm_update(MAGMPC_WS_T* w, const magmpc_admm_costs* c
 /*
  * Reduced gradient of a stage-wise gradient (gu, gx) along the dynamics: the gradient with respect to the
  * inputs once the states are eliminated, by the adjoint recursion λ_N = gx_N, λ_k = gx_k + A_kᵀλ_{k+1},
- * grad_k = gu_k + B_kᵀλ_{k+1}. Returns ‖grad‖∞; *lambda1 receives λ_1 (adjoint of x_1).
+ * grad_k = gu_k + B_kᵀλ_{k+1}. Returns ‖grad‖∞, or ‖D_u ⊙ grad‖∞ (the scaled problem's) when weight_u = D_u
+ * is not NULL; *lambda1 receives λ_1 (adjoint of x_1).
  */
 static magmpc_real magmpc_admm_reduced_gradient(const MAGMPC_WS_T* w, const magmpc_real* gu, const magmpc_real* gx,
-                                                magmpc_real* lambda1) {
+                                                magmpc_real* lambda1, const magmpc_real* weight_u) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU };
     magmpc_real lambda[NX];
     magmpc_real tmp[NX];
@@ -414,7 +529,8 @@ static magmpc_real magmpc_admm_reduced_gradient(const MAGMPC_WS_T* w, const magm
     for (k = N - 1; k >= 0; --k) {
         magmpc_real bl[NU];
         magmpc_admm_mtv(NX, NU, &w->B[k][0][0], lambda, bl);
-        MAGMPC_UNROLL for (i = 0; i < NU; ++i) worst = magmpc_max(worst, MAGMPC_FABS(gu[k * NU + i] + bl[i]));
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i)
+            worst = magmpc_max(worst, MAGMPC_FABS(gu[k * NU + i] + bl[i]) * (weight_u ? weight_u[i] : MAGMPC_R(1.0)));
         if (k == 0) break;
         magmpc_admm_mtv(NX, NX, &w->A[k][0][0], lambda, tmp);
         MAGMPC_UNROLL for (i = 0; i < NX; ++i) lambda[i] = gx[(k - 1) * NX + i] + tmp[i];
@@ -536,7 +652,7 @@ static int magmpc_admm_primal_infeasible(MAGMPC_WS_T* w, const magmpc_admm_costs
     }
     if (!(norm > MAGMPC_R(0.0))) return 0;
     magmpc_admm_ct(w, &w->dyu[0][0], &w->dyx[0][0], gu, gx);
-    residual = magmpc_admm_reduced_gradient(w, gu, gx, lambda1);
+    residual = magmpc_admm_reduced_gradient(w, gu, gx, lambda1, 0);
     /* x_1 = A_0 x_0 + B_0 u_0: the dynamics' right-hand side enters through λ_1 (ν_0 = −λ_1). */
     magmpc_admm_mv(NX, NX, &w->A[0][0][0], w->x0, a0x0);
     for (i = 0; i < NX; ++i) support -= a0x0[i] * lambda1[i];
@@ -605,7 +721,55 @@ static void magmpc_admm_residuals(MAGMPC_WS_T* w, const magmpc_admm_costs* c, MA
         for (i = 0; i < NU; ++i) gu[k][i] += hu[k][i];
         for (i = 0; i < NX; ++i) gx[k][i] += hx[k][i];
     }
-    info->dual_residual = magmpc_admm_reduced_gradient(w, &gu[0][0], &gx[0][0], lambda1);
+    info->dual_residual = magmpc_admm_reduced_gradient(w, &gu[0][0], &gx[0][0], lambda1, 0);
+}
+
+/* Scaled primal residual of one row group: max E_r |c_r z − v_r| (E_r = 1/‖c_r ⊙ D‖∞); *scale grows to
+   max E_r max(|c_r z|, |v_r|). */
+static magmpc_real magmpc_admm_scaled_group(int rows, int n, const magmpc_real* C, const magmpc_real* z, const magmpc_real* v,
+                                            const magmpc_real* lo, const magmpc_real* hi, const magmpc_real* D,
+                                            magmpc_real* scale) {
+    magmpc_real worst = MAGMPC_R(0.0);
+    int r, j;
+    for (r = 0; r < rows; ++r) {
+        const magmpc_real norm = magmpc_admm_scaled_norm(n, C + r * n, D);
+        magmpc_real cz = MAGMPC_R(0.0);
+        if (magmpc_admm_row_is_inert(lo[r], hi[r]) || !(norm > MAGMPC_R(0.0))) continue;
+        for (j = 0; j < n; ++j) cz += C[r * n + j] * z[j];
+        worst = magmpc_max(worst, MAGMPC_FABS(cz - v[r]) / norm);
+        *scale = magmpc_max(*scale, magmpc_max(MAGMPC_FABS(cz), MAGMPC_FABS(v[r])) / norm);
+    }
+    return worst;
+}
+
+/* ‖D ⊙ a‖∞ and ‖D ⊙ (b − a)‖∞, whichever is larger (the scaled norms of Hz and Cᵀy from Hz and Hz + Cᵀy). */
+static magmpc_real magmpc_admm_scaled_parts(int n, const magmpc_real* a, const magmpc_real* b, const magmpc_real* D) {
+    magmpc_real worst = MAGMPC_R(0.0);
+    int i;
+    for (i = 0; i < n; ++i) worst = magmpc_max(worst, D[i] * magmpc_max(MAGMPC_FABS(a[i]), MAGMPC_FABS(b[i] - a[i])));
+    return worst;
+}
+
+/*
+ * The residual ratio (primal / dual, each relative to its scale) on which the adaptive ρ rule acts, measured on
+ * the preconditioned problem as OSQP does: rows weighted by E_r, gradients by D. Right after
+ * magmpc_admm_residuals, whose scratch (Hz in (d, s), Hz + Cᵀy in (ut, xt)) it reads.
+ */
+static magmpc_real magmpc_admm_scaled_ratio(const MAGMPC_WS_T* w) {
+    const magmpc_real tiny = MAGMPC_R(1e-10);
+    magmpc_real lambda1[MAGMPC_NX];
+    magmpc_real primal = MAGMPC_R(0.0), scale_p = MAGMPC_R(0.0), scale_d = MAGMPC_R(0.0), dual;
+    int k;
+    for (k = 0; k < MAGMPC_N; ++k) {
+        primal = magmpc_max(primal, magmpc_admm_scaled_group(MAGMPC_NCU, MAGMPC_NU, &w->F[k][0][0], w->u[k], w->vu[k], w->lu[k],
+                                                             w->uu[k], w->scale_u, &scale_p));
+        primal = magmpc_max(primal, magmpc_admm_scaled_group(MAGMPC_NCX, MAGMPC_NX, &w->G[k][0][0], w->x[k], w->vx[k], w->lx[k],
+                                                             w->ux[k], w->scale_x, &scale_p));
+        scale_d = magmpc_max(scale_d, magmpc_admm_scaled_parts(MAGMPC_NU, w->d[k], w->ut[k], w->scale_u));
+        scale_d = magmpc_max(scale_d, magmpc_admm_scaled_parts(MAGMPC_NX, w->s[k], w->xt[k], w->scale_x));
+    }
+    dual = magmpc_admm_reduced_gradient(w, &w->ut[0][0], &w->xt[0][0], lambda1, w->scale_u);
+    return (primal / magmpc_max(scale_p, tiny)) / magmpc_max(dual / magmpc_max(scale_d, tiny), tiny);
 }
 
 static int magmpc_admm_converged(const MAGMPC_INFO_T* info, const MAGMPC_SETTINGS_T* s, magmpc_real scale_p,
@@ -784,7 +948,7 @@ static int magmpc_admm_polish_at(MAGMPC_WS_T* w, const magmpc_admm_costs* c, con
     w->rho = polish_rho / MAGMPC_RHO_EQUALITY_SCALE; /* active rows are equalities: they get polish_rho */
     for (round = 0; ok && round < (ellipsoid_active ? MAGMPC_POLISH_TANGENT_ROUNDS : 1); ++round) {
         if (round > 0) ok = magmpc_admm_tangent_row(w, c, ellipsoid_rows, 0);
-        ok = ok && magmpc_admm_factor(w, c, settings->sigma);
+        ok = ok && magmpc_admm_factor(w, c, settings->sigma, 0);
         for (it = 0; ok && it < MAGMPC_POLISH_ITERATIONS; ++it) {
             magmpc_real gap;
             magmpc_admm_step(w, settings->sigma);
@@ -865,20 +1029,22 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
     if (settings->warm_start && w->warm) magmpc_admm_shift(w);
     else magmpc_admm_cold_start(w);
     magmpc_admm_snapshot_duals(w);
+    if (MAGMPC_SCALING_ITERATIONS > 0) magmpc_admm_equilibrate(w, c);
     if (!(w->rho > MAGMPC_R(0.0))) w->rho = settings->rho;
     if (!settings->adaptive_rho) w->rho = settings->rho;
-    if (!magmpc_admm_factor(w, c, sigma)) {
+    if (!magmpc_admm_factor(w, c, sigma, 1)) {
         info->status = MAGMPC_STATUS_NUMERICAL_ERROR;
         w->warm = 0;
         return info->status;
     }
     for (it = 1; it <= settings->max_iterations; ++it) {
         const int check = it % check_every == 0 || it == settings->max_iterations;
-        magmpc_real scale_p, scale_d;
+        magmpc_real scale_p, scale_d, scaled_ratio = MAGMPC_R(1.0);
         magmpc_admm_step(w, sigma);
         magmpc_admm_update(w, c, settings->alpha);
         if (!check) continue;
         magmpc_admm_residuals(w, c, info, &scale_p, &scale_d);
+        if (MAGMPC_SCALING_ITERATIONS > 0) scaled_ratio = magmpc_admm_scaled_ratio(w); /* before the scratch is reused */
         last_scale_p = scale_p;
         last_scale_d = scale_d;
         info->iterations = it;
@@ -898,7 +1064,7 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
             if (tolerance_scale <= MAGMPC_TIGHTEST_TOLERANCE_SCALE) break;
             tolerance_scale *= MAGMPC_R(0.1);
             info->status = MAGMPC_STATUS_MAX_ITERATIONS;
-            if (!magmpc_admm_factor(w, c, sigma)) {
+            if (!magmpc_admm_factor(w, c, sigma, 1)) {
                 info->status = MAGMPC_STATUS_NUMERICAL_ERROR;
                 break;
             }
@@ -913,7 +1079,7 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
                 break;
             }
             next_polish = 2 * it;
-            if (!magmpc_admm_factor(w, c, sigma)) {
+            if (!magmpc_admm_factor(w, c, sigma, 1)) {
                 info->status = MAGMPC_STATUS_NUMERICAL_ERROR;
                 break;
             }
@@ -926,13 +1092,15 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
         magmpc_admm_snapshot_duals(w);
         if (settings->adaptive_rho && it < settings->max_iterations) {
             const magmpc_real tiny = MAGMPC_R(1e-10);
-            const magmpc_real ratio = (info->primal_residual / magmpc_max(scale_p, tiny)) /
-                                      magmpc_max(info->dual_residual / magmpc_max(scale_d, tiny), tiny);
+            const magmpc_real ratio = MAGMPC_SCALING_ITERATIONS > 0
+                                          ? scaled_ratio
+                                          : (info->primal_residual / magmpc_max(scale_p, tiny)) /
+                                                magmpc_max(info->dual_residual / magmpc_max(scale_d, tiny), tiny);
             const magmpc_real suggested = magmpc_clamp(w->rho * MAGMPC_SQRT(ratio), MAGMPC_RHO_MIN, MAGMPC_RHO_MAX);
             if (suggested > MAGMPC_RHO_ADAPT_FACTOR * w->rho || suggested * MAGMPC_RHO_ADAPT_FACTOR < w->rho) {
                 /* y stays; the scaled dual y/ρ changes with ρ, as in OSQP. */
                 w->rho = suggested;
-                if (!magmpc_admm_factor(w, c, sigma)) {
+                if (!magmpc_admm_factor(w, c, sigma, 1)) {
                     info->status = MAGMPC_STATUS_NUMERICAL_ERROR;
                     break;
                 }

@@ -6,7 +6,7 @@
 #define MAGMPC_MPC_LAYOUT_H
 
 /* ABI version of the runtime's instantiation interface; generated headers check it. */
-#define MAGMPC_RUNTIME_ABI 2
+#define MAGMPC_RUNTIME_ABI 3
 
 /* Solve outcomes (the generated <PREFIX>_STATUS_* values are these). */
 #define MAGMPC_STATUS_SOLVED 0
@@ -51,6 +51,8 @@
     real d[N][NU];     /* feed-forward term */                                                         \
     real rhou[N][NCU]; /* penalty of each row for the current ρ and bounds (0: the row is inert) */   \
     real rhox[N][NCX];                                                                                 \
+    real scale_x[NX]; /* diagonal preconditioner D of the states and inputs (unused without) */       \
+    real scale_u[NU];                                                                                  \
     /* polishing: the ADMM solution and the row bounds, kept while the active set is tried */          \
     real pu[N][NU];                                                                                    \
     real px[N][NX];                                                                                    \

@@ -49,6 +49,14 @@ typedef double magmpc_real;
 #define MAGMPC_UNROLL
 #endif
 
+/* Functions that run a few times per solve at most (setting up and finishing a polish): GCC and clang
+   optimise them for size, which keeps the solver's code small without touching the iteration's loops. */
+#if defined(__GNUC__) || defined(__clang__)
+#define MAGMPC_COLD __attribute__((cold))
+#else
+#define MAGMPC_COLD
+#endif
+
 /* Bounds at or beyond this magnitude are "no bound". */
 #define MAGMPC_INFINITY_BOUND (MAGMPC_R(1e30))
 

@@ -1,8 +1,9 @@
 # The cross-check harness: the host QP model (built independently of the generated C), the instance
 # families, and one NAME_crosscheck executable per generated solver (magmpc_add_solver(... CROSSCHECK)).
-add_library(magmpc_crosscheck_core STATIC host_qp_model.cpp instances.cpp linear_qp_model.cpp ellipsoid_reference.cpp)
+add_library(magmpc_crosscheck_core STATIC host_qp_model.cpp instances.cpp linear_qp_model.cpp ellipsoid_reference.cpp
+  qemu_run.cpp)
 target_include_directories(magmpc_crosscheck_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(magmpc_crosscheck_core PUBLIC magmpc_reference magmpc_generator PRIVATE magmpc_sanitizers)
+target_link_libraries(magmpc_crosscheck_core PUBLIC magmpc_reference magmpc_generator PRIVATE fmt::fmt magmpc_sanitizers)
 magmpc_strict_cxx(magmpc_crosscheck_core)
 
 set(MAGMPC_CROSSCHECK_MAIN ${CMAKE_CURRENT_SOURCE_DIR}/crosscheck_main.cpp CACHE INTERNAL "")
@@ -18,6 +19,9 @@ function(magmpc_add_crosscheck name)
     add_executable(${name}_crosscheck ${MAGMPC_LINEAR_CROSSCHECK_MAIN})
     if(linear_model MATCHES "ltv")
       target_compile_definitions(${name}_crosscheck PRIVATE MAGMPC_CC_LTV=1)
+      set_target_properties(${name} PROPERTIES MAGMPC_MODEL ltv)
+    else()
+      set_target_properties(${name} PROPERTIES MAGMPC_MODEL lti)
     endif()
   else()
     add_executable(${name}_crosscheck ${MAGMPC_CROSSCHECK_MAIN})
@@ -143,6 +147,15 @@ if(MAGMPC_ENABLE_CROSS)
   endfunction()
   generated_dirs(target_solvers_arg ${MAGMPC_TARGET_SOLVER_NAMES})
   generated_dirs(target_coils_arg ${MAGMPC_TARGET_COIL_NAMES})  # float32 coil mappings (tests/coils)
+  # The float32 linear solvers (the lti double integrator), NAME:GENERATED_DIR:MODEL.
+  set(MAGMPC_TARGET_LINEAR_NAMES dint)
+  set(target_linear_arg "")
+  foreach(t IN LISTS MAGMPC_TARGET_LINEAR_NAMES)
+    get_target_property(dir ${t} BINARY_DIR)
+    get_target_property(model ${t} MAGMPC_MODEL)
+    list(APPEND target_linear_arg "${t}:${dir}/${t}_generated:${model}")
+  endforeach()
+  string(REPLACE ";" "|" target_linear_arg "${target_linear_arg}")
   ExternalProject_Add(magmpc_target
     SOURCE_DIR ${PROJECT_SOURCE_DIR}/tests/target
     BINARY_DIR ${CMAKE_BINARY_DIR}/target
@@ -150,11 +163,12 @@ if(MAGMPC_ENABLE_CROSS)
     CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/arm-none-eabi.cmake -DCMAKE_BUILD_TYPE=Release
                -DMAGMPC_TARGET_SOLVERS=${target_solvers_arg}
                -DMAGMPC_TARGET_COILS=${target_coils_arg}
+               -DMAGMPC_TARGET_LINEAR=${target_linear_arg}
                -DMAGMPC_RUNTIME_INCLUDE=${PROJECT_SOURCE_DIR}/runtime/include
                -DMAGMPC_BOARD_DIR=${PROJECT_SOURCE_DIR}/firmware/boards/netduinoplus2
     BUILD_ALWAYS ON
     INSTALL_COMMAND ""
-    DEPENDS ${MAGMPC_TARGET_SOLVER_NAMES} ${MAGMPC_TARGET_COIL_NAMES})
+    DEPENDS ${MAGMPC_TARGET_SOLVER_NAMES} ${MAGMPC_TARGET_COIL_NAMES} ${MAGMPC_TARGET_LINEAR_NAMES})
   if(MAGMPC_BUILD_TESTS)
     # ≥ 200 float32 instances on the Cortex-M4F every run (750 over three configurations): benchmark (40),
     # paper (60), 150 random/degenerate each.
@@ -171,8 +185,12 @@ if(MAGMPC_ENABLE_CROSS)
     add_test(NAME crosscheck_qemu_rodbot_mpc
       COMMAND rodbot_mpc_crosscheck --cases 150 --seed 3 --max-failures 3
               --qemu ${CMAKE_BINARY_DIR}/target/rodbot_mpc_target.elf --json ${CMAKE_CURRENT_BINARY_DIR}/qemu_rodbot_mpc.json)
-    set_tests_properties(crosscheck_qemu_ell_n10_f32 crosscheck_qemu_rodbot_mpc PROPERTIES LABELS "crosscheck;qemu"
-                         TIMEOUT 900)
+    # A linear model on the target: the double integrator (lti, Riccati P, ellipsoid, preconditioned).
+    add_test(NAME crosscheck_qemu_dint
+      COMMAND dint_crosscheck --cases 200 --seed 3 --qemu ${CMAKE_BINARY_DIR}/target/dint_target.elf
+              --json ${CMAKE_CURRENT_BINARY_DIR}/qemu_dint.json)
+    set_tests_properties(crosscheck_qemu_ell_n10_f32 crosscheck_qemu_rodbot_mpc crosscheck_qemu_dint
+                         PROPERTIES LABELS "crosscheck;qemu" TIMEOUT 900)
   endif()
 endif()
 

@@ -14,8 +14,6 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -31,6 +29,7 @@
 #include "instances.h"
 #include "magmpc/reference/reference_solver.h"
 #include "harness_report.h"
+#include "qemu_run.h"
 
 namespace {
 
@@ -226,57 +225,47 @@ private:
 
 std::vector<TargetResult> run_on_target(const std::string& elf, const std::vector<Sequence>& sequences, int N,
                                         int max_obstacles, std::uint32_t fixed_iterations = 0) {
-    namespace fs = std::filesystem;
     const int slots = std::max(1, max_obstacles);
-    const fs::path dir = fs::temp_directory_path() / fmt::format("magmpc-qemu-{}-{}", MAGMPC_CC_HEADER, ::getpid());
-    fs::create_directories(dir);
-    std::vector<float> records;
+    std::vector<char> records;
     std::uint32_t count = 0;
     for (const auto& seq : sequences)
         for (std::size_t t = 0; t < seq.steps.size(); ++t) {
             const Instance& in = seq.steps[t];
-            records.push_back(t == 0 ? 1.0f : 0.0f);
+            append_bytes(records, t == 0 ? 1.0f : 0.0f);
             for (const auto& p : in.reference)
-                for (double v : p) records.push_back(static_cast<float>(v));
-            records.push_back(static_cast<float>(in.obstacles.size()));
+                for (double v : p) append_bytes(records, static_cast<float>(v));
+            append_bytes(records, static_cast<float>(in.obstacles.size()));
             for (int j = 0; j < slots; ++j)
                 for (int i = 0; i < 3; ++i)
-                    records.push_back(j < static_cast<int>(in.obstacles.size())
-                                          ? static_cast<float>(in.obstacles[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)])
-                                          : 0.0f);
-            for (double v : in.state) records.push_back(static_cast<float>(v));
+                    append_bytes(records, j < static_cast<int>(in.obstacles.size())
+                                              ? static_cast<float>(in.obstacles[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)])
+                                              : 0.0f);
+            for (double v : in.state) append_bytes(records, static_cast<float>(v));
             ++count;
         }
-    {
-        std::ofstream out(dir / "instances.bin", std::ios::binary);
-        const std::uint32_t header[6] = {0x4d504331u, count, static_cast<std::uint32_t>(N), static_cast<std::uint32_t>(slots),
-                                         fixed_iterations, fixed_iterations > 0 ? 1u : 0u};
-        out.write(reinterpret_cast<const char*>(header), sizeof header);
-        out.write(reinterpret_cast<const char*>(records.data()), static_cast<std::streamsize>(records.size() * sizeof(float)));
-    }
-    const std::string command = fmt::format(
-        "cd '{}' && timeout 600 qemu-system-arm -M netduinoplus2 -nographic -monitor none -serial none "
-        "-semihosting-config enable=on,target=native -icount shift=0,align=off,sleep=off -kernel '{}' > qemu.log 2>&1",
-        dir.string(), fs::absolute(elf).string());
-    const int rc = std::system(command.c_str());
-    if (rc != 0) {
-        std::ifstream log(dir / "qemu.log");
-        std::cerr << "QEMU run failed (status " << rc << "):\n" << log.rdbuf() << "\n";
-        return {};
-    }
-    std::ifstream in(dir / "results.bin", std::ios::binary);
+    const std::uint32_t header[6] = {0x4d504331u, count, static_cast<std::uint32_t>(N), static_cast<std::uint32_t>(slots),
+                                     fixed_iterations, fixed_iterations > 0 ? 1u : 0u};
+    std::vector<char> file;
+    append_bytes(file, header);
+    file.insert(file.end(), records.begin(), records.end());
+    std::vector<char> out;
+    if (!run_qemu(elf, MAGMPC_CC_HEADER, file, out)) return {};
     std::vector<TargetResult> results;
-    const std::size_t floats = static_cast<std::size_t>(2 * N + 2);
+    std::size_t pos = 0;
     for (std::uint32_t i = 0; i < count; ++i) {
-        std::vector<float> u(floats);
+        TargetResult r;
+        r.u.resize(static_cast<std::size_t>(2 * N));
+        float command[2];
         std::int32_t ints[3];
         std::uint32_t counts[2];
-        in.read(reinterpret_cast<char*>(u.data()), static_cast<std::streamsize>(floats * sizeof(float)));
-        in.read(reinterpret_cast<char*>(ints), sizeof ints);
-        in.read(reinterpret_cast<char*>(counts), sizeof counts);
-        if (!in) break;
-        TargetResult r;
-        r.u.assign(u.begin(), u.begin() + 2 * N);
+        bool ok = true;
+        for (double& v : r.u) {
+            float f = 0;
+            ok = ok && read_bytes(out, pos, f);
+            v = f;
+        }
+        ok = ok && read_bytes(out, pos, command) && read_bytes(out, pos, ints) && read_bytes(out, pos, counts);
+        if (!ok) break;
         r.status = ints[0];
         r.iterations = ints[1];
         r.polished = ints[2];
@@ -284,7 +273,6 @@ std::vector<TargetResult> run_on_target(const std::string& elf, const std::vecto
         r.solve_instructions = counts[1];
         results.push_back(r);
     }
-    fs::remove_all(dir);
     return results;
 }
 

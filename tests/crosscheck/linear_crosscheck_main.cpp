@@ -1,7 +1,7 @@
 // NAME_crosscheck for a generated linear-model solver (model ltv or lti): the generated C against the
 // reference solver on many instances.
 //
-//   NAME_crosscheck [--cases N] [--seed S] [--json FILE] [--verbose] [--max-failures K]
+//   NAME_crosscheck [--cases N] [--seed S] [--json FILE] [--verbose] [--max-failures K] [--qemu ELF]
 //
 // Each instance is loaded into the generated solver as a user would (set_dynamics for ltv, set_bounds when
 // it has run-time bounds, solve) and built again on the host by linear_qp_model.cpp (Eigen), solved by the
@@ -10,18 +10,22 @@
 // rollout within the precision's tolerances, and the input to apply inside its bounds whatever the outcome.
 // Families: regulation from random states, saturating ones, closed loops with warm start, and degenerate
 // cases (zero state, equality input bounds, random per-stage bounds, an unreachable state bound).
+// --qemu ELF runs every instance on the solver's Cortex-M4F build instead (float32 inputs either way).
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 
 #include "linear_qp_model.h"
 #include "harness_report.h"
+#include "qemu_run.h"
 #include MAGMPC_CC_HEADER
 
 #define CC_CAT2(a, b) a##b
@@ -38,6 +42,9 @@ constexpr int N = CCU(_N), NX = CCU(_NX), NU = CCU(_NU);
 constexpr bool kFloat32 = sizeof(Real) == sizeof(float);
 constexpr double kTolU = kFloat32 ? 1e-3 : 1e-4;
 constexpr double kTolViolation = kFloat32 ? 1e-4 : 1e-5;
+
+/// A bound as the generated API takes it: ±NO_BOUND (1e30) for none.
+double bound_value(double v) { return std::isinf(v) ? (v > 0 ? 1e30 : -1e30) : v; }
 
 struct Sequence {
     std::string family;
@@ -151,6 +158,16 @@ struct Outcome {
 };
 
 
+/// What the generated solver gave for one instance, on the host or on the target.
+struct GeneratedResult {
+    int rc = 0;  // the first failing set_dynamics / set_bounds / solve code (0: all accepted)
+    int status = -1, iterations = 0, polished = 0;
+    std::vector<double> input;  // get_input
+    Eigen::VectorXd U;          // get_trajectory's inputs, stage after stage
+    std::string detail;
+    std::uint32_t instructions = 0;  // target only: set_* + solve + get_input
+};
+
 /// Loads the instance into the generated solver as the board would. Returns the first failing call's code.
 int solve_generated(CC(_workspace) & ws, const LinearInstance& in, CC(_info) & info) {
     int rc = 0;
@@ -166,15 +183,14 @@ int solve_generated(CC(_workspace) & ws, const LinearInstance& in, CC(_info) & i
 #endif
     if (in.bounds) {
         static Real ul[N][NU], uh[N][NU], xl[N][NX], xh[N][NX];
-        auto real = [](double v) { return std::isinf(v) ? static_cast<Real>(v > 0 ? 1e30 : -1e30) : static_cast<Real>(v); };
         for (std::size_t k = 0; k < static_cast<std::size_t>(N); ++k) {
             for (std::size_t i = 0; i < static_cast<std::size_t>(NU); ++i) {
-                ul[k][i] = real(in.bounds->u_lo[k][i]);
-                uh[k][i] = real(in.bounds->u_hi[k][i]);
+                ul[k][i] = static_cast<Real>(bound_value(in.bounds->u_lo[k][i]));
+                uh[k][i] = static_cast<Real>(bound_value(in.bounds->u_hi[k][i]));
             }
             for (std::size_t i = 0; i < static_cast<std::size_t>(NX); ++i) {
-                xl[k][i] = real(in.bounds->x_lo[k][i]);
-                xh[k][i] = real(in.bounds->x_hi[k][i]);
+                xl[k][i] = static_cast<Real>(bound_value(in.bounds->x_lo[k][i]));
+                xh[k][i] = static_cast<Real>(bound_value(in.bounds->x_hi[k][i]));
             }
         }
         rc = CC(_set_bounds)(&ws, ul, uh, xl, xh);
@@ -185,24 +201,42 @@ int solve_generated(CC(_workspace) & ws, const LinearInstance& in, CC(_info) & i
     return CC(_solve)(&ws, x0, &info);
 }
 
-Outcome check(const magmpc::gen::Spec& spec, CC(_workspace) & ws, const LinearInstance& in) {
+/// The generated solver on the host, as the board would run it.
+GeneratedResult run_host(CC(_workspace) & ws, const LinearInstance& in) {
+    GeneratedResult g;
+    CC(_info) info{};
+    g.rc = solve_generated(ws, in, info);
+    g.status = info.status;
+    g.iterations = info.iterations;
+    g.polished = info.polished;
+    g.detail = fmt::format("rp {:.2e} rd {:.2e} rho {:.2e} polished {}", static_cast<double>(info.primal_residual),
+                           static_cast<double>(info.dual_residual), static_cast<double>(info.rho), info.polished);
+    Real u0[NU];
+    CC(_get_input)(&ws, u0);
+    for (int i = 0; i < NU; ++i) g.input.push_back(static_cast<double>(u0[i]));
+    Real x[N + 1][NX];
+    Real u[N][NU];
+    CC(_get_trajectory)(&ws, x, u);
+    g.U.resize(N * NU);
+    for (int k = 0; k < N; ++k)
+        for (int i = 0; i < NU; ++i) g.U[NU * k + i] = static_cast<double>(u[k][i]);
+    return g;
+}
+
+/// Judges a generated result against the reference solver's answer for the instance.
+Outcome evaluate(const magmpc::gen::Spec& spec, const LinearInstance& in, const GeneratedResult& g) {
     Outcome o;
     const LinearQp host = build_linear_qp(spec, in);
     const LinearReference ref = solve_linear_reference(spec, host);
-    CC(_info) info{};
-    const int rc = solve_generated(ws, in, info);
     o.ref_status = magmpc::reference::status_name(ref.result.status);
-    o.gen_status = rc == 0 ? generated_status_name(info.status) : "bad_input";
-    o.iterations = info.iterations;
-    o.detail = fmt::format("rp {:.2e} rd {:.2e} rho {:.2e} polished {} mu {:.3e}", static_cast<double>(info.primal_residual),
-                           static_cast<double>(info.dual_residual), static_cast<double>(info.rho), info.polished, ref.mu);
+    o.gen_status = g.rc == 0 ? generated_status_name(g.status) : "bad_input";
+    o.iterations = g.iterations;
+    o.detail = fmt::format("{} mu {:.3e}", g.detail, ref.mu);
     // The input to apply is inside the first stage's bounds whatever happened.
-    Real u0[NU];
-    CC(_get_input)(&ws, u0);
     for (int i = 0; i < NU; ++i) {
         const double lo = in.bounds ? in.bounds->u_lo[0][static_cast<std::size_t>(i)] : spec.u_lo[static_cast<std::size_t>(i)];
         const double hi = in.bounds ? in.bounds->u_hi[0][static_cast<std::size_t>(i)] : spec.u_hi[static_cast<std::size_t>(i)];
-        const double v = static_cast<double>(u0[i]);
+        const double v = g.input[static_cast<std::size_t>(i)];
         if (!std::isfinite(v) || v < lo - 1e-6 * std::max(1.0, std::abs(lo)) || v > hi + 1e-6 * std::max(1.0, std::abs(hi))) {
             o.pass = false;
             o.reason = fmt::format("get_input {} = {} outside [{}, {}]", i, v, lo, hi);
@@ -213,8 +247,8 @@ Outcome check(const magmpc::gen::Spec& spec, CC(_workspace) & ws, const LinearIn
     if (status == magmpc::reference::Status::kPrimalInfeasible) {
         // An ellipsoid out of reach is certified only through the box around it, so the generated solver may
         // then stop at the iteration cap; it must not call the problem solved.
-        const bool ok = rc == 0 && (info.status == MAGMPC_STATUS_PRIMAL_INFEASIBLE ||
-                                    (ref.ellipsoid_infeasible && info.status == MAGMPC_STATUS_MAX_ITERATIONS));
+        const bool ok = g.rc == 0 && (g.status == MAGMPC_STATUS_PRIMAL_INFEASIBLE ||
+                                      (ref.ellipsoid_infeasible && g.status == MAGMPC_STATUS_MAX_ITERATIONS));
         if (!ok) {
             o.pass = false;
             o.reason = "reference infeasible, generated " + o.gen_status;
@@ -226,19 +260,13 @@ Outcome check(const magmpc::gen::Spec& spec, CC(_workspace) & ws, const LinearIn
         o.reason = "reference solver: " + o.ref_status;
         return o;
     }
-    if (rc != 0 || info.status != MAGMPC_STATUS_SOLVED) {
+    if (g.rc != 0 || g.status != MAGMPC_STATUS_SOLVED) {
         o.pass = false;
         o.reason = "reference solved, generated " + o.gen_status;
     }
-    if (rc != 0) return o;
-    Real x[N + 1][NX];
-    Real u[N][NU];
-    CC(_get_trajectory)(&ws, x, u);
-    Eigen::VectorXd U(N * NU);
-    for (int k = 0; k < N; ++k)
-        for (int i = 0; i < NU; ++i) U[NU * k + i] = static_cast<double>(u[k][i]);
-    o.u_error = (U - ref.result.x.head(N * NU)).lpNorm<Eigen::Infinity>();
-    o.violation = linear_violation(spec, host, in, U);
+    if (g.rc != 0) return o;
+    o.u_error = (g.U - ref.result.x.head(N * NU)).lpNorm<Eigen::Infinity>();
+    o.violation = linear_violation(spec, host, in, g.U);
     if (o.pass && o.u_error > kTolU) {
         o.pass = false;
         o.reason = fmt::format("|U - U*| = {:.3e} > {:.0e}", o.u_error, kTolU);
@@ -248,6 +276,61 @@ Outcome check(const magmpc::gen::Spec& spec, CC(_workspace) & ws, const LinearIn
         o.reason = fmt::format("violation {:.3e} > {:.0e}", o.violation, kTolViolation);
     }
     return o;
+}
+
+/// Every step of `sequences` on the solver's Cortex-M4F build under QEMU (tests/target/
+/// linear_target_crosscheck.c), in order; empty when the run failed.
+std::vector<GeneratedResult> run_on_target(const std::string& elf, const std::vector<Sequence>& sequences) {
+    std::vector<char> file;
+    std::uint32_t count = 0;
+    for (const auto& seq : sequences) count += static_cast<std::uint32_t>(seq.steps.size());
+    const std::uint32_t header[5] = {0x4c494e31u, count, N, NX, NU};
+    append_bytes(file, header);
+    auto put = [&](double v) { append_bytes(file, static_cast<float>(bound_value(v))); };
+    for (const auto& seq : sequences)
+        for (std::size_t t = 0; t < seq.steps.size(); ++t) {
+            const LinearInstance& in = seq.steps[t];
+            put(t == 0 ? 1.0 : 0.0);
+            put(in.bounds ? 1.0 : 0.0);
+            for (int i = 0; i < NX; ++i) put(in.x0[i]);
+            for (int k = 0; k < N; ++k)
+                for (int i = 0; i < NX; ++i)
+                    for (int j = 0; j < NX; ++j) put(in.A[static_cast<std::size_t>(k)](i, j));
+            for (int k = 0; k < N; ++k)
+                for (int i = 0; i < NX; ++i)
+                    for (int j = 0; j < NU; ++j) put(in.B[static_cast<std::size_t>(k)](i, j));
+            auto bounds = [&](const std::vector<std::vector<double>>* b, int n) {
+                for (std::size_t k = 0; k < static_cast<std::size_t>(N); ++k)
+                    for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) put(b ? (*b)[k][i] : 0.0);
+            };
+            bounds(in.bounds ? &in.bounds->u_lo : nullptr, NU);
+            bounds(in.bounds ? &in.bounds->u_hi : nullptr, NU);
+            bounds(in.bounds ? &in.bounds->x_lo : nullptr, NX);
+            bounds(in.bounds ? &in.bounds->x_hi : nullptr, NX);
+        }
+    std::vector<char> out;
+    if (!run_qemu(elf, MAGMPC_CC_HEADER, file, out)) return {};
+    std::vector<GeneratedResult> results;
+    std::size_t pos = 0;
+    for (std::uint32_t n = 0; n < count; ++n) {
+        GeneratedResult g;
+        std::vector<float> u(static_cast<std::size_t>(N * NU)), input(static_cast<std::size_t>(NU));
+        std::int32_t ints[4];
+        bool ok = true;
+        for (float& v : u) ok = ok && read_bytes(out, pos, v);
+        for (float& v : input) ok = ok && read_bytes(out, pos, v);
+        ok = ok && read_bytes(out, pos, ints) && read_bytes(out, pos, g.instructions);
+        if (!ok) break;
+        g.rc = ints[0];
+        g.status = ints[1];
+        g.iterations = ints[2];
+        g.polished = ints[3];
+        g.U = Eigen::Map<const Eigen::VectorXf>(u.data(), N * NU).cast<double>();
+        g.input.assign(input.begin(), input.end());
+        g.detail = fmt::format("target polished {}", g.polished);
+        results.push_back(g);
+    }
+    return results;
 }
 
 std::vector<Sequence> instances(const magmpc::gen::Spec& spec, Generator& gen, int cases) {
@@ -326,6 +409,9 @@ int main(int argc, char** argv) {
     app.add_option("--seed", seed, "random seed");
     app.add_option("--json", json_file, "write a JSON report");
     app.add_flag("--verbose", verbose, "print every instance's outcome");
+    std::string qemu_elf;
+    app.add_option("--qemu", qemu_elf, "run the instances on the Cortex-M4F build of this solver under QEMU")
+        ->check(CLI::ExistingFile);
     CLI11_PARSE(app, argc, argv);
 
     const magmpc::gen::Spec spec = magmpc::gen::load_spec(MAGMPC_CC_SPEC);
@@ -334,11 +420,22 @@ int main(int argc, char** argv) {
     std::map<std::string, FamilyStats> stats;
     json failures = json::array();
     int total = 0, failed = 0;
+    std::vector<GeneratedResult> target;
+    std::size_t target_index = 0;
+    if (!qemu_elf.empty()) {
+        target = run_on_target(qemu_elf, sequences);
+        std::size_t steps = 0;
+        for (const auto& seq : sequences) steps += seq.steps.size();
+        if (target.size() != steps) {
+            std::cerr << "the target returned " << target.size() << " results for " << steps << " instances\n";
+            return 1;
+        }
+    }
     static CC(_workspace) ws;
     for (const auto& seq : sequences) {
         CC(_init)(&ws, nullptr);
         for (std::size_t t = 0; t < seq.steps.size(); ++t) {
-            const Outcome o = check(spec, ws, seq.steps[t]);
+            const Outcome o = evaluate(spec, seq.steps[t], target.empty() ? run_host(ws, seq.steps[t]) : target[target_index++]);
             if (verbose)
                 fmt::print("{} step {}: ref {} gen {} it {} |U-U*| {:.3e} viol {:.3e} {}\n", seq.family, t, o.ref_status,
                            o.gen_status, o.iterations, o.u_error, o.violation, o.detail);
@@ -354,6 +451,15 @@ int main(int argc, char** argv) {
                    {"tolerance_u", kTolU}, {"tolerance_violation", kTolViolation}, {"families", json::object()}};
     report_families(stats, report);
     report["failures"] = failures;
+    if (!target.empty()) {
+        // Instructions of set_* + solve + get_input per instance (QEMU -icount: retired instructions).
+        std::vector<std::uint32_t> counts;
+        for (const auto& g : target) counts.push_back(g.instructions);
+        std::sort(counts.begin(), counts.end());
+        fmt::print("target: instructions per solve median {} max {} over {} instances\n", counts[counts.size() / 2],
+                   counts.back(), counts.size());
+        report["target_instructions"] = {{"median", counts[counts.size() / 2]}, {"max", counts.back()}};
+    }
     if (!json_file.empty()) std::ofstream(json_file) << report.dump(2) << "\n";
     fmt::print("{}: {} passed, {} failed\n", MAGMPC_CC_HEADER, total - failed, failed);
     return failed <= max_failures ? 0 : 1;

@@ -1,7 +1,8 @@
 # Cortex-M4F builds (arm-none-eabi, netduinoplus2): one target_crosscheck ELF per generated solver, one
 # coil benchmark ELF per float32 coil mapping. Configured by the host build as an external project with
 # cmake/arm-none-eabi.cmake:
-#   MAGMPC_TARGET_SOLVERS   list of NAME:GENERATED_DIR
+#   MAGMPC_TARGET_SOLVERS   list of NAME:GENERATED_DIR (unicycle solvers)
+#   MAGMPC_TARGET_LINEAR    list of NAME:GENERATED_DIR:MODEL (linear solvers, MODEL ltv or lti)
 #   MAGMPC_TARGET_COILS     list of NAME:GENERATED_DIR
 #   MAGMPC_RUNTIME_INCLUDE  runtime/include
 #   MAGMPC_BOARD_DIR        firmware/boards/netduinoplus2
@@ -38,6 +39,17 @@ endfunction()
 # The solvers: NAME_target.elf runs the cross-check instances (target_crosscheck.c).
 foreach(entry IN LISTS MAGMPC_TARGET_SOLVERS)
   target_program(${entry} target target_crosscheck.c)
+endforeach()
+
+# The linear solvers: NAME_target.elf runs linear_target_crosscheck.c.
+foreach(entry IN LISTS MAGMPC_TARGET_LINEAR)
+  target_program(${entry} target linear_target_crosscheck.c)
+  string(REPLACE ":" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 2 model)
+  if(model STREQUAL "ltv")
+    target_compile_definitions(${name}_target.elf PRIVATE MAGMPC_CC_LTV=1)
+  endif()
 endforeach()
 
 # The coil mappings (MAGMPC_TARGET_COILS: NAME:GENERATED_DIR): NAME_coils.elf runs coils_sequence.h.

@@ -1,0 +1,144 @@
+/*
+ * The linear-model cross-check on the Cortex-M4F: reads instances from the host file "instances.bin" through
+ * semihosting, loads each into the generated solver as a user would (set_dynamics for ltv, set_bounds when
+ * the instance has run-time bounds, solve from x0, take the input) and writes the inputs, the status and the
+ * instruction count of the solve to "results.bin". The host harness (NAME_crosscheck --qemu, the linear one)
+ * writes the instances, runs QEMU and compares.
+ *
+ * Compiled once per generated linear solver with MAGMPC_CC_PREFIX, MAGMPC_CC_UPPER, MAGMPC_CC_HEADER and,
+ * for an ltv model, MAGMPC_CC_LTV.
+ */
+#include <stdint.h>
+
+#include "semihosting.h"
+#include "timer.h"
+#include MAGMPC_CC_HEADER
+
+#define CC_CAT2(a, b) a##b
+#define CC_CAT(a, b) CC_CAT2(a, b)
+#define CC(name) CC_CAT(MAGMPC_CC_PREFIX, name)
+#define CCU(name) CC_CAT(MAGMPC_CC_UPPER, name)
+
+#define N CCU(_N)
+#define NX CCU(_NX)
+#define NU CCU(_NU)
+#define FILE_MAGIC 0x4c494e31u /* "LIN1" */
+
+typedef CC(_real) real;
+
+/* One instance as the host writes it (float32 throughout; a missing bound is ±1e30). */
+typedef struct {
+    float cold_start; /* 1: init the workspace first (a new sequence) */
+    float has_bounds; /* 1: call set_bounds with the bounds below */
+    float x0[NX];
+    float A[N][NX][NX]; /* ltv: the stage dynamics (ignored for lti) */
+    float B[N][NX][NU];
+    float u_lo[N][NU];
+    float u_hi[N][NU];
+    float x_lo[N][NX];
+    float x_hi[N][NX];
+} instance_record;
+
+typedef struct {
+    float u[N][NU];    /* inputs of the horizon (get_trajectory) */
+    float input[NU];   /* get_input */
+    int32_t rc;        /* the first failing set_dynamics / set_bounds / solve code, 0 when all were accepted */
+    int32_t status;
+    int32_t iterations;
+    int32_t polished;
+    uint32_t solve_instructions; /* set_dynamics + set_bounds + solve + get_input */
+} result_record;
+
+static CC(_workspace) workspace;
+static instance_record in;
+static result_record out;
+static CC(_settings) settings;
+
+/* The calls of one instance; returns the first failing one's code (0: all accepted). */
+static int load_and_solve(CC(_info) * info) {
+    real x0[NX];
+    int k, i, rc;
+#ifdef MAGMPC_CC_LTV
+    static real A[N][NX][NX], B[N][NX][NU];
+    int j;
+    for (k = 0; k < N; ++k)
+        for (i = 0; i < NX; ++i) {
+            for (j = 0; j < NX; ++j) A[k][i][j] = (real)in.A[k][i][j];
+            for (j = 0; j < NU; ++j) B[k][i][j] = (real)in.B[k][i][j];
+        }
+    rc = CC(_set_dynamics)(&workspace, (const real(*)[NX][NX])A, (const real(*)[NX][NU])B);
+    if (rc != 0) return rc;
+#endif
+    if (in.has_bounds != 0.0f) {
+        static real ul[N][NU], uh[N][NU], xl[N][NX], xh[N][NX];
+        for (k = 0; k < N; ++k) {
+            for (i = 0; i < NU; ++i) {
+                ul[k][i] = (real)in.u_lo[k][i];
+                uh[k][i] = (real)in.u_hi[k][i];
+            }
+            for (i = 0; i < NX; ++i) {
+                xl[k][i] = (real)in.x_lo[k][i];
+                xh[k][i] = (real)in.x_hi[k][i];
+            }
+        }
+        /* C99 does not add const to a pointer to array rows implicitly: the casts a C caller writes. */
+        rc = CC(_set_bounds)(&workspace, (const real(*)[NU])ul, (const real(*)[NU])uh, (const real(*)[NX])xl,
+                             (const real(*)[NX])xh);
+        if (rc != 0) return rc;
+    }
+    for (i = 0; i < NX; ++i) x0[i] = (real)in.x0[i];
+    return CC(_solve)(&workspace, x0, info);
+}
+
+static void run_instance(void) {
+    real x[N + 1][NX], u[N][NU], input[NU];
+    CC(_info) info;
+    uint32_t t0;
+    int k, i;
+    if (in.cold_start != 0.0f) CC(_init)(&workspace, &settings);
+    info.status = 0;
+    info.iterations = 0;
+    info.polished = 0;
+    t0 = timer_now();
+    out.rc = load_and_solve(&info);
+    CC(_get_input)(&workspace, input);
+    out.solve_instructions = timer_now() - t0;
+    CC(_get_trajectory)(&workspace, x, u);
+    for (k = 0; k < N; ++k)
+        for (i = 0; i < NU; ++i) out.u[k][i] = (float)u[k][i];
+    for (i = 0; i < NU; ++i) out.input[i] = (float)input[i];
+    out.status = info.status;
+    out.iterations = info.iterations;
+    out.polished = info.polished;
+}
+
+int main(void) {
+    uint32_t header[5]; /* magic, count, N, NX, NU */
+    uint32_t i;
+    int fin, fout;
+    timer_start();
+    fin = semihosting_open("instances.bin", "rb");
+    fout = semihosting_open("results.bin", "wb");
+    if (fin < 0 || fout < 0) {
+        semihosting_write0("linear_target_crosscheck: cannot open instances.bin / results.bin\n");
+        return 2;
+    }
+    if (semihosting_read(fin, header, sizeof header) != sizeof header || header[0] != FILE_MAGIC ||
+        header[2] != (uint32_t)N || header[3] != (uint32_t)NX || header[4] != (uint32_t)NU) {
+        semihosting_write0("linear_target_crosscheck: instances.bin does not match this solver\n");
+        return 3;
+    }
+    CC(_default_settings)(&settings);
+    for (i = 0; i < header[1]; ++i) {
+        if (semihosting_read(fin, &in, sizeof in) != sizeof in) {
+            semihosting_write0("linear_target_crosscheck: truncated instances.bin\n");
+            return 4;
+        }
+        run_instance();
+        if (semihosting_write(fout, &out, sizeof out) != 0) return 5;
+    }
+    semihosting_close(fin);
+    semihosting_close(fout);
+    semihosting_write0("linear_target_crosscheck: done\n");
+    return 0;
+}

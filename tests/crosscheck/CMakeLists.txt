@@ -83,9 +83,10 @@ endforeach()
 magmpc_add_solver(rodbot_mpc SPEC ${PROJECT_SOURCE_DIR}/examples/rodbot/rodbot_mpc.yaml CROSSCHECK)
 
 # The linear models: the examples (lti with a Riccati P and an ellipsoidal terminal set, float32; ltv with
-# soft state bounds and a terminal box, float64) and their precision twins.
+# hard state bounds and a terminal box, float64) and the ltv one with soft bounds.
 magmpc_add_solver(dint SPEC ${PROJECT_SOURCE_DIR}/examples/linear/double_integrator.yaml CROSSCHECK)
 magmpc_add_solver(lateral SPEC ${PROJECT_SOURCE_DIR}/examples/linear/lateral_ltv.yaml CROSSCHECK)
+magmpc_add_solver(lateral_soft SPEC ${CMAKE_CURRENT_SOURCE_DIR}/specs/lateral_soft.yaml CROSSCHECK)
 
 if(MAGMPC_BUILD_TESTS)
   # ≥ 2000 host instances every run: the benchmark problem at N = 4 (R = 0, the paper's) in both precisions. Fixed seeds, so a failure replays; --dump-failures writes it for tests/crosscheck/regressions.
@@ -104,12 +105,14 @@ if(MAGMPC_BUILD_TESTS)
            --json ${CMAKE_CURRENT_BINARY_DIR}/lateral.json)
   add_test(NAME crosscheck_dint COMMAND dint_crosscheck --cases 500 --seed 1 --max-failures 2
            --json ${CMAKE_CURRENT_BINARY_DIR}/dint.json)
-  set_tests_properties(crosscheck_lateral crosscheck_dint PROPERTIES LABELS crosscheck)
+  add_test(NAME crosscheck_lateral_soft COMMAND lateral_soft_crosscheck --cases 500 --seed 1
+           --json ${CMAKE_CURRENT_BINARY_DIR}/lateral_soft.json)
+  set_tests_properties(crosscheck_lateral crosscheck_lateral_soft crosscheck_dint PROPERTIES LABELS crosscheck)
   # Measured tails, allowed exactly (each failing instance is listed on stderr; see the open work of issue 3):
-  # rodbot_mpc (soft obstacles, float32) 4 of 600 at seed 7 — |U − U*| 1.0e-2 and 1.2e-3 against 1e-3, two
-  # runs to the iteration cap; ell_n10_f64 (terminal ellipsoid, preconditioned) 1 of 400 at seed 1 —
+  # rodbot_mpc (soft obstacles, float32) 1 of 600 at seed 7 — |U − U*| 1.2e-3 against 1e-3 (4 of 600 before
+  # violated soft rows could be polished); ell_n10_f64 (terminal ellipsoid, preconditioned) 1 of 400 at seed 1 —
   # |U − U*| = 5.1e-2 against 1e-4 on a random instance (4 of 400 without the preconditioner).
-  add_test(NAME crosscheck_rodbot_mpc COMMAND rodbot_mpc_crosscheck --cases 500 --seed 7 --max-failures 4
+  add_test(NAME crosscheck_rodbot_mpc COMMAND rodbot_mpc_crosscheck --cases 500 --seed 7 --max-failures 1
            --json ${CMAKE_CURRENT_BINARY_DIR}/rodbot_mpc.json)
   add_test(NAME crosscheck_ell_n10_f64 COMMAND ell_n10_f64_crosscheck --cases 300 --seed 1 --max-failures 1
            --json ${CMAKE_CURRENT_BINARY_DIR}/ell_n10_f64.json)
@@ -176,14 +179,14 @@ if(MAGMPC_ENABLE_CROSS)
       COMMAND bench_n4_r0_f32_crosscheck --cases 150 --seed 3 --qemu ${CMAKE_BINARY_DIR}/target/bench_n4_r0_f32_target.elf
               --json ${CMAKE_CURRENT_BINARY_DIR}/qemu_bench_n4_r0_f32.json)
     set_tests_properties(crosscheck_qemu_bench_n4_r0_f32 PROPERTIES LABELS "crosscheck;qemu" TIMEOUT 900)
-    # Two more configurations on the target: the terminal ellipsoid (every instance passes) and the RodBot
-    # example spec (3 of 250 fail at this seed — |U − U*| 9.5e-3 once on the benchmark circle, two iteration
-    # caps — allowed exactly, as on the host above).
+    # Two more configurations on the target: the terminal ellipsoid and the RodBot example spec (soft
+    # obstacles; 3 of 250 failed at this seed before violated soft rows could be polished); every instance
+    # passes.
     add_test(NAME crosscheck_qemu_ell_n10_f32
       COMMAND ell_n10_f32_crosscheck --cases 150 --seed 3 --qemu ${CMAKE_BINARY_DIR}/target/ell_n10_f32_target.elf
               --json ${CMAKE_CURRENT_BINARY_DIR}/qemu_ell_n10_f32.json)
     add_test(NAME crosscheck_qemu_rodbot_mpc
-      COMMAND rodbot_mpc_crosscheck --cases 150 --seed 3 --max-failures 3
+      COMMAND rodbot_mpc_crosscheck --cases 150 --seed 3
               --qemu ${CMAKE_BINARY_DIR}/target/rodbot_mpc_target.elf --json ${CMAKE_CURRENT_BINARY_DIR}/qemu_rodbot_mpc.json)
     # A linear model on the target: the double integrator (lti, Riccati P, ellipsoid, preconditioned).
     add_test(NAME crosscheck_qemu_dint

@@ -71,6 +71,14 @@ void rt_update_row(double relaxed, double lo, double hi, double rho, double weig
 }
 
 int rt_is_finite(double x) { return magmpc_is_finite(x); }
+
+int rt_polish_row(double cz, double weight, double* lo, double* hi, double* y) {
+    return magmpc_admm_polish_row(cz, weight, lo, hi, y);
+}
+
+int rt_soft_row_ok(double cz, double y, double lo, double hi, double weight, double tol) {
+    return magmpc_admm_soft_row_ok(cz, y, lo, hi, weight, tol);
+}
 #endif
 
 static test_workspace w;

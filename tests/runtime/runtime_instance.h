@@ -13,6 +13,9 @@ void rt_halfspace(double px, double py, double theta, const double obstacle[3], 
 int rt_cholesky_solve(int n, double* M, double* rhs);
 void rt_update_row(double relaxed, double lo, double hi, double rho, double weight, double* v, double* y);
 int rt_is_finite(double x);
+/* Polishing's active-set guess of one row (bounds and y in-out) and its soft-row optimality test. */
+int rt_polish_row(double cz, double weight, double* lo, double* hi, double* y);
+int rt_soft_row_ok(double cz, double y, double lo, double hi, double weight, double tol);
 /* Solves a 2-step problem on a straight reference with the robot dy to the side; returns the status. */
 int rt_solve_line(double dy, double u[2], int* iterations);
 /* The same two with the diagonal preconditioner on (2 Ruiz passes). */

@@ -145,4 +145,40 @@ TEST(Runtime, PreconditionerEquilibratesTheHeadingAndKeepsTheSolution) {
     EXPECT_GT(iterations_scaled, 0);
 }
 
+// Polishing's row rules. A hard row at its upper bound with a positive multiplier becomes an equality; an
+// inactive one loses its bounds and multiplier; a soft row whose multiplier sits at its weight is violated and
+// leaves the polished QP as a fixed multiplier ±weight with no bound.
+TEST(Runtime, PolishRowGuessesTheActiveSetAndFixesViolatedSoftRows) {
+    double lo = -1.0, hi = 1.0, y = 0.5;
+    ASSERT_EQ(rt_polish_row(1.0, 0.0, &lo, &hi, &y), 1);
+    EXPECT_EQ(lo, 1.0);
+    EXPECT_EQ(hi, 1.0);
+    lo = -1.0, hi = 1.0, y = 0.0;
+    ASSERT_EQ(rt_polish_row(0.2, 0.0, &lo, &hi, &y), 1);
+    EXPECT_LE(lo, -1e30);
+    EXPECT_GE(hi, 1e30);
+    EXPECT_EQ(y, 0.0);
+    lo = -1.0, hi = 1.0, y = -99.99;  // weight 100: saturated within the rounding allowance
+    ASSERT_EQ(rt_polish_row(-1.5, 100.0, &lo, &hi, &y), 1);
+    EXPECT_EQ(y, -100.0);
+    EXPECT_LE(lo, -1e30);
+    EXPECT_GE(hi, 1e30);
+    lo = -1.0, hi = 1.0, y = 40.0;  // soft, active but not violated: an equality like a hard row
+    ASSERT_EQ(rt_polish_row(1.0, 100.0, &lo, &hi, &y), 1);
+    EXPECT_EQ(lo, 1.0);
+    EXPECT_EQ(y, 40.0);
+}
+
+// The soft row's subdifferential test after polishing.
+TEST(Runtime, SoftRowOptimality) {
+    const double tol = 1e-6;
+    EXPECT_TRUE(rt_soft_row_ok(0.0, 0.0, -1.0, 1.0, 10.0, tol));     // inside, no multiplier
+    EXPECT_TRUE(rt_soft_row_ok(1.0, 4.0, -1.0, 1.0, 10.0, tol));     // at the upper bound, 0 ≤ y ≤ w
+    EXPECT_TRUE(rt_soft_row_ok(1.5, 10.0, -1.0, 1.0, 10.0, tol));    // beyond it, y = w
+    EXPECT_FALSE(rt_soft_row_ok(1.5, 4.0, -1.0, 1.0, 10.0, tol));    // beyond it with y < w
+    EXPECT_FALSE(rt_soft_row_ok(0.0, 4.0, -1.0, 1.0, 10.0, tol));    // inside with y ≠ 0
+    EXPECT_FALSE(rt_soft_row_ok(1.0, 12.0, -1.0, 1.0, 10.0, tol));   // y above the weight
+    EXPECT_FALSE(rt_soft_row_ok(-1.5, 10.0, -1.0, 1.0, 10.0, tol));  // below the lower bound with y > 0
+}
+
 }  // namespace

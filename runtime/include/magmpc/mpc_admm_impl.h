@@ -81,6 +81,11 @@
 #define MAGMPC_SCALING_MIN MAGMPC_R(1e-4)
 #define MAGMPC_SCALING_MAX MAGMPC_R(1e4)
 
+/* 0 when no row has a soft weight: the soft rows' polishing tests fold away (the generator knows). */
+#ifndef MAGMPC_SOFT_ROWS
+#define MAGMPC_SOFT_ROWS 1
+#endif
+
 /* The ellipsoid rows: MAGMPC_ELLIPSOID_FIRST .. + MAGMPC_ELLIPSOID_COUNT − 1 of the last stage's state rows. */
 #ifndef MAGMPC_ELLIPSOID_COUNT
 #define MAGMPC_ELLIPSOID_COUNT 0
@@ -380,7 +385,8 @@ static int magmpc_admm_factor(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc
     return 1;
 }
 
-/* Linear terms of stage k's step: ru = −σu_k + Fᵀ(y − ρv), qx = −σx_{k+1} + Gᵀ(y − ρv); inert rows skip. */
+/* Linear terms of stage k's step: ru = −σu_k + Fᵀ(y − ρv), qx = −σx_{k+1} + Gᵀ(y − ρv). Inert rows (ρ = 0)
+   skip unless they carry a fixed multiplier (a violated soft row while polishing: its y = ±weight). */
 static void magmpc_admm_linear_terms(const MAGMPC_WS_T* w, magmpc_real sigma, int k, magmpc_real* ru,
                                      magmpc_real* qx) {
     int i, r;
@@ -388,12 +394,12 @@ static void magmpc_admm_linear_terms(const MAGMPC_WS_T* w, magmpc_real sigma, in
     MAGMPC_UNROLL for (i = 0; i < MAGMPC_NX; ++i) qx[i] = -sigma * w->x[k][i];
     MAGMPC_UNROLL for (r = 0; r < MAGMPC_NCU; ++r) {
         const magmpc_real rho = w->rhou[k][r];
-        if (rho == MAGMPC_R(0.0)) continue;
+        if (rho == MAGMPC_R(0.0) && (!MAGMPC_SOFT_ROWS || w->yu[k][r] == MAGMPC_R(0.0))) continue;
         MAGMPC_UNROLL for (i = 0; i < MAGMPC_NU; ++i) ru[i] += w->F[k][r][i] * (w->yu[k][r] - rho * w->vu[k][r]);
     }
     MAGMPC_UNROLL for (r = 0; r < MAGMPC_NCX; ++r) {
         const magmpc_real rho = w->rhox[k][r];
-        if (rho == MAGMPC_R(0.0)) continue;
+        if (rho == MAGMPC_R(0.0) && (!MAGMPC_SOFT_ROWS || w->yx[k][r] == MAGMPC_R(0.0))) continue;
         MAGMPC_UNROLL for (i = 0; i < MAGMPC_NX; ++i) qx[i] += w->G[k][r][i] * (w->yx[k][r] - rho * w->vx[k][r]);
     }
 }
@@ -485,8 +491,8 @@ static magmpc_real magmpc_admm_update(MAGMPC_WS_T* w, const magmpc_admm_costs* c
         MAGMPC_UNROLL for (r = 0; r < NCU; ++r) {
             const magmpc_real rho = w->rhou[k][r];
             if (rho == MAGMPC_R(0.0)) {
-                w->vu[k][r] = cu[r];
-                w->yu[k][r] = MAGMPC_R(0.0);
+                w->vu[k][r] = cu[r]; /* y stays: 0, or a violated soft row's fixed ±weight while polishing */
+                if (!MAGMPC_SOFT_ROWS) w->yu[k][r] = MAGMPC_R(0.0); /* (without soft rows: kept 0 here) */
             } else {
                 magmpc_admm_update_row(alpha * cu[r] + beta * w->vu[k][r], w->lu[k][r], w->uu[k][r], rho, c->soft_u[r],
                                        &w->vu[k][r], &w->yu[k][r]);
@@ -498,7 +504,7 @@ static magmpc_real magmpc_admm_update(MAGMPC_WS_T* w, const magmpc_admm_costs* c
             if (magmpc_admm_is_ellipsoid_row(k, r)) continue; /* a group, below */
             if (rho == MAGMPC_R(0.0)) {
                 w->vx[k][r] = cx[r];
-                w->yx[k][r] = MAGMPC_R(0.0);
+                if (!MAGMPC_SOFT_ROWS) w->yx[k][r] = MAGMPC_R(0.0);
             } else {
                 magmpc_admm_update_row(alpha * cx[r] + beta * w->vx[k][r], w->lx[k][r], w->ux[k][r], rho, c->soft_x[r],
                                        &w->vx[k][r], &w->yx[k][r]);
@@ -662,6 +668,19 @@ static int magmpc_admm_primal_infeasible(MAGMPC_WS_T* w, const magmpc_admm_costs
 }
 
 /* Keeps y for the next check's dual step. */
+/* Rows that constrain nothing in this solve carry no multiplier: a warm start can bring one from a solve in
+   which they did (an obstacle slot now empty, a bound removed), and an inert row with y ≠ 0 would act as a
+   fixed multiplier in the step. */
+static void magmpc_admm_clear_inert_duals(MAGMPC_WS_T* w) {
+    int k, r;
+    for (k = 0; k < MAGMPC_N; ++k) {
+        for (r = 0; r < MAGMPC_NCU; ++r)
+            if (magmpc_admm_row_is_inert(w->lu[k][r], w->uu[k][r])) w->yu[k][r] = MAGMPC_R(0.0);
+        for (r = 0; r < MAGMPC_NCX; ++r)
+            if (magmpc_admm_row_is_inert(w->lx[k][r], w->ux[k][r])) w->yx[k][r] = MAGMPC_R(0.0);
+    }
+}
+
 static void magmpc_admm_snapshot_duals(MAGMPC_WS_T* w) {
     int k, r;
     for (k = 0; k < MAGMPC_N; ++k) {
@@ -788,8 +807,11 @@ MAGMPC_COLD static void magmpc_admm_project_rows(MAGMPC_WS_T* w, const magmpc_ad
     for (k = 0; k < MAGMPC_N; ++k) {
         magmpc_admm_mv(MAGMPC_NCU, MAGMPC_NU, &w->F[k][0][0], w->u[k], cu);
         magmpc_admm_mv(MAGMPC_NCX, MAGMPC_NX, &w->G[k][0][0], w->x[k], cx);
-        for (r = 0; r < MAGMPC_NCU; ++r) w->vu[k][r] = magmpc_clamp(cu[r], w->lu[k][r], w->uu[k][r]);
-        for (r = 0; r < MAGMPC_NCX; ++r) w->vx[k][r] = magmpc_clamp(cx[r], w->lx[k][r], w->ux[k][r]);
+        /* A soft row constrains nothing (its penalty is in the cost): v = cz. */
+        for (r = 0; r < MAGMPC_NCU; ++r)
+            w->vu[k][r] = MAGMPC_SOFT_ROWS && c->soft_u[r] > MAGMPC_R(0.0) ? cu[r] : magmpc_clamp(cu[r], w->lu[k][r], w->uu[k][r]);
+        for (r = 0; r < MAGMPC_NCX; ++r)
+            w->vx[k][r] = MAGMPC_SOFT_ROWS && c->soft_x[r] > MAGMPC_R(0.0) ? cx[r] : magmpc_clamp(cx[r], w->lx[k][r], w->ux[k][r]);
     }
     if (MAGMPC_ELLIPSOID_COUNT > 0) {
         k = MAGMPC_N - 1;
@@ -799,15 +821,29 @@ MAGMPC_COLD static void magmpc_admm_project_rows(MAGMPC_WS_T* w, const magmpc_ad
     }
 }
 
+/* A soft row's multiplier at its weight (within the rounding of the proximal step y = ρ·(weight/ρ)): the row is
+   violated. */
+#define MAGMPC_SOFT_SATURATION_TOL MAGMPC_R(1e-3)
+static int magmpc_admm_soft_saturated(magmpc_real y, magmpc_real weight) {
+    return MAGMPC_FABS(y) >= (MAGMPC_R(1.0) - MAGMPC_SOFT_SATURATION_TOL) * weight;
+}
+
 /*
  * Active-set guess of one row (OSQP's rule): lower if c − lo < −y, upper if hi − c < y. Sets the row's
- * bounds for polishing: an equality at the active bound, or no bound at all (and y = 0).
- * Returns 0 when the row cannot be polished (a soft row outside its bounds).
+ * bounds for polishing: an equality at the active bound, or no bound at all (and y = 0); a violated soft row
+ * keeps its multiplier ±weight and no bound. Returns 1 (every row can be polished).
  */
 static int magmpc_admm_polish_row(magmpc_real cz, magmpc_real weight, magmpc_real* lo, magmpc_real* hi, magmpc_real* y) {
     const magmpc_real inf = MAGMPC_INFINITY_BOUND;
     if (magmpc_admm_row_is_inert(*lo, *hi)) return 1;
-    if (weight > MAGMPC_R(0.0) && (*y >= weight || *y <= -weight)) return 0;
+    if (MAGMPC_SOFT_ROWS && weight > MAGMPC_R(0.0) && magmpc_admm_soft_saturated(*y, weight)) {
+        /* Violated: the exact penalty's gradient is the constant ±weight there, so the row leaves the
+           polished QP as a fixed multiplier (a linear cost term) and no bound. */
+        *y = *y > MAGMPC_R(0.0) ? weight : -weight;
+        *lo = -inf;
+        *hi = inf;
+        return 1;
+    }
     if (*lo > -inf && cz - *lo < -*y) {
         *hi = *lo;
     } else if (*hi < inf && *hi - cz < *y) {
@@ -825,6 +861,25 @@ static int magmpc_admm_dual_sign_ok(magmpc_real y, magmpc_real lo, magmpc_real h
     if (y > tol && !(hi < MAGMPC_INFINITY_BOUND)) return 0;
     if (y < -tol && !(lo > -MAGMPC_INFINITY_BOUND)) return 0;
     return 1;
+}
+
+/* A soft row's optimality after polishing: y in the subdifferential of weight·dist(cz, [lo, hi]) — |y| ≤ weight;
+   y > 0 only at or above hi and y < 0 only at or below lo; beyond a bound, y at ±weight. */
+static int magmpc_admm_soft_row_ok(magmpc_real cz, magmpc_real y, magmpc_real lo, magmpc_real hi, magmpc_real weight,
+                                   magmpc_real tol) {
+    if (MAGMPC_FABS(y) > (MAGMPC_R(1.0) + MAGMPC_SOFT_SATURATION_TOL) * weight) return 0;
+    if (y > tol && cz < hi - tol) return 0;
+    if (y < -tol && cz > lo + tol) return 0;
+    if (cz > hi + tol && !magmpc_admm_soft_saturated(y, weight)) return 0;
+    if (cz < lo - tol && !magmpc_admm_soft_saturated(y, weight)) return 0;
+    return 1;
+}
+
+/* The dual test of a polished row: the sign rule for a hard row, the subdifferential for a soft one. */
+static int magmpc_admm_polished_row_ok(magmpc_real cz, magmpc_real y, magmpc_real lo, magmpc_real hi, magmpc_real weight,
+                                       magmpc_real tol) {
+    return MAGMPC_SOFT_ROWS && weight > MAGMPC_R(0.0) ? magmpc_admm_soft_row_ok(cz, y, lo, hi, weight, tol)
+                                                      : magmpc_admm_dual_sign_ok(y, lo, hi, tol);
 }
 
 /* 1 when the ellipsoid looks active at the iterate (OSQP's active-set rule for the group): ‖y‖ > radius − ‖Gx‖.
@@ -976,8 +1031,15 @@ MAGMPC_COLD static int magmpc_admm_polish_at(MAGMPC_WS_T* w, const magmpc_admm_c
         magmpc_admm_project_rows(w, c);
         magmpc_admm_residuals(w, c, info, &scale_p, &scale_d);
         for (k = 0; k < N && ok; ++k) {
-            for (r = 0; r < NCU; ++r) ok = ok && magmpc_admm_dual_sign_ok(w->yu[k][r], w->lu[k][r], w->uu[k][r], settings->eps_abs);
-            for (r = 0; r < NCX; ++r) ok = ok && magmpc_admm_dual_sign_ok(w->yx[k][r], w->lx[k][r], w->ux[k][r], settings->eps_abs);
+            if (MAGMPC_SOFT_ROWS) { /* the soft rows' test needs the row values */
+                magmpc_admm_mv(NCU, NU, &w->F[k][0][0], w->u[k], cu);
+                magmpc_admm_mv(NCX, NX, &w->G[k][0][0], w->x[k], cx);
+            }
+            for (r = 0; r < NCU; ++r)
+                ok = ok && magmpc_admm_polished_row_ok(cu[r], w->yu[k][r], w->lu[k][r], w->uu[k][r], c->soft_u[r], settings->eps_abs);
+            for (r = 0; r < NCX; ++r)
+                ok = ok && (magmpc_admm_is_ellipsoid_row(k, r) ||
+                            magmpc_admm_polished_row_ok(cx[r], w->yx[k][r], w->lx[k][r], w->ux[k][r], c->soft_x[r], settings->eps_abs));
         }
         ok = ok && magmpc_is_finite(info->primal_residual) && magmpc_is_finite(info->dual_residual) &&
              info->primal_residual <= magmpc_max(primal_before, settings->eps_abs) &&
@@ -1030,6 +1092,7 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
     info->polished = 0;
     if (settings->warm_start && w->warm) magmpc_admm_shift(w);
     else magmpc_admm_cold_start(w);
+    if (MAGMPC_SOFT_ROWS) magmpc_admm_clear_inert_duals(w); /* (without soft rows the update keeps them 0) */
     magmpc_admm_snapshot_duals(w);
     if (MAGMPC_SCALING_ITERATIONS > 0) magmpc_admm_equilibrate(w, c);
     if (!(w->rho > MAGMPC_R(0.0))) w->rho = settings->rho;

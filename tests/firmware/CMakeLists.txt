@@ -28,7 +28,9 @@ if(MAGMPC_SANITIZE)
     ${MAGMPC_NANOPB_SOURCE_DIR}/pb_common.c ${MAGMPC_NANOPB_SOURCE_DIR}/pb_encode.c ${MAGMPC_NANOPB_SOURCE_DIR}/pb_decode.c
     ${MAGMPC_LINK_PB_DIR}/magmpc_link.pb.c ${mpc_dir}/rodbot_mpc_generated/rodbot_mpc.c
     ${coils_dir}/${MAGMPC_FIRMWARE_COILS}_generated/${MAGMPC_FIRMWARE_COILS}.c)
-  set(fuzz_flags -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+  # -Wno-pass-failed: at -O1 with the sanitizers' instrumentation clang cannot honour the runtime's unroll
+  # hints (MAGMPC_UNROLL) and says so; they are hints, and this build is for finding faults, not speed.
+  set(fuzz_flags -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -Wno-pass-failed)
   foreach(d ${MAGMPC_APP_DEFINITIONS})
     list(APPEND fuzz_flags -D${d})
   endforeach()

@@ -1,6 +1,7 @@
 # Test spec: the ltv example (examples/linear/lateral_ltv.yaml) with its state bounds and terminal box soft
 # (exact penalty, weight 100). Soft rows that end up violated are polished with their multiplier fixed at
-# the weight; before that, 59 of 520 instances of this spec failed by running to the iteration cap.
+# the weight; before that, 48 of 520 instances of this spec failed (65 without the preconditioner), most
+# by running to the iteration cap.
 # A linear time-varying example: lateral error dynamics of a vehicle along a path, linearised about a speed
 # profile that changes over the horizon (the user supplies A_k, B_k at every solve). States: lateral
 # offset [mm], heading error [rad], heading-error rate [rad/s]; inputs: steering rate [rad/s²] and a lateral

@@ -2,6 +2,7 @@
 // reference solver on many instances.
 //
 //   NAME_crosscheck [--cases N] [--seed S] [--json FILE] [--verbose] [--max-failures K] [--qemu ELF]
+//                   [--dump-failures DIR] [--replay CASE.json…]
 //
 // Each instance is loaded into the generated solver as a user would (set_dynamics for ltv, set_bounds when
 // it has run-time bounds, solve) and built again on the host by linear_qp_model.cpp (Eigen), solved by the
@@ -17,8 +18,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
+#include <stdexcept>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -31,6 +35,8 @@
 #define CC_CAT2(a, b) a##b
 #define CC_CAT(a, b) CC_CAT2(a, b)
 #define CC(name) CC_CAT(MAGMPC_CC_PREFIX, name)
+#define CC_STR2(a) #a
+#define CC_STR(a) CC_STR2(a)
 #define CCU(name) CC_CAT(MAGMPC_CC_UPPER, name)
 
 namespace {
@@ -50,6 +56,74 @@ struct Sequence {
     std::string family;
     std::vector<LinearInstance> steps;
 };
+
+/// An instance as JSON, self-contained (a dumped failure; bounds at ±1e30 mean none).
+json matrix_json(const Eigen::MatrixXd& m) {
+    json rows = json::array();
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
+        json row = json::array();
+        for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+Eigen::MatrixXd matrix_from_json(const json& j) {
+    Eigen::MatrixXd m(static_cast<Eigen::Index>(j.size()), static_cast<Eigen::Index>(j.at(0).size()));
+    for (Eigen::Index i = 0; i < m.rows(); ++i)
+        for (Eigen::Index k = 0; k < m.cols(); ++k) m(i, k) = j.at(static_cast<std::size_t>(i)).at(static_cast<std::size_t>(k)).get<double>();
+    return m;
+}
+
+json bounds_json(const std::vector<std::vector<double>>& b) {
+    json out = json::array();
+    for (const auto& stage : b) {
+        json row = json::array();
+        for (double v : stage) row.push_back(bound_value(v));
+        out.push_back(row);
+    }
+    return out;
+}
+
+std::vector<std::vector<double>> bounds_from_json(const json& j) {
+    std::vector<std::vector<double>> out;
+    for (const auto& stage : j) {
+        std::vector<double> row;
+        for (const auto& v : stage) {
+            const double d = v.get<double>();
+            row.push_back(d >= 1e30 ? std::numeric_limits<double>::infinity()
+                                    : (d <= -1e30 ? -std::numeric_limits<double>::infinity() : d));
+        }
+        out.push_back(row);
+    }
+    return out;
+}
+
+json instance_json(const LinearInstance& in) {
+    json j = {{"x0", std::vector<double>(in.x0.data(), in.x0.data() + in.x0.size())}, {"A", json::array()}, {"B", json::array()}};
+    for (const auto& a : in.A) j["A"].push_back(matrix_json(a));
+    for (const auto& b : in.B) j["B"].push_back(matrix_json(b));
+    if (in.bounds)
+        j["bounds"] = {{"u_lo", bounds_json(in.bounds->u_lo)}, {"u_hi", bounds_json(in.bounds->u_hi)},
+                       {"x_lo", bounds_json(in.bounds->x_lo)}, {"x_hi", bounds_json(in.bounds->x_hi)}};
+    return j;
+}
+
+LinearInstance instance_from_json(const json& j) {
+    LinearInstance in;
+    const auto x0 = j.at("x0").get<std::vector<double>>();
+    in.x0 = Eigen::Map<const Eigen::VectorXd>(x0.data(), static_cast<Eigen::Index>(x0.size()));
+    for (const auto& a : j.at("A")) in.A.push_back(matrix_from_json(a));
+    for (const auto& b : j.at("B")) in.B.push_back(matrix_from_json(b));
+    if (in.x0.size() != NX || in.A.size() != static_cast<std::size_t>(N) || in.B.size() != static_cast<std::size_t>(N))
+        throw std::runtime_error("the case does not match this solver's N, NX");
+    if (j.contains("bounds")) {
+        const json& b = j.at("bounds");
+        in.bounds = StageBounds{bounds_from_json(b.at("u_lo")), bounds_from_json(b.at("u_hi")), bounds_from_json(b.at("x_lo")),
+                                bounds_from_json(b.at("x_hi"))};
+    }
+    return in;
+}
 
 Eigen::MatrixXd spec_matrix(const magmpc::gen::Matrix& m) {
     Eigen::MatrixXd e(static_cast<Eigen::Index>(m.size()), static_cast<Eigen::Index>(m[0].size()));
@@ -409,14 +483,25 @@ int main(int argc, char** argv) {
     app.add_option("--seed", seed, "random seed");
     app.add_option("--json", json_file, "write a JSON report");
     app.add_flag("--verbose", verbose, "print every instance's outcome");
-    std::string qemu_elf;
+    std::string qemu_elf, dump_dir;
+    std::vector<std::string> replay;
     app.add_option("--qemu", qemu_elf, "run the instances on the Cortex-M4F build of this solver under QEMU")
         ->check(CLI::ExistingFile);
+    app.add_option("--dump-failures", dump_dir, "write each failing instance as a replayable case");
+    app.add_option("--replay", replay, "replay dumped cases instead of generating instances")->check(CLI::ExistingFile);
     CLI11_PARSE(app, argc, argv);
 
     const magmpc::gen::Spec spec = magmpc::gen::load_spec(MAGMPC_CC_SPEC);
     Generator gen(spec, seed);
-    const auto sequences = instances(spec, gen, cases);
+    std::vector<Sequence> sequences;
+    if (replay.empty()) {
+        sequences = instances(spec, gen, cases);
+    } else {
+        for (const auto& file : replay) {
+            std::ifstream in(file);
+            sequences.push_back({"replay", {instance_from_json(json::parse(in).at("instance"))}});
+        }
+    }
     std::map<std::string, FamilyStats> stats;
     json failures = json::array();
     int total = 0, failed = 0;
@@ -444,7 +529,15 @@ int main(int argc, char** argv) {
             if (o.pass) continue;
             ++failed;
             if (failures.size() < 20) std::cerr << "FAIL " << seq.family << " step " << t << ": " << o.reason << "\n";
+            const json f = {{"family", seq.family}, {"step", t}, {"reason", o.reason}, {"warm_started", t > 0},
+                            {"spec", MAGMPC_CC_SPEC}, {"instance", instance_json(seq.steps[t])}};
             failures.push_back({{"family", seq.family}, {"step", t}, {"reason", o.reason}});
+            if (!dump_dir.empty()) {
+                std::filesystem::create_directories(dump_dir);
+                std::ofstream(std::filesystem::path(dump_dir) / fmt::format("{}-{}-{}-{}.json", CC_STR(MAGMPC_CC_PREFIX), seq.family,
+                                                                           failed, t))
+                    << f.dump(2) << "\n";
+            }
         }
     }
     json report = {{"solver", MAGMPC_CC_HEADER}, {"precision", kFloat32 ? "float32" : "float64"},

@@ -10,7 +10,7 @@
  */
 #include <stdint.h>
 
-#include "semihosting.h"
+#include "record_io.h"
 #include "timer.h"
 #include MAGMPC_CC_HEADER
 
@@ -114,31 +114,13 @@ static void run_instance(void) {
 
 int main(void) {
     uint32_t header[5]; /* magic, count, N, NX, NU */
-    uint32_t i;
-    int fin, fout;
+    record_files files;
+    int rc;
     timer_start();
-    fin = semihosting_open("instances.bin", "rb");
-    fout = semihosting_open("results.bin", "wb");
-    if (fin < 0 || fout < 0) {
-        semihosting_write0("linear_target_crosscheck: cannot open instances.bin / results.bin\n");
-        return 2;
-    }
-    if (semihosting_read(fin, header, sizeof header) != sizeof header || header[0] != FILE_MAGIC ||
-        header[2] != (uint32_t)N || header[3] != (uint32_t)NX || header[4] != (uint32_t)NU) {
-        semihosting_write0("linear_target_crosscheck: instances.bin does not match this solver\n");
-        return 3;
-    }
+    rc = record_open(&files, "linear_target_crosscheck", header, 5, FILE_MAGIC);
+    if (rc != 0) return rc;
+    if (header[2] != (uint32_t)N || header[3] != (uint32_t)NX || header[4] != (uint32_t)NU)
+        return record_fail(&files, ": instances.bin does not match this solver\n", 3);
     CC(_default_settings)(&settings);
-    for (i = 0; i < header[1]; ++i) {
-        if (semihosting_read(fin, &in, sizeof in) != sizeof in) {
-            semihosting_write0("linear_target_crosscheck: truncated instances.bin\n");
-            return 4;
-        }
-        run_instance();
-        if (semihosting_write(fout, &out, sizeof out) != 0) return 5;
-    }
-    semihosting_close(fin);
-    semihosting_close(fout);
-    semihosting_write0("linear_target_crosscheck: done\n");
-    return 0;
+    return record_run(&files, header[1], &in, sizeof in, &out, sizeof out, run_instance);
 }

@@ -8,7 +8,7 @@
  */
 #include <stdint.h>
 
-#include "semihosting.h"
+#include "record_io.h"
 #include "timer.h"
 #include MAGMPC_CC_HEADER
 
@@ -50,7 +50,7 @@ static result_record out;
    (flags bit 0: no polishing and tolerances of 0, so exactly max_iterations iterations run). */
 static CC(_settings) settings;
 
-static int replan(void) {
+static void replan(void) {
     real xr[N + 1], yr[N + 1], tr[N + 1];
     real cx[MAX_OBS], cy[MAX_OBS], r[MAX_OBS];
     real state[3], u[2];
@@ -90,25 +90,17 @@ static int replan(void) {
     out.status = info.status;
     out.iterations = info.iterations;
     out.polished = info.polished;
-    return 0;
 }
 
 int main(void) {
     uint32_t header[6]; /* magic, count, N, obstacle slots, max_iterations override (0: none), flags */
-    uint32_t i;
-    int fin, fout;
+    record_files files;
+    int rc;
     timer_start();
-    fin = semihosting_open("instances.bin", "rb");
-    fout = semihosting_open("results.bin", "wb");
-    if (fin < 0 || fout < 0) {
-        semihosting_write0("target_crosscheck: cannot open instances.bin / results.bin\n");
-        return 2;
-    }
-    if (semihosting_read(fin, header, sizeof header) != sizeof header || header[0] != FILE_MAGIC ||
-        header[2] != (uint32_t)N || header[3] != (uint32_t)MAX_OBS) {
-        semihosting_write0("target_crosscheck: instances.bin does not match this solver\n");
-        return 3;
-    }
+    rc = record_open(&files, "target_crosscheck", header, 6, FILE_MAGIC);
+    if (rc != 0) return rc;
+    if (header[2] != (uint32_t)N || header[3] != (uint32_t)MAX_OBS)
+        return record_fail(&files, ": instances.bin does not match this solver\n", 3);
     CC(_default_settings)(&settings);
     if (header[4] > 0) settings.max_iterations = (int)header[4];
     if (header[5] & 1u) {
@@ -116,16 +108,5 @@ int main(void) {
         settings.eps_abs = 0;
         settings.eps_rel = 0;
     }
-    for (i = 0; i < header[1]; ++i) {
-        if (semihosting_read(fin, &in, sizeof in) != sizeof in) {
-            semihosting_write0("target_crosscheck: truncated instances.bin\n");
-            return 4;
-        }
-        replan();
-        if (semihosting_write(fout, &out, sizeof out) != 0) return 5;
-    }
-    semihosting_close(fin);
-    semihosting_close(fout);
-    semihosting_write0("target_crosscheck: done\n");
-    return 0;
+    return record_run(&files, header[1], &in, sizeof in, &out, sizeof out, replan);
 }

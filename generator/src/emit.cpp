@@ -193,14 +193,11 @@ data common_context(const Spec& s, const Layout& layout) {
     ctx.set("Q", matrix_rows(s.Q, p));
     ctx.set("P", matrix_rows(s.P, p));
     ctx.set("R", matrix_rows(s.R, p));
-    ctx.set("soft_u", literals(soft_u(s), p));
-    {
-        const std::vector<double> su = soft_u(s), sx = soft_x(s);
-        const bool any = std::any_of(su.begin(), su.end(), [](double w) { return w > 0; }) ||
-                         std::any_of(sx.begin(), sx.end(), [](double w) { return w > 0; });
-        ctx.set("soft_rows", any ? "1" : "0");
-    }
-    ctx.set("soft_x", literals(soft_x(s), p));
+    const std::vector<double> su = soft_u(s), sx = soft_x(s);
+    const auto positive = [](double w) { return w > 0; };
+    ctx.set("soft_u", literals(su, p));
+    ctx.set("soft_x", literals(sx, p));
+    ctx.set("soft_rows", std::any_of(su.begin(), su.end(), positive) || std::any_of(sx.begin(), sx.end(), positive) ? "1" : "0");
     const EllipsoidRows e = ellipsoid_rows(s);
     ctx.set("ellipsoid", !e.G.empty());
     ctx.set("ellipsoid_rows", std::to_string(e.G.size()));

@@ -667,7 +667,6 @@ static int magmpc_admm_primal_infeasible(MAGMPC_WS_T* w, const magmpc_admm_costs
     return residual <= MAGMPC_INFEASIBILITY_TOL * norm && support < -MAGMPC_INFEASIBILITY_TOL * norm;
 }
 
-/* Keeps y for the next check's dual step. */
 /* Rows that constrain nothing in this solve carry no multiplier: a warm start can bring one from a solve in
    which they did (an obstacle slot now empty, a bound removed), and an inert row with y ≠ 0 would act as a
    fixed multiplier in the step. */
@@ -681,6 +680,7 @@ static void magmpc_admm_clear_inert_duals(MAGMPC_WS_T* w) {
     }
 }
 
+/* Keeps y for the next check's dual step. */
 static void magmpc_admm_snapshot_duals(MAGMPC_WS_T* w) {
     int k, r;
     for (k = 0; k < MAGMPC_N; ++k) {
@@ -956,8 +956,9 @@ static int magmpc_admm_tangent_end(MAGMPC_WS_T* w, magmpc_real rows[][MAGMPC_NX]
 /*
  * Solution polishing: guess the active set from (z, y), then solve the equality-constrained QP on it by a
  * few method-of-multipliers steps that reuse the Riccati step with a large penalty on the active rows.
- * Accepted only when the polished point is at least as good in both residuals and its duals have the right
- * signs; otherwise the ADMM iterate is restored. Returns 1 when accepted.
+ * Accepted only when the polished point is at least as good in both residuals and its duals are right (the
+ * sign rule for hard rows, the penalty's subdifferential for soft ones); otherwise the ADMM iterate is
+ * restored. Returns 1 when accepted.
  */
 MAGMPC_COLD static int magmpc_admm_polish_at(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const MAGMPC_SETTINGS_T* settings,
                                  MAGMPC_INFO_T* info, magmpc_real scale_p_admm, magmpc_real scale_d_admm,
@@ -1031,7 +1032,7 @@ MAGMPC_COLD static int magmpc_admm_polish_at(MAGMPC_WS_T* w, const magmpc_admm_c
         magmpc_admm_project_rows(w, c);
         magmpc_admm_residuals(w, c, info, &scale_p, &scale_d);
         for (k = 0; k < N && ok; ++k) {
-            if (MAGMPC_SOFT_ROWS) { /* the soft rows' test needs the row values */
+            if (MAGMPC_SOFT_ROWS) { /* the soft rows' test needs the row values (unused by the hard rows' one) */
                 magmpc_admm_mv(NCU, NU, &w->F[k][0][0], w->u[k], cu);
                 magmpc_admm_mv(NCX, NX, &w->G[k][0][0], w->x[k], cx);
             }
@@ -1109,7 +1110,8 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
         magmpc_admm_update(w, c, settings->alpha);
         if (!check) continue;
         magmpc_admm_residuals(w, c, info, &scale_p, &scale_d);
-        if (MAGMPC_SCALING_ITERATIONS > 0) scaled_ratio = magmpc_admm_scaled_ratio(w); /* before the scratch is reused */
+        if (MAGMPC_SCALING_ITERATIONS > 0 && settings->adaptive_rho)
+            scaled_ratio = magmpc_admm_scaled_ratio(w); /* for the ρ rule below, before the scratch is reused */
         last_scale_p = scale_p;
         last_scale_d = scale_d;
         info->iterations = it;

@@ -79,6 +79,14 @@ int rt_polish_row(double cz, double weight, double* lo, double* hi, double* y) {
 int rt_soft_row_ok(double cz, double y, double lo, double hi, double weight, double tol) {
     return magmpc_admm_soft_row_ok(cz, y, lo, hi, weight, tol);
 }
+
+int rt_hard_row_ok(double cz, double y, double lo, double hi, double tol) {
+    return magmpc_admm_hard_row_ok(cz, y, lo, hi, tol);
+}
+
+int rt_refine_row(double cz, double lo0, double hi0, double tol, double* lo, double* hi, double* y, double* v) {
+    return magmpc_admm_refine_row(cz, lo0, hi0, tol, lo, hi, y, v);
+}
 #endif
 
 static test_workspace w;

@@ -16,6 +16,8 @@ int rt_is_finite(double x);
 /* Polishing's active-set guess of one row (bounds and y in-out) and its soft-row optimality test. */
 int rt_polish_row(double cz, double weight, double* lo, double* hi, double* y);
 int rt_soft_row_ok(double cz, double y, double lo, double hi, double weight, double tol);
+int rt_hard_row_ok(double cz, double y, double lo, double hi, double tol);
+int rt_refine_row(double cz, double lo0, double hi0, double tol, double* lo, double* hi, double* y, double* v);
 /* Solves a 2-step problem on a straight reference with the robot dy to the side; returns the status. */
 int rt_solve_line(double dy, double u[2], int* iterations);
 /* The same two with the diagonal preconditioner on (2 Ruiz passes). */

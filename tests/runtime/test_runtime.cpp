@@ -181,4 +181,44 @@ TEST(Runtime, SoftRowOptimality) {
     EXPECT_FALSE(rt_soft_row_ok(-1.5, 10.0, -1.0, 1.0, 10.0, tol));  // below the lower bound with y > 0
 }
 
+// A hard row's test after polishing is complementarity, not the sign alone: on a two-sided row a multiplier
+// pushing away from the bound the row sits at marks a wrong active set (the sign-only test let such points through:
+// ell_n10_f64 once at |U − U*| = 5.1e-2, and with polishing tried early the paper's limacon at N = 50 at up to
+// 3.7e-2, residuals 1e-11 — crosscheck_bench_n50_r0_f64 replays that family).
+TEST(Runtime, HardRowComplementarity) {
+    const double tol = 1e-6;
+    EXPECT_TRUE(rt_hard_row_ok(0.0, 0.0, -1.0, 1.0, tol));    // inside, no multiplier
+    EXPECT_TRUE(rt_hard_row_ok(1.0, 3.0, -1.0, 1.0, tol));    // at the upper bound, y ≥ 0
+    EXPECT_TRUE(rt_hard_row_ok(-1.0, -3.0, -1.0, 1.0, tol));  // at the lower bound, y ≤ 0
+    EXPECT_TRUE(rt_hard_row_ok(2.0, 5.0, 2.0, 2.0, tol));     // an equality takes either sign
+    EXPECT_TRUE(rt_hard_row_ok(2.0, -5.0, 2.0, 2.0, tol));
+    EXPECT_FALSE(rt_hard_row_ok(1.0, -3.0, -1.0, 1.0, tol));  // at the upper bound pulling outward
+    EXPECT_FALSE(rt_hard_row_ok(-1.0, 3.0, -1.0, 1.0, tol));  // at the lower bound pulling outward
+    EXPECT_FALSE(rt_hard_row_ok(0.0, 3.0, -1.0, 1.0, tol));   // inside with a multiplier
+    EXPECT_FALSE(rt_hard_row_ok(0.0, -3.0, -1e31, 1.0, tol));  // no lower bound to hold y < 0
+}
+
+// Between polishing rounds: a wrong-sign active row is released, a violated inactive row fixed at its bound.
+TEST(Runtime, PolishActiveSetCorrection) {
+    const double tol = 1e-6, inf = 1e31;
+    double lo = 1.0, hi = 1.0, y = -0.5, v = 1.0;  // held at the upper bound, multiplier pulling outward
+    EXPECT_EQ(rt_refine_row(1.0, -1.0, 1.0, tol, &lo, &hi, &y, &v), 1);
+    EXPECT_LE(lo, -1e30);
+    EXPECT_GE(hi, 1e30);
+    EXPECT_EQ(y, 0.0);
+    lo = -inf, hi = inf, y = 0.0, v = 0.0;  // left out, but the polished point crosses the lower bound
+    EXPECT_EQ(rt_refine_row(-1.2, -1.0, 1.0, tol, &lo, &hi, &y, &v), 1);
+    EXPECT_EQ(lo, -1.0);
+    EXPECT_EQ(hi, -1.0);
+    EXPECT_EQ(v, -1.0);
+    lo = 1.0, hi = 1.0, y = 0.5, v = 1.0;  // right sign: unchanged
+    EXPECT_EQ(rt_refine_row(1.0, -1.0, 1.0, tol, &lo, &hi, &y, &v), 0);
+    EXPECT_EQ(lo, 1.0);
+    EXPECT_EQ(y, 0.5);
+    lo = -inf, hi = inf, y = 0.0, v = 0.3;  // inside: unchanged
+    EXPECT_EQ(rt_refine_row(0.3, -1.0, 1.0, tol, &lo, &hi, &y, &v), 0);
+    lo = 2.0, hi = 2.0, y = -4.0, v = 2.0;  // an equality row is never released
+    EXPECT_EQ(rt_refine_row(2.0, 2.0, 2.0, tol, &lo, &hi, &y, &v), 0);
+}
+
 }  // namespace

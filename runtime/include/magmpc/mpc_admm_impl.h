@@ -63,8 +63,16 @@
 #define MAGMPC_POLISH_RHO MAGMPC_R(1e6)
 #endif
 #define MAGMPC_POLISH_ITERATIONS 8
-/* Before convergence, polishing is tried from this iteration on once the residuals are within this factor of
-   the tolerance (then at twice the iteration of each rejected try). */
+/* Polishing rounds at most (each a factorisation and multiplier steps): the first on the guessed active set,
+   the others after correcting it (wrong-sign multipliers released, violated rows fixed) or re-linearising an
+   active ellipsoid's tangent plane. */
+#define MAGMPC_POLISH_ROUNDS 3
+/* Before convergence, polishing is tried once at MAGMPC_FIRST_POLISH (a warm start often has the active set
+   right after a few iterations), then from MAGMPC_EARLY_POLISH_START on, at twice the iteration of each
+   rejected try, whenever the residuals are within MAGMPC_EARLY_POLISH_SCALE of the tolerance. */
+#ifndef MAGMPC_FIRST_POLISH
+#define MAGMPC_FIRST_POLISH 3
+#endif
 #ifndef MAGMPC_EARLY_POLISH_START
 #define MAGMPC_EARLY_POLISH_START 50
 #endif
@@ -856,10 +864,12 @@ static int magmpc_admm_polish_row(magmpc_real cz, magmpc_real weight, magmpc_rea
     return 1;
 }
 
-/* 1 when a polished dual has the sign its bound allows (within tol). */
-static int magmpc_admm_dual_sign_ok(magmpc_real y, magmpc_real lo, magmpc_real hi, magmpc_real tol) {
-    if (y > tol && !(hi < MAGMPC_INFINITY_BOUND)) return 0;
-    if (y < -tol && !(lo > -MAGMPC_INFINITY_BOUND)) return 0;
+/* A hard row's optimality after polishing (complementarity with the dual's sign): y > 0 only at the upper
+   bound, y < 0 only at the lower one (within tol). A sign test alone would pass a two-sided row whose
+   multiplier pushes away from the bound it sits at — a wrong active set with tiny residuals. */
+static int magmpc_admm_hard_row_ok(magmpc_real cz, magmpc_real y, magmpc_real lo, magmpc_real hi, magmpc_real tol) {
+    if (y > tol && cz < hi - tol) return 0;
+    if (y < -tol && cz > lo + tol) return 0;
     return 1;
 }
 
@@ -875,11 +885,57 @@ static int magmpc_admm_soft_row_ok(magmpc_real cz, magmpc_real y, magmpc_real lo
     return 1;
 }
 
-/* The dual test of a polished row: the sign rule for a hard row, the subdifferential for a soft one. */
+/* The dual test of a polished row: complementarity for a hard row, the subdifferential for a soft one. */
 static int magmpc_admm_polished_row_ok(magmpc_real cz, magmpc_real y, magmpc_real lo, magmpc_real hi, magmpc_real weight,
                                        magmpc_real tol) {
     return MAGMPC_SOFT_ROWS && weight > MAGMPC_R(0.0) ? magmpc_admm_soft_row_ok(cz, y, lo, hi, weight, tol)
-                                                      : magmpc_admm_dual_sign_ok(y, lo, hi, tol);
+                                                      : magmpc_admm_hard_row_ok(cz, y, lo, hi, tol);
+}
+
+/*
+ * One hard row's active-set correction between polishing rounds (the guess from the ADMM iterate refined as in
+ * a primal-dual active-set method): an active row whose multiplier has the wrong sign is released, an inactive
+ * row the polished point violates is fixed at the bound it crosses. lo0, hi0: the row's own bounds; lo, hi,
+ * y, v: the polishing's. Returns 1 when the row changed.
+ */
+static int magmpc_admm_refine_row(magmpc_real cz, magmpc_real lo0, magmpc_real hi0, magmpc_real tol, magmpc_real* lo,
+                                  magmpc_real* hi, magmpc_real* y, magmpc_real* v) {
+    const magmpc_real inf = MAGMPC_INFINITY_BOUND;
+    if (lo0 == hi0 || magmpc_admm_row_is_inert(lo0, hi0)) return 0; /* an equality, or no row at all */
+    if (*lo == *hi) {
+        if (!((*lo == hi0 && *y < -tol) || (*lo == lo0 && *y > tol))) return 0;
+        *lo = -inf;
+        *hi = inf;
+        *y = MAGMPC_R(0.0);
+        *v = cz;
+        return 1;
+    }
+    if (cz > hi0 + tol) *lo = *hi = hi0;
+    else if (cz < lo0 - tol) *lo = *hi = lo0;
+    else return 0;
+    *v = *lo;
+    return 1;
+}
+
+/* The corrections of every hard row (soft rows keep their first guess; the ellipsoid has its own rule).
+   Returns 1 when the active set changed. */
+static int magmpc_admm_refine_active_set(MAGMPC_WS_T* w, const magmpc_admm_costs* c, magmpc_real tol) {
+    magmpc_real cu[MAGMPC_NCU];
+    magmpc_real cx[MAGMPC_NCX];
+    int k, r, changed = 0;
+    for (k = 0; k < MAGMPC_N; ++k) {
+        magmpc_admm_mv(MAGMPC_NCU, MAGMPC_NU, &w->F[k][0][0], w->u[k], cu);
+        magmpc_admm_mv(MAGMPC_NCX, MAGMPC_NX, &w->G[k][0][0], w->x[k], cx);
+        for (r = 0; r < MAGMPC_NCU; ++r)
+            if (c->soft_u[r] == MAGMPC_R(0.0))
+                changed |= magmpc_admm_refine_row(cu[r], w->plu[k][r], w->puu[k][r], tol, &w->lu[k][r], &w->uu[k][r],
+                                                  &w->yu[k][r], &w->vu[k][r]);
+        for (r = 0; r < MAGMPC_NCX; ++r)
+            if (c->soft_x[r] == MAGMPC_R(0.0) && !magmpc_admm_is_ellipsoid_row(k, r))
+                changed |= magmpc_admm_refine_row(cx[r], w->plx[k][r], w->pux[k][r], tol, &w->lx[k][r], &w->ux[k][r],
+                                                  &w->yx[k][r], &w->vx[k][r]);
+    }
+    return changed;
 }
 
 /* 1 when the ellipsoid looks active at the iterate (OSQP's active-set rule for the group): ‖y‖ > radius − ‖Gx‖.
@@ -898,8 +954,6 @@ static int magmpc_admm_ellipsoid_active(const MAGMPC_WS_T* w, const magmpc_admm_
     return MAGMPC_SQRT(y2) > c->ellipsoid_radius - MAGMPC_SQRT(gx2);
 }
 
-/* Re-linearisations of an active ellipsoid while polishing (each one a factorisation and multiplier steps). */
-#define MAGMPC_POLISH_TANGENT_ROUNDS 3
 
 enum { MAGMPC_ELLIPSOID_ROWS_ = MAGMPC_ELLIPSOID_COUNT > 0 ? MAGMPC_ELLIPSOID_COUNT : 1 };
 
@@ -957,7 +1011,7 @@ static int magmpc_admm_tangent_end(MAGMPC_WS_T* w, magmpc_real rows[][MAGMPC_NX]
  * Solution polishing: guess the active set from (z, y), then solve the equality-constrained QP on it by a
  * few method-of-multipliers steps that reuse the Riccati step with a large penalty on the active rows.
  * Accepted only when the polished point is at least as good in both residuals and its duals are right (the
- * sign rule for hard rows, the penalty's subdifferential for soft ones); otherwise the ADMM iterate is
+ * complementarity for hard rows, the penalty's subdifferential for soft ones); otherwise the ADMM iterate is
  * restored. Returns 1 when accepted.
  */
 MAGMPC_COLD static int magmpc_admm_polish_at(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const MAGMPC_SETTINGS_T* settings,
@@ -1004,8 +1058,12 @@ MAGMPC_COLD static int magmpc_admm_polish_at(MAGMPC_WS_T* w, const magmpc_admm_c
     ellipsoid_active = magmpc_admm_ellipsoid_active(w, c);
     if (ellipsoid_active) ok = ok && magmpc_admm_tangent_row(w, c, ellipsoid_rows, 1);
     w->rho = polish_rho / MAGMPC_RHO_EQUALITY_SCALE; /* active rows are equalities: they get polish_rho */
-    for (round = 0; ok && round < (ellipsoid_active ? MAGMPC_POLISH_TANGENT_ROUNDS : 1); ++round) {
-        if (round > 0) ok = magmpc_admm_tangent_row(w, c, ellipsoid_rows, 0);
+    for (round = 0; ok && round < MAGMPC_POLISH_ROUNDS; ++round) {
+        if (round > 0) { /* another round only for a corrected active set or a re-linearised tangent */
+            const int refined = magmpc_admm_refine_active_set(w, c, settings->eps_abs);
+            if (!refined && !ellipsoid_active) break;
+            if (ellipsoid_active) ok = magmpc_admm_tangent_row(w, c, ellipsoid_rows, 0);
+        }
         ok = ok && magmpc_admm_factor(w, c, settings->sigma, 0);
         for (it = 0; ok && it < MAGMPC_POLISH_ITERATIONS; ++it) {
             magmpc_real gap;
@@ -1032,10 +1090,8 @@ MAGMPC_COLD static int magmpc_admm_polish_at(MAGMPC_WS_T* w, const magmpc_admm_c
         magmpc_admm_project_rows(w, c);
         magmpc_admm_residuals(w, c, info, &scale_p, &scale_d);
         for (k = 0; k < N && ok; ++k) {
-            if (MAGMPC_SOFT_ROWS) { /* the soft rows' test needs the row values (unused by the hard rows' one) */
-                magmpc_admm_mv(NCU, NU, &w->F[k][0][0], w->u[k], cu);
-                magmpc_admm_mv(NCX, NX, &w->G[k][0][0], w->x[k], cx);
-            }
+            magmpc_admm_mv(NCU, NU, &w->F[k][0][0], w->u[k], cu);
+            magmpc_admm_mv(NCX, NX, &w->G[k][0][0], w->x[k], cx);
             for (r = 0; r < NCU; ++r)
                 ok = ok && magmpc_admm_polished_row_ok(cu[r], w->yu[k][r], w->lu[k][r], w->uu[k][r], c->soft_u[r], settings->eps_abs);
             for (r = 0; r < NCX; ++r)
@@ -1046,11 +1102,12 @@ MAGMPC_COLD static int magmpc_admm_polish_at(MAGMPC_WS_T* w, const magmpc_admm_c
              info->primal_residual <= magmpc_max(primal_before, settings->eps_abs) &&
              info->dual_residual <= magmpc_max(dual_before, settings->eps_abs);
         /* A polished point is meant to be exact on its active set: it must beat the tolerance by far, measured
-           on the ADMM iterate's scales (the polished duals can be large, which would loosen a relative test). */
-        (void)scale_p;
-        (void)scale_d;
-        if (ok && info->primal_residual <= MAGMPC_POLISH_ACCEPT_SCALE * (settings->eps_abs + settings->eps_rel * scale_p_admm) &&
-            info->dual_residual <= MAGMPC_POLISH_ACCEPT_SCALE * (settings->eps_abs + settings->eps_rel * scale_d_admm))
+           on the smaller of its own scales and the ADMM iterate's (either can be large: the polished duals, or
+           those of an early, rough iterate; the larger would loosen a relative test). */
+        scale_p = magmpc_min(scale_p, scale_p_admm);
+        scale_d = magmpc_min(scale_d, scale_d_admm);
+        if (ok && info->primal_residual <= MAGMPC_POLISH_ACCEPT_SCALE * (settings->eps_abs + settings->eps_rel * scale_p) &&
+            info->dual_residual <= MAGMPC_POLISH_ACCEPT_SCALE * (settings->eps_abs + settings->eps_rel * scale_d))
             return 1;
         ok = 0;
     }
@@ -1086,7 +1143,7 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
     const magmpc_real sigma = settings->sigma;
     const int check_every = settings->check_every > 0 ? settings->check_every : 1;
     magmpc_real tolerance_scale = MAGMPC_R(1.0);
-    int next_polish = MAGMPC_EARLY_POLISH_START;
+    int next_polish = MAGMPC_FIRST_POLISH;
     magmpc_real last_scale_p = MAGMPC_R(0.0), last_scale_d = MAGMPC_R(0.0);
     int it;
     info->status = MAGMPC_STATUS_MAX_ITERATIONS;
@@ -1104,11 +1161,13 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
         return info->status;
     }
     for (it = 1; it <= settings->max_iterations; ++it) {
+        /* A termination check, or only an early polishing try (that one leaves the tolerance schedule alone). */
         const int check = it % check_every == 0 || it == settings->max_iterations;
+        const int polish_try = settings->polish && it == next_polish;
         magmpc_real scale_p, scale_d, scaled_ratio = MAGMPC_R(1.0);
         magmpc_admm_step(w, sigma);
         magmpc_admm_update(w, c, settings->alpha);
-        if (!check) continue;
+        if (!check && !polish_try) continue;
         magmpc_admm_residuals(w, c, info, &scale_p, &scale_d);
         if (MAGMPC_SCALING_ITERATIONS > 0 && settings->adaptive_rho)
             scaled_ratio = magmpc_admm_scaled_ratio(w); /* for the ρ rule below, before the scratch is reused */
@@ -1119,7 +1178,7 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
             info->status = MAGMPC_STATUS_NUMERICAL_ERROR;
             break;
         }
-        if (magmpc_admm_converged(info, settings, tolerance_scale * scale_p, tolerance_scale * scale_d)) {
+        if (check && magmpc_admm_converged(info, settings, tolerance_scale * scale_p, tolerance_scale * scale_d)) {
             /* Converged at the current tolerance: polish; if the active set was not yet right, go on with a
                tighter tolerance (the ADMM iterate is then accurate on its own at the tightest level). */
             info->status = MAGMPC_STATUS_SOLVED;
@@ -1137,20 +1196,22 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
             }
             continue;
         }
-        if (settings->polish && it >= next_polish &&
-            magmpc_admm_converged(info, settings, MAGMPC_EARLY_POLISH_SCALE * scale_p, MAGMPC_EARLY_POLISH_SCALE * scale_d)) {
+        if (settings->polish && (it == MAGMPC_FIRST_POLISH ||
+                                 (it >= next_polish && magmpc_admm_converged(info, settings, MAGMPC_EARLY_POLISH_SCALE * scale_p,
+                                                                             MAGMPC_EARLY_POLISH_SCALE * scale_d)))) {
             /* The active set is often right long before ADMM converges: try it, backing off geometrically. */
             if (magmpc_admm_polish(w, c, settings, info, scale_p, scale_d)) {
                 info->polished = 1;
                 info->status = MAGMPC_STATUS_SOLVED;
                 break;
             }
-            next_polish = 2 * it;
+            next_polish = it < MAGMPC_EARLY_POLISH_START ? MAGMPC_EARLY_POLISH_START : 2 * it;
             if (!magmpc_admm_factor(w, c, sigma, 1)) {
                 info->status = MAGMPC_STATUS_NUMERICAL_ERROR;
                 break;
             }
         }
+        if (!check) continue;
         /* (ut, xt) are scratch here, as in the residuals. */
         if (magmpc_admm_primal_infeasible(w, c, &w->ut[0][0], &w->xt[0][0])) {
             info->status = MAGMPC_STATUS_PRIMAL_INFEASIBLE;

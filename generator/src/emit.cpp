@@ -211,6 +211,7 @@ data common_context(const Spec& s, const Layout& layout) {
     ctx.set("max_iterations", std::to_string(s.max_iterations));
     ctx.set("check_every", std::to_string(s.check_every));
     ctx.set("scaling_iterations", std::to_string(s.scaling_iterations));
+    ctx.set("polish_after", std::to_string(s.polish_after));
     ctx.set("warm_start", s.warm_start ? "1" : "0");
     ctx.set("adaptive_rho", s.adaptive_rho ? "1" : "0");
     ctx.set("polish", s.polish ? "1" : "0");

@@ -115,7 +115,7 @@ void parse_constraints(const Reader& r, const YAML::Node& c, Spec& s) {
 
 void detail::parse_solver(const Reader& r, const YAML::Node& n, Spec& s) {
     r.check_keys(n, "solver", {"method", "max_iterations", "eps_abs", "eps_rel", "rho", "sigma", "alpha", "warm_start",
-                               "adaptive_rho", "polish", "check_every", "scaling_iterations"});
+                               "adaptive_rho", "polish", "polish_after", "check_every", "scaling_iterations"});
     if (n["method"]) s.method = r.choice(n["method"], "solver.method", {"admm_riccati"});
     if (n["max_iterations"]) s.max_iterations = r.integer(n["max_iterations"], "solver.max_iterations");
     if (s.max_iterations < 1) r.fail(n["max_iterations"], "'solver.max_iterations' must be at least 1");
@@ -136,6 +136,9 @@ void detail::parse_solver(const Reader& r, const YAML::Node& n, Spec& s) {
     if (n["warm_start"]) s.warm_start = r.boolean(n["warm_start"], "solver.warm_start");
     if (n["adaptive_rho"]) s.adaptive_rho = r.boolean(n["adaptive_rho"], "solver.adaptive_rho");
     if (n["polish"]) s.polish = r.boolean(n["polish"], "solver.polish");
+    if (n["polish_after"]) s.polish_after = r.integer(n["polish_after"], "solver.polish_after");
+    if (s.polish_after < 0 || s.polish_after > s.max_iterations)
+        r.fail(n["polish_after"], "'solver.polish_after' must be 0..max_iterations (0: no early try)");
     if (n["check_every"]) s.check_every = r.integer(n["check_every"], "solver.check_every");
     if (s.check_every < 1) r.fail(n["check_every"], "'solver.check_every' must be at least 1");
     if (n["scaling_iterations"]) s.scaling_iterations = r.integer(n["scaling_iterations"], "solver.scaling_iterations");

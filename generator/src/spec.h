@@ -20,6 +20,9 @@ enum class TerminalSet { kNone, kBox, kEllipsoid };
 /// What a spec file describes; each kind generates its own files.
 enum class SpecKind { kMpc, kCoils };
 
+// Default iteration of the first polishing try (solver.polish_after): on the benchmark sequence the active set is
+// right after 3 ADMM iterations in every QP (BENCHMARKS.md); a wrong guess costs a few factorisations.
+constexpr int kPolishAfter = 3;
 // Default Ruiz passes of the on-board diagonal preconditioner (solver.scaling_iterations). Off for the
 // unicycle: its rows act on the position and the inputs, whose scales the spec's mm/rad units already balance
 // (measured on BENCHMARK.md's sequence: the same ADMM iterations, 30 % more instructions on the M4F). On for
@@ -77,6 +80,7 @@ struct Spec {
     bool polish = true;
     int check_every = 5;
     int scaling_iterations = kUnicycleScalingIterations;  // Ruiz passes of the on-board preconditioner (0: none)
+    int polish_after = kPolishAfter;  // iteration of the first polishing try (0: only near convergence)
 
     bool has_workspace() const { return workspace_x.has_value(); }
     bool is_linear() const { return model != ModelType::kUnicycle; }

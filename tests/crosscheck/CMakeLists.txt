@@ -111,7 +111,8 @@ if(MAGMPC_BUILD_TESTS)
   # float32, Riccati P, ellipsoidal terminal set, preconditioned): 1 of 501 instances fails at this seed and the
   # test allows exactly that — a box-infeasible problem that the generated solver runs to the iteration cap
   # instead of certifying (2 of 501 before the polishing checked complementarity and corrected its active set;
-  # 3 of 501 without the preconditioner).
+  # 2 of 501 with solver.polish_after: 0, and 9 of 220 closed-loop QPs at seed 3; 3 of 501 without the
+  # preconditioner).
   add_test(NAME crosscheck_lateral COMMAND lateral_crosscheck --cases 500 --seed 1
            --json ${CMAKE_CURRENT_BINARY_DIR}/lateral.json)
   add_test(NAME crosscheck_dint COMMAND dint_crosscheck --cases 500 --seed 1 --max-failures 1

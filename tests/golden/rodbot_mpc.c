@@ -16,6 +16,7 @@
 #define MAGMPC_UNICYCLE_WORKSPACE 1
 #define MAGMPC_UNICYCLE_TERMINAL_BOX 0
 #define MAGMPC_SCALING_ITERATIONS 0 /* Ruiz passes of the on-board preconditioner */
+#define MAGMPC_FIRST_POLISH 3 /* iteration of the first polishing try (0: none before convergence) */
 #define MAGMPC_SOFT_ROWS 1 /* 1: some rows are soft (exact penalty) */
 #define MAGMPC_WS_T rodbot_mpc_workspace
 #define MAGMPC_SETTINGS_T rodbot_mpc_settings

@@ -67,9 +67,10 @@
    the others after correcting it (wrong-sign multipliers released, violated rows fixed) or re-linearising an
    active ellipsoid's tangent plane. */
 #define MAGMPC_POLISH_ROUNDS 3
-/* Before convergence, polishing is tried once at MAGMPC_FIRST_POLISH (a warm start often has the active set
-   right after a few iterations), then from MAGMPC_EARLY_POLISH_START on, at twice the iteration of each
-   rejected try, whenever the residuals are within MAGMPC_EARLY_POLISH_SCALE of the tolerance. */
+/* Before convergence, polishing is tried once at MAGMPC_FIRST_POLISH (the generator's solver.polish_after; the
+   active set is often right after a few iterations; 0: no such try), then from MAGMPC_EARLY_POLISH_START on, at
+   twice the iteration of each rejected try, whenever the residuals are within MAGMPC_EARLY_POLISH_SCALE of the
+   tolerance. */
 #ifndef MAGMPC_FIRST_POLISH
 #define MAGMPC_FIRST_POLISH 3
 #endif
@@ -1143,7 +1144,7 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
     const magmpc_real sigma = settings->sigma;
     const int check_every = settings->check_every > 0 ? settings->check_every : 1;
     magmpc_real tolerance_scale = MAGMPC_R(1.0);
-    int next_polish = MAGMPC_FIRST_POLISH;
+    int next_polish = MAGMPC_FIRST_POLISH > 0 ? MAGMPC_FIRST_POLISH : MAGMPC_EARLY_POLISH_START;
     magmpc_real last_scale_p = MAGMPC_R(0.0), last_scale_d = MAGMPC_R(0.0);
     int it;
     info->status = MAGMPC_STATUS_MAX_ITERATIONS;
@@ -1196,7 +1197,7 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_admm_costs* c, const M
             }
             continue;
         }
-        if (settings->polish && (it == MAGMPC_FIRST_POLISH ||
+        if (settings->polish && ((MAGMPC_FIRST_POLISH > 0 && it == MAGMPC_FIRST_POLISH) ||
                                  (it >= next_polish && magmpc_admm_converged(info, settings, MAGMPC_EARLY_POLISH_SCALE * scale_p,
                                                                              MAGMPC_EARLY_POLISH_SCALE * scale_d)))) {
             /* The active set is often right long before ADMM converges: try it, backing off geometrically. */

@@ -120,7 +120,7 @@ if(MAGMPC_BUILD_TESTS)
   add_test(NAME crosscheck_lateral_soft COMMAND lateral_soft_crosscheck --cases 500 --seed 1
            --json ${CMAKE_CURRENT_BINARY_DIR}/lateral_soft.json)
   set_tests_properties(crosscheck_lateral crosscheck_lateral_soft crosscheck_dint PROPERTIES LABELS crosscheck)
-  # Measured tails, allowed exactly (each failing instance is listed on stderr; see the open work of issue 3):
+  # Measured tails, allowed exactly (each failing instance is listed on stderr):
   # rodbot_mpc (soft obstacles, float32) 1 of 600 at seed 7 (4 of 600 before violated soft rows could be
   # polished). ell_n10_f64 (terminal ellipsoid, preconditioned) passes all 400 at seed 1 since the polishing
   # checks complementarity (before, a wrong active set was accepted once: |U − U*| = 5.1e-2 against 1e-4).

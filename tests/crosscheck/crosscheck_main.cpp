@@ -319,6 +319,9 @@ int main(int argc, char** argv) {
             const auto r = harness.reference(host);
             return Pose{host.u_ref[0] + r.x[0], host.u_ref[1] + r.x[1], 0.0};
         }));
+        // BENCHMARK.md: the same 40 QPs "once more cold", each from an initialised workspace.
+        for (std::size_t t = 0; t < sequences[0].steps.size(); ++t)
+            sequences.push_back({"benchmark_cold", fmt::format("circle-40-cold-{}", t), {sequences[0].steps[t]}});
         for (auto& s : paper_sequences(spec, rng, 30)) sequences.push_back(std::move(s));
         for (auto& s : random_instances(spec, rng, cases * 4 / 5)) sequences.push_back(std::move(s));
         for (auto& s : degenerate_instances(spec, rng, cases - cases * 4 / 5)) sequences.push_back(std::move(s));
@@ -384,26 +387,28 @@ int main(int argc, char** argv) {
     report_families(stats, report);
     report["failures"] = failures;
     if (!target.empty()) {
-        // Instruction counts (QEMU -icount: retired instructions, not cycles) over the benchmark sequence.
-        std::vector<std::uint32_t> replan, iters;
-        std::size_t idx = 0;
-        for (const auto& seq : sequences)
-            for (std::size_t t = 0; t < seq.steps.size(); ++t, ++idx)
-                if (seq.family == "benchmark") {
-                    replan.push_back(target[idx].replan_instructions);
-                    iters.push_back(static_cast<std::uint32_t>(target[idx].iterations));
-                }
-        if (!replan.empty()) {
-            std::vector<std::uint32_t> sorted = replan;
-            std::sort(sorted.begin(), sorted.end());
-            std::vector<std::uint32_t> sorted_it = iters;
-            std::sort(sorted_it.begin(), sorted_it.end());
-            fmt::print("target benchmark sequence: instructions per replan median {} max {}; iterations median {} max {}\n",
-                       sorted[sorted.size() / 2], sorted.back(), sorted_it[sorted_it.size() / 2], sorted_it.back());
-            report["target_benchmark"] = {{"instructions_median", sorted[sorted.size() / 2]},
-                                          {"instructions_max", sorted.back()},
-                                          {"iterations_median", sorted_it[sorted_it.size() / 2]},
-                                          {"iterations_max", sorted_it.back()}};
+        // Instruction counts (QEMU -icount: retired instructions, not cycles) over the benchmark sequence, warm
+        // (the figures of record) and cold.
+        const std::pair<const char*, const char*> families[] = {{"benchmark", "target_benchmark"},
+                                                                {"benchmark_cold", "target_benchmark_cold"}};
+        for (const auto& [family, key] : families) {
+            std::vector<std::uint32_t> replan, iters;
+            std::size_t idx = 0;
+            for (const auto& seq : sequences)
+                for (std::size_t t = 0; t < seq.steps.size(); ++t, ++idx)
+                    if (seq.family == family) {
+                        replan.push_back(target[idx].replan_instructions);
+                        iters.push_back(static_cast<std::uint32_t>(target[idx].iterations));
+                    }
+            if (replan.empty()) continue;
+            std::sort(replan.begin(), replan.end());
+            std::sort(iters.begin(), iters.end());
+            fmt::print("target {} sequence: instructions per replan median {} max {}; iterations median {} max {}\n",
+                       family, replan[replan.size() / 2], replan.back(), iters[iters.size() / 2], iters.back());
+            report[key] = {{"instructions_median", replan[replan.size() / 2]},
+                           {"instructions_max", replan.back()},
+                           {"iterations_median", iters[iters.size() / 2]},
+                           {"iterations_max", iters.back()}};
         }
     }
     if (!json_file.empty()) std::ofstream(json_file) << report.dump(2) << "\n";

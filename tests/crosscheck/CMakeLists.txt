@@ -90,7 +90,7 @@ magmpc_add_solver(lateral_soft SPEC ${CMAKE_CURRENT_SOURCE_DIR}/specs/lateral_so
 
 if(MAGMPC_BUILD_TESTS)
   # ≥ 2000 host instances every run: the benchmark problem at N = 4 (R = 0, the paper's) in both precisions. Fixed seeds, so a failure replays; --dump-failures writes it for tests/crosscheck/regressions.
-  # float32 allows its measured tail of 2 of 1100: random-12 (|U − U*| 1.02e-3 against 1e-3, 640 iterations,
+  # float32 allows its measured tail of 2 of 1140: random-12 (|U − U*| 1.02e-3 against 1e-3, 640 iterations,
   # never polished) and obstacle-on-reference-12 (2.0e-3, polished after 50 iterations with the dual residual at
   # float32's floor, 1e-3); both passed narrowly before the polishing's active-set correction (9.3e-4 after 2845
   # iterations, 3.3e-4 after 625).
@@ -185,8 +185,8 @@ if(MAGMPC_ENABLE_CROSS)
     INSTALL_COMMAND ""
     DEPENDS ${MAGMPC_TARGET_SOLVER_NAMES} ${MAGMPC_TARGET_COIL_NAMES} ${MAGMPC_TARGET_LINEAR_NAMES})
   if(MAGMPC_BUILD_TESTS)
-    # ≥ 200 float32 instances on the Cortex-M4F every run (750 over three configurations): benchmark (40),
-    # paper (60), 150 random/degenerate each.
+    # ≥ 200 float32 instances on the Cortex-M4F every run (1 090 over four configurations): benchmark warm and cold
+    # (40 + 40), paper (60), 150 random/degenerate each; dint 220.
     add_test(NAME crosscheck_qemu_bench_n4_r0_f32
       COMMAND bench_n4_r0_f32_crosscheck --cases 150 --seed 3 --qemu ${CMAKE_BINARY_DIR}/target/bench_n4_r0_f32_target.elf
               --json ${CMAKE_CURRENT_BINARY_DIR}/qemu_bench_n4_r0_f32.json)

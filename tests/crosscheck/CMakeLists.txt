@@ -102,7 +102,7 @@ if(MAGMPC_BUILD_TESTS)
               --json ${CMAKE_CURRENT_BINARY_DIR}/${cfg}.json --dump-failures ${CMAKE_CURRENT_BINARY_DIR}/failures)
     set_tests_properties(crosscheck_${cfg} PROPERTIES LABELS crosscheck)
   endforeach()
-  # The benchmark sequence and the paper's references at N = 50 (float64, 100 QPs): the family on which a
+  # The benchmark sequence and the paper's references at N = 50 (float64, 140 QPs): the family on which a
   # sign-only dual test once accepted wrongly polished points (|U − U*| up to 3.7e-2).
   add_test(NAME crosscheck_bench_n50_r0_f64 COMMAND bench_n50_r0_f64_crosscheck --cases 0 --seed 3
            --json ${CMAKE_CURRENT_BINARY_DIR}/bench_n50_r0_f64.json)

@@ -164,6 +164,12 @@ static inline void magmpc_admm_mv(int r, int c, const magmpc_real* M, const magm
     }
 }
 
+/* The row values of stage k at the iterate: cu = F_k u_k, cx = G_k x_{k+1}. */
+static inline void magmpc_admm_row_values(const MAGMPC_WS_T* w, int k, magmpc_real* cu, magmpc_real* cx) {
+    magmpc_admm_mv(MAGMPC_NCU, MAGMPC_NU, &w->F[k][0][0], w->u[k], cu);
+    magmpc_admm_mv(MAGMPC_NCX, MAGMPC_NX, &w->G[k][0][0], w->x[k], cx);
+}
+
 /* In-place Cholesky of an n×n SPD matrix (lower factor). Returns 0 on a non-positive pivot. */
 static int magmpc_admm_cholesky(int n, magmpc_real* M) {
     int i, j, k;
@@ -608,8 +614,7 @@ static magmpc_real magmpc_admm_primal_residual(const MAGMPC_WS_T* w, magmpc_real
     int k;
     *scale = MAGMPC_R(0.0);
     for (k = 0; k < MAGMPC_N; ++k) {
-        magmpc_admm_mv(MAGMPC_NCU, MAGMPC_NU, &w->F[k][0][0], w->u[k], cu);
-        magmpc_admm_mv(MAGMPC_NCX, MAGMPC_NX, &w->G[k][0][0], w->x[k], cx);
+        magmpc_admm_row_values(w, k, cu, cx);
         worst = magmpc_max(worst, magmpc_admm_group_residual(MAGMPC_NCU, cu, w->vu[k], w->lu[k], w->uu[k], scale));
         worst = magmpc_max(worst, magmpc_admm_group_residual(MAGMPC_NCX, cx, w->vx[k], w->lx[k], w->ux[k], scale));
     }
@@ -814,8 +819,7 @@ MAGMPC_COLD static void magmpc_admm_project_rows(MAGMPC_WS_T* w, const magmpc_ad
     magmpc_real cx[MAGMPC_NCX];
     int k, r;
     for (k = 0; k < MAGMPC_N; ++k) {
-        magmpc_admm_mv(MAGMPC_NCU, MAGMPC_NU, &w->F[k][0][0], w->u[k], cu);
-        magmpc_admm_mv(MAGMPC_NCX, MAGMPC_NX, &w->G[k][0][0], w->x[k], cx);
+        magmpc_admm_row_values(w, k, cu, cx);
         /* A soft row constrains nothing (its penalty is in the cost): v = cz. */
         for (r = 0; r < MAGMPC_NCU; ++r)
             w->vu[k][r] = MAGMPC_SOFT_ROWS && c->soft_u[r] > MAGMPC_R(0.0) ? cu[r] : magmpc_clamp(cu[r], w->lu[k][r], w->uu[k][r]);
@@ -925,8 +929,7 @@ static int magmpc_admm_refine_active_set(MAGMPC_WS_T* w, const magmpc_admm_costs
     magmpc_real cx[MAGMPC_NCX];
     int k, r, changed = 0;
     for (k = 0; k < MAGMPC_N; ++k) {
-        magmpc_admm_mv(MAGMPC_NCU, MAGMPC_NU, &w->F[k][0][0], w->u[k], cu);
-        magmpc_admm_mv(MAGMPC_NCX, MAGMPC_NX, &w->G[k][0][0], w->x[k], cx);
+        magmpc_admm_row_values(w, k, cu, cx);
         for (r = 0; r < MAGMPC_NCU; ++r)
             if (c->soft_u[r] == MAGMPC_R(0.0))
                 changed |= magmpc_admm_refine_row(cu[r], w->plu[k][r], w->puu[k][r], tol, &w->lu[k][r], &w->uu[k][r],
@@ -1030,8 +1033,7 @@ MAGMPC_COLD static int magmpc_admm_polish_at(MAGMPC_WS_T* w, const magmpc_admm_c
     for (k = 0; k < N; ++k) {
         for (i = 0; i < NU; ++i) w->pu[k][i] = w->u[k][i];
         for (i = 0; i < NX; ++i) w->px[k][i] = w->x[k][i];
-        magmpc_admm_mv(NCU, NU, &w->F[k][0][0], w->u[k], cu);
-        magmpc_admm_mv(NCX, NX, &w->G[k][0][0], w->x[k], cx);
+        magmpc_admm_row_values(w, k, cu, cx);
         for (r = 0; r < NCU; ++r) {
             w->pyu[k][r] = w->yu[k][r];
             w->plu[k][r] = w->lu[k][r];
@@ -1091,8 +1093,7 @@ MAGMPC_COLD static int magmpc_admm_polish_at(MAGMPC_WS_T* w, const magmpc_admm_c
         magmpc_admm_project_rows(w, c);
         magmpc_admm_residuals(w, c, info, &scale_p, &scale_d);
         for (k = 0; k < N && ok; ++k) {
-            magmpc_admm_mv(NCU, NU, &w->F[k][0][0], w->u[k], cu);
-            magmpc_admm_mv(NCX, NX, &w->G[k][0][0], w->x[k], cx);
+            magmpc_admm_row_values(w, k, cu, cx);
             for (r = 0; r < NCU; ++r)
                 ok = ok && magmpc_admm_polished_row_ok(cu[r], w->yu[k][r], w->lu[k][r], w->uu[k][r], c->soft_u[r], settings->eps_abs);
             for (r = 0; r < NCX; ++r)

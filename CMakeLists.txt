@@ -6,39 +6,38 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(MagmpcWarnings)
 include(MagmpcSanitizers)
 
-option(MAGMPC_BUILD_TESTS "Build the test suite" ON)
-option(MAGMPC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
-option(MAGMPC_ENABLE_CROSS "Build the Cortex-M4F targets (needs arm-none-eabi-gcc) and their QEMU tests" ON)
+option(MAGMPC_BUILD_TESTS "Build the test suite (tests/: reference solver, cross-check harness, test programs)" ON)
+option(MAGMPC_BUILD_BENCHMARKS "Build the Google Benchmark programs (with the tests)" ON)
+option(MAGMPC_ENABLE_CROSS "Build the Cortex-M4F firmware (needs arm-none-eabi-gcc) and the QEMU tests" ON)
 set(MAGMPC_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
-  "Shared data (Maros-Meszaros test set, MFG-100 calibration); tests that need it skip when it is absent")
+  "Shared data: calibrations (the firmware's coil mapping), the Maros-Meszaros test set and BENCHMARK.md's sequences")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(SuiteSparseLDL REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(fmt REQUIRED)
 
 if(MAGMPC_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
+  find_package(SuiteSparseLDL REQUIRED)  # the reference solver of the cross-check harness
+  find_package(fmt REQUIRED)
 endif()
 
 include(MagmpcSolver)
 
+# The product: the runtime, the generator, the firmware (with the solver and the coil mapping it flashes) and
+# the examples. The tests come on top and define nothing that ships.
 add_subdirectory(runtime)
 add_subdirectory(generator)
 add_executable(magmpc::magmpc ALIAS magmpc)
-add_subdirectory(tests)
-add_subdirectory(examples/coils)
 add_subdirectory(firmware)
-add_subdirectory(examples/rodbot/sim)
+add_subdirectory(examples)
 if(MAGMPC_BUILD_TESTS)
-  add_subdirectory(tests/simulation)
-  add_subdirectory(tests/firmware)
+  add_subdirectory(tests)
 endif()
 
 # Package: find_package(magmpc) works on the build tree and on the install tree.

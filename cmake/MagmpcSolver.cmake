@@ -1,13 +1,12 @@
-# magmpc_add_solver(NAME SPEC file.yaml [CROSSCHECK] [DATA_DIR dir] [DEPENDS files…])
+# magmpc_add_solver(NAME SPEC file.yaml [DATA_DIR dir] [DEPENDS files…])
 #
 # Generates the code of a spec at build time (again whenever the spec, the generator or a DEPENDS file
 # changes) and makes a static C library target NAME of it, with the generated header on its include path.
 # NAME must be the spec's `name` (the C prefix). The spec may be an MPC problem (the solver) or a coil
 # system (the coil-current mapping); DATA_DIR is where a coil spec's calibration files are (default: next
-# to the spec), and they belong in DEPENDS. With CROSSCHECK (MPC specs) it also builds NAME_crosscheck,
-# the harness that compares the solver with the reference solver on many instances.
+# to the spec), and they belong in DEPENDS.
 function(magmpc_add_solver name)
-  cmake_parse_arguments(ARG "CROSSCHECK" "SPEC;DATA_DIR" "DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "" "SPEC;DATA_DIR" "DEPENDS" ${ARGN})
   if(NOT ARG_SPEC)
     message(FATAL_ERROR "magmpc_add_solver(${name}): SPEC is required")
   endif()
@@ -33,10 +32,49 @@ function(magmpc_add_solver name)
     target_link_libraries(${name} PRIVATE magmpc_sanitizers)
   endif()
   set_target_properties(${name} PROPERTIES MAGMPC_MANIFEST ${out}/${name}.json MAGMPC_SPEC ${spec})
-  if(ARG_CROSSCHECK)
-    if(NOT COMMAND magmpc_add_crosscheck)
-      message(FATAL_ERROR "magmpc_add_solver(${name} CROSSCHECK): the cross-check harness is part of the magmpc source tree")
-    endif()
-    magmpc_add_crosscheck(${name})
+endfunction()
+
+# magmpc_spec_name(SPEC OUT): the spec's `name` (its C prefix, the target name magmpc_add_solver expects).
+function(magmpc_spec_name spec out)
+  file(STRINGS ${spec} lines REGEX "^name:")
+  if(NOT lines MATCHES "^name:[ \t]*([a-z][a-z0-9_]*)")
+    message(FATAL_ERROR "${spec}: no 'name: <prefix>' line")
   endif()
+  set(${out} ${CMAKE_MATCH_1} PARENT_SCOPE)
+endfunction()
+
+# magmpc_spec_data_files(SPEC DATA_DIR OUT): the calibration files a coil spec names (`files: [a, b, …]` or a
+# block list under `files:`, and `file: x`), as paths in DATA_DIR; empty for a spec that needs none.
+function(magmpc_spec_data_files spec data_dir out)
+  file(STRINGS ${spec} lines)
+  set(names "")
+  set(in_block FALSE)
+  foreach(line IN LISTS lines)
+    string(REGEX REPLACE "[ \t]+#.*$" "" line "${line}")
+    if(in_block)
+      if(line MATCHES "^[ \t]*-[ \t]*([^ \t]+)[ \t]*$")
+        list(APPEND names ${CMAKE_MATCH_1})
+        continue()
+      endif()
+      set(in_block FALSE)
+    endif()
+    if(line MATCHES "^[ \t]*files:[ \t]*\\[(.*)\\]")
+      string(REPLACE "," ";" items "${CMAKE_MATCH_1}")
+      foreach(item IN LISTS items)
+        string(STRIP "${item}" item)
+        if(item)
+          list(APPEND names ${item})
+        endif()
+      endforeach()
+    elseif(line MATCHES "^[ \t]*files:[ \t]*$")
+      set(in_block TRUE)
+    elseif(line MATCHES "^[ \t]*file:[ \t]*([^ \t]+)[ \t]*$")
+      list(APPEND names ${CMAKE_MATCH_1})
+    endif()
+  endforeach()
+  set(paths "")
+  foreach(n IN LISTS names)
+    list(APPEND paths "${data_dir}/${n}")
+  endforeach()
+  set(${out} ${paths} PARENT_SCOPE)
 endfunction()

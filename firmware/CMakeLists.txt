@@ -29,12 +29,36 @@ target_include_directories(magmpc_link_c PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/prot
 target_link_libraries(magmpc_link_c PUBLIC magmpc_nanopb PRIVATE magmpc_sanitizers)
 magmpc_strict_c(magmpc_link_c)
 
-# The application on the host HAL, with the RodBot solver and the coil mapping the firmware uses.
-if(TARGET mfg100)
-  set(MAGMPC_FIRMWARE_COILS mfg100 CACHE INTERNAL "")
+# What the board flashes: the RodBot solver (examples/rodbot/rodbot_mpc.yaml) and the coil mapping of the
+# coil system it drives — the MFG-100 from its measured maps unless another coil spec is chosen explicitly.
+magmpc_add_solver(rodbot_mpc SPEC ${PROJECT_SOURCE_DIR}/examples/rodbot/rodbot_mpc.yaml)
+set(MAGMPC_FIRMWARE_COILS_SPEC "${PROJECT_SOURCE_DIR}/examples/coils/mfg100.yaml" CACHE FILEPATH
+  "Coil spec of the firmware's coil mapping (examples/coils/dipole8.yaml needs no calibration data)")
+set(MAGMPC_FIRMWARE_COILS_DATA "" CACHE PATH
+  "Folder of the calibration files the firmware's coil spec names (default: MAGMPC_SHARED_DIR/calibration/mfg-100 for the MFG-100 spec, the spec's folder otherwise)")
+get_filename_component(coils_spec "${MAGMPC_FIRMWARE_COILS_SPEC}" ABSOLUTE)
+if(MAGMPC_FIRMWARE_COILS_DATA)
+  set(coils_data "${MAGMPC_FIRMWARE_COILS_DATA}")
+elseif(coils_spec STREQUAL "${PROJECT_SOURCE_DIR}/examples/coils/mfg100.yaml")
+  set(coils_data "${MAGMPC_SHARED_DIR}/calibration/mfg-100")
 else()
-  set(MAGMPC_FIRMWARE_COILS dipole8_zg_f32 CACHE INTERNAL "")
+  get_filename_component(coils_data "${coils_spec}" DIRECTORY)
 endif()
+magmpc_spec_name(${coils_spec} MAGMPC_FIRMWARE_COILS)
+magmpc_spec_data_files(${coils_spec} ${coils_data} coils_files)
+foreach(f IN LISTS coils_files)
+  if(NOT EXISTS "${f}")
+    message(FATAL_ERROR "firmware: the coil spec ${coils_spec} needs the calibration file ${f}, which is not "
+      "there. Point MAGMPC_FIRMWARE_COILS_DATA (or MAGMPC_SHARED_DIR) at the folder that holds it, or build the "
+      "firmware for another coil system with -DMAGMPC_FIRMWARE_COILS_SPEC=<spec> "
+      "(${PROJECT_SOURCE_DIR}/examples/coils/dipole8.yaml needs no data).")
+  endif()
+endforeach()
+magmpc_add_solver(${MAGMPC_FIRMWARE_COILS} SPEC ${coils_spec} DATA_DIR ${coils_data} DEPENDS ${coils_files})
+set(MAGMPC_FIRMWARE_COILS ${MAGMPC_FIRMWARE_COILS} CACHE INTERNAL "prefix of the firmware's coil mapping")
+message(STATUS "firmware: coil mapping ${MAGMPC_FIRMWARE_COILS} from ${coils_spec}")
+
+# The application on the host HAL, with the solver and the coil mapping the firmware uses.
 string(TOUPPER ${MAGMPC_FIRMWARE_COILS} coils_upper)
 set(MAGMPC_APP_DEFINITIONS MAGMPC_APP_MPC=rodbot_mpc MAGMPC_APP_MPC_U=RODBOT_MPC MAGMPC_APP_MPC_HEADER="rodbot_mpc.h"
   MAGMPC_APP_COILS=${MAGMPC_FIRMWARE_COILS} MAGMPC_APP_COILS_U=${coils_upper}

@@ -1,5 +1,12 @@
 find_package(yaml-cpp REQUIRED)
 
+# magmpc::yaml: typed, positioned reading of YAML files (the spec parser here, the simulation's scenarios).
+add_library(magmpc_yaml STATIC yaml/yaml.cpp)
+add_library(magmpc::yaml ALIAS magmpc_yaml)
+target_include_directories(magmpc_yaml PUBLIC yaml/include)
+target_link_libraries(magmpc_yaml PUBLIC yaml-cpp PRIVATE magmpc_sanitizers)
+magmpc_strict_cxx(magmpc_yaml)
+
 # The templates are embedded into the generator so that an installed `magmpc` needs no data files.
 set(MAGMPC_TEMPLATES
   ${PROJECT_SOURCE_DIR}/templates/unicycle_solver.h.mustache
@@ -19,9 +26,11 @@ add_custom_command(OUTPUT ${_embedded}
   VERBATIM)
 
 add_library(magmpc_generator STATIC src/spec.cpp src/coil_spec.cpp src/calibration.cpp src/coil_model.cpp
-  src/spec_linear.cpp src/emit.cpp src/emit_coils.cpp src/emit_util.cpp ${_embedded})
+  src/spec_linear.cpp src/c_layout.cpp src/emit.cpp src/emit_coils.cpp src/emit_util.cpp ${_embedded})
 target_include_directories(magmpc_generator PUBLIC src)
-target_link_libraries(magmpc_generator PUBLIC yaml-cpp Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE magmpc_sanitizers)
+# The runtime's layout headers: the generator measures the runtime's own field tables.
+target_link_libraries(magmpc_generator PUBLIC magmpc_yaml Eigen3::Eigen nlohmann_json::nlohmann_json magmpc_runtime
+  PRIVATE magmpc_sanitizers)
 magmpc_strict_cxx(magmpc_generator)
 
 add_executable(magmpc src/main.cpp)

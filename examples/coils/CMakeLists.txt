@@ -1,10 +1,10 @@
-# Coil-system examples: the MFG-100 mapping from its measured maps (needs ../shared/calibration/mfg-100).
+# Coil-system examples: the MFG-100 capacity report from its measured maps (needs the MFG-100 calibration).
 set(mfg100_dir ${MAGMPC_SHARED_DIR}/calibration/mfg-100)
 if(NOT EXISTS ${mfg100_dir}/coil0.txt)
-  message(STATUS "MFG-100 calibration not found in ${mfg100_dir}: examples/coils skipped")
+  message(STATUS "MFG-100 calibration not found in ${mfg100_dir}: the capacity report is not built")
   return()
 endif()
-file(GLOB mfg100_files ${mfg100_dir}/coil*.txt)
+magmpc_spec_data_files(${CMAKE_CURRENT_SOURCE_DIR}/mfg100_capacity.yaml ${mfg100_dir} mfg100_files)
 magmpc_add_solver(mfg100_capacity SPEC ${CMAKE_CURRENT_SOURCE_DIR}/mfg100_capacity.yaml DATA_DIR ${mfg100_dir}
   DEPENDS ${mfg100_files})
 add_executable(mfg100_capacity_report mfg100_capacity.cpp)

@@ -3,13 +3,13 @@
 #include <cmath>
 #include <filesystem>
 
-#include "yaml_reader.h"
+#include "coil_model.h"
 
 namespace magmpc::gen {
 
 namespace {
 
-using detail::Reader;
+using yaml::Reader;
 
 std::array<double, 3> vec3(const Reader& r, const YAML::Node& node, const std::string& path) {
     const auto v = r.numbers(node, path, 3);
@@ -24,13 +24,6 @@ std::vector<double> per_coil(const Reader& r, const YAML::Node& node, const std:
     for (double v : out)
         if (!(v > 0)) r.fail(node, "'" + path + "' must be positive");
     return out;
-}
-
-double positive(const Reader& r, const YAML::Node& map, const char* key, const std::string& path, double fallback) {
-    if (!map[key]) return fallback;
-    const double v = r.number(map[key], path + "." + key);
-    if (!(v > 0)) r.fail(map[key], "'" + path + "." + key + "' must be positive");
-    return v;
 }
 
 double box_distance(const std::array<double, 3>& p, const std::array<double, 3>& lo, const std::array<double, 3>& hi) {
@@ -68,8 +61,9 @@ void parse_model(const Reader& r, const YAML::Node& m, const std::string& data_d
     if (const YAML::Node d = m["degree"]) {
         if (d.IsScalar() && d.Scalar() == "auto") c.degree = 0;
         else {
-            c.degree = r.integer(d, "coils.model.degree");
-            if (c.degree < 1 || c.degree > 8) r.fail(d, "'coils.model.degree' must be 1..8 or auto");
+            if (d.IsScalar() && !yaml::is_decimal_number(d.Scalar()))
+                r.fail(d, "'coils.model.degree' must be 1..8 or auto, not '" + d.Scalar() + "'");
+            c.degree = r.integer(d, "coils.model.degree", 1, 8);
         }
     }
     for (std::size_t e = 0; e < files.size(); ++e) {
@@ -114,8 +108,8 @@ void parse_mapping(const Reader& r, const YAML::Node& m, CoilSpec& c) {
                                       {"field", "field_zero_gradient", "field_gradient"});
     c.mode = mode == "field" ? MappingMode::kField
                              : (mode == "field_zero_gradient" ? MappingMode::kFieldZeroGradient : MappingMode::kFieldGradient);
-    c.field_weight = positive(r, m, "field_weight", "coils.mapping", 1.0);
-    c.gradient_weight = positive(r, m, "gradient_weight", "coils.mapping", 1.0);
+    c.field_weight = r.positive(m, "field_weight", "coils.mapping", 1.0);
+    c.gradient_weight = r.positive(m, "gradient_weight", "coils.mapping", 1.0);
     if (c.mode != MappingMode::kField && c.count < 8)
         r.fail(m["mode"], "'coils.mapping.mode: " + mode + "' needs at least 8 coils (3 field + 5 gradient rows), the system has " +
                               std::to_string(c.count));
@@ -123,16 +117,16 @@ void parse_mapping(const Reader& r, const YAML::Node& m, CoilSpec& c) {
 
 void parse_rolling(const Reader& r, const YAML::Node& n, CoilSpec& c) {
     r.check_keys(n, "coils.rolling", {"field", "perimeter", "slip", "step_out", "frequency_margin"});
-    c.roll_field = positive(r, n, "field", "coils.rolling", c.roll_field);
-    c.perimeter = positive(r, n, "perimeter", "coils.rolling", c.perimeter);
-    c.slip = positive(r, n, "slip", "coils.rolling", c.slip);
+    c.roll_field = r.positive(n, "field", "coils.rolling", c.roll_field);
+    c.perimeter = r.positive(n, "perimeter", "coils.rolling", c.perimeter);
+    c.slip = r.positive(n, "slip", "coils.rolling", c.slip);
     if (c.slip > 1) r.fail(n["slip"], "'coils.rolling.slip' is a slip factor η ≤ 1 (speed = η · perimeter · f)");
     if (const YAML::Node so = n["step_out"]) {
         r.check_keys(so, "coils.rolling.step_out", {"frequency", "field"});
-        c.step_out_frequency = positive(r, so, "frequency", "coils.rolling.step_out", c.step_out_frequency);
-        c.step_out_field = positive(r, so, "field", "coils.rolling.step_out", c.step_out_field);
+        c.step_out_frequency = r.positive(so, "frequency", "coils.rolling.step_out", c.step_out_frequency);
+        c.step_out_field = r.positive(so, "field", "coils.rolling.step_out", c.step_out_field);
     }
-    c.frequency_margin = positive(r, n, "frequency_margin", "coils.rolling", c.frequency_margin);
+    c.frequency_margin = r.positive(n, "frequency_margin", "coils.rolling", c.frequency_margin);
     if (c.frequency_margin > 1) r.fail(n["frequency_margin"], "'coils.rolling.frequency_margin' must be at most 1");
     // The waveform is sampled at the tick rate: keep at least 4 samples per turn at the highest frequency.
     const double f_max = c.frequency_margin * c.step_out_frequency * c.roll_field / c.step_out_field;
@@ -141,27 +135,39 @@ void parse_rolling(const Reader& r, const YAML::Node& n, CoilSpec& c) {
                       Reader::number_text(c.tick_rate) + " Hz tick: lower the step-out frequency or the field");
 }
 
+void check_conditioning(const Reader& r, const YAML::Node& mapping, Precision p, const CoilSpec& c) {
+    const Conditioning cond = conditioning(c);
+    if (cond.worst * coil_rank_tolerance(p) > 0.1)
+        r.fail(mapping, "the actuation matrix is too ill-conditioned for " +
+                            std::string(p == Precision::kFloat32 ? "float32" : "float64") + " (condition " +
+                            Reader::number_text(cond.worst) + " at (" + Reader::number_text(cond.worst_at[0]) + ", " +
+                            Reader::number_text(cond.worst_at[1]) + ", " + Reader::number_text(cond.worst_at[2]) +
+                            ") m); use float64, fewer mapping rows or a smaller workspace");
+}
+
 }  // namespace
 
-void parse_coils(const Reader& r, const YAML::Node& coils, const std::string& data_dir, CoilSpec& c) {
+double coil_rank_tolerance(Precision p) { return p == Precision::kFloat32 ? 1e-5 : 1e-12; }
+
+void parse_coils(const Reader& r, const YAML::Node& coils, const std::string& data_dir, Precision precision, CoilSpec& c) {
     r.check_keys(coils, "coils", {"count", "model", "offset_field", "current_limit", "power", "workspace", "mapping",
                                   "tick_rate", "fault_ramp_time", "rolling"});
-    c.count = r.integer(r.required(coils, "count", "coils"), "coils.count");
-    if (c.count < 3 || c.count > 16) r.fail(coils["count"], "'coils.count' must be 3..16");
+    c.count = r.integer(r.required(coils, "count", "coils"), "coils.count", 3, 16);
     parse_model(r, r.required(coils, "model", "coils"), data_dir, c);
     if (coils["offset_field"]) c.offset = vec3(r, coils["offset_field"], "coils.offset_field");
     c.current_max = per_coil(r, r.required(coils, "current_limit", "coils"), "coils.current_limit", c.count);
     c.resistance.assign(static_cast<std::size_t>(c.count), 1.0);
     if (const YAML::Node p = coils["power"]) {
         r.check_keys(p, "coils.power", {"limit", "resistance"});
-        c.power_max = positive(r, p, "limit", "coils.power", 0.0);
+        c.power_max = r.positive(p, "limit", "coils.power", 0.0);
         if (c.power_max == 0) r.required(p, "limit", "coils.power");
         c.resistance = per_coil(r, r.required(p, "resistance", "coils.power"), "coils.power.resistance", c.count);
     }
     parse_workspace(r, coils, c);
     parse_mapping(r, r.required(coils, "mapping", "coils"), c);
-    c.tick_rate = positive(r, coils, "tick_rate", "coils", c.tick_rate);
-    c.fault_ramp_time = positive(r, coils, "fault_ramp_time", "coils", c.fault_ramp_time);
+    check_conditioning(r, coils["mapping"], precision, c);
+    c.tick_rate = r.positive(coils, "tick_rate", "coils", c.tick_rate);
+    c.fault_ramp_time = r.positive(coils, "fault_ramp_time", "coils", c.fault_ramp_time);
     if (coils["rolling"]) parse_rolling(r, coils["rolling"], c);
     else {
         const double f_max = c.frequency_margin * c.step_out_frequency * c.roll_field / c.step_out_field;

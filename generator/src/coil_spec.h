@@ -14,11 +14,11 @@ namespace YAML {
 class Node;
 }
 
-namespace magmpc::gen {
-
-namespace detail {
+namespace magmpc::yaml {
 class Reader;
 }
+
+namespace magmpc::gen {
 
 enum class FieldModel { kDipole, kGrid };
 
@@ -63,7 +63,13 @@ struct CoilSpec {
 };
 
 /// Parses and validates the `coils:` section; calibration files are read relative to `data_dir`. The model's
-/// fit is computed here (so that a defect in the data is reported before anything is written).
-void parse_coils(const detail::Reader& r, const YAML::Node& node, const std::string& data_dir, CoilSpec& out);
+/// fit and the conditioning of the actuation matrix are computed here, so that a defect in the data or a
+/// system the precision cannot serve is reported at its node, before anything is written.
+void parse_coils(const yaml::Reader& r, const YAML::Node& node, const std::string& data_dir, Precision precision,
+                 CoilSpec& out);
+
+/// The generated mapping declares rank lost when a row's remainder in its LQ factorisation falls below this
+/// fraction of the largest row (about 1 / condition); a spec must stay an order of magnitude clear of it.
+double coil_rank_tolerance(Precision p);
 
 }  // namespace magmpc::gen

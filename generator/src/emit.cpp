@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "c_layout.h"
 #include "emit_util.h"
 #include "templates.h"
 
@@ -51,10 +52,10 @@ struct EllipsoidRows {
     double radius = 0.0;
 };
 
-EllipsoidRows ellipsoid_rows(const Spec& s) {
+EllipsoidRows ellipsoid_rows(const MpcSpec& s) {
     EllipsoidRows e;
-    if (s.terminal != TerminalSet::kEllipsoid) return e;
-    const auto n = static_cast<Eigen::Index>(s.nx);
+    if (s.terminal.kind != TerminalKind::kEllipsoid) return e;
+    const auto n = static_cast<Eigen::Index>(s.nx());
     Eigen::MatrixXd P(n, n);
     for (Eigen::Index i = 0; i < n; ++i)
         for (Eigen::Index j = 0; j < n; ++j) P(i, j) = s.P[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
@@ -68,39 +69,89 @@ EllipsoidRows ellipsoid_rows(const Spec& s) {
         for (Eigen::Index j = 0; j < n; ++j) row.push_back(std::sqrt(lambda) * eig.eigenvectors()(j, i) / scale);
         e.G.push_back(row);
     }
-    e.radius = std::sqrt(s.terminal_alpha) / scale;
+    e.radius = std::sqrt(s.terminal.alpha) / scale;
     return e;
 }
 
-int ellipsoid_count(const Spec& s) { return static_cast<int>(ellipsoid_rows(s).G.size()); }
+/// The rows of one stage in the runtime's order (magmpc/unicycle.h, magmpc/linear.h): their counts, each
+/// row's exact-penalty weight, and where the ellipsoid's rows start.
+struct StageRows {
+    int ncu = 0, ncx = 0;
+    std::vector<double> soft_u, soft_x;
+    int ellipsoid_first = 0, ellipsoid_count = 0;
+};
 
-int ncx_raw(const Spec& s) {
-    if (s.is_linear()) return s.nx + ellipsoid_count(s);
-    return 2 * (s.has_workspace() ? 1 : 0) + s.max_obstacles + 3 * (s.terminal == TerminalSet::kBox ? 1 : 0) +
-           ellipsoid_count(s);
-}
-
-/// Per-row exact-penalty weights in the runtime's row order (see magmpc/unicycle.h).
-std::vector<double> soft_u(const Spec& s) {
-    std::vector<double> w(static_cast<std::size_t>(s.nu), s.soft_input);
-    // The turning rows are part of the input group.
-    if (s.kappa) w.insert(w.end(), 2, s.soft_input);
-    return w;
-}
-
-std::vector<double> soft_x(const Spec& s) {
-    std::vector<double> w;
-    if (s.is_linear()) {
-        w.assign(static_cast<std::size_t>(s.nx), s.soft_state);
-        w.insert(w.end(), static_cast<std::size_t>(ellipsoid_count(s)), s.soft_terminal);
-        return w;
+StageRows stage_rows(const MpcSpec& s) {
+    StageRows rows;
+    const int e = static_cast<int>(ellipsoid_rows(s).G.size());
+    rows.ellipsoid_count = e;
+    if (const LinearModel* m = s.linear()) {
+        rows.ncu = MAGMPC_LINEAR_NCU(m->nu);
+        rows.ncx = MAGMPC_LINEAR_NCX(m->nx, e);
+        rows.ellipsoid_first = MAGMPC_LINEAR_FIRST_ELLIPSOID(m->nx);
+        rows.soft_u.assign(static_cast<std::size_t>(rows.ncu), m->soft_input);
+        rows.soft_x.assign(static_cast<std::size_t>(rows.ncx), m->soft_state);
+        std::fill(rows.soft_x.begin() + rows.ellipsoid_first, rows.soft_x.end(), s.terminal.soft);
+        return rows;
     }
-    if (s.has_workspace()) w.insert(w.end(), 2, s.soft_workspace);
-    w.insert(w.end(), static_cast<std::size_t>(s.max_obstacles), s.soft_obstacles);
-    if (s.terminal == TerminalSet::kBox) w.insert(w.end(), 3, s.soft_terminal);
-    w.insert(w.end(), static_cast<std::size_t>(ellipsoid_count(s)), s.soft_terminal);
-    if (w.empty()) w.push_back(0.0);  // the one inert row of a stage without state constraints
-    return w;
+    const UnicycleModel& m = *s.unicycle();
+    const int turning = m.kappa ? 1 : 0, workspace = m.has_workspace() ? 1 : 0;
+    const int box = s.terminal.kind == TerminalKind::kBox ? 1 : 0;
+    rows.ncu = MAGMPC_UNICYCLE_NCU(turning);
+    rows.ncx = MAGMPC_UNICYCLE_NCX(workspace, m.max_obstacles, box, e);
+    rows.ellipsoid_first = MAGMPC_UNICYCLE_FIRST_ELLIPSOID(workspace, m.max_obstacles, box);
+    rows.soft_u.assign(static_cast<std::size_t>(rows.ncu), m.soft_input);  // the turning pair is an input row too
+    rows.soft_x.assign(static_cast<std::size_t>(rows.ncx), 0.0);  // (one inert row when there is none)
+    auto fill = [&](int first, int count, double w) {
+        std::fill(rows.soft_x.begin() + first, rows.soft_x.begin() + first + count, w);
+    };
+    fill(MAGMPC_UNICYCLE_FIRST_WORKSPACE, 2 * workspace, m.soft_workspace);
+    fill(MAGMPC_UNICYCLE_FIRST_OBSTACLE(workspace), m.max_obstacles, m.soft_obstacles);
+    fill(MAGMPC_UNICYCLE_FIRST_TERMINAL(workspace, m.max_obstacles), 3 * box, s.terminal.soft);
+    fill(rows.ellipsoid_first, e, s.terminal.soft);
+    return rows;
+}
+
+/// The settings struct of the generated API, in its order: what the header declares, the template renders and
+/// the layout measures.
+struct SettingsField {
+    bool real;
+    const char* name;
+    const char* doc;
+};
+const std::vector<SettingsField>& settings_fields() {
+    static const std::vector<SettingsField> fields = {
+        {true, "rho", "ADMM penalty, initial value [-]"},
+        {true, "sigma", "proximal term on the primal variables [-]"},
+        {true, "alpha", "over-relaxation, in (0, 2) [-]"},
+        {true, "eps_abs", "absolute tolerance on the primal and dual residuals"},
+        {true, "eps_rel", "relative tolerance on the primal and dual residuals"},
+        {false, "max_iterations", "hard cap: bounds the worst-case solve time"},
+        {false, "check_every", "termination test every this many iterations"},
+        {false, "warm_start", "1: start from the previous solution shifted by one step"},
+        {false, "adaptive_rho", "1: rescale rho from the residual ratio at each check"},
+        {false, "polish", "1: refine the solution on its active set after ADMM stops"},
+    };
+    return fields;
+}
+
+data settings_context(const std::string& prefix) {
+    data list{data::type::list};
+    for (const auto& f : settings_fields()) {
+        const std::string name = std::string(f.name) + ";";
+        data d;
+        d.set("declaration", (f.real ? prefix + "_real " : std::string("int ")) + name +
+                                 std::string(static_cast<std::size_t>(std::max<long>(1, (f.real ? 10L : 21L) - static_cast<long>(name.size()))), ' '));
+        d.set("doc", f.doc);
+        list.push_back(d);
+    }
+    return list;
+}
+
+std::size_t settings_bytes(std::size_t r) {
+    CLayout layout(r);
+    for (const auto& f : settings_fields()) layout.field(f.real ? r : 4, 1);
+    return layout.size();
 }
 
 }  // namespace
@@ -116,43 +167,50 @@ std::string fnv1a64(const std::string& text) {
     return buf;
 }
 
-Layout layout_of(const Spec& s) {
+Layout layout_of(const Spec& spec) {
+    const MpcSpec& s = *spec.mpc();
+    const StageRows rows = stage_rows(s);
     Layout l{};
     l.N = s.horizon;
-    l.NX = s.nx;
-    l.NU = s.nu;
-    l.NCU = s.is_linear() ? s.nu : 2 + (s.kappa ? 2 : 0);
-    l.NCX = std::max(1, ncx_raw(s));
-    const std::size_t r = s.precision == Precision::kFloat32 ? 4 : 8;
-    const auto N = static_cast<std::size_t>(l.N), NX = static_cast<std::size_t>(l.NX), NU = static_cast<std::size_t>(l.NU);
-    const auto NCU = static_cast<std::size_t>(l.NCU), NCX = static_cast<std::size_t>(l.NCX);
-    // MAGMPC_ADMM_FIELDS, then the model's fields, then the settings struct (runtime headers' order).
-    StructLayout ws;
-    ws.add(r, r, N * NX * NX + N * NX * NU + NX + N * NCU * NU + 2 * N * NCU + N * NCX * NX + 2 * N * NCX);
-    ws.add(r, r, N * NU + N * NX + 2 * N * NCU + 2 * N * NCX + N * NU + N * NX + N * NCU + N * NCX);
-    ws.add(r, r, N * NX * NX + N * NU * NX + N * NU * NU + N * NX + N * NU + N * NCU + N * NCX + NX + NU);  // .. scale_u
-    ws.add(r, r, N * NU + N * NX + N * NCU + N * NCX + 2 * N * NCU + 2 * N * NCX + 1);  // polish copies, rho
-    ws.add(4, 4);  // warm
-    if (s.is_linear()) {
-        ws.add(r, r, 2 * N * NU + 2 * N * NX);  // MAGMPC_LINEAR_FIELDS: bounds
-        ws.add(4, 4, 2);
-    } else {
-        ws.add(r, r, (N + 1) * 3 + N * 2 + 3 * static_cast<std::size_t>(std::max(1, s.max_obstacles)));
-        ws.add(4, 4, 3);
-    }
-    StructLayout settings;
-    settings.add(r, r, 5);
-    settings.add(4, 4, 5);
-    ws.add(settings.size(), settings.align());
-    l.workspace_bytes = ws.size();
-    const std::size_t costs = r * (2 * NX * NX + NU * NU + NCU + NCX + 1);
-    const std::size_t E = static_cast<std::size_t>(std::max(1, ellipsoid_count(s)));
-    const std::size_t model = s.is_linear()
-                                  ? r * (NX + E * NX) + r * (2 * NU + 2 * NX) +
-                                        (s.model == ModelType::kLti ? r * (NX * NX + NX * NU) : 0)
-                                  : r * (12 + 3 + E * 3);
-    l.constant_bytes = costs + model + settings.size();
+    l.NX = s.nx();
+    l.NU = s.nu();
+    l.NCU = rows.ncu;
+    l.NCX = rows.ncx;
+    const std::size_t r = spec.precision == Precision::kFloat32 ? 4 : 8;
     const long n = l.N, nx = l.NX, nu = l.NU, ncu = l.NCU, ncx = l.NCX;
+    const long ellipsoid = std::max(1, rows.ellipsoid_count);
+    using RealT = RealType;
+    {
+        // The generated workspace: the solver's fields, the model's, then the settings.
+        CLayout layout(r);
+        MAGMPC_ADMM_TABLE(MAGMPC_GEN_GROUP, MAGMPC_GEN_FIELD, RealT, n, nx, nu, ncu, ncx)
+        if (s.linear()) {
+            MAGMPC_LINEAR_TABLE(MAGMPC_GEN_FIELD, RealT, n, nx, nu)
+        } else {
+            const long obstacles = s.unicycle()->max_obstacles;
+            MAGMPC_UNICYCLE_TABLE(MAGMPC_GEN_FIELD, RealT, n, obstacles)
+        }
+        layout.member(settings_bytes(r), r);
+        l.workspace_bytes = layout.size();
+    }
+    {
+        // The constants: costs, the model's data (and an lti model's dynamics and the spec's bounds), defaults.
+        CLayout costs(r), model(r);
+        {
+            CLayout& layout = costs;
+            MAGMPC_QP_COSTS_TABLE(MAGMPC_GEN_FIELD, RealT, nx, nu, ncu, ncx)
+        }
+        std::size_t extra = 0;
+        if (const LinearModel* m = s.linear()) {
+            CLayout& layout = model;
+            MAGMPC_LINEAR_DATA_TABLE(MAGMPC_GEN_FIELD, RealT, nx, ellipsoid)
+            extra = r * static_cast<std::size_t>(2 * nu + 2 * nx + (m->time_varying ? 0 : nx * nx + nx * nu));
+        } else {
+            CLayout& layout = model;
+            MAGMPC_UNICYCLE_DATA_TABLE(MAGMPC_GEN_FIELD, RealT, ellipsoid)
+        }
+        l.constant_bytes = costs.size() + model.size() + extra + settings_bytes(r);
+    }
     const long step = ncu * nu + ncx * nx + nu + nx        // linear terms
                       + nx * nu + nu * nu + nx * nx + nu * nx  // backward pass
                       + nu * nx + nx * nx + nx * nu;         // forward rollout
@@ -165,15 +223,17 @@ Layout layout_of(const Spec& s) {
 namespace {
 
 /// The context shared by every MPC template: names, sizes, costs and solver settings.
-data common_context(const Spec& s, const Layout& layout) {
-    const Precision p = s.precision;
+data common_context(const Spec& spec, const Layout& layout) {
+    const MpcSpec& s = *spec.mpc();
+    const Precision p = spec.precision;
+    const SolverSettings& solver = s.solver;
     data ctx;
-    ctx.set("prefix", s.name);
-    ctx.set("PREFIX", upper(s.name));
+    ctx.set("prefix", spec.name);
+    ctx.set("PREFIX", upper(spec.name));
     ctx.set("version", kVersion);
-    ctx.set("spec_file", fs::path(s.file).filename().string());
-    ctx.set("spec_hash", fnv1a64(s.text));
-    ctx.set("runtime_abi", std::to_string(kRuntimeAbi));
+    ctx.set("spec_file", fs::path(spec.file).filename().string());
+    ctx.set("spec_hash", fnv1a64(spec.text));
+    ctx.set("runtime_abi", std::to_string(MAGMPC_RUNTIME_ABI));
     ctx.set("real", p == Precision::kFloat32 ? "float" : "double");
     ctx.set("real_is_float", p == Precision::kFloat32 ? "1" : "0");
     ctx.set("N", std::to_string(s.horizon));
@@ -182,6 +242,8 @@ data common_context(const Spec& s, const Layout& layout) {
     ctx.set("NU", std::to_string(layout.NU));
     ctx.set("NCU", std::to_string(layout.NCU));
     ctx.set("NCX", std::to_string(layout.NCX));
+    ctx.set("workspace_bytes", std::to_string(layout.workspace_bytes));
+    ctx.set("constant_bytes", std::to_string(layout.constant_bytes));
     {
         std::ostringstream t;
         t << s.sample_time;
@@ -193,28 +255,33 @@ data common_context(const Spec& s, const Layout& layout) {
     ctx.set("Q", matrix_rows(s.Q, p));
     ctx.set("P", matrix_rows(s.P, p));
     ctx.set("R", matrix_rows(s.R, p));
-    const std::vector<double> su = soft_u(s), sx = soft_x(s);
+    const StageRows rows = stage_rows(s);
     const auto positive = [](double w) { return w > 0; };
-    ctx.set("soft_u", literals(su, p));
-    ctx.set("soft_x", literals(sx, p));
-    ctx.set("soft_rows", std::any_of(su.begin(), su.end(), positive) || std::any_of(sx.begin(), sx.end(), positive) ? "1" : "0");
+    ctx.set("soft_u", literals(rows.soft_u, p));
+    ctx.set("soft_x", literals(rows.soft_x, p));
+    ctx.set("soft_rows", std::any_of(rows.soft_u.begin(), rows.soft_u.end(), positive) ||
+                                 std::any_of(rows.soft_x.begin(), rows.soft_x.end(), positive)
+                             ? "1"
+                             : "0");
     const EllipsoidRows e = ellipsoid_rows(s);
     ctx.set("ellipsoid", !e.G.empty());
     ctx.set("ellipsoid_rows", std::to_string(e.G.size()));
+    ctx.set("ellipsoid_first", std::to_string(rows.ellipsoid_first));
     ctx.set("ellipsoid_radius", c_literal(e.radius, p));
-    ctx.set("root_p", matrix_rows(e.G.empty() ? Matrix(1, std::vector<double>(static_cast<std::size_t>(s.nx), 0.0)) : e.G, p));
-    ctx.set("rho", c_literal(s.rho, p));
-    ctx.set("sigma", c_literal(s.sigma, p));
-    ctx.set("alpha", c_literal(s.alpha, p));
-    ctx.set("eps_abs", c_literal(s.eps_abs, p));
-    ctx.set("eps_rel", c_literal(s.eps_rel, p));
-    ctx.set("max_iterations", std::to_string(s.max_iterations));
-    ctx.set("check_every", std::to_string(s.check_every));
-    ctx.set("scaling_iterations", std::to_string(s.scaling_iterations));
-    ctx.set("polish_after", std::to_string(s.polish_after));
-    ctx.set("warm_start", s.warm_start ? "1" : "0");
-    ctx.set("adaptive_rho", s.adaptive_rho ? "1" : "0");
-    ctx.set("polish", s.polish ? "1" : "0");
+    ctx.set("root_p", matrix_rows(e.G.empty() ? Matrix(1, std::vector<double>(static_cast<std::size_t>(s.nx()), 0.0)) : e.G, p));
+    ctx.set("settings_fields", settings_context(spec.name));
+    ctx.set("rho", c_literal(solver.rho, p));
+    ctx.set("sigma", c_literal(solver.sigma, p));
+    ctx.set("alpha", c_literal(solver.alpha, p));
+    ctx.set("eps_abs", c_literal(solver.eps_abs, p));
+    ctx.set("eps_rel", c_literal(solver.eps_rel, p));
+    ctx.set("max_iterations", std::to_string(solver.max_iterations));
+    ctx.set("check_every", std::to_string(solver.check_every));
+    ctx.set("scaling_iterations", std::to_string(solver.scaling_iterations));
+    ctx.set("polish_after", std::to_string(solver.polish_after));
+    ctx.set("warm_start", solver.warm_start ? "1" : "0");
+    ctx.set("adaptive_rho", solver.adaptive_rho ? "1" : "0");
+    ctx.set("polish", solver.polish ? "1" : "0");
     ctx.set("solver_types", kainjow::mustache::partial([] { return template_text("solver_types.h.mustache"); }));
     return ctx;
 }
@@ -226,101 +293,98 @@ std::vector<double> finite_bounds(const std::vector<double>& b) {
     return out;
 }
 
-void linear_context(const Spec& s, data& ctx) {
-    const Precision p = s.precision;
-    ctx.set("model_kind", s.model == ModelType::kLtv ? "time-varying (ltv)" : "time-invariant (lti)");
-    ctx.set("ltv", s.model == ModelType::kLtv);
-    ctx.set("dynamics_text", s.model == ModelType::kLtv ? "x_{k+1} = A_k x_k + B_k u_k" : "x_{k+1} = A x_k + B u_k (A, B of the spec)");
-    ctx.set("lti", s.model == ModelType::kLti);
+void linear_context(const MpcSpec& s, const LinearModel& m, Precision p, data& ctx) {
+    ctx.set("model_kind", m.time_varying ? "time-varying (ltv)" : "time-invariant (lti)");
+    ctx.set("model_id", m.time_varying ? "MAGMPC_MODEL_LTV" : "MAGMPC_MODEL_LTI");
+    ctx.set("ltv", m.time_varying);
+    ctx.set("dynamics_text", m.time_varying ? "x_{k+1} = A_k x_k + B_k u_k" : "x_{k+1} = A x_k + B u_k (A, B of the spec)");
+    ctx.set("lti", !m.time_varying);
     ctx.set("residual_units", "the units of the bounded quantity");
     ctx.set("no_bound", "1e30");
-    ctx.set("P_from_riccati", s.P_from_riccati);
-    ctx.set("terminal_box", s.terminal == TerminalSet::kBox);
+    ctx.set("P_from_riccati", m.P_from_riccati);
+    ctx.set("terminal_box", s.terminal.kind == TerminalKind::kBox);
     {
         std::ostringstream a;
-        a << s.terminal_alpha;
+        a << s.terminal.alpha;
         ctx.set("alpha_text", a.str());
     }
-    if (s.model == ModelType::kLti) {
-        ctx.set("A", matrix_rows(s.A, p));
-        ctx.set("B", matrix_rows(s.B, p));
+    if (!m.time_varying) {
+        ctx.set("A", matrix_rows(m.A, p));
+        ctx.set("B", matrix_rows(m.B, p));
     }
-    ctx.set("u_lo", literals(finite_bounds(s.u_lo), p));
-    ctx.set("u_hi", literals(finite_bounds(s.u_hi), p));
-    ctx.set("x_lo", literals(finite_bounds(s.x_lo), p));
-    ctx.set("x_hi", literals(finite_bounds(s.x_hi), p));
-    ctx.set("terminal", literals(s.terminal == TerminalSet::kBox ? s.terminal_half_widths
-                                                                 : std::vector<double>(static_cast<std::size_t>(s.nx), kNoBound),
+    ctx.set("u_lo", literals(finite_bounds(m.u_lo), p));
+    ctx.set("u_hi", literals(finite_bounds(m.u_hi), p));
+    ctx.set("x_lo", literals(finite_bounds(m.x_lo), p));
+    ctx.set("x_hi", literals(finite_bounds(m.x_hi), p));
+    ctx.set("terminal", literals(s.terminal.kind == TerminalKind::kBox
+                                     ? s.terminal.half_widths
+                                     : std::vector<double>(static_cast<std::size_t>(m.nx), kNoBound),
                                  p));
 }
 
-void unicycle_context(const Spec& s, data& ctx) {
-    const Precision p = s.precision;
-    ctx.set("length_unit", s.length_unit);
-    ctx.set("residual_units", s.length_unit + ", rad, or their rates");
-    ctx.set("max_obstacles", std::to_string(s.max_obstacles));
-    ctx.set("turning", s.kappa ? "1" : "0");
-    ctx.set("workspace", s.has_workspace() ? "1" : "0");
-    ctx.set("terminal_box", s.terminal == TerminalSet::kBox ? "1" : "0");
-    ctx.set("ellipsoid_first", std::to_string(2 * (s.has_workspace() ? 1 : 0) + s.max_obstacles +
-                                              3 * (s.terminal == TerminalSet::kBox ? 1 : 0)));
-    ctx.set("v_min", c_literal(s.v.lo, p));
-    ctx.set("v_max", c_literal(s.v.hi, p));
-    ctx.set("omega_min", c_literal(s.omega.lo, p));
-    ctx.set("omega_max", c_literal(s.omega.hi, p));
-    ctx.set("kappa", c_literal(s.kappa.value_or(0.0), p));
-    ctx.set("x_min", c_literal(s.workspace_x ? s.workspace_x->lo : 0.0, p));
-    ctx.set("x_max", c_literal(s.workspace_x ? s.workspace_x->hi : 0.0, p));
-    ctx.set("y_min", c_literal(s.workspace_y ? s.workspace_y->lo : 0.0, p));
-    ctx.set("y_max", c_literal(s.workspace_y ? s.workspace_y->hi : 0.0, p));
-    ctx.set("clearance", c_literal(s.robot_radius + s.safety_margin, p));
-    const std::vector<double> hw = s.terminal == TerminalSet::kBox ? s.terminal_half_widths : std::vector<double>(3, 0.0);
+void unicycle_context(const MpcSpec& s, const UnicycleModel& m, Precision p, data& ctx) {
+    ctx.set("model_id", "MAGMPC_MODEL_UNICYCLE");
+    ctx.set("length_unit", m.length_unit);
+    ctx.set("residual_units", m.length_unit + ", rad, or their rates");
+    ctx.set("max_obstacles", std::to_string(m.max_obstacles));
+    ctx.set("turning", m.kappa ? "1" : "0");
+    ctx.set("workspace", m.has_workspace() ? "1" : "0");
+    ctx.set("terminal_box", s.terminal.kind == TerminalKind::kBox ? "1" : "0");
+    ctx.set("v_min", c_literal(m.v.lo, p));
+    ctx.set("v_max", c_literal(m.v.hi, p));
+    ctx.set("omega_min", c_literal(m.omega.lo, p));
+    ctx.set("omega_max", c_literal(m.omega.hi, p));
+    ctx.set("kappa", c_literal(m.kappa.value_or(0.0), p));
+    ctx.set("x_min", c_literal(m.workspace_x ? m.workspace_x->lo : 0.0, p));
+    ctx.set("x_max", c_literal(m.workspace_x ? m.workspace_x->hi : 0.0, p));
+    ctx.set("y_min", c_literal(m.workspace_y ? m.workspace_y->lo : 0.0, p));
+    ctx.set("y_max", c_literal(m.workspace_y ? m.workspace_y->hi : 0.0, p));
+    ctx.set("clearance", c_literal(m.robot_radius + m.safety_margin, p));
+    const std::vector<double> hw = s.terminal.kind == TerminalKind::kBox ? s.terminal.half_widths : std::vector<double>(3, 0.0);
     ctx.set("terminal", literals(hw, p));
 }
 
-const char* model_name(ModelType m) {
-    switch (m) {
-        case ModelType::kLtv: return "ltv";
-        case ModelType::kLti: return "lti";
-        default: return "unicycle";
-    }
+const char* model_name(const MpcSpec& s) {
+    if (const LinearModel* m = s.linear()) return m->time_varying ? "ltv" : "lti";
+    return "unicycle";
 }
 
 }  // namespace
 
-GeneratedFiles generate(const Spec& s) {
-    if (s.kind == SpecKind::kCoils) return generate_coils(s);
-    const Precision p = s.precision;
-    const Layout layout = layout_of(s);
-    const std::string spec_file = fs::path(s.file).filename().string();
-    data ctx = common_context(s, layout);
-    if (s.is_linear()) linear_context(s, ctx);
-    else unicycle_context(s, ctx);
-    const std::string base = s.is_linear() ? "linear_solver" : "unicycle_solver";
+GeneratedFiles generate(const Spec& spec) {
+    if (spec.coils()) return generate_coils(spec);
+    const MpcSpec& s = *spec.mpc();
+    const Precision p = spec.precision;
+    const Layout layout = layout_of(spec);
+    const std::string spec_file = fs::path(spec.file).filename().string();
+    data ctx = common_context(spec, layout);
+    if (const LinearModel* m = s.linear()) linear_context(s, *m, p, ctx);
+    else unicycle_context(s, *s.unicycle(), p, ctx);
+    const std::string base = s.linear() ? "linear_solver" : "unicycle_solver";
 
     GeneratedFiles files;
-    files[s.name + ".h"] = render(base + ".h.mustache", ctx);
-    files[s.name + ".c"] = render(base + ".c.mustache", ctx);
+    files[spec.name + ".h"] = render(base + ".h.mustache", ctx);
+    files[spec.name + ".c"] = render(base + ".c.mustache", ctx);
 
     nlohmann::ordered_json manifest = {
-        {"generator", {{"name", "magmpc"}, {"version", kVersion}, {"runtime_abi", kRuntimeAbi}}},
-        {"spec", {{"file", spec_file}, {"fnv1a64", fnv1a64(s.text)}}},
-        {"name", s.name},
+        {"generator", {{"name", "magmpc"}, {"version", kVersion}, {"runtime_abi", MAGMPC_RUNTIME_ABI}}},
+        {"spec", {{"file", spec_file}, {"fnv1a64", fnv1a64(spec.text)}}},
+        {"name", spec.name},
         {"precision", p == Precision::kFloat32 ? "float32" : "float64"},
-        {"model", model_name(s.model)},
-        {"method", s.method},
+        {"model", model_name(s)},
+        {"method", s.solver.method},
         {"dimensions",
          {{"N", layout.N}, {"nx", layout.NX}, {"nu", layout.NU}, {"input_rows_per_stage", layout.NCU},
-          {"state_rows_per_stage", layout.NCX}, {"max_obstacles", s.max_obstacles},
-          {"terminal_ellipsoid_rows", ellipsoid_count(s)}}},
+          {"state_rows_per_stage", layout.NCX}, {"max_obstacles", s.unicycle() ? s.unicycle()->max_obstacles : 0},
+          {"terminal_ellipsoid_rows", stage_rows(s).ellipsoid_count}}},
         {"static_objects_bytes",
          {{"workspace (RAM, one per solver instance)", layout.workspace_bytes},
           {"constants (flash: costs, model data, default settings)", layout.constant_bytes}}},
         {"flops_per_iteration", layout.flops_per_iteration},
         {"flops_per_termination_check", layout.flops_per_check},
-        {"files", {s.name + ".h", s.name + ".c"}},
+        {"files", {spec.name + ".h", spec.name + ".c"}},
     };
-    files[s.name + ".json"] = manifest.dump(2) + "\n";
+    files[spec.name + ".json"] = manifest.dump(2) + "\n";
     return files;
 }
 

@@ -11,10 +11,6 @@ namespace magmpc::gen {
 /// The generator's version, written into every generated file.
 inline constexpr const char* kVersion = "0.1.0";
 
-/// The MPC runtime's instantiation interface the generated files are written for (MAGMPC_RUNTIME_ABI in
-/// runtime/include/magmpc/mpc_layout.h). 2: the problem builders take the costs (terminal ellipsoid).
-inline constexpr int kRuntimeAbi = 3;
-
 /// Generated files by name, in memory (nothing is written until every file rendered).
 using GeneratedFiles = std::map<std::string, std::string>;
 
@@ -31,7 +27,7 @@ void write_files(const GeneratedFiles& files, const std::string& dir);
 /// FNV-1a 64-bit hash of the text, as 16 hex digits.
 std::string fnv1a64(const std::string& text);
 
-/// Layout figures that the manifest reports (and the tests compare with sizeof in C).
+/// Layout figures that the manifest reports (and every generated .c asserts against sizeof).
 struct Layout {
     int N, NX, NU, NCU, NCX;
     std::size_t workspace_bytes;

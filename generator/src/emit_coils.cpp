@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "c_layout.h"
 #include "coil_model.h"
 #include "emit.h"
 #include "emit_util.h"
@@ -64,24 +65,31 @@ std::string number(double v) {
 }
 
 std::size_t workspace_bytes(const CoilSpec& c, std::size_t r, int terms) {
-    const auto nc = static_cast<std::size_t>(c.count), nt = static_cast<std::size_t>(terms);
-    // MAGMPC_COILS_FIELDS: currents, phase, basis, A, M, gram, trial (reals), then fixed (bytes).
-    StructLayout ws;
-    ws.add(r, r, nc + 1 + 4 * nt + 8 * nc + 8 * nc + 64 + nc);
-    ws.add(1, 1, nc);
-    return ws.size();
+    const long nc = c.count, nt = terms;
+    using RealT = RealType;
+    CLayout layout(r);
+    MAGMPC_COILS_TABLE(MAGMPC_GEN_FIELD, RealT, nc, nt)
+    return layout.size();
 }
 
 std::size_t constant_bytes(const CoilSpec& c, std::size_t r, int terms) {
-    const auto nc = static_cast<std::size_t>(c.count), nt = static_cast<std::size_t>(terms);
-    const std::size_t model = c.model == FieldModel::kGrid ? 6 + nc * 3 * nt : 6 * nc;
-    return r * (6 + model + 3 + 4 * nc + 1 + 8 + 1 + 5);
+    const long nc = c.count, nt = terms;
+    using RealT = RealType;
+    CLayout layout(r);
+    MAGMPC_COILS_DATA_HEAD_TABLE(MAGMPC_GEN_FIELD, RealT)
+    if (c.model == FieldModel::kGrid) {
+        MAGMPC_COILS_POLY_MODEL_TABLE(MAGMPC_GEN_FIELD, RealT, nc, nt)
+    } else {
+        MAGMPC_COILS_DIPOLE_MODEL_TABLE(MAGMPC_GEN_FIELD, RealT, nc, nt)
+    }
+    MAGMPC_COILS_DATA_TAIL_TABLE(MAGMPC_GEN_FIELD, RealT, nc)
+    return layout.size();
 }
 
 }  // namespace
 
 GeneratedFiles generate_coils(const Spec& s) {
-    const CoilSpec& c = s.coils;
+    const CoilSpec& c = *s.coils();
     const Precision p = s.precision;
     const bool poly = c.model == FieldModel::kGrid;
     const int terms = poly ? c.fit.terms : 1;
@@ -89,14 +97,7 @@ GeneratedFiles generate_coils(const Spec& s) {
     const std::string hash = fnv1a64(s.text + c.data_text);
     const auto weights = row_weights(c);
     const Conditioning cond = conditioning(c);
-    // The runtime declares rank lost when a row's remainder in its LQ factorisation falls below this fraction of
-    // the largest row, about 1 / condition; the spec must stay an order of magnitude clear of it everywhere.
-    const double rank_tolerance = p == Precision::kFloat32 ? 1e-5 : 1e-12;
-    if (cond.worst * rank_tolerance > 0.1)
-        throw SpecError(s.file, 1, 1, "the actuation matrix is too ill-conditioned for " +
-                                          std::string(p == Precision::kFloat32 ? "float32" : "float64") + " (condition " +
-                                          number(cond.worst) + " at (" + number(cond.worst_at[0]) + ", " + number(cond.worst_at[1]) +
-                                          ", " + number(cond.worst_at[2]) + ") m); use float64, fewer mapping rows or a smaller workspace");
+    const double rank_tolerance = coil_rank_tolerance(p);
 
     std::vector<double> inv_r, ramp;  // 1/√R_e, fault ramp per tick
     for (int e = 0; e < c.count; ++e) {
@@ -111,7 +112,9 @@ GeneratedFiles generate_coils(const Spec& s) {
     ctx.set("version", kVersion);
     ctx.set("spec_file", spec_file);
     ctx.set("spec_hash", hash);
-    ctx.set("coils_abi", "1");
+    ctx.set("coils_abi", std::to_string(MAGMPC_COILS_ABI));
+    ctx.set("workspace_bytes", std::to_string(workspace_bytes(c, p == Precision::kFloat32 ? 4 : 8, terms)));
+    ctx.set("constant_bytes", std::to_string(constant_bytes(c, p == Precision::kFloat32 ? 4 : 8, terms)));
     ctx.set("real", p == Precision::kFloat32 ? "float" : "double");
     ctx.set("real_is_float", p == Precision::kFloat32 ? "1" : "0");
     ctx.set("count", std::to_string(c.count));
@@ -182,7 +185,7 @@ GeneratedFiles generate_coils(const Spec& s) {
     const long model_flops = poly ? 2 * nc * 12 * nt + 8 * nt : 2 * nc * 60;
     const long map_flops = 2 * (m * m * nc / 2 + m * m * m / 6 + 2 * m * nc);
     nlohmann::ordered_json manifest = {
-        {"generator", {{"name", "magmpc"}, {"version", kVersion}, {"coils_abi", 1}}},
+        {"generator", {{"name", "magmpc"}, {"version", kVersion}, {"coils_abi", MAGMPC_COILS_ABI}}},
         {"spec", {{"file", spec_file}, {"fnv1a64", hash}}},
         {"name", s.name},
         {"precision", p == Precision::kFloat32 ? "float32" : "float64"},

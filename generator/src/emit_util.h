@@ -21,22 +21,6 @@ std::string literals(const std::vector<double>& values, Precision p);
 
 std::string upper(std::string s);
 
-/// Simulates C struct layout: members of given size and alignment, in order.
-class StructLayout {
-public:
-    void add(std::size_t size, std::size_t align, std::size_t count = 1) {
-        if (count == 0) return;
-        offset_ = (offset_ + align - 1) / align * align + size * count;
-        max_align_ = std::max(max_align_, align);
-    }
-    std::size_t size() const { return (offset_ + max_align_ - 1) / max_align_ * max_align_; }
-    std::size_t align() const { return max_align_; }
-
-private:
-    std::size_t offset_ = 0;
-    std::size_t max_align_ = 1;
-};
-
 /// Renders an embedded template; the output is C, so nothing is escaped.
 std::string render(const std::string& template_name, const kainjow::mustache::data& context);
 

@@ -1,43 +1,60 @@
 #include "spec.h"
 
+#include <Eigen/Dense>
+#include <cfloat>
+#include <filesystem>
+
 #include "coil_spec.h"
 #include "spec_parts.h"
-#include "yaml_reader.h"
-
-#include <yaml-cpp/yaml.h>
-
-#include <Eigen/Dense>
-#include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <map>
-#include <cctype>
-#include <sstream>
 
 namespace magmpc::gen {
 
-namespace {
-
-using detail::Reader;
-using detail::is_prefix_name;
-using detail::parse_horizon;
-using detail::parse_linear;
-using detail::parse_solver;
-using detail::parse_terminal;
-
-}  // namespace
-
 namespace detail {
 
-void parse_horizon(const Reader& r, const YAML::Node& root, Spec& s) {
-    s.horizon = r.integer(r.required(root, "horizon", ""), "horizon");
-    if (s.horizon < 1 || s.horizon > 500) r.fail(root["horizon"], "'horizon' must be 1..500");
+void parse_horizon(const Reader& r, const YAML::Node& root, MpcSpec& s) {
+    s.horizon = r.integer(r.required(root, "horizon", ""), "horizon", 1, 500);
     s.sample_time = r.number(r.required(root, "sample_time", ""), "sample_time");
     if (!(s.sample_time > 0)) r.fail(root["sample_time"], "'sample_time' must be positive");
 }
 
-void parse_terminal(const Reader& r, const YAML::Node& constraints, int nx, Spec& s) {
+Matrix parse_weight(const Reader& r, const YAML::Node& node, const std::string& path, int n, bool allow_zero) {
+    Matrix m(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(n), 0.0));
+    if (!node.IsSequence() || node.size() != static_cast<std::size_t>(n))
+        r.fail(node, "'" + path + "' must be " + std::to_string(n) + " diagonal entries or a " + std::to_string(n) + "x" +
+                         std::to_string(n) + " matrix");
+    const bool full = node[0].IsSequence();
+    for (int i = 0; i < n; ++i) {
+        const auto row = static_cast<std::size_t>(i);
+        if (full) {
+            const auto values = r.numbers(node[row], path + "[" + std::to_string(i) + "]", static_cast<std::size_t>(n));
+            for (int j = 0; j < n; ++j) m[row][static_cast<std::size_t>(j)] = values[static_cast<std::size_t>(j)];
+        } else {
+            m[row][row] = r.number(node[row], path + "[" + std::to_string(i) + "]");
+            if (m[row][row] < 0) r.fail(node[row], "'" + path + "' has a negative weight " + Reader::number_text(m[row][row]));
+        }
+    }
+    Eigen::MatrixXd e(n, n);
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) e(i, j) = m[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+    const double scale = std::max(1.0, e.cwiseAbs().maxCoeff());
+    if ((e - e.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale) r.fail(node, "'" + path + "' is not symmetric");
+    const double min_eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(e).eigenvalues().minCoeff();
+    if (min_eig < -1e-12 * scale)
+        r.fail(node, "'" + path + "' is not positive semidefinite (smallest eigenvalue " + Reader::number_text(min_eig) + ")");
+    if (!allow_zero && min_eig <= 0) r.fail(node, "'" + path + "' must be positive definite");
+    return m;
+}
+
+double parse_soft(const Reader& r, const YAML::Node& group, const std::string& path) {
+    const YAML::Node soft = group["soft"];
+    if (!soft) return 0.0;
+    r.check_keys(soft, path + ".soft", {"weight"});
+    const double w = r.number(r.required(soft, "weight", path + ".soft"), path + ".soft.weight");
+    if (!(w > 0)) r.fail(soft["weight"], "'" + path + ".soft.weight' must be positive");
+    return w;
+}
+
+void parse_terminal(const Reader& r, const YAML::Node& constraints, int nx, MpcSpec& s) {
     const YAML::Node t = constraints["terminal"];
     if (!t) return;
     r.check_keys(t, "constraints.terminal", {"type", "half_widths", "alpha", "soft"});
@@ -46,121 +63,127 @@ void parse_terminal(const Reader& r, const YAML::Node& constraints, int nx, Spec
     auto refuse = [&](const char* key, const char* why) {
         if (t[key]) r.fail(t[key], std::string("'constraints.terminal.") + key + "' " + why);
     };
+    Terminal& term = s.terminal;
     if (type == "box") {
-        s.terminal = TerminalSet::kBox;
+        term.kind = TerminalKind::kBox;
         refuse("alpha", "belongs to an ellipsoid terminal set");
         const auto hw = r.numbers(r.required(t, "half_widths", "constraints.terminal"), "constraints.terminal.half_widths",
                                   static_cast<std::size_t>(nx));
         for (double h : hw)
             if (!(h > 0)) r.fail(t["half_widths"], "'constraints.terminal.half_widths' must be positive");
-        s.terminal_half_widths = hw;
+        term.half_widths = hw;
     } else if (type == "ellipsoid") {
-        s.terminal = TerminalSet::kEllipsoid;
+        term.kind = TerminalKind::kEllipsoid;
         refuse("half_widths", "belongs to a box terminal set");
-        s.terminal_alpha = r.number(r.required(t, "alpha", "constraints.terminal"), "constraints.terminal.alpha");
-        if (!(s.terminal_alpha > 0))
+        term.alpha = r.number(r.required(t, "alpha", "constraints.terminal"), "constraints.terminal.alpha");
+        if (!(term.alpha > 0))
             r.fail(t["alpha"], "'constraints.terminal.alpha' must be positive: the set is x̃ᵀ P x̃ ≤ alpha");
+        double top = 0;
+        for (std::size_t i = 0; i < s.P.size(); ++i) top = std::max(top, s.P[i][i]);
+        if (!(top > 0)) r.fail(t["type"], "a terminal ellipsoid x̃ᵀ P x̃ ≤ alpha needs P ≠ 0");
     } else {
         refuse("half_widths", "needs 'type: box'");
         refuse("alpha", "needs 'type: ellipsoid'");
     }
-    s.soft_terminal = r.soft(t, "constraints.terminal");
-    if (s.terminal == TerminalSet::kEllipsoid && s.soft_terminal > 0)
+    term.soft = parse_soft(r, t, "constraints.terminal");
+    if (term.kind == TerminalKind::kEllipsoid && term.soft > 0)
         r.fail(t["soft"], "'constraints.terminal.soft' is not available for an ellipsoid (only hard ellipsoids are "
                           "verified against the reference solver): use a box, or a hard ellipsoid");
+}
+
+void parse_solver(const Reader& r, const YAML::Node& n, Precision precision, SolverSettings& s) {
+    r.check_keys(n, "solver", {"method", "max_iterations", "eps_abs", "eps_rel", "rho", "sigma", "alpha", "warm_start",
+                               "adaptive_rho", "polish", "polish_after", "check_every", "scaling_iterations"});
+    if (n["method"]) s.method = r.choice(n["method"], "solver.method", {"admm_riccati"});
+    if (n["max_iterations"]) s.max_iterations = r.integer(n["max_iterations"], "solver.max_iterations", 1, 1000000);
+    s.eps_abs = r.positive(n, "eps_abs", "solver", s.eps_abs);
+    s.eps_rel = r.positive(n, "eps_rel", "solver", s.eps_rel);
+    s.rho = r.positive(n, "rho", "solver", s.rho);
+    s.sigma = r.positive(n, "sigma", "solver", s.sigma);
+    s.alpha = r.positive(n, "alpha", "solver", s.alpha);
+    if (s.alpha >= 2) r.fail(n["alpha"], "'solver.alpha' must be in (0, 2)");
+    if (precision == Precision::kFloat32 && s.eps_abs < 1e-6 && s.eps_rel < 1e-6)
+        r.fail(n["eps_abs"] ? n["eps_abs"] : n, "'solver.eps_abs' and 'solver.eps_rel' below 1e-6 cannot be met in float32 "
+                                               "(about 1e-7 relative resolution); use float64 or a larger tolerance");
+    if (n["warm_start"]) s.warm_start = r.boolean(n["warm_start"], "solver.warm_start");
+    if (n["adaptive_rho"]) s.adaptive_rho = r.boolean(n["adaptive_rho"], "solver.adaptive_rho");
+    if (n["polish"]) s.polish = r.boolean(n["polish"], "solver.polish");
+    if (n["polish_after"]) {
+        s.polish_after = r.integer(n["polish_after"], "solver.polish_after", 0, 1000000);
+        if (s.polish_after > s.max_iterations)
+            r.fail(n["polish_after"], "'solver.polish_after' must be 0..max_iterations (0: no early try)");
+    }
+    if (n["check_every"]) s.check_every = r.integer(n["check_every"], "solver.check_every", 1, 1000000);
+    if (n["scaling_iterations"]) s.scaling_iterations = r.integer(n["scaling_iterations"], "solver.scaling_iterations", 0, 50);
 }
 
 }  // namespace detail
 
 namespace {
 
-void parse_constraints(const Reader& r, const YAML::Node& c, Spec& s) {
+using detail::Reader;
+
+void parse_unicycle_constraints(const Reader& r, const YAML::Node& c, UnicycleModel& m) {
     r.check_keys(c, "constraints", {"input", "turning", "workspace", "obstacles", "terminal"});
     const YAML::Node input = r.required(c, "input", "constraints");
     r.check_keys(input, "constraints.input", {"v", "omega", "soft"});
-    s.v = r.interval(r.required(input, "v", "constraints.input"), "constraints.input.v");
-    s.omega = r.interval(r.required(input, "omega", "constraints.input"), "constraints.input.omega");
-    if (s.v.lo < 0) r.fail(input["v"], "'constraints.input.v' must not go below 0: the RodBot rolls forward only");
-    if (!(s.omega.lo <= 0 && s.omega.hi >= 0)) r.fail(input["omega"], "'constraints.input.omega' must contain 0");
-    s.soft_input = r.soft(input, "constraints.input");
+    m.v = r.interval(r.required(input, "v", "constraints.input"), "constraints.input.v");
+    m.omega = r.interval(r.required(input, "omega", "constraints.input"), "constraints.input.omega");
+    if (m.v.lo < 0) r.fail(input["v"], "'constraints.input.v' must not go below 0: the RodBot rolls forward only");
+    if (!(m.omega.lo <= 0 && m.omega.hi >= 0)) r.fail(input["omega"], "'constraints.input.omega' must contain 0");
+    m.soft_input = detail::parse_soft(r, input, "constraints.input");
 
     if (const YAML::Node t = c["turning"]) {
         r.check_keys(t, "constraints.turning", {"kappa"});
         const double kappa = r.number(r.required(t, "kappa", "constraints.turning"), "constraints.turning.kappa");
         if (!(kappa > 0)) r.fail(t["kappa"], "'constraints.turning.kappa' must be positive (1 / minimum turning radius)");
-        s.kappa = kappa;
+        m.kappa = kappa;
     }
     if (const YAML::Node w = c["workspace"]) {
         r.check_keys(w, "constraints.workspace", {"x", "y", "soft"});
-        s.workspace_x = r.interval(r.required(w, "x", "constraints.workspace"), "constraints.workspace.x");
-        s.workspace_y = r.interval(r.required(w, "y", "constraints.workspace"), "constraints.workspace.y");
-        if (s.workspace_x->lo == s.workspace_x->hi) r.fail(w["x"], "'constraints.workspace.x' is empty");
-        if (s.workspace_y->lo == s.workspace_y->hi) r.fail(w["y"], "'constraints.workspace.y' is empty");
-        s.soft_workspace = r.soft(w, "constraints.workspace");
+        m.workspace_x = r.interval(r.required(w, "x", "constraints.workspace"), "constraints.workspace.x");
+        m.workspace_y = r.interval(r.required(w, "y", "constraints.workspace"), "constraints.workspace.y");
+        if (m.workspace_x->lo == m.workspace_x->hi) r.fail(w["x"], "'constraints.workspace.x' is empty");
+        if (m.workspace_y->lo == m.workspace_y->hi) r.fail(w["y"], "'constraints.workspace.y' is empty");
+        m.soft_workspace = detail::parse_soft(r, w, "constraints.workspace");
     }
     if (const YAML::Node o = c["obstacles"]) {
         r.check_keys(o, "constraints.obstacles", {"max", "robot_radius", "safety_margin", "soft"});
-        s.max_obstacles = r.integer(r.required(o, "max", "constraints.obstacles"), "constraints.obstacles.max");
-        if (s.max_obstacles < 0 || s.max_obstacles > 64) r.fail(o["max"], "'constraints.obstacles.max' must be 0..64");
-        if (o["robot_radius"]) s.robot_radius = r.number(o["robot_radius"], "constraints.obstacles.robot_radius");
-        if (o["safety_margin"]) s.safety_margin = r.number(o["safety_margin"], "constraints.obstacles.safety_margin");
-        if (s.robot_radius < 0) r.fail(o["robot_radius"], "'constraints.obstacles.robot_radius' must not be negative");
-        if (s.safety_margin < 0) r.fail(o["safety_margin"], "'constraints.obstacles.safety_margin' must not be negative");
-        s.soft_obstacles = r.soft(o, "constraints.obstacles");
+        m.max_obstacles = r.integer(r.required(o, "max", "constraints.obstacles"), "constraints.obstacles.max", 0, 64);
+        m.robot_radius = r.non_negative(o, "robot_radius", "constraints.obstacles", 0.0);
+        m.safety_margin = r.non_negative(o, "safety_margin", "constraints.obstacles", 0.0);
+        m.soft_obstacles = detail::parse_soft(r, o, "constraints.obstacles");
     }
-    parse_terminal(r, c, 3, s);
+}
+
+void parse_unicycle(const Reader& r, const YAML::Node& root, Precision precision, MpcSpec& s) {
+    r.check_keys(root["model"], "model", {"type"});
+    UnicycleModel m;
+    if (root["length_unit"]) m.length_unit = r.choice(root["length_unit"], "length_unit", {"m", "mm"});
+    detail::parse_horizon(r, root, s);
+    const YAML::Node w = r.required(root, "weights", "");
+    r.check_keys(w, "weights", {"Q", "R", "P"});
+    s.Q = detail::parse_weight(r, r.required(w, "Q", "weights"), "weights.Q", 3, true);
+    s.R = w["R"] ? detail::parse_weight(r, w["R"], "weights.R", 2, true) : Matrix(2, std::vector<double>(2, 0.0));
+    s.P = w["P"] ? detail::parse_weight(r, w["P"], "weights.P", 3, true) : s.Q;
+    const YAML::Node c = r.required(root, "constraints", "");
+    parse_unicycle_constraints(r, c, m);
+    detail::parse_terminal(r, c, 3, s);
+    s.model = m;
+    if (root["solver"]) detail::parse_solver(r, root["solver"], precision, s.solver);
 }
 
 }  // namespace
 
-void detail::parse_solver(const Reader& r, const YAML::Node& n, Spec& s) {
-    r.check_keys(n, "solver", {"method", "max_iterations", "eps_abs", "eps_rel", "rho", "sigma", "alpha", "warm_start",
-                               "adaptive_rho", "polish", "polish_after", "check_every", "scaling_iterations"});
-    if (n["method"]) s.method = r.choice(n["method"], "solver.method", {"admm_riccati"});
-    if (n["max_iterations"]) s.max_iterations = r.integer(n["max_iterations"], "solver.max_iterations");
-    if (s.max_iterations < 1) r.fail(n["max_iterations"], "'solver.max_iterations' must be at least 1");
-    auto positive = [&](const char* key, double& out) {
-        if (!n[key]) return;
-        out = r.number(n[key], std::string("solver.") + key);
-        if (!(out > 0)) r.fail(n[key], std::string("'solver.") + key + "' must be positive");
-    };
-    positive("eps_abs", s.eps_abs);
-    positive("eps_rel", s.eps_rel);
-    positive("rho", s.rho);
-    positive("sigma", s.sigma);
-    positive("alpha", s.alpha);
-    if (s.alpha >= 2) r.fail(n["alpha"], "'solver.alpha' must be in (0, 2)");
-    if (s.precision == Precision::kFloat32 && s.eps_abs < 1e-6 && s.eps_rel < 1e-6)
-        r.fail(n["eps_abs"] ? n["eps_abs"] : n, "'solver.eps_abs' and 'solver.eps_rel' below 1e-6 cannot be met in float32 "
-                                               "(about 1e-7 relative resolution); use float64 or a larger tolerance");
-    if (n["warm_start"]) s.warm_start = r.boolean(n["warm_start"], "solver.warm_start");
-    if (n["adaptive_rho"]) s.adaptive_rho = r.boolean(n["adaptive_rho"], "solver.adaptive_rho");
-    if (n["polish"]) s.polish = r.boolean(n["polish"], "solver.polish");
-    if (n["polish_after"]) s.polish_after = r.integer(n["polish_after"], "solver.polish_after");
-    if (s.polish_after < 0 || s.polish_after > s.max_iterations)
-        r.fail(n["polish_after"], "'solver.polish_after' must be 0..max_iterations (0: no early try)");
-    if (n["check_every"]) s.check_every = r.integer(n["check_every"], "solver.check_every");
-    if (s.check_every < 1) r.fail(n["check_every"], "'solver.check_every' must be at least 1");
-    if (n["scaling_iterations"]) s.scaling_iterations = r.integer(n["scaling_iterations"], "solver.scaling_iterations");
-    if (s.scaling_iterations < 0 || s.scaling_iterations > 50)
-        r.fail(n["scaling_iterations"], "'solver.scaling_iterations' must be 0..50");
-}
-
-
 Spec parse_spec(const std::string& text, const std::string& file, const std::string& data_dir) {
-    const Reader r(file);
-    YAML::Node root;
-    try {
-        root = YAML::Load(text);
-    } catch (const YAML::ParserException& e) {
-        throw SpecError(file, e.mark.line + 1, e.mark.column + 1, "YAML syntax: " + e.msg);
-    }
-    if (!root.IsMap()) throw SpecError(file, 1, 1, "the spec must be a YAML mapping");
+    const yaml::Document doc = yaml::parse(text, file);
+    const YAML::Node& root = doc.root;
+    Reader r(file);
     Spec s;
     s.file = file;
     s.text = text;
-    s.kind = root["coils"] ? SpecKind::kCoils : SpecKind::kMpc;
-    if (s.kind == SpecKind::kCoils) {
+    const bool coils = static_cast<bool>(root["coils"]);
+    if (coils) {
         if (root["model"])
             r.fail(root["model"], "a spec describes an MPC problem ('model', …) or a coil system ('coils'), not both: "
                                   "put the coil system in its own spec");
@@ -170,48 +193,33 @@ Spec parse_spec(const std::string& text, const std::string& file, const std::str
                                 "constraints", "solver"});
     }
     const YAML::Node name = r.required(root, "name", "");
-    if (!name.IsScalar() || !is_prefix_name(name.Scalar()))
+    if (!name.IsScalar() || !yaml::is_prefix_name(name.Scalar()))
         r.fail(name, "'name' must be a C identifier prefix: lower case letter, then up to 30 of [a-z0-9_]");
     s.name = name.Scalar();
     if (root["precision"])
         s.precision = r.choice(root["precision"], "precision", {"float32", "float64"}) == "float32" ? Precision::kFloat32
                                                                                                  : Precision::kFloat64;
-    if (s.kind == SpecKind::kCoils) {
+    // Every number of a float32 spec must survive as a float literal.
+    if (s.precision == Precision::kFloat32) r.set_number_range(FLT_MAX, FLT_MIN);
+    if (coils) {
         const std::string dir = !data_dir.empty() ? data_dir : std::filesystem::path(file).parent_path().string();
-        parse_coils(r, root["coils"], dir, s.coils);
+        CoilSpec c;
+        parse_coils(r, root["coils"], dir, s.precision, c);
+        s.body = std::move(c);
         return s;
     }
-    if (root["length_unit"]) s.length_unit = r.choice(root["length_unit"], "length_unit", {"m", "mm"});
-
     const YAML::Node model = r.required(root, "model", "");
     r.expect_map(model, "model");
     const std::string type = r.choice(r.required(model, "type", "model"), "model.type", {"unicycle", "ltv", "lti"});
-    if (type != "unicycle") {
-        parse_linear(r, root, type == "ltv" ? ModelType::kLtv : ModelType::kLti, s);
-        return s;
-    }
-    r.check_keys(model, "model", {"type"});
-    s.model = ModelType::kUnicycle;
-
-    parse_horizon(r, root, s);
-
-    const YAML::Node w = r.required(root, "weights", "");
-    r.check_keys(w, "weights", {"Q", "R", "P"});
-    s.Q = r.weight(r.required(w, "Q", "weights"), "weights.Q", 3, true);
-    s.R = w["R"] ? r.weight(w["R"], "weights.R", 2, true) : Matrix(2, std::vector<double>(2, 0.0));
-    s.P = w["P"] ? r.weight(w["P"], "weights.P", 3, true) : s.Q;
-
-    parse_constraints(r, r.required(root, "constraints", ""), s);
-    if (root["solver"]) parse_solver(r, root["solver"], s);
+    MpcSpec mpc;
+    if (type == "unicycle") parse_unicycle(r, root, s.precision, mpc);
+    else detail::parse_linear(r, root, type == "ltv", s.precision, mpc);
+    s.body = std::move(mpc);
     return s;
 }
 
 Spec load_spec(const std::string& path, const std::string& data_dir) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw SpecError(path, 0, 0, "cannot open file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse_spec(text.str(), path, data_dir);
+    return parse_spec(yaml::read_text(path), path, data_dir);
 }
 
 }  // namespace magmpc::gen

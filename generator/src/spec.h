@@ -1,12 +1,16 @@
-// The problem spec a control engineer writes (YAML), parsed and validated: an MPC problem (model, horizon,
-// weights, constraints, solver) or a coil system (`coils:`, see coil_spec.h).
+// The problem spec a control engineer writes (YAML), parsed and validated: a common part (name, precision)
+// and either an MPC problem — horizon, weights, terminal set and solver settings common to every model, plus
+// one variant per model kind (the unicycle, a linear model) — or a coil system (`coils:`, see coil_spec.h).
 //
-// Every error names the file, line and column of the offending node: "FILE:LINE:COL: error: …".
+// Every check is made here, while the YAML nodes are at hand: every error names the file, line and column of
+// the offending node ("FILE:LINE:COL: error: …"), and a spec that parses generates.
 #pragma once
 
-#include <array>
+#include <magmpc/yaml.h>
+
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "coil_spec.h"
@@ -14,60 +18,18 @@
 
 namespace magmpc::gen {
 
-enum class ModelType { kUnicycle, kLtv, kLti };
-enum class TerminalSet { kNone, kBox, kEllipsoid };
+enum class TerminalKind { kNone, kBox, kEllipsoid };
 
-/// What a spec file describes; each kind generates its own files.
-enum class SpecKind { kMpc, kCoils };
+/// The terminal set on x̃_N: none, a box of half-widths, or the ellipsoid x̃ᵀPx̃ ≤ alpha (hard only).
+struct Terminal {
+    TerminalKind kind = TerminalKind::kNone;
+    std::vector<double> half_widths;  ///< box: one per state
+    double alpha = 0.0;               ///< ellipsoid
+    double soft = 0.0;                ///< exact-penalty weight of a box (0: hard)
+};
 
-// Default iteration of the first polishing try (solver.polish_after): on the benchmark sequence the active set is
-// right after 3 ADMM iterations in every QP (BENCHMARKS.md); a wrong guess costs a few factorisations.
-constexpr int kPolishAfter = 3;
-// Default Ruiz passes of the on-board diagonal preconditioner (solver.scaling_iterations). Off for the
-// unicycle: its rows act on the position and the inputs, whose scales the spec's mm/rad units already balance
-// (measured on BENCHMARK.md's sequence: the same ADMM iterations, 30 % more instructions on the M4F). On for
-// ltv/lti, whose state scales are the user's (measured on the double-integrator example: 164 → 41 mean
-// iterations on the degenerate instances). One pass already reaches the fixed point for diagonal weights.
-inline constexpr int kUnicycleScalingIterations = 0;
-inline constexpr int kLinearScalingIterations = 2;
-
-struct Spec {
-    std::string file;     ///< path as given
-    std::string text;     ///< the spec's bytes (hashed into the generated files)
-    std::string name;     ///< C prefix
-    SpecKind kind = SpecKind::kMpc;
-    CoilSpec coils;       ///< kind == kCoils
-    Precision precision = Precision::kFloat32;
-    std::string length_unit = "mm";
-    ModelType model = ModelType::kUnicycle;
-    int nx = 3;  ///< state dimension (3 for the unicycle)
-    int nu = 2;  ///< input dimension (2 for the unicycle)
-    Matrix A, B; ///< lti: the dynamics x_{k+1} = A x_k + B u_k (nx×nx, nx×nu)
-    int horizon = 4;
-    double sample_time = 1.0;
-    Matrix Q, R, P;
-    bool P_from_riccati = false;  ///< lti with `P: riccati`: P solves the discrete algebraic Riccati equation
-
-    Interval v{0.0, 1.0};
-    Interval omega{-0.39269908169872414, 0.39269908169872414};
-    double soft_input = 0.0;  ///< 0: hard
-    std::optional<double> kappa;  ///< turning constraint |ω| ≤ κ v
-    std::optional<Interval> workspace_x, workspace_y;
-    double soft_workspace = 0.0;
-    int max_obstacles = 0;
-    double robot_radius = 0.0;
-    double safety_margin = 0.0;
-    double soft_obstacles = 0.0;
-    TerminalSet terminal = TerminalSet::kNone;
-    std::vector<double> terminal_half_widths;  ///< box: one per state
-    double terminal_alpha = 0.0;               ///< ellipsoid: x̃ᵀ P x̃ ≤ α
-    double soft_terminal = 0.0;
-
-    // Linear models (ltv, lti): bounds on every input and state (±infinity where there is none).
-    std::vector<double> u_lo, u_hi, x_lo, x_hi;
-    double soft_state = 0.0;
-
-    // Solver.
+/// The `solver:` settings (their defaults are the generator's; see docs/solver.md).
+struct SolverSettings {
     std::string method = "admm_riccati";
     int max_iterations = 200;
     double eps_abs = 1e-5;
@@ -79,11 +41,61 @@ struct Spec {
     bool adaptive_rho = true;
     bool polish = true;
     int check_every = 5;
-    int scaling_iterations = kUnicycleScalingIterations;  // Ruiz passes of the on-board preconditioner (0: none)
-    int polish_after = kPolishAfter;  // iteration of the first polishing try (0: only near convergence)
+    int scaling_iterations = 0;  ///< Ruiz passes of the on-board preconditioner (0: none)
+    int polish_after = 3;        ///< iteration of the first polishing try (0: only near convergence)
+};
+
+/// The RodBot's unicycle (paper eqs. 3–9): the board linearises about the reference.
+struct UnicycleModel {
+    std::string length_unit = "mm";
+    Interval v{0.0, 1.0};
+    Interval omega{-0.39269908169872414, 0.39269908169872414};
+    double soft_input = 0.0;          ///< 0: hard
+    std::optional<double> kappa;      ///< turning constraint |ω| ≤ κ v
+    std::optional<Interval> workspace_x, workspace_y;
+    double soft_workspace = 0.0;
+    int max_obstacles = 0;
+    double robot_radius = 0.0;
+    double safety_margin = 0.0;
+    double soft_obstacles = 0.0;
 
     bool has_workspace() const { return workspace_x.has_value(); }
-    bool is_linear() const { return model != ModelType::kUnicycle; }
+};
+
+/// A linear model: `ltv` (A_k, B_k at run time) or `lti` (A, B in the spec), regulated to the origin.
+struct LinearModel {
+    bool time_varying = true;
+    int nx = 0, nu = 0;
+    Matrix A, B;                  ///< lti: x_{k+1} = A x_k + B u_k
+    bool P_from_riccati = false;  ///< lti with `P: riccati`
+    std::vector<double> u_lo, u_hi, x_lo, x_hi;  ///< ±infinity where there is none
+    double soft_input = 0.0;
+    double soft_state = 0.0;
+};
+
+struct MpcSpec {
+    int horizon = 4;
+    double sample_time = 1.0;
+    Matrix Q, R, P;
+    Terminal terminal;
+    SolverSettings solver;
+    std::variant<UnicycleModel, LinearModel> model;
+
+    const UnicycleModel* unicycle() const { return std::get_if<UnicycleModel>(&model); }
+    const LinearModel* linear() const { return std::get_if<LinearModel>(&model); }
+    int nx() const { return linear() ? linear()->nx : 3; }
+    int nu() const { return linear() ? linear()->nu : 2; }
+};
+
+struct Spec {
+    std::string file;  ///< path as given
+    std::string text;  ///< the spec's bytes (hashed into the generated files)
+    std::string name;  ///< C prefix
+    Precision precision = Precision::kFloat32;
+    std::variant<MpcSpec, CoilSpec> body;
+
+    const MpcSpec* mpc() const { return std::get_if<MpcSpec>(&body); }
+    const CoilSpec* coils() const { return std::get_if<CoilSpec>(&body); }
 };
 
 /// Parses and validates a spec file. Throws SpecError.

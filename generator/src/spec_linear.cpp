@@ -118,25 +118,24 @@ Matrix solve_dare(const Matrix& A_, const Matrix& B_, const Matrix& Q_, const Ma
     throw std::runtime_error("the Riccati iteration did not converge in 200000 steps");
 }
 
-void parse_linear(const Reader& r, const YAML::Node& root, ModelType model, Spec& s) {
+void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Precision precision, MpcSpec& s) {
     const YAML::Node m = root["model"];
-    s.model = model;
-    if (model == ModelType::kLti) {
+    LinearModel lm;
+    lm.time_varying = time_varying;
+    if (!time_varying) {
         r.check_keys(m, "model", {"type", "A", "B"});
-        s.A = matrix(r, r.required(m, "A", "model"), "model.A", 0, 0);
-        s.nx = static_cast<int>(s.A.size());
-        if (s.A[0].size() != s.A.size()) r.fail(m["A"], "'model.A' must be square (nx×nx)");
-        s.B = matrix(r, r.required(m, "B", "model"), "model.B", s.A.size(), 0);
-        s.nu = static_cast<int>(s.B[0].size());
+        lm.A = matrix(r, r.required(m, "A", "model"), "model.A", 0, 0);
+        if (lm.A[0].size() != lm.A.size()) r.fail(m["A"], "'model.A' must be square (nx×nx)");
+        lm.B = matrix(r, r.required(m, "B", "model"), "model.B", lm.A.size(), 0);
+        lm.nx = static_cast<int>(lm.A.size());
+        lm.nu = static_cast<int>(lm.B[0].size());
+        if (lm.nx > kMaxDimension) r.fail(m["A"], "the state dimension must be 1.." + std::to_string(kMaxDimension));
+        if (lm.nu > kMaxDimension) r.fail(m["B"], "the input dimension must be 1.." + std::to_string(kMaxDimension));
     } else {
         r.check_keys(m, "model", {"type", "nx", "nu"});
-        s.nx = r.integer(r.required(m, "nx", "model"), "model.nx");
-        s.nu = r.integer(r.required(m, "nu", "model"), "model.nu");
+        lm.nx = r.integer(r.required(m, "nx", "model"), "model.nx", 1, kMaxDimension);
+        lm.nu = r.integer(r.required(m, "nu", "model"), "model.nu", 1, kMaxDimension);
     }
-    if (s.nx < 1 || s.nx > kMaxDimension)
-        r.fail(model == ModelType::kLti ? m["A"] : m["nx"], "the state dimension must be 1.." + std::to_string(kMaxDimension));
-    if (s.nu < 1 || s.nu > kMaxDimension)
-        r.fail(model == ModelType::kLti ? m["B"] : m["nu"], "the input dimension must be 1.." + std::to_string(kMaxDimension));
     r.check_keys(root, "", {"name", "precision", "length_unit", "model", "horizon", "sample_time", "weights",
                             "constraints", "solver"});
     reject_unicycle_keys(r, root, root["constraints"]);
@@ -145,42 +144,44 @@ void parse_linear(const Reader& r, const YAML::Node& root, ModelType model, Spec
 
     const YAML::Node w = r.required(root, "weights", "");
     r.check_keys(w, "weights", {"Q", "R", "P"});
-    s.Q = r.weight(r.required(w, "Q", "weights"), "weights.Q", s.nx, true);
-    const auto nu = static_cast<std::size_t>(s.nu);
-    s.R = w["R"] ? r.weight(w["R"], "weights.R", s.nu, true) : Matrix(nu, std::vector<double>(nu, 0.0));
+    s.Q = parse_weight(r, r.required(w, "Q", "weights"), "weights.Q", lm.nx, true);
+    const auto nu = static_cast<std::size_t>(lm.nu);
+    s.R = w["R"] ? parse_weight(r, w["R"], "weights.R", lm.nu, true) : Matrix(nu, std::vector<double>(nu, 0.0));
     if (w["P"] && w["P"].IsScalar() && w["P"].Scalar() == "riccati") {
-        if (model != ModelType::kLti)
-            r.fail(w["P"], "'weights.P: riccati' needs the dynamics in the spec (model lti): give P for ltv");
+        if (time_varying) r.fail(w["P"], "'weights.P: riccati' needs the dynamics in the spec (model lti): give P for ltv");
         try {
-            s.P = solve_dare(s.A, s.B, s.Q, s.R);
+            s.P = solve_dare(lm.A, lm.B, s.Q, s.R);
         } catch (const std::runtime_error& e) {
             r.fail(w["P"], std::string("'weights.P: riccati': ") + e.what());
         }
-        s.P_from_riccati = true;
+        lm.P_from_riccati = true;
     } else {
-        s.P = w["P"] ? r.weight(w["P"], "weights.P", s.nx, true) : s.Q;
+        s.P = w["P"] ? parse_weight(r, w["P"], "weights.P", lm.nx, true) : s.Q;
     }
 
     const YAML::Node c = root["constraints"];
     if (c) r.check_keys(c, "constraints", {"input", "state", "terminal"});
     // No constraints at all is allowed: an undefined node (a default YAML::Node is a defined null).
     const YAML::Node none(YAML::NodeType::Undefined);
-    bounds(r, c ? c["input"] : none, "constraints.input", nu, s.u_lo, s.u_hi);
-    bounds(r, c ? c["state"] : none, "constraints.state", static_cast<std::size_t>(s.nx), s.x_lo, s.x_hi);
-    if (c && c["input"]) s.soft_input = r.soft(c["input"], "constraints.input");
-    if (c && c["state"]) s.soft_state = r.soft(c["state"], "constraints.state");
-    if (c) parse_terminal(r, c, s.nx, s);
-    if (s.terminal == TerminalSet::kBox && s.soft_terminal != s.soft_state)
+    bounds(r, c ? c["input"] : none, "constraints.input", nu, lm.u_lo, lm.u_hi);
+    bounds(r, c ? c["state"] : none, "constraints.state", static_cast<std::size_t>(lm.nx), lm.x_lo, lm.x_hi);
+    if (c && c["input"]) lm.soft_input = parse_soft(r, c["input"], "constraints.input");
+    if (c && c["state"]) lm.soft_state = parse_soft(r, c["state"], "constraints.state");
+    if (c) parse_terminal(r, c, lm.nx, s);
+    const Terminal& t = s.terminal;
+    if (t.kind == TerminalKind::kBox && t.soft != lm.soft_state)
         r.fail(c["terminal"]["soft"] ? c["terminal"]["soft"] : c["terminal"],
                "a linear model's terminal box is intersected with the last stage's state bounds and shares their "
                "'soft' setting: give 'soft' on 'constraints.state' only");
-    if (s.terminal == TerminalSet::kBox)
-        for (std::size_t i = 0; i < s.terminal_half_widths.size(); ++i)
-            if (s.terminal_half_widths[i] < s.x_lo[i] || -s.terminal_half_widths[i] > s.x_hi[i])
+    if (t.kind == TerminalKind::kBox)
+        for (std::size_t i = 0; i < t.half_widths.size(); ++i)
+            if (t.half_widths[i] < lm.x_lo[i] || -t.half_widths[i] > lm.x_hi[i])
                 r.fail(c["terminal"]["half_widths"], "'constraints.terminal.half_widths' entry " + std::to_string(i) +
                                                          " leaves no terminal state inside 'constraints.state'");
-    s.scaling_iterations = kLinearScalingIterations;
-    if (root["solver"]) parse_solver(r, root["solver"], s);
+    s.model = std::move(lm);
+    // Linear models are preconditioned on the board by default: their state scales are the user's.
+    s.solver.scaling_iterations = 2;
+    if (root["solver"]) parse_solver(r, root["solver"], precision, s.solver);
 }
 
 }  // namespace magmpc::gen::detail

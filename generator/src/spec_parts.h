@@ -2,22 +2,32 @@
 // (spec_linear.cpp). Internal to the generator.
 #pragma once
 
+#include <magmpc/yaml.h>
+
 #include "spec.h"
-#include "yaml_reader.h"
 
 namespace magmpc::gen::detail {
 
-/// `horizon` (1..500) and `sample_time` (> 0), into s.
-void parse_horizon(const Reader& r, const YAML::Node& root, Spec& s);
+using yaml::Reader;
 
-/// `constraints.terminal` (none | box with nx half-widths | ellipsoid x̃ᵀ P x̃ ≤ alpha), into s.
-void parse_terminal(const Reader& r, const YAML::Node& constraints, int nx, Spec& s);
+/// `horizon` (1..500) and `sample_time` (> 0).
+void parse_horizon(const Reader& r, const YAML::Node& root, MpcSpec& s);
 
-/// `solver`, into s (s.precision must be set).
-void parse_solver(const Reader& r, const YAML::Node& solver, Spec& s);
+/// A weight matrix: a list of n numbers (the diagonal) or n lists of n numbers; symmetric, PSD (PD unless
+/// allow_zero).
+Matrix parse_weight(const Reader& r, const YAML::Node& node, const std::string& path, int n, bool allow_zero);
+
+/// Optional `soft: {weight: w}` of a constraint group; 0 when absent.
+double parse_soft(const Reader& r, const YAML::Node& group, const std::string& path);
+
+/// `constraints.terminal` (none | box with nx half-widths | ellipsoid x̃ᵀ P x̃ ≤ alpha); s.P must be set.
+void parse_terminal(const Reader& r, const YAML::Node& constraints, int nx, MpcSpec& s);
+
+/// `solver`, into s.solver; float32 refuses tolerances it cannot meet.
+void parse_solver(const Reader& r, const YAML::Node& solver, Precision precision, SolverSettings& s);
 
 /// Everything of an `ltv` or `lti` spec after name and precision.
-void parse_linear(const Reader& r, const YAML::Node& root, ModelType model, Spec& s);
+void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Precision precision, MpcSpec& s);
 
 /// P from the discrete algebraic Riccati equation of (A, B, Q, R); throws std::runtime_error with the reason
 /// when it has no stabilising solution.

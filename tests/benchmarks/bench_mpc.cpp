@@ -17,7 +17,7 @@ using namespace magmpc::crosscheck;
 /// The 40 QPs of the sequence, driven by the reference solver's exact inputs (so the QPs are fixed).
 const Sequence& sequence() {
     static const Sequence seq = [] {
-        const auto spec = magmpc::gen::load_spec(MAGMPC_CC_SPEC);
+        const auto spec = read_problem_spec(MAGMPC_CC_SPEC);
         return benchmark_sequence(spec, [&](const Instance& in) {
             const HostQp host = build_host_qp(spec, in);
             const auto r = magmpc::reference::solve(host.qp);

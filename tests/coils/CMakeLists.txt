@@ -10,8 +10,10 @@ set(have_mfg100 0)
 if(EXISTS ${mfg100_dir}/coil0.txt)
   set(have_mfg100 1)
   file(GLOB mfg100_files ${mfg100_dir}/coil*.txt)
-  magmpc_add_solver(mfg100 SPEC ${PROJECT_SOURCE_DIR}/examples/coils/mfg100.yaml DATA_DIR ${mfg100_dir}
-    DEPENDS ${mfg100_files})
+  if(NOT TARGET mfg100)  # the firmware's mapping, unless the firmware was configured for another coil system
+    magmpc_add_solver(mfg100 SPEC ${PROJECT_SOURCE_DIR}/examples/coils/mfg100.yaml DATA_DIR ${mfg100_dir}
+      DEPENDS ${mfg100_files})
+  endif()
   foreach(name mfg100_zg_f64 mfg100_fo_f64)
     magmpc_add_solver(${name} SPEC ${coil_specs}/${name}.yaml DATA_DIR ${mfg100_dir} DEPENDS ${mfg100_files})
   endforeach()
@@ -27,10 +29,6 @@ if(have_mfg100)
   list(APPEND target_coils mfg100)
 endif()
 set(MAGMPC_TARGET_COIL_NAMES ${target_coils} PARENT_SCOPE)
-
-if(NOT MAGMPC_BUILD_TESTS)
-  return()
-endif()
 
 add_library(coils_host_model STATIC host_field_model.cpp)
 target_include_directories(coils_host_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

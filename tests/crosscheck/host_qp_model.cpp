@@ -33,7 +33,7 @@ reference::QpProblem assemble_qp(int n, int num_free, const std::vector<Eigen::T
     return qp;
 }
 
-HostQp build_host_qp(const gen::Spec& s, const Instance& in) {
+HostQp build_host_qp(const ProblemSpec& s, const Instance& in) {
     HostQp h;
     const int N = s.horizon;
     const double T = s.sample_time;
@@ -86,7 +86,7 @@ HostQp build_host_qp(const gen::Spec& s, const Instance& in) {
             const double b = dist - o[2] - s.robot_radius - s.safety_margin;
             h.rows.push_back({{{x_index(N, k, 0), ax}, {x_index(N, k, 1), ay}}, -kInf, b, s.soft_obstacles});
         }
-        if (k == N && s.terminal == gen::TerminalSet::kBox)
+        if (k == N && s.terminal == TerminalSet::kBox)
             for (int i = 0; i < 3; ++i) {
                 const double hw = s.terminal_half_widths[static_cast<std::size_t>(i)];
                 h.rows.push_back({{{x_index(N, k, i), 1.0}}, -hw, hw, s.soft_terminal});

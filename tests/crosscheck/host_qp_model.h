@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "magmpc/reference/qp_problem.h"
-#include "spec.h"
+#include "problem_spec.h"
 
 namespace magmpc::crosscheck {
 
@@ -38,7 +38,7 @@ struct HostQp {
     std::vector<Row> rows;    ///< every inequality row of the QP, on z = (ũ, x̃)
 };
 
-HostQp build_host_qp(const gen::Spec& spec, const Instance& instance);
+HostQp build_host_qp(const ProblemSpec& spec, const Instance& instance);
 
 /// The reference QP from its triplets and row bounds: n variables, of which those from num_free on are the
 /// soft rows' slacks (≥ 0); every row's bounds in lo/hi (both host models end this way).

@@ -14,7 +14,7 @@ std::vector<Pose> sample(const std::function<Pose(double)>& path, double t0, dou
 }
 
 /// Limits an obstacle list to what the spec can take.
-std::vector<Obstacle> fit(const gen::Spec& s, std::vector<Obstacle> obstacles) {
+std::vector<Obstacle> fit(const ProblemSpec& s, std::vector<Obstacle> obstacles) {
     if (static_cast<int>(obstacles.size()) > s.max_obstacles) obstacles.resize(static_cast<std::size_t>(s.max_obstacles));
     return obstacles;
 }
@@ -25,7 +25,7 @@ double uniform(std::mt19937& rng, double a, double b) { return std::uniform_real
 /// spec's input bounds (with margin), starting at a random pose well inside the workspace.
 /// Fastest reference speed that keeps a path of the whole horizon inside 30 % of the workspace's width,
 /// so that long horizons do not run the reference out of the workspace.
-double path_speed_limit(const gen::Spec& s) {
+double path_speed_limit(const ProblemSpec& s) {
     double limit = s.v.hi;
     if (s.has_workspace()) {
         const double width = std::min(s.workspace_x->hi - s.workspace_x->lo, s.workspace_y->hi - s.workspace_y->lo);
@@ -34,7 +34,7 @@ double path_speed_limit(const gen::Spec& s) {
     return limit;
 }
 
-std::function<Pose(double)> random_path(const gen::Spec& s, std::mt19937& rng) {
+std::function<Pose(double)> random_path(const ProblemSpec& s, std::mt19937& rng) {
     const double vmax = path_speed_limit(s);
     const double v0 = uniform(rng, 0.1, 0.8) * vmax;
     const double dv = uniform(rng, 0.0, 0.15) * vmax;
@@ -72,7 +72,7 @@ Pose plant_step(const Pose& x, double v, double w, double T) {
             x[1] + T * v * std::sin(x[2]) + 0.5 * T * T * v * w * std::cos(x[2]), x[2] + T * w};
 }
 
-Sequence benchmark_sequence(const gen::Spec& s, const std::function<Pose(const Instance&)>& exact_command) {
+Sequence benchmark_sequence(const ProblemSpec& s, const std::function<Pose(const Instance&)>& exact_command) {
     const double vr = 0.5, wr = vr / 2.0;
     auto circle = [&](double t) { return Pose{2.0 * std::sin(wr * t), -2.0 * std::cos(wr * t), wr * t}; };
     Sequence seq{"benchmark", "circle-40", {}};
@@ -90,7 +90,7 @@ Sequence benchmark_sequence(const gen::Spec& s, const std::function<Pose(const I
     return seq;
 }
 
-std::vector<Sequence> paper_sequences(const gen::Spec& s, std::mt19937& rng, int steps) {
+std::vector<Sequence> paper_sequences(const ProblemSpec& s, std::mt19937& rng, int steps) {
     std::vector<Sequence> out;
     // Limaçon r(φ) = b + a cos φ with an inner loop, traversed at φ = ω t, scaled to stay within
     // v ≤ 1 mm/s and |ω| ≤ π/8 rad/s (the parametrisation is smooth; heading from the tangent).
@@ -130,7 +130,7 @@ std::vector<Sequence> paper_sequences(const gen::Spec& s, std::mt19937& rng, int
     return out;
 }
 
-std::vector<Sequence> random_instances(const gen::Spec& s, std::mt19937& rng, int count) {
+std::vector<Sequence> random_instances(const ProblemSpec& s, std::mt19937& rng, int count) {
     std::vector<Sequence> out;
     for (int c = 0; c < count; ++c) {
         const auto path = random_path(s, rng);
@@ -154,7 +154,7 @@ std::vector<Sequence> random_instances(const gen::Spec& s, std::mt19937& rng, in
     return out;
 }
 
-std::vector<Sequence> degenerate_instances(const gen::Spec& s, std::mt19937& rng, int count) {
+std::vector<Sequence> degenerate_instances(const ProblemSpec& s, std::mt19937& rng, int count) {
     std::vector<Sequence> out;
     const double cx = s.workspace_x ? 0.5 * (s.workspace_x->lo + s.workspace_x->hi) : 0.0;
     const double cy = s.workspace_y ? 0.5 * (s.workspace_y->lo + s.workspace_y->hi) : 0.0;

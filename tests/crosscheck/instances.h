@@ -21,18 +21,18 @@ struct Sequence {
 /// deviation (0.1, −0.1, 0.05), obstacle (1.5, −1.5) r 0.2 when the spec allows one. The plant is driven by
 /// `exact_command` (the reference solver's first input for each QP), so the sequence does not depend on the
 /// solver being checked.
-Sequence benchmark_sequence(const gen::Spec& spec, const std::function<Pose(const Instance&)>& exact_command);
+Sequence benchmark_sequence(const ProblemSpec& spec, const std::function<Pose(const Instance&)>& exact_command);
 
 /// The paper's settings: a limaçon loop (Fig. 5) and a circle with an obstacle (Fig. 7), open-loop samples
 /// along the path with perturbed states.
-std::vector<Sequence> paper_sequences(const gen::Spec& spec, std::mt19937& rng, int steps);
+std::vector<Sequence> paper_sequences(const ProblemSpec& spec, std::mt19937& rng, int steps);
 
 /// Random smooth references in the workspace, random deviations (some large enough to saturate), and
 /// 0..max obstacles near the path. Each case is its own (cold) sequence.
-std::vector<Sequence> random_instances(const gen::Spec& spec, std::mt19937& rng, int count);
+std::vector<Sequence> random_instances(const ProblemSpec& spec, std::mt19937& rng, int count);
 
 /// v_r = 0, straight lines, an obstacle centred on the reference, one far away, the robot inside one.
-std::vector<Sequence> degenerate_instances(const gen::Spec& spec, std::mt19937& rng, int count);
+std::vector<Sequence> degenerate_instances(const ProblemSpec& spec, std::mt19937& rng, int count);
 
 /// Exact unicycle step of BENCHMARK.md (constant v, ω over T).
 Pose plant_step(const Pose& x, double v, double omega, double T);

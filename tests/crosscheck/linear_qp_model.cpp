@@ -10,7 +10,7 @@ namespace {
 
 constexpr double kInf = reference::kInfinity;
 
-Eigen::MatrixXd eigen(const gen::Matrix& m) {
+Eigen::MatrixXd eigen(const Matrix& m) {
     Eigen::MatrixXd e(static_cast<Eigen::Index>(m.size()), static_cast<Eigen::Index>(m.empty() ? 0 : m[0].size()));
     for (Eigen::Index i = 0; i < e.rows(); ++i)
         for (Eigen::Index j = 0; j < e.cols(); ++j) e(i, j) = m[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
@@ -21,7 +21,7 @@ double bound(double v) { return std::isinf(v) ? (v > 0 ? kInf : -kInf) : v; }
 
 }  // namespace
 
-LinearQp build_linear_qp(const gen::Spec& s, const LinearInstance& in) {
+LinearQp build_linear_qp(const ProblemSpec& s, const LinearInstance& in) {
     LinearQp h;
     const int N = s.horizon, nx = s.nx, nu = s.nu;
     h.N = N;
@@ -44,7 +44,7 @@ LinearQp build_linear_qp(const gen::Spec& s, const LinearInstance& in) {
             const auto I = static_cast<std::size_t>(i);
             double lo = in.bounds ? in.bounds->x_lo[K][I] : s.x_lo[I];
             double hi = in.bounds ? in.bounds->x_hi[K][I] : s.x_hi[I];
-            if (k == N - 1 && s.terminal == gen::TerminalSet::kBox) {
+            if (k == N - 1 && s.terminal == TerminalSet::kBox) {
                 // The generated solver intersects the terminal box with the last stage's row; so does this.
                 lo = std::max(lo, -s.terminal_half_widths[I]);
                 hi = std::min(hi, s.terminal_half_widths[I]);
@@ -123,14 +123,14 @@ Eigen::VectorXd rollout(const LinearQp& h, const LinearInstance& in, const Eigen
     return X;
 }
 
-double linear_violation(const gen::Spec& s, const LinearQp& h, const LinearInstance& in, const Eigen::VectorXd& U) {
+double linear_violation(const ProblemSpec& s, const LinearQp& h, const LinearInstance& in, const Eigen::VectorXd& U) {
     Eigen::VectorXd z(h.N * (h.nu + h.nx));
     z.head(h.N * h.nu) = U;
     z.tail(h.N * h.nx) = rollout(h, in, U);
     double worst = 0.0;
     for (const auto& r : h.rows)
         if (r.weight == 0) worst = std::max({worst, z[r.index] - r.hi, r.lo - z[r.index]});
-    if (s.terminal == gen::TerminalSet::kEllipsoid) {
+    if (s.terminal == TerminalSet::kEllipsoid) {
         const Eigen::VectorXd xN = z.segment(h.terminal_index, h.nx);
         const double value = xN.dot(eigen(s.P) * xN);
         worst = std::max(worst, std::sqrt(std::max(0.0, value)) - std::sqrt(s.terminal_alpha));
@@ -138,8 +138,8 @@ double linear_violation(const gen::Spec& s, const LinearQp& h, const LinearInsta
     return worst;
 }
 
-LinearReference solve_linear_reference(const gen::Spec& s, const LinearQp& h) {
-    if (s.terminal != gen::TerminalSet::kEllipsoid) return {solve_tight(h.qp), 0.0, false};
+LinearReference solve_linear_reference(const ProblemSpec& s, const LinearQp& h) {
+    if (s.terminal != TerminalSet::kEllipsoid) return {solve_tight(h.qp), 0.0, false};
     return solve_with_terminal_ellipsoid(h.qp, h.terminal_index, eigen(s.P), s.terminal_alpha);
 }
 

@@ -12,7 +12,7 @@
 #include "magmpc/reference/reference_solver.h"
 #include "ellipsoid_reference.h"
 #include "host_qp_model.h"
-#include "spec.h"
+#include "problem_spec.h"
 
 namespace magmpc::crosscheck {
 
@@ -41,17 +41,17 @@ struct LinearQp {
     int terminal_index = 0;       ///< index of x_N in z
 };
 
-LinearQp build_linear_qp(const gen::Spec& spec, const LinearInstance& instance);
+LinearQp build_linear_qp(const ProblemSpec& spec, const LinearInstance& instance);
 
 /// x_1..x_N rolled out exactly from x0 with inputs U (N·nu), as one vector (N·nx).
 Eigen::VectorXd rollout(const LinearQp& host, const LinearInstance& in, const Eigen::VectorXd& U);
 
 /// Largest violation of the hard bound rows (and of the hard terminal ellipsoid, in units of x̃ᵀPx̃ − α scaled
 /// to √ form: √(x̃ᵀPx̃) − √α) when U is rolled out exactly.
-double linear_violation(const gen::Spec& spec, const LinearQp& host, const LinearInstance& in, const Eigen::VectorXd& U);
+double linear_violation(const ProblemSpec& spec, const LinearQp& host, const LinearInstance& in, const Eigen::VectorXd& U);
 
 /// The reference answer: the reference QP solver, through solve_with_terminal_ellipsoid() when the spec has an
 /// ellipsoidal terminal set.
-LinearReference solve_linear_reference(const gen::Spec& spec, const LinearQp& host);
+LinearReference solve_linear_reference(const ProblemSpec& spec, const LinearQp& host);
 
 }  // namespace magmpc::crosscheck

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
     for (int i = 2; i < argc; ++i) {
         std::ifstream in(argv[i]);
         const auto j = nlohmann::json::parse(in);
-        const auto spec = magmpc::gen::load_spec(std::string(argv[1]) + "/" + j.at("spec").get<std::string>() + ".yaml");
+        const auto spec = magmpc::crosscheck::read_problem_spec(std::string(argv[1]) + "/" + j.at("spec").get<std::string>() + ".yaml");
         magmpc::crosscheck::Instance instance;
         instance.reference = j.at("instance").at("reference").get<std::vector<magmpc::crosscheck::Pose>>();
         instance.obstacles = j.at("instance").at("obstacles").get<std::vector<magmpc::crosscheck::Obstacle>>();

@@ -28,7 +28,7 @@
 typedef char rodbot_mpc_real_matches_runtime[sizeof(rodbot_mpc_real) == sizeof(magmpc_real) ? 1 : -1];
 
 /* Weights (units of the spec: mm, rad, s) and soft-constraint penalties per row. */
-static const magmpc_admm_costs rodbot_mpc_costs = {
+static const magmpc_qp_costs rodbot_mpc_costs = {
     .Q = { { 1.0f, 0.0f, 0.0f }, { 0.0f, 1.0f, 0.0f }, { 0.0f, 0.0f, 1000.0f } },
     .P = { { 1.0f, 0.0f, 0.0f }, { 0.0f, 1.0f, 0.0f }, { 0.0f, 0.0f, 1000.0f } },
     .R = { { 0.0f, 0.0f }, { 0.0f, 0.0f } },
@@ -64,6 +64,11 @@ static const rodbot_mpc_settings rodbot_mpc_defaults = {
     .polish = 1,
 };
 
+/* The sizes the manifest states (rodbot_mpc.json), checked against the compiler's. */
+typedef char rodbot_mpc_workspace_size_matches_manifest[sizeof(rodbot_mpc_workspace) == 2192 ? 1 : -1];
+typedef char rodbot_mpc_constant_size_matches_manifest[
+    sizeof(rodbot_mpc_costs) + sizeof(rodbot_mpc_data) + sizeof(rodbot_mpc_defaults) == 224 ? 1 : -1];
+
 void rodbot_mpc_default_settings(rodbot_mpc_settings* settings) {
     if (settings) *settings = rodbot_mpc_defaults;
 }
@@ -77,8 +82,8 @@ int rodbot_mpc_init(rodbot_mpc_workspace* ws, const rodbot_mpc_settings* setting
     if (!ws) return RODBOT_MPC_ERROR_BAD_INPUT;
     if (settings && !rodbot_mpc_settings_valid(settings)) return RODBOT_MPC_ERROR_BAD_INPUT;
     ws->settings = settings ? *settings : rodbot_mpc_defaults;
-    ws->rho = ws->settings.rho;
-    ws->warm = 0;
+    ws->iterate.rho = ws->settings.rho;
+    ws->iterate.warm = 0;
     ws->num_obstacles = 0;
     ws->has_reference = 0;
     ws->last_status = RODBOT_MPC_NOT_SOLVED;
@@ -125,7 +130,7 @@ int rodbot_mpc_solve(rodbot_mpc_workspace* ws, const rodbot_mpc_real state[3], r
     rodbot_mpc_info* out = info ? info : &local;
     out->iterations = 0;
     out->primal_residual = out->dual_residual = out->objective = 0;
-    out->rho = ws ? ws->rho : 0;
+    out->rho = ws ? ws->iterate.rho : 0;
     out->polished = 0;
     out->status = RODBOT_MPC_BAD_INPUT;
     if (!ws || !state) return RODBOT_MPC_ERROR_BAD_INPUT;
@@ -135,7 +140,7 @@ int rodbot_mpc_solve(rodbot_mpc_workspace* ws, const rodbot_mpc_real state[3], r
     }
     if (!magmpc_unicycle_build(ws, &rodbot_mpc_data, &rodbot_mpc_costs, state)) {
         ws->last_status = RODBOT_MPC_BAD_INPUT;
-        ws->warm = 0;
+        ws->iterate.warm = 0;
         return RODBOT_MPC_ERROR_BAD_INPUT;
     }
     ws->last_status = magmpc_admm_solve(ws, &rodbot_mpc_costs, &ws->settings, out);
@@ -159,10 +164,10 @@ int rodbot_mpc_get_trajectory(const rodbot_mpc_workspace* ws, rodbot_mpc_real x[
                         rodbot_mpc_real u[RODBOT_MPC_N][2]) {
     int k, i;
     if (!ws || !x || !u) return RODBOT_MPC_ERROR_BAD_INPUT;
-    for (i = 0; i < 3; ++i) x[0][i] = ws->reference[0][i] + ws->x0[i];
+    for (i = 0; i < 3; ++i) x[0][i] = ws->reference[0][i] + ws->qp.x0[i];
     for (k = 0; k < RODBOT_MPC_N; ++k) {
-        for (i = 0; i < 3; ++i) x[k + 1][i] = ws->reference[k + 1][i] + ws->x[k][i];
-        for (i = 0; i < 2; ++i) u[k][i] = ws->u_ref[k][i] + ws->u[k][i];
+        for (i = 0; i < 3; ++i) x[k + 1][i] = ws->reference[k + 1][i] + ws->iterate.x[k][i];
+        for (i = 0; i < 2; ++i) u[k][i] = ws->u_ref[k][i] + ws->iterate.u[k][i];
     }
     return RODBOT_MPC_OK;
 }

@@ -25,6 +25,8 @@
 extern "C" {
 #endif
 
+#define RODBOT_MPC_MODEL MAGMPC_MODEL_UNICYCLE /* the model this solver was generated for */
+
 /* Sizes (compile-time constants of this solver). */
 #define RODBOT_MPC_N 4                   /* horizon [steps] */
 #define RODBOT_MPC_SAMPLE_TIME 1.0        /* time between two stages [s] */

@@ -61,8 +61,8 @@ void rt_halfspace(double px, double py, double theta, const double obstacle[3], 
 }
 
 int rt_cholesky_solve(int n, double* M, double* rhs) {
-    if (!magmpc_admm_cholesky(n, M)) return 0;
-    magmpc_admm_cholesky_solve(n, M, rhs);
+    if (!magmpc_cholesky(n, M)) return 0;
+    magmpc_cholesky_solve(n, M, rhs);
     return 1;
 }
 
@@ -93,7 +93,7 @@ static test_workspace w;
 
 /* A whole solve through the runtime: straight reference along x at 0.5 length/s, robot dy to the side. */
 int RT_SOLVE(solve_line)(double dy, double u[2], int* iterations) {
-    static const magmpc_admm_costs costs = {
+    static const magmpc_qp_costs costs = {
         .Q = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1000}},
         .P = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1000}},
         .R = {{0, 0}, {0, 0}},
@@ -116,8 +116,8 @@ int RT_SOLVE(solve_line)(double dy, double u[2], int* iterations) {
         w.reference[k][2] = 0.0;
     }
     w.num_obstacles = 0;
-    w.rho = 0.0;
-    w.warm = 0;
+    w.iterate.rho = 0.0;
+    w.iterate.warm = 0;
     if (!magmpc_unicycle_build(&w, &data, &costs, state)) return -1;
     magmpc_admm_solve(&w, &costs, &settings, &info);
     magmpc_unicycle_command(&w, &data, u);
@@ -129,7 +129,7 @@ int RT_SOLVE(solve_line)(double dy, double u[2], int* iterations) {
 /* The preconditioner's scales of the last solve. */
 void RT_SOLVE(scales)(double scale_x[3], double scale_u[2]) {
     int i;
-    for (i = 0; i < 3; ++i) scale_x[i] = w.scale_x[i];
-    for (i = 0; i < 2; ++i) scale_u[i] = w.scale_u[i];
+    for (i = 0; i < 3; ++i) scale_x[i] = w.scaling.x[i];
+    for (i = 0; i < 2; ++i) scale_u[i] = w.scaling.u[i];
 }
 #endif

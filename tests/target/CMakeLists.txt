@@ -1,8 +1,7 @@
 # Cortex-M4F builds (arm-none-eabi, netduinoplus2): one target_crosscheck ELF per generated solver, one
 # coil benchmark ELF per float32 coil mapping. Configured by the host build as an external project with
 # cmake/arm-none-eabi.cmake:
-#   MAGMPC_TARGET_SOLVERS   list of NAME:GENERATED_DIR (unicycle solvers)
-#   MAGMPC_TARGET_LINEAR    list of NAME:GENERATED_DIR:MODEL (linear solvers, MODEL ltv or lti)
+#   MAGMPC_TARGET_SOLVERS   list of NAME:GENERATED_DIR (solvers of any model)
 #   MAGMPC_TARGET_COILS     list of NAME:GENERATED_DIR
 #   MAGMPC_RUNTIME_INCLUDE  runtime/include
 #   MAGMPC_BOARD_DIR        firmware/boards/netduinoplus2
@@ -16,7 +15,7 @@ set(strict -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror -Wvla)
 target_compile_options(netduinoplus2 PRIVATE ${strict} -O2)
 set_target_properties(netduinoplus2 PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 
-# target_program(ENTRY SUFFIX MAIN): NAME_SUFFIX.elf from the program MAIN and the generated NAME.c of ENTRY
+# target_program(ENTRY SUFFIX SOURCES): NAME_SUFFIX.elf from the program SOURCES and the generated NAME.c of ENTRY
 # (NAME:GENERATED_DIR), with a map file and a size report.
 function(target_program entry suffix main)
   string(REPLACE ":" ";" parts "${entry}")
@@ -36,20 +35,10 @@ function(target_program entry suffix main)
   add_custom_command(TARGET ${elf} POST_BUILD COMMAND ${CMAKE_SIZE} -A ${elf} > ${name}_${suffix}.size.txt VERBATIM)
 endfunction()
 
-# The solvers: NAME_target.elf runs the cross-check instances (target_crosscheck.c).
+# The solvers: NAME_target.elf runs the cross-check instances (target_crosscheck.c for a unicycle solver,
+# linear_target_crosscheck.c for a linear one: each source is empty for the other models).
 foreach(entry IN LISTS MAGMPC_TARGET_SOLVERS)
-  target_program(${entry} target target_crosscheck.c)
-endforeach()
-
-# The linear solvers: NAME_target.elf runs linear_target_crosscheck.c.
-foreach(entry IN LISTS MAGMPC_TARGET_LINEAR)
-  target_program(${entry} target linear_target_crosscheck.c)
-  string(REPLACE ":" ";" parts "${entry}")
-  list(GET parts 0 name)
-  list(GET parts 2 model)
-  if(model STREQUAL "ltv")
-    target_compile_definitions(${name}_target.elf PRIVATE MAGMPC_CC_LTV=1)
-  endif()
+  target_program(${entry} target "target_crosscheck.c;linear_target_crosscheck.c")
 endforeach()
 
 # The coil mappings (MAGMPC_TARGET_COILS: NAME:GENERATED_DIR): NAME_coils.elf runs coils_sequence.h.

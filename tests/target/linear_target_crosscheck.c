@@ -5,19 +5,22 @@
  * instruction count of the solve to "results.bin". The host harness (NAME_crosscheck --qemu, the linear one)
  * writes the instances, runs QEMU and compares.
  *
- * Compiled once per generated linear solver with MAGMPC_CC_PREFIX, MAGMPC_CC_UPPER, MAGMPC_CC_HEADER and,
- * for an ltv model, MAGMPC_CC_LTV.
+ * Compiled into every solver's target program with MAGMPC_CC_PREFIX, MAGMPC_CC_UPPER and MAGMPC_CC_HEADER;
+ * the program when the generated header's model is ltv or lti.
  */
 #include <stdint.h>
 
-#include "record_io.h"
-#include "timer.h"
 #include MAGMPC_CC_HEADER
 
 #define CC_CAT2(a, b) a##b
 #define CC_CAT(a, b) CC_CAT2(a, b)
 #define CC(name) CC_CAT(MAGMPC_CC_PREFIX, name)
 #define CCU(name) CC_CAT(MAGMPC_CC_UPPER, name)
+
+/* The program for a linear solver (the generated header's <PREFIX>_MODEL); empty otherwise. */
+#if CCU(_MODEL) != MAGMPC_MODEL_UNICYCLE
+#include "record_io.h"
+#include "timer.h"
 
 #define N CCU(_N)
 #define NX CCU(_NX)
@@ -58,7 +61,7 @@ static CC(_settings) settings;
 static int load_and_solve(CC(_info) * info) {
     real x0[NX];
     int k, i, rc;
-#ifdef MAGMPC_CC_LTV
+#if CCU(_MODEL) == MAGMPC_MODEL_LTV
     static real A[N][NX][NX], B[N][NX][NU];
     int j;
     for (k = 0; k < N; ++k)
@@ -124,3 +127,7 @@ int main(void) {
     CC(_default_settings)(&settings);
     return record_run(&files, header[1], &in, sizeof in, &out, sizeof out, run_instance);
 }
+
+#else
+typedef int magmpc_target_linear_unused; /* C99 has no empty translation unit */
+#endif

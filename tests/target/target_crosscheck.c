@@ -4,18 +4,22 @@
  * the obstacles, solve, take the command), and writes inputs, status and instruction counts to
  * "results.bin". The host harness (NAME_crosscheck --qemu) writes the instances, runs QEMU and compares.
  *
- * Compiled once per generated solver with MAGMPC_CC_PREFIX, MAGMPC_CC_UPPER and MAGMPC_CC_HEADER.
+ * Compiled into every solver's target program with MAGMPC_CC_PREFIX, MAGMPC_CC_UPPER and MAGMPC_CC_HEADER;
+ * the program when the generated header's model is the unicycle.
  */
 #include <stdint.h>
 
-#include "record_io.h"
-#include "timer.h"
 #include MAGMPC_CC_HEADER
 
 #define CC_CAT2(a, b) a##b
 #define CC_CAT(a, b) CC_CAT2(a, b)
 #define CC(name) CC_CAT(MAGMPC_CC_PREFIX, name)
 #define CCU(name) CC_CAT(MAGMPC_CC_UPPER, name)
+
+/* The program for a unicycle solver (the generated header's <PREFIX>_MODEL); empty otherwise. */
+#if CCU(_MODEL) == MAGMPC_MODEL_UNICYCLE
+#include "record_io.h"
+#include "timer.h"
 
 #define N CCU(_N)
 #define MAX_OBS (CCU(_MAX_OBSTACLES) > 0 ? CCU(_MAX_OBSTACLES) : 1)
@@ -110,3 +114,7 @@ int main(void) {
     }
     return record_run(&files, header[1], &in, sizeof in, &out, sizeof out, replan);
 }
+
+#else
+typedef int magmpc_target_unicycle_unused; /* C99 has no empty translation unit */
+#endif

@@ -2,14 +2,13 @@
 magmpc_add_solver(rodbot_mpc_fast SPEC ${CMAKE_CURRENT_SOURCE_DIR}/../rodbot_mpc_fast.yaml)
 add_library(rodbot_sim_core STATIC reference_path.cpp scenario.cpp actuation.cpp simulation.cpp report.cpp)
 target_include_directories(rodbot_sim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rodbot_sim_core PUBLIC rodbot_mpc rodbot_mpc_fast magmpc_generator magmpc_link nlohmann_json::nlohmann_json
+target_link_libraries(rodbot_sim_core PUBLIC rodbot_mpc rodbot_mpc_fast magmpc_yaml magmpc_link nlohmann_json::nlohmann_json
   PRIVATE magmpc_sanitizers)
-if(TARGET mfg100)
-  target_link_libraries(rodbot_sim_core PRIVATE mfg100)
-  target_compile_definitions(rodbot_sim_core PRIVATE RODBOT_SIM_HAVE_COILS=1)
-else()
-  target_compile_definitions(rodbot_sim_core PRIVATE RODBOT_SIM_HAVE_COILS=0)
-endif()
+# The field through the coil mapping the firmware flashes (firmware/CMakeLists.txt).
+string(TOUPPER ${MAGMPC_FIRMWARE_COILS} coils_upper)
+target_link_libraries(rodbot_sim_core PRIVATE ${MAGMPC_FIRMWARE_COILS})
+target_compile_definitions(rodbot_sim_core PRIVATE RODBOT_SIM_COILS=${MAGMPC_FIRMWARE_COILS} RODBOT_SIM_COILS_U=${coils_upper}
+  RODBOT_SIM_COILS_HEADER="${MAGMPC_FIRMWARE_COILS}.h")
 magmpc_strict_cxx(rodbot_sim_core)
 
 add_executable(rodbot_sim rodbot_sim.cpp)

@@ -6,9 +6,7 @@
 
 #include "rodbot_mpc.h"
 #include "rodbot_mpc_fast.h"
-#if RODBOT_SIM_HAVE_COILS
-#include "mfg100.h"
-#endif
+#include RODBOT_SIM_COILS_HEADER
 
 namespace rodbot {
 
@@ -77,22 +75,25 @@ private:
     Scenario s_;
 };
 
-#if RODBOT_SIM_HAVE_COILS
-class Mfg100Field final : public FieldDriver {
+#define RODBOT_CAT2(a, b) a##b
+#define RODBOT_CAT(a, b) RODBOT_CAT2(a, b)
+#define RODBOT_COILS(name) RODBOT_CAT(RODBOT_SIM_COILS, name)
+
+/// The field of the firmware's coil mapping (RODBOT_SIM_COILS / RODBOT_SIM_COILS_U: the generated mapping's prefix).
+class CoilField final : public FieldDriver {
 public:
-    Mfg100Field() { mfg100_init(&ws_); }
+    CoilField() { RODBOT_COILS(_init)(&ws_); }
     FieldTick tick(double x, double y, double v, double theta) override {
         const float p[3] = {static_cast<float>(x * 1e-3), static_cast<float>(y * 1e-3), 0.0f};
-        float currents[MFG100_NUM_COILS];
-        mfg100_roll_info info;
-        const int status = mfg100_roll(&ws_, p, static_cast<float>(v * 1e-3), static_cast<float>(theta), currents, &info);
+        float currents[RODBOT_CAT(RODBOT_SIM_COILS_U, _NUM_COILS)];
+        RODBOT_COILS(_roll_info) info;
+        const int status = RODBOT_COILS(_roll)(&ws_, p, static_cast<float>(v * 1e-3), static_cast<float>(theta), currents, &info);
         return {status, info.frequency, info.amplitude * 1e3, info.frequency_capped != 0};
     }
 
 private:
-    mfg100_workspace ws_{};
+    RODBOT_COILS(_workspace) ws_{};
 };
-#endif
 
 }  // namespace
 
@@ -112,12 +113,6 @@ std::unique_ptr<MpcSolver> make_solver(const std::string& name) {
 
 std::unique_ptr<FieldDriver> make_ideal_field(const Scenario& s) { return std::make_unique<IdealField>(s); }
 
-std::unique_ptr<FieldDriver> make_mfg100_field() {
-#if RODBOT_SIM_HAVE_COILS
-    return std::make_unique<Mfg100Field>();
-#else
-    return nullptr;
-#endif
-}
+std::unique_ptr<FieldDriver> make_coil_field() { return std::make_unique<CoilField>(); }
 
 }  // namespace rodbot

@@ -54,7 +54,7 @@ public:
 /// An ideal field: the plant's nominal amplitude everywhere, f = v / (η_controller · perimeter) capped below step-out.
 std::unique_ptr<FieldDriver> make_ideal_field(const Scenario& s);
 
-/// The generated MFG-100 coil mapping (examples/coils/mfg100.yaml); nullptr when it is not built (no data).
-std::unique_ptr<FieldDriver> make_mfg100_field();
+/// The coil mapping the firmware flashes (the MFG-100 of examples/coils/mfg100.yaml unless configured otherwise).
+std::unique_ptr<FieldDriver> make_coil_field();
 
 }  // namespace rodbot

@@ -10,7 +10,7 @@
 #include <iostream>
 
 #include "report.h"
-#include "spec_types.h"
+#include <magmpc/yaml.h>
 #include "scenario.h"
 #include "simulation.h"
 
@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
                     a["peak_lateral_um"]["mean"].get<double>());
         if (a.contains("min_clearance_um")) std::printf(", min clearance %.1f µm (worst seed)", a["min_clearance_um"]["worst"].get<double>());
         std::printf(", input violations %g\n", a["input_violations"]["worst"].get<double>());
-    } catch (const magmpc::gen::SpecError& e) {
+    } catch (const magmpc::yaml::Error& e) {
         std::cerr << e.what() << "\n";
         return 2;
     } catch (const std::exception& e) {

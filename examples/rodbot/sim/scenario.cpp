@@ -3,34 +3,22 @@
 #include <fstream>
 #include <sstream>
 
-#include "yaml_reader.h"
+#include <magmpc/yaml.h>
 
 namespace rodbot {
 
 namespace {
 
-using magmpc::gen::detail::Reader;
-
-void positive(const Reader& r, const YAML::Node& map, const char* key, const std::string& path, double& out) {
-    if (!map[key]) return;
-    out = r.number(map[key], path + key);
-    if (!(out > 0)) r.fail(map[key], "'" + path + key + "' must be positive");
-}
-
-void non_negative(const Reader& r, const YAML::Node& map, const char* key, const std::string& path, double& out) {
-    if (!map[key]) return;
-    out = r.number(map[key], path + key);
-    if (out < 0) r.fail(map[key], "'" + path + key + "' must not be negative");
-}
+using magmpc::yaml::Reader;
 
 void parse_path(const Reader& r, const YAML::Node& n, PathSpec& p) {
     r.check_keys(n, "path", {"type", "a", "b", "radius", "center", "speed", "omega_fraction"});
     p.type = r.choice(r.required(n, "type", "path"), "path.type", {"limacon", "circle"});
-    positive(r, n, "a", "path.", p.a);
-    positive(r, n, "b", "path.", p.b);
-    positive(r, n, "radius", "path.", p.radius);
-    positive(r, n, "speed", "path.", p.speed);
-    positive(r, n, "omega_fraction", "path.", p.omega_fraction);
+    p.a = r.positive(n, "a", "path", p.a);
+    p.b = r.positive(n, "b", "path", p.b);
+    p.radius = r.positive(n, "radius", "path", p.radius);
+    p.speed = r.positive(n, "speed", "path", p.speed);
+    p.omega_fraction = r.positive(n, "omega_fraction", "path", p.omega_fraction);
     if (n["center"]) {
         const auto c = r.numbers(n["center"], "path.center", 2);
         p.center[0] = c[0];
@@ -42,25 +30,17 @@ void parse_path(const Reader& r, const YAML::Node& n, PathSpec& p) {
 }  // namespace
 
 Scenario load_scenario(const std::string& file) {
-    std::ifstream in(file);
-    if (!in) throw std::runtime_error(file + ": cannot open scenario");
-    std::ostringstream text;
-    text << in.rdbuf();
+    const magmpc::yaml::Document doc = magmpc::yaml::load(file);
+    const YAML::Node& root = doc.root;
     const Reader r(file);
-    YAML::Node root;
-    try {
-        root = YAML::Load(text.str());
-    } catch (const YAML::ParserException& e) {
-        throw magmpc::gen::SpecError(file, e.mark.line + 1, e.mark.column + 1, "YAML syntax: " + e.msg);
-    }
     r.check_keys(root, "", {"name", "solver", "duration", "replan_rate", "path", "initial_offset", "obstacles",
                             "robot_radius", "plant", "controller", "vision", "coils", "transient"});
     Scenario s;
     s.file = file;
-    s.name = r.required(root, "name", "").as<std::string>();
+    s.name = r.text(r.required(root, "name", ""), "name");
     if (root["solver"]) s.solver = r.choice(root["solver"], "solver", {"rodbot_mpc", "rodbot_mpc_fast"});
-    positive(r, root, "duration", "", s.duration);
-    positive(r, root, "replan_rate", "", s.replan_rate);
+    s.duration = r.positive(root, "duration", "", s.duration);
+    s.replan_rate = r.positive(root, "replan_rate", "", s.replan_rate);
     if (s.replan_rate > 30) r.fail(root["replan_rate"], "'replan_rate' above the 30 Hz vision rate");
     parse_path(r, r.required(root, "path", ""), s.path);
     if (root["initial_offset"]) {
@@ -75,37 +55,37 @@ Scenario load_scenario(const std::string& file) {
             const auto c = r.numbers(r.required(obs[i], "center", path), path + ".center", 2);
             Obstacle o{c[0], c[1], r.number(r.required(obs[i], "radius", path), path + ".radius")};
             if (!(o.radius > 0)) r.fail(obs[i]["radius"], "'" + path + ".radius' must be positive");
-            non_negative(r, obs[i], "appear_at", path + ".", o.appear_at);
+            o.appear_at = r.non_negative(obs[i], "appear_at", path, o.appear_at);
             s.obstacles.push_back(o);
         }
     }
-    positive(r, root, "robot_radius", "", s.robot_radius);
+    s.robot_radius = r.positive(root, "robot_radius", "", s.robot_radius);
     if (const YAML::Node p = root["plant"]) {
         r.check_keys(p, "plant", {"slip", "perimeter", "step_out_frequency", "step_out_field", "field", "heading_lag",
                                   "frequency_margin"});
-        positive(r, p, "slip", "plant.", s.plant.slip);
-        positive(r, p, "perimeter", "plant.", s.plant.perimeter);
-        positive(r, p, "step_out_frequency", "plant.", s.plant.step_out_frequency);
-        positive(r, p, "step_out_field", "plant.", s.plant.step_out_field);
-        positive(r, p, "field", "plant.", s.plant.field);
-        non_negative(r, p, "heading_lag", "plant.", s.plant.heading_lag);
-        positive(r, p, "frequency_margin", "plant.", s.plant.frequency_margin);
+        s.plant.slip = r.positive(p, "slip", "plant", s.plant.slip);
+        s.plant.perimeter = r.positive(p, "perimeter", "plant", s.plant.perimeter);
+        s.plant.step_out_frequency = r.positive(p, "step_out_frequency", "plant", s.plant.step_out_frequency);
+        s.plant.step_out_field = r.positive(p, "step_out_field", "plant", s.plant.step_out_field);
+        s.plant.field = r.positive(p, "field", "plant", s.plant.field);
+        s.plant.heading_lag = r.non_negative(p, "heading_lag", "plant", s.plant.heading_lag);
+        s.plant.frequency_margin = r.positive(p, "frequency_margin", "plant", s.plant.frequency_margin);
     }
     if (const YAML::Node c = root["controller"]) {
         r.check_keys(c, "controller", {"slip", "estimate_slip", "compensate_latency"});
-        positive(r, c, "slip", "controller.", s.controller_slip);
+        s.controller_slip = r.positive(c, "slip", "controller", s.controller_slip);
         if (c["estimate_slip"]) s.estimate_slip = r.boolean(c["estimate_slip"], "controller.estimate_slip");
         if (c["compensate_latency"]) s.compensate_latency = r.boolean(c["compensate_latency"], "controller.compensate_latency");
     }
     if (const YAML::Node v = root["vision"]) {
         r.check_keys(v, "vision", {"rate", "position_noise", "heading_noise", "latency"});
-        positive(r, v, "rate", "vision.", s.vision.rate);
-        non_negative(r, v, "position_noise", "vision.", s.vision.position_noise);
-        non_negative(r, v, "heading_noise", "vision.", s.vision.heading_noise);
-        non_negative(r, v, "latency", "vision.", s.vision.latency);
+        s.vision.rate = r.positive(v, "rate", "vision", s.vision.rate);
+        s.vision.position_noise = r.non_negative(v, "position_noise", "vision", s.vision.position_noise);
+        s.vision.heading_noise = r.non_negative(v, "heading_noise", "vision", s.vision.heading_noise);
+        s.vision.latency = r.non_negative(v, "latency", "vision", s.vision.latency);
     }
     if (root["coils"]) s.coils = r.boolean(root["coils"], "coils");
-    non_negative(r, root, "transient", "", s.transient);
+    s.transient = r.non_negative(root, "transient", "", s.transient);
     return s;
 }
 

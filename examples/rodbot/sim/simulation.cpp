@@ -104,8 +104,7 @@ void Plant::step(const Scenario& s, double frequency, double amplitude_mT, doubl
 
 RunResult simulate(const Scenario& s, std::uint64_t seed) {
     const auto solver = make_solver(s.solver);
-    std::unique_ptr<FieldDriver> field = s.coils ? make_mfg100_field() : make_ideal_field(s);
-    if (!field) throw std::runtime_error(s.file + ": 'coils: true' needs the MFG-100 mapping (built only with the shared calibration data)");
+    std::unique_ptr<FieldDriver> field = s.coils ? make_coil_field() : make_ideal_field(s);
     const int N = solver->horizon();
     const double Ts = solver->sample_time();
     const ReferencePath path(s.path, s.duration + (N + 2) * Ts + 1.0);

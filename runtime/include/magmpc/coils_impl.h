@@ -42,31 +42,16 @@
 
 #define MAGMPC_COILS_TWO_PI MAGMPC_R(6.283185307179586)
 
-/* Constant data of one coil system (in flash). */
-typedef struct magmpc_coils_data {
-    magmpc_real ws_min[3]; /* calibrated workspace [m] */
-    magmpc_real ws_max[3];
+/* Constant data of one coil system (flash), fields as in magmpc/coils_layout.h. */
 #if MAGMPC_COILS_MODEL_POLY
-    magmpc_real center[3];   /* model coordinates s = (p − center) · inv_half, in [−1, 1] on the grid */
-    magmpc_real inv_half[3]; /* [1/m] */
-    magmpc_real coef[MAGMPC_COILS_NC][3][MAGMPC_COILS_NT]; /* unit-current field of each coil [T/A] */
+#define MAGMPC_COILS_MODEL_TABLE MAGMPC_COILS_POLY_MODEL_TABLE
 #else
-    magmpc_real dipole_position[MAGMPC_COILS_NC][3]; /* [m] */
-    magmpc_real dipole_moment[MAGMPC_COILS_NC][3];   /* per ampere, μ0/4π included [T·m³/A] */
+#define MAGMPC_COILS_MODEL_TABLE MAGMPC_COILS_DIPOLE_MODEL_TABLE
 #endif
-    magmpc_real offset[3];                       /* field with all currents zero [T] */
-    magmpc_real current_max[MAGMPC_COILS_NC];    /* |i_e| ≤ current_max[e] [A] */
-    magmpc_real resistance[MAGMPC_COILS_NC];     /* [Ω] (1 when no power limit is given) */
-    magmpc_real sqrt_conductance[MAGMPC_COILS_NC]; /* 1/√R_e [Ω^-½] */
-    magmpc_real power_max;                       /* Σ R_e i_e² ≤ power_max [W]; 0: no limit */
-    magmpc_real row_weight[MAGMPC_COILS_ROWS];   /* weight of each row of A (normalised units) */
-    magmpc_real ramp_step[MAGMPC_COILS_NC];      /* fault ramp toward zero per call [A] */
-    magmpc_real rank_tolerance;                  /* a row remainder below this × the largest row: rank lost */
-    magmpc_real roll_field;                      /* rotating-field magnitude B0 requested [T] */
-    magmpc_real roll_distance_per_turn;          /* η · perimeter [m] */
-    magmpc_real step_out_per_tesla;              /* step-out frequency per tesla of field [Hz/T] */
-    magmpc_real frequency_margin;                /* the frequency stays below this fraction of step-out */
-    magmpc_real tick_period;                     /* time between two roll calls [s] */
+typedef struct magmpc_coils_data {
+    MAGMPC_COILS_DATA_HEAD_TABLE(MAGMPC_DECLARE_FIELD, magmpc_real)
+    MAGMPC_COILS_MODEL_TABLE(MAGMPC_DECLARE_FIELD, magmpc_real, MAGMPC_COILS_NC, MAGMPC_COILS_NT)
+    MAGMPC_COILS_DATA_TAIL_TABLE(MAGMPC_DECLARE_FIELD, magmpc_real, MAGMPC_COILS_NC)
 } magmpc_coils_data;
 
 typedef MAGMPC_COILS_WS_T magmpc_coils_ws;

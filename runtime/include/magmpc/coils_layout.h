@@ -5,6 +5,8 @@
 #ifndef MAGMPC_COILS_LAYOUT_H
 #define MAGMPC_COILS_LAYOUT_H
 
+#include "magmpc/mpc_layout.h" /* the field-table convention */
+
 /* ABI version of the coil runtime's instantiation interface; generated headers check it. */
 #define MAGMPC_COILS_ABI 1
 
@@ -29,17 +31,46 @@
 #define MAGMPC_COILS_ROW_DZBY 7 /* ∂By/∂z */
 
 /*
- * The mapping's storage. NT is the number of terms of the field model's polynomial basis (1 for the
- * dipole model, which needs no basis scratch).
+ * The mapping's storage, as a field table (field_(type, name, extent), as in magmpc/mpc_layout.h). NT is the
+ * number of terms of the field model's polynomial basis (1 for the dipole model, which needs no basis scratch).
  */
-#define MAGMPC_COILS_FIELDS(real, NC, NT)                                                                  \
-    real currents[NC]; /* the last currents handed out [A]: where a fault ramp starts */                 \
-    real phase;        /* rolling-field phase φ [rad], in [0, 2π), continuous across calls */            \
-    real basis[4][NT]; /* field-model basis and its x, y, z derivatives at the last position (scratch) */ \
-    real A[MAGMPC_COILS_ROWS][NC]; /* actuation matrix at the last position [T/A; T/(m·A)] */              \
-    real M[MAGMPC_COILS_ROWS][NC]; /* Q of the mapping rows' LQ factorisation (scratch) */              \
-    real gram[MAGMPC_COILS_ROWS][MAGMPC_COILS_ROWS]; /* L of that factorisation (scratch) */             \
-    real trial[NC];    /* currents of a scale being tried (scratch) */                                    \
-    unsigned char fixed[NC]; /* coils held at a limit by the redistribution (scratch) */
+#define MAGMPC_COILS_TABLE(field_, real, NC, NT)                                                           \
+    field_(real, currents, [NC]) /* the last currents handed out [A]: where a fault ramp starts */         \
+    field_(real, phase, )        /* rolling-field phase φ [rad], in [0, 2π), continuous across calls */    \
+    field_(real, basis, [4][NT]) /* field-model basis and its x, y, z derivatives at the last position (scratch) */ \
+    field_(real, A, [MAGMPC_COILS_ROWS][NC]) /* actuation matrix at the last position [T/A; T/(m·A)] */      \
+    field_(real, M, [MAGMPC_COILS_ROWS][NC]) /* Q of the mapping rows' LQ factorisation (scratch) */       \
+    field_(real, gram, [MAGMPC_COILS_ROWS][MAGMPC_COILS_ROWS]) /* L of that factorisation (scratch) */      \
+    field_(real, trial, [NC])    /* currents of a scale being tried (scratch) */                           \
+    field_(unsigned char, fixed, [NC]) /* coils held at a limit by the redistribution (scratch) */
+
+#define MAGMPC_COILS_FIELDS(real, NC, NT) MAGMPC_COILS_TABLE(MAGMPC_DECLARE_FIELD, real, NC, NT)
+
+/* Constant data of one coil system (flash): the workspace, the field model (one of the two model tables), then
+   the limits and the rolling field. */
+#define MAGMPC_COILS_DATA_HEAD_TABLE(field_, real)                                                         \
+    field_(real, ws_min, [3]) /* calibrated workspace [m] */                                              \
+    field_(real, ws_max, [3])
+#define MAGMPC_COILS_POLY_MODEL_TABLE(field_, real, NC, NT)                                                \
+    field_(real, center, [3])   /* model coordinates s = (p − center) · inv_half, in [−1, 1] on the grid */ \
+    field_(real, inv_half, [3]) /* [1/m] */                                                               \
+    field_(real, coef, [NC][3][NT]) /* unit-current field of each coil [T/A] */
+#define MAGMPC_COILS_DIPOLE_MODEL_TABLE(field_, real, NC, NT)                                              \
+    field_(real, dipole_position, [NC][3]) /* [m] */                                                      \
+    field_(real, dipole_moment, [NC][3])   /* per ampere, μ0/4π included [T·m³/A] */
+#define MAGMPC_COILS_DATA_TAIL_TABLE(field_, real, NC)                                                     \
+    field_(real, offset, [3])              /* field with all currents zero [T] */                          \
+    field_(real, current_max, [NC])        /* |i_e| ≤ current_max[e] [A] */                                \
+    field_(real, resistance, [NC])         /* [Ω] (1 when no power limit is given) */                      \
+    field_(real, sqrt_conductance, [NC])   /* 1/√R_e [Ω^-½] */                                             \
+    field_(real, power_max, )              /* Σ R_e i_e² ≤ power_max [W]; 0: no limit */                   \
+    field_(real, row_weight, [MAGMPC_COILS_ROWS]) /* weight of each row of A (normalised units) */         \
+    field_(real, ramp_step, [NC])          /* fault ramp toward zero per call [A] */                       \
+    field_(real, rank_tolerance, )         /* a row remainder below this × the largest row: rank lost */   \
+    field_(real, roll_field, )             /* rotating-field magnitude B0 requested [T] */                 \
+    field_(real, roll_distance_per_turn, ) /* η · perimeter [m] */                                         \
+    field_(real, step_out_per_tesla, )     /* step-out frequency per tesla of field [Hz/T] */              \
+    field_(real, frequency_margin, )       /* the frequency stays below this fraction of step-out */      \
+    field_(real, tick_period, )            /* time between two roll calls [s] */
 
 #endif /* MAGMPC_COILS_LAYOUT_H */

@@ -13,13 +13,27 @@
 #ifndef MAGMPC_LINEAR_H
 #define MAGMPC_LINEAR_H
 
-/* The run-time problem data beyond the solver's own, as a workspace field list. */
-#define MAGMPC_LINEAR_FIELDS(real, N, NX, NU)                                                              \
-    real bound_u_lo[N][NU]; /* input bounds per stage (±MAGMPC_INFINITY_BOUND: none) */                  \
-    real bound_u_hi[N][NU];                                                                                \
-    real bound_x_lo[N][NX]; /* bounds on x_{k+1} per stage */                                             \
-    real bound_x_hi[N][NX];                                                                                \
-    int has_dynamics;       /* ltv: 1 once A_k, B_k were set */                                            \
-    int last_status;        /* MAGMPC_STATUS_* of the last solve */
+#include "magmpc/mpc_layout.h"
+
+/* The row layout above. */
+#define MAGMPC_LINEAR_NCU(nu) (nu)
+#define MAGMPC_LINEAR_FIRST_ELLIPSOID(nx) (nx)
+#define MAGMPC_LINEAR_NCX(nx, ellipsoid) ((nx) + (ellipsoid))
+
+/* The run-time problem data beyond the solver's own, as a field table (see mpc_layout.h). */
+#define MAGMPC_LINEAR_TABLE(field_, real, N, NX, NU)                                                       \
+    field_(real, bound_u_lo, [N][NU]) /* input bounds per stage (±MAGMPC_INFINITY_BOUND: none) */          \
+    field_(real, bound_u_hi, [N][NU])                                                                      \
+    field_(real, bound_x_lo, [N][NX]) /* bounds on x_{k+1} per stage */                                    \
+    field_(real, bound_x_hi, [N][NX])                                                                      \
+    field_(int, has_dynamics, )       /* ltv: 1 once A_k, B_k were set */                                  \
+    field_(int, last_status, )        /* MAGMPC_STATUS_* of the last solve */
+
+/* Spec constants of a linear problem (flash); an lti model's A and B are its own constants (see linear_impl.h). */
+#define MAGMPC_LINEAR_DATA_TABLE(field_, real, NX, ELLIPSOID_ROWS)                                         \
+    field_(real, terminal, [NX])        /* terminal box half-widths (MAGMPC_INFINITY_BOUND: none) */        \
+    field_(real, root_p, [ELLIPSOID_ROWS][NX]) /* ellipsoid rows */
+
+#define MAGMPC_LINEAR_FIELDS(real, N, NX, NU) MAGMPC_LINEAR_TABLE(MAGMPC_DECLARE_FIELD, real, N, NX, NU)
 
 #endif /* MAGMPC_LINEAR_H */

@@ -7,10 +7,9 @@
 
 #include "magmpc/linear.h"
 
-/* Spec constants of a linear problem (flash). */
+/* Spec constants of a linear problem (flash), fields as in magmpc/linear.h. */
 typedef struct magmpc_linear_data {
-    magmpc_real terminal[MAGMPC_NX];           /* terminal box half-widths (MAGMPC_INFINITY_BOUND: none) */
-    magmpc_real root_p[MAGMPC_ELLIPSOID_COUNT > 0 ? MAGMPC_ELLIPSOID_COUNT : 1][MAGMPC_NX]; /* ellipsoid rows */
+    MAGMPC_LINEAR_DATA_TABLE(MAGMPC_DECLARE_FIELD, magmpc_real, MAGMPC_NX, MAGMPC_ELLIPSOID_ROWS_)
 } magmpc_linear_data;
 
 /* 1 when every value is finite. */
@@ -44,12 +43,12 @@ static void magmpc_linear_set_rows(MAGMPC_WS_T* w, const magmpc_linear_data* d) 
     int k, r, i;
     for (k = 0; k < N; ++k) {
         for (r = 0; r < NU; ++r)
-            for (i = 0; i < NU; ++i) w->F[k][r][i] = r == i ? MAGMPC_R(1.0) : MAGMPC_R(0.0);
+            for (i = 0; i < NU; ++i) w->qp.F[k][r][i] = r == i ? MAGMPC_R(1.0) : MAGMPC_R(0.0);
         for (r = 0; r < NCX; ++r)
             for (i = 0; i < NX; ++i) {
                 magmpc_real g = r == i ? MAGMPC_R(1.0) : MAGMPC_R(0.0);
                 if (r >= NX) g = k == N - 1 ? d->root_p[r - NX][i] : MAGMPC_R(0.0);
-                w->G[k][r][i] = g;
+                w->qp.G[k][r][i] = g;
             }
     }
 }
@@ -58,29 +57,29 @@ static void magmpc_linear_set_rows(MAGMPC_WS_T* w, const magmpc_linear_data* d) 
  * Fills the QP's bounds and x0 from the workspace's bounds and the measured state. Returns 0 (nothing
  * changed) for a non-finite state.
  */
-static int magmpc_linear_build(MAGMPC_WS_T* w, const magmpc_linear_data* d, const magmpc_admm_costs* c,
+static int magmpc_linear_build(MAGMPC_WS_T* w, const magmpc_linear_data* d, const magmpc_qp_costs* c,
                                const magmpc_real x0[MAGMPC_NX]) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCX = MAGMPC_NCX };
     int k, i;
     if (!magmpc_linear_all_finite(NX, x0)) return 0;
-    for (i = 0; i < NX; ++i) w->x0[i] = x0[i];
+    for (i = 0; i < NX; ++i) w->qp.x0[i] = x0[i];
     for (k = 0; k < N; ++k) {
         for (i = 0; i < NU; ++i) {
-            w->lu[k][i] = w->bound_u_lo[k][i];
-            w->uu[k][i] = w->bound_u_hi[k][i];
+            w->qp.lu[k][i] = w->bound_u_lo[k][i];
+            w->qp.uu[k][i] = w->bound_u_hi[k][i];
         }
         for (i = 0; i < NX; ++i) {
-            w->lx[k][i] = w->bound_x_lo[k][i];
-            w->ux[k][i] = w->bound_x_hi[k][i];
+            w->qp.lx[k][i] = w->bound_x_lo[k][i];
+            w->qp.ux[k][i] = w->bound_x_hi[k][i];
             if (k == N - 1) {
-                w->lx[k][i] = magmpc_max(w->lx[k][i], -d->terminal[i]);
-                w->ux[k][i] = magmpc_min(w->ux[k][i], d->terminal[i]);
+                w->qp.lx[k][i] = magmpc_max(w->qp.lx[k][i], -d->terminal[i]);
+                w->qp.ux[k][i] = magmpc_min(w->qp.ux[k][i], d->terminal[i]);
             }
         }
         for (i = NX; i < NCX; ++i) {
             const magmpc_real radius = k == N - 1 ? c->ellipsoid_radius : MAGMPC_INFINITY_BOUND;
-            w->lx[k][i] = -radius;
-            w->ux[k][i] = radius;
+            w->qp.lx[k][i] = -radius;
+            w->qp.ux[k][i] = radius;
         }
     }
     return 1;
@@ -90,7 +89,7 @@ static int magmpc_linear_build(MAGMPC_WS_T* w, const magmpc_linear_data* d, cons
 static void magmpc_linear_command(const MAGMPC_WS_T* w, int usable, magmpc_real* u) {
     int i;
     for (i = 0; i < MAGMPC_NU; ++i) {
-        magmpc_real v = usable ? w->u[0][i] : MAGMPC_R(0.0);
+        magmpc_real v = usable ? w->iterate.u[0][i] : MAGMPC_R(0.0);
         if (!magmpc_is_finite(v)) v = MAGMPC_R(0.0);
         u[i] = magmpc_clamp(v, w->bound_u_lo[0][i], w->bound_u_hi[0][i]);
     }

@@ -57,6 +57,14 @@ typedef double magmpc_real;
 #define MAGMPC_COLD
 #endif
 
+/* A function that stays one function: its callees of a single call site are inlined into it, and it is not
+   copied into each of its own callers (keeps the hot step in one piece, and the code small). */
+#if defined(__GNUC__) || defined(__clang__)
+#define MAGMPC_NOINLINE __attribute__((noinline))
+#else
+#define MAGMPC_NOINLINE
+#endif
+
 /* Bounds at or beyond this magnitude are "no bound". */
 #define MAGMPC_INFINITY_BOUND (MAGMPC_R(1e30))
 

@@ -18,21 +18,46 @@
 #ifndef MAGMPC_UNICYCLE_H
 #define MAGMPC_UNICYCLE_H
 
-/* Row counts of the layout above (a stage needs at least one row of each kind: C99 has no empty arrays). */
+#include "magmpc/mpc_layout.h"
+
+/* The row layout above: input rows v, ω, then the turning pair; state rows by group, each group's first row. */
+#define MAGMPC_UNICYCLE_ROW_V 0
+#define MAGMPC_UNICYCLE_ROW_OMEGA 1
+#define MAGMPC_UNICYCLE_ROW_TURN_LEFT 2  /* ω − κ v ≤ 0 */
+#define MAGMPC_UNICYCLE_ROW_TURN_RIGHT 3 /* −ω − κ v ≤ 0 */
 #define MAGMPC_UNICYCLE_NCU(turning) (2 + 2 * (turning))
+#define MAGMPC_UNICYCLE_FIRST_WORKSPACE 0 /* x, then y */
+#define MAGMPC_UNICYCLE_FIRST_OBSTACLE(workspace) (2 * (workspace))
+#define MAGMPC_UNICYCLE_FIRST_TERMINAL(workspace, obstacles) (MAGMPC_UNICYCLE_FIRST_OBSTACLE(workspace) + (obstacles))
+#define MAGMPC_UNICYCLE_FIRST_ELLIPSOID(workspace, obstacles, terminal) \
+    (MAGMPC_UNICYCLE_FIRST_TERMINAL(workspace, obstacles) + 3 * (terminal))
 #define MAGMPC_UNICYCLE_NCX_RAW(workspace, obstacles, terminal, ellipsoid) \
-    (2 * (workspace) + (obstacles) + 3 * (terminal) + (ellipsoid))
+    (MAGMPC_UNICYCLE_FIRST_ELLIPSOID(workspace, obstacles, terminal) + (ellipsoid))
+/* A stage needs at least one row of each kind (C99 has no empty arrays): one inert row then. */
 #define MAGMPC_UNICYCLE_NCX(workspace, obstacles, terminal, ellipsoid)              \
     (MAGMPC_UNICYCLE_NCX_RAW(workspace, obstacles, terminal, ellipsoid) > 0          \
          ? MAGMPC_UNICYCLE_NCX_RAW(workspace, obstacles, terminal, ellipsoid) : 1)
 
-/* The reference, the obstacles and what the solve derived from them, as a workspace field list. */
-#define MAGMPC_UNICYCLE_FIELDS(real, N, MAX_OBSTACLES)                                                     \
-    real reference[(N) + 1][3];  /* x_r [length], y_r [length], θ_r [rad] */                            \
-    real u_ref[N][2];            /* v_r [length/s], ω_r [rad/s] derived from the reference */            \
-    real obstacles[(MAX_OBSTACLES) > 0 ? (MAX_OBSTACLES) : 1][3]; /* centre x, y, radius [length] */      \
-    int num_obstacles;                                                                                     \
-    int has_reference;                                                                                     \
-    int last_status; /* MAGMPC_STATUS_* of the last solve */
+/* The reference, the obstacles and what the solve derived from them, as a field table (see mpc_layout.h). */
+#define MAGMPC_UNICYCLE_TABLE(field_, real, N, MAX_OBSTACLES)                                              \
+    field_(real, reference, [(N) + 1][3])  /* x_r [length], y_r [length], θ_r [rad] */                     \
+    field_(real, u_ref, [N][2])            /* v_r [length/s], ω_r [rad/s] derived from the reference */     \
+    field_(real, obstacles, [(MAX_OBSTACLES) > 0 ? (MAX_OBSTACLES) : 1][3]) /* centre x, y, radius [length] */ \
+    field_(int, num_obstacles, )                                                                           \
+    field_(int, has_reference, )                                                                           \
+    field_(int, last_status, )             /* MAGMPC_STATUS_* of the last solve */
+
+/* Spec constants of the unicycle problem (flash). Lengths in the spec's unit, angles in rad, time in s. */
+#define MAGMPC_UNICYCLE_DATA_TABLE(field_, real, ELLIPSOID_ROWS)                                           \
+    field_(real, sample_time, )            /* T_s [s] */                                                   \
+    field_(real, v_min, ) field_(real, v_max, )         /* forward speed bounds [length/s] */              \
+    field_(real, omega_min, ) field_(real, omega_max, ) /* turn-rate bounds [rad/s] */                     \
+    field_(real, kappa, )                  /* |ω| ≤ κ v, κ = 1 / minimum turning radius [1/length] */       \
+    field_(real, x_min, ) field_(real, x_max, ) field_(real, y_min, ) field_(real, y_max, ) /* workspace */ \
+    field_(real, clearance, )              /* robot radius + safety margin [length] */                     \
+    field_(real, terminal, [3])            /* terminal box half-widths on the deviation [length, length, rad] */ \
+    field_(real, root_p, [ELLIPSOID_ROWS][3]) /* terminal ellipsoid rows */
+
+#define MAGMPC_UNICYCLE_FIELDS(real, N, MAX_OBSTACLES) MAGMPC_UNICYCLE_TABLE(MAGMPC_DECLARE_FIELD, real, N, MAX_OBSTACLES)
 
 #endif /* MAGMPC_UNICYCLE_H */

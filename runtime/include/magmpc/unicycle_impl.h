@@ -18,16 +18,9 @@
 /* Below this distance [length] the obstacle normal is taken from the reference heading instead. */
 #define MAGMPC_MIN_OBSTACLE_DISTANCE MAGMPC_R(1e-9)
 
-/* Spec constants of the unicycle problem (flash). Lengths in the spec's unit, angles in rad, time in s. */
+/* Spec constants of the unicycle problem (flash), fields as in magmpc/unicycle.h. */
 typedef struct magmpc_unicycle_data {
-    magmpc_real sample_time;          /* T_s [s] */
-    magmpc_real v_min, v_max;         /* forward speed bounds [length/s] */
-    magmpc_real omega_min, omega_max; /* turn-rate bounds [rad/s] */
-    magmpc_real kappa;                /* |ω| ≤ κ v, κ = 1 / minimum turning radius [1/length] */
-    magmpc_real x_min, x_max, y_min, y_max; /* workspace for the robot centre [length] */
-    magmpc_real clearance;            /* robot radius + safety margin [length] */
-    magmpc_real terminal[3];          /* terminal box half-widths on the deviation [length, length, rad] */
-    magmpc_real root_p[MAGMPC_ELLIPSOID_COUNT > 0 ? MAGMPC_ELLIPSOID_COUNT : 1][3]; /* terminal ellipsoid rows */
+    MAGMPC_UNICYCLE_DATA_TABLE(MAGMPC_DECLARE_FIELD, magmpc_real, MAGMPC_ELLIPSOID_ROWS_)
 } magmpc_unicycle_data;
 
 /* Wraps an angle of magnitude ≤ MAGMPC_MAX_ANGLE into (−π, π]. */
@@ -84,12 +77,19 @@ static void magmpc_unicycle_set_row(magmpc_real* row, int n, const magmpc_real* 
  * set_obstacles refuse non-finite values), so only the state is checked here. Returns 0 for a non-finite
  * state or a heading beyond MAGMPC_MAX_ANGLE; nothing is changed then.
  */
-#if MAGMPC_ELLIPSOID_COUNT > 0 && \
-    MAGMPC_ELLIPSOID_FIRST != 2 * MAGMPC_UNICYCLE_WORKSPACE + MAGMPC_MAX_OBSTACLES + 3 * MAGMPC_UNICYCLE_TERMINAL_BOX
-#error "magmpc/unicycle_impl.h: the ellipsoid rows follow the workspace, obstacle and terminal-box rows"
+/* The first state row of each group (magmpc/unicycle.h). */
+enum {
+    MAGMPC_UNICYCLE_OBSTACLE0_ = MAGMPC_UNICYCLE_FIRST_OBSTACLE(MAGMPC_UNICYCLE_WORKSPACE),
+    MAGMPC_UNICYCLE_TERMINAL0_ = MAGMPC_UNICYCLE_FIRST_TERMINAL(MAGMPC_UNICYCLE_WORKSPACE, MAGMPC_MAX_OBSTACLES),
+    MAGMPC_UNICYCLE_ELLIPSOID0_ =
+        MAGMPC_UNICYCLE_FIRST_ELLIPSOID(MAGMPC_UNICYCLE_WORKSPACE, MAGMPC_MAX_OBSTACLES, MAGMPC_UNICYCLE_TERMINAL_BOX)
+};
+#if MAGMPC_ELLIPSOID_COUNT > 0 && MAGMPC_ELLIPSOID_FIRST != MAGMPC_UNICYCLE_FIRST_ELLIPSOID(MAGMPC_UNICYCLE_WORKSPACE, \
+    MAGMPC_MAX_OBSTACLES, MAGMPC_UNICYCLE_TERMINAL_BOX)
+#error "magmpc/unicycle_impl.h: MAGMPC_ELLIPSOID_FIRST must be MAGMPC_UNICYCLE_FIRST_ELLIPSOID of this layout"
 #endif
 
-static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, const magmpc_admm_costs* c,
+static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, const magmpc_qp_costs* c,
                                  const magmpc_real state[3]) {
     enum { N = MAGMPC_N, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
     const magmpc_real T = d->sample_time;
@@ -99,9 +99,9 @@ static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, 
         if (!magmpc_is_finite(state[j])) return 0;
     if (MAGMPC_FABS(state[2]) > MAGMPC_MAX_ANGLE) return 0;
 
-    w->x0[0] = state[0] - w->reference[0][0];
-    w->x0[1] = state[1] - w->reference[0][1];
-    w->x0[2] = magmpc_wrap_angle(state[2] - w->reference[0][2]);
+    w->qp.x0[0] = state[0] - w->reference[0][0];
+    w->qp.x0[1] = state[1] - w->reference[0][1];
+    w->qp.x0[2] = magmpc_wrap_angle(state[2] - w->reference[0][2]);
     for (k = 0; k < N; ++k) {
         const magmpc_real* p = w->reference[k];
         const magmpc_real* q = w->reference[k + 1];
@@ -110,18 +110,18 @@ static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, 
         const magmpc_real w_r = magmpc_wrap_angle(q[2] - p[2]) / T;
         w->u_ref[k][0] = v_r;
         w->u_ref[k][1] = w_r;
-        magmpc_unicycle_linearize(T, p[2], v_r, w->A[k], w->B[k]);
+        magmpc_unicycle_linearize(T, p[2], v_r, w->qp.A[k], w->qp.B[k]);
 
         /* Input rows in deviation form: u_min − u_r ≤ ũ ≤ u_max − u_r. */
         {
             const magmpc_real row_v[2] = {MAGMPC_R(1.0), MAGMPC_R(0.0)};
             const magmpc_real row_w[2] = {MAGMPC_R(0.0), MAGMPC_R(1.0)};
-            magmpc_unicycle_set_row(w->F[k][0], 2, row_v);
-            w->lu[k][0] = d->v_min - v_r;
-            w->uu[k][0] = d->v_max - v_r;
-            magmpc_unicycle_set_row(w->F[k][1], 2, row_w);
-            w->lu[k][1] = d->omega_min - w_r;
-            w->uu[k][1] = d->omega_max - w_r;
+            magmpc_unicycle_set_row(w->qp.F[k][MAGMPC_UNICYCLE_ROW_V], 2, row_v);
+            w->qp.lu[k][MAGMPC_UNICYCLE_ROW_V] = d->v_min - v_r;
+            w->qp.uu[k][MAGMPC_UNICYCLE_ROW_V] = d->v_max - v_r;
+            magmpc_unicycle_set_row(w->qp.F[k][MAGMPC_UNICYCLE_ROW_OMEGA], 2, row_w);
+            w->qp.lu[k][MAGMPC_UNICYCLE_ROW_OMEGA] = d->omega_min - w_r;
+            w->qp.uu[k][MAGMPC_UNICYCLE_ROW_OMEGA] = d->omega_max - w_r;
         }
 #if MAGMPC_UNICYCLE_TURNING
         {
@@ -129,56 +129,53 @@ static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, 
             const magmpc_real scale = MAGMPC_R(1.0) / MAGMPC_SQRT(MAGMPC_R(1.0) + d->kappa * d->kappa);
             const magmpc_real row_plus[2] = {-d->kappa * scale, scale};
             const magmpc_real row_minus[2] = {-d->kappa * scale, -scale};
-            magmpc_unicycle_set_row(w->F[k][2], 2, row_plus);
-            w->lu[k][2] = -inf;
-            w->uu[k][2] = (d->kappa * v_r - w_r) * scale;
-            magmpc_unicycle_set_row(w->F[k][3], 2, row_minus);
-            w->lu[k][3] = -inf;
-            w->uu[k][3] = (d->kappa * v_r + w_r) * scale;
+            magmpc_unicycle_set_row(w->qp.F[k][MAGMPC_UNICYCLE_ROW_TURN_LEFT], 2, row_plus);
+            w->qp.lu[k][MAGMPC_UNICYCLE_ROW_TURN_LEFT] = -inf;
+            w->qp.uu[k][MAGMPC_UNICYCLE_ROW_TURN_LEFT] = (d->kappa * v_r - w_r) * scale;
+            magmpc_unicycle_set_row(w->qp.F[k][MAGMPC_UNICYCLE_ROW_TURN_RIGHT], 2, row_minus);
+            w->qp.lu[k][MAGMPC_UNICYCLE_ROW_TURN_RIGHT] = -inf;
+            w->qp.uu[k][MAGMPC_UNICYCLE_ROW_TURN_RIGHT] = (d->kappa * v_r + w_r) * scale;
         }
 #endif
         (void)NCU;
 
         /* State rows on x̃_{k+1}. */
         for (r = 0; r < NCX; ++r) {
-            w->G[k][r][0] = w->G[k][r][1] = w->G[k][r][2] = MAGMPC_R(0.0);
-            w->lx[k][r] = -inf;
-            w->ux[k][r] = inf;
+            w->qp.G[k][r][0] = w->qp.G[k][r][1] = w->qp.G[k][r][2] = MAGMPC_R(0.0);
+            w->qp.lx[k][r] = -inf;
+            w->qp.ux[k][r] = inf;
         }
-        r = 0;
 #if MAGMPC_UNICYCLE_WORKSPACE
-        w->G[k][0][0] = MAGMPC_R(1.0);
-        w->lx[k][0] = d->x_min - q[0];
-        w->ux[k][0] = d->x_max - q[0];
-        w->G[k][1][1] = MAGMPC_R(1.0);
-        w->lx[k][1] = d->y_min - q[1];
-        w->ux[k][1] = d->y_max - q[1];
-        r = 2;
+        r = MAGMPC_UNICYCLE_FIRST_WORKSPACE;
+        w->qp.G[k][r][0] = MAGMPC_R(1.0);
+        w->qp.lx[k][r] = d->x_min - q[0];
+        w->qp.ux[k][r] = d->x_max - q[0];
+        w->qp.G[k][r + 1][1] = MAGMPC_R(1.0);
+        w->qp.lx[k][r + 1] = d->y_min - q[1];
+        w->qp.ux[k][r + 1] = d->y_max - q[1];
 #endif
         for (j = 0; j < w->num_obstacles; ++j) {
             magmpc_real a[2];
             magmpc_real b;
             magmpc_obstacle_halfspace(q[0], q[1], q[2], w->obstacles[j], d->clearance, a, &b);
-            w->G[k][r + j][0] = a[0];
-            w->G[k][r + j][1] = a[1];
-            w->ux[k][r + j] = b;
+            w->qp.G[k][MAGMPC_UNICYCLE_OBSTACLE0_ + j][0] = a[0];
+            w->qp.G[k][MAGMPC_UNICYCLE_OBSTACLE0_ + j][1] = a[1];
+            w->qp.ux[k][MAGMPC_UNICYCLE_OBSTACLE0_ + j] = b;
         }
-        r += MAGMPC_MAX_OBSTACLES;
 #if MAGMPC_UNICYCLE_TERMINAL_BOX
         if (k == N - 1)
             for (j = 0; j < 3; ++j) {
-                w->G[k][r + j][j] = MAGMPC_R(1.0);
-                w->lx[k][r + j] = -d->terminal[j];
-                w->ux[k][r + j] = d->terminal[j];
+                w->qp.G[k][MAGMPC_UNICYCLE_TERMINAL0_ + j][j] = MAGMPC_R(1.0);
+                w->qp.lx[k][MAGMPC_UNICYCLE_TERMINAL0_ + j] = -d->terminal[j];
+                w->qp.ux[k][MAGMPC_UNICYCLE_TERMINAL0_ + j] = d->terminal[j];
             }
-        r += 3;
 #endif
-        /* The terminal ellipsoid's rows (MAGMPC_ELLIPSOID_FIRST = r here): ‖G x̃_N‖ ≤ radius. */
+        /* The terminal ellipsoid's rows: ‖G x̃_N‖ ≤ radius. */
         if (MAGMPC_ELLIPSOID_COUNT > 0 && k == N - 1)
             for (j = 0; j < MAGMPC_ELLIPSOID_COUNT; ++j) {
-                magmpc_unicycle_set_row(w->G[k][r + j], 3, d->root_p[j]);
-                w->lx[k][r + j] = -c->ellipsoid_radius;
-                w->ux[k][r + j] = c->ellipsoid_radius;
+                magmpc_unicycle_set_row(w->qp.G[k][MAGMPC_UNICYCLE_ELLIPSOID0_ + j], 3, d->root_p[j]);
+                w->qp.lx[k][MAGMPC_UNICYCLE_ELLIPSOID0_ + j] = -c->ellipsoid_radius;
+                w->qp.ux[k][MAGMPC_UNICYCLE_ELLIPSOID0_ + j] = c->ellipsoid_radius;
             }
     }
     return 1;
@@ -189,8 +186,8 @@ static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, 
  * cone) whatever state the iterate is in; (max(v_min, 0) clamped, 0) when the iterate is not finite.
  */
 static void magmpc_unicycle_command(const MAGMPC_WS_T* w, const magmpc_unicycle_data* d, magmpc_real u[2]) {
-    magmpc_real v = w->u_ref[0][0] + w->u[0][0];
-    magmpc_real om = w->u_ref[0][1] + w->u[0][1];
+    magmpc_real v = w->u_ref[0][0] + w->iterate.u[0][0];
+    magmpc_real om = w->u_ref[0][1] + w->iterate.u[0][1];
     if (!magmpc_is_finite(v) || !magmpc_is_finite(om)) {
         v = MAGMPC_R(0.0);
         om = MAGMPC_R(0.0);

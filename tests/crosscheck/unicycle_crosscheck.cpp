@@ -8,9 +8,14 @@
 // (solved vs. primal infeasible), ‖U − U*‖∞ and the hard-constraint violation of U after an exact rollout
 // within the precision's tolerances. Exit status 0 when every instance passes, 1 otherwise.
 //
-// Compiled once per generated solver: MAGMPC_CC_PREFIX (the C prefix), MAGMPC_CC_UPPER (it in capitals),
-// MAGMPC_CC_HEADER ("NAME.h") and
-// MAGMPC_CC_SPEC (the spec's path) are set by magmpc_add_crosscheck().
+// Compiled into every NAME_crosscheck by magmpc_add_crosscheck() (MAGMPC_CC_PREFIX, the C prefix;
+// MAGMPC_CC_UPPER, it in capitals; MAGMPC_CC_HEADER, "NAME.h"; MAGMPC_CC_SPEC, the spec's path); it is the
+// program when the generated header says the solver is a unicycle one (<PREFIX>_MODEL), empty otherwise.
+#include MAGMPC_CC_HEADER
+#define CC_CAT2(a, b) a##b
+#define CC_CAT(a, b) CC_CAT2(a, b)
+#define CCU(name) CC_CAT(MAGMPC_CC_UPPER, name)
+#if CCU(_MODEL) == MAGMPC_MODEL_UNICYCLE
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
@@ -75,7 +80,7 @@ struct TargetResult {
 
 class Harness {
 public:
-    explicit Harness(magmpc::gen::Spec spec) : spec_(std::move(spec)) {}
+    explicit Harness(ProblemSpec spec) : spec_(std::move(spec)) {}
 
     /// The reference solver's answer for an instance (also drives the benchmark's closed loop).
     /// Solved tighter than the reference solver's default (1e-9): on flat MPC problems (long horizons, R = 0,
@@ -84,7 +89,7 @@ public:
 
     /// The same with what the ellipsoid's Lagrangian bisection found (spec with an ellipsoidal terminal set).
     LinearReference reference_full(const HostQp& host) const {
-        if (spec_.terminal == magmpc::gen::TerminalSet::kEllipsoid)
+        if (spec_.terminal == TerminalSet::kEllipsoid)
             return solve_with_terminal_ellipsoid(host.qp, 2 * host.N + 3 * (host.N - 1), terminal_P(), spec_.terminal_alpha);
         magmpc::reference::Settings settings;
         settings.eps_abs = settings.eps_rel = 1e-11;
@@ -105,7 +110,7 @@ public:
     /// hard_violation() plus, with a hard terminal ellipsoid, √(x̃_Nᵀ P x̃_N) − √α of the rolled-out U.
     double violation(const HostQp& host, const Eigen::VectorXd& U) const {
         double v = hard_violation(host, U);
-        if (spec_.terminal != magmpc::gen::TerminalSet::kEllipsoid) return v;
+        if (spec_.terminal != TerminalSet::kEllipsoid) return v;
         Eigen::Vector3d x = host.x0;
         for (int k = 0; k < host.N; ++k)
             x = host.A[static_cast<std::size_t>(k)] * x + host.B[static_cast<std::size_t>(k)] * U.segment<2>(2 * k);
@@ -214,10 +219,10 @@ public:
         return o;
     }
 
-    const magmpc::gen::Spec& spec() const { return spec_; }
+    const ProblemSpec& spec() const { return spec_; }
 
 private:
-    magmpc::gen::Spec spec_;
+    ProblemSpec spec_;
 };
 
 /// Runs the solver's Cortex-M4F build under QEMU on every step of `sequences` and returns, per step, the
@@ -302,7 +307,7 @@ int main(int argc, char** argv) {
     app.add_option("--replay", replay, "replay dumped cases instead of generating instances")->check(CLI::ExistingFile);
     CLI11_PARSE(app, argc, argv);
 
-    Harness harness(magmpc::gen::load_spec(MAGMPC_CC_SPEC));
+    Harness harness(read_problem_spec(MAGMPC_CC_SPEC));
     harness.verbose_reference_ = verbose && !replay.empty();
     const auto& spec = harness.spec();
     std::mt19937 rng(seed);
@@ -415,3 +420,5 @@ int main(int argc, char** argv) {
     fmt::print("{}: {} passed, {} failed\n", MAGMPC_CC_HEADER, total - failed, failed);
     return failed <= max_failures ? 0 : 1;
 }
+
+#endif /* unicycle model */

@@ -12,6 +12,11 @@
 // Families: regulation from random states, saturating ones, closed loops with warm start, and degenerate
 // cases (zero state, equality input bounds, random per-stage bounds, an unreachable state bound).
 // --qemu ELF runs every instance on the solver's Cortex-M4F build instead (float32 inputs either way).
+#include MAGMPC_CC_HEADER
+#define CC_CAT2(a, b) a##b
+#define CC_CAT(a, b) CC_CAT2(a, b)
+#define CCU(name) CC_CAT(MAGMPC_CC_UPPER, name)
+#if CCU(_MODEL) == MAGMPC_MODEL_LTV || CCU(_MODEL) == MAGMPC_MODEL_LTI
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
@@ -32,12 +37,9 @@
 #include "qemu_run.h"
 #include MAGMPC_CC_HEADER
 
-#define CC_CAT2(a, b) a##b
-#define CC_CAT(a, b) CC_CAT2(a, b)
 #define CC(name) CC_CAT(MAGMPC_CC_PREFIX, name)
 #define CC_STR2(a) #a
 #define CC_STR(a) CC_STR2(a)
-#define CCU(name) CC_CAT(MAGMPC_CC_UPPER, name)
 
 namespace {
 
@@ -125,7 +127,7 @@ LinearInstance instance_from_json(const json& j) {
     return in;
 }
 
-Eigen::MatrixXd spec_matrix(const magmpc::gen::Matrix& m) {
+Eigen::MatrixXd spec_matrix(const Matrix& m) {
     Eigen::MatrixXd e(static_cast<Eigen::Index>(m.size()), static_cast<Eigen::Index>(m[0].size()));
     for (Eigen::Index i = 0; i < e.rows(); ++i)
         for (Eigen::Index j = 0; j < e.cols(); ++j) e(i, j) = m[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
@@ -134,14 +136,14 @@ Eigen::MatrixXd spec_matrix(const magmpc::gen::Matrix& m) {
 
 class Generator {
 public:
-    Generator(const magmpc::gen::Spec& spec, unsigned seed) : s_(spec), rng_(seed) {}
+    Generator(const ProblemSpec& spec, unsigned seed) : s_(spec), rng_(seed) {}
 
     /// The dynamics of one instance: the spec's (lti) or a random, smoothly time-varying pair around a
     /// random nominal one (ltv): A_k = I + T·(M + δ_k), B_k = T·(B0 + δ'_k).
     void dynamics(LinearInstance& in) {
         in.A.clear();
         in.B.clear();
-        if (s_.model == magmpc::gen::ModelType::kLti) {
+        if (s_.model == ModelType::kLti) {
             in.A.assign(N, spec_matrix(s_.A));
             in.B.assign(N, spec_matrix(s_.B));
             return;
@@ -219,7 +221,7 @@ public:
     std::mt19937& rng() { return rng_; }
 
 private:
-    const magmpc::gen::Spec& s_;
+    const ProblemSpec& s_;
     std::mt19937 rng_;
 };
 
@@ -245,7 +247,7 @@ struct GeneratedResult {
 /// Loads the instance into the generated solver as the board would. Returns the first failing call's code.
 int solve_generated(CC(_workspace) & ws, const LinearInstance& in, CC(_info) & info) {
     int rc = 0;
-#if defined(MAGMPC_CC_LTV)
+#if CCU(_MODEL) == MAGMPC_MODEL_LTV
     static Real A[N][NX][NX], B[N][NX][NU];
     for (int k = 0; k < N; ++k)
         for (int i = 0; i < NX; ++i) {
@@ -298,7 +300,7 @@ GeneratedResult run_host(CC(_workspace) & ws, const LinearInstance& in) {
 }
 
 /// Judges a generated result against the reference solver's answer for the instance.
-Outcome evaluate(const magmpc::gen::Spec& spec, const LinearInstance& in, const GeneratedResult& g) {
+Outcome evaluate(const ProblemSpec& spec, const LinearInstance& in, const GeneratedResult& g) {
     Outcome o;
     const LinearQp host = build_linear_qp(spec, in);
     const LinearReference ref = solve_linear_reference(spec, host);
@@ -407,7 +409,7 @@ std::vector<GeneratedResult> run_on_target(const std::string& elf, const std::ve
     return results;
 }
 
-std::vector<Sequence> instances(const magmpc::gen::Spec& spec, Generator& gen, int cases) {
+std::vector<Sequence> instances(const ProblemSpec& spec, Generator& gen, int cases) {
     std::vector<Sequence> out;
     const int regulation = cases * 2 / 5, saturating = cases / 5, degenerate = cases - regulation - saturating - cases / 5;
     for (int c = 0; c < regulation; ++c) {
@@ -491,7 +493,7 @@ int main(int argc, char** argv) {
     app.add_option("--replay", replay, "replay dumped cases instead of generating instances")->check(CLI::ExistingFile);
     CLI11_PARSE(app, argc, argv);
 
-    const magmpc::gen::Spec spec = magmpc::gen::load_spec(MAGMPC_CC_SPEC);
+    const ProblemSpec spec = read_problem_spec(MAGMPC_CC_SPEC);
     Generator gen(spec, seed);
     std::vector<Sequence> sequences;
     if (replay.empty()) {
@@ -557,3 +559,5 @@ int main(int argc, char** argv) {
     fmt::print("{}: {} passed, {} failed\n", MAGMPC_CC_HEADER, total - failed, failed);
     return failed <= max_failures ? 0 : 1;
 }
+
+#endif /* linear model */

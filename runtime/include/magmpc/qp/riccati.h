@@ -1,0 +1,148 @@
+/*
+ * magmpc runtime: the stage-wise Riccati recursion of the QP's equality-constrained step (magmpc/qp/problem.h):
+ * minimise ½zᵀ(H + σI + Cᵀ W C)z + linear terms subject to the dynamics, for diagonal row weights W — the
+ * factorisation once per set of weights, then a backward and a forward pass per right-hand side. σ > 0 keeps
+ * every pivot positive definite, so R = 0 (H only positive semidefinite) is fine. Nothing is precomputed
+ * offline: A_k and B_k are this solve's.
+ */
+#ifndef MAGMPC_QP_RICCATI_H
+#define MAGMPC_QP_RICCATI_H
+
+#include "magmpc/qp/problem.h"
+
+/* Q̄_k = (P at the last stage, Q otherwise) + σI + Σ_r w_r g_r g_rᵀ over stage k's state rows (w_r their
+   weights): the Hessian of x_{k+1} in the step's LQR problem. */
+static void magmpc_riccati_stage_hessian(const MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real sigma, int k,
+                                      magmpc_real Qbar[MAGMPC_NX][MAGMPC_NX]) {
+    const magmpc_real(*W)[MAGMPC_NX] = k == MAGMPC_N - 1 ? c->P : c->Q;
+    int i, j, r;
+    for (i = 0; i < MAGMPC_NX; ++i)
+        MAGMPC_UNROLL for (j = 0; j < MAGMPC_NX; ++j) Qbar[i][j] = W[i][j] + (i == j ? sigma : MAGMPC_R(0.0));
+    for (r = 0; r < MAGMPC_NCX; ++r) {
+        const magmpc_real weight = w->factors.weight_x[k][r];
+        if (weight == MAGMPC_R(0.0)) continue;
+        for (i = 0; i < MAGMPC_NX; ++i)
+            MAGMPC_UNROLL for (j = 0; j < MAGMPC_NX; ++j) Qbar[i][j] += weight * w->qp.G[k][r][i] * w->qp.G[k][r][j];
+    }
+}
+
+/*
+ * Riccati factorisation of the step's LQR problem for the rows' weights (factors.weight_u/x) and σ, backward
+ * from S_{N-1} = Q̄_{N-1}:
+ *   M_k = R + σI + Σ w f fᵀ + B_kᵀ S_k B_k = L_k L_kᵀ,   K_k = −M_k⁻¹ B_kᵀ S_k A_k,
+ *   S_{k-1} = Q̄_{k-1} + A_kᵀ S_k A_k + (A_kᵀ S_k B_k) K_k.
+ * Only the innermost products are unrolled (the rest runs a few times per solve). Returns 0 on a pivot that is
+ * not positive.
+ */
+static int magmpc_riccati_factor(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real sigma) {
+    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU };
+    magmpc_real Qbar[NX][NX];
+    magmpc_real SB[NX][NU];
+    magmpc_real SA[NX][NX];
+    int k, i, j, l, r;
+    magmpc_riccati_stage_hessian(w, c, sigma, N - 1, w->factors.S[N - 1]);
+    for (k = N - 1; k >= 0; --k) {
+        for (i = 0; i < NX; ++i) {
+            for (j = 0; j < NU; ++j) {
+                magmpc_real acc = MAGMPC_R(0.0);
+                MAGMPC_UNROLL for (l = 0; l < NX; ++l) acc += w->factors.S[k][i][l] * w->qp.B[k][l][j];
+                SB[i][j] = acc;
+            }
+            for (j = 0; j < NX; ++j) {
+                magmpc_real acc = MAGMPC_R(0.0);
+                MAGMPC_UNROLL for (l = 0; l < NX; ++l) acc += w->factors.S[k][i][l] * w->qp.A[k][l][j];
+                SA[i][j] = acc;
+            }
+        }
+        for (i = 0; i < NU; ++i)
+            for (j = 0; j < NU; ++j) {
+                magmpc_real acc = c->R[i][j] + (i == j ? sigma : MAGMPC_R(0.0));
+                MAGMPC_UNROLL for (l = 0; l < NX; ++l) acc += w->qp.B[k][l][i] * SB[l][j];
+                w->factors.L[k][i][j] = acc;
+            }
+        for (r = 0; r < NCU; ++r) {
+            const magmpc_real weight = w->factors.weight_u[k][r];
+            if (weight == MAGMPC_R(0.0)) continue;
+            for (i = 0; i < NU; ++i)
+                MAGMPC_UNROLL for (j = 0; j < NU; ++j) w->factors.L[k][i][j] += weight * w->qp.F[k][r][i] * w->qp.F[k][r][j];
+        }
+        if (!magmpc_cholesky(NU, &w->factors.L[k][0][0])) return 0;
+        /* K = −M⁻¹ Bᵀ S A, column by column. */
+        for (j = 0; j < NX; ++j) {
+            magmpc_real col[NU];
+            for (i = 0; i < NU; ++i) {
+                magmpc_real acc = MAGMPC_R(0.0);
+                MAGMPC_UNROLL for (l = 0; l < NX; ++l) acc += w->qp.B[k][l][i] * SA[l][j];
+                col[i] = acc;
+            }
+            magmpc_cholesky_solve(NU, &w->factors.L[k][0][0], col);
+            for (i = 0; i < NU; ++i) w->factors.K[k][i][j] = -col[i];
+        }
+        if (k == 0) break;
+        /* SB becomes Aᵀ S B, then S_{k-1}, symmetrised. */
+        {
+            magmpc_real ATSB[NX][NU];
+            for (i = 0; i < NX; ++i)
+                for (j = 0; j < NU; ++j) {
+                    magmpc_real acc = MAGMPC_R(0.0);
+                    MAGMPC_UNROLL for (l = 0; l < NX; ++l) acc += w->qp.A[k][l][i] * SB[l][j];
+                    ATSB[i][j] = acc;
+                }
+            magmpc_riccati_stage_hessian(w, c, sigma, k - 1, Qbar);
+            for (i = 0; i < NX; ++i)
+                for (j = 0; j < NX; ++j) {
+                    magmpc_real acc = Qbar[i][j];
+                    MAGMPC_UNROLL for (l = 0; l < NX; ++l) acc += w->qp.A[k][l][i] * SA[l][j];
+                    MAGMPC_UNROLL for (l = 0; l < NU; ++l) acc += ATSB[i][l] * w->factors.K[k][l][j];
+                    w->factors.S[k - 1][i][j] = acc;
+                }
+        }
+        for (i = 0; i < NX; ++i)
+            for (j = 0; j < i; ++j) {
+                const magmpc_real avg = MAGMPC_R(0.5) * (w->factors.S[k - 1][i][j] + w->factors.S[k - 1][j][i]);
+                w->factors.S[k - 1][i][j] = avg;
+                w->factors.S[k - 1][j][i] = avg;
+            }
+    }
+    return 1;
+}
+
+/*
+ * The step's LQR solve on the factors: scratch.step.d (inputs) and .s (states) hold the stage-wise linear
+ * terms of the cost on entry; one backward pass turns them into the feed-forward terms and value gradients,
+ * and a forward rollout from x0 gives the minimiser (scratch.step.u, .x). O(N) with stage-sized work only.
+ */
+static void magmpc_riccati_solve(MAGMPC_WS_T* w) {
+    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU };
+    magmpc_real h[NU];
+    magmpc_real tmp[NX];
+    magmpc_real xprev[NX];
+    int k, i;
+    for (k = N - 1; k >= 0; --k) {
+        /* s[k] is complete here: the value gradient of x_{k+1}. */
+        magmpc_mtv(NX, NU, &w->qp.B[k][0][0], w->scratch.step.s[k], h);
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i) {
+            h[i] += w->scratch.step.d[k][i];
+            w->scratch.step.d[k][i] = -h[i];
+        }
+        magmpc_cholesky_solve(NU, &w->factors.L[k][0][0], w->scratch.step.d[k]);
+        if (k == 0) break;
+        magmpc_mtv(NX, NX, &w->qp.A[k][0][0], w->scratch.step.s[k], tmp);
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->scratch.step.s[k - 1][i] += tmp[i];
+        magmpc_mtv(NU, NX, &w->factors.K[k][0][0], h, tmp);
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->scratch.step.s[k - 1][i] += tmp[i];
+    }
+    MAGMPC_UNROLL for (i = 0; i < NX; ++i) xprev[i] = w->qp.x0[i];
+    for (k = 0; k < N; ++k) {
+        magmpc_mv(NU, NX, &w->factors.K[k][0][0], xprev, w->scratch.step.u[k]);
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->scratch.step.u[k][i] += w->scratch.step.d[k][i];
+        magmpc_mv(NX, NX, &w->qp.A[k][0][0], xprev, w->scratch.step.x[k]);
+        magmpc_mv(NX, NU, &w->qp.B[k][0][0], w->scratch.step.u[k], tmp);
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) {
+            w->scratch.step.x[k][i] += tmp[i];
+            xprev[i] = w->scratch.step.x[k][i];
+        }
+    }
+}
+
+#endif /* MAGMPC_QP_RICCATI_H */

@@ -1,6 +1,6 @@
 # The coil driver firmware: protocol (nanopb + COBS/CRC framing), HAL, control application, host HAL; the
 # Cortex-M4F build is in boards/ (an external project with the cross toolchain, see tests/target).
-set(MAGMPC_NANOPB_SOURCE_DIR "${PROJECT_SOURCE_DIR}/.deps/nanopb-0.4.7" CACHE PATH
+set(MAGMPC_NANOPB_SOURCE_DIR "${PROJECT_SOURCE_DIR}/.deps/nanopb" CACHE PATH
   "nanopb runtime sources (Debian's source package; scripts/install-deps.sh unpacks it)")
 if(NOT EXISTS "${MAGMPC_NANOPB_SOURCE_DIR}/pb_decode.c")
   message(FATAL_ERROR "nanopb sources not found in ${MAGMPC_NANOPB_SOURCE_DIR}: run scripts/install-deps.sh "

@@ -40,3 +40,29 @@ if(test_like)
 endif()
 list(LENGTH names count)
 message(STATUS "tests-off configuration: ${count} targets, every product target present, none of tests/")
+
+# Without the calibration the firmware's default coil spec needs, the configuration fails, naming the file
+# and the options; the other coil system must be chosen explicitly.
+file(REMOVE_RECURSE ${WORK}_nodata)
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}_nodata -G ${GENERATOR} -DMAGMPC_BUILD_TESTS=OFF
+                        -DMAGMPC_SHARED_DIR=${WORK}_nodata/no-shared -DMAGMPC_ENABLE_CROSS=${CROSS}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "configuring without the MFG-100 calibration succeeded: the firmware must not fall back silently")
+endif()
+foreach(needle "calibration/mfg-100/coil0.txt" "MAGMPC_FIRMWARE_COILS_DATA" "MAGMPC_FIRMWARE_COILS_SPEC")
+  string(FIND "${err}" "${needle}" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "the configure error does not name '${needle}':\n${err}")
+  endif()
+endforeach()
+file(REMOVE_RECURSE ${WORK}_nodata)
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}_nodata -G ${GENERATOR} -DMAGMPC_BUILD_TESTS=OFF
+                        -DMAGMPC_SHARED_DIR=${WORK}_nodata/no-shared -DMAGMPC_ENABLE_CROSS=${CROSS}
+                        -DMAGMPC_FIRMWARE_COILS_SPEC=${SOURCE}/examples/coils/dipole8.yaml
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "firmware: coil mapping dipole8 from")
+  message(FATAL_ERROR "configuring the firmware for examples/coils/dipole8.yaml failed:\n${out}\n${err}")
+endif()
+file(REMOVE_RECURSE ${WORK}_nodata)
+message(STATUS "the firmware's coil mapping: a missing calibration fails the configuration; another system is an explicit choice")

@@ -37,8 +37,8 @@ typedef double magmpc_real;
 
 /*
  * Loops over a stage's rows and columns have compile-time trip counts of 2 to a few dozen; unrolling them
- * fully removes the loop overhead that otherwise costs as much as the arithmetic on a Cortex-M4 (measured:
- * 1.6x fewer instructions per solve than -O2 alone, at a fraction of -O3's code growth). Only these loops
+ * fully removes the loop overhead that otherwise costs as much as the arithmetic on a Cortex-M4 (figures in
+ * BENCHMARKS.md), at a fraction of -O3's code growth. Only these loops
  * are marked; the stage loops stay rolled, so code size does not grow with N.
  */
 #if defined(__GNUC__) && !defined(__clang__) && (__GNUC__ >= 8)

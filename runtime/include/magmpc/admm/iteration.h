@@ -145,7 +145,7 @@ static magmpc_real magmpc_admm_update(MAGMPC_WS_T* w, const magmpc_qp_costs* c, 
     magmpc_real gap = MAGMPC_R(0.0);
     int k, i, r;
     /* The input and the state rows are written out separately rather than through one helper: this is
-       the innermost loop of every iteration, and the helper cost 3 % more instructions on the M4F. */
+       the innermost loop of every iteration, and the helper costs instructions on the M4F (BENCHMARKS.md). */
     for (k = 0; k < N; ++k) {
         magmpc_mv(NCU, NU, &w->qp.F[k][0][0], w->scratch.step.u[k], cu);
         magmpc_mv(NCX, NX, &w->qp.G[k][0][0], w->scratch.step.x[k], cx);

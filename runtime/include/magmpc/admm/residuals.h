@@ -65,8 +65,7 @@ static magmpc_real magmpc_admm_cost(const MAGMPC_WS_T* w, const magmpc_qp_costs*
 
 
 /* ‖c − v‖∞ over the n rows of a group that constrain anything; *scale grows to max(|c|, |v|) over them.
-   Rolled on purpose: it runs at checks only, and unrolled it cost 268 B of flash at N = 4 for 1.3 % of
-   the instructions (measured on the M4F). */
+   Rolled on purpose: it runs at checks only, where unrolling costs more flash than it saves instructions. */
 static inline magmpc_real magmpc_admm_group_residual(int n, const magmpc_real* c, const magmpc_real* v, const magmpc_real* lo,
                                               const magmpc_real* hi, magmpc_real* scale) {
     magmpc_real worst = MAGMPC_R(0.0);

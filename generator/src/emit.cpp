@@ -112,46 +112,86 @@ StageRows stage_rows(const MpcSpec& s) {
     return rows;
 }
 
-/// The settings struct of the generated API, in its order: what the header declares, the template renders and
-/// the layout measures.
-struct SettingsField {
+/// A field of the generated settings or info struct: what the header declares, the template fills and the
+/// layout measures, in the struct's order.
+struct ApiField {
     bool real;
-    const char* name;
-    const char* doc;
+    std::string name;
+    std::string doc;
+    std::string value;  ///< settings: the default, as a C literal
 };
-const std::vector<SettingsField>& settings_fields() {
-    static const std::vector<SettingsField> fields = {
-        {true, "rho", "ADMM penalty, initial value [-]"},
-        {true, "sigma", "proximal term on the primal variables [-]"},
-        {true, "alpha", "over-relaxation, in (0, 2) [-]"},
-        {true, "eps_abs", "absolute tolerance on the primal and dual residuals"},
-        {true, "eps_rel", "relative tolerance on the primal and dual residuals"},
-        {false, "max_iterations", "hard cap: bounds the worst-case solve time"},
-        {false, "check_every", "termination test every this many iterations"},
-        {false, "warm_start", "1: start from the previous solution shifted by one step"},
-        {false, "adaptive_rho", "1: rescale rho from the residual ratio at each check"},
-        {false, "polish", "1: refine the solution on its active set after ADMM stops"},
+
+std::vector<ApiField> settings_fields(const MpcSpec& s, Precision p) {
+    const SolverSettings& v = s.solver;
+    auto real = [&](const char* name, double x, const char* doc) { return ApiField{true, name, doc, c_literal(x, p)}; };
+    auto integer = [](const char* name, long x, const char* doc) { return ApiField{false, name, doc, std::to_string(x)}; };
+    if (v.method == SolverMethod::kIpm)
+        return {
+            real("eps_abs", v.eps_abs, "absolute tolerance on the primal and dual residuals"),
+            real("eps_rel", v.eps_rel, "relative tolerance on the primal residual"),
+            real("eps_mu", v.eps_mu, "tolerance on the barrier parameter (mean slack · multiplier)"),
+            integer("max_iterations", v.max_iterations, "hard cap: bounds the worst-case solve time"),
+            integer("warm_start", v.warm_start, "1: start from the previous solution shifted by one step"),
+        };
+    return {
+        real("rho", v.rho, "ADMM penalty, initial value [-]"),
+        real("sigma", v.sigma, "proximal term on the primal variables [-]"),
+        real("alpha", v.alpha, "over-relaxation, in (0, 2) [-]"),
+        real("eps_abs", v.eps_abs, "absolute tolerance on the primal and dual residuals"),
+        real("eps_rel", v.eps_rel, "relative tolerance on the primal and dual residuals"),
+        integer("max_iterations", v.max_iterations, "hard cap: bounds the worst-case solve time"),
+        integer("check_every", v.check_every, "termination test every this many iterations"),
+        integer("warm_start", v.warm_start, "1: start from the previous solution shifted by one step"),
+        integer("adaptive_rho", v.adaptive_rho, "1: rescale rho from the residual ratio at each check"),
+        integer("polish", v.polish, "1: refine the solution on its active set after ADMM stops"),
     };
-    return fields;
 }
 
-data settings_context(const std::string& prefix) {
+std::vector<ApiField> info_fields(const MpcSpec& s, const std::string& prefix, const std::string& residual_units) {
+    std::vector<ApiField> f = {
+        {false, "status", "the outcome, a " + prefix + "_status", ""},
+        {false, "iterations", "iterations of this solve", ""},
+        {true, "primal_residual", "largest constraint residual [" + residual_units + "]", ""},
+        {true, "dual_residual", "reduced-gradient ‖·‖∞ of the Lagrangian", ""},
+        {true, "objective", "½ Σ x̃ᵀQx̃ + ũᵀRũ over stages 1..N (x̃_0's term excluded), plus the soft rows' penalties", ""},
+    };
+    if (s.solver.method == SolverMethod::kIpm) {
+        f.push_back({true, "mu", "final barrier parameter (mean slack · multiplier)", ""});
+    } else {
+        f.push_back({true, "rho", "final ADMM penalty", ""});
+        f.push_back({false, "polished", "1 when polishing improved the solution and was kept", ""});
+    }
+    return f;
+}
+
+/// The list a template renders: the declaration padded to one comment column, the doc, the value.
+data api_context(const std::vector<ApiField>& fields, const std::string& prefix) {
+    std::vector<std::string> declarations;
+    std::size_t column = 0;
+    for (const auto& f : fields) {
+        declarations.push_back((f.real ? prefix + "_real " : std::string("int ")) + f.name + ";");
+        column = std::max(column, declarations.back().size() + 1);
+    }
     data list{data::type::list};
-    for (const auto& f : settings_fields()) {
-        const std::string name = std::string(f.name) + ";";
+    for (std::size_t i = 0; i < fields.size(); ++i) {
         data d;
-        d.set("declaration", (f.real ? prefix + "_real " : std::string("int ")) + name +
-                                 std::string(static_cast<std::size_t>(std::max<long>(1, (f.real ? 10L : 21L) - static_cast<long>(name.size()))), ' '));
-        d.set("doc", f.doc);
+        d.set("name", fields[i].name);
+        d.set("declaration", declarations[i] + std::string(column - declarations[i].size(), ' '));
+        d.set("doc", fields[i].doc);
+        d.set("value", fields[i].value);
         list.push_back(d);
     }
     return list;
 }
 
-std::size_t settings_bytes(std::size_t r) {
+std::size_t struct_bytes(const std::vector<ApiField>& fields, std::size_t r) {
     CLayout layout(r);
-    for (const auto& f : settings_fields()) layout.field(f.real ? r : 4, 1);
+    for (const auto& f : fields) layout.field(f.real ? r : 4, 1);
     return layout.size();
+}
+
+std::string residual_units(const MpcSpec& s) {
+    return s.unicycle() ? s.unicycle()->length_unit + ", rad, or their rates" : "the units of the bounded quantity";
 }
 
 }  // namespace
@@ -183,14 +223,18 @@ Layout layout_of(const Spec& spec) {
     {
         // The generated workspace: the solver's fields, the model's, then the settings.
         CLayout layout(r);
-        MAGMPC_ADMM_TABLE(MAGMPC_GEN_GROUP, MAGMPC_GEN_FIELD, RealT, n, nx, nu, ncu, ncx)
+        if (s.solver.method == SolverMethod::kIpm) {
+            MAGMPC_IPM_TABLE(MAGMPC_GEN_GROUP, MAGMPC_GEN_FIELD, RealT, n, nx, nu, ncu, ncx)
+        } else {
+            MAGMPC_ADMM_TABLE(MAGMPC_GEN_GROUP, MAGMPC_GEN_FIELD, RealT, n, nx, nu, ncu, ncx)
+        }
         if (s.linear()) {
             MAGMPC_LINEAR_TABLE(MAGMPC_GEN_FIELD, RealT, n, nx, nu)
         } else {
             const long obstacles = s.unicycle()->max_obstacles;
             MAGMPC_UNICYCLE_TABLE(MAGMPC_GEN_FIELD, RealT, n, obstacles)
         }
-        layout.member(settings_bytes(r), r);
+        layout.member(struct_bytes(settings_fields(s, spec.precision), r), r);
         l.workspace_bytes = layout.size();
     }
     {
@@ -209,7 +253,7 @@ Layout layout_of(const Spec& spec) {
             CLayout& layout = model;
             MAGMPC_UNICYCLE_DATA_TABLE(MAGMPC_GEN_FIELD, RealT, ellipsoid)
         }
-        l.constant_bytes = costs.size() + model.size() + extra + settings_bytes(r);
+        l.constant_bytes = costs.size() + model.size() + extra + struct_bytes(settings_fields(s, spec.precision), r);
     }
     const long step = ncu * nu + ncx * nx + nu + nx        // linear terms
                       + nx * nu + nu * nu + nx * nx + nu * nx  // backward pass
@@ -269,19 +313,16 @@ data common_context(const Spec& spec, const Layout& layout) {
     ctx.set("ellipsoid_first", std::to_string(rows.ellipsoid_first));
     ctx.set("ellipsoid_radius", c_literal(e.radius, p));
     ctx.set("root_p", matrix_rows(e.G.empty() ? Matrix(1, std::vector<double>(static_cast<std::size_t>(s.nx()), 0.0)) : e.G, p));
-    ctx.set("settings_fields", settings_context(spec.name));
-    ctx.set("rho", c_literal(solver.rho, p));
-    ctx.set("sigma", c_literal(solver.sigma, p));
-    ctx.set("alpha", c_literal(solver.alpha, p));
-    ctx.set("eps_abs", c_literal(solver.eps_abs, p));
-    ctx.set("eps_rel", c_literal(solver.eps_rel, p));
-    ctx.set("max_iterations", std::to_string(solver.max_iterations));
-    ctx.set("check_every", std::to_string(solver.check_every));
+    ctx.set("settings_fields", api_context(settings_fields(s, p), spec.name));
+    ctx.set("info_fields", api_context(info_fields(s, spec.name, residual_units(s)), spec.name));
+    const bool ipm = solver.method == SolverMethod::kIpm;
+    ctx.set("solver", ipm ? "ipm" : "admm");
+    ctx.set("method_id", ipm ? "MAGMPC_METHOD_IPM" : "MAGMPC_METHOD_ADMM");
+    ctx.set("admm", !ipm);
+    ctx.set("solver_impl", ipm ? "magmpc/mpc_ipm_impl.h" : "magmpc/mpc_admm_impl.h");
+    ctx.set("solver_fields", ipm ? "MAGMPC_IPM_FIELDS" : "MAGMPC_ADMM_FIELDS");
     ctx.set("scaling_iterations", std::to_string(solver.scaling_iterations));
     ctx.set("polish_after", std::to_string(solver.polish_after));
-    ctx.set("warm_start", solver.warm_start ? "1" : "0");
-    ctx.set("adaptive_rho", solver.adaptive_rho ? "1" : "0");
-    ctx.set("polish", solver.polish ? "1" : "0");
     ctx.set("solver_types", kainjow::mustache::partial([] { return template_text("solver_types.h.mustache"); }));
     return ctx;
 }
@@ -299,7 +340,6 @@ void linear_context(const MpcSpec& s, const LinearModel& m, Precision p, data& c
     ctx.set("ltv", m.time_varying);
     ctx.set("dynamics_text", m.time_varying ? "x_{k+1} = A_k x_k + B_k u_k" : "x_{k+1} = A x_k + B u_k (A, B of the spec)");
     ctx.set("lti", !m.time_varying);
-    ctx.set("residual_units", "the units of the bounded quantity");
     ctx.set("no_bound", "1e30");
     ctx.set("P_from_riccati", m.P_from_riccati);
     ctx.set("terminal_box", s.terminal.kind == TerminalKind::kBox);
@@ -325,7 +365,6 @@ void linear_context(const MpcSpec& s, const LinearModel& m, Precision p, data& c
 void unicycle_context(const MpcSpec& s, const UnicycleModel& m, Precision p, data& ctx) {
     ctx.set("model_id", "MAGMPC_MODEL_UNICYCLE");
     ctx.set("length_unit", m.length_unit);
-    ctx.set("residual_units", m.length_unit + ", rad, or their rates");
     ctx.set("max_obstacles", std::to_string(m.max_obstacles));
     ctx.set("turning", m.kappa ? "1" : "0");
     ctx.set("workspace", m.has_workspace() ? "1" : "0");
@@ -372,7 +411,7 @@ GeneratedFiles generate(const Spec& spec) {
         {"name", spec.name},
         {"precision", p == Precision::kFloat32 ? "float32" : "float64"},
         {"model", model_name(s)},
-        {"method", s.solver.method},
+        {"method", s.solver.method == SolverMethod::kIpm ? "ipm_riccati" : "admm_riccati"},
         {"dimensions",
          {{"N", layout.N}, {"nx", layout.NX}, {"nu", layout.NU}, {"input_rows_per_stage", layout.NCU},
           {"state_rows_per_stage", layout.NCX}, {"max_obstacles", s.unicycle() ? s.unicycle()->max_obstacles : 0},

@@ -92,20 +92,41 @@ void parse_terminal(const Reader& r, const YAML::Node& constraints, int nx, MpcS
 }
 
 void parse_solver(const Reader& r, const YAML::Node& n, Precision precision, SolverSettings& s) {
-    r.check_keys(n, "solver", {"method", "max_iterations", "eps_abs", "eps_rel", "rho", "sigma", "alpha", "warm_start",
-                               "adaptive_rho", "polish", "polish_after", "check_every", "scaling_iterations"});
-    if (n["method"]) s.method = r.choice(n["method"], "solver.method", {"admm_riccati"});
+    static const std::vector<std::string> common = {"method", "max_iterations", "eps_abs", "eps_rel", "warm_start"};
+    static const std::vector<std::string> admm = {"rho", "sigma", "alpha", "adaptive_rho", "polish", "polish_after",
+                                                  "check_every", "scaling_iterations"};
+    static const std::vector<std::string> ipm = {"eps_mu"};
+    std::vector<std::string> all = common;
+    all.insert(all.end(), admm.begin(), admm.end());
+    all.insert(all.end(), ipm.begin(), ipm.end());
+    r.check_keys(n, "solver", all);
+    if (n["method"])
+        s.method = r.choice(n["method"], "solver.method", {"admm_riccati", "ipm_riccati"}) == "ipm_riccati" ? SolverMethod::kIpm
+                                                                                                          : SolverMethod::kAdmm;
+    const std::vector<std::string>& other = s.method == SolverMethod::kIpm ? admm : ipm;
+    for (const auto& key : other)
+        if (n[key])
+            r.fail(n[key], "'solver." + key + "' belongs to solver.method " +
+                               (s.method == SolverMethod::kIpm ? "admm_riccati" : "ipm_riccati") + ", not " +
+                               (s.method == SolverMethod::kIpm ? "ipm_riccati" : "admm_riccati"));
+    if (s.method == SolverMethod::kIpm) {
+        // The interior point's defaults: its tolerances are reached in a few more iterations, not many.
+        s.max_iterations = 40;
+        s.eps_abs = s.eps_rel = precision == Precision::kFloat32 ? 1e-5 : 1e-8;
+        s.eps_mu = precision == Precision::kFloat32 ? 1e-8 : 1e-11;
+    }
     if (n["max_iterations"]) s.max_iterations = r.integer(n["max_iterations"], "solver.max_iterations", 1, 1000000);
     s.eps_abs = r.positive(n, "eps_abs", "solver", s.eps_abs);
     s.eps_rel = r.positive(n, "eps_rel", "solver", s.eps_rel);
-    s.rho = r.positive(n, "rho", "solver", s.rho);
-    s.sigma = r.positive(n, "sigma", "solver", s.sigma);
-    s.alpha = r.positive(n, "alpha", "solver", s.alpha);
-    if (s.alpha >= 2) r.fail(n["alpha"], "'solver.alpha' must be in (0, 2)");
     if (precision == Precision::kFloat32 && s.eps_abs < 1e-6 && s.eps_rel < 1e-6)
         r.fail(n["eps_abs"] ? n["eps_abs"] : n, "'solver.eps_abs' and 'solver.eps_rel' below 1e-6 cannot be met in float32 "
                                                "(about 1e-7 relative resolution); use float64 or a larger tolerance");
     if (n["warm_start"]) s.warm_start = r.boolean(n["warm_start"], "solver.warm_start");
+    s.eps_mu = r.positive(n, "eps_mu", "solver", s.eps_mu);
+    s.rho = r.positive(n, "rho", "solver", s.rho);
+    s.sigma = r.positive(n, "sigma", "solver", s.sigma);
+    s.alpha = r.positive(n, "alpha", "solver", s.alpha);
+    if (s.alpha >= 2) r.fail(n["alpha"], "'solver.alpha' must be in (0, 2)");
     if (n["adaptive_rho"]) s.adaptive_rho = r.boolean(n["adaptive_rho"], "solver.adaptive_rho");
     if (n["polish"]) s.polish = r.boolean(n["polish"], "solver.polish");
     if (n["polish_after"]) {
@@ -115,6 +136,11 @@ void parse_solver(const Reader& r, const YAML::Node& n, Precision precision, Sol
     }
     if (n["check_every"]) s.check_every = r.integer(n["check_every"], "solver.check_every", 1, 1000000);
     if (n["scaling_iterations"]) s.scaling_iterations = r.integer(n["scaling_iterations"], "solver.scaling_iterations", 0, 50);
+}
+
+void check_method(const Reader& r, const YAML::Node& root, const MpcSpec& s) {
+    if (s.solver.method == SolverMethod::kIpm && s.terminal.kind == TerminalKind::kEllipsoid)
+        r.fail(root["solver"]["method"], "'solver.method: ipm_riccati' has no terminal ellipsoid: use admm_riccati, or a box");
 }
 
 }  // namespace detail
@@ -171,6 +197,7 @@ void parse_unicycle(const Reader& r, const YAML::Node& root, Precision precision
     detail::parse_terminal(r, c, 3, s);
     s.model = m;
     if (root["solver"]) detail::parse_solver(r, root["solver"], precision, s.solver);
+    detail::check_method(r, root, s);
 }
 
 }  // namespace

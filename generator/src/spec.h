@@ -28,21 +28,30 @@ struct Terminal {
     double soft = 0.0;                ///< exact-penalty weight of a box (0: hard)
 };
 
-/// The `solver:` settings (their defaults are the generator's; see docs/solver.md).
+enum class SolverMethod {
+    kAdmm,  ///< admm_riccati: ADMM with a Riccati step, polishing (runtime/include/magmpc/mpc_admm_impl.h)
+    kIpm,   ///< ipm_riccati: Mehrotra's primal-dual interior point with a Riccati step (mpc_ipm_impl.h)
+};
+
+/// The `solver:` settings (docs/solver.md). Common keys, then those of one method (the parser refuses the
+/// other method's).
 struct SolverSettings {
-    std::string method = "admm_riccati";
+    SolverMethod method = SolverMethod::kAdmm;
     int max_iterations = 200;
     double eps_abs = 1e-5;
     double eps_rel = 1e-5;
+    bool warm_start = true;
+    // ADMM
     double rho = 0.1;
     double sigma = 1e-6;
     double alpha = 1.6;
-    bool warm_start = true;
     bool adaptive_rho = true;
     bool polish = true;
     int check_every = 5;
     int scaling_iterations = 0;  ///< Ruiz passes of the on-board preconditioner (0: none)
     int polish_after = 3;        ///< iteration of the first polishing try (0: only near convergence)
+    // IPM
+    double eps_mu = 1e-6;        ///< the barrier parameter's tolerance (mean slack · multiplier)
 };
 
 /// The RodBot's unicycle (paper eqs. 3–9): the board linearises about the reference.

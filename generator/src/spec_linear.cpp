@@ -182,6 +182,7 @@ void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Pr
     // Linear models are preconditioned on the board by default: their state scales are the user's.
     s.solver.scaling_iterations = 2;
     if (root["solver"]) parse_solver(r, root["solver"], precision, s.solver);
+    check_method(r, root, s);
 }
 
 }  // namespace magmpc::gen::detail

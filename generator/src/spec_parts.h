@@ -26,6 +26,9 @@ void parse_terminal(const Reader& r, const YAML::Node& constraints, int nx, MpcS
 /// `solver`, into s.solver; float32 refuses tolerances it cannot meet.
 void parse_solver(const Reader& r, const YAML::Node& solver, Precision precision, SolverSettings& s);
 
+/// Refuses a solver method the rest of the spec cannot use (an interior point with a terminal ellipsoid).
+void check_method(const Reader& r, const YAML::Node& root, const MpcSpec& s);
+
 /// Everything of an `ltv` or `lti` spec after name and precision.
 void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Precision precision, MpcSpec& s);
 

@@ -55,6 +55,22 @@ foreach(N 4 10 20 50 100)
   endforeach()
 endforeach()
 
+# The benchmark problem for the interior-point method.
+foreach(N 4 50)
+  foreach(prec f32 f64)
+    set(NAME bipm_n${N}_r0_${prec})
+    set(R 0)
+    if(prec STREQUAL "f32")
+      set(PRECISION float32)
+    else()
+      set(PRECISION float64)
+    endif()
+    configure_file(specs/bench_ipm.yaml.in ${CMAKE_CURRENT_BINARY_DIR}/specs/${NAME}.yaml @ONLY)
+    magmpc_add_solver(${NAME} SPEC ${CMAKE_CURRENT_BINARY_DIR}/specs/${NAME}.yaml)
+    magmpc_add_crosscheck(${NAME})
+  endforeach()
+endforeach()
+
 # The benchmark problem at N = 10 with an ellipsoidal terminal set, in both precisions.
 foreach(prec f32 f64)
   set(NAME ell_n10_${prec})

@@ -16,6 +16,7 @@ namespace magmpc::crosscheck {
 inline const char* generated_status_name(int status) {
     switch (status) {
         case MAGMPC_STATUS_SOLVED: return "solved";
+        case MAGMPC_STATUS_SOLVED_INACCURATE: return "solved_inaccurate";
         case MAGMPC_STATUS_MAX_ITERATIONS: return "max_iterations";
         case MAGMPC_STATUS_PRIMAL_INFEASIBLE: return "primal_infeasible";
         case MAGMPC_STATUS_BAD_INPUT: return "bad_input";

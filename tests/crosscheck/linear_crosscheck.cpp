@@ -284,9 +284,7 @@ GeneratedResult run_host(CC(_workspace) & ws, const LinearInstance& in) {
     g.rc = solve_generated(ws, in, info);
     g.status = info.status;
     g.iterations = info.iterations;
-    g.polished = info.polished;
-    g.detail = fmt::format("rp {:.2e} rd {:.2e} rho {:.2e} polished {}", static_cast<double>(info.primal_residual),
-                           static_cast<double>(info.dual_residual), static_cast<double>(info.rho), info.polished);
+    g.detail = fmt::format("rp {:.2e} rd {:.2e}", static_cast<double>(info.primal_residual), static_cast<double>(info.dual_residual));
     Real u0[NU];
     CC(_get_input)(&ws, u0);
     for (int i = 0; i < NU; ++i) g.input.push_back(static_cast<double>(u0[i]));

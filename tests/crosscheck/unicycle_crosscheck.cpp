@@ -129,9 +129,8 @@ public:
         o.ref_status = magmpc::reference::status_name(ref.status);
         o.gen_status = rc == 0 ? generated_status_name(info.status) : "bad_input";
         o.iterations = info.iterations;
-        o.detail = fmt::format("rp {:.2e} rd {:.2e} rho {:.2e} polished {} ellipsoid_mu {:.3e}",
-                               static_cast<double>(info.primal_residual), static_cast<double>(info.dual_residual),
-                               static_cast<double>(info.rho), info.polished, full.mu);
+        o.detail = fmt::format("rp {:.2e} rd {:.2e} ellipsoid_mu {:.3e}", static_cast<double>(info.primal_residual),
+                               static_cast<double>(info.dual_residual), full.mu);
         const int N = spec_.horizon;
         if (ref.status == magmpc::reference::Status::kPrimalInfeasible) {
             // An ellipsoid out of reach is certified only through the box around it: the iteration cap is

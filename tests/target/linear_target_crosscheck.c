@@ -101,7 +101,6 @@ static void run_instance(void) {
     if (in.cold_start != 0.0f) CC(_init)(&workspace, &settings);
     info.status = 0;
     info.iterations = 0;
-    info.polished = 0;
     t0 = timer_now();
     out.rc = load_and_solve(&info);
     CC(_get_input)(&workspace, input);
@@ -112,7 +111,11 @@ static void run_instance(void) {
     for (i = 0; i < NU; ++i) out.input[i] = (float)input[i];
     out.status = info.status;
     out.iterations = info.iterations;
+#if CCU(_METHOD) == MAGMPC_METHOD_ADMM
     out.polished = info.polished;
+#else
+    out.polished = 0;
+#endif
 }
 
 int main(void) {

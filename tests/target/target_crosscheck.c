@@ -93,7 +93,11 @@ static void replan(void) {
     out.command[1] = (float)u[1];
     out.status = info.status;
     out.iterations = info.iterations;
+#if CCU(_METHOD) == MAGMPC_METHOD_ADMM
     out.polished = info.polished;
+#else
+    out.polished = 0;
+#endif
 }
 
 int main(void) {

@@ -46,6 +46,19 @@
 /* A rejected polish tightens the ADMM tolerance tenfold, down to this fraction of the settings' one. */
 #define MAGMPC_TIGHTEST_TOLERANCE_SCALE MAGMPC_R(1e-3)
 
+/* The settings in range (ρ, σ > 0, α in (0, 2), tolerances ≥ 0, caps ≥ 1). */
+static inline int magmpc_admm_settings_valid(const MAGMPC_SETTINGS_T* s) {
+    return s->rho > 0 && s->sigma > 0 && s->alpha > 0 && s->alpha < 2 && s->eps_abs >= 0 && s->eps_rel >= 0 &&
+           s->max_iterations > 0 && s->check_every > 0;
+}
+
+/* A workspace before its first solve: no previous solution, the settings' ρ. */
+MAGMPC_COLD static inline void magmpc_admm_init(MAGMPC_WS_T* w, const MAGMPC_SETTINGS_T* s) {
+    w->iterate.rho = s->rho;
+    w->iterate.warm = 0;
+    magmpc_admm_cold_start(w);
+}
+
 /*
  * Solves the QP held in w. settings: rho, sigma, alpha, max_iterations, eps_abs, eps_rel, check_every,
  * warm_start, adaptive_rho, polish. Fills info (status, iterations, residuals, objective, rho, polished). The caller has
@@ -152,11 +165,20 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAG
         info->polished = 1;
         info->status = MAGMPC_STATUS_SOLVED;
     }
-    /* The tightened tolerances are only a means to a polish: meeting the settings' own is success. */
+    /* The tightened tolerances are only a means to a polish: meeting the settings' own is success — but an
+       unpolished point is solved only when it passes as a point of its own (its hard rows met, every multiplier
+       right for its row), not by the splitting's bookkeeping. */
     if (info->status == MAGMPC_STATUS_MAX_ITERATIONS && magmpc_admm_converged(info, settings, last_scale_p, last_scale_d))
         info->status = MAGMPC_STATUS_SOLVED;
+    if (info->status == MAGMPC_STATUS_SOLVED && !info->polished &&
+        !magmpc_admm_point_ok(w, c, settings->eps_abs + settings->eps_rel * last_scale_p))
+        info->status = MAGMPC_STATUS_MAX_ITERATIONS;
+    /* At the cap, the command is usable only from a point that meets the hard rows. */
+    if (info->status == MAGMPC_STATUS_MAX_ITERATIONS &&
+        magmpc_admm_hard_violation(w, c) <= settings->eps_abs + settings->eps_rel * last_scale_p)
+        info->status = MAGMPC_STATUS_SOLVED_INACCURATE;
     info->rho = w->iterate.rho;
-    w->iterate.warm = info->status == MAGMPC_STATUS_SOLVED || info->status == MAGMPC_STATUS_MAX_ITERATIONS;
+    w->iterate.warm = info->status == MAGMPC_STATUS_SOLVED || info->status == MAGMPC_STATUS_SOLVED_INACCURATE;
     return info->status;
 }
 

@@ -24,6 +24,10 @@
 #define MAGMPC_MODEL_LTV 2
 #define MAGMPC_MODEL_LTI 3
 
+/* The solver method of a generated solver (its header's <PREFIX>_METHOD). */
+#define MAGMPC_METHOD_ADMM 1
+#define MAGMPC_METHOD_IPM 2
+
 /*
  * Field tables. A table lists fields as field_(type, name, extent) — extent the bracketed array dimensions,
  * empty for a scalar — inside groups group_(struct|union, name, fields). C declares them with
@@ -32,26 +36,16 @@
 #define MAGMPC_DECLARE_FIELD(type, name, extent) type name extent;
 #define MAGMPC_DECLARE_GROUP(kind, name, fields) kind { fields } name;
 
-/*
- * The ADMM solver's storage, by owner:
+/* The groups every solver of the stage-wise QP has (magmpc/qp/problem.h, magmpc/qp/riccati.h):
  *   qp        the problem data of this solve (written by the model's builder, read by the solver);
- *   iterate   the primal z = (u, x), splitting v and dual y with the penalty ρ: kept between solves (warm start);
- *   scratch   free between iterations: the Riccati step's z̃ and its backward pass, or, during a check, the
- *             gradients of the residuals (the two never live at once);
- *   factors   the Riccati factors of the step for the current row weights (ADMM: each row's ρ);
- *   certificate  the dual iterate of the last check (its difference is the infeasibility certificate);
- *   scaling   the diagonal preconditioner D of the states and inputs (unused without);
- *   polish    the ADMM iterate and the rows' bounds, kept while an active set is tried.
- */
-#define MAGMPC_ADMM_TABLE(group_, field_, real, N, NX, NU, NCU, NCX)                                         \
+ *   scratch   free between iterations: the Riccati step's solution and its backward pass, or, during a
+ *             check, the gradients of the residuals (the two never live at once);
+ *   factors   the Riccati factors of the step for the current row weights. */
+#define MAGMPC_QP_GROUPS(group_, field_, real, N, NX, NU, NCU, NCX)                                          \
     group_(struct, qp,                                                                                       \
            field_(real, A, [N][NX][NX]) field_(real, B, [N][NX][NU]) field_(real, x0, [NX])                  \
            field_(real, F, [N][NCU][NU]) field_(real, lu, [N][NCU]) field_(real, uu, [N][NCU])               \
            field_(real, G, [N][NCX][NX]) field_(real, lx, [N][NCX]) field_(real, ux, [N][NCX]))              \
-    group_(struct, iterate,                                                                                  \
-           field_(real, u, [N][NU]) field_(real, x, [N][NX]) field_(real, vu, [N][NCU])                      \
-           field_(real, vx, [N][NCX]) field_(real, yu, [N][NCU]) field_(real, yx, [N][NCX])                  \
-           field_(real, rho, ) field_(int, warm, ))                                                          \
     group_(union, scratch,                                                                                   \
            group_(struct, step,                                                                              \
                   field_(real, u, [N][NU]) field_(real, x, [N][NX]) field_(real, d, [N][NU])                 \
@@ -61,13 +55,66 @@
                   field_(real, hx, [N][NX])))                                                                \
     group_(struct, factors,                                                                                  \
            field_(real, S, [N][NX][NX]) field_(real, K, [N][NU][NX]) field_(real, L, [N][NU][NU])            \
-           field_(real, weight_u, [N][NCU]) field_(real, weight_x, [N][NCX]))                                \
+           field_(real, weight_u, [N][NCU]) field_(real, weight_x, [N][NCX]))
+
+/*
+ * The ADMM solver's storage, by owner: the QP groups above, and
+ *   iterate   the primal z = (u, x), splitting v and dual y with the penalty ρ: kept between solves (warm start);
+ *   certificate  the dual iterate of the last check (its difference is the infeasibility certificate);
+ *   scaling   the diagonal preconditioner D of the states and inputs (unused without);
+ *   polish    the ADMM iterate and the rows' bounds, kept while an active set is tried.
+ */
+#define MAGMPC_ADMM_TABLE(group_, field_, real, N, NX, NU, NCU, NCX)                                         \
+    MAGMPC_QP_GROUPS(group_, field_, real, N, NX, NU, NCU, NCX)                                              \
+    group_(struct, iterate,                                                                                  \
+           field_(real, u, [N][NU]) field_(real, x, [N][NX]) field_(real, vu, [N][NCU])                      \
+           field_(real, vx, [N][NCX]) field_(real, yu, [N][NCU]) field_(real, yx, [N][NCX])                  \
+           field_(real, rho, ) field_(int, warm, ))                                                          \
     group_(struct, certificate, field_(real, yu, [N][NCU]) field_(real, yx, [N][NCX]))                      \
     group_(struct, scaling, field_(real, x, [NX]) field_(real, u, [NU]))                                     \
     group_(struct, polish,                                                                                   \
            field_(real, u, [N][NU]) field_(real, x, [N][NX]) field_(real, yu, [N][NCU])                      \
            field_(real, yx, [N][NCX]) field_(real, lu, [N][NCU]) field_(real, uu, [N][NCU])                  \
            field_(real, lx, [N][NCX]) field_(real, ux, [N][NCX]))
+
+/*
+ * The interior-point solver's storage: the QP groups above, and
+ *   iterate   the primal z = (u, x) and, per constraint row, its interior-point variables (the elastic slack t,
+ *             the slacks and multipliers of its lower and upper sides, the multiplier of t ≥ 0 as w − z_t: the
+ *             last index, MAGMPC_IPM_T .. MAGMPC_IPM_M_T), with the barrier parameter μ; kept between solves (warm start);
+ *   rows      per row, what one iteration needs after it linearised the row (residuals, ratios, the e terms:
+ *             magmpc/ipm/rows.h) and the row's step (Δv, Δt), at the indices MAGMPC_IPM_R_LO .. MAGMPC_IPM_DT;
+ *   gradient  the Lagrangian's gradient of the iterate (gu, gx).
+ */
+#define MAGMPC_IPM_ROW_VARIABLES 6
+#define MAGMPC_IPM_T 0     /* elastic slack t ≥ 0 (soft rows; hard state rows with a large weight) */
+#define MAGMPC_IPM_S_LO 1  /* slack of the lower side: c z − lo + t */
+#define MAGMPC_IPM_S_HI 2  /* slack of the upper side: hi − c z + t */
+#define MAGMPC_IPM_Z_LO 3  /* multipliers of the sides */
+#define MAGMPC_IPM_Z_HI 4
+#define MAGMPC_IPM_M_T 5   /* w − z_t: the part of t's weight its multiplier z_t does not take (moderate even where w
+                              is large, so that t's dual residual w − z_lo − z_hi − z_t keeps its digits) */
+#define MAGMPC_IPM_R_LO 0      /* primal residuals of the sides, dual residual of t */
+#define MAGMPC_IPM_R_HI 1
+#define MAGMPC_IPM_R_T 2
+#define MAGMPC_IPM_D_LO 3      /* multiplier / slack of each side */
+#define MAGMPC_IPM_D_HI 4
+#define MAGMPC_IPM_D_T 5
+#define MAGMPC_IPM_INV_D_SUM 6 /* 1 / (D_lo + D_hi + D_t) */
+#define MAGMPC_IPM_E_LO 7      /* the e terms of the current complementarity targets */
+#define MAGMPC_IPM_E_HI 8
+#define MAGMPC_IPM_E_T 9
+#define MAGMPC_IPM_DV 10       /* the row's step: Δv = c Δz, Δt */
+#define MAGMPC_IPM_DT 11
+#define MAGMPC_IPM_ROW_SCRATCH 12
+#define MAGMPC_IPM_TABLE(group_, field_, real, N, NX, NU, NCU, NCX)                                          \
+    MAGMPC_QP_GROUPS(group_, field_, real, N, NX, NU, NCU, NCX)                                              \
+    group_(struct, iterate,                                                                                  \
+           field_(real, u, [N][NU]) field_(real, x, [N][NX])                                                 \
+           field_(real, ru, [N][NCU][MAGMPC_IPM_ROW_VARIABLES])                                              \
+           field_(real, rx, [N][NCX][MAGMPC_IPM_ROW_VARIABLES]) field_(real, mu, ) field_(int, warm, ))     \
+    group_(struct, rows, field_(real, u, [N][NCU][MAGMPC_IPM_ROW_SCRATCH]) field_(real, x, [N][NCX][MAGMPC_IPM_ROW_SCRATCH])) \
+    group_(struct, gradient, field_(real, u, [N][NU]) field_(real, x, [N][NX]))
 
 /* Cost matrices and per-row exact-penalty weights of a generated solver (constant, in flash). */
 #define MAGMPC_QP_COSTS_TABLE(field_, real, NX, NU, NCU, NCX)                                               \
@@ -76,8 +123,10 @@
     field_(real, soft_x, [NCX]) /* the same for each state row */                                            \
     field_(real, ellipsoid_radius, ) /* √α of the terminal ellipsoid (unused without one) */
 
-/* The ADMM workspace fields, for the generated workspace struct. */
+/* The workspace fields of each solver, for the generated workspace struct. */
 #define MAGMPC_ADMM_FIELDS(real, N, NX, NU, NCU, NCX) \
     MAGMPC_ADMM_TABLE(MAGMPC_DECLARE_GROUP, MAGMPC_DECLARE_FIELD, real, N, NX, NU, NCU, NCX)
+#define MAGMPC_IPM_FIELDS(real, N, NX, NU, NCU, NCX) \
+    MAGMPC_IPM_TABLE(MAGMPC_DECLARE_GROUP, MAGMPC_DECLARE_FIELD, real, N, NX, NU, NCU, NCX)
 
 #endif /* MAGMPC_MPC_LAYOUT_H */

@@ -65,8 +65,8 @@ static int magmpc_admm_primal_infeasible(MAGMPC_WS_T* w, const magmpc_qp_costs* 
         support += c->ellipsoid_radius * MAGMPC_SQRT(norm2);
     }
     if (!(norm > MAGMPC_R(0.0))) return 0;
-    magmpc_admm_ct(w, &w->certificate.yu[0][0], &w->certificate.yx[0][0], gu, gx);
-    residual = magmpc_admm_reduced_gradient(w, gu, gx, lambda1, 0);
+    magmpc_qp_ct(w, &w->certificate.yu[0][0], &w->certificate.yx[0][0], gu, gx);
+    residual = magmpc_qp_reduced_gradient(w, gu, gx, lambda1, 0);
     /* x_1 = A_0 x_0 + B_0 u_0: the dynamics' right-hand side enters through λ_1 (ν_0 = −λ_1). */
     magmpc_mv(NX, NX, &w->qp.A[0][0][0], w->qp.x0, a0x0);
     for (i = 0; i < NX; ++i) support -= a0x0[i] * lambda1[i];

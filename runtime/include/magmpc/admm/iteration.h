@@ -93,7 +93,7 @@ static int magmpc_admm_factor(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_r
 MAGMPC_NOINLINE static void magmpc_admm_step(MAGMPC_WS_T* w, magmpc_real sigma) {
     int k;
     for (k = 0; k < MAGMPC_N; ++k) magmpc_admm_linear_terms(w, sigma, k, w->scratch.step.d[k], w->scratch.step.s[k]);
-    magmpc_riccati_solve(w);
+    magmpc_riccati_solve(w, 1);
 }
 
 /* The row values of stage k at the iterate: cu = F_k u_k, cx = G_k x_{k+1}. */

@@ -88,7 +88,8 @@ static int magmpc_admm_soft_row_ok(magmpc_real cz, magmpc_real y, magmpc_real lo
 }
 
 
-/* The dual test of a polished row: complementarity for a hard row, the subdifferential for a soft one. */
+/* The dual test of a polished row (or of any point judged on its own): complementarity for a hard row, the
+   subdifferential for a soft one. */
 static int magmpc_admm_polished_row_ok(magmpc_real cz, magmpc_real y, magmpc_real lo, magmpc_real hi, magmpc_real weight,
                                        magmpc_real tol) {
     return MAGMPC_SOFT_ROWS && weight > MAGMPC_R(0.0) ? magmpc_admm_soft_row_ok(cz, y, lo, hi, weight, tol)
@@ -335,6 +336,62 @@ static int magmpc_admm_polish(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MA
     if (magmpc_admm_polish_at(w, c, settings, info, scale_p_admm, scale_d_admm, MAGMPC_POLISH_RHO_RETRY)) return 1;
 #endif
     return 0;
+}
+
+/*
+ * The iterate judged on its own, without the splitting variable v: every hard row met within tol (the ellipsoid
+ * as ‖Gx‖ ≤ radius), and each row's multiplier right for its value (magmpc_admm_polished_row_ok). The residuals
+ * check the rest (the dual residual is computed from z and y alone). Returns 1 when the point passes.
+ */
+static int magmpc_admm_point_ok(const MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real tol) {
+    magmpc_real cu[MAGMPC_NCU];
+    magmpc_real cx[MAGMPC_NCX];
+    int k, r;
+    for (k = 0; k < MAGMPC_N; ++k) {
+        magmpc_admm_row_values(w, k, cu, cx);
+        for (r = 0; r < MAGMPC_NCU; ++r) {
+            const magmpc_real lo = w->qp.lu[k][r], hi = w->qp.uu[k][r];
+            if (magmpc_row_is_inert(lo, hi)) continue;
+            if (!(c->soft_u[r] > MAGMPC_R(0.0)) && (cu[r] > hi + tol || cu[r] < lo - tol)) return 0;
+            if (!magmpc_admm_polished_row_ok(cu[r], w->iterate.yu[k][r], lo, hi, c->soft_u[r], tol)) return 0;
+        }
+        for (r = 0; r < MAGMPC_NCX; ++r) {
+            const magmpc_real lo = w->qp.lx[k][r], hi = w->qp.ux[k][r];
+            if (magmpc_row_is_inert(lo, hi) || magmpc_qp_is_ellipsoid_row(k, r)) continue;
+            if (!(c->soft_x[r] > MAGMPC_R(0.0)) && (cx[r] > hi + tol || cx[r] < lo - tol)) return 0;
+            if (!magmpc_admm_polished_row_ok(cx[r], w->iterate.yx[k][r], lo, hi, c->soft_x[r], tol)) return 0;
+        }
+        if (MAGMPC_ELLIPSOID_COUNT > 0 && k == MAGMPC_N - 1) {
+            magmpc_real norm2 = MAGMPC_R(0.0);
+            for (r = 0; r < MAGMPC_ELLIPSOID_COUNT; ++r) norm2 += cx[MAGMPC_ELLIPSOID_FIRST + r] * cx[MAGMPC_ELLIPSOID_FIRST + r];
+            if (MAGMPC_SQRT(norm2) > c->ellipsoid_radius + tol) return 0;
+        }
+    }
+    return 1;
+}
+
+/* The largest violation of a hard row by the iterate (row values against the bounds; the ellipsoid as
+   ‖Gx‖ − radius): whether a point stopped at the cap still gives a usable command. */
+static magmpc_real magmpc_admm_hard_violation(const MAGMPC_WS_T* w, const magmpc_qp_costs* c) {
+    magmpc_real cu[MAGMPC_NCU];
+    magmpc_real cx[MAGMPC_NCX];
+    magmpc_real worst = MAGMPC_R(0.0);
+    int k, r;
+    for (k = 0; k < MAGMPC_N; ++k) {
+        magmpc_admm_row_values(w, k, cu, cx);
+        for (r = 0; r < MAGMPC_NCU; ++r)
+            if (!(c->soft_u[r] > MAGMPC_R(0.0)))
+                worst = magmpc_max(worst, magmpc_max(cu[r] - w->qp.uu[k][r], w->qp.lu[k][r] - cu[r]));
+        for (r = 0; r < MAGMPC_NCX; ++r)
+            if (!(c->soft_x[r] > MAGMPC_R(0.0)) && !magmpc_qp_is_ellipsoid_row(k, r))
+                worst = magmpc_max(worst, magmpc_max(cx[r] - w->qp.ux[k][r], w->qp.lx[k][r] - cx[r]));
+        if (MAGMPC_ELLIPSOID_COUNT > 0 && k == MAGMPC_N - 1) {
+            magmpc_real norm2 = MAGMPC_R(0.0);
+            for (r = 0; r < MAGMPC_ELLIPSOID_COUNT; ++r) norm2 += cx[MAGMPC_ELLIPSOID_FIRST + r] * cx[MAGMPC_ELLIPSOID_FIRST + r];
+            worst = magmpc_max(worst, MAGMPC_SQRT(norm2) - c->ellipsoid_radius);
+        }
+    }
+    return worst;
 }
 
 #endif /* MAGMPC_ADMM_POLISH_H */

@@ -10,45 +10,6 @@
 
 #include "magmpc/admm/iteration.h"
 
-/*
- * Reduced gradient of a stage-wise gradient (gu, gx) along the dynamics: the gradient with respect to the
- * inputs once the states are eliminated, by the adjoint recursion λ_N = gx_N, λ_k = gx_k + A_kᵀλ_{k+1},
- * grad_k = gu_k + B_kᵀλ_{k+1}. Returns ‖grad‖∞, or ‖D_u ⊙ grad‖∞ (the scaled problem's) when weight_u = D_u
- * is not NULL; *lambda1 receives λ_1 (adjoint of x_1).
- */
-static magmpc_real magmpc_admm_reduced_gradient(const MAGMPC_WS_T* w, const magmpc_real* gu, const magmpc_real* gx,
-                                                magmpc_real* lambda1, const magmpc_real* weight_u) {
-    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU };
-    magmpc_real lambda[NX];
-    magmpc_real tmp[NX];
-    magmpc_real worst = MAGMPC_R(0.0);
-    int k, i;
-    MAGMPC_UNROLL for (i = 0; i < NX; ++i) lambda[i] = gx[(N - 1) * NX + i];
-    for (k = N - 1; k >= 0; --k) {
-        magmpc_real bl[NU];
-        magmpc_mtv(NX, NU, &w->qp.B[k][0][0], lambda, bl);
-        MAGMPC_UNROLL for (i = 0; i < NU; ++i)
-            worst = magmpc_max(worst, MAGMPC_FABS(gu[k * NU + i] + bl[i]) * (weight_u ? weight_u[i] : MAGMPC_R(1.0)));
-        if (k == 0) break;
-        magmpc_mtv(NX, NX, &w->qp.A[k][0][0], lambda, tmp);
-        MAGMPC_UNROLL for (i = 0; i < NX; ++i) lambda[i] = gx[(k - 1) * NX + i] + tmp[i];
-    }
-    MAGMPC_UNROLL for (i = 0; i < NX; ++i) lambda1[i] = lambda[i];
-    return worst;
-}
-
-
-/* Cᵀy stage by stage (rows with ρ = 0 carry y = 0 already). */
-static void magmpc_admm_ct(const MAGMPC_WS_T* w, const magmpc_real* yu, const magmpc_real* yx, magmpc_real* gu,
-                           magmpc_real* gx) {
-    int k;
-    for (k = 0; k < MAGMPC_N; ++k) {
-        magmpc_mtv(MAGMPC_NCU, MAGMPC_NU, &w->qp.F[k][0][0], yu + k * MAGMPC_NCU, gu + k * MAGMPC_NU);
-        magmpc_mtv(MAGMPC_NCX, MAGMPC_NX, &w->qp.G[k][0][0], yx + k * MAGMPC_NCX, gx + k * MAGMPC_NX);
-    }
-}
-
-
 /* Quadratic form and gradient of the cost at z: returns ½zᵀHz, writes Hz into (hu, hx). */
 static magmpc_real magmpc_admm_cost(const MAGMPC_WS_T* w, const magmpc_qp_costs* c,
                                     magmpc_real hu[MAGMPC_N][MAGMPC_NU], magmpc_real hx[MAGMPC_N][MAGMPC_NX]) {
@@ -111,7 +72,7 @@ static void magmpc_admm_residuals(MAGMPC_WS_T* w, const magmpc_qp_costs* c, MAGM
     int k, i;
     info->primal_residual = magmpc_admm_primal_residual(w, scale_p);
     info->objective = magmpc_admm_cost(w, c, hu, hx);
-    magmpc_admm_ct(w, &w->iterate.yu[0][0], &w->iterate.yx[0][0], &gu[0][0], &gx[0][0]);
+    magmpc_qp_ct(w, &w->iterate.yu[0][0], &w->iterate.yx[0][0], &gu[0][0], &gx[0][0]);
     *scale_d = MAGMPC_R(0.0);
     for (k = 0; k < N; ++k) {
         *scale_d = magmpc_max(*scale_d, magmpc_max(magmpc_norm_inf(NU, hu[k]), magmpc_norm_inf(NX, hx[k])));
@@ -119,7 +80,7 @@ static void magmpc_admm_residuals(MAGMPC_WS_T* w, const magmpc_qp_costs* c, MAGM
         for (i = 0; i < NU; ++i) gu[k][i] += hu[k][i];
         for (i = 0; i < NX; ++i) gx[k][i] += hx[k][i];
     }
-    info->dual_residual = magmpc_admm_reduced_gradient(w, &gu[0][0], &gx[0][0], lambda1, 0);
+    info->dual_residual = magmpc_qp_reduced_gradient(w, &gu[0][0], &gx[0][0], lambda1, 0);
 }
 
 
@@ -169,7 +130,7 @@ static magmpc_real magmpc_admm_scaled_ratio(const MAGMPC_WS_T* w) {
         scale_d = magmpc_max(scale_d, magmpc_admm_scaled_parts(MAGMPC_NU, w->scratch.grad.hu[k], w->scratch.grad.gu[k], w->scaling.u));
         scale_d = magmpc_max(scale_d, magmpc_admm_scaled_parts(MAGMPC_NX, w->scratch.grad.hx[k], w->scratch.grad.gx[k], w->scaling.x));
     }
-    dual = magmpc_admm_reduced_gradient(w, &w->scratch.grad.gu[0][0], &w->scratch.grad.gx[0][0], lambda1, w->scaling.u);
+    dual = magmpc_qp_reduced_gradient(w, &w->scratch.grad.gu[0][0], &w->scratch.grad.gx[0][0], lambda1, w->scaling.u);
     return (primal / magmpc_max(scale_p, tiny)) / magmpc_max(dual / magmpc_max(scale_d, tiny), tiny);
 }
 

@@ -8,7 +8,7 @@
 
 #include "magmpc/real.h"
 
-static int magmpc_row_is_inert(magmpc_real lo, magmpc_real hi) {
+static inline int magmpc_row_is_inert(magmpc_real lo, magmpc_real hi) {
     return lo <= -MAGMPC_INFINITY_BOUND && hi >= MAGMPC_INFINITY_BOUND;
 }
 
@@ -34,7 +34,7 @@ static inline void magmpc_mv(int r, int c, const magmpc_real* M, const magmpc_re
 
 
 /* In-place Cholesky of an n×n SPD matrix (lower factor). Returns 0 on a non-positive pivot. */
-static int magmpc_cholesky(int n, magmpc_real* M) {
+static inline int magmpc_cholesky(int n, magmpc_real* M) {
     int i, j, k;
     MAGMPC_UNROLL for (j = 0; j < n; ++j) {
         magmpc_real diag = M[j * n + j];
@@ -67,7 +67,7 @@ static inline void magmpc_cholesky_solve(int n, const magmpc_real* L, magmpc_rea
 }
 
 
-static magmpc_real magmpc_norm_inf(int n, const magmpc_real* v) {
+static inline magmpc_real magmpc_norm_inf(int n, const magmpc_real* v) {
     magmpc_real worst = MAGMPC_R(0.0);
     int i;
     MAGMPC_UNROLL for (i = 0; i < n; ++i) worst = magmpc_max(worst, MAGMPC_FABS(v[i]));

@@ -46,9 +46,47 @@ typedef struct magmpc_qp_costs {
 } magmpc_qp_costs;
 
 /* 1 for the rows of stage k handled as the ellipsoid group. */
-static int magmpc_qp_is_ellipsoid_row(int k, int r) {
+static inline int magmpc_qp_is_ellipsoid_row(int k, int r) {
     return MAGMPC_ELLIPSOID_COUNT > 0 && k == MAGMPC_N - 1 && r >= MAGMPC_ELLIPSOID_FIRST &&
            r < MAGMPC_ELLIPSOID_FIRST + MAGMPC_ELLIPSOID_COUNT;
+}
+
+/*
+ * Reduced gradient of a stage-wise gradient (gu, gx) along the dynamics: the gradient with respect to the
+ * inputs once the states are eliminated, by the adjoint recursion λ_N = gx_N, λ_k = gx_k + A_kᵀλ_{k+1},
+ * grad_k = gu_k + B_kᵀλ_{k+1}. Returns ‖grad‖∞, or ‖D_u ⊙ grad‖∞ (the scaled problem's) when weight_u = D_u
+ * is not NULL; *lambda1 receives λ_1 (adjoint of x_1).
+ */
+static inline magmpc_real magmpc_qp_reduced_gradient(const MAGMPC_WS_T* w, const magmpc_real* gu, const magmpc_real* gx,
+                                                magmpc_real* lambda1, const magmpc_real* weight_u) {
+    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU };
+    magmpc_real lambda[NX];
+    magmpc_real tmp[NX];
+    magmpc_real worst = MAGMPC_R(0.0);
+    int k, i;
+    MAGMPC_UNROLL for (i = 0; i < NX; ++i) lambda[i] = gx[(N - 1) * NX + i];
+    for (k = N - 1; k >= 0; --k) {
+        magmpc_real bl[NU];
+        magmpc_mtv(NX, NU, &w->qp.B[k][0][0], lambda, bl);
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i)
+            worst = magmpc_max(worst, MAGMPC_FABS(gu[k * NU + i] + bl[i]) * (weight_u ? weight_u[i] : MAGMPC_R(1.0)));
+        if (k == 0) break;
+        magmpc_mtv(NX, NX, &w->qp.A[k][0][0], lambda, tmp);
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) lambda[i] = gx[(k - 1) * NX + i] + tmp[i];
+    }
+    MAGMPC_UNROLL for (i = 0; i < NX; ++i) lambda1[i] = lambda[i];
+    return worst;
+}
+
+
+/* Cᵀy stage by stage (rows with ρ = 0 carry y = 0 already). */
+static inline void magmpc_qp_ct(const MAGMPC_WS_T* w, const magmpc_real* yu, const magmpc_real* yx, magmpc_real* gu,
+                           magmpc_real* gx) {
+    int k;
+    for (k = 0; k < MAGMPC_N; ++k) {
+        magmpc_mtv(MAGMPC_NCU, MAGMPC_NU, &w->qp.F[k][0][0], yu + k * MAGMPC_NCU, gu + k * MAGMPC_NU);
+        magmpc_mtv(MAGMPC_NCX, MAGMPC_NX, &w->qp.G[k][0][0], yx + k * MAGMPC_NCX, gx + k * MAGMPC_NX);
+    }
 }
 
 #endif /* MAGMPC_QP_PROBLEM_H */

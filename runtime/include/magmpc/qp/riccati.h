@@ -110,9 +110,10 @@ static int magmpc_riccati_factor(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmp
 /*
  * The step's LQR solve on the factors: scratch.step.d (inputs) and .s (states) hold the stage-wise linear
  * terms of the cost on entry; one backward pass turns them into the feed-forward terms and value gradients,
- * and a forward rollout from x0 gives the minimiser (scratch.step.u, .x). O(N) with stage-sized work only.
+ * and a forward rollout gives the minimiser (scratch.step.u, .x) — from the measured x0 (from_x0 = 1: a
+ * step to a new point) or from 0 (a Newton direction, whose x_0 is fixed). O(N) with stage-sized work only.
  */
-static void magmpc_riccati_solve(MAGMPC_WS_T* w) {
+static void magmpc_riccati_solve(MAGMPC_WS_T* w, int from_x0) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU };
     magmpc_real h[NU];
     magmpc_real tmp[NX];
@@ -132,7 +133,7 @@ static void magmpc_riccati_solve(MAGMPC_WS_T* w) {
         magmpc_mtv(NU, NX, &w->factors.K[k][0][0], h, tmp);
         MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->scratch.step.s[k - 1][i] += tmp[i];
     }
-    MAGMPC_UNROLL for (i = 0; i < NX; ++i) xprev[i] = w->qp.x0[i];
+    MAGMPC_UNROLL for (i = 0; i < NX; ++i) xprev[i] = from_x0 ? w->qp.x0[i] : MAGMPC_R(0.0);
     for (k = 0; k < N; ++k) {
         magmpc_mv(NU, NX, &w->factors.K[k][0][0], xprev, w->scratch.step.u[k]);
         MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->scratch.step.u[k][i] += w->scratch.step.d[k][i];

@@ -1,0 +1,387 @@
+/*
+ * magmpc runtime: the MPC QP solver by a primal-dual interior-point method (Mehrotra's predictor-corrector)
+ * on the stage-wise QP of magmpc/qp/problem.h, whose Newton systems are solved by the Riccati recursion of
+ * magmpc/qp/riccati.h — one factorisation and two solves per iteration, O(N) each, nothing precomputed
+ * offline that depends on A_k, B_k.
+ *
+ * Each constraint row carries the interior-point variables of magmpc/ipm/rows.h; eliminating them leaves a
+ * diagonal row weight on the Riccati step, so the iteration is: linearise every row (residuals, weights, the
+ * predictor's right-hand side), factor, solve for the predictor, find its step length and Mehrotra's centring
+ * σ = (μ_p/μ)³, solve again for the corrector (same factors), step a fraction to the boundary. The dynamics
+ * hold exactly at every iterate (the start is a rollout, every step a Newton direction of them).
+ *
+ * Soft rows are their exact penalty w·t. Hard state rows are elastic with a large weight, so that every
+ * problem has an interior and the iteration count stays bounded: at the optimum a hard row's t is 0 whenever
+ * the hard problem is feasible (the weight is far above its multipliers), and a positive t reports
+ * MAGMPC_STATUS_PRIMAL_INFEASIBLE. Input rows (bounds, turning cone) are always satisfiable and stay hard.
+ * At the iteration cap the status is MAGMPC_STATUS_SOLVED_INACCURATE when the iterate meets the hard rows
+ * within the tolerance (its command is usable), MAGMPC_STATUS_MAX_ITERATIONS otherwise (the stop command).
+ *
+ * Instantiation: as magmpc/mpc_admm_impl.h, with MAGMPC_WS_T a struct holding MAGMPC_IPM_FIELDS.
+ */
+#ifndef MAGMPC_MPC_IPM_IMPL_H
+#define MAGMPC_MPC_IPM_IMPL_H
+
+#if !defined(MAGMPC_SETTINGS_T) || !defined(MAGMPC_INFO_T)
+#error "magmpc/mpc_ipm_impl.h: define MAGMPC_SETTINGS_T and MAGMPC_INFO_T before including it"
+#endif
+
+#include "magmpc/ipm/rows.h"
+#include "magmpc/qp/riccati.h"
+
+#if MAGMPC_ELLIPSOID_COUNT > 0
+#error "magmpc/mpc_ipm_impl.h: a terminal ellipsoid needs solver.method admm_riccati"
+#endif
+
+/* The penalty on the elastic slack of a hard state row: far above any multiplier of the problems solved. */
+#define MAGMPC_IPM_ELASTIC_WEIGHT MAGMPC_R(1e5)
+/* Fraction of the step to the boundary. */
+#define MAGMPC_IPM_STEP_FRACTION MAGMPC_R(0.995)
+/* The Riccati step's σ: only keeps its pivots positive (every row already adds a positive weight). */
+#if MAGMPC_REAL_IS_FLOAT
+#define MAGMPC_IPM_REGULARIZATION MAGMPC_R(1e-7)
+#define MAGMPC_IPM_TINY MAGMPC_R(1e-30)
+#else
+#define MAGMPC_IPM_REGULARIZATION MAGMPC_R(1e-10)
+#define MAGMPC_IPM_TINY MAGMPC_R(1e-200)
+#endif
+/* A step shorter than this makes no progress. */
+#define MAGMPC_IPM_MIN_STEP MAGMPC_R(1e-10)
+/* Slacks and multipliers of a cold start (the row units of the spec: mm, rad, their rates). */
+#define MAGMPC_IPM_START MAGMPC_R(1.0)
+
+/* One row of stage k: its bounds, the weight of its t, its variables and its scratch. r < NCU: an input row;
+   then the state rows. */
+typedef struct magmpc_ipm_row {
+    magmpc_real lo, hi, weight;
+    int hard; /* a hard row (a violation of it makes the problem infeasible) */
+    magmpc_real* q;
+    magmpc_real* p;
+    magmpc_ipm_sides sides;
+} magmpc_ipm_row;
+
+static magmpc_ipm_row magmpc_ipm_row_at(MAGMPC_WS_T* w, const magmpc_qp_costs* c, int k, int r) {
+    magmpc_ipm_row row;
+    if (r < MAGMPC_NCU) {
+        row.lo = w->qp.lu[k][r];
+        row.hi = w->qp.uu[k][r];
+        row.weight = c->soft_u[r];
+        row.hard = !(c->soft_u[r] > MAGMPC_R(0.0));
+        row.q = w->iterate.ru[k][r];
+        row.p = w->rows.u[k][r];
+    } else {
+        const int j = r - MAGMPC_NCU;
+        row.lo = w->qp.lx[k][j];
+        row.hi = w->qp.ux[k][j];
+        row.hard = !(c->soft_x[j] > MAGMPC_R(0.0));
+        row.weight = row.hard ? MAGMPC_IPM_ELASTIC_WEIGHT : c->soft_x[j];
+        row.q = w->iterate.rx[k][j];
+        row.p = w->rows.x[k][j];
+    }
+    row.sides = magmpc_ipm_row_sides(row.lo, row.hi, row.weight);
+    return row;
+}
+
+/* The row values of stage k: cu = F_k u, cx = G_k x (of the iterate, or of a step). */
+static void magmpc_ipm_row_values(const MAGMPC_WS_T* w, int k, const magmpc_real* u, const magmpc_real* x, magmpc_real* cu,
+                                  magmpc_real* cx) {
+    magmpc_mv(MAGMPC_NCU, MAGMPC_NU, &w->qp.F[k][0][0], u, cu);
+    magmpc_mv(MAGMPC_NCX, MAGMPC_NX, &w->qp.G[k][0][0], x, cx);
+}
+
+/* x ← the rollout of the iterate's inputs from x0 (the dynamics, exactly). */
+static void magmpc_ipm_rollout(MAGMPC_WS_T* w) {
+    magmpc_real bu[MAGMPC_NX];
+    const magmpc_real* prev = w->qp.x0;
+    int k, i;
+    for (k = 0; k < MAGMPC_N; ++k) {
+        magmpc_mv(MAGMPC_NX, MAGMPC_NX, &w->qp.A[k][0][0], prev, w->iterate.x[k]);
+        magmpc_mv(MAGMPC_NX, MAGMPC_NU, &w->qp.B[k][0][0], w->iterate.u[k], bu);
+        MAGMPC_UNROLL for (i = 0; i < MAGMPC_NX; ++i) w->iterate.x[k][i] += bu[i];
+        prev = w->iterate.x[k];
+    }
+}
+
+/*
+ * The start of a solve: the inputs of the previous solution shifted by one stage (warm) or zero deviations
+ * (cold), the states their rollout, and every row's variables a fixed distance inside its sides.
+ */
+static void magmpc_ipm_start(MAGMPC_WS_T* w, const magmpc_qp_costs* c, int warm) {
+    enum { N = MAGMPC_N, NU = MAGMPC_NU, NC = MAGMPC_NCU + MAGMPC_NCX };
+    magmpc_real cu[MAGMPC_NCU], cx[MAGMPC_NCX];
+    int k, i, r;
+    for (k = 0; k < N; ++k)
+        for (i = 0; i < NU; ++i)
+            w->iterate.u[k][i] = warm ? w->iterate.u[k + 1 < N ? k + 1 : N - 1][i] : MAGMPC_R(0.0);
+    magmpc_ipm_rollout(w);
+    for (k = 0; k < N; ++k) {
+        magmpc_ipm_row_values(w, k, w->iterate.u[k], w->iterate.x[k], cu, cx);
+        for (r = 0; r < NC; ++r) {
+            const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
+            const magmpc_real v = r < MAGMPC_NCU ? cu[r] : cx[r - MAGMPC_NCU];
+            magmpc_real* q = row.q;
+            const magmpc_real violation = magmpc_max(row.sides.lo ? row.lo - v : MAGMPC_R(0.0), row.sides.hi ? v - row.hi : MAGMPC_R(0.0));
+            q[MAGMPC_IPM_T] = row.sides.t ? magmpc_max(violation, MAGMPC_R(0.0)) + MAGMPC_IPM_START : MAGMPC_R(0.0);
+            q[MAGMPC_IPM_S_LO] = row.sides.lo ? magmpc_max(v - row.lo + q[MAGMPC_IPM_T], MAGMPC_IPM_START) : MAGMPC_R(1.0);
+            q[MAGMPC_IPM_S_HI] = row.sides.hi ? magmpc_max(row.hi - v + q[MAGMPC_IPM_T], MAGMPC_IPM_START) : MAGMPC_R(1.0);
+            q[MAGMPC_IPM_Z_LO] = row.sides.lo ? MAGMPC_IPM_START : MAGMPC_R(0.0);
+            q[MAGMPC_IPM_Z_HI] = row.sides.hi ? MAGMPC_IPM_START : MAGMPC_R(0.0);
+            /* z_t = w − z_lo − z_hi (t's dual residual 0), at least the start value */
+            q[MAGMPC_IPM_M_T] = row.sides.t ? magmpc_min(q[MAGMPC_IPM_Z_LO] + q[MAGMPC_IPM_Z_HI], row.weight - MAGMPC_IPM_START)
+                                            : MAGMPC_R(0.0);
+        }
+    }
+}
+
+/* What the linearisation of the iterate measures. */
+typedef struct magmpc_ipm_measure {
+    magmpc_real primal;          /* largest residual of a side */
+    magmpc_real dual_t;          /* largest dual residual of a t */
+    magmpc_real complementarity; /* Σ slack · multiplier */
+    int sides;
+    magmpc_real hard_violation; /* of the hard rows by the iterate's row values (t not counted) */
+    magmpc_real elastic;        /* the largest t of a hard state row */
+    magmpc_real scale_p;        /* the largest |row value| or finite bound of a constrained row */
+    magmpc_real scale_d;        /* the largest entry of Hz and of Cᵀ(z_hi − z_lo): the dual residual's scale */
+    magmpc_real objective;      /* ½zᵀHz + Σ w t over the soft rows */
+} magmpc_ipm_measure;
+
+/*
+ * Linearises every row at the iterate: residuals and ratios into the rows' scratch, the predictor's e terms,
+ * the rows' weights for the factorisation, the Lagrangian's gradient (w->gradient) and the predictor's
+ * linear terms (scratch.step.d, .s); fills m.
+ */
+static void magmpc_ipm_linearize(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_ipm_measure* m) {
+    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
+    magmpc_real cu[NCU], cx[NCX], gy_u[NCU], gy_x[NCX], h_u[NCU], h_x[NCX], tmp_u[NU], tmp_x[NX];
+    int k, i, r;
+    m->primal = m->dual_t = m->complementarity = m->hard_violation = m->elastic = m->scale_p = m->scale_d = m->objective =
+        MAGMPC_R(0.0);
+    m->sides = 0;
+    for (k = 0; k < N; ++k) {
+        magmpc_ipm_row_values(w, k, w->iterate.u[k], w->iterate.x[k], cu, cx);
+        for (r = 0; r < NCU + NCX; ++r) {
+            const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
+            const magmpc_real v = r < NCU ? cu[r] : cx[r - NCU];
+            const magmpc_real* q = row.q;
+            magmpc_real* p = row.p;
+            magmpc_real weight = MAGMPC_R(0.0), gy = MAGMPC_R(0.0), h = MAGMPC_R(0.0);
+            if (row.sides.lo || row.sides.hi) {
+                const magmpc_ipm_row_step none = {0, 0, 0, 0, 0, 0};
+                magmpc_ipm_row_linearize(row.sides, row.lo, row.hi, row.weight, v, q, p);
+                magmpc_ipm_row_set_e(row.sides, q, q[MAGMPC_IPM_S_LO] * q[MAGMPC_IPM_Z_LO], q[MAGMPC_IPM_S_HI] * q[MAGMPC_IPM_Z_HI],
+                                     q[MAGMPC_IPM_T] * magmpc_ipm_z_t(row.weight, q), p);
+                weight = magmpc_ipm_row_weight(row.sides, p);
+                gy = q[MAGMPC_IPM_Z_HI] - q[MAGMPC_IPM_Z_LO];
+                h = magmpc_ipm_row_h(p);
+                m->primal = magmpc_max(m->primal, magmpc_max(MAGMPC_FABS(p[MAGMPC_IPM_R_LO]), MAGMPC_FABS(p[MAGMPC_IPM_R_HI])));
+                m->dual_t = magmpc_max(m->dual_t, MAGMPC_FABS(p[MAGMPC_IPM_R_T]));
+                m->complementarity += magmpc_ipm_row_complementarity(row.sides, row.weight, q, &none, MAGMPC_R(0.0));
+                m->sides += row.sides.lo + row.sides.hi + row.sides.t;
+                m->scale_p = magmpc_max(m->scale_p, MAGMPC_FABS(v));
+                if (row.sides.lo) m->scale_p = magmpc_max(m->scale_p, MAGMPC_FABS(row.lo));
+                if (row.sides.hi) m->scale_p = magmpc_max(m->scale_p, MAGMPC_FABS(row.hi));
+                if (row.hard) {
+                    m->hard_violation = magmpc_max(m->hard_violation, row.sides.lo ? row.lo - v : MAGMPC_R(0.0));
+                    m->hard_violation = magmpc_max(m->hard_violation, row.sides.hi ? v - row.hi : MAGMPC_R(0.0));
+                    if (row.sides.t) m->elastic = magmpc_max(m->elastic, q[MAGMPC_IPM_T]);
+                } else if (row.sides.t) {
+                    m->objective += row.weight * q[MAGMPC_IPM_T];
+                }
+            }
+            if (r < NCU) {
+                w->factors.weight_u[k][r] = weight;
+                gy_u[r] = gy;
+                h_u[r] = h;
+            } else {
+                w->factors.weight_x[k][r - NCU] = weight;
+                gy_x[r - NCU] = gy;
+                h_x[r - NCU] = h;
+            }
+        }
+        /* ∇_z L = Hz + Cᵀ(z_hi − z_lo); the predictor's linear term adds Cᵀh. */
+        magmpc_mv(NU, NU, &c->R[0][0], w->iterate.u[k], w->gradient.u[k]);
+        magmpc_mv(NX, NX, k == N - 1 ? &c->P[0][0] : &c->Q[0][0], w->iterate.x[k], w->gradient.x[k]);
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i) m->objective += MAGMPC_R(0.5) * w->iterate.u[k][i] * w->gradient.u[k][i];
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) m->objective += MAGMPC_R(0.5) * w->iterate.x[k][i] * w->gradient.x[k][i];
+        magmpc_mtv(NCU, NU, &w->qp.F[k][0][0], gy_u, tmp_u);
+        magmpc_mtv(NCX, NX, &w->qp.G[k][0][0], gy_x, tmp_x);
+        m->scale_d = magmpc_max(m->scale_d, magmpc_max(magmpc_norm_inf(NU, w->gradient.u[k]), magmpc_norm_inf(NX, w->gradient.x[k])));
+        m->scale_d = magmpc_max(m->scale_d, magmpc_max(magmpc_norm_inf(NU, tmp_u), magmpc_norm_inf(NX, tmp_x)));
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->gradient.u[k][i] += tmp_u[i];
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->gradient.x[k][i] += tmp_x[i];
+        magmpc_mtv(NCU, NU, &w->qp.F[k][0][0], h_u, tmp_u);
+        magmpc_mtv(NCX, NX, &w->qp.G[k][0][0], h_x, tmp_x);
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->scratch.step.d[k][i] = w->gradient.u[k][i] + tmp_u[i];
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->scratch.step.s[k][i] = w->gradient.x[k][i] + tmp_x[i];
+    }
+}
+
+/* After a Riccati solve (the step in scratch.step): every row's Δv and Δt into its scratch; returns the largest
+   step ≤ 1 that keeps every slack and multiplier nonnegative. */
+static magmpc_real magmpc_ipm_row_steps(MAGMPC_WS_T* w, const magmpc_qp_costs* c) {
+    enum { N = MAGMPC_N, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
+    magmpc_real du[NCU], dx[NCX];
+    magmpc_real limit = MAGMPC_R(1.0);
+    int k, r;
+    for (k = 0; k < N; ++k) {
+        magmpc_ipm_row_values(w, k, w->scratch.step.u[k], w->scratch.step.x[k], du, dx);
+        for (r = 0; r < NCU + NCX; ++r) {
+            const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
+            magmpc_real* p = row.p;
+            magmpc_ipm_row_step d;
+            if (!row.sides.lo && !row.sides.hi) continue;
+            p[MAGMPC_IPM_DV] = r < NCU ? du[r] : dx[r - NCU];
+            p[MAGMPC_IPM_DT] = magmpc_ipm_row_dt(p, p[MAGMPC_IPM_DV]);
+            d = magmpc_ipm_row_directions(row.sides, p);
+            limit = magmpc_ipm_row_step_limit(row.sides, row.weight, row.q, &d, limit);
+        }
+    }
+    return limit;
+}
+
+/* Σ slack · multiplier after a step α along the rows' current directions. */
+static magmpc_real magmpc_ipm_complementarity_after(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real alpha) {
+    magmpc_real sum = MAGMPC_R(0.0);
+    int k, r;
+    for (k = 0; k < MAGMPC_N; ++k)
+        for (r = 0; r < MAGMPC_NCU + MAGMPC_NCX; ++r) {
+            const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
+            magmpc_ipm_row_step d;
+            if (!row.sides.lo && !row.sides.hi) continue;
+            d = magmpc_ipm_row_directions(row.sides, row.p);
+            sum += magmpc_ipm_row_complementarity(row.sides, row.weight, row.q, &d, alpha);
+        }
+    return sum;
+}
+
+/* The corrector's right-hand side: targets s·z + Δs_pΔz_p − σμ from the predictor's directions, their e terms,
+   and the linear terms ∇_z L + Cᵀh into scratch.step. */
+static void magmpc_ipm_corrector(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real sigma_mu) {
+    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
+    magmpc_real h_u[NCU], h_x[NCX], tmp_u[NU], tmp_x[NX];
+    int k, i, r;
+    for (k = 0; k < N; ++k) {
+        for (r = 0; r < NCU + NCX; ++r) {
+            const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
+            const magmpc_real* q = row.q;
+            magmpc_real* p = row.p;
+            magmpc_real h = MAGMPC_R(0.0);
+            if (row.sides.lo || row.sides.hi) {
+                const magmpc_ipm_row_step d = magmpc_ipm_row_directions(row.sides, p);
+                magmpc_ipm_row_set_e(row.sides, q, q[MAGMPC_IPM_S_LO] * q[MAGMPC_IPM_Z_LO] + d.s_lo * d.z_lo - sigma_mu,
+                                     q[MAGMPC_IPM_S_HI] * q[MAGMPC_IPM_Z_HI] + d.s_hi * d.z_hi - sigma_mu,
+                                     q[MAGMPC_IPM_T] * magmpc_ipm_z_t(row.weight, q) + d.t * d.z_t - sigma_mu, p);
+                h = magmpc_ipm_row_h(p);
+            }
+            if (r < NCU) h_u[r] = h;
+            else h_x[r - NCU] = h;
+        }
+        magmpc_mtv(NCU, NU, &w->qp.F[k][0][0], h_u, tmp_u);
+        magmpc_mtv(NCX, NX, &w->qp.G[k][0][0], h_x, tmp_x);
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->scratch.step.d[k][i] = w->gradient.u[k][i] + tmp_u[i];
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->scratch.step.s[k][i] = w->gradient.x[k][i] + tmp_x[i];
+    }
+}
+
+/* The step: z and every row's variables move α along the directions (slacks and multipliers stay positive). */
+static void magmpc_ipm_update(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real alpha) {
+    int k, i, r;
+    for (k = 0; k < MAGMPC_N; ++k) {
+        MAGMPC_UNROLL for (i = 0; i < MAGMPC_NU; ++i) w->iterate.u[k][i] += alpha * w->scratch.step.u[k][i];
+        MAGMPC_UNROLL for (i = 0; i < MAGMPC_NX; ++i) w->iterate.x[k][i] += alpha * w->scratch.step.x[k][i];
+        for (r = 0; r < MAGMPC_NCU + MAGMPC_NCX; ++r) {
+            const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
+            magmpc_real* q = row.q;
+            magmpc_ipm_row_step d;
+            if (!row.sides.lo && !row.sides.hi) continue;
+            d = magmpc_ipm_row_directions(row.sides, row.p);
+            if (row.sides.lo) {
+                q[MAGMPC_IPM_S_LO] = magmpc_max(q[MAGMPC_IPM_S_LO] + alpha * d.s_lo, MAGMPC_IPM_TINY);
+                q[MAGMPC_IPM_Z_LO] = magmpc_max(q[MAGMPC_IPM_Z_LO] + alpha * d.z_lo, MAGMPC_IPM_TINY);
+            }
+            if (row.sides.hi) {
+                q[MAGMPC_IPM_S_HI] = magmpc_max(q[MAGMPC_IPM_S_HI] + alpha * d.s_hi, MAGMPC_IPM_TINY);
+                q[MAGMPC_IPM_Z_HI] = magmpc_max(q[MAGMPC_IPM_Z_HI] + alpha * d.z_hi, MAGMPC_IPM_TINY);
+            }
+            if (row.sides.t) {
+                q[MAGMPC_IPM_T] = magmpc_max(q[MAGMPC_IPM_T] + alpha * d.t, MAGMPC_IPM_TINY);
+                q[MAGMPC_IPM_M_T] = magmpc_min(q[MAGMPC_IPM_M_T] - alpha * d.z_t, row.weight - MAGMPC_IPM_TINY);
+            }
+        }
+    }
+}
+
+/* The solve's settings in range: tolerances nonnegative, a cap of at least one iteration. */
+static inline int magmpc_ipm_settings_valid(const MAGMPC_SETTINGS_T* s) {
+    return s->eps_abs >= 0 && s->eps_rel >= 0 && s->eps_mu >= 0 && s->max_iterations > 0;
+}
+
+/* A workspace before its first solve: no previous solution. */
+MAGMPC_COLD static inline void magmpc_ipm_init(MAGMPC_WS_T* w, const MAGMPC_SETTINGS_T* s) {
+    (void)s;
+    w->iterate.warm = 0;
+    w->iterate.mu = MAGMPC_R(0.0);
+}
+
+/*
+ * Solves the QP held in w. settings: max_iterations, eps_abs, eps_rel, eps_mu, warm_start. Converged: the sides'
+ * residuals within eps_abs + eps_rel·(largest row value or bound), the dual residual within eps_abs + eps_rel·
+ * (largest entry of Hz and Cᵀz), and μ within eps_mu·max(1, |objective|). Fills info (status,
+ * iterations, residuals, objective, mu). The caller has validated the data (finite, lo ≤ hi).
+ */
+static int magmpc_ipm_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGMPC_SETTINGS_T* settings, MAGMPC_INFO_T* info) {
+    magmpc_ipm_measure m;
+    magmpc_real lambda1[MAGMPC_NX];
+    int it;
+    info->status = MAGMPC_STATUS_MAX_ITERATIONS;
+    info->iterations = 0;
+    magmpc_ipm_start(w, c, settings->warm_start && w->iterate.warm);
+    for (it = 0;; ++it) {
+        magmpc_real mu, dual, alpha, mu_p, sigma, tol_p;
+        magmpc_ipm_linearize(w, c, &m);
+        dual = magmpc_max(magmpc_qp_reduced_gradient(w, &w->gradient.u[0][0], &w->gradient.x[0][0], lambda1, 0), m.dual_t);
+        mu = m.sides > 0 ? m.complementarity / (magmpc_real)m.sides : MAGMPC_R(0.0);
+        info->iterations = it;
+        info->primal_residual = m.primal;
+        info->dual_residual = dual;
+        info->mu = mu;
+        info->objective = m.objective;
+        if (!magmpc_is_finite(m.primal) || !magmpc_is_finite(dual) || !magmpc_is_finite(mu)) {
+            info->status = MAGMPC_STATUS_NUMERICAL_ERROR;
+            break;
+        }
+        tol_p = settings->eps_abs + settings->eps_rel * m.scale_p;
+        if (m.primal <= tol_p && dual <= settings->eps_abs + settings->eps_rel * m.scale_d &&
+            mu <= settings->eps_mu * magmpc_max(MAGMPC_R(1.0), MAGMPC_FABS(m.objective))) {
+            /* A hard row held only by its elastic slack: the hard problem has no solution. */
+            info->status = m.elastic > tol_p ? MAGMPC_STATUS_PRIMAL_INFEASIBLE : MAGMPC_STATUS_SOLVED;
+            break;
+        }
+        /* At the cap, or where the Newton system cannot be factored any more (the multipliers of the active rows
+           grow without bound as μ → 0, which only the last digits of the iterate notice): the point as it is. */
+        if (it >= settings->max_iterations || !magmpc_riccati_factor(w, c, MAGMPC_IPM_REGULARIZATION)) {
+            info->status = m.hard_violation <= tol_p ? MAGMPC_STATUS_SOLVED_INACCURATE : MAGMPC_STATUS_MAX_ITERATIONS;
+            break;
+        }
+        /* Predictor (affine scaling), Mehrotra's centring, corrector. */
+        magmpc_riccati_solve(w, 0);
+        alpha = magmpc_ipm_row_steps(w, c);
+        mu_p = m.sides > 0 ? magmpc_ipm_complementarity_after(w, c, alpha) / (magmpc_real)m.sides : MAGMPC_R(0.0);
+        sigma = mu > MAGMPC_R(0.0) ? mu_p / mu : MAGMPC_R(0.0);
+        sigma = magmpc_clamp(sigma * sigma * sigma, MAGMPC_R(0.0), MAGMPC_R(1.0));
+        magmpc_ipm_corrector(w, c, sigma * mu);
+        magmpc_riccati_solve(w, 0);
+        alpha = magmpc_min(MAGMPC_R(1.0), MAGMPC_IPM_STEP_FRACTION * magmpc_ipm_row_steps(w, c));
+        if (!(alpha > MAGMPC_IPM_MIN_STEP)) { /* no progress left: the point as it is */
+            info->status = m.hard_violation <= tol_p ? MAGMPC_STATUS_SOLVED_INACCURATE : MAGMPC_STATUS_MAX_ITERATIONS;
+            break;
+        }
+        magmpc_ipm_update(w, c, alpha);
+    }
+    w->iterate.mu = info->mu;
+    w->iterate.warm = info->status == MAGMPC_STATUS_SOLVED || info->status == MAGMPC_STATUS_SOLVED_INACCURATE;
+    return info->status;
+}
+
+#endif /* MAGMPC_MPC_IPM_IMPL_H */

@@ -1,12 +1,13 @@
-// Google Benchmark of a generated solver (host build) on shared/BENCHMARK.md's closed-loop sequence:
-// 40 QPs solved in order with warm start, as on the board (set reference and obstacles, solve, command).
+// Google Benchmark of a generated solver (host build) on shared/BENCHMARK.md's closed-loop sequences E (the
+// circle, 40 QPs) and H (the square, 60 QPs), solved in order with warm start as on the board (set reference and
+// obstacles, solve, command).
 //
 //   bench_NAME [--benchmark_repetitions=5]
 //
 // Compiled once per generated solver (MAGMPC_CC_PREFIX, MAGMPC_CC_UPPER, MAGMPC_CC_HEADER, MAGMPC_CC_SPEC).
 #include <benchmark/benchmark.h>
 
-#include "generated_solver.h"
+#include "generated_binding.h"
 #include "instances.h"
 #include "magmpc/reference/reference_solver.h"
 
@@ -14,29 +15,47 @@ namespace {
 
 using namespace magmpc::crosscheck;
 
-/// The 40 QPs of the sequence, driven by the reference solver's exact inputs (so the QPs are fixed).
-const Sequence& sequence() {
-    static const Sequence seq = [] {
-        const auto spec = read_problem_spec(MAGMPC_CC_SPEC);
-        return benchmark_sequence(spec, [&](const Instance& in) {
-            const HostQp host = build_host_qp(spec, in);
-            const auto r = magmpc::reference::solve(host.qp);
-            return Pose{host.u_ref[0] + r.x[0], host.u_ref[1] + r.x[1], 0.0};
-        });
-    }();
-    return seq;
+/// The reference solver's first input (so the sequence's QPs do not depend on the solver measured).
+Pose exact_command(const ProblemSpec& spec, const Instance& in) {
+    const HostQp host = build_host_qp(spec, in);
+    const auto r = magmpc::reference::solve(host.qp);
+    return Pose{host.u_ref[0] + r.x[0], host.u_ref[1] + r.x[1], 0.0};
 }
 
+const Sequence& sequence(bool hard) {
+    static const ProblemSpec spec = read_problem_spec(MAGMPC_CC_SPEC);
+    static const Sequence easy = benchmark_sequence(spec, [](const Instance& in) { return exact_command(spec, in); });
+    static const Sequence square = hard_sequence(spec, [](const Instance& in) { return exact_command(spec, in); });
+    return hard ? square : easy;
+}
+
+/// The board's replan: reference, obstacles, solve, command.
 void replan(CC(_workspace) & ws, const Instance& in, Real u[2], CC(_info) & info) {
-    solve_generated(ws, in, info);
+    constexpr int N = CCU(_N);
+    Real xr[N + 1], yr[N + 1], tr[N + 1], cx[4], cy[4], r[4];
+    for (std::size_t k = 0; k <= N; ++k) {
+        xr[k] = static_cast<Real>(in.reference[k][0]);
+        yr[k] = static_cast<Real>(in.reference[k][1]);
+        tr[k] = static_cast<Real>(in.reference[k][2]);
+    }
+    const int n = static_cast<int>(std::min<std::size_t>(in.obstacles.size(), 4));
+    for (int j = 0; j < n; ++j) {
+        cx[j] = static_cast<Real>(in.obstacles[static_cast<std::size_t>(j)][0]);
+        cy[j] = static_cast<Real>(in.obstacles[static_cast<std::size_t>(j)][1]);
+        r[j] = static_cast<Real>(in.obstacles[static_cast<std::size_t>(j)][2]);
+    }
+    const Real state[3] = {static_cast<Real>(in.state[0]), static_cast<Real>(in.state[1]), static_cast<Real>(in.state[2])};
+    CC(_set_reference)(&ws, xr, yr, tr);
+    CC(_set_obstacles)(&ws, n, cx, cy, r);
+    CC(_solve)(&ws, state, &info);
     CC(_get_command)(&ws, u);
 }
 
-/// One iteration = one QP of the sequence (cycling through the 40 with warm start).
-void BM_Replan(benchmark::State& state) {
+/// One iteration = one QP of the sequence (cycling through it with warm start).
+void run(benchmark::State& state, bool hard) {
     static CC(_workspace) ws;
     CC(_init)(&ws, nullptr);
-    const auto& seq = sequence();
+    const auto& seq = sequence(hard);
     std::size_t t = 0;
     long iterations = 0, qps = 0;
     for (auto _ : state) {
@@ -51,10 +70,14 @@ void BM_Replan(benchmark::State& state) {
         iterations += info.iterations;
         ++qps;
     }
-    state.counters["admm_iterations_per_qp"] = static_cast<double>(iterations) / static_cast<double>(qps);
+    state.counters["iterations_per_qp"] = static_cast<double>(iterations) / static_cast<double>(qps);
 }
+
+void BM_E(benchmark::State& state) { run(state, false); }
+void BM_H(benchmark::State& state) { run(state, true); }
 
 }  // namespace
 
-BENCHMARK(BM_Replan)->Name(MAGMPC_CC_HEADER)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_E)->Name(MAGMPC_CC_HEADER " E")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_H)->Name(MAGMPC_CC_HEADER " H")->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

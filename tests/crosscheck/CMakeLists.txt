@@ -1,25 +1,46 @@
 # The cross-check harness: the spec read on its own (problem_spec.cpp), the host QP models (built independently
 # of the generated C), the instance families, and one NAME_crosscheck executable per generated solver.
+# The harness proper (both models) is compiled once; each generated solver adds only its binding.
 add_library(magmpc_crosscheck_core STATIC problem_spec.cpp host_qp_model.cpp instances.cpp linear_qp_model.cpp
-  ellipsoid_reference.cpp qemu_run.cpp)
+  ellipsoid_reference.cpp qemu_run.cpp unicycle_harness.cpp linear_harness.cpp)
 target_include_directories(magmpc_crosscheck_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(magmpc_crosscheck_core PUBLIC magmpc_reference yaml-cpp PRIVATE fmt::fmt magmpc_sanitizers)
+target_link_libraries(magmpc_crosscheck_core PUBLIC magmpc_reference magmpc_runtime yaml-cpp fmt::fmt CLI11::CLI11
+  nlohmann_json::nlohmann_json PRIVATE magmpc_sanitizers)
 magmpc_strict_cxx(magmpc_crosscheck_core)
 
-set(MAGMPC_CROSSCHECK_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/unicycle_crosscheck.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/linear_crosscheck.cpp CACHE INTERNAL "")
+set(MAGMPC_CROSSCHECK_MAIN ${CMAKE_CURRENT_SOURCE_DIR}/crosscheck_main.cpp CACHE INTERNAL "")
 
-# magmpc_add_crosscheck(NAME): the harness for the generated solver NAME (a target of magmpc_add_solver). Both
-# harness sources are compiled; the generated header's <PREFIX>_MODEL makes one of them the program.
+# magmpc_add_crosscheck(NAME): NAME_crosscheck, the harness bound to the generated solver NAME (a target of
+# magmpc_add_solver); the generated header's <PREFIX>_MODEL chooses the unicycle or the linear harness.
 function(magmpc_add_crosscheck name)
   get_target_property(spec ${name} MAGMPC_SPEC)
   string(TOUPPER ${name} upper)
-  add_executable(${name}_crosscheck ${MAGMPC_CROSSCHECK_SOURCES})
+  add_executable(${name}_crosscheck ${MAGMPC_CROSSCHECK_MAIN})
   target_compile_definitions(${name}_crosscheck PRIVATE MAGMPC_CC_PREFIX=${name} MAGMPC_CC_UPPER=${upper}
     MAGMPC_CC_HEADER="${name}.h" MAGMPC_CC_SPEC="${spec}")
-  target_link_libraries(${name}_crosscheck PRIVATE ${name} magmpc_crosscheck_core CLI11::CLI11 fmt::fmt
-    nlohmann_json::nlohmann_json magmpc_sanitizers)
+  target_link_libraries(${name}_crosscheck PRIVATE ${name} magmpc_crosscheck_core magmpc_sanitizers)
   magmpc_strict_cxx(${name}_crosscheck)
+endfunction()
+
+# The problem of a benchmark sequence (SEQ: bench for E, hard for H; specs/SEQ.yaml.in) with horizon N, R = 0 or
+# 1e-3 (RV r0 / r1), PRECISION f32 / f64 and METHOD admm / ipm, as the generated solver NAME.
+function(benchmark_solver name seq N rv prec method)
+  set(NAME ${name})
+  set(R 0)
+  if(rv STREQUAL "r1")
+    set(R 1e-3)
+  endif()
+  set(PRECISION float64)
+  if(prec STREQUAL "f32")
+    set(PRECISION float32)
+  endif()
+  if(method STREQUAL "ipm")
+    set(SOLVER "  method: ipm_riccati")
+  else()
+    set(SOLVER "  method: admm_riccati\n  max_iterations: 4000\n  eps_abs: 1e-4\n  eps_rel: 1e-4\n  rho: 0.1\n  sigma: 1e-6\n  alpha: 1.6\n  check_every: 5")
+  endif()
+  configure_file(specs/${seq}.yaml.in ${CMAKE_CURRENT_BINARY_DIR}/specs/${name}.yaml @ONLY)
+  magmpc_add_solver(${name} SPEC ${CMAKE_CURRENT_BINARY_DIR}/specs/${name}.yaml)
 endfunction()
 
 # The benchmark problem at every horizon, both R variants, both precisions. Every solver is generated and
@@ -28,26 +49,11 @@ endfunction()
 # sanitizer build, where each harness costs a minute of compile time).
 option(MAGMPC_ALL_CROSSCHECKS "Build a cross-check harness for every benchmark solver" ON)
 set(MAGMPC_TESTED_CROSSCHECKS bench_n4_r0_f64 bench_n4_r0_f32 bench_n50_r0_f64)
-set(MAGMPC_BENCH_SPECS "" CACHE INTERNAL "")
 foreach(N 4 10 20 50 100)
   foreach(rv r0 r1)
     foreach(prec f32 f64)
       set(NAME bench_n${N}_${rv}_${prec})
-      if(rv STREQUAL "r0")
-        set(R 0)
-      else()
-        set(R 1e-3)
-      endif()
-      if(prec STREQUAL "f32")
-        set(PRECISION float32)
-        set(EPS 1e-4)
-      else()
-        set(PRECISION float64)
-        set(EPS 1e-4)
-      endif()
-      set(MAX_ITER 4000)
-      configure_file(specs/bench.yaml.in ${CMAKE_CURRENT_BINARY_DIR}/specs/${NAME}.yaml @ONLY)
-      magmpc_add_solver(${NAME} SPEC ${CMAKE_CURRENT_BINARY_DIR}/specs/${NAME}.yaml)
+      benchmark_solver(${NAME} bench ${N} ${rv} ${prec} admm)
       if(MAGMPC_ALL_CROSSCHECKS OR NAME IN_LIST MAGMPC_TESTED_CROSSCHECKS)
         magmpc_add_crosscheck(${NAME})
       endif()
@@ -55,19 +61,14 @@ foreach(N 4 10 20 50 100)
   endforeach()
 endforeach()
 
-# The benchmark problem for the interior-point method.
 foreach(N 4 50)
   foreach(prec f32 f64)
-    set(NAME bipm_n${N}_r0_${prec})
-    set(R 0)
-    if(prec STREQUAL "f32")
-      set(PRECISION float32)
-    else()
-      set(PRECISION float64)
-    endif()
-    configure_file(specs/bench_ipm.yaml.in ${CMAKE_CURRENT_BINARY_DIR}/specs/${NAME}.yaml @ONLY)
-    magmpc_add_solver(${NAME} SPEC ${CMAKE_CURRENT_BINARY_DIR}/specs/${NAME}.yaml)
-    magmpc_add_crosscheck(${NAME})
+    benchmark_solver(hard_n${N}_r0_${prec} hard ${N} r0 ${prec} ipm)
+    magmpc_add_crosscheck(hard_n${N}_r0_${prec})
+    benchmark_solver(hard_admm_n${N}_r0_${prec} hard ${N} r0 ${prec} admm)
+    magmpc_add_crosscheck(hard_admm_n${N}_r0_${prec})
+    benchmark_solver(bipm_n${N}_r0_${prec} bench ${N} r0 ${prec} ipm)
+    magmpc_add_crosscheck(bipm_n${N}_r0_${prec})
   endforeach()
 endforeach()
 
@@ -106,7 +107,7 @@ foreach(cfg bench_n4_r0_f64 bench_n4_r0_f32)
     set(allowed 2)
   endif()
   add_test(NAME crosscheck_${cfg}
-    COMMAND ${cfg}_crosscheck --cases 1000 --seed 1 --max-failures ${allowed}
+    COMMAND ${cfg}_crosscheck --cases 1000 --seed 1 
             --json ${CMAKE_CURRENT_BINARY_DIR}/${cfg}.json --dump-failures ${CMAKE_CURRENT_BINARY_DIR}/failures)
   set_tests_properties(crosscheck_${cfg} PROPERTIES LABELS crosscheck)
 endforeach()
@@ -118,12 +119,12 @@ add_test(NAME crosscheck_bench_n50_r0_f64 COMMAND bench_n50_r0_f64_crosscheck --
 # ellipsoidal terminal set, preconditioned), lateral_soft (soft state bounds).
 add_test(NAME crosscheck_lateral COMMAND lateral_crosscheck --cases 500 --seed 1
          --json ${CMAKE_CURRENT_BINARY_DIR}/lateral.json)
-add_test(NAME crosscheck_dint COMMAND dint_crosscheck --cases 500 --seed 1 --max-failures 1
+add_test(NAME crosscheck_dint COMMAND dint_crosscheck --cases 500 --seed 1 
          --json ${CMAKE_CURRENT_BINARY_DIR}/dint.json)
 add_test(NAME crosscheck_lateral_soft COMMAND lateral_soft_crosscheck --cases 500 --seed 1
          --json ${CMAKE_CURRENT_BINARY_DIR}/lateral_soft.json)
 # The solver the firmware flashes (soft obstacles, float32) and a terminal ellipsoid (preconditioned).
-add_test(NAME crosscheck_rodbot_mpc COMMAND rodbot_mpc_crosscheck --cases 500 --seed 7 --max-failures 1
+add_test(NAME crosscheck_rodbot_mpc COMMAND rodbot_mpc_crosscheck --cases 500 --seed 7 
          --json ${CMAKE_CURRENT_BINARY_DIR}/rodbot_mpc.json)
 add_test(NAME crosscheck_ell_n10_f64 COMMAND ell_n10_f64_crosscheck --cases 300 --seed 1
          --json ${CMAKE_CURRENT_BINARY_DIR}/ell_n10_f64.json)
@@ -148,7 +149,8 @@ if(MAGMPC_ENABLE_CROSS)
   endif()
   include(ExternalProject)
   set(MAGMPC_TARGET_SOLVER_NAMES bench_n4_r0_f32 bench_n4_r1_f32 bench_n10_r0_f32 bench_n20_r0_f32 bench_n50_r0_f32
-      bench_n50_r1_f32 bench_n100_r0_f32 rodbot_mpc ell_n10_f32 dint)
+      bench_n50_r1_f32 bench_n100_r0_f32 rodbot_mpc ell_n10_f32 dint hard_n4_r0_f32 hard_n50_r0_f32 hard_admm_n4_r0_f32
+      hard_admm_n50_r0_f32 bipm_n4_r0_f32 bipm_n50_r0_f32)
   # NAME:GENERATED_DIR of each generated target, '|'-separated for the external project's command line
   function(generated_dirs out)
     set(entries "")
@@ -179,7 +181,7 @@ if(MAGMPC_ENABLE_CROSS)
     COMMAND bench_n4_r0_f32_crosscheck --cases 150 --seed 3 --qemu ${CMAKE_BINARY_DIR}/target/bench_n4_r0_f32_target.elf
             --json ${CMAKE_CURRENT_BINARY_DIR}/qemu_bench_n4_r0_f32.json)
   add_test(NAME crosscheck_qemu_ell_n10_f32
-    COMMAND ell_n10_f32_crosscheck --cases 150 --seed 3 --max-failures 1
+    COMMAND ell_n10_f32_crosscheck --cases 150 --seed 3 
             --qemu ${CMAKE_BINARY_DIR}/target/ell_n10_f32_target.elf --json ${CMAKE_CURRENT_BINARY_DIR}/qemu_ell_n10_f32.json)
   add_test(NAME crosscheck_qemu_rodbot_mpc
     COMMAND rodbot_mpc_crosscheck --cases 150 --seed 3

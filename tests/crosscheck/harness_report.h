@@ -1,12 +1,15 @@
-// What both cross-check harnesses report: the generated solvers' outcome names (MAGMPC_STATUS_*) and the
-// per-family statistics with their table and JSON.
+// What both cross-check harnesses share: the generated solvers' outcome names (MAGMPC_STATUS_*), the per-family
+// statistics with their table and JSON, percentiles, and the allow-list of named failing cases.
 #pragma once
 
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <fstream>
 #include <map>
+#include <vector>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 
 #include "magmpc/mpc_layout.h"
@@ -52,6 +55,45 @@ inline void report_families(const std::map<std::string, FamilyStats>& stats, nlo
         report["families"][family] = {{"cases", st.cases}, {"failures", st.failures}, {"max_u_error", st.worst_u},
                                       {"max_violation", st.worst_violation}, {"max_iterations", st.max_iterations}};
     }
+}
+
+/// Percentiles of a set of counts.
+struct Spread {
+    double median = 0, p90 = 0, p99 = 0, max = 0;
+};
+inline Spread spread(std::vector<double> v) {
+    Spread s;
+    if (v.empty()) return s;
+    std::sort(v.begin(), v.end());
+    auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5))]; };
+    s.median = at(0.5);
+    s.p90 = at(0.9);
+    s.p99 = at(0.99);
+    s.max = v.back();
+    return s;
+}
+
+/// One named allow-list entry: a failing case (sequence:step) accepted up to a measured bound.
+struct Allowance {
+    std::string reason;
+    double max_u_error = 0, max_gap = 0;
+};
+
+inline std::map<std::string, Allowance> read_allow_list(const std::string& file, const std::string& solver) {
+    std::map<std::string, Allowance> out;
+    if (file.empty()) return out;
+    std::ifstream in(file);
+    if (!in) throw std::runtime_error("cannot read the allow-list " + file);
+    const nlohmann::ordered_json j = nlohmann::ordered_json::parse(in);
+    if (!j.contains(solver)) return out;
+    for (const auto& e : j.at(solver)) {
+        Allowance a;
+        a.reason = e.value("reason", "");
+        a.max_u_error = e.value("max_u_error", 0.0);
+        a.max_gap = e.value("max_gap", 0.0);
+        out[e.at("case").get<std::string>()] = a;
+    }
+    return out;
 }
 
 }  // namespace magmpc::crosscheck

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "magmpc/reference/reference_solver.h"
+
 namespace magmpc::crosscheck {
 
 namespace {
@@ -62,20 +64,20 @@ HostQp build_host_qp(const ProblemSpec& s, const Instance& in) {
     // Inequality rows on z.
     for (int k = 0; k < N; ++k) {
         const double vr = h.u_ref[2 * k], wr = h.u_ref[2 * k + 1];
-        h.rows.push_back({{{u_index(k, 0), 1.0}}, s.v.lo - vr, s.v.hi - vr, s.soft_input});
-        h.rows.push_back({{{u_index(k, 1), 1.0}}, s.omega.lo - wr, s.omega.hi - wr, s.soft_input});
+        h.rows.push_back({{{u_index(k, 0), 1.0}}, s.v.lo - vr, s.v.hi - vr, s.soft_input, "v"});
+        h.rows.push_back({{{u_index(k, 1), 1.0}}, s.omega.lo - wr, s.omega.hi - wr, s.soft_input, "w"});
         if (s.kappa) {
             // |ω_r + ω̃| ≤ κ (v_r + ṽ), unscaled here.
             const double kappa = *s.kappa;
-            h.rows.push_back({{{u_index(k, 1), 1.0}, {u_index(k, 0), -kappa}}, -kInf, kappa * vr - wr, s.soft_input});
-            h.rows.push_back({{{u_index(k, 1), -1.0}, {u_index(k, 0), -kappa}}, -kInf, kappa * vr + wr, s.soft_input});
+            h.rows.push_back({{{u_index(k, 1), 1.0}, {u_index(k, 0), -kappa}}, -kInf, kappa * vr - wr, s.soft_input, "cone"});
+            h.rows.push_back({{{u_index(k, 1), -1.0}, {u_index(k, 0), -kappa}}, -kInf, kappa * vr + wr, s.soft_input, "cone"});
         }
     }
     for (int k = 1; k <= N; ++k) {
         const auto& p = ref[static_cast<std::size_t>(k)];
         if (s.has_workspace()) {
-            h.rows.push_back({{{x_index(N, k, 0), 1.0}}, s.workspace_x->lo - p[0], s.workspace_x->hi - p[0], s.soft_workspace});
-            h.rows.push_back({{{x_index(N, k, 1), 1.0}}, s.workspace_y->lo - p[1], s.workspace_y->hi - p[1], s.soft_workspace});
+            h.rows.push_back({{{x_index(N, k, 0), 1.0}}, s.workspace_x->lo - p[0], s.workspace_x->hi - p[0], s.soft_workspace, "workspace"});
+            h.rows.push_back({{{x_index(N, k, 1), 1.0}}, s.workspace_y->lo - p[1], s.workspace_y->hi - p[1], s.soft_workspace, "workspace"});
         }
         for (const auto& o : in.obstacles) {
             // Paper eqs. 7–9: normal from the reference point to the centre, offset distance − r_O − r_R.
@@ -84,12 +86,12 @@ HostQp build_host_qp(const ProblemSpec& s, const Instance& in) {
             double ax = dist > 1e-9 ? dx / dist : -std::sin(p[2]);
             double ay = dist > 1e-9 ? dy / dist : std::cos(p[2]);
             const double b = dist - o[2] - s.robot_radius - s.safety_margin;
-            h.rows.push_back({{{x_index(N, k, 0), ax}, {x_index(N, k, 1), ay}}, -kInf, b, s.soft_obstacles});
+            h.rows.push_back({{{x_index(N, k, 0), ax}, {x_index(N, k, 1), ay}}, -kInf, b, s.soft_obstacles, "obstacle"});
         }
         if (k == N && s.terminal == TerminalSet::kBox)
             for (int i = 0; i < 3; ++i) {
                 const double hw = s.terminal_half_widths[static_cast<std::size_t>(i)];
-                h.rows.push_back({{{x_index(N, k, i), 1.0}}, -hw, hw, s.soft_terminal});
+                h.rows.push_back({{{x_index(N, k, i), 1.0}}, -hw, hw, s.soft_terminal, "terminal"});
             }
     }
 
@@ -171,6 +173,121 @@ double hard_violation(const HostQp& h, const Eigen::VectorXd& U) {
         worst = std::max({worst, a - r.hi, r.lo - a});
     }
     return worst;
+}
+
+Eigen::VectorXd rollout_point(const HostQp& h, const Eigen::VectorXd& U) {
+    const int N = h.N;
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(h.qp.num_variables());
+    z.head(2 * N) = U;
+    Eigen::Vector3d x = h.x0;
+    for (int k = 0; k < N; ++k) {
+        x = h.A[static_cast<std::size_t>(k)] * x + h.B[static_cast<std::size_t>(k)] * U.segment<2>(2 * k);
+        z.segment<3>(2 * N + 3 * k) = x;
+    }
+    int slack = 5 * N;
+    for (const auto& r : h.rows) {
+        if (r.weight <= 0) continue;
+        double a = 0.0;
+        for (const auto& [j, v] : r.coefficients) a += v * z[j];
+        z[slack++] = std::max({0.0, a - r.hi, r.lo - a});
+    }
+    return z;
+}
+
+double objective_of(const HostQp& h, const Eigen::VectorXd& U) { return h.qp.objective(rollout_point(h, U)); }
+
+std::vector<int> hard_row_indices(const HostQp& h) {
+    std::vector<int> out;
+    int row = 3 * h.N;
+    for (const auto& r : h.rows) {
+        if (r.weight > 0) {
+            row += 2;
+        } else {
+            out.push_back(row);
+            ++row;
+        }
+    }
+    return out;
+}
+
+double hard_margin(const reference::QpProblem& qp, const std::vector<int>& hard_rows, int num_dynamics_rows) {
+    // Variables: the QP's (its slacks unused) and m; rows: the dynamics, then each hard side with the margin.
+    const int n = qp.num_variables() + 1;
+    const int m_index = n - 1;
+    std::vector<Eigen::Triplet<double>> t;
+    std::vector<double> lo, hi;
+    const reference::SparseMatrix A = qp.A;  // column-major: walk the columns once into rows
+    std::vector<std::vector<std::pair<int, double>>> rows(static_cast<std::size_t>(qp.num_constraints()));
+    for (int j = 0; j < A.outerSize(); ++j)
+        for (reference::SparseMatrix::InnerIterator it(A, j); it; ++it) rows[static_cast<std::size_t>(it.row())].emplace_back(j, it.value());
+    int row = 0;
+    auto add_row = [&](int source, double margin_sign, double l, double u) {
+        for (const auto& [j, v] : rows[static_cast<std::size_t>(source)]) t.emplace_back(row, j, v);
+        if (margin_sign != 0.0) t.emplace_back(row, m_index, margin_sign);
+        lo.push_back(l);
+        hi.push_back(u);
+        ++row;
+    };
+    for (int i = 0; i < num_dynamics_rows; ++i) add_row(i, 0.0, qp.l[i], qp.u[i]);
+    for (int i : hard_rows) {
+        if (std::isfinite(qp.l[i])) add_row(i, -1.0, qp.l[i], reference::kInfinity);  // a z − m ≥ l
+        if (std::isfinite(qp.u[i])) add_row(i, 1.0, -reference::kInfinity, qp.u[i]);  // a z + m ≤ u
+    }
+    reference::QpProblem lp;
+    lp.P.resize(n, n);
+    lp.q = Eigen::VectorXd::Zero(n);
+    lp.q[m_index] = -1.0;
+    lp.A.resize(row, n);
+    lp.A.setFromTriplets(t.begin(), t.end());
+    lp.l = Eigen::Map<Eigen::VectorXd>(lo.data(), row);
+    lp.u = Eigen::Map<Eigen::VectorXd>(hi.data(), row);
+    lp.lb = Eigen::VectorXd::Constant(n, -reference::kInfinity);
+    lp.ub = Eigen::VectorXd::Constant(n, reference::kInfinity);
+    lp.ub[m_index] = 1.0;
+    reference::Settings settings;
+    settings.eps_abs = settings.eps_rel = 1e-11;
+    const auto r = reference::solve(lp, settings);
+    if (r.status != reference::Status::kSolved) return reference::solve(lp).x[m_index];
+    return r.x[m_index];
+}
+
+double kkt_residual(const reference::QpProblem& qp, const Eigen::VectorXd& z, double active) {
+    // Unknowns λ = (y, w); minimise ½‖g + Mᵀλ‖², g = Pz + q, M = [A; I] — a QP in λ with P' = M Mᵀ.
+    const int n = qp.num_variables(), m = qp.num_constraints();
+    const Eigen::VectorXd g = qp.P * z + qp.q;
+    const Eigen::VectorXd az = qp.A * z;
+    reference::SparseMatrix I(n, n);
+    I.setIdentity();
+    reference::SparseMatrix M(m + n, n);
+    {
+        std::vector<Eigen::Triplet<double>> t;
+        for (int j = 0; j < qp.A.outerSize(); ++j)
+            for (reference::SparseMatrix::InnerIterator it(qp.A, j); it; ++it) t.emplace_back(it.row(), j, it.value());
+        for (int j = 0; j < n; ++j) t.emplace_back(m + j, j, 1.0);
+        M.setFromTriplets(t.begin(), t.end());
+    }
+    reference::QpProblem ls;
+    ls.P = M * M.transpose();
+    ls.q = M * g;
+    ls.A.resize(0, m + n);
+    ls.l.resize(0);
+    ls.u.resize(0);
+    ls.lb.resize(m + n);
+    ls.ub.resize(m + n);
+    auto bounds = [&](int i, double value, double lo, double hi) {
+        const bool equal = lo == hi;
+        const bool at_hi = std::isfinite(hi) && value >= hi - active;
+        const bool at_lo = std::isfinite(lo) && value <= lo + active;
+        ls.lb[i] = equal || at_lo ? -reference::kInfinity : 0.0;
+        ls.ub[i] = equal || at_hi ? reference::kInfinity : 0.0;
+    };
+    for (int i = 0; i < m; ++i) bounds(i, az[i], qp.l[i], qp.u[i]);
+    for (int j = 0; j < n; ++j) bounds(m + j, z[j], qp.lb[j], qp.ub[j]);
+    reference::Settings settings;
+    settings.eps_abs = settings.eps_rel = 1e-12;
+    const auto r = reference::solve(ls, settings);
+    const Eigen::VectorXd lambda = r.x.size() == m + n ? r.x : Eigen::VectorXd::Zero(m + n);
+    return (g + M.transpose() * lambda).lpNorm<Eigen::Infinity>() / std::max(1.0, g.lpNorm<Eigen::Infinity>());
 }
 
 }  // namespace magmpc::crosscheck

@@ -25,7 +25,8 @@ struct Instance {
 struct Row {
     std::vector<std::pair<int, double>> coefficients;  // (index into z, value)
     double lo, hi;
-    double weight;  // 0: hard
+    double weight;      // 0: hard
+    const char* group;  // v, w, cone, workspace, obstacle, terminal
 };
 
 struct HostQp {
@@ -49,5 +50,24 @@ reference::QpProblem assemble_qp(int n, int num_free, const std::vector<Eigen::T
 /// Largest violation of the hard rows when the deviation inputs U (2N) are rolled out exactly through the
 /// linearised dynamics from x̃_0 (the QP's own model), in the rows' units (mm, rad, or rates).
 double hard_violation(const HostQp& host, const Eigen::VectorXd& U);
+
+/// z = (U, x̃_1..x̃_N, the soft rows' slacks) of the deviation inputs U, rolled out exactly.
+Eigen::VectorXd rollout_point(const HostQp& host, const Eigen::VectorXd& U);
+
+/// The QP's objective at rollout_point(U): the quadratic cost plus the soft rows' penalties.
+double objective_of(const HostQp& host, const Eigen::VectorXd& U);
+
+/// Feasibility truth of the hard rows: the largest margin m (capped at 1) by which some input sequence meets
+/// every hard row, an LP solved by the reference solver. m ≥ 0: feasible; m < 0: no input sequence meets them.
+double hard_margin(const reference::QpProblem& qp, const std::vector<int>& hard_rows, int num_dynamics_rows);
+
+/// An independent KKT test of a primal point z of the QP: the stationarity residual ‖Pz + q + Aᵀy + w‖∞ with
+/// the best multipliers that complementarity allows (y ≥ 0 only on rows at their upper bound within `active`,
+/// y ≤ 0 only at their lower, free on equalities, 0 elsewhere; w likewise for the variable bounds), relative to
+/// max(1, ‖Pz + q‖∞). Found by the reference solver as a bounded least-squares problem.
+double kkt_residual(const reference::QpProblem& qp, const Eigen::VectorXd& z, double active);
+
+/// Indices into qp's rows of the hard inequality rows of a host QP (after its 3N dynamics rows).
+std::vector<int> hard_row_indices(const HostQp& host);
 
 }  // namespace magmpc::crosscheck

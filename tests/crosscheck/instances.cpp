@@ -90,6 +90,89 @@ Sequence benchmark_sequence(const ProblemSpec& s, const std::function<Pose(const
     return seq;
 }
 
+Pose plant_arc(const Pose& x, double v, double w, double T) {
+    if (std::abs(w) < 1e-12) return {x[0] + v * T * std::cos(x[2]), x[1] + v * T * std::sin(x[2]), x[2]};
+    return {x[0] + v / w * (std::sin(x[2] + w * T) - std::sin(x[2])), x[1] - v / w * (std::cos(x[2] + w * T) - std::cos(x[2])),
+            x[2] + w * T};
+}
+
+Pose hard_reference(double t) {
+    // Anticlockwise from (−1.8, −1.8): +x at 0.6 mm/s (6 s), +y at 1.2 mm/s (3 s), −x at 0.4 mm/s (9 s),
+    // −y at 0.6 mm/s (6 s); a sample on a corner takes the heading of the side that starts there.
+    constexpr double a = 1.8, lap = 24.0;
+    double tau = std::fmod(t, lap);
+    if (tau < 0) tau += lap;
+    if (tau < 6.0) return {-a + 0.6 * tau, -a, 0.0};
+    if (tau < 9.0) return {a, -a + 1.2 * (tau - 6.0), M_PI / 2};
+    if (tau < 18.0) return {a - 0.4 * (tau - 9.0), a, M_PI};
+    return {-a, a - 0.6 * (tau - 18.0), -M_PI / 2};
+}
+
+Sequence hard_sequence(const ProblemSpec& s, const std::function<Pose(const Instance&)>& exact_command) {
+    Sequence seq{"hard", "square-60", {}};
+    Pose x{-1.2, -1.5, M_PI};  // facing backwards
+    for (int t = 0; t < 60; ++t) {
+        Instance in;
+        in.reference = sample(hard_reference, t * s.sample_time, s.sample_time, s.horizon);
+        in.obstacles = fit(s, {{0.0, -2.0, 0.15}, {1.8, 0.6, 0.10}});
+        in.state = x;
+        seq.steps.push_back(in);
+        const Pose u = exact_command(in);
+        x = plant_arc(x, u[0], u[1], s.sample_time);
+    }
+    return seq;
+}
+
+std::vector<Sequence> edge_instances(const ProblemSpec& s, std::mt19937& rng, int count) {
+    std::vector<Sequence> out;
+    const double wmax = std::min(std::abs(s.omega.lo), s.omega.hi);
+    for (int c = 0; c < count; ++c) {
+        const int kind = c % 4;
+        const auto path = random_path(s, rng);
+        Instance in;
+        in.reference = sample(path, 0.0, s.sample_time, s.horizon);
+        const Pose& r0 = in.reference[0];
+        std::string name;
+        in.state = {r0[0] + uniform(rng, -0.1, 0.1), r0[1] + uniform(rng, -0.1, 0.1), r0[2] + uniform(rng, -0.1, 0.1)};
+        switch (kind) {
+            case 0: {  // an obstacle whose boundary grazes the reference and the robot's way
+                name = "near-obstacle";
+                if (s.max_obstacles > 0) {
+                    const Pose& p = in.reference[static_cast<std::size_t>(1 + rng() % static_cast<unsigned>(s.horizon))];
+                    const double r = uniform(rng, 0.05, 0.3);
+                    const double side = (r + s.robot_radius + s.safety_margin + uniform(rng, -0.05, 0.05)) * (rng() % 2 ? 1 : -1);
+                    const Obstacle o{p[0] - side * std::sin(p[2]), p[1] + side * std::cos(p[2]), r};
+                    if (std::hypot(o[0] - in.state[0], o[1] - in.state[1]) > o[2] + s.robot_radius + s.safety_margin + 0.02)
+                        in.obstacles.push_back(o);
+                }
+                break;
+            }
+            case 1: {  // the reference along the workspace's edge, the robot on either side of it
+                name = "workspace-edge";
+                if (s.workspace_x) {
+                    const double ex = uniform(rng, -0.05, 0.05) + (rng() % 2 ? s.workspace_x->hi : s.workspace_x->lo);
+                    const double shift = ex - r0[0];
+                    for (auto& p : in.reference) p[0] += shift;
+                    in.state[0] += shift;
+                }
+                break;
+            }
+            case 2:  // far off: every input saturates
+                name = "saturating";
+                in.state = {r0[0] + uniform(rng, -1.5, 1.5), r0[1] + uniform(rng, -1.5, 1.5), r0[2] + uniform(rng, -M_PI, M_PI)};
+                break;
+            default: {  // the reference turns faster than ω allows (and than the cone allows at its speed)
+                name = "spinning";
+                const double rate = (rng() % 2 ? 1 : -1) * uniform(rng, 1.5, 4.0) * wmax;
+                for (std::size_t k = 0; k < in.reference.size(); ++k) in.reference[k][2] = r0[2] + rate * s.sample_time * static_cast<double>(k);
+                break;
+            }
+        }
+        out.push_back({"edge", name + "-" + std::to_string(c), {in}});
+    }
+    return out;
+}
+
 std::vector<Sequence> paper_sequences(const ProblemSpec& s, std::mt19937& rng, int steps) {
     std::vector<Sequence> out;
     // Limaçon r(φ) = b + a cos φ with an inner loop, traversed at φ = ω t, scaled to stay within

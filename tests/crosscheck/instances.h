@@ -34,7 +34,21 @@ std::vector<Sequence> random_instances(const ProblemSpec& spec, std::mt19937& rn
 /// v_r = 0, straight lines, an obstacle centred on the reference, one far away, the robot inside one.
 std::vector<Sequence> degenerate_instances(const ProblemSpec& spec, std::mt19937& rng, int count);
 
-/// Exact unicycle step of BENCHMARK.md (constant v, ω over T).
+/// Exact unicycle step of BENCHMARK.md's sequence E (second order in T, as the model's discretisation).
 Pose plant_step(const Pose& x, double v, double omega, double T);
+
+/// The exact arc of constant v, ω over T (sequence H's plant).
+Pose plant_arc(const Pose& x, double v, double omega, double T);
+
+/// Sequence H of shared/BENCHMARK.md: the square with a too-fast side, two obstacles, the backwards start, 60
+/// steps; the plant moves by `exact_command` (the reference solver's first input) along an exact arc.
+Sequence hard_sequence(const ProblemSpec& spec, const std::function<Pose(const Instance&)>& exact_command);
+
+/// Sequence H's reference at time t.
+Pose hard_reference(double t);
+
+/// Instances at the edges of the constraints: obstacles grazing the way, references along the workspace's
+/// edge, saturating deviations, references spinning faster than ω allows. Each its own cold sequence.
+std::vector<Sequence> edge_instances(const ProblemSpec& spec, std::mt19937& rng, int count);
 
 }  // namespace magmpc::crosscheck

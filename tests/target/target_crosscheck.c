@@ -51,7 +51,8 @@ static instance_record in;
 static result_record out;
 
 /* Settings for a cold start: the spec's, or a fixed iteration count for per-iteration measurements
-   (flags bit 0: no polishing and tolerances of 0, so exactly max_iterations iterations run). */
+   (flags bit 0: no polishing and tolerances of 0, so exactly max_iterations iterations run), or another cap
+   (the budget's check). */
 static CC(_settings) settings;
 
 static void replan(void) {
@@ -112,7 +113,11 @@ int main(void) {
     CC(_default_settings)(&settings);
     if (header[4] > 0) settings.max_iterations = (int)header[4];
     if (header[5] & 1u) {
+#if CCU(_METHOD) == MAGMPC_METHOD_ADMM
         settings.polish = 0;
+#else
+        settings.eps_mu = 0;
+#endif
         settings.eps_abs = 0;
         settings.eps_rel = 0;
     }

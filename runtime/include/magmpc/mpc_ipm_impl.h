@@ -78,7 +78,7 @@ static magmpc_ipm_row magmpc_ipm_row_at(MAGMPC_WS_T* w, const magmpc_qp_costs* c
         row.q = w->iterate.rx[k][j];
         row.p = w->rows.x[k][j];
     }
-    row.sides = magmpc_ipm_row_sides(row.lo, row.hi, row.weight);
+    row.sides = magmpc_ipm_row_sides(row.lo, row.hi, row.weight, r >= MAGMPC_NCU && row.hard);
     return row;
 }
 
@@ -126,9 +126,12 @@ static void magmpc_ipm_start(MAGMPC_WS_T* w, const magmpc_qp_costs* c, int warm)
             q[MAGMPC_IPM_S_HI] = row.sides.hi ? magmpc_max(row.hi - v + q[MAGMPC_IPM_T], MAGMPC_IPM_START) : MAGMPC_R(1.0);
             q[MAGMPC_IPM_Z_LO] = row.sides.lo ? MAGMPC_IPM_START : MAGMPC_R(0.0);
             q[MAGMPC_IPM_Z_HI] = row.sides.hi ? MAGMPC_IPM_START : MAGMPC_R(0.0);
-            /* z_t = w − z_lo − z_hi (t's dual residual 0), at least the start value */
-            q[MAGMPC_IPM_M_T] = row.sides.t ? magmpc_min(q[MAGMPC_IPM_Z_LO] + q[MAGMPC_IPM_Z_HI], row.weight - MAGMPC_IPM_START)
-                                            : MAGMPC_R(0.0);
+            /* z_t = w − z_lo − z_hi (t's dual residual 0), at least the start value; an elastic row keeps w − z_t */
+            {
+                const magmpc_real z_t = magmpc_max(row.weight - q[MAGMPC_IPM_Z_LO] - q[MAGMPC_IPM_Z_HI], MAGMPC_IPM_START);
+                q[MAGMPC_IPM_Z_T] = !row.sides.t ? MAGMPC_R(0.0)
+                                  : row.sides.elastic ? q[MAGMPC_IPM_Z_LO] + q[MAGMPC_IPM_Z_HI] : z_t;
+            }
         }
     }
 }
@@ -170,7 +173,7 @@ static void magmpc_ipm_linearize(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmp
                 const magmpc_ipm_row_step none = {0, 0, 0, 0, 0, 0};
                 magmpc_ipm_row_linearize(row.sides, row.lo, row.hi, row.weight, v, q, p);
                 magmpc_ipm_row_set_e(row.sides, q, q[MAGMPC_IPM_S_LO] * q[MAGMPC_IPM_Z_LO], q[MAGMPC_IPM_S_HI] * q[MAGMPC_IPM_Z_HI],
-                                     q[MAGMPC_IPM_T] * magmpc_ipm_z_t(row.weight, q), p);
+                                     q[MAGMPC_IPM_T] * magmpc_ipm_z_t(row.sides, row.weight, q), p);
                 weight = magmpc_ipm_row_weight(row.sides, p);
                 gy = q[MAGMPC_IPM_Z_HI] - q[MAGMPC_IPM_Z_LO];
                 h = magmpc_ipm_row_h(p);
@@ -271,7 +274,7 @@ static void magmpc_ipm_corrector(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmp
                 const magmpc_ipm_row_step d = magmpc_ipm_row_directions(row.sides, p);
                 magmpc_ipm_row_set_e(row.sides, q, q[MAGMPC_IPM_S_LO] * q[MAGMPC_IPM_Z_LO] + d.s_lo * d.z_lo - sigma_mu,
                                      q[MAGMPC_IPM_S_HI] * q[MAGMPC_IPM_Z_HI] + d.s_hi * d.z_hi - sigma_mu,
-                                     q[MAGMPC_IPM_T] * magmpc_ipm_z_t(row.weight, q) + d.t * d.z_t - sigma_mu, p);
+                                     q[MAGMPC_IPM_T] * magmpc_ipm_z_t(row.sides, row.weight, q) + d.t * d.z_t - sigma_mu, p);
                 h = magmpc_ipm_row_h(p);
             }
             if (r < NCU) h_u[r] = h;
@@ -306,7 +309,8 @@ static void magmpc_ipm_update(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_r
             }
             if (row.sides.t) {
                 q[MAGMPC_IPM_T] = magmpc_max(q[MAGMPC_IPM_T] + alpha * d.t, MAGMPC_IPM_TINY);
-                q[MAGMPC_IPM_M_T] = magmpc_min(q[MAGMPC_IPM_M_T] - alpha * d.z_t, row.weight - MAGMPC_IPM_TINY);
+                if (row.sides.elastic) q[MAGMPC_IPM_Z_T] = magmpc_min(q[MAGMPC_IPM_Z_T] - alpha * d.z_t, row.weight - MAGMPC_IPM_TINY);
+                else q[MAGMPC_IPM_Z_T] = magmpc_max(q[MAGMPC_IPM_Z_T] + alpha * d.z_t, MAGMPC_IPM_TINY);
             }
         }
     }

@@ -80,8 +80,8 @@
 /*
  * The interior-point solver's storage: the QP groups above, and
  *   iterate   the primal z = (u, x) and, per constraint row, its interior-point variables (the elastic slack t,
- *             the slacks and multipliers of its lower and upper sides, the multiplier of t ≥ 0 as w − z_t: the
- *             last index, MAGMPC_IPM_T .. MAGMPC_IPM_M_T), with the barrier parameter μ; kept between solves (warm start);
+ *             the slacks and multipliers of its lower and upper sides, the multiplier of t ≥ 0: the last index,
+ *             MAGMPC_IPM_T .. MAGMPC_IPM_Z_T), with the barrier parameter μ; kept between solves (warm start);
  *   rows      per row, what one iteration needs after it linearised the row (residuals, ratios, the e terms:
  *             magmpc/ipm/rows.h) and the row's step (Δv, Δt), at the indices MAGMPC_IPM_R_LO .. MAGMPC_IPM_DT;
  *   gradient  the Lagrangian's gradient of the iterate (gu, gx).
@@ -92,8 +92,9 @@
 #define MAGMPC_IPM_S_HI 2  /* slack of the upper side: hi − c z + t */
 #define MAGMPC_IPM_Z_LO 3  /* multipliers of the sides */
 #define MAGMPC_IPM_Z_HI 4
-#define MAGMPC_IPM_M_T 5   /* w − z_t: the part of t's weight its multiplier z_t does not take (moderate even where w
-                              is large, so that t's dual residual w − z_lo − z_hi − z_t keeps its digits) */
+#define MAGMPC_IPM_Z_T 5   /* the multiplier z_t of t ≥ 0 — for an elastic (hard) row w − z_t instead, moderate where
+                              z_t is near its large weight, so that t's dual residual w − z_lo − z_hi − z_t keeps its
+                              digits (a soft row's z_t goes to 0 when it is violated, and keeps them as it is) */
 #define MAGMPC_IPM_R_LO 0      /* primal residuals of the sides, dual residual of t */
 #define MAGMPC_IPM_R_HI 1
 #define MAGMPC_IPM_R_T 2

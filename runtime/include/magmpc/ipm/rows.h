@@ -16,7 +16,7 @@
  *   W  = D_lo + D_hi − (D_lo − D_hi)² / (D_lo + D_hi + D_t)              (the second term only with a t)
  *   h  = e_lo − e_hi − (D_lo − D_hi)(r_t + e_lo + e_hi + e_t) / (D_lo + D_hi + D_t)
  *   Δt = −(r_t + e_lo + e_hi + e_t + (D_lo − D_hi) Δv) / (D_lo + D_hi + D_t)
- * with r_t = w − z_lo − z_hi − z_t, the dual residual of t (kept as m_t − z_lo − z_hi, m_t = w − z_t).
+ * with r_t = w − z_lo − z_hi − z_t, the dual residual of t (an elastic row keeps w − z_t, MAGMPC_IPM_Z_T).
  */
 #ifndef MAGMPC_IPM_ROWS_H
 #define MAGMPC_IPM_ROWS_H
@@ -24,16 +24,17 @@
 #include "magmpc/mpc_layout.h"
 #include "magmpc/real.h"
 
-/* Which sides a row has. */
+/* Which sides a row has, and whether its t is elastic (a hard row's, with a large weight). */
 typedef struct magmpc_ipm_sides {
-    int lo, hi, t;
+    int lo, hi, t, elastic;
 } magmpc_ipm_sides;
 
-static magmpc_ipm_sides magmpc_ipm_row_sides(magmpc_real lo, magmpc_real hi, magmpc_real weight) {
+static magmpc_ipm_sides magmpc_ipm_row_sides(magmpc_real lo, magmpc_real hi, magmpc_real weight, int elastic) {
     magmpc_ipm_sides s;
     s.lo = lo > -MAGMPC_INFINITY_BOUND;
     s.hi = hi < MAGMPC_INFINITY_BOUND;
     s.t = weight > MAGMPC_R(0.0) && (s.lo || s.hi);
+    s.elastic = elastic && s.t;
     return s;
 }
 
@@ -42,18 +43,22 @@ typedef struct magmpc_ipm_row_step {
     magmpc_real t, s_lo, s_hi, z_lo, z_hi, z_t;
 } magmpc_ipm_row_step;
 
-/* t's multiplier z_t = w − m_t. */
-static magmpc_real magmpc_ipm_z_t(magmpc_real weight, const magmpc_real* q) { return weight - q[MAGMPC_IPM_M_T]; }
+/* t's multiplier z_t (an elastic row keeps w − z_t). */
+static magmpc_real magmpc_ipm_z_t(magmpc_ipm_sides sd, magmpc_real weight, const magmpc_real* q) {
+    return sd.elastic ? weight - q[MAGMPC_IPM_Z_T] : q[MAGMPC_IPM_Z_T];
+}
 
 /* Residuals and ratios of the row at its value v, into p. */
 static void magmpc_ipm_row_linearize(magmpc_ipm_sides sd, magmpc_real lo, magmpc_real hi, magmpc_real weight, magmpc_real v,
                                      const magmpc_real* q, magmpc_real* p) {
     p[MAGMPC_IPM_R_LO] = sd.lo ? v - lo + q[MAGMPC_IPM_T] - q[MAGMPC_IPM_S_LO] : MAGMPC_R(0.0);
     p[MAGMPC_IPM_R_HI] = sd.hi ? hi - v + q[MAGMPC_IPM_T] - q[MAGMPC_IPM_S_HI] : MAGMPC_R(0.0);
-    p[MAGMPC_IPM_R_T] = sd.t ? q[MAGMPC_IPM_M_T] - q[MAGMPC_IPM_Z_LO] - q[MAGMPC_IPM_Z_HI] : MAGMPC_R(0.0);
+    p[MAGMPC_IPM_R_T] = !sd.t ? MAGMPC_R(0.0)
+                       : sd.elastic ? q[MAGMPC_IPM_Z_T] - q[MAGMPC_IPM_Z_LO] - q[MAGMPC_IPM_Z_HI]
+                                    : weight - q[MAGMPC_IPM_Z_LO] - q[MAGMPC_IPM_Z_HI] - q[MAGMPC_IPM_Z_T];
     p[MAGMPC_IPM_D_LO] = sd.lo ? q[MAGMPC_IPM_Z_LO] / q[MAGMPC_IPM_S_LO] : MAGMPC_R(0.0);
     p[MAGMPC_IPM_D_HI] = sd.hi ? q[MAGMPC_IPM_Z_HI] / q[MAGMPC_IPM_S_HI] : MAGMPC_R(0.0);
-    p[MAGMPC_IPM_D_T] = sd.t ? magmpc_ipm_z_t(weight, q) / q[MAGMPC_IPM_T] : MAGMPC_R(0.0);
+    p[MAGMPC_IPM_D_T] = sd.t ? magmpc_ipm_z_t(sd, weight, q) / q[MAGMPC_IPM_T] : MAGMPC_R(0.0);
     p[MAGMPC_IPM_INV_D_SUM] = sd.t ? MAGMPC_R(1.0) / (p[MAGMPC_IPM_D_LO] + p[MAGMPC_IPM_D_HI] + p[MAGMPC_IPM_D_T]) : MAGMPC_R(0.0);
 }
 
@@ -116,7 +121,7 @@ static magmpc_real magmpc_ipm_row_step_limit(magmpc_ipm_sides sd, magmpc_real we
     }
     if (sd.t) {
         limit = magmpc_ipm_step_limit(q[MAGMPC_IPM_T], d->t, limit);
-        limit = magmpc_ipm_step_limit(magmpc_ipm_z_t(weight, q), d->z_t, limit);
+        limit = magmpc_ipm_step_limit(magmpc_ipm_z_t(sd, weight, q), d->z_t, limit);
     }
     return limit;
 }
@@ -127,7 +132,7 @@ static magmpc_real magmpc_ipm_row_complementarity(magmpc_ipm_sides sd, magmpc_re
     magmpc_real sum = MAGMPC_R(0.0);
     if (sd.lo) sum += (q[MAGMPC_IPM_S_LO] + alpha * d->s_lo) * (q[MAGMPC_IPM_Z_LO] + alpha * d->z_lo);
     if (sd.hi) sum += (q[MAGMPC_IPM_S_HI] + alpha * d->s_hi) * (q[MAGMPC_IPM_Z_HI] + alpha * d->z_hi);
-    if (sd.t) sum += (q[MAGMPC_IPM_T] + alpha * d->t) * (magmpc_ipm_z_t(weight, q) + alpha * d->z_t);
+    if (sd.t) sum += (q[MAGMPC_IPM_T] + alpha * d->t) * (magmpc_ipm_z_t(sd, weight, q) + alpha * d->z_t);
     return sum;
 }
 

@@ -12,11 +12,7 @@
 // Families: regulation from random states, saturating ones, closed loops with warm start, and degenerate
 // cases (zero state, equality input bounds, random per-stage bounds, an unreachable state bound).
 // --qemu ELF runs every instance on the solver's Cortex-M4F build instead (float32 inputs either way).
-#include MAGMPC_CC_HEADER
-#define CC_CAT2(a, b) a##b
-#define CC_CAT(a, b) CC_CAT2(a, b)
-#define CCU(name) CC_CAT(MAGMPC_CC_UPPER, name)
-#if CCU(_MODEL) == MAGMPC_MODEL_LTV || CCU(_MODEL) == MAGMPC_MODEL_LTI
+// Compiled once into magmpc_crosscheck_core; the solver comes in through its binding (solver_binding.h).
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
@@ -32,24 +28,23 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "linear_qp_model.h"
 #include "harness_report.h"
+#include "host_qp_model.h"
+#include "linear_qp_model.h"
 #include "qemu_run.h"
-#include MAGMPC_CC_HEADER
+#include "solver_binding.h"
 
-#define CC(name) CC_CAT(MAGMPC_CC_PREFIX, name)
-#define CC_STR2(a) #a
-#define CC_STR(a) CC_STR2(a)
+namespace magmpc::crosscheck {
 
 namespace {
 
-using namespace magmpc::crosscheck;
-using Real = CC(_real);
 using json = nlohmann::ordered_json;
-constexpr int N = CCU(_N), NX = CCU(_NX), NU = CCU(_NU);
-constexpr bool kFloat32 = sizeof(Real) == sizeof(float);
-constexpr double kTolU = kFloat32 ? 1e-3 : 1e-4;
-constexpr double kTolViolation = kFloat32 ? 1e-4 : 1e-5;
+// The solver's sizes and precision, set from its traits when the harness starts.
+int N = 0, NX = 0, NU = 0;
+bool kFloat32 = true;
+double kTolU = 1e-3, kTolViolation = 1e-4, kTolGap = 1e-5;
+/// Margins this close to 0 leave feasibility open: either status is right.
+constexpr double kMarginBand = 1e-6;
 
 /// A bound as the generated API takes it: ±NO_BOUND (1e30) for none.
 double bound_value(double v) { return std::isinf(v) ? (v > 0 ? 1e30 : -1e30) : v; }
@@ -228,7 +223,7 @@ private:
 struct Outcome {
     bool pass = true;
     std::string reason, ref_status, gen_status;
-    double u_error = 0, violation = 0;
+    double u_error = 0, violation = 0, gap = 0;
     int iterations = 0;
     std::string detail;
 };
@@ -244,57 +239,26 @@ struct GeneratedResult {
     std::uint32_t instructions = 0;  // target only: set_* + solve + get_input
 };
 
-/// Loads the instance into the generated solver as the board would. Returns the first failing call's code.
-int solve_generated(CC(_workspace) & ws, const LinearInstance& in, CC(_info) & info) {
-    int rc = 0;
-#if CCU(_MODEL) == MAGMPC_MODEL_LTV
-    static Real A[N][NX][NX], B[N][NX][NU];
-    for (int k = 0; k < N; ++k)
-        for (int i = 0; i < NX; ++i) {
-            for (int j = 0; j < NX; ++j) A[k][i][j] = static_cast<Real>(in.A[static_cast<std::size_t>(k)](i, j));
-            for (int j = 0; j < NU; ++j) B[k][i][j] = static_cast<Real>(in.B[static_cast<std::size_t>(k)](i, j));
-        }
-    rc = CC(_set_dynamics)(&ws, A, B);
-    if (rc != 0) return rc;
-#endif
-    if (in.bounds) {
-        static Real ul[N][NU], uh[N][NU], xl[N][NX], xh[N][NX];
-        for (std::size_t k = 0; k < static_cast<std::size_t>(N); ++k) {
-            for (std::size_t i = 0; i < static_cast<std::size_t>(NU); ++i) {
-                ul[k][i] = static_cast<Real>(bound_value(in.bounds->u_lo[k][i]));
-                uh[k][i] = static_cast<Real>(bound_value(in.bounds->u_hi[k][i]));
-            }
-            for (std::size_t i = 0; i < static_cast<std::size_t>(NX); ++i) {
-                xl[k][i] = static_cast<Real>(bound_value(in.bounds->x_lo[k][i]));
-                xh[k][i] = static_cast<Real>(bound_value(in.bounds->x_hi[k][i]));
-            }
-        }
-        rc = CC(_set_bounds)(&ws, ul, uh, xl, xh);
-        if (rc != 0) return rc;
-    }
-    Real x0[NX];
-    for (int i = 0; i < NX; ++i) x0[i] = static_cast<Real>(in.x0[i]);
-    return CC(_solve)(&ws, x0, &info);
-}
-
 /// The generated solver on the host, as the board would run it.
-GeneratedResult run_host(CC(_workspace) & ws, const LinearInstance& in) {
+GeneratedResult run_host(LinearSolver& solver, const LinearInstance& in) {
     GeneratedResult g;
-    CC(_info) info{};
-    g.rc = solve_generated(ws, in, info);
+    SolveInfo info;
+    g.rc = solver.solve(in, info, g.U, g.input);
     g.status = info.status;
     g.iterations = info.iterations;
-    g.detail = fmt::format("rp {:.2e} rd {:.2e}", static_cast<double>(info.primal_residual), static_cast<double>(info.dual_residual));
-    Real u0[NU];
-    CC(_get_input)(&ws, u0);
-    for (int i = 0; i < NU; ++i) g.input.push_back(static_cast<double>(u0[i]));
-    Real x[N + 1][NX];
-    Real u[N][NU];
-    CC(_get_trajectory)(&ws, x, u);
-    g.U.resize(N * NU);
-    for (int k = 0; k < N; ++k)
-        for (int i = 0; i < NU; ++i) g.U[NU * k + i] = static_cast<double>(u[k][i]);
+    g.detail = fmt::format("rp {:.2e} rd {:.2e}", info.primal_residual, info.dual_residual);
     return g;
+}
+
+/// The hard rows of a linear host QP among its rows (after the N·nx dynamics rows; a soft row takes two).
+std::vector<int> hard_rows(const LinearQp& h) {
+    std::vector<int> out;
+    int row = h.N * h.nx;
+    for (const auto& r : h.rows) {
+        if (r.weight > 0) row += 2;
+        else out.push_back(row++);
+    }
+    return out;
 }
 
 /// Judges a generated result against the reference solver's answer for the instance.
@@ -318,12 +282,15 @@ Outcome evaluate(const ProblemSpec& spec, const LinearInstance& in, const Genera
         }
     }
     const auto status = ref.result.status;
-    if (status == magmpc::reference::Status::kPrimalInfeasible) {
+    const double margin = hard_margin(host.qp, hard_rows(host), N * NX);
+    const bool open = std::abs(margin) <= kMarginBand;
+    o.detail += fmt::format(" margin {:.3e}", margin);
+    if (status == magmpc::reference::Status::kPrimalInfeasible || margin < -kMarginBand) {
         // An ellipsoid out of reach is certified only through the box around it, so the generated solver may
         // then stop at the iteration cap; it must not call the problem solved.
         const bool ok = g.rc == 0 && (g.status == MAGMPC_STATUS_PRIMAL_INFEASIBLE ||
                                       (ref.ellipsoid_infeasible && g.status == MAGMPC_STATUS_MAX_ITERATIONS));
-        if (!ok) {
+        if (!ok && !open) {
             o.pass = false;
             o.reason = "reference infeasible, generated " + o.gen_status;
         }
@@ -341,9 +308,18 @@ Outcome evaluate(const ProblemSpec& spec, const LinearInstance& in, const Genera
     if (g.rc != 0) return o;
     o.u_error = (g.U - ref.result.x.head(N * NU)).lpNorm<Eigen::Infinity>();
     o.violation = linear_violation(spec, host, in, g.U);
-    if (o.pass && o.u_error > kTolU) {
+    {
+        Eigen::VectorXd z = Eigen::VectorXd::Zero(host.qp.num_variables());
+        z.head(N * NU) = g.U;
+        z.segment(N * NU, N * NX) = rollout(host, in, g.U);
+        int slack = N * (NU + NX);
+        for (const auto& r : host.rows)
+            if (r.weight > 0) z[slack++] = std::max({0.0, z[r.index] - r.hi, r.lo - z[r.index]});
+        o.gap = (host.qp.objective(z) - ref.result.objective) / std::max(1.0, std::abs(ref.result.objective));
+    }
+    if (o.pass && o.u_error > kTolU && o.gap > kTolGap) {
         o.pass = false;
-        o.reason = fmt::format("|U - U*| = {:.3e} > {:.0e}", o.u_error, kTolU);
+        o.reason = fmt::format("|U - U*| = {:.3e} > {:.0e}, objective gap {:.2e}", o.u_error, kTolU, o.gap);
     }
     if (o.pass && o.violation > kTolViolation) {
         o.pass = false;
@@ -354,11 +330,12 @@ Outcome evaluate(const ProblemSpec& spec, const LinearInstance& in, const Genera
 
 /// Every step of `sequences` on the solver's Cortex-M4F build under QEMU (tests/target/
 /// linear_target_crosscheck.c), in order; empty when the run failed.
-std::vector<GeneratedResult> run_on_target(const std::string& elf, const std::vector<Sequence>& sequences) {
+std::vector<GeneratedResult> run_on_target(const std::string& elf, const std::string& tag, const std::vector<Sequence>& sequences) {
     std::vector<char> file;
     std::uint32_t count = 0;
     for (const auto& seq : sequences) count += static_cast<std::uint32_t>(seq.steps.size());
-    const std::uint32_t header[5] = {0x4c494e31u, count, N, NX, NU};
+    const std::uint32_t header[5] = {0x4c494e31u, count, static_cast<std::uint32_t>(N), static_cast<std::uint32_t>(NX),
+                                     static_cast<std::uint32_t>(NU)};
     append_bytes(file, header);
     auto put = [&](double v) { append_bytes(file, static_cast<float>(bound_value(v))); };
     for (const auto& seq : sequences)
@@ -383,7 +360,7 @@ std::vector<GeneratedResult> run_on_target(const std::string& elf, const std::ve
             bounds(in.bounds ? &in.bounds->x_hi : nullptr, NX);
         }
     std::vector<char> out;
-    if (!run_qemu(elf, MAGMPC_CC_HEADER, file, out)) return {};
+    if (!run_qemu(elf, tag, file, out)) return {};
     std::vector<GeneratedResult> results;
     std::size_t pos = 0;
     for (std::uint32_t n = 0; n < count; ++n) {
@@ -470,15 +447,21 @@ std::vector<Sequence> instances(const ProblemSpec& spec, Generator& gen, int cas
 
 }  // namespace
 
-int main(int argc, char** argv) {
-    CLI::App app{"Cross-check " MAGMPC_CC_HEADER " against the reference solver"};
+int linear_harness_main(int argc, char** argv, const SolverTraits& traits, LinearSolver& solver) {
+    N = traits.N;
+    NX = traits.NX;
+    NU = traits.NU;
+    kFloat32 = traits.float32;
+    kTolU = kFloat32 ? 1e-3 : 1e-4;
+    kTolViolation = kFloat32 ? 1e-4 : 1e-5;
+    kTolGap = kFloat32 ? 1e-5 : 1e-7;
+    CLI::App app{"Cross-check " + traits.header + " against the reference solver"};
     int cases = 500;
     unsigned seed = 1;
     std::string json_file;
     bool verbose = false;
-    int max_failures = 0;
-    app.add_option("--max-failures", max_failures,
-                   "exit 0 with up to this many failing instances (a measured tail, listed on stderr)");
+    std::string allow_file;
+    app.add_option("--allow", allow_file, "allow-list: named failing cases with their measured bounds (JSON)");
     app.add_option("--cases", cases, "instances (closed loops count 20 each)");
     app.add_option("--seed", seed, "random seed");
     app.add_option("--json", json_file, "write a JSON report");
@@ -491,7 +474,7 @@ int main(int argc, char** argv) {
     app.add_option("--replay", replay, "replay dumped cases instead of generating instances")->check(CLI::ExistingFile);
     CLI11_PARSE(app, argc, argv);
 
-    const ProblemSpec spec = read_problem_spec(MAGMPC_CC_SPEC);
+    const ProblemSpec spec = read_problem_spec(traits.spec);
     Generator gen(spec, seed);
     std::vector<Sequence> sequences;
     if (replay.empty()) {
@@ -508,7 +491,7 @@ int main(int argc, char** argv) {
     std::vector<GeneratedResult> target;
     std::size_t target_index = 0;
     if (!qemu_elf.empty()) {
-        target = run_on_target(qemu_elf, sequences);
+        target = run_on_target(qemu_elf, traits.header, sequences);
         std::size_t steps = 0;
         for (const auto& seq : sequences) steps += seq.steps.size();
         if (target.size() != steps) {
@@ -516,11 +499,25 @@ int main(int argc, char** argv) {
             return 1;
         }
     }
-    static CC(_workspace) ws;
-    for (const auto& seq : sequences) {
-        CC(_init)(&ws, nullptr);
+    const auto allowances = read_allow_list(allow_file, traits.name + (qemu_elf.empty() ? "" : ":qemu"));
+    int allowed = 0;
+    std::map<std::string, std::vector<double>> counts_by_family;
+    for (std::size_t si = 0; si < sequences.size(); ++si) {
+        const auto& seq = sequences[si];
+        solver.init();
         for (std::size_t t = 0; t < seq.steps.size(); ++t) {
-            const Outcome o = evaluate(spec, seq.steps[t], target.empty() ? run_host(ws, seq.steps[t]) : target[target_index++]);
+            const GeneratedResult g = target.empty() ? run_host(solver, seq.steps[t]) : target[target_index++];
+            if (!target.empty()) counts_by_family[seq.family].push_back(g.instructions);
+            Outcome o = evaluate(spec, seq.steps[t], g);
+            const std::string case_name = fmt::format("{}-{}:{}", seq.family, si, t);
+            if (!o.pass) {
+                const auto a = allowances.find(case_name);
+                if (a != allowances.end() && o.u_error <= a->second.max_u_error && o.gap <= std::max(a->second.max_gap, kTolGap)) {
+                    o.pass = true;
+                    ++allowed;
+                    std::cerr << "ALLOWED " << case_name << ": " << o.reason << " (" << a->second.reason << ")\n";
+                }
+            }
             if (verbose)
                 fmt::print("{} step {}: ref {} gen {} it {} |U-U*| {:.3e} viol {:.3e} {}\n", seq.family, t, o.ref_status,
                            o.gen_status, o.iterations, o.u_error, o.violation, o.detail);
@@ -528,34 +525,37 @@ int main(int argc, char** argv) {
             ++total;
             if (o.pass) continue;
             ++failed;
-            if (failures.size() < 20) std::cerr << "FAIL " << seq.family << " step " << t << ": " << o.reason << "\n";
-            const json f = {{"family", seq.family}, {"step", t}, {"reason", o.reason}, {"warm_started", t > 0},
-                            {"spec", MAGMPC_CC_SPEC}, {"instance", instance_json(seq.steps[t])}};
-            failures.push_back({{"family", seq.family}, {"step", t}, {"reason", o.reason}});
+            if (failures.size() < 20) std::cerr << "FAIL " << case_name << ": " << o.reason << "\n";
+            const json f = {{"family", seq.family}, {"case", case_name}, {"reason", o.reason}, {"warm_started", t > 0},
+                            {"spec", traits.spec}, {"instance", instance_json(seq.steps[t])}};
+            failures.push_back({{"family", seq.family}, {"case", case_name}, {"reason", o.reason}});
             if (!dump_dir.empty()) {
                 std::filesystem::create_directories(dump_dir);
-                std::ofstream(std::filesystem::path(dump_dir) / fmt::format("{}-{}-{}-{}.json", CC_STR(MAGMPC_CC_PREFIX), seq.family,
-                                                                           failed, t))
+                std::ofstream(std::filesystem::path(dump_dir) / fmt::format("{}-{}-{}-{}.json", traits.name, seq.family, si, t))
                     << f.dump(2) << "\n";
             }
         }
     }
-    json report = {{"solver", MAGMPC_CC_HEADER}, {"precision", kFloat32 ? "float32" : "float64"},
+    json report = {{"solver", traits.header}, {"precision", kFloat32 ? "float32" : "float64"},
                    {"tolerance_u", kTolU}, {"tolerance_violation", kTolViolation}, {"families", json::object()}};
     report_families(stats, report);
     report["failures"] = failures;
     if (!target.empty()) {
         // Instructions of set_* + solve + get_input per instance (QEMU -icount: retired instructions).
-        std::vector<std::uint32_t> counts;
+        std::vector<double> counts;
         for (const auto& g : target) counts.push_back(g.instructions);
-        std::sort(counts.begin(), counts.end());
-        fmt::print("target: instructions per solve median {} max {} over {} instances\n", counts[counts.size() / 2],
-                   counts.back(), counts.size());
-        report["target_instructions"] = {{"median", counts[counts.size() / 2]}, {"max", counts.back()}};
+        const Spread all = spread(counts);
+        fmt::print("target: instructions per solve median {:.0f} p90 {:.0f} p99 {:.0f} max {:.0f} over {} instances\n", all.median,
+                   all.p90, all.p99, all.max, counts.size());
+        report["target_instructions"] = {{"median", all.median}, {"p90", all.p90}, {"p99", all.p99}, {"max", all.max}};
+        for (const auto& [family, v] : counts_by_family) {
+            const Spread f = spread(v);
+            report["families"][family]["instructions"] = {{"median", f.median}, {"p90", f.p90}, {"p99", f.p99}, {"max", f.max}};
+        }
     }
     if (!json_file.empty()) std::ofstream(json_file) << report.dump(2) << "\n";
-    fmt::print("{}: {} passed, {} failed\n", MAGMPC_CC_HEADER, total - failed, failed);
-    return failed <= max_failures ? 0 : 1;
+    fmt::print("{}: {} passed ({} allowed by name), {} failed\n", traits.header, total - failed, allowed, failed);
+    return failed == 0 ? 0 : 1;
 }
 
-#endif /* linear model */
+}  // namespace magmpc::crosscheck

@@ -132,6 +132,7 @@ std::vector<ApiField> settings_fields(const MpcSpec& s, Precision p) {
             real("eps_mu", v.eps_mu, "tolerance on the barrier parameter (mean slack · multiplier)"),
             integer("max_iterations", v.max_iterations, "hard cap: bounds the worst-case solve time"),
             integer("warm_start", v.warm_start, "1: start from the previous solution shifted by one step"),
+            integer("polish", v.polish, "1: solve the QP on the active set the iteration found, keep it if it checks"),
         };
     return {
         real("rho", v.rho, "ADMM penalty, initial value [-]"),
@@ -159,8 +160,8 @@ std::vector<ApiField> info_fields(const MpcSpec& s, const std::string& prefix, c
         f.push_back({true, "mu", "final barrier parameter (mean slack · multiplier)", ""});
     } else {
         f.push_back({true, "rho", "final ADMM penalty", ""});
-        f.push_back({false, "polished", "1 when polishing improved the solution and was kept", ""});
     }
+    f.push_back({false, "polished", "1 when the polished solution was kept", ""});
     return f;
 }
 

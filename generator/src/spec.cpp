@@ -92,8 +92,8 @@ void parse_terminal(const Reader& r, const YAML::Node& constraints, int nx, MpcS
 }
 
 void parse_solver(const Reader& r, const YAML::Node& n, Precision precision, SolverSettings& s) {
-    static const std::vector<std::string> common = {"method", "max_iterations", "eps_abs", "eps_rel", "warm_start"};
-    static const std::vector<std::string> admm = {"rho", "sigma", "alpha", "adaptive_rho", "polish", "polish_after",
+    static const std::vector<std::string> common = {"method", "max_iterations", "eps_abs", "eps_rel", "warm_start", "polish"};
+    static const std::vector<std::string> admm = {"rho", "sigma", "alpha", "adaptive_rho", "polish_after",
                                                   "check_every", "scaling_iterations"};
     static const std::vector<std::string> ipm = {"eps_mu"};
     std::vector<std::string> all = common;

@@ -13,21 +13,26 @@ reference::Result solve_tight(const reference::QpProblem& qp) {
     return reference::solve(qp);
 }
 
+reference::QpProblem with_terminal_weight(const reference::QpProblem& base, int terminal_index, const Eigen::MatrixXd& P, double mu) {
+    reference::QpProblem qp = base;
+    const auto nx = static_cast<int>(P.rows());
+    std::vector<Eigen::Triplet<double>> extra;
+    for (int i = 0; i < nx; ++i)
+        for (int j = 0; j < nx; ++j)
+            if (P(i, j) != 0) extra.emplace_back(terminal_index + i, terminal_index + j, mu * P(i, j));
+    reference::SparseMatrix add(qp.P.rows(), qp.P.cols());
+    add.setFromTriplets(extra.begin(), extra.end());
+    qp.P = qp.P + add;
+    return qp;
+}
+
 LinearReference solve_with_terminal_ellipsoid(const reference::QpProblem& base, int terminal_index, const Eigen::MatrixXd& P,
                                               double alpha) {
     LinearReference out;
     const auto nx = static_cast<int>(P.rows());
     // Solves the QP with P(1 + μ) on x_N; returns x_Nᵀ P x_N − α (+inf when the QP itself is infeasible).
     auto excess = [&](double mu, reference::Result& r) {
-        reference::QpProblem qp = base;
-        std::vector<Eigen::Triplet<double>> extra;
-        for (int i = 0; i < nx; ++i)
-            for (int j = 0; j < nx; ++j)
-                if (P(i, j) != 0) extra.emplace_back(terminal_index + i, terminal_index + j, mu * P(i, j));
-        reference::SparseMatrix add(qp.P.rows(), qp.P.cols());
-        add.setFromTriplets(extra.begin(), extra.end());
-        qp.P = qp.P + add;
-        r = solve_tight(qp);
+        r = solve_tight(with_terminal_weight(base, terminal_index, P, mu));
         if (r.status != reference::Status::kSolved) return reference::kInfinity;
         const Eigen::VectorXd xN = r.x.segment(terminal_index, nx);
         return xN.dot(P * xN) - alpha;
@@ -62,6 +67,7 @@ LinearReference solve_with_terminal_ellipsoid(const reference::QpProblem& base, 
     }
     out.mu = hi;
     out.result = r_hi;
+    out.result.objective = base.objective(r_hi.x);
     return out;
 }
 

@@ -23,7 +23,12 @@ struct LinearReference {
 /// The reference solver at 1e-11 (its default tolerance if that is out of reach).
 reference::Result solve_tight(const reference::QpProblem& qp);
 
-/// `qp`'s cost ½ zᵀPz + qᵀz holds ½ x_Nᵀ P x_N on the nx variables from `terminal_index` (z's x_N).
+/// `qp` with μ·P added to its cost on the nx variables from `terminal_index`: the Lagrangian's QP, whose KKT
+/// conditions are the QCQP's at multiplier μ.
+reference::QpProblem with_terminal_weight(const reference::QpProblem& qp, int terminal_index, const Eigen::MatrixXd& P, double mu);
+
+/// `qp`'s cost ½ zᵀPz + qᵀz holds ½ x_Nᵀ P x_N on the nx variables from `terminal_index` (z's x_N). The
+/// result's objective is `qp`'s own at the minimiser (without the μ term).
 LinearReference solve_with_terminal_ellipsoid(const reference::QpProblem& qp, int terminal_index, const Eigen::MatrixXd& P,
                                               double alpha);
 

@@ -133,7 +133,7 @@ public:
     /// objective's accuracy), through the ellipsoid's Lagrangian bisection where the spec has one.
     LinearReference reference(const HostQp& host) const {
         if (spec_.terminal == TerminalSet::kEllipsoid)
-            return solve_with_terminal_ellipsoid(host.qp, 2 * host.N + 3 * (host.N - 1), terminal_P(), spec_.terminal_alpha);
+            return solve_with_terminal_ellipsoid(host.qp, terminal_index(host), terminal_P(), spec_.terminal_alpha);
         return {solve_tight(host.qp), 0.0, false};
     }
 
@@ -144,6 +144,9 @@ public:
         t.margin = hard_margin(t.host.qp, hard_row_indices(t.host), 3 * t.host.N);
         return t;
     }
+
+    /// Where x̃_N sits in the host QP's variables (U, then x̃_1 … x̃_N).
+    static int terminal_index(const HostQp& host) { return 2 * host.N + 3 * (host.N - 1); }
 
     Eigen::Matrix3d terminal_P() const {
         Eigen::Matrix3d P;
@@ -218,7 +221,8 @@ public:
         if (o.violation > tol_.violation) fail(fmt::format("violation {:.3e} > {:.0e}", o.violation, tol_.violation));
         if (o.u_error > tol_.u) {
             // U* may not be unique (R = 0, flat costs): then the point must be as good and satisfy the KKT conditions.
-            o.kkt = kkt_residual(t.host.qp, rollout_point(t.host, U), tol_.active);
+            const auto& qp = spec_.terminal == TerminalSet::kEllipsoid ? with_terminal_weight(t.host.qp, terminal_index(t.host), terminal_P(), t.ref.mu) : t.host.qp;
+            o.kkt = kkt_residual(qp, rollout_point(t.host, U), tol_.active);
             if (o.gap > tol_.gap || o.kkt > tol_.kkt)
                 fail(fmt::format("|U - U*| = {:.3e} > {:.0e}, objective gap {:.2e}, KKT residual {:.2e}", o.u_error, tol_.u, o.gap, o.kkt));
         }

@@ -73,21 +73,14 @@ void rodbot_mpc_default_settings(rodbot_mpc_settings* settings) {
     if (settings) *settings = rodbot_mpc_defaults;
 }
 
-static int rodbot_mpc_settings_valid(const rodbot_mpc_settings* s) {
-    return s->rho > 0 && s->sigma > 0 && s->alpha > 0 && s->alpha < 2 && s->eps_abs >= 0 && s->eps_rel >= 0 &&
-           s->max_iterations > 0 && s->check_every > 0;
-}
-
 int rodbot_mpc_init(rodbot_mpc_workspace* ws, const rodbot_mpc_settings* settings) {
     if (!ws) return RODBOT_MPC_ERROR_BAD_INPUT;
-    if (settings && !rodbot_mpc_settings_valid(settings)) return RODBOT_MPC_ERROR_BAD_INPUT;
+    if (settings && !magmpc_admm_settings_valid(settings)) return RODBOT_MPC_ERROR_BAD_INPUT;
     ws->settings = settings ? *settings : rodbot_mpc_defaults;
-    ws->iterate.rho = ws->settings.rho;
-    ws->iterate.warm = 0;
     ws->num_obstacles = 0;
     ws->has_reference = 0;
     ws->last_status = RODBOT_MPC_NOT_SOLVED;
-    magmpc_admm_cold_start(ws);
+    magmpc_admm_init(ws, &ws->settings);
     return RODBOT_MPC_OK;
 }
 
@@ -128,9 +121,12 @@ int rodbot_mpc_set_obstacles(rodbot_mpc_workspace* ws, int count, const rodbot_m
 int rodbot_mpc_solve(rodbot_mpc_workspace* ws, const rodbot_mpc_real state[3], rodbot_mpc_info* info) {
     rodbot_mpc_info local;
     rodbot_mpc_info* out = info ? info : &local;
+    out->status = 0;
     out->iterations = 0;
-    out->primal_residual = out->dual_residual = out->objective = 0;
-    out->rho = ws ? ws->iterate.rho : 0;
+    out->primal_residual = 0;
+    out->dual_residual = 0;
+    out->objective = 0;
+    out->rho = 0;
     out->polished = 0;
     out->status = RODBOT_MPC_BAD_INPUT;
     if (!ws || !state) return RODBOT_MPC_ERROR_BAD_INPUT;
@@ -149,9 +145,9 @@ int rodbot_mpc_solve(rodbot_mpc_workspace* ws, const rodbot_mpc_real state[3], r
 
 int rodbot_mpc_get_command(const rodbot_mpc_workspace* ws, rodbot_mpc_real u[2]) {
     if (!ws || !u) return RODBOT_MPC_ERROR_BAD_INPUT;
-    /* No usable iterate (and an infeasible problem's iterate heads anywhere): the stop command. */
-    if (ws->last_status == RODBOT_MPC_BAD_INPUT || ws->last_status == RODBOT_MPC_NUMERICAL_ERROR ||
-        ws->last_status == RODBOT_MPC_NOT_SOLVED || ws->last_status == RODBOT_MPC_PRIMAL_INFEASIBLE) {
+    /* No usable iterate (an infeasible problem's iterate heads anywhere, and one stopped at the cap away from
+       the hard constraints too): the stop command. */
+    if (ws->last_status != RODBOT_MPC_SOLVED && ws->last_status != RODBOT_MPC_SOLVED_INACCURATE) {
         u[0] = magmpc_clamp(0, rodbot_mpc_data.v_min, rodbot_mpc_data.v_max);
         u[1] = magmpc_clamp(0, rodbot_mpc_data.omega_min, rodbot_mpc_data.omega_max);
         return RODBOT_MPC_OK;

@@ -26,6 +26,7 @@ extern "C" {
 #endif
 
 #define RODBOT_MPC_MODEL MAGMPC_MODEL_UNICYCLE /* the model this solver was generated for */
+#define RODBOT_MPC_METHOD MAGMPC_METHOD_ADMM /* and its QP solver */
 
 /* Sizes (compile-time constants of this solver). */
 #define RODBOT_MPC_N 4                   /* horizon [steps] */
@@ -48,7 +49,9 @@ typedef enum rodbot_mpc_error {
 /* Outcome of a solve. */
 typedef enum rodbot_mpc_status {
     RODBOT_MPC_SOLVED = MAGMPC_STATUS_SOLVED,
-    RODBOT_MPC_MAX_ITERATIONS = MAGMPC_STATUS_MAX_ITERATIONS,       /* iteration cap hit; command still usable */
+    RODBOT_MPC_SOLVED_INACCURATE = MAGMPC_STATUS_SOLVED_INACCURATE, /* iteration cap hit at a point that meets the
+                                                                       hard constraints: the command is usable */
+    RODBOT_MPC_MAX_ITERATIONS = MAGMPC_STATUS_MAX_ITERATIONS,       /* iteration cap hit away from them: stop command */
     RODBOT_MPC_PRIMAL_INFEASIBLE = MAGMPC_STATUS_PRIMAL_INFEASIBLE, /* hard constraints cannot be met */
     RODBOT_MPC_BAD_INPUT = MAGMPC_STATUS_BAD_INPUT,
     RODBOT_MPC_NUMERICAL_ERROR = MAGMPC_STATUS_NUMERICAL_ERROR,
@@ -57,11 +60,11 @@ typedef enum rodbot_mpc_status {
 
 /* Solver settings; rodbot_mpc_default_settings() gives the spec's values. */
 typedef struct rodbot_mpc_settings {
-    rodbot_mpc_real rho;      /* ADMM penalty, initial value [-] */
-    rodbot_mpc_real sigma;    /* proximal term on the primal variables [-] */
-    rodbot_mpc_real alpha;    /* over-relaxation, in (0, 2) [-] */
-    rodbot_mpc_real eps_abs;  /* absolute tolerance on the primal and dual residuals */
-    rodbot_mpc_real eps_rel;  /* relative tolerance on the primal and dual residuals */
+    rodbot_mpc_real rho;     /* ADMM penalty, initial value [-] */
+    rodbot_mpc_real sigma;   /* proximal term on the primal variables [-] */
+    rodbot_mpc_real alpha;   /* over-relaxation, in (0, 2) [-] */
+    rodbot_mpc_real eps_abs; /* absolute tolerance on the primal and dual residuals */
+    rodbot_mpc_real eps_rel; /* relative tolerance on the primal and dual residuals */
     int max_iterations;      /* hard cap: bounds the worst-case solve time */
     int check_every;         /* termination test every this many iterations */
     int warm_start;          /* 1: start from the previous solution shifted by one step */
@@ -71,15 +74,14 @@ typedef struct rodbot_mpc_settings {
 
 /* What a solve did. */
 typedef struct rodbot_mpc_info {
-    int status;                   /* rodbot_mpc_status */
-    int iterations;
-    rodbot_mpc_real primal_residual; /* ‖Cz − v‖∞ [mm, rad, or their rates] */
+    int status;                      /* the outcome, a rodbot_mpc_status */
+    int iterations;                  /* iterations of this solve */
+    rodbot_mpc_real primal_residual; /* largest constraint residual [mm, rad, or their rates] */
     rodbot_mpc_real dual_residual;   /* reduced-gradient ‖·‖∞ of the Lagrangian */
-    rodbot_mpc_real objective;       /* ½ Σ x̃ᵀQx̃ + ũᵀRũ over stages 1..N (x̃_0's term excluded) */
+    rodbot_mpc_real objective;       /* ½ Σ x̃ᵀQx̃ + ũᵀRũ over stages 1..N (x̃_0's term excluded), plus the soft rows' penalties */
     rodbot_mpc_real rho;             /* final ADMM penalty */
-    int polished;                 /* 1 when polishing improved the solution and was kept */
+    int polished;                    /* 1 when polishing improved the solution and was kept */
 } rodbot_mpc_info;
-
 /* Workspace: complete so it can be static; its fields are the runtime's business. */
 typedef struct rodbot_mpc_workspace {
     MAGMPC_ADMM_FIELDS(rodbot_mpc_real, RODBOT_MPC_N, RODBOT_MPC_NX, RODBOT_MPC_NU, RODBOT_MPC_NCU, RODBOT_MPC_NCX)

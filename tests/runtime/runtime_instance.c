@@ -77,11 +77,11 @@ int rt_polish_row(double cz, double weight, double* lo, double* hi, double* y) {
 }
 
 int rt_soft_row_ok(double cz, double y, double lo, double hi, double weight, double tol) {
-    return magmpc_admm_soft_row_ok(cz, y, lo, hi, weight, tol);
+    return magmpc_qp_soft_row_ok(cz, y, lo, hi, weight, tol);
 }
 
 int rt_hard_row_ok(double cz, double y, double lo, double hi, double tol) {
-    return magmpc_admm_hard_row_ok(cz, y, lo, hi, tol);
+    return magmpc_qp_hard_row_ok(cz, y, lo, hi, tol);
 }
 
 int rt_refine_row(double cz, double lo0, double hi0, double tol, double* lo, double* hi, double* y, double* v) {

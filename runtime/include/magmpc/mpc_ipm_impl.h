@@ -26,81 +26,13 @@
 #error "magmpc/mpc_ipm_impl.h: define MAGMPC_SETTINGS_T and MAGMPC_INFO_T before including it"
 #endif
 
-#include "magmpc/ipm/rows.h"
+#include "magmpc/ipm/polish.h"
+#include "magmpc/ipm/stage.h"
 #include "magmpc/qp/riccati.h"
 
 #if MAGMPC_ELLIPSOID_COUNT > 0
 #error "magmpc/mpc_ipm_impl.h: a terminal ellipsoid needs solver.method admm_riccati"
 #endif
-
-/* The penalty on the elastic slack of a hard state row: far above any multiplier of the problems solved. */
-#define MAGMPC_IPM_ELASTIC_WEIGHT MAGMPC_R(1e5)
-/* Fraction of the step to the boundary. */
-#define MAGMPC_IPM_STEP_FRACTION MAGMPC_R(0.995)
-/* The Riccati step's σ: only keeps its pivots positive (every row already adds a positive weight). */
-#if MAGMPC_REAL_IS_FLOAT
-#define MAGMPC_IPM_REGULARIZATION MAGMPC_R(1e-7)
-#define MAGMPC_IPM_TINY MAGMPC_R(1e-30)
-#else
-#define MAGMPC_IPM_REGULARIZATION MAGMPC_R(1e-10)
-#define MAGMPC_IPM_TINY MAGMPC_R(1e-200)
-#endif
-/* A step shorter than this makes no progress. */
-#define MAGMPC_IPM_MIN_STEP MAGMPC_R(1e-10)
-/* Slacks and multipliers of a cold start (the row units of the spec: mm, rad, their rates). */
-#define MAGMPC_IPM_START MAGMPC_R(1.0)
-
-/* One row of stage k: its bounds, the weight of its t, its variables and its scratch. r < NCU: an input row;
-   then the state rows. */
-typedef struct magmpc_ipm_row {
-    magmpc_real lo, hi, weight;
-    int hard; /* a hard row (a violation of it makes the problem infeasible) */
-    magmpc_real* q;
-    magmpc_real* p;
-    magmpc_ipm_sides sides;
-} magmpc_ipm_row;
-
-static magmpc_ipm_row magmpc_ipm_row_at(MAGMPC_WS_T* w, const magmpc_qp_costs* c, int k, int r) {
-    magmpc_ipm_row row;
-    if (r < MAGMPC_NCU) {
-        row.lo = w->qp.lu[k][r];
-        row.hi = w->qp.uu[k][r];
-        row.weight = c->soft_u[r];
-        row.hard = !(c->soft_u[r] > MAGMPC_R(0.0));
-        row.q = w->iterate.ru[k][r];
-        row.p = w->rows.u[k][r];
-    } else {
-        const int j = r - MAGMPC_NCU;
-        row.lo = w->qp.lx[k][j];
-        row.hi = w->qp.ux[k][j];
-        row.hard = !(c->soft_x[j] > MAGMPC_R(0.0));
-        row.weight = row.hard ? MAGMPC_IPM_ELASTIC_WEIGHT : c->soft_x[j];
-        row.q = w->iterate.rx[k][j];
-        row.p = w->rows.x[k][j];
-    }
-    row.sides = magmpc_ipm_row_sides(row.lo, row.hi, row.weight, r >= MAGMPC_NCU && row.hard);
-    return row;
-}
-
-/* The row values of stage k: cu = F_k u, cx = G_k x (of the iterate, or of a step). */
-static void magmpc_ipm_row_values(const MAGMPC_WS_T* w, int k, const magmpc_real* u, const magmpc_real* x, magmpc_real* cu,
-                                  magmpc_real* cx) {
-    magmpc_mv(MAGMPC_NCU, MAGMPC_NU, &w->qp.F[k][0][0], u, cu);
-    magmpc_mv(MAGMPC_NCX, MAGMPC_NX, &w->qp.G[k][0][0], x, cx);
-}
-
-/* x ← the rollout of the iterate's inputs from x0 (the dynamics, exactly). */
-static void magmpc_ipm_rollout(MAGMPC_WS_T* w) {
-    magmpc_real bu[MAGMPC_NX];
-    const magmpc_real* prev = w->qp.x0;
-    int k, i;
-    for (k = 0; k < MAGMPC_N; ++k) {
-        magmpc_mv(MAGMPC_NX, MAGMPC_NX, &w->qp.A[k][0][0], prev, w->iterate.x[k]);
-        magmpc_mv(MAGMPC_NX, MAGMPC_NU, &w->qp.B[k][0][0], w->iterate.u[k], bu);
-        MAGMPC_UNROLL for (i = 0; i < MAGMPC_NX; ++i) w->iterate.x[k][i] += bu[i];
-        prev = w->iterate.x[k];
-    }
-}
 
 /*
  * The start of a solve: the inputs of the previous solution shifted by one stage (warm) or zero deviations
@@ -259,7 +191,7 @@ static magmpc_real magmpc_ipm_complementarity_after(MAGMPC_WS_T* w, const magmpc
 }
 
 /* The corrector's right-hand side: targets s·z + Δs_pΔz_p − σμ from the predictor's directions, their e terms,
-   and the linear terms ∇_z L + Cᵀh into scratch.step. */
+   and the linear terms ∇_z L + Cᵀh into scratch.step (and refine.rhs, for the refinement of its solve). */
 static void magmpc_ipm_corrector(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real sigma_mu) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
     magmpc_real h_u[NCU], h_x[NCX], tmp_u[NU], tmp_x[NX];
@@ -282,8 +214,8 @@ static void magmpc_ipm_corrector(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmp
         }
         magmpc_mtv(NCU, NU, &w->qp.F[k][0][0], h_u, tmp_u);
         magmpc_mtv(NCX, NX, &w->qp.G[k][0][0], h_x, tmp_x);
-        MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->scratch.step.d[k][i] = w->gradient.u[k][i] + tmp_u[i];
-        MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->scratch.step.s[k][i] = w->gradient.x[k][i] + tmp_x[i];
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->scratch.step.d[k][i] = w->refine.rhs_u[k][i] = w->gradient.u[k][i] + tmp_u[i];
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->scratch.step.s[k][i] = w->refine.rhs_x[k][i] = w->gradient.x[k][i] + tmp_x[i];
     }
 }
 
@@ -329,20 +261,24 @@ MAGMPC_COLD static inline void magmpc_ipm_init(MAGMPC_WS_T* w, const MAGMPC_SETT
 }
 
 /*
- * Solves the QP held in w. settings: max_iterations, eps_abs, eps_rel, eps_mu, warm_start. Converged: the sides'
- * residuals within eps_abs + eps_rel·(largest row value or bound), the dual residual within eps_abs + eps_rel·
- * (largest entry of Hz and Cᵀz), and μ within eps_mu·max(1, |objective|). Fills info (status,
- * iterations, residuals, objective, mu). The caller has validated the data (finite, lo ≤ hi).
+ * Solves the QP held in w. settings: max_iterations, eps_abs, eps_rel, eps_mu, warm_start, polish. Converged:
+ * the sides' residuals within eps_abs + eps_rel·(largest row value or bound), the dual residual within eps_abs +
+ * eps_rel·(largest entry of Hz and Cᵀz), and μ within eps_mu·max(1, |objective|) — or, with polish, a polished
+ * point that passes its own test (magmpc/ipm/polish.h), tried once when μ is within MAGMPC_IPM_POLISH_FROM
+ * times that and once more at the end. Fills info (status, iterations, residuals, objective, mu, polished).
+ * The caller has validated the data (finite, lo ≤ hi).
  */
 static int magmpc_ipm_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGMPC_SETTINGS_T* settings, MAGMPC_INFO_T* info) {
     magmpc_ipm_measure m;
+    magmpc_ipm_check polished;
     magmpc_real lambda1[MAGMPC_NX];
-    int it;
+    int it, polish_tried = -1;
     info->status = MAGMPC_STATUS_MAX_ITERATIONS;
     info->iterations = 0;
+    info->polished = 0;
     magmpc_ipm_start(w, c, settings->warm_start && w->iterate.warm);
     for (it = 0;; ++it) {
-        magmpc_real mu, dual, alpha, mu_p, sigma, tol_p;
+        magmpc_real mu, dual, alpha, mu_p, sigma, tol_p, tol_d, tol_mu;
         magmpc_ipm_linearize(w, c, &m);
         dual = magmpc_max(magmpc_qp_reduced_gradient(w, &w->gradient.u[0][0], &w->gradient.x[0][0], lambda1, 0), m.dual_t);
         mu = m.sides > 0 ? m.complementarity / (magmpc_real)m.sides : MAGMPC_R(0.0);
@@ -356,11 +292,23 @@ static int magmpc_ipm_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGM
             break;
         }
         tol_p = settings->eps_abs + settings->eps_rel * m.scale_p;
-        if (m.primal <= tol_p && dual <= settings->eps_abs + settings->eps_rel * m.scale_d &&
-            mu <= settings->eps_mu * magmpc_max(MAGMPC_R(1.0), MAGMPC_FABS(m.objective))) {
+        tol_d = settings->eps_abs + settings->eps_rel * m.scale_d;
+        tol_mu = settings->eps_mu * magmpc_max(MAGMPC_R(1.0), MAGMPC_FABS(m.objective));
+        if (m.primal <= tol_p && dual <= tol_d && mu <= tol_mu) {
             /* A hard row held only by its elastic slack: the hard problem has no solution. */
             info->status = m.elastic > tol_p ? MAGMPC_STATUS_PRIMAL_INFEASIBLE : MAGMPC_STATUS_SOLVED;
             break;
+        }
+        /* Close enough to tell the active set: polish once (a rejected polish leaves the iterate as it was). */
+        if (settings->polish && polish_tried < 0 && m.primal <= tol_p && dual <= tol_d && m.elastic <= tol_p &&
+            mu <= MAGMPC_IPM_POLISH_FROM * tol_mu) {
+            polish_tried = it;
+            if (magmpc_ipm_polish(w, c, settings, &polished)) {
+                info->status = MAGMPC_STATUS_SOLVED;
+                info->polished = 1;
+                break;
+            }
+            magmpc_ipm_linearize(w, c, &m); /* the polish used the rows' scratch and weights */
         }
         /* At the cap, or where the Newton system cannot be factored any more (the multipliers of the active rows
            grow without bound as μ → 0, which only the last digits of the iterate notice): the point as it is. */
@@ -368,7 +316,7 @@ static int magmpc_ipm_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGM
             info->status = m.hard_violation <= tol_p ? MAGMPC_STATUS_SOLVED_INACCURATE : MAGMPC_STATUS_MAX_ITERATIONS;
             break;
         }
-        /* Predictor (affine scaling), Mehrotra's centring, corrector. */
+        /* Predictor (affine scaling), Mehrotra's centring, corrector (its Riccati solve refined once). */
         magmpc_riccati_solve(w, 0);
         alpha = magmpc_ipm_row_steps(w, c);
         mu_p = m.sides > 0 ? magmpc_ipm_complementarity_after(w, c, alpha) / (magmpc_real)m.sides : MAGMPC_R(0.0);
@@ -376,12 +324,26 @@ static int magmpc_ipm_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGM
         sigma = magmpc_clamp(sigma * sigma * sigma, MAGMPC_R(0.0), MAGMPC_R(1.0));
         magmpc_ipm_corrector(w, c, sigma * mu);
         magmpc_riccati_solve(w, 0);
+        magmpc_riccati_refine(w, c, MAGMPC_IPM_REGULARIZATION, &w->refine.rhs_u[0][0], &w->refine.rhs_x[0][0],
+                              &w->refine.keep_u[0][0], &w->refine.keep_x[0][0]);
         alpha = magmpc_min(MAGMPC_R(1.0), MAGMPC_IPM_STEP_FRACTION * magmpc_ipm_row_steps(w, c));
         if (!(alpha > MAGMPC_IPM_MIN_STEP)) { /* no progress left: the point as it is */
             info->status = m.hard_violation <= tol_p ? MAGMPC_STATUS_SOLVED_INACCURATE : MAGMPC_STATUS_MAX_ITERATIONS;
             break;
         }
         magmpc_ipm_update(w, c, alpha);
+    }
+    /* A point that stopped short, or one the early polish did not improve: polish (again) where it moved since. */
+    if (settings->polish && !info->polished && polish_tried != it &&
+        (info->status == MAGMPC_STATUS_SOLVED || info->status == MAGMPC_STATUS_SOLVED_INACCURATE) &&
+        magmpc_ipm_polish(w, c, settings, &polished)) {
+        info->status = MAGMPC_STATUS_SOLVED;
+        info->polished = 1;
+    }
+    if (info->polished) {
+        info->primal_residual = polished.primal;
+        info->dual_residual = polished.dual;
+        info->objective = polished.objective;
     }
     w->iterate.mu = info->mu;
     w->iterate.warm = info->status == MAGMPC_STATUS_SOLVED || info->status == MAGMPC_STATUS_SOLVED_INACCURATE;

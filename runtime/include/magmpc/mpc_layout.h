@@ -84,7 +84,8 @@
  *             MAGMPC_IPM_T .. MAGMPC_IPM_Z_T), with the barrier parameter μ; kept between solves (warm start);
  *   rows      per row, what one iteration needs after it linearised the row (residuals, ratios, the e terms:
  *             magmpc/ipm/rows.h) and the row's step (Δv, Δt), at the indices MAGMPC_IPM_R_LO .. MAGMPC_IPM_DT;
- *   gradient  the Lagrangian's gradient of the iterate (gu, gx).
+ *   gradient  the Lagrangian's gradient of the iterate (gu, gx);
+ *   refine    the corrector's linear terms and a copy of its step, for the refinement of its Riccati solve.
  */
 #define MAGMPC_IPM_ROW_VARIABLES 6
 #define MAGMPC_IPM_T 0     /* elastic slack t ≥ 0 (soft rows; hard state rows with a large weight) */
@@ -108,6 +109,10 @@
 #define MAGMPC_IPM_DV 10       /* the row's step: Δv = c Δz, Δt */
 #define MAGMPC_IPM_DT 11
 #define MAGMPC_IPM_ROW_SCRATCH 12
+/* The same scratch while polishing (magmpc/ipm/polish.h), after the iteration: */
+#define MAGMPC_IPM_POLISH_MODE 0 /* MAGMPC_IPM_FREE, _ACTIVE (an equality at POLISH_B), _FIXED (multiplier ±w) */
+#define MAGMPC_IPM_POLISH_Y 1    /* the row's multiplier y (z_hi − z_lo) */
+#define MAGMPC_IPM_POLISH_B 2    /* the bound an active row is held at */
 #define MAGMPC_IPM_TABLE(group_, field_, real, N, NX, NU, NCU, NCX)                                          \
     MAGMPC_QP_GROUPS(group_, field_, real, N, NX, NU, NCU, NCX)                                              \
     group_(struct, iterate,                                                                                  \
@@ -115,7 +120,9 @@
            field_(real, ru, [N][NCU][MAGMPC_IPM_ROW_VARIABLES])                                              \
            field_(real, rx, [N][NCX][MAGMPC_IPM_ROW_VARIABLES]) field_(real, mu, ) field_(int, warm, ))     \
     group_(struct, rows, field_(real, u, [N][NCU][MAGMPC_IPM_ROW_SCRATCH]) field_(real, x, [N][NCX][MAGMPC_IPM_ROW_SCRATCH])) \
-    group_(struct, gradient, field_(real, u, [N][NU]) field_(real, x, [N][NX]))
+    group_(struct, gradient, field_(real, u, [N][NU]) field_(real, x, [N][NX]))                           \
+    group_(struct, refine, field_(real, rhs_u, [N][NU]) field_(real, rhs_x, [N][NX])                      \
+           field_(real, keep_u, [N][NU]) field_(real, keep_x, [N][NX]))
 
 /* Cost matrices and per-row exact-penalty weights of a generated solver (constant, in flash). */
 #define MAGMPC_QP_COSTS_TABLE(field_, real, NX, NU, NCU, NCX)                                               \

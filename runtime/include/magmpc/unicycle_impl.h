@@ -135,6 +135,10 @@ static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, 
             magmpc_unicycle_set_row(w->qp.F[k][MAGMPC_UNICYCLE_ROW_TURN_RIGHT], 2, row_minus);
             w->qp.lu[k][MAGMPC_UNICYCLE_ROW_TURN_RIGHT] = -inf;
             w->qp.uu[k][MAGMPC_UNICYCLE_ROW_TURN_RIGHT] = (d->kappa * v_r + w_r) * scale;
+            /* The cone's two rows imply v ≥ |ω|/κ ≥ 0: a lower speed bound at or below 0 is redundant, and kept it
+               would make the stop (v = ω = 0) a vertex of three active rows on two inputs, whose multipliers are
+               not unique (an interior-point iteration then loses its digits there). */
+            if (d->v_min <= MAGMPC_R(0.0)) w->qp.lu[k][MAGMPC_UNICYCLE_ROW_V] = -inf;
         }
 #endif
         (void)NCU;

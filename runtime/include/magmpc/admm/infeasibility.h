@@ -7,8 +7,13 @@
 
 #include "magmpc/admm/residuals.h"
 
-/* Normalised infeasibility-certificate tolerance. */
+/* Normalised infeasibility-certificate tolerance: in float32 the dual step is the difference of two growing
+   iterates and keeps only a few digits, so its residual floor is higher. */
+#if MAGMPC_REAL_IS_FLOAT
+#define MAGMPC_INFEASIBILITY_TOL MAGMPC_R(1e-4)
+#else
 #define MAGMPC_INFEASIBILITY_TOL MAGMPC_R(1e-5)
+#endif
 
 /* Support term of one row at dy: hi·dy for dy > 0, lo·dy for dy < 0. dy has been through
    magmpc_admm_certificate_sign, so the bound it multiplies is finite. */

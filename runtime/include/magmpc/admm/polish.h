@@ -10,6 +10,7 @@
 #define MAGMPC_ADMM_POLISH_H
 
 #include "magmpc/admm/residuals.h"
+#include "magmpc/qp/optimality.h"
 
 /* Penalty on the active rows. float32 keeps it lower (its Riccati pivots lose digits as the penalty grows)
    and tries a rejected polish once more at a lower one still, where the steps keep more digits at the price of
@@ -29,14 +30,6 @@
    active ellipsoid's tangent plane. */
 #define MAGMPC_POLISH_ROUNDS 3
 
-/* A soft row's multiplier at its weight (within the rounding of the proximal step y = ρ·(weight/ρ)): the row is
-   violated. */
-#define MAGMPC_SOFT_SATURATION_TOL MAGMPC_R(1e-3)
-static int magmpc_admm_soft_saturated(magmpc_real y, magmpc_real weight) {
-    return MAGMPC_FABS(y) >= (MAGMPC_R(1.0) - MAGMPC_SOFT_SATURATION_TOL) * weight;
-}
-
-
 /*
  * Active-set guess of one row (OSQP's rule): lower if c − lo < −y, upper if hi − c < y. Sets the row's
  * bounds for polishing: an equality at the active bound, or no bound at all (and y = 0); a violated soft row
@@ -45,7 +38,7 @@ static int magmpc_admm_soft_saturated(magmpc_real y, magmpc_real weight) {
 static int magmpc_admm_polish_row(magmpc_real cz, magmpc_real weight, magmpc_real* lo, magmpc_real* hi, magmpc_real* y) {
     const magmpc_real inf = MAGMPC_INFINITY_BOUND;
     if (magmpc_row_is_inert(*lo, *hi)) return 1;
-    if (MAGMPC_SOFT_ROWS && weight > MAGMPC_R(0.0) && magmpc_admm_soft_saturated(*y, weight)) {
+    if (MAGMPC_SOFT_ROWS && weight > MAGMPC_R(0.0) && magmpc_qp_soft_saturated(*y, weight)) {
         /* Violated: the exact penalty's gradient is the constant ±weight there, so the row leaves the
            polished QP as a fixed multiplier (a linear cost term) and no bound. */
         *y = *y > MAGMPC_R(0.0) ? weight : -weight;
@@ -63,37 +56,6 @@ static int magmpc_admm_polish_row(magmpc_real cz, magmpc_real weight, magmpc_rea
         *y = MAGMPC_R(0.0);
     }
     return 1;
-}
-
-
-/* A hard row's optimality after polishing (complementarity with the dual's sign): y > 0 only at the upper
-   bound, y < 0 only at the lower one (within tol). A sign test alone would pass a two-sided row whose
-   multiplier pushes away from the bound it sits at — a wrong active set with tiny residuals. */
-static int magmpc_admm_hard_row_ok(magmpc_real cz, magmpc_real y, magmpc_real lo, magmpc_real hi, magmpc_real tol) {
-    if (y > tol && cz < hi - tol) return 0;
-    if (y < -tol && cz > lo + tol) return 0;
-    return 1;
-}
-
-/* A soft row's optimality after polishing: y in the subdifferential of weight·dist(cz, [lo, hi]) — |y| ≤ weight;
-   y > 0 only at or above hi and y < 0 only at or below lo; beyond a bound, y at ±weight. */
-static int magmpc_admm_soft_row_ok(magmpc_real cz, magmpc_real y, magmpc_real lo, magmpc_real hi, magmpc_real weight,
-                                   magmpc_real tol) {
-    if (MAGMPC_FABS(y) > (MAGMPC_R(1.0) + MAGMPC_SOFT_SATURATION_TOL) * weight) return 0;
-    if (y > tol && cz < hi - tol) return 0;
-    if (y < -tol && cz > lo + tol) return 0;
-    if (cz > hi + tol && !magmpc_admm_soft_saturated(y, weight)) return 0;
-    if (cz < lo - tol && !magmpc_admm_soft_saturated(y, weight)) return 0;
-    return 1;
-}
-
-
-/* The dual test of a polished row (or of any point judged on its own): complementarity for a hard row, the
-   subdifferential for a soft one. */
-static int magmpc_admm_polished_row_ok(magmpc_real cz, magmpc_real y, magmpc_real lo, magmpc_real hi, magmpc_real weight,
-                                       magmpc_real tol) {
-    return MAGMPC_SOFT_ROWS && weight > MAGMPC_R(0.0) ? magmpc_admm_soft_row_ok(cz, y, lo, hi, weight, tol)
-                                                      : magmpc_admm_hard_row_ok(cz, y, lo, hi, tol);
 }
 
 
@@ -297,10 +259,10 @@ MAGMPC_COLD static int magmpc_admm_polish_at(MAGMPC_WS_T* w, const magmpc_qp_cos
         for (k = 0; k < N && ok; ++k) {
             magmpc_admm_row_values(w, k, cu, cx);
             for (r = 0; r < NCU; ++r)
-                ok = ok && magmpc_admm_polished_row_ok(cu[r], w->iterate.yu[k][r], w->qp.lu[k][r], w->qp.uu[k][r], c->soft_u[r], settings->eps_abs);
+                ok = ok && magmpc_qp_row_dual_ok(cu[r], w->iterate.yu[k][r], w->qp.lu[k][r], w->qp.uu[k][r], c->soft_u[r], settings->eps_abs);
             for (r = 0; r < NCX; ++r)
                 ok = ok && (magmpc_qp_is_ellipsoid_row(k, r) ||
-                            magmpc_admm_polished_row_ok(cx[r], w->iterate.yx[k][r], w->qp.lx[k][r], w->qp.ux[k][r], c->soft_x[r], settings->eps_abs));
+                            magmpc_qp_row_dual_ok(cx[r], w->iterate.yx[k][r], w->qp.lx[k][r], w->qp.ux[k][r], c->soft_x[r], settings->eps_abs));
         }
         ok = ok && magmpc_is_finite(info->primal_residual) && magmpc_is_finite(info->dual_residual) &&
              info->primal_residual <= magmpc_max(primal_before, settings->eps_abs) &&
@@ -340,7 +302,7 @@ static int magmpc_admm_polish(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MA
 
 /*
  * The iterate judged on its own, without the splitting variable v: every hard row met within tol (the ellipsoid
- * as ‖Gx‖ ≤ radius), and each row's multiplier right for its value (magmpc_admm_polished_row_ok). The residuals
+ * as ‖Gx‖ ≤ radius), and each row's multiplier right for its value (magmpc_qp_row_dual_ok). The residuals
  * check the rest (the dual residual is computed from z and y alone). Returns 1 when the point passes.
  */
 static int magmpc_admm_point_ok(const MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real tol) {
@@ -353,13 +315,13 @@ static int magmpc_admm_point_ok(const MAGMPC_WS_T* w, const magmpc_qp_costs* c, 
             const magmpc_real lo = w->qp.lu[k][r], hi = w->qp.uu[k][r];
             if (magmpc_row_is_inert(lo, hi)) continue;
             if (!(c->soft_u[r] > MAGMPC_R(0.0)) && (cu[r] > hi + tol || cu[r] < lo - tol)) return 0;
-            if (!magmpc_admm_polished_row_ok(cu[r], w->iterate.yu[k][r], lo, hi, c->soft_u[r], tol)) return 0;
+            if (!magmpc_qp_row_dual_ok(cu[r], w->iterate.yu[k][r], lo, hi, c->soft_u[r], tol)) return 0;
         }
         for (r = 0; r < MAGMPC_NCX; ++r) {
             const magmpc_real lo = w->qp.lx[k][r], hi = w->qp.ux[k][r];
             if (magmpc_row_is_inert(lo, hi) || magmpc_qp_is_ellipsoid_row(k, r)) continue;
             if (!(c->soft_x[r] > MAGMPC_R(0.0)) && (cx[r] > hi + tol || cx[r] < lo - tol)) return 0;
-            if (!magmpc_admm_polished_row_ok(cx[r], w->iterate.yx[k][r], lo, hi, c->soft_x[r], tol)) return 0;
+            if (!magmpc_qp_row_dual_ok(cx[r], w->iterate.yx[k][r], lo, hi, c->soft_x[r], tol)) return 0;
         }
         if (MAGMPC_ELLIPSOID_COUNT > 0 && k == MAGMPC_N - 1) {
             magmpc_real norm2 = MAGMPC_R(0.0);

@@ -90,18 +90,27 @@ static magmpc_real magmpc_ipm_row_dt(const magmpc_real* p, magmpc_real dv) {
     return -(e_sum + (p[MAGMPC_IPM_D_LO] - p[MAGMPC_IPM_D_HI]) * dv) * p[MAGMPC_IPM_INV_D_SUM];
 }
 
-/* Every direction of the row for its step Δv, Δt (p[MAGMPC_IPM_DV], p[MAGMPC_IPM_DT]); missing sides stay 0. */
+/* Every direction of the row for its step Δv, Δt (p[MAGMPC_IPM_DV], p[MAGMPC_IPM_DT]); missing sides stay 0.
+   The multipliers' steps follow from their complementarity, Δz = −e − D·Δs — except, on a row with a t, for
+   the side of the largest D: its Δz is the rest of t's linearised dual equation Δz_lo + Δz_hi + Δz_t = r_t.
+   That side's D·Δs multiplies a Δs that is a small difference of Δv and Δt (a violated soft row: s_hi → 0
+   with z_hi → w; a hard row: t → 0 with z_t → w), so the equation gives its Δz in moderate numbers, while
+   the complementarity form would pass Δs's rounding, times D, to the small multiplier of another side. */
 static magmpc_ipm_row_step magmpc_ipm_row_directions(magmpc_ipm_sides sd, const magmpc_real* p) {
     const magmpc_real dv = p[MAGMPC_IPM_DV], dt = p[MAGMPC_IPM_DT];
+    const magmpc_real d_lo = p[MAGMPC_IPM_D_LO], d_hi = p[MAGMPC_IPM_D_HI], d_t = p[MAGMPC_IPM_D_T];
     magmpc_ipm_row_step d;
     d.t = dt;
     d.s_lo = sd.lo ? p[MAGMPC_IPM_R_LO] + dv + dt : MAGMPC_R(0.0);
     d.s_hi = sd.hi ? p[MAGMPC_IPM_R_HI] - dv + dt : MAGMPC_R(0.0);
-    d.z_lo = sd.lo ? -p[MAGMPC_IPM_E_LO] - p[MAGMPC_IPM_D_LO] * (dv + dt) : MAGMPC_R(0.0);
-    d.z_hi = sd.hi ? -p[MAGMPC_IPM_E_HI] - p[MAGMPC_IPM_D_HI] * (dt - dv) : MAGMPC_R(0.0);
-    /* Δz_t from t's linearised dual equation Δz_lo + Δz_hi + Δz_t = r_t (equal to −e_t − D_t Δt, but in moderate
-       numbers: z_t is near w for a hard row, and the difference of two such terms would lose t's residual). */
-    d.z_t = sd.t ? p[MAGMPC_IPM_R_T] - d.z_lo - d.z_hi : MAGMPC_R(0.0);
+    d.z_lo = sd.lo ? -p[MAGMPC_IPM_E_LO] - d_lo * (dv + dt) : MAGMPC_R(0.0);
+    d.z_hi = sd.hi ? -p[MAGMPC_IPM_E_HI] - d_hi * (dt - dv) : MAGMPC_R(0.0);
+    d.z_t = sd.t ? -p[MAGMPC_IPM_E_T] - d_t * dt : MAGMPC_R(0.0);
+    if (sd.t) {
+        if (d_t >= d_lo && d_t >= d_hi) d.z_t = p[MAGMPC_IPM_R_T] - d.z_lo - d.z_hi;
+        else if (d_lo >= d_hi) d.z_lo = p[MAGMPC_IPM_R_T] - d.z_hi - d.z_t;
+        else d.z_hi = p[MAGMPC_IPM_R_T] - d.z_lo - d.z_t;
+    }
     return d;
 }
 

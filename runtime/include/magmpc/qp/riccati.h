@@ -146,4 +146,58 @@ static void magmpc_riccati_solve(MAGMPC_WS_T* w, int from_x0) {
     }
 }
 
+/*
+ * One step of iterative refinement of the LQR solve above, for the same factors and σ: `rhs_u`, `rhs_x` hold the
+ * linear terms the solve started from, scratch.step.u/.x its solution on entry and the refined one on return;
+ * `keep_u`, `keep_x` (N·NU, N·NX) are scratch. The residual is the reduced gradient of the step's LQR cost at the
+ * solution (matrix-vector products only, so it keeps the digits the factorisation's subtractions lose when the
+ * row weights span many decades); the correction is the LQR solve of that residual.
+ */
+static inline void magmpc_riccati_refine(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real sigma, const magmpc_real* rhs_u,
+                                  const magmpc_real* rhs_x, magmpc_real* keep_u, magmpc_real* keep_x) {
+    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
+    magmpc_real lambda[NX], tmp[NX], gx[NX], bl[NU];
+    int k, i, r;
+    for (k = 0; k < N; ++k) {
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i) keep_u[k * NU + i] = w->scratch.step.u[k][i];
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) keep_x[k * NX + i] = w->scratch.step.x[k][i];
+    }
+    /* Backward: λ_k = Q̄_k Δx_k + rhs_x + A_{k+1}ᵀλ_{k+1}; the inputs' residual M Δu + rhs_u + B_kᵀλ into step.d. */
+    for (k = N - 1; k >= 0; --k) {
+        const magmpc_real* x = &keep_x[k * NX];
+        const magmpc_real* u = &keep_u[k * NU];
+        magmpc_mv(NX, NX, k == N - 1 ? &c->P[0][0] : &c->Q[0][0], x, gx);
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) gx[i] += sigma * x[i] + rhs_x[k * NX + i];
+        for (r = 0; r < NCX; ++r) {
+            const magmpc_real weight = w->factors.weight_x[k][r];
+            magmpc_real v = MAGMPC_R(0.0);
+            if (weight == MAGMPC_R(0.0)) continue;
+            MAGMPC_UNROLL for (i = 0; i < NX; ++i) v += w->qp.G[k][r][i] * x[i];
+            MAGMPC_UNROLL for (i = 0; i < NX; ++i) gx[i] += weight * v * w->qp.G[k][r][i];
+        }
+        if (k == N - 1) {
+            MAGMPC_UNROLL for (i = 0; i < NX; ++i) lambda[i] = gx[i];
+        } else {
+            magmpc_mtv(NX, NX, &w->qp.A[k + 1][0][0], lambda, tmp);
+            MAGMPC_UNROLL for (i = 0; i < NX; ++i) lambda[i] = gx[i] + tmp[i];
+        }
+        magmpc_mv(NU, NU, &c->R[0][0], u, w->scratch.step.d[k]);
+        magmpc_mtv(NX, NU, &w->qp.B[k][0][0], lambda, bl);
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->scratch.step.d[k][i] += sigma * u[i] + rhs_u[k * NU + i] + bl[i];
+        for (r = 0; r < NCU; ++r) {
+            const magmpc_real weight = w->factors.weight_u[k][r];
+            magmpc_real v = MAGMPC_R(0.0);
+            if (weight == MAGMPC_R(0.0)) continue;
+            MAGMPC_UNROLL for (i = 0; i < NU; ++i) v += w->qp.F[k][r][i] * u[i];
+            MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->scratch.step.d[k][i] += weight * v * w->qp.F[k][r][i];
+        }
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->scratch.step.s[k][i] = MAGMPC_R(0.0);
+    }
+    magmpc_riccati_solve(w, 0);
+    for (k = 0; k < N; ++k) {
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->scratch.step.u[k][i] += keep_u[k * NU + i];
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->scratch.step.x[k][i] += keep_x[k * NX + i];
+    }
+}
+
 #endif /* MAGMPC_QP_RICCATI_H */

@@ -264,8 +264,8 @@ MAGMPC_COLD static inline void magmpc_ipm_init(MAGMPC_WS_T* w, const MAGMPC_SETT
  * Solves the QP held in w. settings: max_iterations, eps_abs, eps_rel, eps_mu, warm_start, polish. Converged:
  * the sides' residuals within eps_abs + eps_rel·(largest row value or bound), the dual residual within eps_abs +
  * eps_rel·(largest entry of Hz and Cᵀz), and μ within eps_mu·max(1, |objective|) — or, with polish, a polished
- * point that passes its own test (magmpc/ipm/polish.h), tried once when μ is within MAGMPC_IPM_POLISH_FROM
- * times that and once more at the end. Fills info (status, iterations, residuals, objective, mu, polished).
+ * point that passes its own test (magmpc/ipm/polish.h), tried once when μ ≤ MAGMPC_IPM_POLISH_FROM·max(1,
+ * |objective|) and once more at the end. Fills info (status, iterations, residuals, objective, mu, polished).
  * The caller has validated the data (finite, lo ≤ hi).
  */
 static int magmpc_ipm_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGMPC_SETTINGS_T* settings, MAGMPC_INFO_T* info) {
@@ -301,7 +301,7 @@ static int magmpc_ipm_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGM
         }
         /* Close enough to tell the active set: polish once (a rejected polish leaves the iterate as it was). */
         if (settings->polish && polish_tried < 0 && m.primal <= tol_p && dual <= tol_d && m.elastic <= tol_p &&
-            mu <= MAGMPC_IPM_POLISH_FROM * tol_mu) {
+            mu <= MAGMPC_IPM_POLISH_FROM * magmpc_max(MAGMPC_R(1.0), MAGMPC_FABS(m.objective))) {
             polish_tried = it;
             if (magmpc_ipm_polish(w, c, settings, &polished)) {
                 info->status = MAGMPC_STATUS_SOLVED;

@@ -10,12 +10,14 @@
 #ifndef MAGMPC_IPM_POLISH_H
 #define MAGMPC_IPM_POLISH_H
 
+#include <float.h>
+
 #include "magmpc/ipm/stage.h"
 #include "magmpc/qp/optimality.h"
 #include "magmpc/qp/riccati.h"
 
-/* Penalty on the active rows: float32 keeps it where the Riccati pivots keep their digits, and ends with a few
-   steps at a low one: the update y ← y + ρ(c z − b) passes the rounding of c z times ρ to the multipliers. */
+/* Penalty on the active rows: float32 keeps it where the Riccati pivots keep their digits, and may end with a few
+   steps at a lower one: the update y ← y + ρ(c z − b) passes the rounding of c z times ρ to the multipliers. */
 #if MAGMPC_REAL_IS_FLOAT
 #define MAGMPC_IPM_POLISH_RHO MAGMPC_R(1e4)
 #define MAGMPC_IPM_POLISH_RHO_FINAL MAGMPC_R(1e2)
@@ -29,8 +31,9 @@
 #else
 #define MAGMPC_IPM_POLISH_ACCEPT MAGMPC_R(0.1)
 #endif
-/* The first polish is tried once μ is within this factor of its tolerance (and the residuals within theirs). */
-#define MAGMPC_IPM_POLISH_FROM MAGMPC_R(1e3)
+/* The first polish is tried once μ ≤ this · max(1, |objective|) (and the residuals within their tolerances):
+   the active set is told apart by then, most digits of the iteration's end are not. */
+#define MAGMPC_IPM_POLISH_FROM MAGMPC_R(1e-4)
 /* Method-of-multipliers steps at most per round, and rounds at most (the first on the iterate's active set,
    the others after correcting it). */
 #define MAGMPC_IPM_POLISH_ITERATIONS 10
@@ -271,8 +274,16 @@ MAGMPC_COLD static int magmpc_ipm_polish(MAGMPC_WS_T* w, const magmpc_qp_costs* 
         if (round > 0 && !magmpc_ipm_polish_correct(w, c, settings->eps_abs)) break;
         ok = magmpc_ipm_polish_solve(w, c, settings, MAGMPC_IPM_POLISH_RHO);
     }
-#ifdef MAGMPC_IPM_POLISH_RHO_FINAL
-    ok = ok && magmpc_ipm_polish_solve(w, c, settings, MAGMPC_IPM_POLISH_RHO_FINAL);
+#if MAGMPC_REAL_IS_FLOAT
+    if (ok) {
+        /* The multipliers' rounding noise ρ·ε·|c z| against the dual tolerance: a few steps at a lower ρ where it
+           matters (not below MAGMPC_IPM_POLISH_RHO_FINAL, where stiff rows would converge too slowly). */
+        magmpc_real rho;
+        magmpc_ipm_polish_check(w, c, settings->eps_abs, m);
+        rho = (settings->eps_abs + settings->eps_rel * m->scale_d) / (MAGMPC_R(16.0) * FLT_EPSILON * magmpc_max(MAGMPC_R(1.0), m->scale_p));
+        rho = magmpc_max(rho, MAGMPC_IPM_POLISH_RHO_FINAL);
+        if (rho < MAGMPC_IPM_POLISH_RHO) ok = magmpc_ipm_polish_solve(w, c, settings, rho);
+    }
 #endif
     if (ok) {
         magmpc_ipm_polish_check(w, c, settings->eps_abs, m);

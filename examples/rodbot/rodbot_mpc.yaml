@@ -32,12 +32,7 @@ constraints:
     # far above the constraints’ multipliers, so when the hard problem is feasible the solution is its.
     soft: {weight: 100}
 solver:
-  # float32: tolerances of 1e-4 (the cross-check's float32 bound on the inputs is 1e-3 mm/s, rad/s);
-  # polishing then usually lands far below them.
-  max_iterations: 4000
-  eps_abs: 1e-4
-  eps_rel: 1e-4
-  rho: 0.1
-  sigma: 1e-6
-  alpha: 1.6
-  check_every: 5
+  # The generator's default method, ipm_riccati (an interior point on the Riccati step, polished on its active
+  # set): its worst case is a few iterations more than its median (docs/solver.md). The cap bounds a replan's
+  # work; the manifest states its M4F instruction count.
+  max_iterations: 30

@@ -26,10 +26,7 @@ constraints:
     safety_margin: 0.01
     soft: {weight: 100}   # as in rodbot_mpc.yaml
 solver:
-  max_iterations: 4000
-  eps_abs: 1e-4
-  eps_rel: 1e-4
-  rho: 0.1
-  sigma: 1e-6
-  alpha: 1.6
-  check_every: 5
+  # The generator's default method, ipm_riccati (an interior point on the Riccati step, polished on its active
+  # set): its worst case is a few iterations more than its median (docs/solver.md). The cap bounds a replan's
+  # work; the manifest states its M4F instruction count.
+  max_iterations: 30

@@ -91,7 +91,8 @@ void parse_terminal(const Reader& r, const YAML::Node& constraints, int nx, MpcS
                           "verified against the reference solver): use a box, or a hard ellipsoid");
 }
 
-void parse_solver(const Reader& r, const YAML::Node& n, Precision precision, SolverSettings& s) {
+void parse_solver(const Reader& r, const YAML::Node& root, Precision precision, TerminalKind terminal, SolverSettings& s) {
+    const YAML::Node n = root["solver"] ? root["solver"] : YAML::Node(YAML::NodeType::Map);
     static const std::vector<std::string> common = {"method", "max_iterations", "eps_abs", "eps_rel", "warm_start", "polish"};
     static const std::vector<std::string> admm = {"rho", "sigma", "alpha", "adaptive_rho", "polish_after",
                                                   "check_every", "scaling_iterations"};
@@ -100,6 +101,7 @@ void parse_solver(const Reader& r, const YAML::Node& n, Precision precision, Sol
     all.insert(all.end(), admm.begin(), admm.end());
     all.insert(all.end(), ipm.begin(), ipm.end());
     r.check_keys(n, "solver", all);
+    s.method = terminal == TerminalKind::kEllipsoid ? SolverMethod::kAdmm : SolverMethod::kIpm;
     if (n["method"])
         s.method = r.choice(n["method"], "solver.method", {"admm_riccati", "ipm_riccati"}) == "ipm_riccati" ? SolverMethod::kIpm
                                                                                                           : SolverMethod::kAdmm;
@@ -196,7 +198,7 @@ void parse_unicycle(const Reader& r, const YAML::Node& root, Precision precision
     parse_unicycle_constraints(r, c, m);
     detail::parse_terminal(r, c, 3, s);
     s.model = m;
-    if (root["solver"]) detail::parse_solver(r, root["solver"], precision, s.solver);
+    detail::parse_solver(r, root, precision, s.terminal.kind, s.solver);
     detail::check_method(r, root, s);
 }
 

@@ -181,7 +181,7 @@ void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Pr
     s.model = std::move(lm);
     // Linear models are preconditioned on the board by default: their state scales are the user's.
     s.solver.scaling_iterations = 2;
-    if (root["solver"]) parse_solver(r, root["solver"], precision, s.solver);
+    parse_solver(r, root, precision, s.terminal.kind, s.solver);
     check_method(r, root, s);
 }
 

@@ -24,7 +24,9 @@ double parse_soft(const Reader& r, const YAML::Node& group, const std::string& p
 void parse_terminal(const Reader& r, const YAML::Node& constraints, int nx, MpcSpec& s);
 
 /// `solver`, into s.solver; float32 refuses tolerances it cannot meet.
-void parse_solver(const Reader& r, const YAML::Node& solver, Precision precision, SolverSettings& s);
+/// The `solver:` block of `root` (absent: every default) into s. The method defaults to ipm_riccati (the better
+/// worst case), admm_riccati for a terminal ellipsoid (which only ADMM handles).
+void parse_solver(const Reader& r, const YAML::Node& root, Precision precision, TerminalKind terminal, SolverSettings& s);
 
 /// Refuses a solver method the rest of the spec cannot use (an interior point with a terminal ellipsoid).
 void check_method(const Reader& r, const YAML::Node& root, const MpcSpec& s);

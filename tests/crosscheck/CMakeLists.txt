@@ -23,7 +23,8 @@ function(magmpc_add_crosscheck name)
 endfunction()
 
 # The problem of a benchmark sequence (SEQ: bench for E, hard for H; specs/SEQ.yaml.in) with horizon N, R = 0 or
-# 1e-3 (RV r0 / r1), PRECISION f32 / f64 and METHOD admm / ipm, as the generated solver NAME.
+# 1e-3 (RV r0 / r1), PRECISION f32 / f64 and METHOD default (the generator's: ipm_riccati) or admm (with the
+# settings ADMM is measured with), as the generated solver NAME.
 function(benchmark_solver name seq N rv prec method)
   set(NAME ${name})
   set(R 0)
@@ -34,41 +35,42 @@ function(benchmark_solver name seq N rv prec method)
   if(prec STREQUAL "f32")
     set(PRECISION float32)
   endif()
-  if(method STREQUAL "ipm")
-    set(SOLVER "  method: ipm_riccati")
+  if(method STREQUAL "admm")
+    set(SOLVER "solver:\n  method: admm_riccati\n  max_iterations: 4000\n  eps_abs: 1e-4\n  eps_rel: 1e-4\n  rho: 0.1\n  sigma: 1e-6\n  alpha: 1.6\n  check_every: 5")
   else()
-    set(SOLVER "  method: admm_riccati\n  max_iterations: 4000\n  eps_abs: 1e-4\n  eps_rel: 1e-4\n  rho: 0.1\n  sigma: 1e-6\n  alpha: 1.6\n  check_every: 5")
+    set(SOLVER "# solver: the generator's defaults")
   endif()
   configure_file(specs/${seq}.yaml.in ${CMAKE_CURRENT_BINARY_DIR}/specs/${name}.yaml @ONLY)
   magmpc_add_solver(${name} SPEC ${CMAKE_CURRENT_BINARY_DIR}/specs/${name}.yaml)
 endfunction()
 
-# The benchmark problem at every horizon, both R variants, both precisions. Every solver is generated and
-# compiled (and the float32 ones built for the M4F); the host harnesses of those the test suite does not
-# run are built only with MAGMPC_ALL_CROSSCHECKS (on by default; scripts/test.sh turns it off for the
-# sanitizer build, where each harness costs a minute of compile time).
+# Both sequences' problems at every horizon, both R variants, both precisions, with the default method; and ADMM
+# on both at N = 4 and 50 (R = 0) for the comparison. Every solver is generated and compiled (the float32 ones
+# also for the M4F); the host harnesses of those the test suite does not run are built only with
+# MAGMPC_ALL_CROSSCHECKS (on by default; scripts/test.sh turns it off for the sanitizer build).
 option(MAGMPC_ALL_CROSSCHECKS "Build a cross-check harness for every benchmark solver" ON)
-set(MAGMPC_TESTED_CROSSCHECKS bench_n4_r0_f64 bench_n4_r0_f32 bench_n50_r0_f64)
-foreach(N 4 10 20 50 100)
-  foreach(rv r0 r1)
+set(MAGMPC_TESTED_CROSSCHECKS bench_n4_r0_f64 bench_n4_r0_f32 bench_n50_r0_f64 hard_n4_r0_f64 hard_n4_r0_f32
+    hard_n50_r0_f64 hard_n20_r1_f64 bench_admm_n4_r0_f64 bench_admm_n4_r0_f32 hard_admm_n4_r0_f64)
+foreach(seq bench hard)
+  foreach(N 4 10 20 50 100)
+    foreach(rv r0 r1)
+      foreach(prec f32 f64)
+        set(NAME ${seq}_n${N}_${rv}_${prec})
+        benchmark_solver(${NAME} ${seq} ${N} ${rv} ${prec} default)
+        if(MAGMPC_ALL_CROSSCHECKS OR NAME IN_LIST MAGMPC_TESTED_CROSSCHECKS)
+          magmpc_add_crosscheck(${NAME})
+        endif()
+      endforeach()
+    endforeach()
+  endforeach()
+  foreach(N 4 50)
     foreach(prec f32 f64)
-      set(NAME bench_n${N}_${rv}_${prec})
-      benchmark_solver(${NAME} bench ${N} ${rv} ${prec} admm)
+      set(NAME ${seq}_admm_n${N}_r0_${prec})
+      benchmark_solver(${NAME} ${seq} ${N} r0 ${prec} admm)
       if(MAGMPC_ALL_CROSSCHECKS OR NAME IN_LIST MAGMPC_TESTED_CROSSCHECKS)
         magmpc_add_crosscheck(${NAME})
       endif()
     endforeach()
-  endforeach()
-endforeach()
-
-foreach(N 4 50)
-  foreach(prec f32 f64)
-    benchmark_solver(hard_n${N}_r0_${prec} hard ${N} r0 ${prec} ipm)
-    magmpc_add_crosscheck(hard_n${N}_r0_${prec})
-    benchmark_solver(hard_admm_n${N}_r0_${prec} hard ${N} r0 ${prec} admm)
-    magmpc_add_crosscheck(hard_admm_n${N}_r0_${prec})
-    benchmark_solver(bipm_n${N}_r0_${prec} bench ${N} r0 ${prec} ipm)
-    magmpc_add_crosscheck(bipm_n${N}_r0_${prec})
   endforeach()
 endforeach()
 
@@ -99,37 +101,35 @@ magmpc_add_solver(lateral_soft SPEC ${CMAKE_CURRENT_SOURCE_DIR}/specs/lateral_so
 magmpc_add_crosscheck(lateral_soft)
 
 # The cross-check runs of the suite (label crosscheck). Fixed seeds, so a failure replays; --dump-failures
-# writes it as a case for regressions/. --max-failures K allows the measured tail of a configuration (each
-# failing instance is still listed on stderr; BENCHMARKS.md has the cases).
-foreach(cfg bench_n4_r0_f64 bench_n4_r0_f32)
-  set(allowed 0)
-  if(cfg STREQUAL "bench_n4_r0_f32")
-    set(allowed 2)
+# writes it as a case for regressions/. A failing instance fails the run unless allow-lists/NAME.json names it
+# with its measured bounds (and it stays within them).
+function(crosscheck_test name solver)
+  set(allow "")
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/allow-lists/${solver}.json)
+    set(allow --allow ${CMAKE_CURRENT_SOURCE_DIR}/allow-lists/${solver}.json)
   endif()
-  add_test(NAME crosscheck_${cfg}
-    COMMAND ${cfg}_crosscheck --cases 1000 --seed 1 
-            --json ${CMAKE_CURRENT_BINARY_DIR}/${cfg}.json --dump-failures ${CMAKE_CURRENT_BINARY_DIR}/failures)
-  set_tests_properties(crosscheck_${cfg} PROPERTIES LABELS crosscheck)
+  add_test(NAME ${name} COMMAND ${solver}_crosscheck ${ARGN} ${allow} --json ${CMAKE_CURRENT_BINARY_DIR}/${name}.json
+                                --dump-failures ${CMAKE_CURRENT_BINARY_DIR}/failures)
+  set_tests_properties(${name} PROPERTIES LABELS crosscheck)
+endfunction()
+# E's problem and H's at N = 4 (every family), in both precisions, with the default method and with ADMM.
+foreach(solver bench_n4_r0_f64 bench_n4_r0_f32 hard_n4_r0_f64 hard_n4_r0_f32 bench_admm_n4_r0_f64 bench_admm_n4_r0_f32
+        hard_admm_n4_r0_f64)
+  crosscheck_test(crosscheck_${solver} ${solver} --cases 1000 --seed 1)
 endforeach()
-# The benchmark sequence and the paper's references at N = 50 (float64): where a sign-only dual test once
-# accepted wrongly polished points.
-add_test(NAME crosscheck_bench_n50_r0_f64 COMMAND bench_n50_r0_f64_crosscheck --cases 0 --seed 3
-         --json ${CMAKE_CURRENT_BINARY_DIR}/bench_n50_r0_f64.json)
+# Longer horizons: the sequences and the paper's references at N = 50 (where a sign-only dual test once accepted
+# wrongly polished points), H at N = 20 with R = 1e-3.
+crosscheck_test(crosscheck_bench_n50_r0_f64 bench_n50_r0_f64 --cases 0 --seed 3)
+crosscheck_test(crosscheck_hard_n50_r0_f64 hard_n50_r0_f64 --cases 100 --seed 3)
+crosscheck_test(crosscheck_hard_n20_r1_f64 hard_n20_r1_f64 --cases 100 --seed 3)
 # The linear models: lateral (ltv, float64, hard bounds, terminal box), dint (lti, float32, Riccati P,
 # ellipsoidal terminal set, preconditioned), lateral_soft (soft state bounds).
-add_test(NAME crosscheck_lateral COMMAND lateral_crosscheck --cases 500 --seed 1
-         --json ${CMAKE_CURRENT_BINARY_DIR}/lateral.json)
-add_test(NAME crosscheck_dint COMMAND dint_crosscheck --cases 500 --seed 1 
-         --json ${CMAKE_CURRENT_BINARY_DIR}/dint.json)
-add_test(NAME crosscheck_lateral_soft COMMAND lateral_soft_crosscheck --cases 500 --seed 1
-         --json ${CMAKE_CURRENT_BINARY_DIR}/lateral_soft.json)
-# The solver the firmware flashes (soft obstacles, float32) and a terminal ellipsoid (preconditioned).
-add_test(NAME crosscheck_rodbot_mpc COMMAND rodbot_mpc_crosscheck --cases 500 --seed 7 
-         --json ${CMAKE_CURRENT_BINARY_DIR}/rodbot_mpc.json)
-add_test(NAME crosscheck_ell_n10_f64 COMMAND ell_n10_f64_crosscheck --cases 300 --seed 1
-         --json ${CMAKE_CURRENT_BINARY_DIR}/ell_n10_f64.json)
-set_tests_properties(crosscheck_bench_n50_r0_f64 crosscheck_lateral crosscheck_lateral_soft crosscheck_dint
-                     crosscheck_rodbot_mpc crosscheck_ell_n10_f64 PROPERTIES LABELS crosscheck)
+crosscheck_test(crosscheck_lateral lateral --cases 500 --seed 1)
+crosscheck_test(crosscheck_dint dint --cases 500 --seed 1)
+crosscheck_test(crosscheck_lateral_soft lateral_soft --cases 500 --seed 1)
+# The solver the firmware flashes (soft obstacles, float32) and a terminal ellipsoid (preconditioned, ADMM).
+crosscheck_test(crosscheck_rodbot_mpc rodbot_mpc --cases 500 --seed 7)
+crosscheck_test(crosscheck_ell_n10_f64 ell_n10_f64 --cases 300 --seed 1)
 # Every dumped regression case replays with the solver it was found with.
 file(GLOB regression_cases ${CMAKE_CURRENT_SOURCE_DIR}/regressions/*.json)
 foreach(case IN LISTS regression_cases)
@@ -148,9 +148,13 @@ if(MAGMPC_ENABLE_CROSS)
                         "(scripts/install-deps.sh installs them; or configure with -DMAGMPC_ENABLE_CROSS=OFF)")
   endif()
   include(ExternalProject)
-  set(MAGMPC_TARGET_SOLVER_NAMES bench_n4_r0_f32 bench_n4_r1_f32 bench_n10_r0_f32 bench_n20_r0_f32 bench_n50_r0_f32
-      bench_n50_r1_f32 bench_n100_r0_f32 rodbot_mpc ell_n10_f32 dint hard_n4_r0_f32 hard_n50_r0_f32 hard_admm_n4_r0_f32
-      hard_admm_n50_r0_f32 bipm_n4_r0_f32 bipm_n50_r0_f32)
+  set(MAGMPC_TARGET_SOLVER_NAMES rodbot_mpc ell_n10_f32 dint)
+  foreach(seq bench hard)
+    foreach(N 4 10 20 50 100)
+      list(APPEND MAGMPC_TARGET_SOLVER_NAMES ${seq}_n${N}_r0_f32 ${seq}_n${N}_r1_f32)
+    endforeach()
+    list(APPEND MAGMPC_TARGET_SOLVER_NAMES ${seq}_admm_n4_r0_f32 ${seq}_admm_n50_r0_f32)
+  endforeach()
   # NAME:GENERATED_DIR of each generated target, '|'-separated for the external project's command line
   function(generated_dirs out)
     set(entries "")
@@ -175,22 +179,22 @@ if(MAGMPC_ENABLE_CROSS)
     BUILD_ALWAYS ON
     INSTALL_COMMAND ""
     DEPENDS ${MAGMPC_TARGET_SOLVER_NAMES} ${MAGMPC_TARGET_COIL_NAMES})
-  # Float32 instances on the Cortex-M4F every run: the benchmark problem (sequence warm and cold, paper,
-  # random and degenerate), the terminal ellipsoid, the firmware's solver, the lti double integrator.
-  add_test(NAME crosscheck_qemu_bench_n4_r0_f32
-    COMMAND bench_n4_r0_f32_crosscheck --cases 150 --seed 3 --qemu ${CMAKE_BINARY_DIR}/target/bench_n4_r0_f32_target.elf
-            --json ${CMAKE_CURRENT_BINARY_DIR}/qemu_bench_n4_r0_f32.json)
-  add_test(NAME crosscheck_qemu_ell_n10_f32
-    COMMAND ell_n10_f32_crosscheck --cases 150 --seed 3 
-            --qemu ${CMAKE_BINARY_DIR}/target/ell_n10_f32_target.elf --json ${CMAKE_CURRENT_BINARY_DIR}/qemu_ell_n10_f32.json)
-  add_test(NAME crosscheck_qemu_rodbot_mpc
-    COMMAND rodbot_mpc_crosscheck --cases 150 --seed 3
-            --qemu ${CMAKE_BINARY_DIR}/target/rodbot_mpc_target.elf --json ${CMAKE_CURRENT_BINARY_DIR}/qemu_rodbot_mpc.json)
-  add_test(NAME crosscheck_qemu_dint
-    COMMAND dint_crosscheck --cases 200 --seed 3 --qemu ${CMAKE_BINARY_DIR}/target/dint_target.elf
-            --json ${CMAKE_CURRENT_BINARY_DIR}/qemu_dint.json)
-  set_tests_properties(crosscheck_qemu_bench_n4_r0_f32 crosscheck_qemu_ell_n10_f32 crosscheck_qemu_rodbot_mpc
-                       crosscheck_qemu_dint PROPERTIES LABELS "crosscheck;qemu" TIMEOUT 900)
+  # Float32 instances on the Cortex-M4F every run: E's and H's problems (the sequences warm and cold, paper,
+  # random, edge and degenerate families), the terminal ellipsoid, the firmware's solver, the lti double integrator.
+  function(crosscheck_qemu_test solver)
+    set(allow "")
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/allow-lists/${solver}.json)
+      set(allow --allow ${CMAKE_CURRENT_SOURCE_DIR}/allow-lists/${solver}.json)
+    endif()
+    add_test(NAME crosscheck_qemu_${solver} COMMAND ${solver}_crosscheck ${ARGN} ${allow}
+             --qemu ${CMAKE_BINARY_DIR}/target/${solver}_target.elf --json ${CMAKE_CURRENT_BINARY_DIR}/qemu_${solver}.json)
+    set_tests_properties(crosscheck_qemu_${solver} PROPERTIES LABELS "crosscheck;qemu" TIMEOUT 900)
+  endfunction()
+  crosscheck_qemu_test(bench_n4_r0_f32 --cases 150 --seed 3)
+  crosscheck_qemu_test(hard_n4_r0_f32 --cases 150 --seed 3)
+  crosscheck_qemu_test(ell_n10_f32 --cases 150 --seed 3)
+  crosscheck_qemu_test(rodbot_mpc --cases 150 --seed 3)
+  crosscheck_qemu_test(dint --cases 200 --seed 3)
 endif()
 
 # Reference-solver regressions found through the cross-check (label reference).

@@ -74,7 +74,7 @@ TEST(GeneratedApi, BadInputGivesAStatusAndASafeCommand) {
     EXPECT_EQ(rodbot_mpc_init(nullptr, nullptr), RODBOT_MPC_ERROR_BAD_INPUT);
     rodbot_mpc_settings bad;
     rodbot_mpc_default_settings(&bad);
-    bad.alpha = 2.5f;
+    bad.eps_abs = -1.0f;
     EXPECT_EQ(rodbot_mpc_init(&ws, &bad), RODBOT_MPC_ERROR_BAD_INPUT);
 }
 

@@ -20,9 +20,11 @@
    steps at a lower one: the update y ← y + ρ(c z − b) passes the rounding of c z times ρ to the multipliers. */
 #if MAGMPC_REAL_IS_FLOAT
 #define MAGMPC_IPM_POLISH_RHO MAGMPC_R(1e4)
+#define MAGMPC_IPM_POLISH_RHO_MAX MAGMPC_R(1e6)
 #define MAGMPC_IPM_POLISH_RHO_FINAL MAGMPC_R(1e2)
 #else
 #define MAGMPC_IPM_POLISH_RHO MAGMPC_R(1e7)
+#define MAGMPC_IPM_POLISH_RHO_MAX MAGMPC_R(1e9)
 #endif
 /* A polished point is meant to be exact on its active set: its residuals must beat the tolerances by this factor
    (in float32 the tolerances already sit a few hundred roundings above the residuals' floor). */
@@ -78,7 +80,7 @@ static void magmpc_ipm_polish_row(const magmpc_ipm_row* row) {
 /* The gradient of the augmented Lagrangian ½zᵀHz + Σ_active (y (c z − b) + ρ/2 (c z − b)²) + Σ_fixed y c z at
    the iterate, into scratch.step (d, s): a Riccati solve of it is the Newton step to the minimiser (one step
    for a quadratic, and each step corrects the rounding of the last). */
-static void magmpc_ipm_polish_gradient(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real rho) {
+static void magmpc_ipm_polish_gradient(MAGMPC_WS_T* w, const magmpc_qp_costs* c) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
     magmpc_real cu[NCU], cx[NCX], yu[NCU], yx[NCX], tmp_u[NU], tmp_x[NX];
     int k, i, r;
@@ -89,7 +91,7 @@ static void magmpc_ipm_polish_gradient(MAGMPC_WS_T* w, const magmpc_qp_costs* c,
             const magmpc_real* p = row.p;
             const magmpc_real mode = p[MAGMPC_IPM_POLISH_MODE];
             const magmpc_real v = r < NCU ? cu[r] : cx[r - NCU];
-            const magmpc_real y = mode == MAGMPC_IPM_ACTIVE   ? p[MAGMPC_IPM_POLISH_Y] + rho * (v - p[MAGMPC_IPM_POLISH_B])
+            const magmpc_real y = mode == MAGMPC_IPM_ACTIVE   ? p[MAGMPC_IPM_POLISH_Y] + p[MAGMPC_IPM_POLISH_RHO_ROW] * (v - p[MAGMPC_IPM_POLISH_B])
                                   : mode == MAGMPC_IPM_FIXED ? p[MAGMPC_IPM_POLISH_Y]
                                                               : MAGMPC_R(0.0);
             if (r < NCU) yu[r] = y;
@@ -154,33 +156,44 @@ static void magmpc_ipm_polish_check(MAGMPC_WS_T* w, const magmpc_qp_costs* c, ma
  * Polishes the iterate (the interior-point iteration is done; its row scratch is free). On success the
  * polished point is the iterate and *m its measures; otherwise the iterate is restored. Returns 1 when kept.
  */
-/* The rows' penalty weights for the current modes (ρ on the active rows). */
-static void magmpc_ipm_polish_weights(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real rho) {
+/* The rows' penalty weights: each active row's own ρ, 0 elsewhere. */
+static void magmpc_ipm_polish_weights(MAGMPC_WS_T* w, const magmpc_qp_costs* c) {
     int k, r;
     for (k = 0; k < MAGMPC_N; ++k)
         for (r = 0; r < MAGMPC_NCU + MAGMPC_NCX; ++r) {
             const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
-            const magmpc_real weight = row.p[MAGMPC_IPM_POLISH_MODE] == MAGMPC_IPM_ACTIVE ? rho : MAGMPC_R(0.0);
+            const magmpc_real weight = row.p[MAGMPC_IPM_POLISH_MODE] == MAGMPC_IPM_ACTIVE ? row.p[MAGMPC_IPM_POLISH_RHO_ROW] : MAGMPC_R(0.0);
             if (r < MAGMPC_NCU) w->factors.weight_u[k][r] = weight;
             else w->factors.weight_x[k][r - MAGMPC_NCU] = weight;
         }
 }
 
 /*
- * The method of multipliers on the current modes: Newton steps of the augmented Lagrangian, each followed by
- * y ← y + ρ(c z − b) on the active rows, until the active rows are met and the gradient stops shrinking.
- * Returns 0 on a factorisation failure or a non-finite point.
+ * The method of multipliers on the current modes, every active row starting at penalty rho: Newton steps of the
+ * augmented Lagrangian, each followed by y ← y + ρ(c z − b) on the active rows, until the active rows are met
+ * and the gradient stops shrinking. A row whose distance from its bound does not halve in a step is stiff
+ * (its multiplier converges at the rate 1/(1 + ρ c H⁻¹cᵀ)): its ρ grows tenfold, up to MAGMPC_IPM_POLISH_RHO_MAX,
+ * and the step is factored again. Returns 0 on a factorisation failure or a non-finite point.
  */
 static int magmpc_ipm_polish_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGMPC_SETTINGS_T* settings, magmpc_real rho) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
     magmpc_real cu[NCU], cx[NCX], lambda1[NX];
     magmpc_real gap = MAGMPC_INFINITY_BOUND, grad_prev = MAGMPC_INFINITY_BOUND;
-    int k, i, r, it;
-    magmpc_ipm_polish_weights(w, c, rho);
-    if (!magmpc_riccati_factor(w, c, MAGMPC_IPM_REGULARIZATION)) return 0;
+    int k, i, r, it, stiff = 1;
+    for (k = 0; k < N; ++k)
+        for (r = 0; r < NCU + NCX; ++r) {
+            const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
+            row.p[MAGMPC_IPM_POLISH_RHO_ROW] = rho;
+            row.p[MAGMPC_IPM_POLISH_GAP] = MAGMPC_INFINITY_BOUND;
+        }
     for (it = 0; it < MAGMPC_IPM_POLISH_ITERATIONS; ++it) {
         magmpc_real grad;
-        magmpc_ipm_polish_gradient(w, c, rho);
+        if (stiff) {
+            magmpc_ipm_polish_weights(w, c);
+            if (!magmpc_riccati_factor(w, c, MAGMPC_IPM_REGULARIZATION)) return 0;
+            stiff = 0;
+        }
+        magmpc_ipm_polish_gradient(w, c);
         grad = magmpc_qp_reduced_gradient(w, &w->scratch.step.d[0][0], &w->scratch.step.s[0][0], lambda1, 0);
         if (!magmpc_is_finite(grad)) return 0;
         if (gap <= MAGMPC_R(0.01) * settings->eps_abs && !(grad < MAGMPC_R(0.5) * grad_prev)) break;
@@ -196,10 +209,16 @@ static int magmpc_ipm_polish_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, con
             for (r = 0; r < NCU + NCX; ++r) {
                 const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
                 magmpc_real* p = row.p;
-                const magmpc_real v = r < NCU ? cu[r] : cx[r - NCU];
+                const magmpc_real g = (r < NCU ? cu[r] : cx[r - NCU]) - p[MAGMPC_IPM_POLISH_B];
                 if (p[MAGMPC_IPM_POLISH_MODE] != MAGMPC_IPM_ACTIVE) continue;
-                p[MAGMPC_IPM_POLISH_Y] += rho * (v - p[MAGMPC_IPM_POLISH_B]);
-                gap = magmpc_max(gap, MAGMPC_FABS(v - p[MAGMPC_IPM_POLISH_B]));
+                p[MAGMPC_IPM_POLISH_Y] += p[MAGMPC_IPM_POLISH_RHO_ROW] * g;
+                if (MAGMPC_FABS(g) > MAGMPC_R(0.01) * settings->eps_abs && MAGMPC_FABS(g) > MAGMPC_R(0.5) * p[MAGMPC_IPM_POLISH_GAP] &&
+                    p[MAGMPC_IPM_POLISH_RHO_ROW] < MAGMPC_IPM_POLISH_RHO_MAX) {
+                    p[MAGMPC_IPM_POLISH_RHO_ROW] *= MAGMPC_R(10.0);
+                    stiff = 1;
+                }
+                p[MAGMPC_IPM_POLISH_GAP] = MAGMPC_FABS(g);
+                gap = magmpc_max(gap, MAGMPC_FABS(g));
             }
         }
         if (!magmpc_is_finite(gap)) return 0;

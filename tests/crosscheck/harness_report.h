@@ -74,9 +74,15 @@ inline Spread spread(std::vector<double> v) {
 }
 
 /// One named allow-list entry: a failing case (sequence:step) accepted up to a measured bound.
+/// A named failing case the run accepts while it stays within its measured bounds (allow-lists/SOLVER.json:
+/// {"SOLVER" or "SOLVER:qemu": [{"case", "reason", "max_u_error", "max_gap", "max_violation"}]}).
 struct Allowance {
     std::string reason;
-    double max_u_error = 0, max_gap = 0;
+    double max_u_error = 0, max_gap = 0, max_violation = 0;
+    /// Whether an outcome stays within the bounds (gap and violation at least at the run's own tolerances).
+    bool covers(double u_error, double gap, double violation, double tol_gap, double tol_violation) const {
+        return u_error <= max_u_error && gap <= std::max(max_gap, tol_gap) && violation <= std::max(max_violation, tol_violation);
+    }
 };
 
 inline std::map<std::string, Allowance> read_allow_list(const std::string& file, const std::string& solver) {
@@ -91,6 +97,7 @@ inline std::map<std::string, Allowance> read_allow_list(const std::string& file,
         a.reason = e.value("reason", "");
         a.max_u_error = e.value("max_u_error", 0.0);
         a.max_gap = e.value("max_gap", 0.0);
+        a.max_violation = e.value("max_violation", 0.0);
         out[e.at("case").get<std::string>()] = a;
     }
     return out;

@@ -512,7 +512,7 @@ int linear_harness_main(int argc, char** argv, const SolverTraits& traits, Linea
             const std::string case_name = fmt::format("{}-{}:{}", seq.family, si, t);
             if (!o.pass) {
                 const auto a = allowances.find(case_name);
-                if (a != allowances.end() && o.u_error <= a->second.max_u_error && o.gap <= std::max(a->second.max_gap, kTolGap)) {
+                if (a != allowances.end() && a->second.covers(o.u_error, o.gap, o.violation, kTolGap, kTolViolation)) {
                     o.pass = true;
                     ++allowed;
                     std::cerr << "ALLOWED " << case_name << ": " << o.reason << " (" << a->second.reason << ")\n";

@@ -480,7 +480,7 @@ int unicycle_harness_main(int argc, char** argv, const SolverTraits& traits, Uni
             bool pass = o.pass;
             if (!pass) {
                 const auto a = allowances.find(case_name);
-                if (a != allowances.end() && o.u_error <= a->second.max_u_error && o.gap <= std::max(a->second.max_gap, harness.tol().gap)) {
+                if (a != allowances.end() && a->second.covers(o.u_error, o.gap, o.violation, harness.tol().gap, harness.tol().violation)) {
                     pass = true;
                     ++allowed;
                     allowance_used.insert(case_name);

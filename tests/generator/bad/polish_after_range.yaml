@@ -1,4 +1,4 @@
-# expect: polish_after_range.yaml:15:17: error: 'solver.polish_after' must be 0..max_iterations (0: no early try)
+# expect: polish_after_range.yaml:16:17: error: 'solver.polish_after' must be 0..max_iterations (0: no early try)
 name: bad
 model:
   type: lti
@@ -11,5 +11,6 @@ weights:
   R: [0.01]
   P: [1, 1]
 solver:
+  method: admm_riccati
   max_iterations: 100
   polish_after: 500

@@ -1,4 +1,4 @@
-# expect: scaling_range.yaml:14:23: error: 'solver.scaling_iterations' must be 0..50
+# expect: scaling_range.yaml:15:23: error: 'solver.scaling_iterations' must be 0..50
 name: bad
 model:
   type: lti
@@ -11,4 +11,5 @@ weights:
   R: [0.01]
   P: [1, 1]
 solver:
+  method: admm_riccati
   scaling_iterations: -1

@@ -153,8 +153,10 @@ static void magmpc_ipm_linearize(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmp
 }
 
 /* After a Riccati solve (the step in scratch.step): every row's Δv and Δt into its scratch; returns the largest
-   step ≤ 1 that keeps every slack and multiplier nonnegative. */
-static magmpc_real magmpc_ipm_row_steps(MAGMPC_WS_T* w, const magmpc_qp_costs* c) {
+   step ≤ 1 that keeps every slack and multiplier nonnegative. With `sums` (the predictor), also Σ s z, Σ (s Δz +
+   z Δs) and Σ Δs Δz over the sides (the complementarity after a step α is their polynomial in α), and each
+   side's Δs Δz into the row's scratch for the corrector. */
+static magmpc_real magmpc_ipm_row_steps(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real* sums) {
     enum { N = MAGMPC_N, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
     magmpc_real du[NCU], dx[NCX];
     magmpc_real limit = MAGMPC_R(1.0);
@@ -170,24 +172,10 @@ static magmpc_real magmpc_ipm_row_steps(MAGMPC_WS_T* w, const magmpc_qp_costs* c
             p[MAGMPC_IPM_DT] = magmpc_ipm_row_dt(p, p[MAGMPC_IPM_DV]);
             d = magmpc_ipm_row_directions(row.sides, p);
             limit = magmpc_ipm_row_step_limit(row.sides, row.weight, row.q, &d, limit);
+            if (sums) magmpc_ipm_row_predictor_terms(row.sides, row.weight, row.q, &d, p, sums);
         }
     }
     return limit;
-}
-
-/* Σ slack · multiplier after a step α along the rows' current directions. */
-static magmpc_real magmpc_ipm_complementarity_after(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real alpha) {
-    magmpc_real sum = MAGMPC_R(0.0);
-    int k, r;
-    for (k = 0; k < MAGMPC_N; ++k)
-        for (r = 0; r < MAGMPC_NCU + MAGMPC_NCX; ++r) {
-            const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
-            magmpc_ipm_row_step d;
-            if (!row.sides.lo && !row.sides.hi) continue;
-            d = magmpc_ipm_row_directions(row.sides, row.p);
-            sum += magmpc_ipm_row_complementarity(row.sides, row.weight, row.q, &d, alpha);
-        }
-    return sum;
 }
 
 /* The corrector's right-hand side: targets s·z + Δs_pΔz_p − σμ from the predictor's directions, their e terms,
@@ -203,10 +191,9 @@ static void magmpc_ipm_corrector(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmp
             magmpc_real* p = row.p;
             magmpc_real h = MAGMPC_R(0.0);
             if (row.sides.lo || row.sides.hi) {
-                const magmpc_ipm_row_step d = magmpc_ipm_row_directions(row.sides, p);
-                magmpc_ipm_row_set_e(row.sides, q, q[MAGMPC_IPM_S_LO] * q[MAGMPC_IPM_Z_LO] + d.s_lo * d.z_lo - sigma_mu,
-                                     q[MAGMPC_IPM_S_HI] * q[MAGMPC_IPM_Z_HI] + d.s_hi * d.z_hi - sigma_mu,
-                                     q[MAGMPC_IPM_T] * magmpc_ipm_z_t(row.sides, row.weight, q) + d.t * d.z_t - sigma_mu, p);
+                magmpc_ipm_row_set_e(row.sides, q, q[MAGMPC_IPM_S_LO] * q[MAGMPC_IPM_Z_LO] + p[MAGMPC_IPM_DSDZ_LO] - sigma_mu,
+                                     q[MAGMPC_IPM_S_HI] * q[MAGMPC_IPM_Z_HI] + p[MAGMPC_IPM_DSDZ_HI] - sigma_mu,
+                                     q[MAGMPC_IPM_T] * magmpc_ipm_z_t(row.sides, row.weight, q) + p[MAGMPC_IPM_DSDZ_T] - sigma_mu, p);
                 h = magmpc_ipm_row_h(p);
             }
             if (r < NCU) h_u[r] = h;
@@ -278,7 +265,7 @@ static int magmpc_ipm_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGM
     info->polished = 0;
     magmpc_ipm_start(w, c, settings->warm_start && w->iterate.warm);
     for (it = 0;; ++it) {
-        magmpc_real mu, dual, alpha, mu_p, sigma, tol_p, tol_d, tol_mu;
+        magmpc_real mu, dual, alpha, mu_p, sigma, tol_p, tol_d, tol_mu, sums[3];
         magmpc_ipm_linearize(w, c, &m);
         dual = magmpc_max(magmpc_qp_reduced_gradient(w, &w->gradient.u[0][0], &w->gradient.x[0][0], lambda1, 0), m.dual_t);
         mu = m.sides > 0 ? m.complementarity / (magmpc_real)m.sides : MAGMPC_R(0.0);
@@ -318,15 +305,16 @@ static int magmpc_ipm_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGM
         }
         /* Predictor (affine scaling), Mehrotra's centring, corrector (its Riccati solve refined once). */
         magmpc_riccati_solve(w, 0);
-        alpha = magmpc_ipm_row_steps(w, c);
-        mu_p = m.sides > 0 ? magmpc_ipm_complementarity_after(w, c, alpha) / (magmpc_real)m.sides : MAGMPC_R(0.0);
+        sums[0] = sums[1] = sums[2] = MAGMPC_R(0.0);
+        alpha = magmpc_ipm_row_steps(w, c, sums);
+        mu_p = m.sides > 0 ? (sums[0] + alpha * (sums[1] + alpha * sums[2])) / (magmpc_real)m.sides : MAGMPC_R(0.0);
         sigma = mu > MAGMPC_R(0.0) ? mu_p / mu : MAGMPC_R(0.0);
         sigma = magmpc_clamp(sigma * sigma * sigma, MAGMPC_R(0.0), MAGMPC_R(1.0));
         magmpc_ipm_corrector(w, c, sigma * mu);
         magmpc_riccati_solve(w, 0);
         magmpc_riccati_refine(w, c, MAGMPC_IPM_REGULARIZATION, &w->refine.rhs_u[0][0], &w->refine.rhs_x[0][0],
                               &w->refine.keep_u[0][0], &w->refine.keep_x[0][0]);
-        alpha = magmpc_min(MAGMPC_R(1.0), MAGMPC_IPM_STEP_FRACTION * magmpc_ipm_row_steps(w, c));
+        alpha = magmpc_min(MAGMPC_R(1.0), MAGMPC_IPM_STEP_FRACTION * magmpc_ipm_row_steps(w, c, 0));
         if (!(alpha > MAGMPC_IPM_MIN_STEP)) { /* no progress left: the point as it is */
             info->status = m.hard_violation <= tol_p ? MAGMPC_STATUS_SOLVED_INACCURATE : MAGMPC_STATUS_MAX_ITERATIONS;
             break;

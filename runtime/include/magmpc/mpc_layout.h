@@ -108,7 +108,10 @@
 #define MAGMPC_IPM_E_T 9
 #define MAGMPC_IPM_DV 10       /* the row's step: Δv = c Δz, Δt */
 #define MAGMPC_IPM_DT 11
-#define MAGMPC_IPM_ROW_SCRATCH 12
+#define MAGMPC_IPM_DSDZ_LO 12  /* the predictor's Δs Δz of each side (the corrector's second-order terms) */
+#define MAGMPC_IPM_DSDZ_HI 13
+#define MAGMPC_IPM_DSDZ_T 14
+#define MAGMPC_IPM_ROW_SCRATCH 15
 /* The same scratch while polishing (magmpc/ipm/polish.h), after the iteration: */
 #define MAGMPC_IPM_POLISH_MODE 0 /* MAGMPC_IPM_FREE, _ACTIVE (an equality at POLISH_B), _FIXED (multiplier ±w) */
 #define MAGMPC_IPM_POLISH_Y 1    /* the row's multiplier y (z_hi − z_lo) */

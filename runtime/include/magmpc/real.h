@@ -65,6 +65,14 @@ typedef double magmpc_real;
 #define MAGMPC_NOINLINE
 #endif
 
+/* A small accessor inlined at every use (its struct result then costs nothing: the caller keeps the fields it
+   reads in registers). */
+#if defined(__GNUC__) || defined(__clang__)
+#define MAGMPC_INLINE inline __attribute__((always_inline))
+#else
+#define MAGMPC_INLINE inline
+#endif
+
 /* Bounds at or beyond this magnitude are "no bound". */
 #define MAGMPC_INFINITY_BOUND (MAGMPC_R(1e30))
 

@@ -152,6 +152,15 @@ static void magmpc_ipm_polish_check(MAGMPC_WS_T* w, const magmpc_qp_costs* c, ma
     m->dual = magmpc_qp_reduced_gradient(w, &w->gradient.u[0][0], &w->gradient.x[0][0], lambda1, 0);
 }
 
+/* Measures the polished point (*m) and returns 1 when it passes: every row's multiplier right, the residuals
+   within MAGMPC_IPM_POLISH_ACCEPT times their tolerances. */
+static int magmpc_ipm_polish_accept(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGMPC_SETTINGS_T* settings, magmpc_ipm_check* m) {
+    magmpc_ipm_polish_check(w, c, settings->eps_abs, m);
+    return m->rows_ok && magmpc_is_finite(m->dual) && magmpc_is_finite(m->objective) &&
+           m->primal <= MAGMPC_IPM_POLISH_ACCEPT * (settings->eps_abs + settings->eps_rel * m->scale_p) &&
+           m->dual <= MAGMPC_IPM_POLISH_ACCEPT * (settings->eps_abs + settings->eps_rel * m->scale_d);
+}
+
 /*
  * Polishes the iterate (the interior-point iteration is done; its row scratch is free). On success the
  * polished point is the iterate and *m its measures; otherwise the iterate is restored. Returns 1 when kept.
@@ -280,7 +289,8 @@ static int magmpc_ipm_polish_correct(MAGMPC_WS_T* w, const magmpc_qp_costs* c, m
 MAGMPC_COLD static int magmpc_ipm_polish(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGMPC_SETTINGS_T* settings,
                                          magmpc_ipm_check* m) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
-    int k, i, r, round, ok = 1;
+    int k, i, r, round, solved = 1, ok;
+    m->rows_ok = 0;
     for (k = 0; k < N; ++k) {
         MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->refine.keep_u[k][i] = w->iterate.u[k][i];
         MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->refine.keep_x[k][i] = w->iterate.x[k][i];
@@ -289,27 +299,20 @@ MAGMPC_COLD static int magmpc_ipm_polish(MAGMPC_WS_T* w, const magmpc_qp_costs* 
             magmpc_ipm_polish_row(&row);
         }
     }
-    for (round = 0; ok && round < MAGMPC_IPM_POLISH_ROUNDS; ++round) {
+    for (round = 0; solved && round < MAGMPC_IPM_POLISH_ROUNDS; ++round) {
         if (round > 0 && !magmpc_ipm_polish_correct(w, c, settings->eps_abs)) break;
-        ok = magmpc_ipm_polish_solve(w, c, settings, MAGMPC_IPM_POLISH_RHO);
+        solved = magmpc_ipm_polish_solve(w, c, settings, MAGMPC_IPM_POLISH_RHO);
     }
+    ok = solved && magmpc_ipm_polish_accept(w, c, settings, m);
 #if MAGMPC_REAL_IS_FLOAT
-    if (ok) {
-        /* The multipliers' rounding noise ρ·ε·|c z| against the dual tolerance: a few steps at a lower ρ where it
-           matters (not below MAGMPC_IPM_POLISH_RHO_FINAL, where stiff rows would converge too slowly). */
-        magmpc_real rho;
-        magmpc_ipm_polish_check(w, c, settings->eps_abs, m);
-        rho = (settings->eps_abs + settings->eps_rel * m->scale_d) / (MAGMPC_R(16.0) * FLT_EPSILON * magmpc_max(MAGMPC_R(1.0), m->scale_p));
+    if (solved && !ok && m->rows_ok && magmpc_is_finite(m->scale_d)) {
+        /* The multipliers' rounding noise ρ·ε·|c z| against the dual tolerance: a few more steps at a lower ρ
+           where that is what failed (not below MAGMPC_IPM_POLISH_RHO_FINAL: stiff rows would converge too slowly). */
+        magmpc_real rho = (settings->eps_abs + settings->eps_rel * m->scale_d) / (MAGMPC_R(16.0) * FLT_EPSILON * magmpc_max(MAGMPC_R(1.0), m->scale_p));
         rho = magmpc_max(rho, MAGMPC_IPM_POLISH_RHO_FINAL);
-        if (rho < MAGMPC_IPM_POLISH_RHO) ok = magmpc_ipm_polish_solve(w, c, settings, rho);
+        ok = rho < MAGMPC_IPM_POLISH_RHO && magmpc_ipm_polish_solve(w, c, settings, rho) && magmpc_ipm_polish_accept(w, c, settings, m);
     }
 #endif
-    if (ok) {
-        magmpc_ipm_polish_check(w, c, settings->eps_abs, m);
-        ok = m->rows_ok && magmpc_is_finite(m->dual) && magmpc_is_finite(m->objective) &&
-             m->primal <= MAGMPC_IPM_POLISH_ACCEPT * (settings->eps_abs + settings->eps_rel * m->scale_p) &&
-             m->dual <= MAGMPC_IPM_POLISH_ACCEPT * (settings->eps_abs + settings->eps_rel * m->scale_d);
-    }
     if (ok) return 1;
     for (k = 0; k < N; ++k) {
         MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->iterate.u[k][i] = w->refine.keep_u[k][i];

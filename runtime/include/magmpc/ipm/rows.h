@@ -135,6 +135,32 @@ static magmpc_real magmpc_ipm_row_step_limit(magmpc_ipm_sides sd, magmpc_real we
     return limit;
 }
 
+/* The predictor's terms of the row: sums[0..2] += Σ s z, Σ (s Δz + z Δs), Σ Δs Δz over its sides, and each side's
+   Δs Δz into p (MAGMPC_IPM_DSDZ_LO, _HI, _T: the corrector's second-order terms). */
+static void magmpc_ipm_row_predictor_terms(magmpc_ipm_sides sd, magmpc_real weight, const magmpc_real* q, const magmpc_ipm_row_step* d,
+                                           magmpc_real* p, magmpc_real* sums) {
+    p[MAGMPC_IPM_DSDZ_LO] = p[MAGMPC_IPM_DSDZ_HI] = p[MAGMPC_IPM_DSDZ_T] = MAGMPC_R(0.0);
+    if (sd.lo) {
+        p[MAGMPC_IPM_DSDZ_LO] = d->s_lo * d->z_lo;
+        sums[0] += q[MAGMPC_IPM_S_LO] * q[MAGMPC_IPM_Z_LO];
+        sums[1] += q[MAGMPC_IPM_S_LO] * d->z_lo + q[MAGMPC_IPM_Z_LO] * d->s_lo;
+        sums[2] += p[MAGMPC_IPM_DSDZ_LO];
+    }
+    if (sd.hi) {
+        p[MAGMPC_IPM_DSDZ_HI] = d->s_hi * d->z_hi;
+        sums[0] += q[MAGMPC_IPM_S_HI] * q[MAGMPC_IPM_Z_HI];
+        sums[1] += q[MAGMPC_IPM_S_HI] * d->z_hi + q[MAGMPC_IPM_Z_HI] * d->s_hi;
+        sums[2] += p[MAGMPC_IPM_DSDZ_HI];
+    }
+    if (sd.t) {
+        const magmpc_real z_t = magmpc_ipm_z_t(sd, weight, q);
+        p[MAGMPC_IPM_DSDZ_T] = d->t * d->z_t;
+        sums[0] += q[MAGMPC_IPM_T] * z_t;
+        sums[1] += q[MAGMPC_IPM_T] * d->z_t + z_t * d->t;
+        sums[2] += p[MAGMPC_IPM_DSDZ_T];
+    }
+}
+
 /* Σ slack·multiplier over the row's sides after a step α·d (α = 0: now). */
 static magmpc_real magmpc_ipm_row_complementarity(magmpc_ipm_sides sd, magmpc_real weight, const magmpc_real* q,
                                                   const magmpc_ipm_row_step* d, magmpc_real alpha) {

@@ -36,7 +36,7 @@ typedef struct magmpc_ipm_row {
     magmpc_ipm_sides sides;
 } magmpc_ipm_row;
 
-static magmpc_ipm_row magmpc_ipm_row_at(MAGMPC_WS_T* w, const magmpc_qp_costs* c, int k, int r) {
+static MAGMPC_INLINE magmpc_ipm_row magmpc_ipm_row_at(MAGMPC_WS_T* w, const magmpc_qp_costs* c, int k, int r) {
     magmpc_ipm_row row;
     if (r < MAGMPC_NCU) {
         row.lo = w->qp.lu[k][r];

@@ -1,4 +1,5 @@
 #include "emit.h"
+#include "m4f_cost.h"
 
 #include <algorithm>
 
@@ -267,6 +268,19 @@ Layout layout_of(const Spec& spec) {
 
 namespace {
 
+/// The M4F cost of a solve (m4f_cost.h): per iteration, and at the iteration cap — or why there is none.
+nlohmann::ordered_json m4f_manifest(const MpcSpec& s, Precision p, const Layout& l) {
+    const auto cost = m4f_cost(s.unicycle() != nullptr, s.solver.method == SolverMethod::kIpm, p == Precision::kFloat32,
+                               l.N, l.NCU + l.NCX);
+    if (!cost) return {{"model", "none: the cost model covers the unicycle with ipm_riccati in float32"}};
+    return {{"model", "fitted to QEMU measurements (BENCHMARKS.md, cost model): an upper bound"},
+            {"per_iteration", cost->per_iteration},
+            {"setup", cost->setup},
+            {"polish", cost->polish},
+            {"worst_case_at_cap", cost->at_cap(s.solver.max_iterations)},
+            {"max_iterations", s.solver.max_iterations}};
+}
+
 /// The context shared by every MPC template: names, sizes, costs and solver settings.
 data common_context(const Spec& spec, const Layout& layout) {
     const MpcSpec& s = *spec.mpc();
@@ -422,6 +436,7 @@ GeneratedFiles generate(const Spec& spec) {
           {"constants (flash: costs, model data, default settings)", layout.constant_bytes}}},
         {"flops_per_iteration", layout.flops_per_iteration},
         {"flops_per_termination_check", layout.flops_per_check},
+        {"m4f_instructions", m4f_manifest(s, p, layout)},
         {"files", {spec.name + ".h", spec.name + ".c"}},
     };
     files[spec.name + ".json"] = manifest.dump(2) + "\n";

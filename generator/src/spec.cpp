@@ -5,6 +5,8 @@
 #include <filesystem>
 
 #include "coil_spec.h"
+#include "m4f_cost.h"
+#include "magmpc/unicycle.h"
 #include "spec_parts.h"
 
 namespace magmpc::gen {
@@ -93,7 +95,8 @@ void parse_terminal(const Reader& r, const YAML::Node& constraints, int nx, MpcS
 
 void parse_solver(const Reader& r, const YAML::Node& root, Precision precision, TerminalKind terminal, SolverSettings& s) {
     const YAML::Node n = root["solver"] ? root["solver"] : YAML::Node(YAML::NodeType::Map);
-    static const std::vector<std::string> common = {"method", "max_iterations", "eps_abs", "eps_rel", "warm_start", "polish"};
+    static const std::vector<std::string> common = {"method", "max_iterations", "max_instructions", "eps_abs", "eps_rel",
+                                                    "warm_start", "polish"};
     static const std::vector<std::string> admm = {"rho", "sigma", "alpha", "adaptive_rho", "polish_after",
                                                   "check_every", "scaling_iterations"};
     static const std::vector<std::string> ipm = {"eps_mu"};
@@ -200,6 +203,23 @@ void parse_unicycle(const Reader& r, const YAML::Node& root, Precision precision
     s.model = m;
     detail::parse_solver(r, root, precision, s.terminal.kind, s.solver);
     detail::check_method(r, root, s);
+    // An instruction budget per replan on the M4F becomes the iteration cap (m4f_cost.h).
+    if (const YAML::Node b = root["solver"] ? root["solver"]["max_instructions"] : YAML::Node(YAML::NodeType::Undefined)) {
+        if (root["solver"]["max_iterations"])
+            r.fail(b, "give 'solver.max_instructions' or 'solver.max_iterations', not both");
+        const int turning = m.kappa ? 1 : 0, workspace = m.has_workspace() ? 1 : 0;
+        const int box = s.terminal.kind == TerminalKind::kBox ? 1 : 0;
+        const int rows = MAGMPC_UNICYCLE_NCU(turning) + MAGMPC_UNICYCLE_NCX(workspace, m.max_obstacles, box, 0);
+        const auto cost = m4f_cost(true, s.solver.method == SolverMethod::kIpm, precision == Precision::kFloat32, s.horizon, rows);
+        if (!cost)
+            r.fail(b, "'solver.max_instructions' needs the M4F cost model, which covers float32 with solver.method "
+                      "ipm_riccati only: give 'solver.max_iterations' instead");
+        const long budget = r.integer(b, "solver.max_instructions", 1, 2000000000);
+        s.solver.max_iterations = cost->cap_within(budget);
+        if (s.solver.max_iterations < 1)
+            r.fail(b, "'solver.max_instructions' " + std::to_string(budget) + " does not cover one iteration and the polish: "
+                      "the cost model's bound for that is " + std::to_string(cost->at_cap(1)) + " instructions on the M4F");
+    }
 }
 
 }  // namespace

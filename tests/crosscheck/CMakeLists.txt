@@ -1,3 +1,5 @@
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
 # The cross-check harness: the spec read on its own (problem_spec.cpp), the host QP models (built independently
 # of the generated C), the instance families, and one NAME_crosscheck executable per generated solver.
 # The harness proper (both models) is compiled once; each generated solver adds only its binding.
@@ -50,7 +52,8 @@ endfunction()
 # MAGMPC_ALL_CROSSCHECKS (on by default; scripts/test.sh turns it off for the sanitizer build).
 option(MAGMPC_ALL_CROSSCHECKS "Build a cross-check harness for every benchmark solver" ON)
 set(MAGMPC_TESTED_CROSSCHECKS bench_n4_r0_f64 bench_n4_r0_f32 bench_n50_r0_f64 hard_n4_r0_f64 hard_n4_r0_f32
-    hard_n50_r0_f64 hard_n20_r1_f64 bench_admm_n4_r0_f64 bench_admm_n4_r0_f32 hard_admm_n4_r0_f64)
+    hard_n50_r0_f64 hard_n20_r1_f64 bench_admm_n4_r0_f64 bench_admm_n4_r0_f32 hard_admm_n4_r0_f64 bench_n50_r0_f32
+    hard_n50_r0_f32)
 foreach(seq bench hard)
   foreach(N 4 10 20 50 100)
     foreach(rv r0 r1)
@@ -195,6 +198,23 @@ if(MAGMPC_ENABLE_CROSS)
   crosscheck_qemu_test(ell_n10_f32 --cases 150 --seed 3)
   crosscheck_qemu_test(rodbot_mpc --cases 150 --seed 3)
   crosscheck_qemu_test(dint --cases 200 --seed 3)
+  # The performance guard (label performance): E and H on the M4F at N = 4 and 50, instructions per replan
+  # (median, max) and the solver's .text against tests/performance/budgets.json (today's figures + 5 %).
+  foreach(N 4 50)
+    foreach(seq bench hard)
+      if(seq STREQUAL "bench")
+        set(families benchmark benchmark_cold)
+      else()
+        set(families hard hard_cold)
+      endif()
+      add_test(NAME performance_${seq}_n${N}_r0_f32
+               COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/performance/check_budgets.py
+                       ${PROJECT_SOURCE_DIR}/tests/performance/budgets.json ${seq}_n${N}_r0_f32
+                       $<TARGET_FILE:${seq}_n${N}_r0_f32_crosscheck> ${CMAKE_BINARY_DIR}/target
+                       ${CMAKE_CURRENT_BINARY_DIR}/${seq}_n${N}_r0_f32_generated/${seq}_n${N}_r0_f32.json ${families})
+      set_tests_properties(performance_${seq}_n${N}_r0_f32 PROPERTIES LABELS "performance;qemu" TIMEOUT 900)
+    endforeach()
+  endforeach()
 endif()
 
 # Reference-solver regressions found through the cross-check (label reference).

@@ -433,12 +433,19 @@ int unicycle_harness_main(int argc, char** argv, const SolverTraits& traits, Uni
         const auto a = run_on_target(qemu_elf, traits, bench, 10, true);
         const auto b = run_on_target(qemu_elf, traits, bench, 20, true);
         if (a.size() != b.size() || a.empty()) return 1;
+        // Only the instances that ran both counts in full (an interior point may stop early once it has no
+        // digits left to gain, with the tolerances at 0).
         std::vector<double> per;
         for (std::size_t i = 0; i < a.size(); ++i)
-            per.push_back((static_cast<double>(b[i].solve_instructions) - static_cast<double>(a[i].solve_instructions)) / 10.0);
+            if (a[i].info.iterations == 10 && b[i].info.iterations == 20)
+                per.push_back((static_cast<double>(b[i].solve_instructions) - static_cast<double>(a[i].solve_instructions)) / 10.0);
+        if (per.empty()) {
+            std::cerr << "no instance ran 10 and 20 iterations in full\n";
+            return 1;
+        }
         const Spread s = spread(per);
-        fmt::print("{}: N = {}, instructions per iteration (over the benchmark sequences) median {:.0f} max {:.0f}, per stage {:.0f}\n",
-                   traits.header, traits.N, s.median, s.max, s.median / traits.N);
+        fmt::print("{}: N = {}, instructions per iteration (over {} of the {} benchmark-sequence QPs) median {:.0f} max {:.0f}, per stage {:.0f}\n",
+                   traits.header, traits.N, per.size(), a.size(), s.median, s.max, s.median / traits.N);
         return 0;
     }
 

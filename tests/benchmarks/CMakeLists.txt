@@ -5,16 +5,27 @@ target_link_libraries(bench_reference PRIVATE magmpc_reference benchmark::benchm
 target_compile_definitions(bench_reference PRIVATE MAGMPC_SHARED_DIR="${MAGMPC_SHARED_DIR}")
 magmpc_strict_cxx(bench_reference)
 
-# One benchmark per generated float64 benchmark solver (host µs per QP on shared/BENCHMARK.md's sequence).
-foreach(N 4 10 20 50 100)
-  foreach(rv r0 r1)
-    set(name bench_n${N}_${rv}_f64)
-    get_target_property(spec ${name} MAGMPC_SPEC)
-    string(TOUPPER ${name} upper)
-    add_executable(bench_${name} bench_mpc.cpp)
-    target_compile_definitions(bench_${name} PRIVATE MAGMPC_CC_PREFIX=${name} MAGMPC_CC_UPPER=${upper}
-      MAGMPC_CC_HEADER="${name}.h" MAGMPC_CC_SPEC="${spec}")
-    target_link_libraries(bench_${name} PRIVATE ${name} magmpc_crosscheck_core benchmark::benchmark)
-    magmpc_strict_cxx(bench_${name})
+# One benchmark per generated float64 benchmark solver: host µs per QP on its shared/BENCHMARK.md sequence
+# (E for the bench_* problems, H for the hard_* ones), the default method at every N and R, ADMM at N = 4, 50.
+set(bench_solvers "")
+foreach(seq bench hard)
+  foreach(N 4 10 20 50 100)
+    foreach(rv r0 r1)
+      list(APPEND bench_solvers ${seq}_n${N}_${rv}_f64)
+    endforeach()
   endforeach()
+  list(APPEND bench_solvers ${seq}_admm_n4_r0_f64 ${seq}_admm_n50_r0_f64)
+endforeach()
+foreach(name IN LISTS bench_solvers)
+  get_target_property(spec ${name} MAGMPC_SPEC)
+  string(TOUPPER ${name} upper)
+  set(hard 0)
+  if(name MATCHES "^hard_")
+    set(hard 1)
+  endif()
+  add_executable(bench_${name} bench_mpc.cpp)
+  target_compile_definitions(bench_${name} PRIVATE MAGMPC_CC_PREFIX=${name} MAGMPC_CC_UPPER=${upper}
+    MAGMPC_CC_HEADER="${name}.h" MAGMPC_CC_SPEC="${spec}" MAGMPC_BENCH_HARD=${hard})
+  target_link_libraries(bench_${name} PRIVATE ${name} magmpc_crosscheck_core benchmark::benchmark)
+  magmpc_strict_cxx(bench_${name})
 endforeach()

@@ -73,11 +73,10 @@ void run(benchmark::State& state, bool hard) {
     state.counters["iterations_per_qp"] = static_cast<double>(iterations) / static_cast<double>(qps);
 }
 
-void BM_E(benchmark::State& state) { run(state, false); }
-void BM_H(benchmark::State& state) { run(state, true); }
+// The solver's own sequence: E for the E problem's spec, H for H's (MAGMPC_BENCH_HARD).
+void BM_sequence(benchmark::State& state) { run(state, MAGMPC_BENCH_HARD != 0); }
 
 }  // namespace
 
-BENCHMARK(BM_E)->Name(MAGMPC_CC_HEADER " E")->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_H)->Name(MAGMPC_CC_HEADER " H")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_sequence)->Name(MAGMPC_CC_HEADER)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

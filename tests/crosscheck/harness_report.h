@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <vector>
 #include <nlohmann/json.hpp>
@@ -101,6 +102,16 @@ inline std::map<std::string, Allowance> read_allow_list(const std::string& file,
         out[e.at("case").get<std::string>()] = a;
     }
     return out;
+}
+
+/// Whether the target returned one result per step of `sequences` (says so on stderr when not).
+template <typename Results, typename Sequences>
+bool one_result_per_step(const Results& target, const Sequences& sequences) {
+    std::size_t steps = 0;
+    for (const auto& seq : sequences) steps += seq.steps.size();
+    if (target.size() == steps) return true;
+    std::cerr << "the target returned " << target.size() << " results for " << steps << " instances\n";
+    return false;
 }
 
 }  // namespace magmpc::crosscheck

@@ -492,12 +492,7 @@ int linear_harness_main(int argc, char** argv, const SolverTraits& traits, Linea
     std::size_t target_index = 0;
     if (!qemu_elf.empty()) {
         target = run_on_target(qemu_elf, traits.header, sequences);
-        std::size_t steps = 0;
-        for (const auto& seq : sequences) steps += seq.steps.size();
-        if (target.size() != steps) {
-            std::cerr << "the target returned " << target.size() << " results for " << steps << " instances\n";
-            return 1;
-        }
+        if (!one_result_per_step(target, sequences)) return 1;
     }
     const auto allowances = read_allow_list(allow_file, traits.name + (qemu_elf.empty() ? "" : ":qemu"));
     int allowed = 0;

@@ -452,12 +452,7 @@ int unicycle_harness_main(int argc, char** argv, const SolverTraits& traits, Uni
     std::vector<GeneratedResult> target;
     if (!qemu_elf.empty()) {
         target = run_on_target(qemu_elf, traits, sequences, max_iterations, false);
-        std::size_t steps = 0;
-        for (const auto& seq : sequences) steps += seq.steps.size();
-        if (target.size() != steps) {
-            std::cerr << "the target returned " << target.size() << " results for " << steps << " instances\n";
-            return 1;
-        }
+        if (!one_result_per_step(target, sequences)) return 1;
     }
     const auto allowances = read_allow_list(allow_file, traits.name + (qemu_elf.empty() ? "" : ":qemu"));
     std::set<std::string> allowance_used;

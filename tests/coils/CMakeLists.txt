@@ -35,10 +35,17 @@ target_include_directories(coils_host_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(coils_host_model PUBLIC Eigen3::Eigen yaml-cpp PRIVATE magmpc_sanitizers)
 magmpc_strict_cxx(coils_host_model)
 
+# Each mapping's manifest, wherever its target was defined (the firmware defines mfg100): "name=path|…".
+set(manifests "")
+foreach(t IN LISTS coil_mappings)
+  get_target_property(m ${t} MAGMPC_MANIFEST)
+  list(APPEND manifests "${t}=${m}")
+endforeach()
+string(REPLACE ";" "|" manifests "${manifests}")
 add_executable(test_coils test_coils.cpp)
 target_compile_definitions(test_coils PRIVATE MAGMPC_HAVE_MFG100=${have_mfg100} MAGMPC_MFG100_DIR="${mfg100_dir}"
   MAGMPC_COIL_SPECS="${coil_specs}" MAGMPC_EXAMPLE_COILS="${PROJECT_SOURCE_DIR}/examples/coils"
-  MAGMPC_GENERATED_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+  MAGMPC_COIL_MANIFESTS="${manifests}")
 target_link_libraries(test_coils PRIVATE ${coil_mappings} coils_host_model nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main magmpc_sanitizers)
 magmpc_strict_cxx(test_coils)
 gtest_discover_tests(test_coils PROPERTIES LABELS coils)

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <random>
 
 #include "dipole8_fg_f64.h"
@@ -91,7 +92,11 @@ Workspace workspace_of(const Case& c) {
 
 /// The polynomial degree the generator chose, from the generated manifest.
 int generated_degree(const std::string& label) {
-    std::ifstream in(std::string(MAGMPC_GENERATED_DIR) + "/" + label + "_generated/" + label + ".json");
+    const std::string all = MAGMPC_COIL_MANIFESTS, key = "|" + label + "=";
+    const std::size_t at = ("|" + all).find(key);
+    if (at == std::string::npos) throw std::runtime_error("no manifest for " + label);
+    const std::size_t from = at + key.size() - 1, to = all.find('|', from);
+    std::ifstream in(all.substr(from, to == std::string::npos ? std::string::npos : to - from));
     return nlohmann::json::parse(in).at("field_model").at("degree").get<int>();
 }
 

@@ -12,6 +12,19 @@ option(MAGMPC_ENABLE_CROSS "Build the Cortex-M4F firmware (needs arm-none-eabi-g
 set(MAGMPC_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
   "Shared data: calibrations (the firmware's coil mapping), the Maros-Meszaros test set and BENCHMARK.md's sequences")
 
+option(MAGMPC_REQUIRE_SHARED "Tests that need the shared data fail instead of skipping when it is missing (CI)" OFF)
+if(MAGMPC_REQUIRE_SHARED)
+  set(missing "")
+  foreach(f qp-testset/optima.tsv calibration/mfg-100/coil0.txt benchmark-H/H_n4_r0/instances.txt)
+    if(NOT EXISTS ${MAGMPC_SHARED_DIR}/${f})
+      list(APPEND missing ${MAGMPC_SHARED_DIR}/${f})
+    endif()
+  endforeach()
+  if(missing)
+    message(FATAL_ERROR "MAGMPC_REQUIRE_SHARED: the shared data is missing (${missing}); set MAGMPC_SHARED_DIR")
+  endif()
+endif()
+
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

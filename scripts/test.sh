@@ -10,6 +10,9 @@ cd "$root"
 jobs="$(nproc 2>/dev/null || echo 2)"
 label_args=()
 [ -n "${MAGMPC_TEST_LABEL:-}" ] && label_args=(-L "$MAGMPC_TEST_LABEL")
+# MAGMPC_REQUIRE_SHARED=1 (.ci/run sets it): tests that need ../shared fail instead of skipping without it.
+shared_args=()
+[ "${MAGMPC_REQUIRE_SHARED:-0}" = "1" ] && shared_args=(-DMAGMPC_REQUIRE_SHARED=ON)
 
 "$root/scripts/install-deps.sh"
 
@@ -17,7 +20,7 @@ run_config() {
   local name="$1"; shift
   local dir="$root/build/$name"
   echo "=== [$name] configure and build"
-  cmake -S "$root" -B "$dir" -G Ninja "$@"
+  cmake -S "$root" -B "$dir" -G Ninja "${shared_args[@]}" "$@"
   cmake --build "$dir" -j "$jobs"
   echo "=== [$name] test"
   ctest --test-dir "$dir" --output-on-failure -j "$jobs" "${label_args[@]}"

@@ -1,6 +1,11 @@
 # The test suite (added only with MAGMPC_BUILD_TESTS): nothing here ships. The reference solver (reference/)
 # is the cross-check harness's oracle, a library with its own CLI.
 include(GoogleTest)
+# Under MAGMPC_REQUIRE_SHARED a test whose shared data is missing fails instead of skipping (the configure step
+# already refuses to run without it; this covers a data directory emptied after configuring).
+if(MAGMPC_REQUIRE_SHARED)
+  add_compile_definitions(MAGMPC_REQUIRE_SHARED=1)
+endif()
 add_subdirectory(reference)
 # The coil mappings come first: the target build in crosscheck/ compiles their float32 ones for the M4F.
 add_subdirectory(coils)

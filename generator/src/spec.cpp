@@ -224,7 +224,9 @@ void parse_unicycle(const Reader& r, const YAML::Node& root, Precision precision
 
 }  // namespace
 
-Spec parse_spec(const std::string& text, const std::string& file, const std::string& data_dir) {
+namespace {
+
+Spec parse_spec_document(const std::string& text, const std::string& file, const std::string& data_dir) {
     const yaml::Document doc = yaml::parse(text, file);
     const YAML::Node& root = doc.root;
     Reader r(file);
@@ -265,6 +267,18 @@ Spec parse_spec(const std::string& text, const std::string& file, const std::str
     else detail::parse_linear(r, root, type == "ltv", s.precision, mpc);
     s.body = std::move(mpc);
     return s;
+}
+
+}  // namespace
+
+Spec parse_spec(const std::string& text, const std::string& file, const std::string& data_dir) {
+    try {
+        return parse_spec_document(text, file, data_dir);
+    } catch (const YAML::Exception& e) {
+        // A node of the wrong kind reached by a path the checks above missed (a found defect: each gets its own
+        // check with a clear message) still ends as a located spec error.
+        throw SpecError(file, e.mark.is_null() ? 0 : e.mark.line + 1, e.mark.is_null() ? 0 : e.mark.column + 1, e.msg);
+    }
 }
 
 Spec load_spec(const std::string& path, const std::string& data_dir) {

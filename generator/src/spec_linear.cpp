@@ -80,7 +80,7 @@ void bounds(const Reader& r, const YAML::Node& group, const std::string& path, s
 void reject_unicycle_keys(const Reader& r, const YAML::Node& root, const YAML::Node& constraints) {
     if (root["length_unit"])
         r.fail(root["length_unit"], "'length_unit' belongs to the unicycle model (a linear model's units are the user's)");
-    if (!constraints) return;
+    if (!constraints || !constraints.IsMap()) return;  // (not a map: its own check says so)
     for (const char* key : {"turning", "workspace", "obstacles"})
         if (constraints[key])
             r.fail(constraints[key], std::string("'constraints.") + key +

@@ -97,7 +97,7 @@ double Reader::number(const YAML::Node& node, const std::string& path) const {
     }
     if (!zero_literal && (magnitude < smallest_ || (errno == ERANGE && magnitude < std::numeric_limits<double>::min())))
         fail(node, "'" + path + "' = " + t + " underflows (the smallest magnitude is " + number_text(smallest_) +
-                       "); write 0 if zero is meant");
+                       "): write 0 if zero is meant");
     return v;
 }
 
@@ -105,7 +105,7 @@ int Reader::integer(const YAML::Node& node, const std::string& path, int lo, int
     if (!node.IsScalar()) fail(node, "'" + path + "' must be an integer");
     const std::string t = node.Scalar();
     if (!is_decimal_number(t)) fail(node, "'" + path + "' must be a number, not '" + t + "'");
-    const double v = std::strtod(t.c_str(), nullptr);  // 4, 4.0 and 4e0 are the same integer
+    const double v = number(node, path);  // 4, 4.0 and 4e0 are the same integer; 1e-999 is no integer at all
     if (!(v >= lo && v <= hi))
         fail(node, "'" + path + "' must be " + std::to_string(lo) + ".." + std::to_string(hi) + " (is " + t + ")");
     if (v != std::floor(v)) fail(node, "'" + path + "' must be an integer, not " + t);

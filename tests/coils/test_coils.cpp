@@ -22,7 +22,9 @@
 #include "mfg100.h"
 #include "mfg100_fo_f64.h"
 #include "mfg100_zg_f64.h"
+#include "../require_shared.h"
 #endif
+
 
 namespace magmpc::coils_test {
 
@@ -410,7 +412,7 @@ INSTANTIATE_TEST_SUITE_P(Generated, CoilsGrid, ::testing::ValuesIn(case_labels([
 
 TEST(CoilsData, Mfg100CalibrationIsPresent) {
 #if !MAGMPC_HAVE_MFG100
-    GTEST_SKIP() << "MFG-100 calibration not found at " MAGMPC_MFG100_DIR " (set MAGMPC_SHARED_DIR): grid tests skipped";
+    MAGMPC_SKIP_WITHOUT_SHARED() << "MFG-100 calibration not found at " MAGMPC_MFG100_DIR " (set MAGMPC_SHARED_DIR): grid tests skipped";
 #else
     EXPECT_EQ(case_labels([](const Case& c) { return c.grid; }).size(), 3u) << "the grid cases are built with the data";
 #endif

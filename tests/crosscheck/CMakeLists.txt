@@ -53,7 +53,7 @@ endfunction()
 option(MAGMPC_ALL_CROSSCHECKS "Build a cross-check harness for every benchmark solver" ON)
 set(MAGMPC_TESTED_CROSSCHECKS bench_n4_r0_f64 bench_n4_r0_f32 bench_n50_r0_f64 hard_n4_r0_f64 hard_n4_r0_f32
     hard_n50_r0_f64 hard_n20_r1_f64 bench_admm_n4_r0_f64 bench_admm_n4_r0_f32 hard_admm_n4_r0_f64 bench_n50_r0_f32
-    hard_n50_r0_f32)
+    hard_n50_r0_f32 hard_n4_r1_f64 hard_n10_r0_f64 hard_n10_r1_f64 hard_n20_r0_f64 hard_n50_r1_f64)
 # ... and its harness where it is to be built.
 function(benchmark_solver_checked name seq N rv prec method)
   benchmark_solver(${name} ${seq} ${N} ${rv} ${prec} ${method})
@@ -124,6 +124,16 @@ endforeach()
 crosscheck_test(crosscheck_bench_n50_r0_f64 bench_n50_r0_f64 --cases 0 --seed 3)
 crosscheck_test(crosscheck_hard_n50_r0_f64 hard_n50_r0_f64 --cases 100 --seed 3)
 crosscheck_test(crosscheck_hard_n20_r1_f64 hard_n20_r1_f64 --cases 100 --seed 3)
+# Sequence H generated here against the one certified in shared/benchmark-H (states, references, obstacles, U*).
+foreach(N 4 10 20 50)
+  foreach(rv r0 r1)
+    if(EXISTS ${MAGMPC_SHARED_DIR}/benchmark-H/H_n${N}_${rv}/instances.txt)
+      add_test(NAME crosscheck_compare_h_n${N}_${rv} COMMAND hard_n${N}_${rv}_f64_crosscheck --cases 0 --families benchmark
+               --compare-h ${MAGMPC_SHARED_DIR}/benchmark-H/H_n${N}_${rv})
+      set_tests_properties(crosscheck_compare_h_n${N}_${rv} PROPERTIES LABELS crosscheck)
+    endif()
+  endforeach()
+endforeach()
 # The linear models: lateral (ltv, float64, hard bounds, terminal box), dint (lti, float32, Riccati P,
 # ellipsoidal terminal set, preconditioned), lateral_soft (soft state bounds).
 crosscheck_test(crosscheck_lateral lateral --cases 500 --seed 1)
@@ -225,3 +235,11 @@ file(GLOB reference_cases ${CMAKE_CURRENT_SOURCE_DIR}/reference_regressions/*.js
 add_test(NAME reference_mpc_regressions
   COMMAND test_reference_regressions ${CMAKE_CURRENT_BINARY_DIR}/specs ${reference_cases})
 set_tests_properties(reference_mpc_regressions PROPERTIES LABELS reference)
+
+# The harness's own spec reading and DARE solution, against the equation and the generator's.
+add_executable(test_problem_spec test_problem_spec.cpp)
+target_compile_definitions(test_problem_spec PRIVATE MAGMPC_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
+target_link_libraries(test_problem_spec PRIVATE magmpc_crosscheck_core magmpc_generator GTest::gtest GTest::gtest_main
+  magmpc_sanitizers)
+magmpc_strict_cxx(test_problem_spec)
+gtest_discover_tests(test_problem_spec PROPERTIES LABELS crosscheck)

@@ -49,3 +49,31 @@ add_test(NAME package_consumer
           -DMAGMPC_EXAMPLE_SPEC=${PROJECT_SOURCE_DIR}/examples/rodbot/rodbot_mpc.yaml
           --test-command ${CMAKE_CURRENT_BINARY_DIR}/consumer/consumer)
 set_tests_properties(package_consumer PROPERTIES LABELS generator)
+
+# libFuzzer target of the spec reader (sanitizer configuration; clang and libclang-rt-14-dev): a bounded run in
+# the suite from the seed corpus (the examples and every bad spec); a longer one by hand, e.g.
+#   build/sanitize/tests/generator/fuzz_spec -runs=1000000 build/sanitize/tests/generator/fuzz_corpus \
+#       examples/rodbot examples/linear examples/coils tests/generator/bad
+if(MAGMPC_SANITIZE)
+  find_program(MAGMPC_CLANGXX clang++ REQUIRED)
+  set(gen ${PROJECT_SOURCE_DIR}/generator)
+  set(fuzz_spec_sources ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_spec.cpp ${gen}/src/spec.cpp ${gen}/src/spec_linear.cpp
+    ${gen}/src/coil_spec.cpp ${gen}/src/calibration.cpp ${gen}/src/coil_model.cpp ${gen}/src/m4f_cost.cpp
+    ${gen}/yaml/yaml.cpp)
+  get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fuzz_spec
+    COMMAND ${MAGMPC_CLANGXX} -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+            -DMAGMPC_FUZZ_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad" -I${gen}/src -I${gen}/yaml/include
+            -I${PROJECT_SOURCE_DIR}/runtime/include -isystem ${eigen_include} ${fuzz_spec_sources} -lyaml-cpp
+            -o ${CMAKE_CURRENT_BINARY_DIR}/fuzz_spec
+    DEPENDS ${fuzz_spec_sources} COMMENT "clang++: building the libFuzzer target fuzz_spec" VERBATIM)
+  add_custom_target(magmpc_fuzz_spec ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/fuzz_spec)
+  add_test(NAME generator_fuzz_corpus_dir COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
+  set_tests_properties(generator_fuzz_corpus_dir PROPERTIES FIXTURES_SETUP fuzz_spec_corpus LABELS generator)
+  add_test(NAME generator_fuzz_spec
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
+            ${CMAKE_CURRENT_BINARY_DIR}/fuzz_spec -runs=50000 -max_len=4096 -seed=1 -max_total_time=150
+            ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus ${PROJECT_SOURCE_DIR}/examples/rodbot ${PROJECT_SOURCE_DIR}/examples/linear
+            ${PROJECT_SOURCE_DIR}/examples/coils ${CMAKE_CURRENT_SOURCE_DIR}/bad)
+  set_tests_properties(generator_fuzz_spec PROPERTIES LABELS generator TIMEOUT 300 FIXTURES_REQUIRED fuzz_spec_corpus)
+endif()

@@ -11,5 +11,5 @@ endfunction()
 
 magmpc_add_gtest(test_reference reference
   SOURCES reference/test_qps_reader.cpp reference/test_solver_statuses.cpp reference/test_random_qps.cpp
-          reference/test_maros_meszaros.cpp reference/kkt_check.cpp
+          reference/test_maros_meszaros.cpp reference/test_banded_qps.cpp reference/kkt_check.cpp
   LIBS magmpc_reference)

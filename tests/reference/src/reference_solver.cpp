@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <sstream>
 
@@ -53,7 +54,7 @@ struct Residuals {
     double objective = 0;
 };
 
-Residuals original_residuals(const QpProblem& p, const Vector& x, const Vector& y, const Vector& z) {
+Residuals original_residuals(const QpProblem& p, const Vector& x, const Vector& y, const Vector& z, double data_scale) {
     Residuals r;
     const Vector Ax = p.A * x;
     const Vector Px = p.P * x;
@@ -70,9 +71,24 @@ Residuals original_residuals(const QpProblem& p, const Vector& x, const Vector& 
     r.objective = 0.5 * xPx + qx + p.c;
     const double dual_objective = -0.5 * xPx - supp + p.c;
     r.primal_rel = r.primal / std::max({1.0, inf_norm(Ax), inf_norm(x)});
-    r.dual_rel = r.dual / std::max({1.0, inf_norm(Px), inf_norm(p.q), inf_norm(Aty), inf_norm(z)});
-    r.gap_rel = r.gap / std::max(1.0, std::min(std::abs(r.objective), std::abs(dual_objective)));
+    // The dual residual and the gap relative to the objective's own scale (no floor at 1): a problem whose
+    // objective is 1e-7 gets the same relative accuracy as one whose objective is 1. The gap's scale is the
+    // smaller objective, floored at 1e-4 of its terms' size and at 1e-3 of the data's (an optimum of exactly
+    // 0 still terminates).
+    r.dual_rel = r.dual / std::max({std::numeric_limits<double>::min(), inf_norm(Px), inf_norm(p.q), inf_norm(Aty), inf_norm(z)});
+    const double terms = std::max({std::abs(xPx), std::abs(qx), std::abs(supp)});
+    r.gap_rel = r.gap / std::max({1e-3 * data_scale, std::min(std::abs(r.objective), std::abs(dual_objective)), 1e-4 * terms});
     return r;
+}
+
+/// The size of the objective's data, max(‖q‖∞, max |P_ij|), capped at 1 (1 for a feasibility problem): the
+/// absolute tolerances on the dual residual and the gap are eps_abs times it, so that an objective scaled
+/// down by s gets them scaled alike and keeps its relative accuracy (a large one keeps eps_abs).
+double objective_data_scale(const QpProblem& p) {
+    double s = inf_norm(p.q);
+    for (int k = 0; k < p.P.outerSize(); ++k)
+        for (SparseMatrix::InnerIterator it(p.P, k); it; ++it) s = std::max(s, std::abs(it.value()));
+    return s > 0.0 ? std::min(s, 1.0) : 1.0;
 }
 
 /// The primal-dual interior-point iteration on the standard form.
@@ -80,7 +96,7 @@ class InteriorPoint {
 public:
     InteriorPoint(const QpProblem& original, const ReducedQp& reduced, const Scaling& scaling,
                   const StandardForm& form, const Settings& settings)
-        : original_(original), reduced_(reduced), scaling_(scaling), f_(form), s_(settings),
+        : original_(original), objective_scale_(objective_data_scale(original)), reduced_(reduced), scaling_(scaling), f_(form), s_(settings),
           N_(static_cast<int>(form.H.rows())), m_(static_cast<int>(form.M.rows())),
           kkt_(form.H, form.M, settings.pivot_threshold, settings.max_refinement_steps) {
         has_lo_.resize(static_cast<std::size_t>(N_));
@@ -115,6 +131,7 @@ private:
     Result finish(Status status, int iterations, const std::string& message);
 
     const QpProblem& original_;
+    double objective_scale_;  // objective_data_scale(original_)
     const ReducedQp& reduced_;
     const Scaling& scaling_;
     const StandardForm& f_;
@@ -280,7 +297,7 @@ bool InteriorPoint::dual_infeasibility_certificate(const Vector& d) const {
 Result InteriorPoint::finish(Status status, int iterations, const std::string& message) {
     Result r;
     to_original(r.x, r.y, r.z);
-    const Residuals res = original_residuals(original_, r.x, r.y, r.z);
+    const Residuals res = original_residuals(original_, r.x, r.y, r.z, objective_scale_);
     r.status = status;
     r.objective = res.objective;
     r.iterations = iterations;
@@ -312,14 +329,14 @@ Result InteriorPoint::run() {
         compute_residuals();
         const double mu = complementarity();
         to_original(x, y, z);
-        const Residuals res = original_residuals(original_, x, y, z);
+        const Residuals res = original_residuals(original_, x, y, z, objective_scale_);
         if (s_.verbose)
             std::fprintf(stderr, "%3d  obj %+.10e  rp %.2e  rd %.2e  gap %.2e  mu %.2e  |rp| %.2e  |rd| %.2e  kkt %.2e\n",
                          it, res.objective, res.primal_rel, res.dual_rel, res.gap_rel, mu, inf_norm(rp_),
                          inf_norm(rd_), last_kkt_residual_);
         const bool primal_ok = res.primal <= s_.eps_abs || res.primal_rel <= s_.eps_rel;
-        const bool dual_ok = res.dual <= s_.eps_abs || res.dual_rel <= s_.eps_rel;
-        const bool gap_ok = res.gap <= s_.eps_abs || res.gap_rel <= s_.eps_rel;
+        const bool dual_ok = res.dual <= s_.eps_abs * objective_scale_ || res.dual_rel <= s_.eps_rel;
+        const bool gap_ok = res.gap_rel <= s_.eps_rel;
         if (primal_ok && dual_ok && gap_ok) return finish(Status::kSolved, it, "converged");
         // Certificates are sought in the iterate (whose duals grow along the Farkas ray when the problem is
         // infeasible) and in the last step, which points along the ray sooner.

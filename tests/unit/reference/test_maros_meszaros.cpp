@@ -11,6 +11,8 @@
 #include "kkt_check.h"
 #include "magmpc/reference/qps_reader.h"
 #include "magmpc/reference/reference_solver.h"
+#include "../../require_shared.h"
+
 
 namespace {
 
@@ -45,7 +47,7 @@ class MarosMeszaros : public ::testing::TestWithParam<std::string> {};
 
 TEST(MarosMeszarosSet, HasAllFortyProblems) {
     if (!fs::exists(testset_dir() / "optima.tsv"))
-        GTEST_SKIP() << "shared test set not found at " << testset_dir() << " (set MAGMPC_SHARED_DIR)";
+        MAGMPC_SKIP_WITHOUT_SHARED() << "shared test set not found at " << testset_dir() << " (set MAGMPC_SHARED_DIR)";
     const auto optima = read_optima();
     EXPECT_EQ(optima.size(), 40u);
     for (const auto& p : optima) EXPECT_TRUE(fs::exists(testset_dir() / (p.name + ".QPS"))) << p.name;
@@ -53,7 +55,7 @@ TEST(MarosMeszarosSet, HasAllFortyProblems) {
 
 TEST_P(MarosMeszaros, SolvesToPublishedOptimum) {
     if (!fs::exists(testset_dir() / "optima.tsv"))
-        GTEST_SKIP() << "shared test set not found at " << testset_dir() << " (set MAGMPC_SHARED_DIR)";
+        MAGMPC_SKIP_WITHOUT_SHARED() << "shared test set not found at " << testset_dir() << " (set MAGMPC_SHARED_DIR)";
     const auto optima = read_optima();
     const auto it = std::find_if(optima.begin(), optima.end(), [](const Published& p) { return p.name == GetParam(); });
     ASSERT_NE(it, optima.end());

@@ -62,10 +62,14 @@ struct Result {
     double primal_residual = 0.0;  ///< r_p: largest violation of l ≤ Ax ≤ u and lb ≤ x ≤ ub
     double dual_residual = 0.0;    ///< r_d = ‖Px + q + Aᵀy + z‖∞
     double duality_gap = 0.0;      ///< r_g = |xᵀPx + qᵀx + Σ support terms of the bounds|
-    // The relative measures the termination test used (each must be ≤ eps_rel, or the absolute ≤ eps_abs):
+    // The relative measures the termination test used: each must be ≤ eps_rel, or (primal and dual residual)
+    // the absolute one ≤ eps_abs — for the dual, eps_abs · min(1, max(‖q‖∞, max|P_ij|)), so that a small
+    // objective keeps its relative accuracy:
     double primal_residual_rel = 0.0;  ///< r_p / max(1, ‖Ax‖∞, ‖x‖∞)
-    double dual_residual_rel = 0.0;    ///< r_d / max(1, ‖Px‖∞, ‖q‖∞, ‖Aᵀy‖∞, ‖z‖∞)
-    double duality_gap_rel = 0.0;      ///< r_g / max(1, min(|primal objective|, |dual objective|))
+    double dual_residual_rel = 0.0;    ///< r_d / max(‖Px‖∞, ‖q‖∞, ‖Aᵀy‖∞, ‖z‖∞)
+    /// r_g / max(min(|primal objective|, |dual objective|), 1e-4 · its largest term, 1e-3 · the data's size):
+    /// relative to the objective however small it is (an optimum of 0 falls back to the floors)
+    double duality_gap_rel = 0.0;
 
     double time_s = 0.0;  ///< wall time of solve()
     std::string message;  ///< human-readable detail (why it stopped)

@@ -70,7 +70,7 @@ target_link_libraries(magmpc_app_host PUBLIC magmpc_link_c rodbot_mpc ${MAGMPC_F
 magmpc_strict_c(magmpc_app_host)
 
 # magmpc::link, the host library of the protocol, and its CLI.
-add_library(magmpc_link host/link.cpp host/qemu_board.cpp)
+add_library(magmpc_link host/link.cpp host/qemu_board.cpp host/serial_port.cpp host/bridge.cpp)
 add_library(magmpc::link ALIAS magmpc_link)
 target_include_directories(magmpc_link PUBLIC host)
 target_link_libraries(magmpc_link PUBLIC magmpc_link_c PRIVATE nlohmann_json::nlohmann_json magmpc_sanitizers)

@@ -15,6 +15,7 @@ add_subdirectory(generator)
 add_subdirectory(runtime)
 add_subdirectory(simulation)
 add_subdirectory(firmware)
+add_subdirectory(python)
 add_subdirectory(layout)
 add_test(NAME reference_cli
   COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:magmpc-reference> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/cli

@@ -79,9 +79,23 @@ std::vector<Frame> Receiver::push(const std::uint8_t* data, std::size_t length) 
         else if (e < 0) {
             ++rejected_;
             ++by_kind_[static_cast<std::size_t>(-e - 1)];
+            if (e == MAGMPC_LINK_ERR_VERSION) foreign_version_ = f.version;  // decoded: only the version differs
         }
     }
     return frames;
+}
+
+const char* reject_name(magmpc_link_event kind) {
+    switch (kind) {
+        case MAGMPC_LINK_ERR_OVERSIZE: return "oversize";
+        case MAGMPC_LINK_ERR_COBS: return "cobs";
+        case MAGMPC_LINK_ERR_SHORT: return "short";
+        case MAGMPC_LINK_ERR_CRC: return "crc";
+        case MAGMPC_LINK_ERR_DECODE: return "decode";
+        case MAGMPC_LINK_ERR_VERSION: return "version";
+        case MAGMPC_LINK_ERR_TYPE: return "type";
+        default: return "none";
+    }
 }
 
 std::string to_json(const Frame& f) {
@@ -90,12 +104,30 @@ std::string to_json(const Frame& f) {
         case magmpc_link_Frame_pose_tag:
             j["pose"] = {{"stamp_ms", f.payload.pose.stamp_ms}, {"x", f.payload.pose.x}, {"y", f.payload.pose.y}, {"theta", f.payload.pose.theta}};
             break;
-        case magmpc_link_Frame_reference_tag:
-            j["reference"] = {{"first_index", f.payload.reference.first_index}, {"samples", f.payload.reference.samples_count}};
+        case magmpc_link_Frame_reference_tag: {
+            const auto& r = f.payload.reference;
+            nlohmann::ordered_json samples = nlohmann::ordered_json::array();
+            for (pb_size_t i = 0; i < r.samples_count; ++i) samples.push_back({r.samples[i].x, r.samples[i].y, r.samples[i].theta});
+            j["reference"] = {{"first_index", r.first_index}, {"samples", samples}, {"restart", r.has_restart && r.restart}};
             break;
-        case magmpc_link_Frame_obstacles_tag: j["obstacles"] = {{"count", f.payload.obstacles.obstacles_count}}; break;
+        }
+        case magmpc_link_Frame_obstacles_tag: {
+            nlohmann::ordered_json discs = nlohmann::ordered_json::array();
+            for (pb_size_t i = 0; i < f.payload.obstacles.obstacles_count; ++i)
+                discs.push_back({f.payload.obstacles.obstacles[i].x, f.payload.obstacles.obstacles[i].y, f.payload.obstacles.obstacles[i].radius});
+            j["obstacles"] = discs;
+            break;
+        }
         case magmpc_link_Frame_arm_tag: j["arm"] = {{"armed", f.payload.arm.armed}}; break;
-        case magmpc_link_Frame_params_tag: j["params"] = {{"pose_timeout_ms", f.payload.params.pose_timeout_ms}}; break;
+        case magmpc_link_Frame_params_tag: {
+            const auto& p = f.payload.params;
+            nlohmann::ordered_json q = nlohmann::ordered_json::object();
+            if (p.has_pose_timeout_ms) q["pose_timeout_ms"] = p.pose_timeout_ms;
+            if (p.has_replan_period_ms) q["replan_period_ms"] = p.replan_period_ms;
+            if (p.has_telemetry_period_ms) q["telemetry_period_ms"] = p.telemetry_period_ms;
+            j["params"] = q;
+            break;
+        }
         case magmpc_link_Frame_ready_tag:
             j["ready"] = {{"protocol", f.payload.ready.protocol}, {"firmware", std::string(f.payload.ready.firmware)}};
             break;
@@ -106,7 +138,12 @@ std::string to_json(const Frame& f) {
                               {"mpc_status", t.mpc_status}, {"iterations", t.iterations},
                               {"solve_instructions", t.solve_instructions}, {"rejected_frames", t.rejected_frames},
                               {"reference_available", t.reference_available}, {"v", t.v}, {"omega", t.omega},
-                              {"replans", t.replans}, {"missed_ticks", t.missed_ticks}, {"last_seq", t.last_seq}};
+                              {"replans", t.replans}, {"missed_ticks", t.missed_ticks}, {"last_seq", t.last_seq},
+                              {"field", std::vector<float>(t.field, t.field + t.field_count)},
+                              {"primal_residual", t.primal_residual}, {"frequency", t.frequency},
+                              {"amplitude", t.amplitude}, {"slip_scale", t.slip_scale},
+                              {"replan_state", std::vector<float>(t.replan_state, t.replan_state + t.replan_state_count)},
+                              {"replan_reference_ms", t.replan_reference_ms}, {"reference_start_ms", t.reference_start_ms}};
             break;
         }
         default: j["payload"] = nullptr;

@@ -34,12 +34,18 @@ public:
     std::vector<Frame> push(const std::vector<std::uint8_t>& bytes) { return push(bytes.data(), bytes.size()); }
     std::uint64_t rejected() const { return rejected_; }
     std::uint64_t rejected(magmpc_link_event kind) const { return by_kind_[static_cast<std::size_t>(-kind - 1)]; }
+    /// The version field of the last well-formed frame of another protocol version (0: none seen).
+    std::uint32_t foreign_version() const { return foreign_version_; }
 
 private:
     magmpc_link_rx rx_{};
     std::uint64_t rejected_ = 0;
     std::uint64_t by_kind_[MAGMPC_LINK_ERROR_KINDS] = {};
+    std::uint32_t foreign_version_ = 0;
 };
+
+/// The name of a rejection kind ("crc", "cobs", …) for messages and logs.
+const char* reject_name(magmpc_link_event kind);
 
 /// A frame as one line of JSON (for logs and the CLI).
 std::string to_json(const Frame& frame);

@@ -7,7 +7,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <regex>
+#include <thread>
 #include <stdexcept>
 
 namespace magmpc::link {
@@ -83,6 +87,50 @@ bool QemuBoard::wait_ready(int timeout_ms) {
     while (next(f, timeout_ms))
         if (f.which_payload == magmpc_link_Frame_ready_tag) return true;
     return false;
+}
+
+QemuPtyBoard::QemuPtyBoard(const std::string& elf, const std::string& log) {
+    if (!std::filesystem::exists(elf)) throw std::runtime_error("no firmware ELF at " + elf);
+    std::filesystem::remove(log);
+    pid_ = fork();
+    if (pid_ < 0) throw std::runtime_error("fork failed");
+    if (pid_ == 0) {
+        const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        if (fd >= 0) {
+            dup2(fd, STDOUT_FILENO);
+            dup2(fd, STDERR_FILENO);
+        }
+        execlp("qemu-system-arm", "qemu-system-arm", "-M", "netduinoplus2", "-nographic", "-monitor", "none",
+               "-chardev", "pty,id=s0", "-serial", "chardev:s0", "-semihosting-config", "enable=on,target=native",
+               "-kernel", elf.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    const std::regex redirected("char device redirected to (/dev/pts/[0-9]+)");
+    for (int i = 0; i < 500 && device_.empty(); ++i) {  // QEMU prints the device before it starts the guest
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        std::ifstream in(log);
+        std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        std::smatch m;
+        if (std::regex_search(text, m, redirected)) device_ = m[1];
+        int st = 0;
+        if (device_.empty() && waitpid(pid_, &st, WNOHANG) == pid_) {
+            pid_ = -1;
+            throw std::runtime_error("QEMU exited before it opened its pty: " + text);
+        }
+    }
+    if (device_.empty()) {
+        kill(pid_, SIGKILL);
+        waitpid(pid_, nullptr, 0);
+        pid_ = -1;
+        throw std::runtime_error("QEMU printed no pty device in 5 s (see " + log + ")");
+    }
+}
+
+QemuPtyBoard::~QemuPtyBoard() {
+    if (pid_ > 0) {
+        kill(pid_, SIGTERM);
+        waitpid(pid_, nullptr, 0);
+    }
 }
 
 }  // namespace magmpc::link

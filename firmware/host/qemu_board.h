@@ -38,4 +38,22 @@ private:
     std::vector<Frame> pending_;
 };
 
+/// A firmware ELF in QEMU with its USART on a pseudo-terminal (-serial pty): the board as a serial device, as
+/// a user's tracker would open a real one (SerialPort, the bridge, the Python package). QEMU's messages go to
+/// `log`; the device is read from the line QEMU prints there.
+class QemuPtyBoard {
+public:
+    QemuPtyBoard(const std::string& elf, const std::string& log);
+    ~QemuPtyBoard();
+    QemuPtyBoard(const QemuPtyBoard&) = delete;
+    QemuPtyBoard& operator=(const QemuPtyBoard&) = delete;
+    /// The pseudo-terminal's device (/dev/pts/N).
+    const std::string& device() const { return device_; }
+    pid_t pid() const { return pid_; }
+
+private:
+    pid_t pid_ = -1;
+    std::string device_;
+};
+
 }  // namespace magmpc::link

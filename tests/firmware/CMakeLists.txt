@@ -4,6 +4,12 @@ target_link_libraries(test_app PRIVATE magmpc_app_host magmpc_link GTest::gtest 
 magmpc_strict_cxx(test_app)
 gtest_discover_tests(test_app PROPERTIES LABELS firmware)
 
+# The vision PC's side: the serial device and the bridge on pseudo-terminals.
+add_executable(test_serial_bridge test_serial_bridge.cpp)
+target_link_libraries(test_serial_bridge PRIVATE magmpc_link util GTest::gtest GTest::gtest_main magmpc_sanitizers)
+magmpc_strict_cxx(test_serial_bridge)
+gtest_discover_tests(test_serial_bridge PROPERTIES LABELS firmware)
+
 # End to end: the firmware ELF in QEMU, a scenario over the serial link, the commands against the host
 # build of the same solver.
 if(MAGMPC_ENABLE_CROSS)

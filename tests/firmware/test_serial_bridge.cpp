@@ -1,0 +1,404 @@
+// The vision PC's side in C++ (label firmware): SerialPort on a pseudo-terminal (raw bytes both ways, read
+// timeouts, the device disappearing), and the bridge against a fake board on the pty's other end (uploads in
+// segments, poses with their stamps, bad input lines, garbage and another protocol version from the board, a
+// vanished device, record and replay, the plot).
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <pty.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <pb_encode.h>
+
+#include "bridge.h"
+#include "link.h"
+#include "serial_port.h"
+
+namespace {
+
+namespace link = magmpc::link;
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+struct Pty {
+    int master = -1, slave = -1;
+    std::string name;
+    Pty() {
+        char n[128];
+        if (openpty(&master, &slave, n, nullptr, nullptr) != 0) throw std::runtime_error("openpty failed");
+        name = n;
+        termios t{};
+        tcgetattr(master, &t);
+        cfmakeraw(&t);
+        tcsetattr(master, TCSANOW, &t);
+        fcntl(master, F_SETFL, fcntl(master, F_GETFL) | O_NONBLOCK);
+    }
+    ~Pty() {
+        close_master();
+        if (slave >= 0) ::close(slave);
+    }
+    void close_master() {
+        if (master >= 0) ::close(master);
+        master = -1;
+    }
+};
+
+std::vector<std::uint8_t> read_all(int fd, std::chrono::milliseconds for_how_long) {
+    std::vector<std::uint8_t> out;
+    const auto end = std::chrono::steady_clock::now() + for_how_long;
+    while (std::chrono::steady_clock::now() < end) {
+        std::uint8_t buf[512];
+        const ssize_t n = ::read(fd, buf, sizeof buf);
+        if (n > 0) out.insert(out.end(), buf, buf + n);
+        else std::this_thread::sleep_for(1ms);
+    }
+    return out;
+}
+
+TEST(SerialPort, CarriesEveryByteValueUnchangedBothWays) {
+    Pty pty;
+    link::SerialPort port(pty.name, 115200);
+    std::vector<std::uint8_t> all(256);
+    for (int i = 0; i < 256; ++i) all[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(i);  // ^C, ^Q, CR, LF, ...
+    port.write(all);
+    EXPECT_EQ(read_all(pty.master, 200ms), all);
+    ASSERT_EQ(::write(pty.master, all.data(), all.size()), 256);
+    std::vector<std::uint8_t> got;
+    for (int i = 0; i < 50 && got.size() < all.size(); ++i) {
+        const auto b = port.read(20);
+        got.insert(got.end(), b.begin(), b.end());
+    }
+    EXPECT_EQ(got, all);
+}
+
+TEST(SerialPort, ReadTimesOutEmpty) {
+    Pty pty;
+    link::SerialPort port(pty.name);
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_TRUE(port.read(50).empty());
+    EXPECT_GE(std::chrono::steady_clock::now() - t0, 45ms);
+}
+
+TEST(SerialPort, ADeviceThatDisappearsIsDeviceGone) {
+    Pty pty;
+    link::SerialPort port(pty.name);
+    pty.close_master();
+    EXPECT_THROW(port.read(100), link::DeviceGone);
+    EXPECT_THROW(
+        {
+            for (int i = 0; i < 1000; ++i) port.write(std::vector<std::uint8_t>(64, 1), 100);
+        },
+        link::DeviceGone);
+}
+
+TEST(SerialPort, ClearErrorsOnOpen) {
+    try {
+        link::SerialPort p("/dev/does-not-exist-magmpc");
+        FAIL();
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("/dev/does-not-exist-magmpc"), std::string::npos) << e.what();
+    }
+    try {
+        link::SerialPort p("/dev/null");
+        FAIL();
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("not a terminal"), std::string::npos) << e.what();
+    }
+    Pty pty;
+    try {
+        link::SerialPort p(pty.name, 12345);
+        FAIL();
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("12345"), std::string::npos) << e.what();
+    }
+}
+
+TEST(Bridge, PoseLinesAndFilesParseWithLocatedErrors) {
+    std::uint32_t stamp = 0;
+    std::array<float, 3> p{};
+    std::string why;
+    EXPECT_TRUE(link::parse_pose_line("120, 1.5, -2, 0.25", stamp, p, why));
+    EXPECT_EQ(stamp, 120u);
+    EXPECT_EQ(p[1], -2.0f);
+    EXPECT_FALSE(link::parse_pose_line("120 1.5 -2", stamp, p, why));
+    EXPECT_NE(why.find("4 fields"), std::string::npos);
+    EXPECT_FALSE(link::parse_pose_line("-5 1 2 3", stamp, p, why));
+    EXPECT_NE(why.find("stamp_ms"), std::string::npos);
+    EXPECT_FALSE(link::parse_pose_line("5 1 nan 3", stamp, p, why));
+    EXPECT_NE(why.find("'y'"), std::string::npos);
+    EXPECT_FALSE(link::parse_pose_line("5 1 2 1e99", stamp, p, why));
+    EXPECT_NE(why.find("'theta'"), std::string::npos);
+    EXPECT_FALSE(link::parse_pose_line("99999999999 1 2 3", stamp, p, why));
+
+    const fs::path f = fs::temp_directory_path() / "magmpc_bad_reference.csv";
+    std::ofstream(f) << "x y theta\n1 2 3\n# comment\n\n4 5 x6\n";
+    static const char* const names[3] = {"x", "y", "theta"};
+    try {
+        link::read_triples(f.string(), "reference", names);
+        FAIL();
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find(f.string() + ":5: field 'theta'"), std::string::npos) << e.what();
+    }
+    fs::remove(f);
+}
+
+/// The board's end of the pty: answers with telemetry every 20 ms, keeps what it receives.
+class FakeBoard {
+public:
+    explicit FakeBoard(Pty& pty, std::uint32_t version = MAGMPC_LINK_VERSION) : pty_(pty), version_(version) {
+        thread_ = std::thread([this] { loop(); });
+    }
+    ~FakeBoard() { stop(); }
+    void stop() {
+        done_ = true;
+        if (thread_.joinable()) thread_.join();
+    }
+    std::vector<link::Frame> received() {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return frames_;
+    }
+    std::atomic<bool> garbage{false}, silent{false};
+
+private:
+    void loop() {
+        std::uint32_t t = 1000, seq = 1;
+        link::Receiver rx;
+        while (!done_) {
+            std::uint8_t buf[512];
+            const ssize_t n = pty_.master >= 0 ? ::read(pty_.master, buf, sizeof buf) : -1;
+            if (n > 0) {
+                std::lock_guard<std::mutex> lock(mutex_);
+                for (const auto& f : rx.push(buf, static_cast<std::size_t>(n))) frames_.push_back(f);
+            }
+            if (!silent && pty_.master >= 0) {
+                link::Frame f{};
+                f.which_payload = magmpc_link_Frame_telemetry_tag;
+                f.payload.telemetry.time_ms = t;
+                f.payload.telemetry.currents_count = 8;
+                f.payload.telemetry.currents[3] = 0.5f;
+                auto wire = link::encode(f, seq++);
+                if (version_ != MAGMPC_LINK_VERSION) {  // the same frame from a board of another protocol version
+                    f.version = version_;
+                    std::uint8_t out[MAGMPC_LINK_MAX_WIRE];
+                    std::uint8_t pb[MAGMPC_LINK_MAX_PAYLOAD];
+                    pb_ostream_t s = pb_ostream_from_buffer(pb, sizeof pb - 4);
+                    pb_encode(&s, magmpc_link_Frame_fields, &f);
+                    std::size_t len = s.bytes_written;
+                    const std::uint32_t crc = magmpc_link_crc32(pb, len);
+                    for (int k = 0; k < 4; ++k) pb[len++] = static_cast<std::uint8_t>(crc >> (8 * k));
+                    out[0] = 0;
+                    const std::size_t w = magmpc_link_cobs_encode(pb, len, out + 1, sizeof out - 2);
+                    out[w + 1] = 0;
+                    wire.assign(out, out + w + 2);
+                }
+                if (garbage) {
+                    auto bad = wire;
+                    bad[5] ^= 0x40;  // CRC
+                    const std::uint8_t noise[] = {0x00, 0x02, 0x41, 0x00, 0x05, 0x41, 0x00};  // short, then not COBS
+                    bad.insert(bad.end(), noise, noise + sizeof noise);
+                    wire.insert(wire.begin(), bad.begin(), bad.end());
+                }
+                if (::write(pty_.master, wire.data(), wire.size()) < 0) {
+                }
+            }
+            t += 20;
+            std::this_thread::sleep_for(20ms);
+        }
+    }
+    Pty& pty_;
+    std::uint32_t version_;
+    std::atomic<bool> done_{false};
+    std::thread thread_;
+    std::mutex mutex_;
+    std::vector<link::Frame> frames_;
+};
+
+struct Input {  // the bridge's standard input, a pipe the test writes
+    int fd[2] = {-1, -1};
+    Input() {
+        if (pipe(fd) != 0) throw std::runtime_error("pipe");
+    }
+    ~Input() {
+        end();
+        ::close(fd[0]);
+    }
+    void line(const std::string& l) {
+        const std::string s = l + "\n";
+        if (::write(fd[1], s.data(), s.size()) != static_cast<ssize_t>(s.size())) throw std::runtime_error("write");
+    }
+    void end() {
+        if (fd[1] >= 0) ::close(fd[1]);
+        fd[1] = -1;
+    }
+};
+
+fs::path reference_file(int samples) {
+    const fs::path f = fs::temp_directory_path() / ("magmpc_ref_" + std::to_string(::getpid()) + ".csv");
+    std::ofstream out(f);
+    out << "x y theta\n";
+    for (int k = 0; k < samples; ++k) out << 0.1 * k << ' ' << -0.2 * k << ' ' << 0.01 * k << '\n';
+    return f;
+}
+
+TEST(Bridge, UploadsInSegmentsSendsPosesAndSkipsBadLines) {
+    Pty pty;
+    FakeBoard board(pty);
+    Input in;
+    const fs::path ref = reference_file(60);
+    const fs::path rec = fs::temp_directory_path() / ("magmpc_rec_" + std::to_string(::getpid()) + ".jsonl");
+    link::BridgeOptions o;
+    o.port = pty.name;
+    o.reference_file = ref.string();
+    o.arm = true;
+    o.input_fd = in.fd[0];
+    o.record_file = rec.string();
+    o.linger_ms = 200;
+    std::ostringstream out, err;
+    link::BridgeStats stats;
+    std::thread feeder([&] {
+        std::this_thread::sleep_for(100ms);
+        for (int i = 0; i < 10; ++i) {
+            in.line(std::to_string(2000 + 33 * i) + " " + std::to_string(0.5 * i) + " 1.0 0.1");
+            if (i == 4) in.line("2100 1.0 oops 0.1");
+            if (i == 6) in.line("this is not a pose");
+            std::this_thread::sleep_for(10ms);
+        }
+        in.end();
+    });
+    const int rc = link::run_bridge(o, out, err, &stats);
+    feeder.join();
+    std::this_thread::sleep_for(60ms);
+    board.stop();
+    EXPECT_EQ(rc, link::kBridgeOk) << err.str();
+    EXPECT_EQ(stats.poses_sent, 10u);
+    EXPECT_EQ(stats.bad_input_lines, 2u);
+    EXPECT_NE(err.str().find("stdin:6: field 'y' is not a finite number: 'oops' (line skipped)"), std::string::npos) << err.str();
+    EXPECT_NE(err.str().find("stdin:9: expected 4 fields"), std::string::npos) << err.str();
+    // what the board got: 4 segments (16, 16, 16, 12; the first restarts), arm, the poses in order, disarm
+    const auto got = board.received();
+    std::vector<int> segment_sizes, pose_stamps;
+    int arms = 0, disarms = 0;
+    for (const auto& f : got) {
+        if (f.which_payload == magmpc_link_Frame_reference_tag) {
+            segment_sizes.push_back(static_cast<int>(f.payload.reference.samples_count));
+            EXPECT_EQ(f.payload.reference.first_index, 16u * (segment_sizes.size() - 1));
+            EXPECT_EQ(f.payload.reference.has_restart && f.payload.reference.restart, segment_sizes.size() == 1);
+        }
+        if (f.which_payload == magmpc_link_Frame_pose_tag) pose_stamps.push_back(static_cast<int>(f.payload.pose.stamp_ms));
+        if (f.which_payload == magmpc_link_Frame_arm_tag) (f.payload.arm.armed ? arms : disarms)++;
+    }
+    EXPECT_EQ(segment_sizes, (std::vector<int>{16, 16, 16, 12}));
+    ASSERT_EQ(pose_stamps.size(), 10u);
+    for (int i = 0; i < 10; ++i) EXPECT_EQ(pose_stamps[static_cast<std::size_t>(i)], 2000 + 33 * i);
+    EXPECT_EQ(arms, 1);
+    EXPECT_EQ(disarms, 1);
+    // telemetry printed as CSV under its header, one row per frame
+    std::istringstream lines(out.str());
+    std::string header, row;
+    std::getline(lines, header);
+    EXPECT_EQ(header, link::telemetry_csv_header());
+    int rows = 0;
+    while (std::getline(lines, row)) ++rows;
+    EXPECT_EQ(static_cast<std::uint64_t>(rows), stats.telemetry);
+    EXPECT_GT(rows, 5);
+    EXPECT_EQ(stats.pose_latency_us.size(), 10u);
+
+    // The record replays offline to the same telemetry, and plots.
+    link::BridgeOptions r;
+    r.replay_file = rec.string();
+    std::ostringstream out2, err2;
+    EXPECT_EQ(link::run_bridge(r, out2, err2), link::kBridgeOk) << err2.str();
+    EXPECT_EQ(out2.str(), out.str());
+    const fs::path png = fs::temp_directory_path() / ("magmpc_plot_" + std::to_string(::getpid()) + ".png");
+    link::plot_record(rec.string(), png.string());
+    std::ifstream p(png, std::ios::binary);
+    char magic[8] = {};
+    p.read(magic, 8);
+    EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+    EXPECT_GT(fs::file_size(png), 10000u);
+    fs::remove(png);
+    fs::remove(rec);
+    fs::remove(ref);
+}
+
+TEST(Bridge, GarbageFromTheBoardIsCountedAndTheLinkGoesOn) {
+    Pty pty;
+    FakeBoard board(pty);
+    board.garbage = true;
+    link::BridgeOptions o;
+    o.port = pty.name;
+    o.duration_s = 0.5;
+    Input in;
+    o.input_fd = in.fd[0];
+    std::ostringstream out, err;
+    link::BridgeStats stats;
+    EXPECT_EQ(link::run_bridge(o, out, err, &stats), link::kBridgeOk) << err.str();
+    EXPECT_GT(stats.telemetry, 10u);
+    // each telemetry frame came with a bad-CRC, a short and a non-COBS frame (the bridge may stop between)
+    EXPECT_GE(stats.rejected_from_board, 3 * stats.telemetry - 3);
+    EXPECT_LE(stats.rejected_from_board, 3 * stats.telemetry + 3);
+    EXPECT_NE(err.str().find("cobs "), std::string::npos) << err.str();
+    EXPECT_NE(err.str().find("crc "), std::string::npos) << err.str();
+    EXPECT_NE(err.str().find("short "), std::string::npos) << err.str();
+}
+
+TEST(Bridge, ABoardOfAnotherProtocolVersionIsNotDriven) {
+    Pty pty;
+    FakeBoard board(pty, 2);
+    link::BridgeOptions o;
+    o.port = pty.name;
+    o.arm = true;
+    Input in;
+    o.input_fd = in.fd[0];
+    std::ostringstream out, err;
+    EXPECT_EQ(link::run_bridge(o, out, err), link::kBridgeBoard);
+    EXPECT_NE(err.str().find("speaks protocol version 2, this bridge version 1"), std::string::npos) << err.str();
+    std::this_thread::sleep_for(50ms);
+    board.stop();
+    EXPECT_TRUE(board.received().empty());  // not even the arm frame
+}
+
+TEST(Bridge, ASilentBoardIsReported) {
+    Pty pty;
+    FakeBoard board(pty);
+    board.silent = true;
+    link::BridgeOptions o;
+    o.port = pty.name;
+    o.wait_board_ms = 200;
+    Input in;
+    o.input_fd = in.fd[0];
+    std::ostringstream out, err;
+    EXPECT_EQ(link::run_bridge(o, out, err), link::kBridgeBoard);
+    EXPECT_NE(err.str().find("no frame from the board on " + pty.name + " within 200 ms"), std::string::npos) << err.str();
+}
+
+TEST(Bridge, ADeviceThatVanishesMidRunEndsTheBridgeCleanly) {
+    Pty pty;
+    auto board = std::make_unique<FakeBoard>(pty);
+    link::BridgeOptions o;
+    o.port = pty.name;
+    o.duration_s = 5;
+    Input in;
+    o.input_fd = in.fd[0];
+    std::ostringstream out, err;
+    std::thread unplug([&] {
+        std::this_thread::sleep_for(300ms);
+        board->stop();
+        pty.close_master();
+    });
+    EXPECT_EQ(link::run_bridge(o, out, err), link::kBridgeDeviceGone);
+    unplug.join();
+    EXPECT_NE(err.str().find("disappeared"), std::string::npos) << err.str();
+    EXPECT_NE(err.str().find("the board's pose timeout takes over"), std::string::npos) << err.str();
+}
+
+}  // namespace

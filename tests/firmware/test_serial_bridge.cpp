@@ -2,7 +2,10 @@
 // timeouts, the device disappearing), and the bridge against a fake board on the pty's other end (uploads in
 // segments, poses with their stamps, bad input lines, garbage and another protocol version from the board, a
 // vanished device, record and replay, the plot).
+#include <arpa/inet.h>
 #include <fcntl.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <gtest/gtest.h>
 #include <pty.h>
 #include <termios.h>
@@ -399,6 +402,92 @@ TEST(Bridge, ADeviceThatVanishesMidRunEndsTheBridgeCleanly) {
     unplug.join();
     EXPECT_NE(err.str().find("disappeared"), std::string::npos) << err.str();
     EXPECT_NE(err.str().find("the board's pose timeout takes over"), std::string::npos) << err.str();
+}
+
+TEST(Bridge, PosesFromUdpStampedWithTheBoardsClock) {
+    Pty pty;
+    FakeBoard board(pty);
+    link::BridgeOptions o;
+    o.port = pty.name;
+    o.udp_port = 47231;
+    o.stamp = link::StampMode::now;
+    o.duration_s = 0.8;
+    std::ostringstream out, err;
+    link::BridgeStats stats;
+    std::thread sender([&] {
+        std::this_thread::sleep_for(300ms);  // the bridge has heard the board by now
+        const int s = ::socket(AF_INET, SOCK_DGRAM, 0);
+        sockaddr_in a{};
+        a.sin_family = AF_INET;
+        a.sin_port = htons(47231);
+        a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        for (int i = 0; i < 5; ++i) {
+            const std::string msg = "0 " + std::to_string(i) + " 2 0.5\n";  // the stamp is replaced ('now')
+            ::sendto(s, msg.data(), msg.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof a);
+            std::this_thread::sleep_for(50ms);
+        }
+        const std::string two = "0 10 2 0.5\n0 11 2 0.5\n";  // two lines in one datagram
+        ::sendto(s, two.data(), two.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof a);
+        ::close(s);
+    });
+    EXPECT_EQ(link::run_bridge(o, out, err, &stats), link::kBridgeOk) << err.str();
+    sender.join();
+    std::this_thread::sleep_for(50ms);
+    board.stop();
+    EXPECT_EQ(stats.poses_sent, 7u);
+    std::vector<float> xs;
+    std::vector<std::uint32_t> stamps;
+    for (const auto& f : board.received())
+        if (f.which_payload == magmpc_link_Frame_pose_tag) {
+            xs.push_back(f.payload.pose.x);
+            stamps.push_back(f.payload.pose.stamp_ms);
+        }
+    EXPECT_EQ(xs, (std::vector<float>{0, 1, 2, 3, 4, 10, 11}));
+    // the fake board's clock starts at 1000 ms and advances 20 ms per 20 ms frame: 'now' stamps follow it
+    ASSERT_EQ(stamps.size(), 7u);
+    EXPECT_GE(stamps[0], 1000u + 200u);
+    for (std::size_t i = 1; i < stamps.size(); ++i) EXPECT_GE(stamps[i], stamps[i - 1]);
+    EXPECT_GE(stamps[4] - stamps[0], 150u);  // sent at least 4 × 50 ms apart
+}
+
+TEST(Bridge, AReplayWithAPortSendsTheRecordedHostFramesAgain) {
+    const fs::path rec = fs::temp_directory_path() / ("magmpc_rec2_" + std::to_string(::getpid()) + ".jsonl");
+    {
+        std::ofstream r(rec);
+        r << R"({"t_ms": 0, "dir": "in", "line": "0 1 2 3"})" << "\n";
+        const auto w1 = link::encode(link::pose(500, 1, 2, 3), 7), w2 = link::encode(link::arm(true), 8);
+        auto hexs = [](const std::vector<std::uint8_t>& w) {
+            std::string h;
+            char b[3];
+            for (auto c : w) {
+                std::snprintf(b, sizeof b, "%02x", c);
+                h += b;
+            }
+            return h;
+        };
+        r << R"({"t_ms": 10, "dir": "tx", "hex": ")" << hexs(w1) << "\"}\n";
+        r << R"({"t_ms": 20, "dir": "rx", "hex": "00"})" << "\n";
+        r << R"({"t_ms": 150, "dir": "tx", "hex": ")" << hexs(w2) << "\"}\n";
+    }
+    Pty pty;
+    FakeBoard board(pty);
+    link::BridgeOptions o;
+    o.port = pty.name;
+    o.replay_file = rec.string();
+    o.linger_ms = 100;
+    std::ostringstream out, err;
+    link::BridgeStats stats;
+    EXPECT_EQ(link::run_bridge(o, out, err, &stats), link::kBridgeOk) << err.str();
+    std::this_thread::sleep_for(50ms);
+    board.stop();
+    const auto got = board.received();
+    ASSERT_EQ(got.size(), 2u);
+    EXPECT_EQ(got[0].which_payload, magmpc_link_Frame_pose_tag);
+    EXPECT_EQ(got[0].seq, 7u);  // the recorded bytes as they were
+    EXPECT_EQ(got[0].payload.pose.stamp_ms, 500u);
+    EXPECT_EQ(got[1].which_payload, magmpc_link_Frame_arm_tag);
+    EXPECT_EQ(stats.frames_sent, 2u);
+    fs::remove(rec);
 }
 
 }  // namespace

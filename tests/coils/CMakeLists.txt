@@ -53,9 +53,11 @@ gtest_discover_tests(test_coils PROPERTIES LABELS coils)
 if(MAGMPC_ENABLE_CROSS AND have_mfg100)
   add_executable(coils_target_check coils_target_check.cpp)
   target_include_directories(coils_target_check PRIVATE ${PROJECT_SOURCE_DIR}/tests/target)
-  target_link_libraries(coils_target_check PRIVATE mfg100 magmpc_sanitizers)
+  target_link_libraries(coils_target_check PRIVATE mfg100 coils_host_model nlohmann_json::nlohmann_json magmpc_sanitizers)
   magmpc_strict_cxx(coils_target_check)
+  get_target_property(mfg100_manifest mfg100 MAGMPC_MANIFEST)
   add_test(NAME coils_qemu_mfg100
-    COMMAND coils_target_check ${CMAKE_BINARY_DIR}/target/mfg100_coils.elf --workdir ${CMAKE_CURRENT_BINARY_DIR}/qemu)
+    COMMAND coils_target_check ${CMAKE_BINARY_DIR}/target/mfg100_coils.elf ${PROJECT_SOURCE_DIR}/examples/coils/mfg100.yaml
+            ${mfg100_dir} ${mfg100_manifest} --workdir ${CMAKE_CURRENT_BINARY_DIR}/qemu)
   set_tests_properties(coils_qemu_mfg100 PROPERTIES LABELS "coils;qemu" TIMEOUT 600)
 endif()

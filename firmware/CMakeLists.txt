@@ -58,15 +58,24 @@ magmpc_add_solver(${MAGMPC_FIRMWARE_COILS} SPEC ${coils_spec} DATA_DIR ${coils_d
 set(MAGMPC_FIRMWARE_COILS ${MAGMPC_FIRMWARE_COILS} CACHE INTERNAL "prefix of the firmware's coil mapping")
 message(STATUS "firmware: coil mapping ${MAGMPC_FIRMWARE_COILS} from ${coils_spec}")
 
+# The controller around the solver (C99, no solver dependency): the firmware's application and the
+# simulation run the same code.
+add_library(magmpc_controller STATIC control/controller.c)
+target_include_directories(magmpc_controller PUBLIC control)
+target_link_libraries(magmpc_controller PRIVATE magmpc_sanitizers m)
+magmpc_strict_c(magmpc_controller)
+
 # The application on the host HAL, with the solver and the coil mapping the firmware uses.
 string(TOUPPER ${MAGMPC_FIRMWARE_COILS} coils_upper)
 set(MAGMPC_APP_DEFINITIONS MAGMPC_APP_MPC=rodbot_mpc MAGMPC_APP_MPC_U=RODBOT_MPC MAGMPC_APP_MPC_HEADER="rodbot_mpc.h"
   MAGMPC_APP_COILS=${MAGMPC_FIRMWARE_COILS} MAGMPC_APP_COILS_U=${coils_upper}
   MAGMPC_APP_COILS_HEADER="${MAGMPC_FIRMWARE_COILS}.h" CACHE INTERNAL "")
-add_library(magmpc_app_host STATIC app/app.c hal/host_hal.c)
-target_include_directories(magmpc_app_host PUBLIC app hal)
-target_compile_definitions(magmpc_app_host PUBLIC ${MAGMPC_APP_DEFINITIONS})
-target_link_libraries(magmpc_app_host PUBLIC magmpc_link_c rodbot_mpc ${MAGMPC_FIRMWARE_COILS} PRIVATE magmpc_sanitizers)
+# Its own build of the controller: with the host HAL's pre-emption hook at MAGMPC_PREEMPT_POINT().
+add_library(magmpc_app_host STATIC app/app.c control/controller.c hal/host_hal.c)
+target_include_directories(magmpc_app_host PUBLIC app control hal)
+target_compile_definitions(magmpc_app_host PUBLIC ${MAGMPC_APP_DEFINITIONS}
+  PRIVATE MAGMPC_PREEMPT_HOOK=magmpc_host_preempt_point)
+target_link_libraries(magmpc_app_host PUBLIC magmpc_link_c rodbot_mpc ${MAGMPC_FIRMWARE_COILS} m PRIVATE magmpc_sanitizers)
 magmpc_strict_c(magmpc_app_host)
 
 # magmpc::link, the host library of the protocol, and its CLI.

@@ -8,10 +8,6 @@
 #define APP_MAX_BYTES_PER_POLL 1024 /* bounds the time one poll spends on received bytes */
 #define APP_POSITION_LIMIT 1e4f     /* mm: anything beyond is not a pose of this robot */
 #define APP_ANGLE_LIMIT 1e3f        /* rad */
-#define APP_MAX_POSE_AGE_MS 500.0f  /* older stamps are not believed: no latency compensation beyond this */
-#define APP_SLIP_MIN_TRAVEL 0.1f    /* mm of commanded travel before the slip estimate is updated */
-#define APP_SLIP_SCALE_MIN 0.5f
-#define APP_SLIP_SCALE_MAX 3.0f
 
 typedef MAGMPC_APP_M(_real) mpc_real;
 typedef MAGMPC_APP_C(_real) coil_real;
@@ -33,16 +29,23 @@ void magmpc_app_default_settings(magmpc_app_settings* settings) {
     settings->telemetry_period_ms = 100u;
 }
 
+static void app_controller_settings(const magmpc_app* app, magmpc_controller_settings* s) {
+    magmpc_controller_default_settings(s, (float)MAGMPC_APP_MU(_SAMPLE_TIME));
+    s->replan_period_ms = app->settings.replan_period_ms;
+}
+
 void magmpc_app_init(magmpc_app* app, const magmpc_hal* hal) {
     static const char banner[] = "magmpc coil driver";
+    magmpc_controller_settings cs;
     memset(app, 0, sizeof *app);
     app->hal = hal;
     magmpc_app_default_settings(&app->settings);
+    app_controller_settings(app, &cs);
+    magmpc_controller_init(&app->ctl, &cs);
     MAGMPC_APP_M(_init)(&app->mpc, 0);
     MAGMPC_APP_C(_init)(&app->coils);
     magmpc_link_rx_init(&app->rx);
-    app->slip_scale = 1.0f;
-    hal->set_currents(hal->context, app->currents);
+    hal->set_currents(hal->context, app->outputs.currents);
     app->last_tick_count = hal->counter(hal->context);
     app->frame.which_payload = magmpc_link_Frame_ready_tag;
     app->frame.payload.ready.protocol = MAGMPC_LINK_VERSION;
@@ -50,16 +53,26 @@ void magmpc_app_init(magmpc_app* app, const magmpc_hal* hal) {
     app_send(app);
 }
 
+uint32_t magmpc_app_faults(const magmpc_app* app) { return app->tick_faults | app->loop_faults | app->flags; }
+
+void magmpc_app_read_outputs(const magmpc_app* app, magmpc_app_outputs* out) {
+    uint32_t seq;
+    do {
+        seq = app->outputs_seq;
+        *out = app->outputs;
+    } while ((seq & 1u) || seq != app->outputs_seq); /* a tick came in between: read again */
+}
+
 /* Currents to the HAL: every value finite and within its coil's limit, whatever computed it. */
-static void app_output(magmpc_app* app, const coil_real* I) {
+void magmpc_app_output(magmpc_app* app, const float currents[MAGMPC_HAL_COILS]) {
     int e;
     for (e = 0; e < MAGMPC_HAL_COILS; ++e) {
         const float limit = e < MAGMPC_APP_COILS_N ? (float)MAGMPC_APP_C(_current_max)(e) : 0.0f;
-        float c = e < MAGMPC_APP_COILS_N ? (float)I[e] : 0.0f;
+        float c = e < MAGMPC_APP_COILS_N ? currents[e] : 0.0f;
         if (!app_finite(c)) c = 0.0f;
-        app->currents[e] = c > limit ? limit : (c < -limit ? -limit : c);
+        app->outputs.currents[e] = c > limit ? limit : (c < -limit ? -limit : c);
     }
-    app->hal->set_currents(app->hal->context, app->currents);
+    app->hal->set_currents(app->hal->context, app->outputs.currents);
 }
 
 void magmpc_app_tick(magmpc_app* app) {
@@ -67,35 +80,42 @@ void magmpc_app_tick(magmpc_app* app) {
     const uint32_t count = app->hal->counter(app->hal->context);
     const uint32_t period = app->hal->counter_hz / (1000u / MAGMPC_APP_TICK_MS);
     const uint32_t gap = count - app->last_tick_count;
+    const uint32_t arm_seq = app->arm_seq;
     coil_real I[MAGMPC_APP_COILS_N];
+    float out[MAGMPC_HAL_COILS] = {0};
+    int e;
+    ++app->outputs_seq; /* odd: writing */
     ++app->ticks;
     /* ticks skipped, by the HAL's counter rather than the tick's own clock (rounded to whole periods) */
     if (app->ticks > 1 && gap > period + period / 2u) app->missed_ticks += (gap + period / 2u) / period - 1u;
     app->last_tick_count = count;
-    if (app->armed && app->have_pose && now - app->pose_ms > app->settings.pose_timeout_ms)
-        app->faults |= MAGMPC_APP_FAULT_POSE_TIMEOUT;
-    if (app->armed && !app->have_pose) app->flags |= MAGMPC_APP_FLAG_NO_POSE;
-    else app->flags &= ~MAGMPC_APP_FLAG_NO_POSE;
-    if (!app->armed || app->faults || !app->have_pose) {
-        MAGMPC_APP_C(_ramp_down)(&app->coils, I);
-        app->field[0] = app->field[1] = app->field[2] = 0.0f;
-        app->frequency = app->amplitude = 0.0f;
-    } else {
-        const coil_real p[3] = {(coil_real)(1e-3f * app->pose[0]), (coil_real)(1e-3f * app->pose[1]), 0};
-        MAGMPC_APP_C(_roll_info) info;
-        int status;
-        app->field_plane += app->omega_cmd * APP_TICK_S;
-        app->commanded_travel += app->v_cmd * APP_TICK_S;
-        status = MAGMPC_APP_C(_roll)(&app->coils, p, (coil_real)(1e-3f * app->v_cmd * app->slip_scale),
-                                     (coil_real)app->field_plane, I, &info);
-        if (status != MAGMPC_APP_CU(_OK) && status != MAGMPC_APP_CU(_SATURATED)) app->faults |= MAGMPC_APP_FAULT_COILS;
-        app->field[0] = (float)info.field[0];
-        app->field[1] = (float)info.field[1];
-        app->field[2] = (float)info.field[2];
-        app->frequency = (float)info.frequency;
-        app->amplitude = (float)info.amplitude;
+    if (arm_seq != app->tick_arm_seq) { /* armed again: the latch is cleared */
+        app->tick_arm_seq = arm_seq;
+        app->tick_faults = 0;
     }
-    app_output(app, I);
+    if (app->armed && magmpc_controller_pose_age(&app->ctl, now) > app->settings.pose_timeout_ms)
+        app->tick_faults |= MAGMPC_APP_FAULT_POSE_TIMEOUT;
+    if (!app->armed || magmpc_app_faults(app) & 0x0Fu) {
+        MAGMPC_APP_C(_ramp_down)(&app->coils, I);
+        app->outputs.field[0] = app->outputs.field[1] = app->outputs.field[2] = 0.0f;
+        app->outputs.frequency = app->outputs.amplitude = 0.0f;
+    } else {
+        const magmpc_controller_field f = magmpc_controller_tick(&app->ctl, APP_TICK_S);
+        const coil_real p[3] = {(coil_real)(1e-3f * f.x), (coil_real)(1e-3f * f.y), 0};
+        MAGMPC_APP_C(_roll_info) info;
+        const int status = MAGMPC_APP_C(_roll)(&app->coils, p, (coil_real)(1e-3f * f.v), (coil_real)f.plane, I, &info);
+        if (status != MAGMPC_APP_CU(_OK) && status != MAGMPC_APP_CU(_SATURATED)) app->tick_faults |= MAGMPC_APP_FAULT_COILS;
+        app->outputs.field[0] = (float)info.field[0];
+        app->outputs.field[1] = (float)info.field[1];
+        app->outputs.field[2] = (float)info.field[2];
+        app->outputs.frequency = (float)info.frequency;
+        app->outputs.amplitude = (float)info.amplitude;
+    }
+    for (e = 0; e < MAGMPC_APP_COILS_N && e < MAGMPC_HAL_COILS; ++e) out[e] = (float)I[e];
+    magmpc_app_output(app, out);
+    ++app->outputs_seq; /* even: done */
+    app->tick_instructions = app->hal->counter(app->hal->context) - count;
+    if (app->tick_instructions > app->tick_instructions_max) app->tick_instructions_max = app->tick_instructions;
 }
 
 /* Reference at time t_ms after the start, interpolated between samples; 0 when the ring does not hold it. */
@@ -112,44 +132,15 @@ static int app_reference_at(const magmpc_app* app, uint32_t t_ms, mpc_real out[3
     return 1;
 }
 
-/* The slip estimate: the measured travel since the previous replan against the commanded one. */
-static void app_update_slip(magmpc_app* app) {
-    const float dx = app->pose[0] - app->replan_pose[0], dy = app->pose[1] - app->replan_pose[1];
-    if (app->have_replan_pose && app->commanded_travel > APP_SLIP_MIN_TRAVEL) {
-        float ratio = sqrtf(dx * dx + dy * dy) / app->commanded_travel;
-        ratio = ratio < 0.5f ? 0.5f : (ratio > 1.5f ? 1.5f : ratio);
-        app->slip_scale /= sqrtf(ratio); /* half the correction at a time: noise averages out */
-        if (app->slip_scale < APP_SLIP_SCALE_MIN) app->slip_scale = APP_SLIP_SCALE_MIN;
-        if (app->slip_scale > APP_SLIP_SCALE_MAX) app->slip_scale = APP_SLIP_SCALE_MAX;
-    }
-    if (app->commanded_travel > APP_SLIP_MIN_TRAVEL || !app->have_replan_pose) {
-        app->replan_pose[0] = app->pose[0];
-        app->replan_pose[1] = app->pose[1];
-        app->have_replan_pose = 1;
-        app->commanded_travel = 0.0f;
-    }
-}
-
-/* The state to plan from: the last pose rolled forward over its age with the command in force. */
-static void app_current_state(const magmpc_app* app, uint32_t now, mpc_real state[3]) {
-    const float age = 1e-3f * (app->pose_age_ms + (float)(now - app->pose_ms));
-    const float th = app->pose[2] + app->omega_cmd * age;
-    const float mid = 0.5f * (app->pose[2] + th);
-    state[0] = (mpc_real)(app->pose[0] + app->v_cmd * age * cosf(mid));
-    state[1] = (mpc_real)(app->pose[1] + app->v_cmd * age * sinf(mid));
-    state[2] = (mpc_real)th;
-}
-
 static void app_replan(magmpc_app* app, uint32_t now) {
     mpc_real x[MAGMPC_APP_N + 1], y[MAGMPC_APP_N + 1], th[MAGMPC_APP_N + 1], u[2], r[3], state[3];
+    float s[3];
     uint32_t t0;
-    int k;
-    app->next_replan_ms = now + app->settings.replan_period_ms;
+    int k, solved;
     for (k = 0; k <= MAGMPC_APP_N; ++k) {
         if (!app_reference_at(app, now - app->reference_start_ms + (uint32_t)k * APP_SAMPLE_MS, r)) {
             app->flags |= MAGMPC_APP_FLAG_REFERENCE_END; /* run out: stop where we are, field held */
-            app->v_cmd = 0.0f;
-            app->omega_cmd = 0.0f;
+            magmpc_controller_stop(&app->ctl, now);
             return;
         }
         x[k] = r[0];
@@ -157,42 +148,47 @@ static void app_replan(magmpc_app* app, uint32_t now) {
         th[k] = r[2];
     }
     app->flags &= ~MAGMPC_APP_FLAG_REFERENCE_END;
-    app_update_slip(app);
-    app_current_state(app, now, state);
-    for (k = 0; k < 3; ++k) app->replan_state[k] = (float)state[k];
+    magmpc_controller_begin_replan(&app->ctl, now, (float)th[0], s);
+    for (k = 0; k < 3; ++k) {
+        state[k] = (mpc_real)s[k];
+        app->replan_state[k] = s[k];
+    }
     app->replan_reference_ms = now - app->reference_start_ms;
     t0 = app->hal->counter(app->hal->context);
-    if (MAGMPC_APP_M(_set_reference)(&app->mpc, x, y, th) != MAGMPC_APP_MU(_OK) ||
-        MAGMPC_APP_M(_solve)(&app->mpc, state, &app->info) != MAGMPC_APP_MU(_OK)) {
-        app->faults |= MAGMPC_APP_FAULT_SOLVER;
-    }
+    solved = MAGMPC_APP_M(_set_reference)(&app->mpc, x, y, th) == MAGMPC_APP_MU(_OK) &&
+             MAGMPC_APP_M(_solve)(&app->mpc, state, &app->info) == MAGMPC_APP_MU(_OK);
+    if (!solved) app->loop_faults |= MAGMPC_APP_FAULT_SOLVER;
     MAGMPC_APP_M(_get_command)(&app->mpc, u);
     app->solve_instructions = app->hal->counter(app->hal->context) - t0;
+    if (app->solve_instructions > app->solve_instructions_max) app->solve_instructions_max = app->solve_instructions;
     ++app->replans;
-    app->v_cmd = app_finite((float)u[0]) ? (float)u[0] : 0.0f;
-    app->omega_cmd = app_finite((float)u[1]) ? (float)u[1] : 0.0f;
+    /* get_command is the stop command unless the status says the command may move the robot */
+    magmpc_controller_end_replan(&app->ctl, solved, (float)u[0], (float)u[1]);
 }
 
 static void app_send_telemetry(magmpc_app* app, uint32_t now) {
     magmpc_link_Telemetry* t = &app->frame.payload.telemetry;
+    magmpc_app_outputs o;
+    const magmpc_controller_command u = magmpc_controller_get_command(&app->ctl);
     int e;
+    magmpc_app_read_outputs(app, &o);
     memset(&app->frame, 0, sizeof app->frame);
     app->frame.which_payload = magmpc_link_Frame_telemetry_tag;
     t->time_ms = now;
     t->armed = app->armed != 0;
-    t->faults = app->faults | app->flags;
+    t->faults = magmpc_app_faults(app);
     t->currents_count = MAGMPC_HAL_COILS;
-    for (e = 0; e < MAGMPC_HAL_COILS; ++e) t->currents[e] = app->currents[e];
+    for (e = 0; e < MAGMPC_HAL_COILS; ++e) t->currents[e] = o.currents[e];
     t->field_count = 3;
-    for (e = 0; e < 3; ++e) t->field[e] = app->field[e];
+    for (e = 0; e < 3; ++e) t->field[e] = o.field[e];
     t->mpc_status = app->info.status;
     t->iterations = app->info.iterations;
     t->primal_residual = (float)app->info.primal_residual;
     t->solve_instructions = app->solve_instructions;
     t->rejected_frames = app->rejected_frames;
     t->reference_available = app->ring_count;
-    t->v = app->v_cmd;
-    t->omega = app->omega_cmd;
+    t->v = u.v;
+    t->omega = u.omega;
     t->replans = app->replans;
     t->missed_ticks = app->missed_ticks;
     t->last_seq = app->last_seq;
@@ -200,9 +196,12 @@ static void app_send_telemetry(magmpc_app* app, uint32_t now) {
     for (e = 0; e < 3; ++e) t->replan_state[e] = app->replan_state[e];
     t->replan_reference_ms = app->replan_reference_ms;
     t->reference_start_ms = app->reference_start_ms;
-    t->frequency = app->frequency;
-    t->amplitude = app->amplitude;
-    t->slip_scale = app->slip_scale;
+    t->frequency = o.frequency;
+    t->amplitude = o.amplitude;
+    t->slip_scale = magmpc_controller_slip_scale(&app->ctl);
+    t->has_tick_instructions_max = t->has_solve_instructions_max = true;
+    t->tick_instructions_max = app->tick_instructions_max;
+    t->solve_instructions_max = app->solve_instructions_max;
     app_send(app);
 }
 
@@ -260,18 +259,23 @@ static int app_take_params(magmpc_app* app, const magmpc_link_Params* p) {
         s.telemetry_period_ms < 10u || s.telemetry_period_ms > 10000u)
         return 0;
     app->settings = s;
+    app->ctl.settings.replan_period_ms = s.replan_period_ms;
     return 1;
 }
 
-static void app_arm(magmpc_app* app, int armed, uint32_t now) {
+/* Arming needs a pose younger than the timeout; it clears the latched faults (the tick's at its next run). */
+static int app_arm(magmpc_app* app, int armed, uint32_t now) {
     if (armed) {
-        app->faults = 0;
-        app->field_plane = app->have_pose ? app->pose[2] : 0.0f;
-        app->next_replan_ms = now;
-        if (app->have_pose) app->pose_ms = now; /* the timeout counts from arming */
+        if (magmpc_controller_pose_age(&app->ctl, now) > app->settings.pose_timeout_ms) return 0;
+        app->loop_faults = 0;
+        magmpc_controller_arm(&app->ctl, now);
+        ++app->arm_seq;
+        MAGMPC_PREEMPT_POINT();
+    } else {
+        magmpc_controller_stop(&app->ctl, now);
     }
-    app->v_cmd = app->omega_cmd = 0.0f;
     app->armed = armed;
+    return 1;
 }
 
 /* Acts on a well-formed frame; 0 and the rejection kind when its content is refused. */
@@ -281,24 +285,23 @@ static int app_handle(magmpc_app* app, uint32_t now, int* kind) {
     switch (f->which_payload) {
         case magmpc_link_Frame_pose_tag: {
             const magmpc_link_Pose* p = &f->payload.pose;
+            magmpc_controller_pose pose;
             if (!app_in_range(p->x, APP_POSITION_LIMIT) || !app_in_range(p->y, APP_POSITION_LIMIT) ||
                 !app_in_range(p->theta, APP_ANGLE_LIMIT))
                 return 0;
-            app->pose[0] = p->x;
-            app->pose[1] = p->y;
-            app->pose[2] = p->theta;
-            app->pose_ms = now;
-            /* a stamp in the past (board time of the exposure) tells the pose's age; otherwise none */
-            app->pose_age_ms = p->stamp_ms != 0 && p->stamp_ms <= now && (float)(now - p->stamp_ms) < APP_MAX_POSE_AGE_MS
-                                   ? (float)(now - p->stamp_ms)
-                                   : 0.0f;
-            if (!app->have_pose) app->field_plane = p->theta;
-            app->have_pose = 1;
+            pose.x = p->x;
+            pose.y = p->y;
+            pose.theta = p->theta;
+            pose.stamp_ms = p->stamp_ms; /* board time of the exposure: the pose's age, always */
+            if (magmpc_controller_take_pose(&app->ctl, now, &pose) != MAGMPC_CONTROLLER_OK) {
+                *kind = MAGMPC_APP_REJECT_FUTURE;
+                return 0;
+            }
             return 1;
         }
         case magmpc_link_Frame_reference_tag: return app_take_reference(app, &f->payload.reference, now);
         case magmpc_link_Frame_obstacles_tag: return app_take_obstacles(app, &f->payload.obstacles);
-        case magmpc_link_Frame_arm_tag: app_arm(app, f->payload.arm.armed, now); return 1;
+        case magmpc_link_Frame_arm_tag: *kind = MAGMPC_APP_REJECT_STALE; return app_arm(app, f->payload.arm.armed, now);
         case magmpc_link_Frame_params_tag: return app_take_params(app, &f->payload.params);
         default: *kind = MAGMPC_APP_REJECT_DIRECTION; return 0; /* telemetry or ready: board-to-host only */
     }
@@ -320,15 +323,22 @@ void magmpc_app_receive(magmpc_app* app, uint8_t byte) {
 
 void magmpc_app_poll(magmpc_app* app) {
     uint8_t byte;
-    uint32_t now;
+    uint32_t now, ticks;
     int n = 0;
     while (n++ < APP_MAX_BYTES_PER_POLL && app->hal->serial_read(app->hal->context, &byte)) magmpc_app_receive(app, byte);
     now = app->hal->millis(app->hal->context);
-    if (app->armed && !app->faults && app->have_pose && app->have_reference && (int32_t)(now - app->next_replan_ms) >= 0)
+    if (app->armed && !(magmpc_app_faults(app) & 0x0Fu) && app->ctl.have_pose && app->have_reference &&
+        magmpc_controller_replan_due(&app->ctl, now))
         app_replan(app, now);
     if ((int32_t)(now - app->next_telemetry_ms) >= 0) {
         app->next_telemetry_ms = now + app->settings.telemetry_period_ms;
         app_send_telemetry(app, now);
     }
-    app->hal->watchdog_kick(app->hal->context);
+    /* the main loop is here; the tick has run if its count moved: only then the watchdog gets its kick, so
+       a stopped tick (coils frozen at their last set-points) ends in a reset like a stuck loop */
+    ticks = app->ticks;
+    if (ticks != app->kicked_at_tick) {
+        app->kicked_at_tick = ticks;
+        app->hal->watchdog_kick(app->hal->context);
+    }
 }

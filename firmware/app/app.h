@@ -18,6 +18,7 @@
 
 #include <stdint.h>
 
+#include "controller.h"
 #include "hal.h"
 #include "link_frame.h"
 #include MAGMPC_APP_MPC_HEADER
@@ -37,12 +38,11 @@
 #define MAGMPC_APP_TICK_MS 10u     /* field tick period */
 
 /* Latched faults (bits). */
-#define MAGMPC_APP_FAULT_POSE_TIMEOUT 0x01u /* no pose for pose_timeout_ms while armed */
+#define MAGMPC_APP_FAULT_POSE_TIMEOUT 0x01u /* the last pose's exposure older than pose_timeout_ms while armed */
 #define MAGMPC_APP_FAULT_COILS 0x02u        /* the coil mapping reported a fault (outside workspace, …) */
 #define MAGMPC_APP_FAULT_SOLVER 0x04u       /* the solver returned bad input or a numerical error */
 /* Conditions (not latched). */
 #define MAGMPC_APP_FLAG_REFERENCE_END 0x10u /* the reference ran out: stopped at its end */
-#define MAGMPC_APP_FLAG_NO_POSE 0x20u       /* armed, waiting for the first pose */
 
 typedef struct magmpc_app_settings {
     uint32_t pose_timeout_ms;     /* default 200 */
@@ -50,55 +50,59 @@ typedef struct magmpc_app_settings {
     uint32_t telemetry_period_ms; /* default 100 */
 } magmpc_app_settings;
 
-typedef struct magmpc_app {
-    const magmpc_hal* hal;
-    magmpc_app_settings settings;
-    /* state shared with the tick (written by one side only, 32-bit values) */
-    volatile int armed;
-    volatile uint32_t faults;
-    volatile uint32_t flags;
-    volatile float v_cmd, omega_cmd;  /* command in force [mm/s, rad/s] */
-    volatile float pose[3];           /* last accepted pose [mm, mm, rad] */
-    volatile uint32_t pose_ms;        /* board time it arrived */
-    volatile int have_pose;
-    float field_plane;                /* heading of the field's rotation plane [rad] (tick only) */
-    volatile float pose_age_ms;       /* age of the last pose when it arrived (from its stamp) [ms] */
-    /* slip estimate: the field is asked for v · slip_scale so that the robot makes v; at each replan the
-       measured travel since the previous replan against the commanded travel corrects it */
-    float slip_scale;
-    volatile float commanded_travel;  /* [mm] since the last replan (tick) */
-    float replan_pose[2];
-    int have_replan_pose;
+/* What the tick hands to telemetry (written by the tick inside the sequence lock). */
+typedef struct magmpc_app_outputs {
     float currents[MAGMPC_HAL_COILS]; /* last currents handed to the HAL [A] */
     float field[3];
     float frequency, amplitude;       /* of the last tick's rolling field [Hz, T] */
-    uint32_t ticks, missed_ticks, last_tick_count; /* late ticks, by the HAL's independent counter */
-    /* reference ring: sample index first_index + i at ring[(head + i) % RING] */
+} magmpc_app_outputs;
+
+typedef struct magmpc_app {
+    const magmpc_hal* hal;
+    magmpc_controller ctl;            /* the controller (its own hand-offs, controller.h) */
+    /* main loop writes */
+    magmpc_app_settings settings;
+    volatile int armed;
+    volatile uint32_t arm_seq;        /* bumped on arming: the tick clears its latched faults */
+    uint32_t loop_faults;             /* MAGMPC_APP_FAULT_SOLVER */
+    uint32_t flags;
+    uint32_t kicked_at_tick;          /* the tick count at the last watchdog kick */
+    /* tick writes */
+    volatile uint32_t tick_faults;    /* MAGMPC_APP_FAULT_POSE_TIMEOUT, MAGMPC_APP_FAULT_COILS */
+    uint32_t tick_arm_seq;
+    volatile uint32_t ticks;
+    uint32_t missed_ticks, last_tick_count; /* late ticks, by the HAL's independent counter */
+    uint32_t tick_instructions, tick_instructions_max; /* the tick's own cost, by the HAL's counter */
+    volatile uint32_t outputs_seq;    /* odd while the tick writes `outputs` */
+    magmpc_app_outputs outputs;
+    /* reference ring (main loop): sample index first_index + i at ring[(head + i) % RING] */
     float ring[MAGMPC_APP_RING][3];
     uint32_t ring_head, ring_count, ring_first_index;
     uint32_t reference_start_ms;      /* board time of reference index 0 */
     int have_reference;
     float obstacles[MAGMPC_APP_MAX_OBSTACLES > 0 ? MAGMPC_APP_MAX_OBSTACLES : 1][3];
     int num_obstacles;
-    /* solver and mapping */
+    /* solver (main loop) and mapping (tick) */
     MAGMPC_APP_M(_workspace) mpc;
     MAGMPC_APP_M(_info) info;
     MAGMPC_APP_C(_workspace) coils;
-    uint32_t solve_instructions, replans, next_replan_ms, next_telemetry_ms;
+    uint32_t solve_instructions, solve_instructions_max, replans, next_telemetry_ms;
     float replan_state[3];            /* the last replan's state and its time since the reference start */
     uint32_t replan_reference_ms;
-    /* link */
+    /* link (main loop) */
     magmpc_link_rx rx;
     magmpc_link_Frame frame;          /* scratch for a received or sent frame */
     uint8_t tx[MAGMPC_LINK_MAX_WIRE];
     uint32_t tx_seq, last_seq;
     uint32_t accepted_frames, rejected_frames;
-    uint32_t rejected_by_kind[MAGMPC_LINK_ERROR_KINDS + 2]; /* link errors, then out-of-range values, wrong type */
+    uint32_t rejected_by_kind[MAGMPC_LINK_ERROR_KINDS + 4]; /* link errors, then the application's kinds */
 } magmpc_app;
 
 /* Rejection kinds beyond the link layer's (index into rejected_by_kind). */
 #define MAGMPC_APP_REJECT_RANGE (MAGMPC_LINK_ERROR_KINDS)         /* a value out of range or not finite */
 #define MAGMPC_APP_REJECT_DIRECTION (MAGMPC_LINK_ERROR_KINDS + 1) /* a board-to-host message sent to the board */
+#define MAGMPC_APP_REJECT_FUTURE (MAGMPC_LINK_ERROR_KINDS + 2)    /* a pose stamped after the board's now */
+#define MAGMPC_APP_REJECT_STALE (MAGMPC_LINK_ERROR_KINDS + 3)     /* arming without a pose younger than the timeout */
 
 void magmpc_app_default_settings(magmpc_app_settings* settings);
 
@@ -113,5 +117,15 @@ void magmpc_app_poll(magmpc_app* app);
 
 /* Feeds one received byte (magmpc_app_poll calls it for the HAL's bytes; tests may call it directly). */
 void magmpc_app_receive(magmpc_app* app, uint8_t byte);
+
+/* The latched faults and conditions (the bits above), as telemetry reports them. */
+uint32_t magmpc_app_faults(const magmpc_app* app);
+
+/* A consistent copy of the tick's outputs (retries while a tick writes them). */
+void magmpc_app_read_outputs(const magmpc_app* app, magmpc_app_outputs* out);
+
+/* The tick's last step: every value finite and within its coil's limit, whatever the mapping returned (the
+   tick calls it; exposed so that tests can hand it out-of-range values). */
+void magmpc_app_output(magmpc_app* app, const float currents[MAGMPC_HAL_COILS]);
 
 #endif /* MAGMPC_APP_H */

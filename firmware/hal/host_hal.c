@@ -24,7 +24,27 @@ static void host_serial_write(void* c, const uint8_t* data, size_t length) {
     for (i = 0; i < length && h->tx_length < MAGMPC_HOST_HAL_TX; ++i) h->tx[h->tx_length++] = data[i];
 }
 
-static void host_watchdog_kick(void* c) { ++((magmpc_host_hal*)c)->watchdog_kicks; }
+static void host_watchdog_kick(void* c) {
+    magmpc_host_hal* h = (magmpc_host_hal*)c;
+    ++h->watchdog_kicks;
+    h->watchdog_deadline_ms = h->now_ms + MAGMPC_HOST_HAL_WATCHDOG_MS;
+}
+
+int magmpc_host_hal_watchdog_expired(const magmpc_host_hal* h) {
+    return (int32_t)(h->now_ms - h->watchdog_deadline_ms) > 0;
+}
+
+static void (*host_preempt_hook)(void*);
+static void* host_preempt_arg;
+
+void magmpc_host_set_preempt_hook(void (*hook)(void* arg), void* arg) {
+    host_preempt_hook = hook;
+    host_preempt_arg = arg;
+}
+
+void magmpc_host_preempt_point(void) {
+    if (host_preempt_hook) host_preempt_hook(host_preempt_arg);
+}
 
 /* microseconds of virtual time, plus what a test adds (a solve that "takes" time) */
 static uint32_t host_counter(void* c) {
@@ -42,6 +62,7 @@ void magmpc_host_hal_init(magmpc_host_hal* h) {
     h->hal.watchdog_kick = host_watchdog_kick;
     h->hal.counter = host_counter;
     h->hal.counter_hz = 1000000u;
+    h->watchdog_deadline_ms = MAGMPC_HOST_HAL_WATCHDOG_MS;
 }
 
 size_t magmpc_host_hal_inject(magmpc_host_hal* h, const uint8_t* data, size_t length) {

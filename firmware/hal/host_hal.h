@@ -19,7 +19,19 @@ typedef struct magmpc_host_hal {
     size_t tx_length;
     float currents[MAGMPC_HAL_COILS];
     uint32_t set_currents_calls, watchdog_kicks, counter;
+    uint32_t watchdog_deadline_ms; /* the IWDG fake: a kick restarts a 500 ms countdown */
 } magmpc_host_hal;
+
+#define MAGMPC_HOST_HAL_WATCHDOG_MS 500u
+
+/* The IWDG fake: 1 when the countdown has run out (the board would have reset). */
+int magmpc_host_hal_watchdog_expired(const magmpc_host_hal* h);
+
+/* Pre-emption points (MAGMPC_PREEMPT_POINT() in the host builds of the application and controller): the
+   hook runs there, e.g. the tick, so that a test can fire it at every point of a main-loop update. One hook
+   per process (tests run one at a time); NULL removes it. */
+void magmpc_host_set_preempt_hook(void (*hook)(void* arg), void* arg);
+void magmpc_host_preempt_point(void);
 
 void magmpc_host_hal_init(magmpc_host_hal* h);
 

@@ -15,6 +15,7 @@
 #include <cstring>
 #include <deque>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -319,6 +320,7 @@ int run_bridge(const BridgeOptions& o, std::ostream& out, std::ostream& err, Bri
             ++stats.frames_sent;
         };
         bool foreign_reported = false;
+        std::function<void(const Frame&)> on_telemetry;
         auto receive = [&](int timeout_ms) {
             const auto bytes = port.read(timeout_ms);
             if (bytes.empty()) return;
@@ -338,6 +340,7 @@ int run_bridge(const BridgeOptions& o, std::ostream& out, std::ostream& err, Bri
                 if (f.which_payload == magmpc_link_Frame_telemetry_tag) {
                     offsets.push_back(static_cast<double>(f.payload.telemetry.time_ms) - (now - t0));
                     if (offsets.size() > 32) offsets.pop_front();
+                    if (on_telemetry) on_telemetry(f);
                 }
                 emit(f);
             }
@@ -378,7 +381,31 @@ int run_bridge(const BridgeOptions& o, std::ostream& out, std::ostream& err, Bri
                                  first == 0));
             receive(0);
         }
-        if (o.arm) send(link::arm(true));
+        // Arming needs a pose the board finds younger than its timeout. The arm frame goes once telemetry says
+        // the board has taken one of our poses (a serial device may hold the first bytes back, a pty until its
+        // other side notices the connection), and again while the board reports itself disarmed.
+        bool arm_wanted = o.arm;
+        std::uint32_t first_pose_seq = 0, arm_tries = 0;
+        double arm_sent_at = -1e9;
+        on_telemetry = [&](const Frame& f) {
+            const auto& t = f.payload.telemetry;
+            if (!arm_wanted) return;
+            if (t.armed) {
+                arm_wanted = false;
+                err << "magmpc-link: the board is armed\n";
+                return;
+            }
+            if (first_pose_seq == 0 || t.last_seq < first_pose_seq || host_ms() - arm_sent_at < 300) return;
+            if (arm_tries == 10) {
+                err << "magmpc-link: the board did not arm after 10 tries (faults " << t.faults
+                    << "): are the poses stamped in board time?\n";
+                arm_wanted = false;
+                return;
+            }
+            ++arm_tries;
+            send(link::arm(true));
+            arm_sent_at = host_ms();
+        };
 
         // Input: stdin, a UDP socket, or the record's host frames.
         int in_fd = o.input_fd;
@@ -419,6 +446,7 @@ int run_bridge(const BridgeOptions& o, std::ostream& out, std::ostream& err, Bri
             send(link::pose(stamp, pose[0], pose[1], pose[2]));
             ++stats.poses_sent;
             stats.pose_latency_us.push_back(1e3 * (host_ms() - t_line));
+            if (first_pose_seq == 0) first_pose_seq = seq - 1;
         };
 
         while (!g_stop && status == kBridgeOk) {

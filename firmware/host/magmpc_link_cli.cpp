@@ -8,6 +8,7 @@
 //   magmpc-link encode pose STAMP X Y THETA   wire bytes of one frame on stdout (also: arm 0|1, reference, ...)
 #include <CLI/CLI.hpp>
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -94,9 +95,15 @@ int main(int argc, char** argv) {
         if (qemu->parsed()) {
             signal(SIGINT, on_quit);
             signal(SIGTERM, on_quit);
+            signal(SIGCHLD, on_quit);  // QEMU gone: so is the board
             link::QemuPtyBoard board(elf, log);
             std::cout << board.device() << std::endl;
             while (!g_quit) pause();
+            int status = 0;
+            if (waitpid(board.pid(), &status, WNOHANG) == board.pid()) {
+                std::cerr << "magmpc-link: QEMU exited (see " << log << ")\n";
+                return 1;
+            }
             return 0;
         }
         if (decode->parsed()) {

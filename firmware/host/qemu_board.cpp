@@ -127,10 +127,7 @@ QemuPtyBoard::QemuPtyBoard(const std::string& elf, const std::string& log) {
 }
 
 QemuPtyBoard::~QemuPtyBoard() {
-    if (pid_ > 0) {
-        kill(pid_, SIGTERM);
-        waitpid(pid_, nullptr, 0);
-    }
+    if (pid_ > 0 && kill(pid_, SIGTERM) == 0) waitpid(pid_, nullptr, 0);
 }
 
 }  // namespace magmpc::link

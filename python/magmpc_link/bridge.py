@@ -213,6 +213,26 @@ def run(opts, out=sys.stdout, err=sys.stderr, input_fd=None) -> int:
             stats["frames_sent"] += 1
 
         reported = {"foreign": False}
+        arm_state = {"wanted": False, "first_pose_seq": 0, "tries": 0, "sent_at": -1e9}
+
+        def on_telemetry(t):
+            if not arm_state["wanted"]:
+                return
+            if t.armed:
+                arm_state["wanted"] = False
+                err.write("magmpc-link: the board is armed\n")
+                return
+            if (arm_state["first_pose_seq"] == 0 or t.last_seq < arm_state["first_pose_seq"]
+                    or now_ms() - arm_state["sent_at"] < 300):
+                return
+            if arm_state["tries"] == 10:
+                err.write(f"magmpc-link: the board did not arm after 10 tries (faults {t.faults}): are the poses "
+                          "stamped in board time?\n")
+                arm_state["wanted"] = False
+                return
+            arm_state["tries"] += 1
+            send(frames.arm(True))
+            arm_state["sent_at"] = now_ms()
 
         def receive(timeout):
             nonlocal status
@@ -232,6 +252,7 @@ def run(opts, out=sys.stdout, err=sys.stderr, input_fd=None) -> int:
                 elif k == "telemetry":
                     offsets.append(f.telemetry.time_ms - t)
                     del offsets[:-32]
+                    on_telemetry(f.telemetry)
                 emit(f)
             if rx.foreign_version and not reported["foreign"]:
                 reported["foreign"] = True
@@ -257,8 +278,9 @@ def run(opts, out=sys.stdout, err=sys.stderr, input_fd=None) -> int:
         for segment in frames.reference_segments(reference):
             send(segment)
             receive(0)
-        if opts.arm:
-            send(frames.arm(True))
+        # arming needs a pose the board finds younger than its timeout: the arm frame goes once telemetry says
+        # the board has taken one of our poses, and again while it reports itself disarmed (as the C++ bridge)
+        arm_state["wanted"] = bool(opts.arm)
 
         in_fd = None
         if not replay:
@@ -295,6 +317,8 @@ def run(opts, out=sys.stdout, err=sys.stderr, input_fd=None) -> int:
             send(frames.pose(stamp, x, y, th))
             stats["poses_sent"] += 1
             stats["latency_us"].append(1e3 * (now_ms() - t_line))
+            if arm_state["first_pose_seq"] == 0:
+                arm_state["first_pose_seq"] = board._seq - 1
 
         while not stop["flag"] and status == OK:
             t = now_ms()

@@ -30,7 +30,7 @@ if(MAGMPC_SANITIZE)
   get_target_property(mpc_dir rodbot_mpc BINARY_DIR)
   get_target_property(coils_dir ${MAGMPC_FIRMWARE_COILS} BINARY_DIR)
   set(fw ${PROJECT_SOURCE_DIR}/firmware)
-  set(fuzz_sources ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_link.c ${fw}/app/app.c ${fw}/hal/host_hal.c ${fw}/protocol/link_frame.c
+  set(fuzz_sources ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_link.c ${fw}/app/app.c ${fw}/control/controller.c ${fw}/hal/host_hal.c ${fw}/protocol/link_frame.c
     ${MAGMPC_NANOPB_SOURCE_DIR}/pb_common.c ${MAGMPC_NANOPB_SOURCE_DIR}/pb_encode.c ${MAGMPC_NANOPB_SOURCE_DIR}/pb_decode.c
     ${MAGMPC_LINK_PB_DIR}/magmpc_link.pb.c ${mpc_dir}/rodbot_mpc_generated/rodbot_mpc.c
     ${coils_dir}/${MAGMPC_FIRMWARE_COILS}_generated/${MAGMPC_FIRMWARE_COILS}.c)
@@ -40,7 +40,7 @@ if(MAGMPC_SANITIZE)
   foreach(d ${MAGMPC_APP_DEFINITIONS})
     list(APPEND fuzz_flags -D${d})
   endforeach()
-  foreach(i ${fw}/app ${fw}/hal ${fw}/protocol ${MAGMPC_LINK_PB_DIR} ${MAGMPC_NANOPB_SOURCE_DIR}
+  foreach(i ${fw}/app ${fw}/control ${fw}/hal ${fw}/protocol ${MAGMPC_LINK_PB_DIR} ${MAGMPC_NANOPB_SOURCE_DIR}
       ${mpc_dir}/rodbot_mpc_generated ${coils_dir}/${MAGMPC_FIRMWARE_COILS}_generated ${PROJECT_SOURCE_DIR}/runtime/include)
     list(APPEND fuzz_flags -I${i})
   endforeach()

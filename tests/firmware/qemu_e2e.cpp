@@ -88,15 +88,20 @@ int main(int argc, char** argv) {
             board.send(link::reference(static_cast<std::uint32_t>(first), s, first == 0));
         }
         double x = 0.1, y = -2.1, th = 0.05;  // the simulated robot, 0.1 mm off the reference
-        board.send(link::pose(0, static_cast<float>(x), static_cast<float>(y), static_cast<float>(th)));
+        // arming needs a pose younger than the timeout, stamped in board time: learnt from the first telemetry
+        check(board.next_telemetry(f), "telemetry before arming");
+        std::uint32_t board_now = f.payload.telemetry.time_ms;
+        while (board.next(f, 0))  // the freshest frame: older ones waited in the pipe during the upload
+            if (f.which_payload == magmpc_link_Frame_telemetry_tag) board_now = f.payload.telemetry.time_ms;
+        board.send(link::pose(board_now, static_cast<float>(x), static_cast<float>(y), static_cast<float>(th)));
         board.send(link::arm(true));
 
         Replay replay;
         std::uint32_t last_time = 0, replans_seen = 0;
         double v = 0, om = 0, worst_command = 0, max_current = 0;
         int replays = 0;
-        bool outage_done = false, fault_seen = false, zero_after_fault = false, bad_sent = false;
-        std::uint32_t fault_time = 0, rejected_at_bad = 0, replans_at_bad = 0;
+        bool outage_done = false, fault_seen = false, bad_sent = false;
+        std::uint32_t rejected_at_bad = 0, replans_at_bad = 0, last_stamp = 0, zero_frames = 0, nonzero_after_latch = 0;
         double final_error = 1e9;
         while (board.next_telemetry(f)) {
             const auto& t = f.payload.telemetry;
@@ -119,18 +124,19 @@ int main(int argc, char** argv) {
             }
             const bool in_outage = t.time_ms > 12000 && t.time_ms < 12800 && !outage_done;
             if (t.time_ms >= 12800 && !outage_done) {
-                outage_done = true;
-                board.send(link::arm(true));  // re-arm after the outage
+                outage_done = true;  // re-arm after the outage: a fresh pose first, or arming is refused
+                board.send(link::pose(t.time_ms, static_cast<float>(x), static_cast<float>(y), static_cast<float>(th)));
+                board.send(link::arm(true));
             }
-            if ((t.faults & kPoseTimeoutFault) && !fault_seen) {
-                fault_seen = true;
-                fault_time = t.time_ms;
-            }
-            if (fault_seen && !zero_after_fault && t.time_ms >= fault_time + 200) {
+            if ((t.faults & kPoseTimeoutFault) && !fault_seen) fault_seen = true;
+            // The latch comes at the first tick with the last pose older than the timeout: by board time
+            // last_stamp + 200 ms + one tick. From 100 ms after that every frame must carry zero current.
+            const std::uint32_t latch_by = last_stamp + 200u + 10u;
+            if (in_outage && t.time_ms >= latch_by + 100u) {
                 double m = 0;
                 for (std::size_t e = 0; e < t.currents_count; ++e) m = std::max(m, std::abs(static_cast<double>(t.currents[e])));
-                zero_after_fault = m == 0;
-                check(zero_after_fault, "currents at zero 100 ms after the pose-timeout fault (at " + std::to_string(t.time_ms) + " ms)");
+                if (m == 0 && (t.faults & kPoseTimeoutFault)) ++zero_frames;
+                else ++nonzero_after_latch;
             }
             if (t.time_ms > 16000 && !bad_sent) {
                 bad_sent = true;
@@ -149,7 +155,10 @@ int main(int argc, char** argv) {
                 board.send(link::encode(link::pose(0, std::nanf(""), 0, 0), 903));   // NaN
                 board.send(link::encode(link::obstacles({{0, 0, -1}}), 904));        // negative radius
             }
-            if (!in_outage) board.send(link::pose(t.time_ms, static_cast<float>(x), static_cast<float>(y), static_cast<float>(th)));
+            if (!in_outage) {
+                board.send(link::pose(t.time_ms, static_cast<float>(x), static_cast<float>(y), static_cast<float>(th)));
+                last_stamp = t.time_ms;
+            }
             if (t.time_ms > 24000) {
                 final_error = std::abs(std::hypot(x, y) - 2.0);  // cross-track: off the circle
                 check(t.rejected_frames == rejected_at_bad + 5, "each of the 5 bad frames counted once (" +
@@ -165,7 +174,11 @@ int main(int argc, char** argv) {
             }
         }
         check(replays >= 20, "replans replayed on the host: " + std::to_string(replays));
-        check(worst_command <= 1e-3, "board command = host build of the same solver (worst difference " + std::to_string(worst_command) + ")");
+        check(worst_command == 0.0, "board command = host build of the same solver, bit for bit (worst difference " +
+                                        std::to_string(worst_command) + ")");
+        check(zero_frames >= 3 && nonzero_after_latch == 0,
+              "every telemetry frame from 100 ms after the latch carries zero current and the fault (" +
+                  std::to_string(zero_frames) + " frames, " + std::to_string(nonzero_after_latch) + " not)");
         check(max_current > 0.5, "the coils carried current (max " + std::to_string(max_current) + " A)");
         check(fault_seen, "the pose outage latched the pose-timeout fault");
         check(final_error < 0.03, "the robot is on the reference circle at the end (cross-track " + std::to_string(final_error) + " mm)");

@@ -49,6 +49,13 @@ protected:
             ASSERT_LE(std::abs(hal_->currents[e]), 8.0f);
         }
     }
+    std::uint32_t faults() const { return magmpc_app_faults(app_.get()) & 0x0Fu; }
+    magmpc_controller_command command() const { return magmpc_controller_get_command(&app_->ctl); }
+    float pose_x() const {
+        magmpc_controller_pose p{};
+        EXPECT_TRUE(magmpc_controller_get_pose(&app_->ctl, &p));
+        return p.x;
+    }
     double max_current() const {
         double m = 0;
         for (float c : hal_->currents) m = std::max(m, static_cast<double>(std::abs(c)));
@@ -111,8 +118,8 @@ TEST_F(App, ArmedWithPoseAndReferenceTheLoopRunsAtTheTickRate) {
     EXPECT_GE(app_->replans, 3u);  // 1 Hz
     EXPECT_LE(app_->replans, 4u);
     EXPECT_EQ(app_->missed_ticks, 0u);
-    EXPECT_EQ(app_->faults, 0u);
-    EXPECT_GT(app_->v_cmd, 0.0f);
+    EXPECT_EQ(faults(), 0u);
+    EXPECT_GT(command().v, 0.0f);
     const auto t = last_telemetry();
     EXPECT_TRUE(t.payload.telemetry.armed);
     EXPECT_EQ(t.payload.telemetry.currents_count, 8);
@@ -133,19 +140,183 @@ TEST_F(App, AStalePoseRampsTheFieldToZeroWithin100msAndLatchesUntilRearmed) {
     send(link::pose(hal_->now_ms, -2.0f, 0.05f, 0.0f));
     run(100);
     ASSERT_GT(max_current(), 0.1);
-    run(120);  // 210 ms since the pose arrived: past the 200 ms timeout
-    EXPECT_TRUE(app_->faults & MAGMPC_APP_FAULT_POSE_TIMEOUT);
+    run(110);  // 210 ms after the exposure: past the 200 ms timeout, latched at the first tick beyond it
+    EXPECT_TRUE(faults() & MAGMPC_APP_FAULT_POSE_TIMEOUT);
     run(100);
     EXPECT_EQ(max_current(), 0.0) << "zero within 100 ms of the fault";
     send(link::pose(hal_->now_ms, -2.0f, 0.05f, 0.0f));  // a fresh pose alone does not clear the latch
     run(200);
-    EXPECT_TRUE(app_->faults & MAGMPC_APP_FAULT_POSE_TIMEOUT);
+    EXPECT_TRUE(faults() & MAGMPC_APP_FAULT_POSE_TIMEOUT);
     EXPECT_EQ(max_current(), 0.0);
-    send(link::arm(true));
     send(link::pose(hal_->now_ms, -2.0f, 0.05f, 0.0f));
+    send(link::arm(true));
     run(50);
-    EXPECT_EQ(app_->faults, 0u);
+    EXPECT_EQ(faults(), 0u);
     EXPECT_GT(max_current(), 0.1);
+}
+
+TEST_F(App, APoseAgesFromItsStampNotFromItsArrival) {
+    arm_on_line();
+    // a host that keeps resending one old pose: arrivals are fresh, the exposure is not
+    const std::uint32_t stamp = hal_->now_ms;
+    for (int i = 0; i < 8; ++i) {
+        send(link::pose(stamp, -2.0f, 0.05f, 0.0f));
+        run(30);
+    }
+    EXPECT_TRUE(faults() & MAGMPC_APP_FAULT_POSE_TIMEOUT) << "240 ms after the exposure";
+    // a pose that arrives already older than the timeout latches at the next tick
+    send(link::pose(hal_->now_ms, -2.0f, 0.05f, 0.0f));
+    send(link::arm(true));
+    run(20);
+    ASSERT_EQ(faults(), 0u);
+    send(link::pose(hal_->now_ms - 250, -2.0f, 0.05f, 0.0f));
+    run(20);  // received by the next poll, judged by the tick after it
+    EXPECT_TRUE(faults() & MAGMPC_APP_FAULT_POSE_TIMEOUT);
+}
+
+TEST_F(App, APoseFromTheFutureIsRefusedAndCounted) {
+    hal_->now_ms = 1000;
+    send(link::pose(1000, 1.0f, 2.0f, 0.5f));
+    magmpc_app_poll(app_.get());
+    ASSERT_EQ(pose_x(), 1.0f);
+    const std::uint32_t rejected = app_->rejected_frames;
+    send(link::pose(1001, 5.0f, 2.0f, 0.5f));  // 1 ms ahead of the board's clock
+    magmpc_app_poll(app_.get());
+    EXPECT_EQ(app_->rejected_frames, rejected + 1);
+    EXPECT_EQ(app_->rejected_by_kind[MAGMPC_APP_REJECT_FUTURE], 1u);
+    EXPECT_EQ(pose_x(), 1.0f);
+}
+
+TEST_F(App, ArmingNeedsAPoseYoungerThanTheTimeout) {
+    send_line(0, 40, true);
+    hal_->now_ms = 1000;
+    send(link::arm(true));  // no pose at all
+    magmpc_app_poll(app_.get());
+    EXPECT_EQ(app_->armed, 0);
+    EXPECT_EQ(app_->rejected_by_kind[MAGMPC_APP_REJECT_STALE], 1u);
+    send(link::pose(700, -2.0f, 0.05f, 0.0f));  // 300 ms old
+    send(link::arm(true));
+    magmpc_app_poll(app_.get());
+    EXPECT_EQ(app_->armed, 0);
+    EXPECT_EQ(app_->rejected_by_kind[MAGMPC_APP_REJECT_STALE], 2u);
+    send(link::pose(950, -2.0f, 0.05f, 0.0f));  // 50 ms old
+    send(link::arm(true));
+    magmpc_app_poll(app_.get());
+    EXPECT_EQ(app_->armed, 1);
+    // arming does not make the pose younger: 150 ms later the timeout is due
+    run(160);
+    EXPECT_TRUE(faults() & MAGMPC_APP_FAULT_POSE_TIMEOUT);
+}
+
+TEST_F(App, TheWatchdogIsKickedOnlyWhileBothTheLoopAndTheTickRun) {
+    run(300);
+    EXPECT_FALSE(magmpc_host_hal_watchdog_expired(hal_.get()));
+    const std::uint32_t kicks = hal_->watchdog_kicks;
+    EXPECT_GE(kicks, 29u);
+    // the tick stops (its timer dead), the main loop goes on
+    for (int i = 0; i < 600; ++i) {
+        hal_->now_ms += 1;
+        magmpc_app_poll(app_.get());
+    }
+    EXPECT_EQ(hal_->watchdog_kicks, kicks);
+    EXPECT_TRUE(magmpc_host_hal_watchdog_expired(hal_.get())) << "a stopped tick ends in a reset";
+    // the loop stops, the tick goes on: no kick either
+    magmpc_host_hal_init(hal_.get());
+    magmpc_app_init(app_.get(), &hal_->hal);
+    for (int i = 0; i < 60; ++i) {
+        hal_->now_ms += 10;
+        magmpc_app_tick(app_.get());
+    }
+    EXPECT_EQ(hal_->watchdog_kicks, 0u);
+    EXPECT_TRUE(magmpc_host_hal_watchdog_expired(hal_.get()));
+}
+
+TEST_F(App, TheTicksClampHoldsWhateverTheMappingReturns) {
+    const float nan = std::nanf(""), inf = INFINITY;
+    const float bad[MAGMPC_HAL_COILS] = {nan, inf, -inf, 1e6f, -1e6f, 8.5f, -8.0001f, 3.0f};
+    magmpc_app_output(app_.get(), bad);
+    for (int e = 0; e < MAGMPC_HAL_COILS; ++e) {
+        const float limit = static_cast<float>(MAGMPC_APP_C(_current_max)(e));
+        ASSERT_TRUE(std::isfinite(hal_->currents[e])) << e;
+        EXPECT_LE(std::abs(hal_->currents[e]), limit) << e;
+    }
+    EXPECT_EQ(hal_->currents[0], 0.0f);  // NaN: no current
+    EXPECT_EQ(hal_->currents[1], 0.0f);  // ±inf: not finite either
+    EXPECT_EQ(hal_->currents[3], static_cast<float>(MAGMPC_APP_C(_current_max)(3)));
+    EXPECT_EQ(hal_->currents[4], -static_cast<float>(MAGMPC_APP_C(_current_max)(4)));
+    EXPECT_EQ(hal_->currents[7], 3.0f);
+}
+
+/// The tick fired at every pre-emption point of a main-loop update (MAGMPC_PREEMPT_POINT in the host build).
+struct Preempt {
+    magmpc_app* app;
+    magmpc_host_hal* hal;
+    int target = -1, seen = 0;
+    bool fired = false;
+    magmpc_controller_field at_tick{};
+    float plane_before = 0, scale_at_tick = 0;
+    std::uint32_t travel_before = 0;
+    static void hook(void* arg) {
+        auto* p = static_cast<Preempt*>(arg);
+        if (p->seen++ != p->target) return;
+        p->plane_before = p->app->ctl.field_plane;
+        p->scale_at_tick = magmpc_controller_slip_scale(&p->app->ctl);
+        p->travel_before = p->app->ctl.travel_nm;
+        p->hal->now_ms += 10;
+        magmpc_app_tick(p->app);
+        p->at_tick = p->app->ctl.last_field;
+        p->fired = true;
+    }
+};
+
+TEST_F(App, ATickAtAnyPointOfAnUpdateSeesNoTornPoseOrCommandAndLosesNoTravel) {
+    arm_on_line();
+    for (int s = 0; s < 70; ++s) {  // moving: a command in force, replans done
+        send(link::pose(hal_->now_ms, -2.0f + 0.00025f * static_cast<float>(hal_->now_ms), 0.05f, 0.0f));
+        run(30);
+    }
+    ASSERT_GT(command().v, 0.0f);
+    Preempt p{app_.get(), hal_.get()};
+    magmpc_host_set_preempt_hook(&Preempt::hook, &p);
+    int points = 0;
+    for (p.target = 0;; ++p.target) {
+        p.seen = 0;
+        p.fired = false;
+        magmpc_controller_pose old_pose{};
+        ASSERT_TRUE(magmpc_controller_get_pose(&app_->ctl, &old_pose));
+        const magmpc_controller_command old_cmd = command();
+        const std::uint32_t travel0 = app_->ctl.travel_nm;
+        // a pose update and a replan (a new command) in one poll
+        const float nx = old_pose.x + 0.013f, ny = old_pose.y - 0.007f;
+        send(link::pose(hal_->now_ms, nx, ny, 0.01f));
+        app_->ctl.next_replan_ms = hal_->now_ms;
+        magmpc_app_poll(app_.get());
+        if (!p.fired) break;  // past the last point
+        ++points;
+        const magmpc_controller_command new_cmd = command();
+        // the tick saw one whole pose, the old or the new
+        const bool old_p = p.at_tick.x == old_pose.x && p.at_tick.y == old_pose.y;
+        const bool new_p = p.at_tick.x == nx && p.at_tick.y == ny;
+        EXPECT_TRUE(old_p || new_p) << "point " << p.target << ": torn pose " << p.at_tick.x << ", " << p.at_tick.y;
+        // and one whole command: (v, ω) from the same update (ω from the plane's step)
+        const float v_used = p.at_tick.v / p.scale_at_tick;
+        const float w_used = std::remainder(p.at_tick.plane - p.plane_before, 2.0f * static_cast<float>(M_PI)) / 0.01f;
+        auto same = [&](const magmpc_controller_command& c) {
+            return v_used == c.v && std::abs(w_used - c.omega) <= 1e-3f;
+        };
+        EXPECT_TRUE(same(old_cmd) || same(new_cmd))
+            << "point " << p.target << ": torn command v " << v_used << " omega " << w_used << " (old " << old_cmd.v << ", "
+            << old_cmd.omega << "; new " << new_cmd.v << ", " << new_cmd.omega << ")";
+        // no travel lost: the counter holds exactly the tick's |v| · 10 ms, whatever the replan did meanwhile
+        EXPECT_EQ(app_->ctl.travel_nm - travel0, static_cast<std::uint32_t>(std::lrint(1e6f * std::abs(v_used) * 0.01f)))
+            << "point " << p.target;
+        EXPECT_EQ(p.travel_before, travel0);
+        run(30);
+    }
+    magmpc_host_set_preempt_hook(nullptr, nullptr);
+    // the pre-emption points of the update: the pose's slot and its publication (2), the slip estimate's
+    // travel read (1), the command's two halves and its publication (2)
+    EXPECT_EQ(points, 5);
 }
 
 TEST_F(App, DisarmRampsDownAndStopsReplanning) {
@@ -178,9 +349,9 @@ TEST_F(App, TheReferenceRingKeepsItsLimitAndRunsOutGracefully) {
         send(link::pose(hal_->now_ms, -2.0f, 0.0f, 0.0f));
         run(30);
     }
-    EXPECT_TRUE(app_->flags & MAGMPC_APP_FLAG_REFERENCE_END);
-    EXPECT_EQ(app_->v_cmd, 0.0f);
-    EXPECT_EQ(app_->faults, 0u);
+    EXPECT_TRUE(magmpc_app_faults(app_.get()) & MAGMPC_APP_FLAG_REFERENCE_END);
+    EXPECT_EQ(command().v, 0.0f);
+    EXPECT_EQ(faults(), 0u);
 }
 
 TEST_F(App, EveryKindOfBadFrameIsRejectedCountedAndChangesNothing) {
@@ -247,7 +418,7 @@ TEST_F(App, EveryKindOfBadFrameIsRejectedCountedAndChangesNothing) {
         inject(bad[i]);
         magmpc_app_poll(app_.get());
         EXPECT_EQ(app_->rejected_frames, ++rejected) << "bad frame " << i;
-        EXPECT_EQ(app_->pose[0], 1.0f) << "bad frame " << i << " changed the pose";
+        EXPECT_EQ(pose_x(), 1.0f) << "bad frame " << i << " changed the pose";
         EXPECT_EQ(app_->num_obstacles, 0);
         EXPECT_EQ(app_->settings.pose_timeout_ms, settings.pose_timeout_ms);
         EXPECT_EQ(app_->armed, 0);
@@ -259,7 +430,7 @@ TEST_F(App, EveryKindOfBadFrameIsRejectedCountedAndChangesNothing) {
     }
     inject(good);  // and the link still works
     magmpc_app_poll(app_.get());
-    EXPECT_EQ(app_->pose[0], 3.0f);
+    EXPECT_EQ(pose_x(), 3.0f);
     hal_->now_ms += 200;  // the next telemetry reports the count
     magmpc_app_poll(app_.get());
     EXPECT_EQ(last_telemetry().payload.telemetry.rejected_frames, rejected);
@@ -281,7 +452,7 @@ TEST_F(App, FramesSplitOrMergedAtAnyByteArriveWhole) {
     }
     EXPECT_EQ(app_->accepted_frames, 20u);
     EXPECT_EQ(app_->rejected_frames, 0u);
-    EXPECT_EQ(app_->pose[0], 19.0f);
+    EXPECT_EQ(pose_x(), 19.0f);
     // all at once
     inject(stream);
     magmpc_app_poll(app_.get());

@@ -180,12 +180,18 @@ private:
             const ssize_t n = pty_.master >= 0 ? ::read(pty_.master, buf, sizeof buf) : -1;
             if (n > 0) {
                 std::lock_guard<std::mutex> lock(mutex_);
-                for (const auto& f : rx.push(buf, static_cast<std::size_t>(n))) frames_.push_back(f);
+                for (const auto& f : rx.push(buf, static_cast<std::size_t>(n))) {
+                    frames_.push_back(f);
+                    last_seq_ = f.seq;  // as the board: the last accepted frame, armed by an arm frame
+                    if (f.which_payload == magmpc_link_Frame_arm_tag) armed_ = f.payload.arm.armed;
+                }
             }
             if (!silent && pty_.master >= 0) {
                 link::Frame f{};
                 f.which_payload = magmpc_link_Frame_telemetry_tag;
                 f.payload.telemetry.time_ms = t;
+                f.payload.telemetry.last_seq = last_seq_;
+                f.payload.telemetry.armed = armed_;
                 f.payload.telemetry.currents_count = 8;
                 f.payload.telemetry.currents[3] = 0.5f;
                 auto wire = link::encode(f, seq++);
@@ -223,6 +229,8 @@ private:
     std::thread thread_;
     std::mutex mutex_;
     std::vector<link::Frame> frames_;
+    std::uint32_t last_seq_ = 0;
+    bool armed_ = false;
 };
 
 struct Input {  // the bridge's standard input, a pipe the test writes

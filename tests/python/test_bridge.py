@@ -27,6 +27,7 @@ class FakeBoard:
         os.set_blocking(self.master, False)
         self.version, self.garbage, self.silent = version, garbage, silent
         self.received = []
+        self.armed, self.last_seq = False, 0  # as the board: the last accepted frame, armed by an arm frame
         self._rx = ml.Receiver()
         self._stop = False
         self._thread = threading.Thread(target=self._loop, daemon=True)
@@ -35,9 +36,9 @@ class FakeBoard:
     def _telemetry(self, t, seq):
         f = frames.Frame(version=0, seq=0)
         tel = f.telemetry
-        tel.time_ms, tel.armed, tel.faults, tel.mpc_status, tel.iterations = t, True, 0, 0, 3
+        tel.time_ms, tel.armed, tel.faults, tel.mpc_status, tel.iterations = t, self.armed, 0, 0, 3
         tel.primal_residual, tel.solve_instructions, tel.rejected_frames, tel.reference_available = 0, 1000, 0, 5
-        tel.v, tel.omega, tel.replans, tel.missed_ticks, tel.last_seq = 0.5, 0.1, 1, 0, 0
+        tel.v, tel.omega, tel.replans, tel.missed_ticks, tel.last_seq = 0.5, 0.1, 1, 0, self.last_seq
         tel.replan_reference_ms = tel.reference_start_ms = 0
         tel.frequency, tel.amplitude, tel.slip_scale = 1.0, 0.02, 1.0
         tel.currents.extend([0.0, 0.0, 0.0, 0.5, 0, 0, 0, 0])
@@ -53,7 +54,11 @@ class FakeBoard:
         while not self._stop:
             try:
                 data = os.read(self.master, 4096)
-                self.received += self._rx.push(data)
+                for f in self._rx.push(data):
+                    self.received.append(f)
+                    self.last_seq = f.seq
+                    if f.HasField("arm"):
+                        self.armed = f.arm.armed
             except (BlockingIOError, OSError):
                 pass
             if not self.silent and self.master is not None:
@@ -124,11 +129,14 @@ def upload_run(tmp_path):
     assert "stdin:4: field 'y' is not a finite number: 'oops' (line skipped)" in err
     assert "stdin:8: expected 4 fields 'stamp_ms x y theta', got 3" in err
     kinds = [f.WhichOneof("payload") for f in board.received]
-    assert kinds[:6] == ["params", "obstacles", "reference", "reference", "reference", "arm"]
+    assert kinds[:6] == ["params", "obstacles", "reference", "reference", "reference", "pose"]
+    assert kinds.count("arm") == 2  # armed once the board had taken a pose (telemetry's last_seq), disarmed at the end
+    assert board.received[kinds.index("arm")].arm.armed
     assert kinds[-1] == "arm" and not board.received[-1].arm.armed
     assert board.received[0].params.pose_timeout_ms == 300 and not board.received[0].params.HasField("replan_period_ms")
     assert [len(f.reference.samples) for f in board.received if f.HasField("reference")] == [16, 16, 8]
     assert [f.pose.stamp_ms for f in board.received if f.HasField("pose")] == [2000 + 33 * i for i in range(10)]
+    assert "the board is armed" in err
     rows = out.splitlines()
     assert rows[0] == bridge.CSV_COLUMNS
     assert len(rows) > 5 and int(rows[1].split(",")[0]) >= 1000

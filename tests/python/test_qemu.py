@@ -54,6 +54,9 @@ def test_the_python_package_closes_the_loop_over_the_pty(board_device):
             board.send(seg)
         x, y, th = 0.1, -2.1, 0.05  # a simulated robot driven by the board's commands
         v = om = 0.0
+        while (f := board.next(timeout=0)) is not None:  # the freshest board time: older frames waited
+            if f.HasField("telemetry"):
+                first = f
         last = first.telemetry.time_ms
         board.send(frames.pose(last, x, y, th))
         board.send(frames.arm(True))

@@ -2,6 +2,10 @@
 
 #include "qemu_board.h"
 
+extern "C" {
+#include "controller.h"
+}
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -102,6 +106,24 @@ void Plant::step(const Scenario& s, double frequency, double amplitude_mT, doubl
     y += v * std::sin(theta) * dt;
 }
 
+namespace {
+
+std::uint32_t to_ms(double t) { return static_cast<std::uint32_t>(std::llround(1e3 * t)); }
+
+/// The firmware's controller (firmware/control) with this scenario's settings.
+magmpc_controller make_controller(const Scenario& s, double Ts) {
+    magmpc_controller_settings cs;
+    magmpc_controller_default_settings(&cs, static_cast<float>(Ts));
+    cs.replan_period_ms = to_ms(1.0 / s.replan_rate);
+    cs.estimate_slip = s.estimate_slip;
+    cs.compensate_latency = s.compensate_latency;
+    magmpc_controller c;
+    magmpc_controller_init(&c, &cs);
+    return c;
+}
+
+}  // namespace
+
 RunResult simulate(const Scenario& s, std::uint64_t seed) {
     const auto solver = make_solver(s.solver);
     std::unique_ptr<FieldDriver> field = s.coils ? make_coil_field() : make_ideal_field(s);
@@ -113,32 +135,34 @@ RunResult simulate(const Scenario& s, std::uint64_t seed) {
     std::normal_distribution<double> gauss(0.0, 1.0);
     const PathSample r0 = path.at(0);
     double x = r0.x + s.initial_offset[0], y = r0.y + s.initial_offset[1], theta = r0.theta + s.initial_offset[2];
-    double field_plane = theta;  // heading of the field's rotation plane
-    double frequency = 0, amplitude = s.plant.field;
-    double v_cmd = 0, omega_cmd = 0;
+    double frequency = 0, amplitude = s.plant.field, field_plane = theta;
     std::deque<Pose> in_flight;  // measurements taken, not yet delivered
-    Pose latest{0, x, y, theta};  // latest delivered measurement
-    double next_frame = 0, next_replan = 0, next_tick = 0;
-    // Slip estimate: η̂ starts at the controller's η; the field is asked for v · η_c / η̂ so that the robot
-    // makes v if η̂ is right. Updated at each replan from the measured travel against the commanded one.
-    double slip_hat = s.controller_slip, commanded_travel = 0;
-    Pose last_replan_pose = latest;
+    double next_frame = 0, next_tick = 0;
+    // The controller the board runs (pose age, slip estimate, heading unwrapping, field plane, replans): it
+    // gets the first pose at t = 0 and is armed with it, as the host does with the board.
+    magmpc_controller ctl = make_controller(s, Ts);
+    const magmpc_controller_pose first{static_cast<float>(x), static_cast<float>(y), static_cast<float>(theta), 0};
+    magmpc_controller_take_pose(&ctl, 0, &first);
+    magmpc_controller_arm(&ctl, 0);
 
     RunResult run;
     const auto steps = static_cast<long>(std::llround(s.duration / s.plant_step));
     for (long i = 0; i <= steps; ++i) {
         const double t = i * s.plant_step;
+        const std::uint32_t now = to_ms(t);
         if (t + 1e-9 >= next_frame) {  // the camera takes a frame
             in_flight.push_back({t, x + s.vision.position_noise * gauss(rng), y + s.vision.position_noise * gauss(rng),
                                  theta + s.vision.heading_noise * gauss(rng)});
             next_frame += 1.0 / s.vision.rate;
         }
         while (!in_flight.empty() && in_flight.front().t + s.vision.latency <= t + 1e-9) {
-            latest = in_flight.front();
+            const Pose& m = in_flight.front();  // delivered: stamped with the exposure's time
+            const magmpc_controller_pose p{static_cast<float>(m.x), static_cast<float>(m.y), static_cast<float>(m.theta), to_ms(m.t)};
+            magmpc_controller_take_pose(&ctl, now, &p);
             in_flight.pop_front();
         }
         if (t + 1e-9 >= next_tick) {  // field tick (100 Hz)
-            if (t + 1e-9 >= next_replan) {
+            if (magmpc_controller_replan_due(&ctl, now)) {
                 std::vector<std::array<double, 3>> ref;
                 for (int k = 0; k <= N; ++k) {
                     const PathSample p = path.at(t + k * Ts);
@@ -147,40 +171,24 @@ RunResult simulate(const Scenario& s, std::uint64_t seed) {
                 std::vector<Obstacle> known;
                 for (const Obstacle& o : s.obstacles)
                     if (t + 1e-9 >= o.appear_at) known.push_back(o);
-                if (s.estimate_slip && commanded_travel > 0.1) {
-                    const double measured = std::hypot(latest.x - last_replan_pose.x, latest.y - last_replan_pose.y);
-                    const double ratio = std::clamp(measured / commanded_travel, 0.5, 1.5);
-                    slip_hat = std::clamp(slip_hat * std::pow(ratio, 0.5), 0.3, 1.0);
-                }
-                if (commanded_travel > 0.1 || !s.estimate_slip) {
-                    last_replan_pose = latest;
-                    commanded_travel = 0;
-                }
-                Pose now = latest;
-                if (s.compensate_latency) {  // the pose is (t − t_frame) old: roll it forward with the command
-                    const double age = t - latest.t;
-                    now.theta += omega_cmd * age;
-                    now.x += v_cmd * age * std::cos(0.5 * (latest.theta + now.theta));
-                    now.y += v_cmd * age * std::sin(0.5 * (latest.theta + now.theta));
-                }
-                // the measured heading, unwrapped next to the reference's
-                const double measured_theta = ref[0][2] + std::remainder(now.theta - ref[0][2], 2 * M_PI);
-                const MpcOutput out = solver->solve(ref, known, {now.x, now.y, measured_theta});
-                v_cmd = out.v;
-                omega_cmd = out.omega;
-                run.replans.push_back({t, out.error != 0 ? 4 : out.status, out.iterations, out.v, out.omega,
-                                       clearance(s, t, now.x, now.y) < 0});
-                next_replan += 1.0 / s.replan_rate;
+                float state[3];
+                magmpc_controller_begin_replan(&ctl, now, static_cast<float>(ref[0][2]), state);
+                const MpcOutput out = solver->solve(ref, known, {state[0], state[1], state[2]});
+                magmpc_controller_end_replan(&ctl, out.error == 0, static_cast<float>(out.v), static_cast<float>(out.omega));
+                const magmpc_controller_command u = magmpc_controller_get_command(&ctl);
+                run.replans.push_back({t, out.error != 0 ? 4 : out.status, out.iterations, u.v, u.omega,
+                                       clearance(s, t, state[0], state[1]) < 0});
             }
-            // The field's rotation plane turns at the commanded ω and is never reset: the robot's heading
-            // follows it (with the plant's lag), and the MPC closes the loop on the measured heading.
-            field_plane += omega_cmd * s.field_tick;
-            const FieldTick ft = field->tick(x, y, v_cmd * s.controller_slip / slip_hat, field_plane);
-            commanded_travel += v_cmd * s.field_tick;
+            // The field's rotation plane turns at the commanded ω (the controller integrates it): the robot's
+            // heading follows it with the plant's lag, and the MPC closes the loop on the measured heading.
+            const magmpc_controller_field f = magmpc_controller_tick(&ctl, static_cast<float>(s.field_tick));
+            field_plane = f.plane;
+            const FieldTick ft = field->tick(f.x, f.y, f.v, f.plane);
             frequency = ft.frequency;
             amplitude = ft.amplitude;
+            const magmpc_controller_command u = magmpc_controller_get_command(&ctl);
             const PathSample p = path.at(t);
-            run.samples.push_back({t, x, y, theta, p.x, p.y, p.theta, v_cmd, omega_cmd, frequency, amplitude,
+            run.samples.push_back({t, x, y, theta, p.x, p.y, p.theta, u.v, u.omega, frequency, amplitude,
                                    std::hypot(x - p.x, y - p.y), path.distance_to_path(x, y), clearance(s, t, x, y)});
             if (ft.status == 1) ++run.metrics.field_saturated_ticks;
             if (ft.status > 1) ++run.metrics.field_fault_ticks;
@@ -266,7 +274,13 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
                           static_cast<float>(p.y + s.vision.position_noise * gauss(rng)),
                           static_cast<float>(p.theta + s.vision.heading_noise * gauss(rng)));
     };
-    board.send(measure(0, 0));
+    // arming needs a pose younger than the board's timeout, stamped in board time: from its first telemetry
+    link::Frame first;
+    if (!board.next_telemetry(first)) throw std::runtime_error("no telemetry from the firmware");
+    std::uint32_t board_now = first.payload.telemetry.time_ms;
+    while (board.next(first, 0))  // the freshest frame: older ones waited in the pipe during the upload
+        if (first.which_payload == magmpc_link_Frame_telemetry_tag) board_now = first.payload.telemetry.time_ms;
+    board.send(measure(0, board_now));
     board.send(link::arm(true));
 
     RunResult run;
@@ -283,7 +297,8 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
         if (tm.faults & 0x0Fu) {    // a latched fault (pose timeout when the host fell behind): count, re-arm
             if (!faulted) ++firmware_faults;
             faulted = true;
-            board.send(link::arm(true));
+            board.send(measure(1e-3 * static_cast<double>(tm.time_ms - tm.reference_start_ms), tm.time_ms));
+            board.send(link::arm(true));  // with a fresh pose just before: arming needs one
             field_plane = plant.theta;  // re-arming sets the board's field plane to the measured heading
         } else {
             faulted = false;

@@ -22,9 +22,9 @@ target_include_directories(fw_nanopb SYSTEM PUBLIC ${MAGMPC_NANOPB_DIR} ${MAGMPC
 target_compile_options(fw_nanopb PRIVATE -O2 -fstack-usage)
 
 add_executable(${MAGMPC_FW_NAME}.elf ${board}/firmware_main.c ${board}/board_hal.c ${board}/usart.c ${board}/startup.c
-  ${board}/semihosting.c ${board}/timer.c ${fw}/app/app.c ${fw}/protocol/link_frame.c
+  ${board}/semihosting.c ${board}/timer.c ${fw}/app/app.c ${fw}/control/controller.c ${fw}/protocol/link_frame.c
   ${MAGMPC_FW_MPC_DIR}/${MAGMPC_FW_MPC}.c ${MAGMPC_FW_COILS_DIR}/${MAGMPC_FW_COILS}.c)
-target_include_directories(${MAGMPC_FW_NAME}.elf PRIVATE ${board} ${fw}/app ${fw}/hal ${fw}/protocol ${MAGMPC_FW_MPC_DIR}
+target_include_directories(${MAGMPC_FW_NAME}.elf PRIVATE ${board} ${fw}/app ${fw}/control ${fw}/hal ${fw}/protocol ${MAGMPC_FW_MPC_DIR}
   ${MAGMPC_FW_COILS_DIR} ${MAGMPC_RUNTIME_INCLUDE})
 target_compile_definitions(${MAGMPC_FW_NAME}.elf PRIVATE MAGMPC_APP_MPC=${MAGMPC_FW_MPC} MAGMPC_APP_MPC_U=${mpc_upper}
   MAGMPC_APP_MPC_HEADER="${MAGMPC_FW_MPC}.h" MAGMPC_APP_COILS=${MAGMPC_FW_COILS} MAGMPC_APP_COILS_U=${coils_upper}

@@ -16,11 +16,12 @@
 #endif
 
 #if MAGMPC_REAL_IS_FLOAT
+#include "trig.h"
 typedef float magmpc_real;
 #define MAGMPC_SQRT(x) sqrtf(x)
 #define MAGMPC_FABS(x) fabsf(x)
-#define MAGMPC_SIN(x) sinf(x)
-#define MAGMPC_COS(x) cosf(x)
+#define MAGMPC_SIN(x) magmpc_sinf(x) /* the same bits on every target (trig.h) */
+#define MAGMPC_COS(x) magmpc_cosf(x)
 #define MAGMPC_R(x) (x##f)
 #define MAGMPC_REAL_MAX 3.402823466e+38f
 #define MAGMPC_REAL_EPSILON 1.192092896e-07f

@@ -3,6 +3,7 @@
 // the user's coordinates: x_{k+1} = A_k x_k + B_k u_k, box bounds on every input and state (per stage at run
 // time if the user wishes), and a terminal set.
 #include <Eigen/Dense>
+#include <complex>
 
 #include <cmath>
 #include <limits>
@@ -91,6 +92,23 @@ void reject_unicycle_keys(const Reader& r, const YAML::Node& root, const YAML::N
 
 Matrix solve_dare(const Matrix& A_, const Matrix& B_, const Matrix& Q_, const Matrix& R_) {
     const Eigen::MatrixXd A = to_eigen(A_), B = to_eigen(B_), Q = to_eigen(Q_), R = to_eigen(R_);
+    // Stabilisability first (PBH test: every mode with |λ| ≥ 1 reachable from B): without it the iteration
+    // below only stops at its cap, slowly for a marginal mode (a fuzzer's case: λ = 1 with a zero row of B).
+    {
+        const Eigen::Index n = A.rows();
+        const Eigen::VectorXcd lambdas = A.eigenvalues();
+        for (Eigen::Index i = 0; i < lambdas.size(); ++i) {
+            const std::complex<double> l = lambdas[i];
+            if (std::abs(l) < 1.0 - 1e-9) continue;
+            Eigen::MatrixXcd pbh(n, n + B.cols());
+            pbh << A.cast<std::complex<double>>() - l * Eigen::MatrixXcd::Identity(n, n), B.cast<std::complex<double>>();
+            const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXcd>(pbh).singularValues();
+            if (sv[n - 1] <= 1e-9 * std::max(1.0, sv[0]))
+                throw std::runtime_error("(A, B) is not stabilisable: B cannot steer the mode at eigenvalue " +
+                                         Reader::number_text(l.real()) +
+                                         (std::abs(l.imag()) > 0 ? " ± " + Reader::number_text(std::abs(l.imag())) + "i" : std::string()));
+        }
+    }
     Eigen::MatrixXd P = Q;
     // Value iteration: slow near marginal stability but simple and exact at its fixed point; the closed-loop
     // spectral radius is checked afterwards, so a non-stabilising limit is never returned.

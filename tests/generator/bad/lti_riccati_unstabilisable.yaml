@@ -1,4 +1,4 @@
-# expect: lti_riccati_unstabilisable.yaml:12:6: error: 'weights.P: riccati': the Riccati iteration diverges: (A, B) is not stabilisable
+# expect: lti_riccati_unstabilisable.yaml:12:6: error: 'weights.P: riccati': (A, B) is not stabilisable: B cannot steer the mode at eigenvalue 1.2
 name: bad
 model:
   type: lti

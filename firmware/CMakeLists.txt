@@ -88,13 +88,13 @@ add_executable(magmpc-link host/magmpc_link_cli.cpp)
 target_link_libraries(magmpc-link PRIVATE magmpc_link CLI11::CLI11 magmpc_sanitizers)
 magmpc_strict_cxx(magmpc-link)
 
-# magmpc_add_firmware(NAME MPC solver_target COILS mapping_target [FLASH_BUDGET bytes] [RAM_BUDGET bytes])
+# magmpc_add_firmware(NAME MPC solver_target COILS mapping_target [FLASH_BUDGET bytes] [RAM_BUDGET bytes] [LOCKSTEP])
 #
 # Builds the coil driver firmware for the netduinoplus2 (Cortex-M4F) from two generated targets (made with
 # magmpc_add_solver from an MPC spec and a coil spec): NAME.elf, NAME.bin and NAME.size.md in
 # ${CMAKE_BINARY_DIR}/NAME, the build failing above the budgets. Sets NAME_ELF in the parent scope.
 function(magmpc_add_firmware name)
-  cmake_parse_arguments(ARG "" "MPC;COILS;FLASH_BUDGET;RAM_BUDGET" "" ${ARGN})
+  cmake_parse_arguments(ARG "LOCKSTEP" "MPC;COILS;FLASH_BUDGET;RAM_BUDGET" "" ${ARGN})
   if(NOT ARG_MPC OR NOT ARG_COILS)
     message(FATAL_ERROR "magmpc_add_firmware(${name}): MPC and COILS are required")
   endif()
@@ -118,6 +118,7 @@ function(magmpc_add_firmware name)
                -DMAGMPC_FIRMWARE_DIR=${MAGMPC_FIRMWARE_SOURCE_DIR}
                -DMAGMPC_RUNTIME_INCLUDE=${PROJECT_SOURCE_DIR}/runtime/include
                -DMAGMPC_FLASH_BUDGET=${ARG_FLASH_BUDGET} -DMAGMPC_RAM_BUDGET=${ARG_RAM_BUDGET}
+               -DMAGMPC_FW_LOCKSTEP=${ARG_LOCKSTEP}
     BUILD_ALWAYS ON
     INSTALL_COMMAND ""
     DEPENDS ${ARG_MPC} ${ARG_COILS} magmpc_nanopb)
@@ -130,4 +131,8 @@ set(MAGMPC_FIRMWARE_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "")
 if(MAGMPC_ENABLE_CROSS)
   magmpc_add_firmware(rodbot_firmware MPC rodbot_mpc COILS ${MAGMPC_FIRMWARE_COILS} FLASH_BUDGET 65536 RAM_BUDGET 32768)
   set(MAGMPC_FIRMWARE_ELF ${rodbot_firmware_ELF} CACHE INTERNAL "")
+  # The same application with the lock-step link: the firmware-in-the-loop of the simulation (QEMU -icount).
+  magmpc_add_firmware(rodbot_firmware_lockstep LOCKSTEP MPC rodbot_mpc COILS ${MAGMPC_FIRMWARE_COILS}
+    FLASH_BUDGET 65536 RAM_BUDGET 49152)
+  set(MAGMPC_FIRMWARE_LOCKSTEP_ELF ${rodbot_firmware_lockstep_ELF} CACHE INTERNAL "")
 endif()

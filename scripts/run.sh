@@ -33,10 +33,10 @@ for s in loop obstacle; do
   "$sim/rodbot_sim" "$root/examples/rodbot/$s.yaml" -o "$out/${s}_ideal" --ideal --no-plots
   dirs+=("$out/${s}_ideal")
 done
-firmware="$root/build/release/rodbot_firmware/rodbot_firmware.elf"
+firmware="$root/build/release/rodbot_firmware_lockstep/rodbot_firmware_lockstep.elf"
 if [ -f "$firmware" ]; then
-  echo "=== The loop scenario with the coil driver firmware in QEMU in the loop (real time: 2 minutes)"
-  "$sim/rodbot_sim" "$root/examples/rodbot/loop.yaml" -o "$out/loop_firmware" --firmware "$firmware"
+  echo "=== The loop scenario with the coil driver firmware in the loop (QEMU -icount, lock-step, $seeds seeds)"
+  "$sim/rodbot_sim" "$root/examples/rodbot/loop.yaml" -o "$out/loop_firmware" --firmware "$firmware" --seeds "$seeds"
   dirs+=("$out/loop_firmware")
 fi
 echo

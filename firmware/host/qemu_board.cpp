@@ -7,7 +7,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -128,6 +130,100 @@ QemuPtyBoard::QemuPtyBoard(const std::string& elf, const std::string& log) {
 
 QemuPtyBoard::~QemuPtyBoard() {
     if (pid_ > 0 && kill(pid_, SIGTERM) == 0) waitpid(pid_, nullptr, 0);
+}
+
+namespace {
+
+/// Reads exactly `n` bytes (poll with a timeout); false at the end of the stream.
+bool read_exact(int fd, void* buffer, std::size_t n, int timeout_ms) {
+    auto* b = static_cast<std::uint8_t*>(buffer);
+    while (n > 0) {
+        pollfd p{fd, POLLIN, 0};
+        const int r = poll(&p, 1, timeout_ms);
+        if (r == 0) throw std::runtime_error("the lock-step board did not answer within " + std::to_string(timeout_ms) + " ms");
+        if (r < 0) {
+            if (errno == EINTR) continue;
+            throw std::runtime_error("poll on the lock-step link failed");
+        }
+        const ssize_t k = read(fd, b, n);
+        if (k == 0) return false;
+        if (k < 0) {
+            if (errno == EINTR || errno == EAGAIN) continue;
+            return false;
+        }
+        b += k;
+        n -= static_cast<std::size_t>(k);
+    }
+    return true;
+}
+
+}  // namespace
+
+QemuLockstepBoard::QemuLockstepBoard(const std::string& elf, const std::string& dir) : dir_(dir) {
+    if (!std::filesystem::exists(elf)) throw std::runtime_error("no firmware ELF at " + elf);
+    std::filesystem::create_directories(dir);
+    const std::string out = dir + "/lockstep.out", in = dir + "/lockstep.in";
+    std::filesystem::remove(out);
+    std::filesystem::remove(in);
+    if (mkfifo(out.c_str(), 0600) != 0 || mkfifo(in.c_str(), 0600) != 0) throw std::runtime_error("mkfifo failed in " + dir);
+    const std::string abs_elf = std::filesystem::absolute(elf).string();
+    pid_ = fork();
+    if (pid_ < 0) throw std::runtime_error("fork failed");
+    if (pid_ == 0) {
+        if (chdir(dir.c_str()) != 0) _exit(126);  // the board opens its FIFOs relative to QEMU's directory
+        const int log = open("qemu.log", O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        if (log >= 0) {
+            dup2(log, STDOUT_FILENO);
+            dup2(log, STDERR_FILENO);
+        }
+        execlp("qemu-system-arm", "qemu-system-arm", "-M", "netduinoplus2", "-nographic", "-monitor", "none", "-serial",
+               "none", "-icount", "shift=0,align=off,sleep=off", "-semihosting-config", "enable=on,target=native",
+               "-kernel", abs_elf.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    // The board opens lockstep.out, then lockstep.in: the same order here (each open waits for the other end).
+    from_ = open(out.c_str(), O_RDONLY);
+    to_ = open(in.c_str(), O_WRONLY);
+    if (from_ < 0 || to_ < 0) throw std::runtime_error("cannot open the lock-step FIFOs in " + dir);
+}
+
+QemuLockstepBoard::~QemuLockstepBoard() {
+    if (to_ >= 0) close(to_);  // the board reads the end of its input and exits
+    if (from_ >= 0) close(from_);
+    if (pid_ > 0) {
+        int status = 0;
+        for (int i = 0; i < 200 && waitpid(pid_, &status, WNOHANG) == 0; ++i) usleep(10000);
+        if (waitpid(pid_, &status, WNOHANG) == 0) {
+            kill(pid_, SIGKILL);
+            waitpid(pid_, nullptr, 0);
+        }
+    }
+}
+
+bool QemuLockstepBoard::tick(std::uint32_t& board_ms, std::vector<std::uint8_t>& from_board) {
+    std::uint32_t header[3];
+    if (!read_exact(from_, header, sizeof header, 60000)) return false;
+    if (header[0] != 0x5054534Cu) throw std::runtime_error("the lock-step link is out of step (bad magic)");
+    board_ms = header[1];
+    from_board.resize(header[2]);
+    return header[2] == 0 || read_exact(from_, from_board.data(), from_board.size(), 60000);
+}
+
+void QemuLockstepBoard::reply(const std::vector<std::uint8_t>& to_board) {
+    if (to_board.size() > 2000) throw std::runtime_error("the lock-step board takes at most 2000 bytes per tick");
+    const std::uint32_t n = static_cast<std::uint32_t>(to_board.size());
+    std::vector<std::uint8_t> buf(sizeof n + to_board.size());
+    std::memcpy(buf.data(), &n, sizeof n);
+    std::memcpy(buf.data() + sizeof n, to_board.data(), to_board.size());
+    std::size_t done = 0;
+    while (done < buf.size()) {
+        const ssize_t k = write(to_, buf.data() + done, buf.size() - done);
+        if (k <= 0) {
+            if (k < 0 && errno == EINTR) continue;
+            throw std::runtime_error("the lock-step board went away");
+        }
+        done += static_cast<std::size_t>(k);
+    }
 }
 
 }  // namespace magmpc::link

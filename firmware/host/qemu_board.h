@@ -56,4 +56,25 @@ private:
     std::string device_;
 };
 
+/// A firmware ELF built with the lock-step link (MAGMPC_BOARD_LOCKSTEP, boards/netduinoplus2/board_hal.c) in
+/// QEMU under -icount shift=0,align=off,sleep=off: virtual time counts instructions and the board stands still
+/// while the host answers a tick, so a run is deterministic (the same bits, whatever else the machine does).
+/// Each tick: tick() gives the board's time and the bytes it wrote since the last tick; reply() hands it the
+/// bytes it reads before its next poll.
+class QemuLockstepBoard {
+public:
+    QemuLockstepBoard(const std::string& elf, const std::string& workdir);
+    ~QemuLockstepBoard();
+    QemuLockstepBoard(const QemuLockstepBoard&) = delete;
+    QemuLockstepBoard& operator=(const QemuLockstepBoard&) = delete;
+    /// The next tick; false when the board ended (QEMU exited). Throws when it does not answer within 60 s.
+    bool tick(std::uint32_t& board_ms, std::vector<std::uint8_t>& from_board);
+    void reply(const std::vector<std::uint8_t>& to_board);
+
+private:
+    pid_t pid_ = -1;
+    int from_ = -1, to_ = -1;
+    std::string dir_;
+};
+
 }  // namespace magmpc::link

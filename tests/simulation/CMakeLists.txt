@@ -4,6 +4,10 @@ target_compile_definitions(test_simulation PRIVATE RODBOT_SCENARIOS="${PROJECT_S
   RODBOT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(test_simulation PRIVATE rodbot_sim_core GTest::gtest GTest::gtest_main magmpc_sanitizers)
 magmpc_strict_cxx(test_simulation)
+if(MAGMPC_ENABLE_CROSS)
+  target_compile_definitions(test_simulation PRIVATE RODBOT_LOCKSTEP_ELF="${MAGMPC_FIRMWARE_LOCKSTEP_ELF}")
+  add_dependencies(test_simulation rodbot_firmware_lockstep)
+endif()
 gtest_discover_tests(test_simulation PROPERTIES LABELS simulation DISCOVERY_TIMEOUT 60)
 
 # The runner as a user calls it: a scenario in, CSV, metrics and plots out; a bad scenario exits 2.

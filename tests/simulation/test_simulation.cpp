@@ -2,6 +2,10 @@
 // obstacles never entered, safe behaviour inside an obstacle boundary, bounds always kept, no NaN.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <cstring>
+#include <thread>
+
 #include <cmath>
 
 #include "scenario.h"
@@ -89,6 +93,39 @@ TEST(Simulation, AnObstacleAppearingOnTopOfTheRobotIsLeft) {
         if (q.t > 55) clearance_at_end = std::min(clearance_at_end, q.clearance);
     EXPECT_GT(clearance_at_end, 0.0) << "out of the new obstacle's boundary within 15 s";
 }
+
+#ifdef RODBOT_LOCKSTEP_ELF
+/// The firmware in the loop under QEMU -icount, lock-step: two runs give the same bits, also with the other
+/// core busy; no tick late; the loop as good as the host controller's (the same controller code).
+TEST(FirmwareInTheLoop, IsDeterministicWithoutLateTicksAndFollowsTheLoop) {
+    const rodbot::Scenario s = rodbot::load_scenario(std::string(RODBOT_SCENARIOS) + "/loop.yaml");
+    const std::string dir = ::testing::TempDir() + "/fil";
+    const rodbot::RunResult a = rodbot::simulate_with_firmware(s, 1, RODBOT_LOCKSTEP_ELF, dir + "/a");
+    std::atomic<bool> stop{false};
+    std::thread hog([&] {  // a CPU-bound process beside it
+        volatile double x = 0;
+        while (!stop) x = x + 1.0;
+    });
+    const rodbot::RunResult b = rodbot::simulate_with_firmware(s, 1, RODBOT_LOCKSTEP_ELF, dir + "/b");
+    stop = true;
+    hog.join();
+    ASSERT_EQ(a.samples.size(), b.samples.size());
+    ASSERT_GT(a.samples.size(), 5000u);
+    EXPECT_EQ(std::memcmp(a.samples.data(), b.samples.data(), a.samples.size() * sizeof a.samples[0]), 0)
+        << "the two runs' time series differ";
+    EXPECT_EQ(a.metrics.missed_ticks, 0u);
+    EXPECT_EQ(a.metrics.firmware_faults, 0);
+    EXPECT_EQ(a.metrics.input_violations, 0);
+    // measured 19.2 µm RMS and 46 µm peak lateral (the host controller's row: 19 / 45 over 20 seeds)
+    EXPECT_LT(a.metrics.rms_error, 0.030);
+    EXPECT_LT(a.metrics.peak_lateral, 0.070);
+    // the board's timing: a tick within its 10 ms and a solve within its 1 s at 168 MHz, by instruction count
+    EXPECT_GT(a.metrics.tick_instructions_max, 0u);
+    EXPECT_LT(a.metrics.tick_instructions_max, 1680000u);
+    EXPECT_GT(a.metrics.solve_instructions_max, 0u);
+    EXPECT_LT(a.metrics.solve_instructions_max, 168000000u);
+}
+#endif
 
 TEST(Simulation, ABadScenarioNamesFileLineAndField) {
     try {

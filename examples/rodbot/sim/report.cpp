@@ -40,6 +40,9 @@ nlohmann::ordered_json metrics_json(const Metrics& m) {
             {"frequency_capped_ticks", m.frequency_capped_ticks},
             {"omega_sign_changes_near_obstacle", m.omega_sign_changes_near_obstacle},
             {"firmware_faults", m.firmware_faults},
+            {"missed_ticks", m.missed_ticks},
+            {"tick_instructions_max", m.tick_instructions_max},
+            {"solve_instructions_max", m.solve_instructions_max},
             {"finite", m.finite}};
 }
 
@@ -68,6 +71,9 @@ nlohmann::ordered_json aggregate(const std::vector<Metrics>& runs) {
     stat("not_solved", [](const Metrics& m) { return m.not_solved; }, true);
     stat("inside_boundary_replans", [](const Metrics& m) { return m.inside_boundary_replans; }, true);
     stat("omega_sign_changes_near_obstacle", [](const Metrics& m) { return m.omega_sign_changes_near_obstacle; }, true);
+    stat("missed_ticks", [](const Metrics& m) { return m.missed_ticks; }, true);
+    stat("tick_instructions_max", [](const Metrics& m) { return m.tick_instructions_max; }, true);
+    stat("solve_instructions_max", [](const Metrics& m) { return m.solve_instructions_max; }, true);
     out["seeds"] = runs.size();
     return out;
 }

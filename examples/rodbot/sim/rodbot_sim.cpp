@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
     app.add_option("--seeds", seeds, "noise seeds to run (metrics: mean, SD, worst)")->check(CLI::Range(1, 1000));
     app.add_flag("--ideal", ideal, "no noise, latency, slip or lag mismatch");
     app.add_flag("--no-plots", no_plots, "skip gnuplot");
-    app.add_option("--firmware", firmware, "run with this coil driver firmware ELF in QEMU in the loop (one seed, real time)");
+    app.add_option("--firmware", firmware, "run with the coil driver firmware in the loop: its lock-step ELF (rodbot_firmware_lockstep.elf) in QEMU -icount, deterministic");
     CLI11_PARSE(app, argc, argv);
     try {
         rodbot::Scenario s = rodbot::load_scenario(scenario_path);

@@ -215,33 +215,6 @@ RunResult simulate(const Scenario& s, std::uint64_t seed) {
 
 namespace rodbot {
 
-namespace {
-
-/// The scenario's reference as the board takes it: samples at the solver's T_s, uploaded in segments.
-class ReferenceUploader {
-public:
-    ReferenceUploader(const ReferencePath& path, double Ts) : path_(path), Ts_(Ts) {}
-    /// Sends segments until the board holds the reference up to `ahead` samples past index `now_index`.
-    void top_up(magmpc::link::QemuBoard& board, std::uint32_t now_index, std::uint32_t ahead) {
-        while (next_ < now_index + ahead) {
-            std::vector<std::array<float, 3>> s;
-            for (std::uint32_t k = next_; k < next_ + 16; ++k) {
-                const PathSample p = path_.at(k * Ts_);
-                s.push_back({static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.theta)});
-            }
-            board.send(magmpc::link::reference(next_, s, next_ == 0));
-            next_ += 16;
-        }
-    }
-
-private:
-    const ReferencePath& path_;
-    double Ts_;
-    std::uint32_t next_ = 0;
-};
-
-}  // namespace
-
 RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const std::string& elf, const std::string& workdir) {
     namespace link = magmpc::link;
     if (s.solver != "rodbot_mpc") throw std::runtime_error(s.file + ": the firmware runs rodbot_mpc; this scenario asks for " + s.solver);
@@ -249,90 +222,119 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
         if (o.appear_at > 0) throw std::runtime_error(s.file + ": obstacles appearing later are not sent to the firmware");
     const double Ts = 1.0;  // rodbot_mpc's sample time
     const ReferencePath path(s.path, s.duration + 80.0);
-    link::QemuBoard board(elf, workdir);
-    if (!board.wait_ready(20000)) throw std::runtime_error("the firmware did not send its ready frame");
-    board.send(link::params(200, static_cast<std::uint32_t>(std::lround(1000.0 / s.replan_rate)),
-                            static_cast<std::uint32_t>(std::lround(1000.0 / s.vision.rate))));
-    ReferenceUploader uploader(path, Ts);
-    uploader.top_up(board, 0, 48);
+    link::QemuLockstepBoard board(elf, workdir);
+
+    // What the host sends at the next tick.
+    std::vector<std::uint8_t> out;
+    std::uint32_t seq = 1;
+    auto send = [&](const link::Frame& f) {
+        const auto w = link::encode(f, seq++);
+        out.insert(out.end(), w.begin(), w.end());
+    };
+    // Telemetry every tick: the plant gets the field of every tick (the lock-step link has no baud rate).
+    send(link::params(200, static_cast<std::uint32_t>(std::lround(1000.0 / s.replan_rate)), 10));
     std::vector<std::array<float, 3>> discs;
     for (const Obstacle& o : s.obstacles) discs.push_back({static_cast<float>(o.x), static_cast<float>(o.y), static_cast<float>(o.radius)});
-    board.send(link::obstacles(discs));
+    send(link::obstacles(discs));
+    std::uint32_t uploaded = 0;  // reference samples sent (indices 0 … uploaded − 1)
+    auto top_up = [&](double t) {
+        while (uploaded < static_cast<std::uint32_t>(t / Ts) + 40u) {
+            std::vector<std::array<float, 3>> seg;
+            for (std::uint32_t k = uploaded; k < uploaded + 16; ++k) {
+                const PathSample p = path.at(k * Ts);
+                seg.push_back({static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.theta)});
+            }
+            send(link::reference(uploaded, seg, uploaded == 0));
+            uploaded += 16;
+        }
+    };
 
     std::mt19937_64 rng(seed);
     std::normal_distribution<double> gauss(0.0, 1.0);
     const PathSample r0 = path.at(0);
     Plant plant{r0.x + s.initial_offset[0], r0.y + s.initial_offset[1], r0.theta + s.initial_offset[2]};
-    std::deque<Pose> history;  // true poses, for the measurement `latency` ago
-    // a pose taken `latency` ago, stamped with the board time of its exposure
-    auto measure = [&](double t, std::uint32_t board_ms) {
-        Pose p{t, plant.x, plant.y, plant.theta};
-        for (const Pose& h : history)
-            if (h.t <= t - s.vision.latency) p = h;
-        const auto latency_ms = static_cast<std::uint32_t>(std::lround(1e3 * (t - p.t)));
-        return link::pose(board_ms > latency_ms ? board_ms - latency_ms : 0, static_cast<float>(p.x + s.vision.position_noise * gauss(rng)),
-                          static_cast<float>(p.y + s.vision.position_noise * gauss(rng)),
-                          static_cast<float>(p.theta + s.vision.heading_noise * gauss(rng)));
-    };
-    // arming needs a pose younger than the board's timeout, stamped in board time: from its first telemetry
-    link::Frame first;
-    if (!board.next_telemetry(first)) throw std::runtime_error("no telemetry from the firmware");
-    std::uint32_t board_now = first.payload.telemetry.time_ms;
-    while (board.next(first, 0))  // the freshest frame: older ones waited in the pipe during the upload
-        if (first.which_payload == magmpc_link_Frame_telemetry_tag) board_now = first.payload.telemetry.time_ms;
-    board.send(measure(0, board_now));
-    board.send(link::arm(true));
-
+    std::deque<Pose> history;  // true poses: the camera's frame `latency` before its delivery
     RunResult run;
-    double t_prev = -1, v = 0, omega = 0, frequency = 0, amplitude = s.plant.field, field_plane = plant.theta;
-    std::uint32_t replans = 0;
-    bool seen_armed = false, faulted = false;
+    link::Receiver rx;
+    double v = 0, omega = 0, frequency = 0, amplitude = s.plant.field, field_plane = plant.theta;
+    double next_frame = 0;  // exposure time of the next camera frame [s of board time]
+    std::uint32_t replans = 0, board_ms = 0, reference_start_ms = 0, last_ms = 0;
+    bool armed = false, faulted = false, have_start = false;
     int firmware_faults = 0;
-    link::Frame f;
-    while (board.next_telemetry(f)) {
-        const auto& tm = f.payload.telemetry;
-        if (tm.armed) seen_armed = true;
-        if (!tm.armed && seen_armed) throw std::runtime_error("the firmware disarmed (faults " + std::to_string(tm.faults) + ")");
-        if (!seen_armed) continue;  // frames from before the arm frame arrived
-        if (tm.faults & 0x0Fu) {    // a latched fault (pose timeout when the host fell behind): count, re-arm
-            if (!faulted) ++firmware_faults;
-            faulted = true;
-            board.send(measure(1e-3 * static_cast<double>(tm.time_ms - tm.reference_start_ms), tm.time_ms));
-            board.send(link::arm(true));  // with a fresh pose just before: arming needs one
-            field_plane = plant.theta;  // re-arming sets the board's field plane to the measured heading
-        } else {
-            faulted = false;
+    std::vector<std::uint8_t> bytes;
+    while (board.tick(board_ms, bytes)) {
+        // the plant from the previous tick to this one, in the field the board made, turning at its ω
+        for (std::uint32_t ms = last_ms; ms < board_ms; ++ms) {
+            field_plane += omega * 1e-3;
+            plant.step(s, frequency, amplitude, field_plane, 1e-3);
+            history.push_back({1e-3 * (ms + 1), plant.x, plant.y, plant.theta});
         }
-        const double t = 1e-3 * static_cast<double>(tm.time_ms - tm.reference_start_ms);
-        if (t_prev < 0) t_prev = t;
-        // the plant between two telemetry frames, in the field the board made (frequency, amplitude of its
-        // coil mapping) turning at the commanded ω
-        for (double tau = t_prev; tau < t; tau += s.plant_step) {
-            const double dt = std::min(s.plant_step, t - tau);
-            field_plane += omega * dt;
-            plant.step(s, frequency, amplitude, field_plane, dt);
-            history.push_back({tau + dt, plant.x, plant.y, plant.theta});
-            while (!history.empty() && history.front().t < tau - 1.0) history.pop_front();
+        while (history.size() > 2000) history.pop_front();
+        last_ms = board_ms;
+        const double now = 1e-3 * board_ms;
+        for (const link::Frame& f : rx.push(bytes)) {
+            if (f.which_payload != magmpc_link_Frame_telemetry_tag) continue;
+            const auto& tm = f.payload.telemetry;
+            if (!have_start && tm.reference_start_ms != 0) {
+                have_start = true;
+                reference_start_ms = tm.reference_start_ms;
+            }
+            if (tm.armed) armed = true;
+            if (armed && (tm.faults & 0x0Fu)) {  // a latched fault: counted; re-armed below with a fresh pose
+                if (!faulted) ++firmware_faults;
+                faulted = true;
+            } else {
+                faulted = false;
+            }
+            v = tm.v;
+            omega = tm.omega;
+            frequency = tm.frequency;
+            amplitude = 1e3 * tm.amplitude;
+            if (!armed || !have_start) continue;
+            const double t = 1e-3 * static_cast<double>(tm.time_ms - reference_start_ms);
+            if (tm.replans > replans) {
+                replans = tm.replans;
+                run.replans.push_back({t, tm.mpc_status, tm.iterations, v, omega, clearance(s, t, plant.x, plant.y) < 0});
+            }
+            const PathSample p = path.at(t);
+            run.samples.push_back({t, plant.x, plant.y, plant.theta, p.x, p.y, p.theta, v, omega, frequency, amplitude,
+                                   std::hypot(plant.x - p.x, plant.y - p.y), path.distance_to_path(plant.x, plant.y),
+                                   clearance(s, t, plant.x, plant.y)});
+            run.metrics.missed_ticks = tm.missed_ticks;
+            run.metrics.tick_instructions_max = tm.tick_instructions_max;
+            run.metrics.solve_instructions_max = tm.solve_instructions_max;
         }
-        t_prev = t;
-        v = tm.v;
-        omega = tm.omega;
-        frequency = tm.frequency;
-        amplitude = 1e3 * tm.amplitude;
-        if (tm.replans > replans) {
-            replans = tm.replans;
-            run.replans.push_back({t, tm.mpc_status, tm.iterations, v, omega, clearance(s, t, plant.x, plant.y) < 0});
+        if (have_start && 1e-3 * (board_ms - reference_start_ms) >= s.duration) break;
+        top_up(have_start ? 1e-3 * (board_ms - reference_start_ms) : 0.0);
+        // the camera: frames at its rate, each delivered `latency` after its exposure, stamped with it
+        bool delivered = false;
+        while (next_frame + s.vision.latency <= now + 1e-9) {
+            Pose q = history.empty() ? Pose{next_frame, plant.x, plant.y, plant.theta} : history.front();
+            for (const Pose& h : history)
+                if (h.t <= next_frame + 1e-9) q = h;
+            send(link::pose(static_cast<std::uint32_t>(std::lround(1e3 * q.t)),
+                            static_cast<float>(q.x + s.vision.position_noise * gauss(rng)),
+                            static_cast<float>(q.y + s.vision.position_noise * gauss(rng)),
+                            static_cast<float>(q.theta + s.vision.heading_noise * gauss(rng))));
+            next_frame += 1.0 / s.vision.rate;
+            delivered = true;
         }
-        const PathSample p = path.at(t);
-        run.samples.push_back({t, plant.x, plant.y, plant.theta, p.x, p.y, p.theta, v, omega, frequency, amplitude,
-                               std::hypot(plant.x - p.x, plant.y - p.y),
-                               path.distance_to_path(plant.x, plant.y), clearance(s, t, plant.x, plant.y)});
-        if (t >= s.duration) break;
-        board.send(measure(t, tm.time_ms));
-        uploader.top_up(board, static_cast<std::uint32_t>(t / Ts), 40);
+        // arming (at the start, and after a latched fault) goes right after a pose: it needs a fresh one
+        if (delivered && (!armed || faulted)) {
+            send(link::arm(true));
+            if (!armed) field_plane = plant.theta;
+        }
+        board.reply(out);
+        out.clear();
     }
-    if (run.samples.empty() || run.samples.back().t < s.duration) throw std::runtime_error("the firmware stopped sending telemetry");
-    run.metrics = compute_metrics(s, run);
+    if (run.samples.empty() || run.samples.back().t < s.duration - 0.1) throw std::runtime_error("the firmware stopped before the end of the scenario");
+    run.metrics = [&] {
+        Metrics m = compute_metrics(s, run);
+        m.missed_ticks = run.metrics.missed_ticks;
+        m.tick_instructions_max = run.metrics.tick_instructions_max;
+        m.solve_instructions_max = run.metrics.solve_instructions_max;
+        return m;
+    }();
     run.metrics.firmware_faults = firmware_faults;
     return run;
 }

@@ -47,6 +47,8 @@ struct Metrics {
     int field_saturated_ticks = 0, field_fault_ticks = 0, frequency_capped_ticks = 0;
     int omega_sign_changes_near_obstacle = 0;  // oscillation while passing an obstacle
     int firmware_faults = 0;                 // firmware in the loop: latched faults (each re-armed by the host)
+    std::uint32_t missed_ticks = 0;          // firmware in the loop: late ticks (the board's count)
+    std::uint32_t tick_instructions_max = 0, solve_instructions_max = 0;  // firmware: the board's maxima
     bool finite = true;                      // no NaN anywhere
 };
 
@@ -59,9 +61,10 @@ struct RunResult {
 /// Runs the scenario once with the given noise seed.
 RunResult simulate(const Scenario& s, std::uint64_t seed);
 
-/// Runs the scenario with the coil driver firmware in the loop: the ELF in QEMU gets the reference, the
-/// obstacles and the poses over its serial link and commands the robot; the plant and the vision are the
-/// same as in simulate(). Board time follows wall time, so a run takes as long as the scenario.
+/// Runs the scenario with the coil driver firmware in the loop: the ELF (built with the lock-step link) in
+/// QEMU under -icount gets the reference, the obstacles and the poses over its link and commands the robot;
+/// the plant moves in the board's virtual time, tick by tick. Deterministic: the same seed gives the same
+/// bits on any machine under any load. The plant and the vision are the same as in simulate().
 RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const std::string& elf, const std::string& workdir);
 
 /// The robot: rolls at η·perimeter·(mean rotation rate of the field at frequency f, above step-out the

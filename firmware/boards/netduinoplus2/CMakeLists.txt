@@ -6,6 +6,7 @@
 #   MAGMPC_NANOPB_DIR, MAGMPC_PB_DIR         nanopb runtime sources, generated link messages
 #   MAGMPC_FIRMWARE_DIR, MAGMPC_RUNTIME_INCLUDE
 #   MAGMPC_FLASH_BUDGET, MAGMPC_RAM_BUDGET   bytes; the build fails above them
+#   MAGMPC_FW_LOCKSTEP                       ON: the lock-step link of the firmware-in-the-loop instead of USART1
 cmake_minimum_required(VERSION 3.20)
 project(magmpc_firmware C)
 
@@ -28,7 +29,7 @@ target_include_directories(${MAGMPC_FW_NAME}.elf PRIVATE ${board} ${fw}/app ${fw
   ${MAGMPC_FW_COILS_DIR} ${MAGMPC_RUNTIME_INCLUDE})
 target_compile_definitions(${MAGMPC_FW_NAME}.elf PRIVATE MAGMPC_APP_MPC=${MAGMPC_FW_MPC} MAGMPC_APP_MPC_U=${mpc_upper}
   MAGMPC_APP_MPC_HEADER="${MAGMPC_FW_MPC}.h" MAGMPC_APP_COILS=${MAGMPC_FW_COILS} MAGMPC_APP_COILS_U=${coils_upper}
-  MAGMPC_APP_COILS_HEADER="${MAGMPC_FW_COILS}.h")
+  MAGMPC_APP_COILS_HEADER="${MAGMPC_FW_COILS}.h" MAGMPC_BOARD_LOCKSTEP=$<BOOL:${MAGMPC_FW_LOCKSTEP}>)
 target_compile_options(${MAGMPC_FW_NAME}.elf PRIVATE ${strict} -O2 -ffp-contract=off -fno-math-errno -fstack-usage
   -ffunction-sections -fdata-sections)
 target_link_libraries(${MAGMPC_FW_NAME}.elf PRIVATE fw_nanopb m)

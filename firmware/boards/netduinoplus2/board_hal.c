@@ -1,5 +1,6 @@
 #include "board_hal.h"
 
+#include "semihosting.h"
 #include "timer.h"
 #include "usart.h"
 
@@ -10,11 +11,6 @@
 #define IWDG_KR REG(0x40003000u)
 #define IWDG_PR REG(0x40003004u)
 #define IWDG_RLR REG(0x40003008u)
-
-/* SysTick from the core clock. (QEMU 7.2 never raises it under a fixed -icount shift: run the firmware
-   without -icount; the instruction counts in the benchmarks come from the programs without interrupts.) */
-#define SYST_ENABLE_TICKINT_CORE 0x7u
-#define TICK_RELOAD (BOARD_CORE_HZ / BOARD_TICK_HZ - 1u)
 
 volatile float board_coil_setpoints[MAGMPC_HAL_COILS];
 static volatile uint32_t board_ticks;
@@ -27,17 +23,110 @@ static void board_set_currents(void* c, const float currents[MAGMPC_HAL_COILS]) 
     for (e = 0; e < MAGMPC_HAL_COILS; ++e) board_coil_setpoints[e] = currents[e];
 }
 
-/* Milliseconds: whole ticks plus the part of the current tick SysTick has counted down. */
+/*
+ * The tick: on the real link SysTick from the core clock (QEMU raises it on time in real-time runs); in
+ * lock-step TIM3's update interrupt, which QEMU models on its virtual clock and so fires under -icount
+ * (SysTick does not, in QEMU 7.2).
+ */
+#define SYST_ENABLE_TICKINT_CORE 0x7u
+#define TICK_RELOAD (BOARD_CORE_HZ / BOARD_TICK_HZ - 1u)
+
+#if MAGMPC_BOARD_LOCKSTEP
+static volatile uint32_t board_tick_started; /* TIM2 (ns of virtual time) at the last tick */
+#endif
+
+/* Microseconds the current tick has run. */
+static uint32_t board_tick_us(void) {
+#if MAGMPC_BOARD_LOCKSTEP
+    /* from TIM2 rather than TIM3's count, which QEMU's model does not wrap at the reload value */
+    const uint32_t us = (timer_now() - board_tick_started) / 1000u;
+    return us < 1000000u / BOARD_TICK_HZ ? us : 1000000u / BOARD_TICK_HZ - 1u;
+#else
+    return (TICK_RELOAD - SYST_CVR) / (BOARD_CORE_HZ / 1000000u);
+#endif
+}
+
+/* Milliseconds: whole ticks plus the part of the current tick. */
 static uint32_t board_millis(void* c) {
-    uint32_t ticks, value;
+    uint32_t ticks, us;
     (void)c;
     do {
         ticks = board_ticks;
-        value = SYST_CVR;
+        us = board_tick_us();
     } while (ticks != board_ticks);
-    return ticks * (1000u / BOARD_TICK_HZ) + (TICK_RELOAD - value) / (BOARD_CORE_HZ / 1000u);
+    return ticks * (1000u / BOARD_TICK_HZ) + us / 1000u;
 }
 
+#if MAGMPC_BOARD_LOCKSTEP
+/*
+ * Lock-step serial link (firmware-in-the-loop under QEMU -icount): instead of USART1, at every tick the board
+ * hands the host what it wrote since the last tick and takes what the host has for it, through semihosting
+ * on two FIFOs the host created in QEMU's working directory. The vCPU stands still during the calls, so the
+ * board's virtual time and everything it computes depend only on its instructions and these bytes: two runs
+ * give the same bits whatever else the machine does.
+ *   board → host: u32 'LSTP', u32 board ms, u32 n, n bytes;   host → board: u32 n, n bytes (n ≤ RX ring).
+ * The host ends the run by closing its FIFO: the board exits (status 0).
+ */
+#define LOCKSTEP_MAGIC 0x5054534Cu /* "LSTP" */
+#define LOCKSTEP_TX 8192u
+#define LOCKSTEP_RX 2048u
+static uint8_t lockstep_tx[LOCKSTEP_TX];
+static uint32_t lockstep_tx_length, lockstep_tx_dropped;
+static uint8_t lockstep_rx[LOCKSTEP_RX];
+static volatile uint32_t lockstep_rx_head, lockstep_rx_tail; /* head: the main loop; tail: the tick */
+static int lockstep_out = -1, lockstep_in = -1;
+
+static void lockstep_read_all(void* buffer, size_t size) {
+    uint8_t* b = (uint8_t*)buffer;
+    while (size > 0) {
+        const size_t n = semihosting_read(lockstep_in, b, size);
+        if (n == 0) semihosting_exit(0); /* the host closed the link: the run is over */
+        b += n;
+        size -= n;
+    }
+}
+
+static void lockstep_exchange(uint32_t now_ms) {
+    uint32_t header[3], n, i;
+    uint8_t chunk[256];
+    header[0] = LOCKSTEP_MAGIC;
+    header[1] = now_ms;
+    header[2] = lockstep_tx_length;
+    semihosting_write(lockstep_out, header, sizeof header);
+    if (lockstep_tx_length > 0) semihosting_write(lockstep_out, lockstep_tx, lockstep_tx_length);
+    lockstep_tx_length = 0;
+    lockstep_read_all(&n, sizeof n);
+    while (n > 0) {
+        const uint32_t k = n < sizeof chunk ? n : (uint32_t)sizeof chunk;
+        lockstep_read_all(chunk, k);
+        for (i = 0; i < k; ++i) {
+            const uint32_t next = (lockstep_rx_tail + 1u) % LOCKSTEP_RX;
+            if (next == lockstep_rx_head) break; /* full: the host sends at most what fits */
+            lockstep_rx[lockstep_rx_tail] = chunk[i];
+            lockstep_rx_tail = next;
+        }
+        n -= k;
+    }
+}
+
+static int board_serial_read(void* c, uint8_t* byte) {
+    (void)c;
+    if (lockstep_rx_head == lockstep_rx_tail) return 0;
+    *byte = lockstep_rx[lockstep_rx_head];
+    lockstep_rx_head = (lockstep_rx_head + 1u) % LOCKSTEP_RX;
+    return 1;
+}
+
+/* From the main loop only (the application sends from its poll): the tick reads the buffer between polls. */
+static void board_serial_write(void* c, const uint8_t* data, size_t length) {
+    size_t i;
+    (void)c;
+    for (i = 0; i < length; ++i) {
+        if (lockstep_tx_length < LOCKSTEP_TX) lockstep_tx[lockstep_tx_length++] = data[i];
+        else ++lockstep_tx_dropped;
+    }
+}
+#else
 static int board_serial_read(void* c, uint8_t* byte) {
     (void)c;
     return usart1_read(byte);
@@ -47,6 +136,7 @@ static void board_serial_write(void* c, const uint8_t* data, size_t length) {
     (void)c;
     usart1_write(data, length);
 }
+#endif
 
 static void board_watchdog_kick(void* c) {
     (void)c;
@@ -64,7 +154,16 @@ static const magmpc_hal board_hal = {0, board_set_currents, board_millis, board_
                                      board_watchdog_kick, board_counter, BOARD_COUNTER_HZ};
 
 const magmpc_hal* board_hal_init(void) {
+#if MAGMPC_BOARD_LOCKSTEP
+    lockstep_out = semihosting_open("lockstep.out", "wb"); /* the host opens them in the same order */
+    lockstep_in = semihosting_open("lockstep.in", "rb");
+    if (lockstep_out < 0 || lockstep_in < 0) {
+        semihosting_write0("lockstep: cannot open lockstep.out / lockstep.in\n");
+        semihosting_exit(98);
+    }
+#else
     usart1_init(115200u, BOARD_CORE_HZ / 2u);
+#endif
     timer_start();
     /* IWDG: 32 kHz / 32 = 1 kHz, reload 500: a stuck main loop resets the board after 0.5 s */
     IWDG_KR = 0xCCCCu;
@@ -78,12 +177,32 @@ const magmpc_hal* board_hal_init(void) {
 void board_start_tick(void (*tick)(void*), void* arg) {
     board_tick_fn = tick;
     board_tick_arg = arg;
+#if MAGMPC_BOARD_LOCKSTEP
+    tick_timer_start(BOARD_TICK_HZ);
+#else
     SYST_RVR = TICK_RELOAD;
     SYST_CVR = 0u;
     SYST_CSR = SYST_ENABLE_TICKINT_CORE;
+#endif
 }
 
+void board_idle(void) {
+#if MAGMPC_BOARD_LOCKSTEP
+    __asm volatile("wfi"); /* until the next tick: under -icount sleep=off, virtual time skips ahead */
+#endif
+}
+
+#if MAGMPC_BOARD_LOCKSTEP
+void magmpc_tim3_handler(void) {
+    tick_timer_ack();
+    board_tick_started = timer_now();
+    ++board_ticks;
+    lockstep_exchange(board_ticks * (1000u / BOARD_TICK_HZ));
+    if (board_tick_fn) board_tick_fn(board_tick_arg);
+}
+#else
 void magmpc_systick_handler(void) {
     ++board_ticks;
     if (board_tick_fn) board_tick_fn(board_tick_arg);
 }
+#endif

@@ -10,8 +10,9 @@ extern uint32_t _data_load, _data_start, _data_end, _bss_start, _bss_end, _stack
 int main(void);
 void magmpc_reset_handler(void);
 void magmpc_fault_handler(void);
-/* The 100 Hz tick of an application; a program that enables SysTick defines it. */
+/* The 100 Hz tick of an application: SysTick or TIM3 (IRQ 29), defined by the program that enables it. */
 void magmpc_systick_handler(void) __attribute__((weak, alias("magmpc_fault_handler")));
+void magmpc_tim3_handler(void) __attribute__((weak, alias("magmpc_fault_handler")));
 
 /* CPACR: full access to CP10 and CP11 (the single-precision FPU). */
 #define SCB_CPACR (*(volatile uint32_t*)0xE000ED88u)
@@ -21,7 +22,9 @@ void magmpc_systick_handler(void) __attribute__((weak, alias("magmpc_fault_handl
 
 typedef void (*vector_t)(void);
 
-__attribute__((section(".isr_vector"), used)) static const vector_t vectors[16] = {
+#define IRQ_TIM3 29
+#define F magmpc_fault_handler
+__attribute__((section(".isr_vector"), used)) static const vector_t vectors[16 + IRQ_TIM3 + 1] = {
     (vector_t)(uintptr_t)&_stack_top, /* initial stack pointer */
     magmpc_reset_handler,
     magmpc_fault_handler, /* NMI */
@@ -35,7 +38,11 @@ __attribute__((section(".isr_vector"), used)) static const vector_t vectors[16] 
     0,
     magmpc_fault_handler, /* PendSV */
     magmpc_systick_handler, /* SysTick */
+    /* IRQ 0-28: not enabled by any program here */
+    F, F, F, F, F, F, F, F, F, F, F, F, F, F, F, F, F, F, F, F, F, F, F, F, F, F, F, F, F,
+    magmpc_tim3_handler, /* IRQ 29: TIM3 */
 };
+#undef F
 
 void magmpc_reset_handler(void) {
     uint32_t* src = &_data_load;

@@ -252,6 +252,14 @@ struct Input {  // the bridge's standard input, a pipe the test writes
     }
 };
 
+/// The bridge on the pty's other end, its standard input the test's pipe.
+link::BridgeOptions options_for(const Pty& pty, const Input& in) {
+    link::BridgeOptions o;
+    o.port = pty.name;
+    o.input_fd = in.fd[0];
+    return o;
+}
+
 fs::path reference_file(int samples) {
     const fs::path f = fs::temp_directory_path() / ("magmpc_ref_" + std::to_string(::getpid()) + ".csv");
     std::ofstream out(f);
@@ -345,11 +353,9 @@ TEST(Bridge, GarbageFromTheBoardIsCountedAndTheLinkGoesOn) {
     Pty pty;
     FakeBoard board(pty);
     board.garbage = true;
-    link::BridgeOptions o;
-    o.port = pty.name;
-    o.duration_s = 0.5;
     Input in;
-    o.input_fd = in.fd[0];
+    link::BridgeOptions o = options_for(pty, in);
+    o.duration_s = 0.5;
     std::ostringstream out, err;
     link::BridgeStats stats;
     EXPECT_EQ(link::run_bridge(o, out, err, &stats), link::kBridgeOk) << err.str();
@@ -365,11 +371,9 @@ TEST(Bridge, GarbageFromTheBoardIsCountedAndTheLinkGoesOn) {
 TEST(Bridge, ABoardOfAnotherProtocolVersionIsNotDriven) {
     Pty pty;
     FakeBoard board(pty, 2);
-    link::BridgeOptions o;
-    o.port = pty.name;
-    o.arm = true;
     Input in;
-    o.input_fd = in.fd[0];
+    link::BridgeOptions o = options_for(pty, in);
+    o.arm = true;
     std::ostringstream out, err;
     EXPECT_EQ(link::run_bridge(o, out, err), link::kBridgeBoard);
     EXPECT_NE(err.str().find("speaks protocol version 2, this bridge version 1"), std::string::npos) << err.str();
@@ -382,11 +386,9 @@ TEST(Bridge, ASilentBoardIsReported) {
     Pty pty;
     FakeBoard board(pty);
     board.silent = true;
-    link::BridgeOptions o;
-    o.port = pty.name;
-    o.wait_board_ms = 200;
     Input in;
-    o.input_fd = in.fd[0];
+    link::BridgeOptions o = options_for(pty, in);
+    o.wait_board_ms = 200;
     std::ostringstream out, err;
     EXPECT_EQ(link::run_bridge(o, out, err), link::kBridgeBoard);
     EXPECT_NE(err.str().find("no frame from the board on " + pty.name + " within 200 ms"), std::string::npos) << err.str();
@@ -395,11 +397,9 @@ TEST(Bridge, ASilentBoardIsReported) {
 TEST(Bridge, ADeviceThatVanishesMidRunEndsTheBridgeCleanly) {
     Pty pty;
     auto board = std::make_unique<FakeBoard>(pty);
-    link::BridgeOptions o;
-    o.port = pty.name;
-    o.duration_s = 5;
     Input in;
-    o.input_fd = in.fd[0];
+    link::BridgeOptions o = options_for(pty, in);
+    o.duration_s = 5;
     std::ostringstream out, err;
     std::thread unplug([&] {
         std::this_thread::sleep_for(300ms);

@@ -263,8 +263,10 @@ static int app_take_params(magmpc_app* app, const magmpc_link_Params* p) {
     return 1;
 }
 
-/* Arming needs a pose younger than the timeout; it clears the latched faults (the tick's at its next run). */
+/* Arming needs a pose younger than the timeout; it clears the latched faults (the tick's at its next run).
+   Arming an armed board without a latched fault changes nothing (a host may repeat it). */
 static int app_arm(magmpc_app* app, int armed, uint32_t now) {
+    if (armed && app->armed && !(magmpc_app_faults(app) & 0x0Fu)) return 1; /* already armed: nothing to do */
     if (armed) {
         if (magmpc_controller_pose_age(&app->ctl, now) > app->settings.pose_timeout_ms) return 0;
         app->loop_faults = 0;

@@ -95,6 +95,7 @@ int main(int argc, char** argv) {
             if (f.which_payload == magmpc_link_Frame_telemetry_tag) board_now = f.payload.telemetry.time_ms;
         board.send(link::pose(board_now, static_cast<float>(x), static_cast<float>(y), static_cast<float>(th)));
         board.send(link::arm(true));
+        std::uint32_t arm_sent_ms = board_now;
 
         Replay replay;
         std::uint32_t last_time = 0, replans_seen = 0;
@@ -127,6 +128,7 @@ int main(int argc, char** argv) {
                 outage_done = true;  // re-arm after the outage: a fresh pose first, or arming is refused
                 board.send(link::pose(t.time_ms, static_cast<float>(x), static_cast<float>(y), static_cast<float>(th)));
                 board.send(link::arm(true));
+                arm_sent_ms = t.time_ms;
             }
             if ((t.faults & kPoseTimeoutFault) && !fault_seen) fault_seen = true;
             // The latch comes at the first tick with the last pose older than the timeout: by board time
@@ -158,6 +160,12 @@ int main(int argc, char** argv) {
             if (!in_outage) {
                 board.send(link::pose(t.time_ms, static_cast<float>(x), static_cast<float>(y), static_cast<float>(th)));
                 last_stamp = t.time_ms;
+                // An arm frame that found the pose stale (QEMU runs in real time here: a loaded host delays the
+                // link) was refused: arm again right after this fresh pose, as a host does.
+                if ((!t.armed || (outage_done && (t.faults & kPoseTimeoutFault))) && t.time_ms >= arm_sent_ms + 300u) {
+                    board.send(link::arm(true));
+                    arm_sent_ms = t.time_ms;
+                }
             }
             if (t.time_ms > 24000) {
                 final_error = std::abs(std::hypot(x, y) - 2.0);  // cross-track: off the circle

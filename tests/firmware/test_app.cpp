@@ -208,6 +208,21 @@ TEST_F(App, ArmingNeedsAPoseYoungerThanTheTimeout) {
     EXPECT_TRUE(faults() & MAGMPC_APP_FAULT_POSE_TIMEOUT);
 }
 
+TEST_F(App, ArmingAnArmedBoardChangesNothing) {
+    arm_on_line();
+    for (int s = 0; s < 40; ++s) {
+        send(link::pose(hal_->now_ms, -2.0f + 0.00025f * static_cast<float>(hal_->now_ms), 0.05f, 0.0f));
+        run(30);
+    }
+    const std::uint32_t replans = app_->replans, arm_seq = app_->arm_seq;
+    const magmpc_controller_command u = command();
+    send(link::arm(true));  // a host repeating its arm frame
+    run(20);
+    EXPECT_EQ(app_->replans, replans) << "no extra replan";
+    EXPECT_EQ(app_->arm_seq, arm_seq) << "no reset of the field plane";
+    EXPECT_EQ(command().v, u.v);
+}
+
 TEST_F(App, TheWatchdogIsKickedOnlyWhileBothTheLoopAndTheTickRun) {
     run(300);
     EXPECT_FALSE(magmpc_host_hal_watchdog_expired(hal_.get()));

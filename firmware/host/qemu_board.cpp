@@ -12,7 +12,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <thread>
 #include <stdexcept>
 
@@ -107,13 +106,19 @@ QemuPtyBoard::QemuPtyBoard(const std::string& elf, const std::string& log) {
                "-kernel", elf.c_str(), static_cast<char*>(nullptr));
         _exit(127);
     }
-    const std::regex redirected("char device redirected to (/dev/pts/[0-9]+)");
+    const std::string said = "char device redirected to ", pts = "/dev/pts/";  // QEMU's line (no <regex>: GCC 12
+                                                                              // warns inside it under the sanitizers)
     for (int i = 0; i < 500 && device_.empty(); ++i) {  // QEMU prints the device before it starts the guest
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
         std::ifstream in(log);
         std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-        std::smatch m;
-        if (std::regex_search(text, m, redirected)) device_ = m[1];
+        const auto at = text.find(said + pts);
+        if (at != std::string::npos) {  // "/dev/pts/" and the digits after it
+            const std::size_t from = at + said.size(), digits = from + pts.size();
+            std::size_t end = digits;
+            while (end < text.size() && text[end] >= '0' && text[end] <= '9') ++end;
+            if (end > digits) device_ = text.substr(from, end - from);
+        }
         int st = 0;
         if (device_.empty() && waitpid(pid_, &st, WNOHANG) == pid_) {
             pid_ = -1;

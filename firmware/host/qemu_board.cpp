@@ -13,9 +13,43 @@
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <vector>
 #include <stdexcept>
 
 namespace magmpc::link {
+
+namespace {
+
+/// Starts QEMU's netduinoplus2 on `elf` with `serial` (its serial-port options), semihosting on, QEMU's own
+/// messages to `log`, in the directory `cwd` (empty: this one), under `timeout SECONDS` when given. Returns
+/// the pid; the three boards below differ only in these arguments.
+pid_t spawn_qemu(const std::string& elf, const std::vector<std::string>& serial, const std::string& log,
+                 const std::string& cwd = {}, int timeout_s = 0) {
+    std::vector<std::string> args;
+    if (timeout_s > 0) args = {"timeout", std::to_string(timeout_s)};
+    for (const char* a : {"qemu-system-arm", "-M", "netduinoplus2", "-nographic", "-monitor", "none"}) args.emplace_back(a);
+    args.insert(args.end(), serial.begin(), serial.end());
+    for (const std::string& a : {std::string("-semihosting-config"), std::string("enable=on,target=native"), std::string("-kernel"), elf})
+        args.push_back(a);
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("fork failed");
+    if (pid == 0) {
+        if (!cwd.empty() && chdir(cwd.c_str()) != 0) _exit(126);
+        const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        if (fd >= 0) {  // QEMU's own messages (its "terminating on signal" at the end) go to the log
+            dup2(fd, STDOUT_FILENO);
+            dup2(fd, STDERR_FILENO);
+        }
+        execvp(argv[0], argv.data());
+        _exit(127);
+    }
+    return pid;
+}
+
+}  // namespace
 
 QemuBoard::QemuBoard(const std::string& elf, const std::string& dir) {
     if (!std::filesystem::exists(elf)) throw std::runtime_error("no firmware ELF at " + elf);
@@ -24,20 +58,7 @@ QemuBoard::QemuBoard(const std::string& elf, const std::string& dir) {
     std::filesystem::remove(in);
     std::filesystem::remove(out);
     if (mkfifo(in.c_str(), 0600) != 0 || mkfifo(out.c_str(), 0600) != 0) throw std::runtime_error("mkfifo failed in " + dir);
-    pid_ = fork();
-    if (pid_ < 0) throw std::runtime_error("fork failed");
-    if (pid_ == 0) {
-        const int log = open((dir + "/qemu.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-        if (log >= 0) {  // QEMU's own messages (its "terminating on signal" at the end) go to the log
-            dup2(log, STDOUT_FILENO);
-            dup2(log, STDERR_FILENO);
-        }
-        const std::string chardev = "pipe,id=s0,path=" + dir + "/serial";
-        execlp("timeout", "timeout", "900", "qemu-system-arm", "-M", "netduinoplus2", "-nographic", "-monitor", "none",
-               "-chardev", chardev.c_str(), "-serial", "chardev:s0", "-semihosting-config", "enable=on,target=native",
-               "-kernel", elf.c_str(), static_cast<char*>(nullptr));
-        _exit(127);
-    }
+    pid_ = spawn_qemu(elf, {"-chardev", "pipe,id=s0,path=" + dir + "/serial", "-serial", "chardev:s0"}, dir + "/qemu.log", {}, 900);
     wr_ = open(in.c_str(), O_WRONLY);
     rd_ = open(out.c_str(), O_RDONLY | O_NONBLOCK);
     if (wr_ < 0 || rd_ < 0) throw std::runtime_error("cannot open the serial pipes in " + dir);
@@ -93,19 +114,7 @@ bool QemuBoard::wait_ready(int timeout_ms) {
 QemuPtyBoard::QemuPtyBoard(const std::string& elf, const std::string& log) {
     if (!std::filesystem::exists(elf)) throw std::runtime_error("no firmware ELF at " + elf);
     std::filesystem::remove(log);
-    pid_ = fork();
-    if (pid_ < 0) throw std::runtime_error("fork failed");
-    if (pid_ == 0) {
-        const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-        if (fd >= 0) {
-            dup2(fd, STDOUT_FILENO);
-            dup2(fd, STDERR_FILENO);
-        }
-        execlp("qemu-system-arm", "qemu-system-arm", "-M", "netduinoplus2", "-nographic", "-monitor", "none",
-               "-chardev", "pty,id=s0", "-serial", "chardev:s0", "-semihosting-config", "enable=on,target=native",
-               "-kernel", elf.c_str(), static_cast<char*>(nullptr));
-        _exit(127);
-    }
+    pid_ = spawn_qemu(elf, {"-chardev", "pty,id=s0", "-serial", "chardev:s0"}, log);
     const std::string said = "char device redirected to ", pts = "/dev/pts/";  // QEMU's line (no <regex>: GCC 12
                                                                               // warns inside it under the sanitizers)
     for (int i = 0; i < 500 && device_.empty(); ++i) {  // QEMU prints the device before it starts the guest
@@ -172,20 +181,8 @@ QemuLockstepBoard::QemuLockstepBoard(const std::string& elf, const std::string& 
     std::filesystem::remove(in);
     if (mkfifo(out.c_str(), 0600) != 0 || mkfifo(in.c_str(), 0600) != 0) throw std::runtime_error("mkfifo failed in " + dir);
     const std::string abs_elf = std::filesystem::absolute(elf).string();
-    pid_ = fork();
-    if (pid_ < 0) throw std::runtime_error("fork failed");
-    if (pid_ == 0) {
-        if (chdir(dir.c_str()) != 0) _exit(126);  // the board opens its FIFOs relative to QEMU's directory
-        const int log = open("qemu.log", O_WRONLY | O_CREAT | O_TRUNC, 0600);
-        if (log >= 0) {
-            dup2(log, STDOUT_FILENO);
-            dup2(log, STDERR_FILENO);
-        }
-        execlp("qemu-system-arm", "qemu-system-arm", "-M", "netduinoplus2", "-nographic", "-monitor", "none", "-serial",
-               "none", "-icount", "shift=0,align=off,sleep=off", "-semihosting-config", "enable=on,target=native",
-               "-kernel", abs_elf.c_str(), static_cast<char*>(nullptr));
-        _exit(127);
-    }
+    // in `dir`: the board opens its FIFOs relative to QEMU's directory
+    pid_ = spawn_qemu(abs_elf, {"-serial", "none", "-icount", "shift=0,align=off,sleep=off"}, "qemu.log", dir);
     // The board opens lockstep.out, then lockstep.in: the same order here (each open waits for the other end).
     from_ = open(out.c_str(), O_RDONLY);
     to_ = open(in.c_str(), O_WRONLY);

@@ -312,7 +312,7 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
             Pose q = history.empty() ? Pose{next_frame, plant.x, plant.y, plant.theta} : history.front();
             for (const Pose& h : history)
                 if (h.t <= next_frame + 1e-9) q = h;
-            send(link::pose(static_cast<std::uint32_t>(std::lround(1e3 * q.t)),
+            send(link::pose(to_ms(q.t),
                             static_cast<float>(q.x + s.vision.position_noise * gauss(rng)),
                             static_cast<float>(q.y + s.vision.position_noise * gauss(rng)),
                             static_cast<float>(q.theta + s.vision.heading_noise * gauss(rng))));

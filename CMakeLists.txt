@@ -15,7 +15,8 @@ set(MAGMPC_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
 option(MAGMPC_REQUIRE_SHARED "Tests that need the shared data fail instead of skipping when it is missing (CI)" OFF)
 if(MAGMPC_REQUIRE_SHARED)
   set(missing "")
-  foreach(f qp-testset/optima.tsv calibration/mfg-100/coil0.txt benchmark-H/H_n4_r0/instances.txt)
+  foreach(f qp-testset/optima.tsv calibration/mfg-100/coil0.txt calibration/mpem/OctoMag_Calibration.yaml
+            benchmark-H/H_n4_r0/instances.txt)
     if(NOT EXISTS ${MAGMPC_SHARED_DIR}/${f})
       list(APPEND missing ${MAGMPC_SHARED_DIR}/${f})
     endif()

@@ -27,12 +27,24 @@ void grid_column(const FieldFit& fit, int coil, const std::array<double, 3>& p, 
     col << b[0], b[1], b[2], jac[0][0], jac[0][1], jac[0][2], jac[1][1], jac[1][2];
 }
 
+void multipole_column(const MpemCalibration& cal, int coil, const std::array<double, 3>& p, Eigen::Ref<Eigen::VectorXd> col) {
+    col.setZero();
+    for (const auto& s : cal.sources) {
+        if (s.coil != coil) continue;
+        std::array<double, 3> b{};
+        std::array<std::array<double, 3>, 3> g{};
+        multipole_field(s, p, b, g);
+        col += (Eigen::VectorXd(8) << b[0], b[1], b[2], g[0][0], g[0][1], g[0][2], g[1][1], g[1][2]).finished();
+    }
+}
+
 }  // namespace
 
 Eigen::MatrixXd actuation_matrix(const CoilSpec& c, const std::array<double, 3>& p) {
     Eigen::MatrixXd A(8, c.count);
     for (int e = 0; e < c.count; ++e) {
         if (c.model == FieldModel::kDipole) dipole_column(c.dipoles[static_cast<std::size_t>(e)], p, A.col(e));
+        else if (c.model == FieldModel::kMultipole) multipole_column(c.mpem, e, p, A.col(e));
         else grid_column(c.fit, e, p, A.col(e));
     }
     return A;

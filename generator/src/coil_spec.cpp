@@ -36,7 +36,20 @@ double box_distance(const std::array<double, 3>& p, const std::array<double, 3>&
 }
 
 void parse_model(const Reader& r, const YAML::Node& m, const std::string& data_dir, CoilSpec& c) {
-    const std::string type = r.choice(r.required(m, "type", "coils.model"), "coils.model.type", {"dipole", "grid"});
+    const std::string type = r.choice(r.required(m, "type", "coils.model"), "coils.model.type", {"dipole", "grid", "mpem"});
+    if (type == "mpem") {
+        r.check_keys(m, "coils.model", {"type", "file"});
+        c.model = FieldModel::kMultipole;
+        const YAML::Node file = r.required(m, "file", "coils.model");
+        const std::string path = (std::filesystem::path(data_dir) / r.text(file, "coils.model.file")).string();
+        if (!std::filesystem::exists(path)) r.fail(file, "calibration file '" + path + "' does not exist");
+        c.mpem = read_mpem(path);
+        c.data_text += c.mpem.text;
+        if (static_cast<int>(c.mpem.coils.size()) != c.count)
+            r.fail(file, "'" + path + "' lists " + std::to_string(c.mpem.coils.size()) + " coils in its Coil_List, 'coils.count' is " +
+                             std::to_string(c.count));
+        return;
+    }
     if (type == "dipole") {
         r.check_keys(m, "coils.model", {"type", "dipoles"});
         c.model = FieldModel::kDipole;
@@ -85,8 +98,9 @@ void parse_workspace(const Reader& r, const YAML::Node& coils, CoilSpec& c) {
     const YAML::Node w = coils["workspace"];
     if (!w) {
         if (c.model == FieldModel::kDipole) r.required(coils, "workspace", "coils");
-        c.ws_min = c.grids.front().lo;
-        c.ws_max = c.grids.front().hi;
+        c.ws_min = c.model == FieldModel::kGrid ? c.grids.front().lo : c.mpem.ws_min;
+        c.ws_max = c.model == FieldModel::kGrid ? c.grids.front().hi : c.mpem.ws_max;
+        if (c.model == FieldModel::kMultipole) select_sources(c.mpem, c.ws_min, c.ws_max);
         return;
     }
     r.check_keys(w, "coils.workspace", {"min", "max"});
@@ -96,7 +110,10 @@ void parse_workspace(const Reader& r, const YAML::Node& coils, CoilSpec& c) {
         if (!(c.ws_min[a] < c.ws_max[a])) r.fail(w, "'coils.workspace' is empty along axis " + std::to_string(a));
         if (c.model == FieldModel::kGrid && (c.ws_min[a] < c.grids.front().lo[a] - 1e-12 || c.ws_max[a] > c.grids.front().hi[a] + 1e-12))
             r.fail(w, "'coils.workspace' reaches outside the calibrated grid of '" + c.grids.front().file + "'");
+        if (c.model == FieldModel::kMultipole && (c.ws_min[a] < c.mpem.ws_min[a] - 1e-12 || c.ws_max[a] > c.mpem.ws_max[a] + 1e-12))
+            r.fail(w, "'coils.workspace' reaches outside the calibrated workspace of '" + c.mpem.file + "'");
     }
+    if (c.model == FieldModel::kMultipole) select_sources(c.mpem, c.ws_min, c.ws_max);
     for (std::size_t e = 0; e < c.dipoles.size(); ++e)
         if (box_distance(c.dipoles[e].position, c.ws_min, c.ws_max) < 1e-4)
             r.fail(coils["model"]["dipoles"][e], "dipole " + std::to_string(e) + " is within 0.1 mm of the workspace: its field is singular there");
@@ -154,7 +171,11 @@ void parse_coils(const Reader& r, const YAML::Node& coils, const std::string& da
                                   "tick_rate", "fault_ramp_time", "rolling"});
     c.count = r.integer(r.required(coils, "count", "coils"), "coils.count", 3, 16);
     parse_model(r, r.required(coils, "model", "coils"), data_dir, c);
-    if (coils["offset_field"]) c.offset = vec3(r, coils["offset_field"], "coils.offset_field");
+    if (coils["offset_field"]) {
+        if (c.model == FieldModel::kMultipole && c.mpem.has_offset)
+            r.fail(coils["offset_field"], "'coils.offset_field' is given by the calibration's Offset entry already (with its gradient)");
+        c.offset = vec3(r, coils["offset_field"], "coils.offset_field");
+    }
     c.current_max = per_coil(r, r.required(coils, "current_limit", "coils"), "coils.current_limit", c.count);
     c.resistance.assign(static_cast<std::size_t>(c.count), 1.0);
     if (const YAML::Node p = coils["power"]) {

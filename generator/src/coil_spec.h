@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "calibration.h"
+#include "mpem.h"
 #include "spec_types.h"
 
 namespace YAML {
@@ -20,7 +21,7 @@ class Reader;
 
 namespace magmpc::gen {
 
-enum class FieldModel { kDipole, kGrid };
+enum class FieldModel { kDipole, kGrid, kMultipole };
 
 /// Which rows of A(p) the mapping satisfies exactly.
 enum class MappingMode {
@@ -41,6 +42,7 @@ struct CoilSpec {
     std::vector<CalibrationGrid> grids;       ///< kGrid: one measured map per coil
     int degree = 0;                           ///< kGrid: polynomial degree of the fitted model (0: chosen)
     FieldFit fit;                             ///< kGrid: the fitted model
+    MpemCalibration mpem;                     ///< kMultipole: the calibration's sources (after the artefact rule)
     std::array<double, 3> offset{0, 0, 0};   ///< field with all currents zero, T
     std::vector<double> current_max;          ///< A, one per coil
     std::vector<double> resistance;           ///< Ω, one per coil (1 when no power limit)

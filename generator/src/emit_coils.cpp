@@ -49,6 +49,15 @@ std::string dipole_block(const std::vector<Dipole>& dipoles, bool moments, Preci
     return out.str();
 }
 
+/// One brace per row of `rows`, with a trailing comment naming it.
+std::string rows_block(const std::vector<std::vector<double>>& rows, const std::vector<std::string>& names, Precision p) {
+    std::ostringstream out;
+    for (std::size_t k = 0; k < rows.size(); ++k)
+        out << "        { " << literals(rows[k], p) << " }" << (k + 1 < rows.size() ? "," : "") << " /* " << names[k] << " */"
+            << (k + 1 < rows.size() ? "\n" : "");
+    return out.str();
+}
+
 std::string mode_description(MappingMode m) {
     switch (m) {
         case MappingMode::kField: return "field only (3 rows; minimum-power currents, gradient not controlled)";
@@ -72,13 +81,18 @@ std::size_t workspace_bytes(const CoilSpec& c, std::size_t r, int terms) {
     return layout.size();
 }
 
+long keep_out_slots(const CoilSpec& c) { return std::max<long>(1, static_cast<long>(c.mpem.keep_out.size())); }
+
 std::size_t constant_bytes(const CoilSpec& c, std::size_t r, int terms) {
     const long nc = c.count, nt = terms;
+    const long ns = static_cast<long>(c.mpem.sources.size()), no = c.mpem.order, nk = keep_out_slots(c);
     using RealT = RealType;
     CLayout layout(r);
     MAGMPC_COILS_DATA_HEAD_TABLE(MAGMPC_GEN_FIELD, RealT)
     if (c.model == FieldModel::kGrid) {
         MAGMPC_COILS_POLY_MODEL_TABLE(MAGMPC_GEN_FIELD, RealT, nc, nt)
+    } else if (c.model == FieldModel::kMultipole) {
+        MAGMPC_COILS_MULTIPOLE_MODEL_TABLE(MAGMPC_GEN_FIELD, RealT, ns, no, nk)
     } else {
         MAGMPC_COILS_DIPOLE_MODEL_TABLE(MAGMPC_GEN_FIELD, RealT, nc, nt)
     }
@@ -91,7 +105,7 @@ std::size_t constant_bytes(const CoilSpec& c, std::size_t r, int terms) {
 GeneratedFiles generate_coils(const Spec& s) {
     const CoilSpec& c = *s.coils();
     const Precision p = s.precision;
-    const bool poly = c.model == FieldModel::kGrid;
+    const bool poly = c.model == FieldModel::kGrid, multipole = c.model == FieldModel::kMultipole;
     const int terms = poly ? c.fit.terms : 1;
     const std::string spec_file = std::filesystem::path(s.file).filename().string();
     const std::string hash = fnv1a64(s.text + c.data_text);
@@ -120,10 +134,12 @@ GeneratedFiles generate_coils(const Spec& s) {
     ctx.set("count", std::to_string(c.count));
     ctx.set("terms", std::to_string(terms));
     ctx.set("degree", std::to_string(poly ? c.fit.degree : 0));
-    ctx.set("model_poly", poly ? "1" : "0");
+    ctx.set("model_kind", poly ? "MAGMPC_COILS_MODEL_POLY" : (multipole ? "MAGMPC_COILS_MODEL_MULTIPOLE" : "MAGMPC_COILS_MODEL_DIPOLE"));
     ctx.set("map_rows", std::to_string(mapping_rows(c)));
     ctx.set("gradient_requested", c.mode == MappingMode::kFieldGradient ? "1" : "0");
-    ctx.set("model_description", poly ? "field model fitted to measured maps, degree " + std::to_string(c.fit.degree) : "point dipoles");
+    ctx.set("model_description", poly ? "field model fitted to measured maps, degree " + std::to_string(c.fit.degree)
+                                      : (multipole ? "multipole calibration " + std::filesystem::path(c.mpem.file).filename().string()
+                                                   : "point dipoles"));
     ctx.set("mode_description", mode_description(c.mode));
     ctx.set("tick_rate", number(c.tick_rate));
     ctx.set("ramp_time", number(c.fault_ramp_time));
@@ -141,12 +157,55 @@ GeneratedFiles generate_coils(const Spec& s) {
         model.set("coef", coefficient_block(c.fit, p));
         ctx.set("poly", model);
         ctx.set("dipole", false);
+        ctx.set("multipole", false);
+    } else if (multipole) {
+        const auto& cal = c.mpem;
+        std::vector<std::vector<double>> pos, dir, a, b, keep;
+        std::vector<std::string> names, keep_names;
+        std::vector<double> coil_of;
+        for (const auto& src : cal.sources) {
+            pos.push_back({src.position.begin(), src.position.end()});
+            dir.push_back({src.direction.begin(), src.direction.end()});
+            a.push_back(src.a);
+            b.push_back(src.b);
+            names.push_back(src.name);
+            coil_of.push_back(src.coil);
+        }
+        for (const auto& k : cal.keep_out) {
+            keep.push_back({k.begin(), k.end()});
+            keep_names.push_back("a calibration source within " + number(kMpemKeepOut) + " m of the workspace");
+        }
+        if (keep.empty()) {
+            keep.push_back({0, 0, 0});
+            keep_names.push_back("unused (keep_out_count 0)");
+        }
+        std::string coils_list;
+        for (std::size_t k = 0; k < coil_of.size(); ++k) coils_list += (k ? ", " : "") + std::to_string(static_cast<int>(coil_of[k]));
+        data model;
+        model.set("description", std::to_string(cal.sources.size()) + " sources of " + cal.system + ", multipole orders 1.." +
+                                     std::to_string(cal.order) + (cal.has_offset ? "; source coil " + std::to_string(c.count) + ": the offset field" : ""));
+        model.set("sources", std::to_string(cal.sources.size()));
+        model.set("order", std::to_string(cal.order));
+        model.set("keep_out_slots", std::to_string(keep_out_slots(c)));
+        model.set("has_a", cal.has_a ? "1" : "0");
+        model.set("source_coil", coils_list);
+        model.set("positions", rows_block(pos, names, p));
+        model.set("directions", rows_block(dir, names, p));
+        model.set("b", rows_block(b, names, p));
+        model.set("a", rows_block(a, names, p));
+        model.set("keep_out", rows_block(keep, keep_names, p));
+        model.set("keep_out_radius2", c_literal(kMpemKeepOut * kMpemKeepOut, p));
+        model.set("keep_out_count", std::to_string(cal.keep_out.size()));
+        ctx.set("multipole", model);
+        ctx.set("poly", false);
+        ctx.set("dipole", false);
     } else {
         data model;
         model.set("positions", dipole_block(c.dipoles, false, p));
         model.set("moments", dipole_block(c.dipoles, true, p));
         ctx.set("dipole", model);
         ctx.set("poly", false);
+        ctx.set("multipole", false);
     }
     ctx.set("offset", vec(c.offset, p));
     ctx.set("current_max", literals(c.current_max, p));
@@ -169,7 +228,26 @@ GeneratedFiles generate_coils(const Spec& s) {
     files[s.name + ".c"] = render("coils.c.mustache", ctx);
 
     const std::size_t r = p == Precision::kFloat32 ? 4 : 8;
-    nlohmann::ordered_json model = {{"type", poly ? "grid" : "dipole"}};
+    nlohmann::ordered_json model = {{"type", poly ? "grid" : (multipole ? "mpem" : "dipole")}};
+    if (multipole) {
+        const auto& cal = c.mpem;
+        model["calibration_file"] = std::filesystem::path(cal.file).filename().string();
+        model["system"] = cal.system;
+        model["sources"] = cal.sources.size();
+        model["order"] = cal.order;
+        model["offset_field_from_calibration"] = cal.has_offset;
+        model["artefact_rule"] = {
+            {"keep_out_m", kMpemKeepOut},
+            {"negligible_fraction_of_coil_centre_field", kMpemNegligible},
+            {"rule", "a source is dropped when its field is below the fraction of its coil's centre field everywhere in the "
+                     "workspace at least keep_out from it; positions within keep_out of any source are refused"}};
+        nlohmann::ordered_json dropped = nlohmann::ordered_json::array();
+        for (const auto& d : cal.dropped)
+            dropped.push_back({{"source", d.source.name}, {"b_coefficients", d.source.b}, {"distance_from_workspace_m", d.distance},
+                               {"field_bound_beyond_keep_out_T_per_A", d.bound}, {"threshold_T_per_A", d.threshold}});
+        model["dropped_sources"] = dropped;
+        model["keep_out_centres_m"] = cal.keep_out;
+    }
     if (poly) {
         nlohmann::ordered_json heldout = nlohmann::ordered_json::array();
         for (const auto& e : c.fit.heldout) heldout.push_back({{"degree", e.degree}, {"rms_rel", e.rms_rel}, {"max_rel", e.max_rel}});
@@ -182,7 +260,8 @@ GeneratedFiles generate_coils(const Spec& s) {
         model["heldout_error_by_degree"] = heldout;
     }
     const long nc = c.count, nt = terms, m = mapping_rows(c);
-    const long model_flops = poly ? 2 * nc * 12 * nt + 8 * nt : 2 * nc * 60;
+    const long model_flops = poly ? 2 * nc * 12 * nt + 8 * nt
+                                  : (multipole ? static_cast<long>(c.mpem.sources.size()) * (40 + 60 * c.mpem.order) : 2 * nc * 60);
     const long map_flops = 2 * (m * m * nc / 2 + m * m * m / 6 + 2 * m * nc);
     nlohmann::ordered_json manifest = {
         {"generator", {{"name", "magmpc"}, {"version", kVersion}, {"coils_abi", MAGMPC_COILS_ABI}}},

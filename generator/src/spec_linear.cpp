@@ -109,29 +109,73 @@ Matrix solve_dare(const Matrix& A_, const Matrix& B_, const Matrix& Q_, const Ma
                                          (std::abs(l.imag()) > 0 ? " ± " + Reader::number_text(std::abs(l.imag())) + "i" : std::string()));
         }
     }
-    Eigen::MatrixXd P = Q;
-    // Value iteration: slow near marginal stability but simple and exact at its fixed point; the closed-loop
-    // spectral radius is checked afterwards, so a non-stabilising limit is never returned.
-    for (int it = 0; it < 200000; ++it) {
+    const Eigen::Index n = A.rows();
+    const auto gain = [&](const Eigen::MatrixXd& P, Eigen::LDLT<Eigen::MatrixXd>& ldlt) {
         const Eigen::MatrixXd M = R + B.transpose() * P * B;
-        Eigen::LDLT<Eigen::MatrixXd> ldlt(M);
+        ldlt.compute(M);
         if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-12 * std::max(1.0, M.norm())))
             throw std::runtime_error("R + BᵀPB is singular during the Riccati iteration (R = 0 needs B of full column rank)");
-        const Eigen::MatrixXd K = ldlt.solve(B.transpose() * P * A);
+        return Eigen::MatrixXd(ldlt.solve(B.transpose() * P * A));
+    };
+    const auto radius_of = [](const Eigen::MatrixXd& M) { return M.eigenvalues().cwiseAbs().maxCoeff(); };
+    const auto residual = [&](const Eigen::MatrixXd& P) {
+        Eigen::LDLT<Eigen::MatrixXd> ldlt;
+        const Eigen::MatrixXd K = gain(P, ldlt);
+        return (Q + A.transpose() * P * (A - B * K) - P).norm() / std::max(1.0, P.norm());
+    };
+    // Newton's method on the equation (Hewer): from a stabilising gain K, P solves the closed loop's Lyapunov
+    // equation P = (A − BK)ᵀ P (A − BK) + Q + KᵀRK, and K is recomputed from P. Every gain stays stabilising
+    // and P decreases to the stabilising solution quadratically — where the value iteration below converges
+    // only linearly, at the square of the closed loop's spectral radius (with R = 0 that radius can sit near 1
+    // for a perfectly regular problem). The Lyapunov equation is solved through its Kronecker form (nx ≤ 12).
+    const auto newton = [&](Eigen::MatrixXd K, Eigen::MatrixXd& P) {
+        const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n * n, n * n);
+        double best = std::numeric_limits<double>::infinity();
+        for (int it = 0; it < 60; ++it) {
+            const Eigen::MatrixXd closed = A - B * K;
+            Eigen::MatrixXd W = Q + K.transpose() * R * K;
+            Eigen::MatrixXd kron(n * n, n * n);
+            for (Eigen::Index i = 0; i < n; ++i)
+                for (Eigen::Index j = 0; j < n; ++j) kron.block(i * n, j * n, n, n) = closed(j, i) * closed.transpose();
+            const Eigen::VectorXd vec = (I - kron).partialPivLu().solve(Eigen::Map<Eigen::VectorXd>(W.data(), n * n));
+            Eigen::MatrixXd next = Eigen::Map<const Eigen::MatrixXd>(vec.data(), n, n);
+            next = 0.5 * (next + next.transpose());
+            if (!next.allFinite()) return false;
+            const double change = (next - P).norm();
+            P = next;
+            Eigen::LDLT<Eigen::MatrixXd> ldlt;
+            K = gain(P, ldlt);
+            if (change <= 1e-14 * std::max(1.0, P.norm())) break;
+            if (it > 4 && change >= best) break;  // rounding floor reached
+            best = std::min(best, change);
+        }
+        return residual(P) <= 1e-10;
+    };
+    const auto accept = [&](const Eigen::MatrixXd& P) {
+        Eigen::LDLT<Eigen::MatrixXd> ldlt;
+        const double radius = radius_of(A - B * gain(P, ldlt));
+        if (!(radius < 1.0 - 1e-9))
+            throw std::runtime_error("the Riccati solution does not stabilise (A, B): closed-loop spectral radius " +
+                                     Reader::number_text(radius) + " (is (Q, A) detectable?)");
+        return from_eigen(P);
+    };
+    Eigen::MatrixXd P = Q;
+    // Value iteration until its gain stabilises (A, B), then Newton's method from that gain; the closed-loop
+    // spectral radius is checked at the end, so a non-stabilising limit is never returned.
+    for (int it = 0; it < 200000; ++it) {
+        Eigen::LDLT<Eigen::MatrixXd> ldlt;
+        const Eigen::MatrixXd K = gain(P, ldlt);
+        if (it % 8 == 7 && radius_of(A - B * K) < 1.0 - 1e-9) {
+            Eigen::MatrixXd refined = P;
+            if (newton(K, refined)) return accept(refined);
+        }
         Eigen::MatrixXd next = Q + A.transpose() * P * (A - B * K);
         next = 0.5 * (next + next.transpose());
         if (!next.allFinite() || next.norm() > 1e12)
             throw std::runtime_error("the Riccati iteration diverges: (A, B) is not stabilisable");
         const double change = (next - P).norm();
         P = next;
-        if (change <= 1e-13 * std::max(1.0, P.norm())) {
-            const Eigen::MatrixXd closed = A - B * ldlt.solve(B.transpose() * P * A);
-            const double radius = closed.eigenvalues().cwiseAbs().maxCoeff();
-            if (!(radius < 1.0 - 1e-9))
-                throw std::runtime_error("the Riccati solution does not stabilise (A, B): closed-loop spectral radius " +
-                                         Reader::number_text(radius) + " (is (Q, A) detectable?)");
-            return from_eigen(P);
-        }
+        if (change <= 1e-13 * std::max(1.0, P.norm())) return accept(P);
     }
     throw std::runtime_error("the Riccati iteration did not converge in 200000 steps");
 }

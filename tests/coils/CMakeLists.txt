@@ -50,6 +50,37 @@ target_link_libraries(test_coils PRIVATE ${coil_mappings} coils_host_model nlohm
 magmpc_strict_cxx(test_coils)
 gtest_discover_tests(test_coils PROPERTIES LABELS coils)
 
+# The MPEM systems: the examples' float32 mappings (examples/coils) and float64 twins made from the same specs.
+set(mpem_dir ${MAGMPC_SHARED_DIR}/calibration/mpem)
+if(TARGET octomag)
+  set(mpem_mappings "")
+  set(mpem_manifests "")
+  foreach(name octomag minimag cardiomag navion)
+    file(READ ${PROJECT_SOURCE_DIR}/examples/coils/${name}.yaml text)
+    string(REPLACE "name: ${name}\n" "name: ${name}_f64\n" text "${text}")
+    string(REPLACE "precision: float32" "precision: float64" text "${text}")
+    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}_f64.yaml "${text}")
+    magmpc_spec_data_files(${PROJECT_SOURCE_DIR}/examples/coils/${name}.yaml ${mpem_dir} files)
+    magmpc_add_solver(${name}_f64 SPEC ${CMAKE_CURRENT_BINARY_DIR}/${name}_f64.yaml DATA_DIR ${mpem_dir} DEPENDS ${files}
+      ${PROJECT_SOURCE_DIR}/examples/coils/${name}.yaml)
+    list(APPEND mpem_mappings ${name} ${name}_f64)
+    foreach(t ${name} ${name}_f64)
+      get_target_property(m ${t} MAGMPC_MANIFEST)
+      list(APPEND mpem_manifests "${t}=${m}")
+    endforeach()
+  endforeach()
+  string(REPLACE ";" "|" mpem_manifests "${mpem_manifests}")
+  add_executable(test_mpem test_mpem.cpp)
+  target_compile_definitions(test_mpem PRIVATE MAGMPC_MPEM_DIR="${mpem_dir}"
+    MAGMPC_EXAMPLE_COILS="${PROJECT_SOURCE_DIR}/examples/coils" MAGMPC_MPEM_MANIFESTS="${mpem_manifests}")
+  target_link_libraries(test_mpem PRIVATE ${mpem_mappings} coils_host_model nlohmann_json::nlohmann_json GTest::gtest
+    GTest::gtest_main magmpc_sanitizers)
+  magmpc_strict_cxx(test_mpem)
+  gtest_discover_tests(test_mpem PROPERTIES LABELS coils)
+  list(APPEND coil_mappings ${mpem_mappings})
+  set(MAGMPC_COIL_MAPPINGS ${coil_mappings} PARENT_SCOPE)
+endif()
+
 if(MAGMPC_ENABLE_CROSS AND have_mfg100)
   add_executable(coils_target_check coils_target_check.cpp)
   target_include_directories(coils_target_check PRIVATE ${PROJECT_SOURCE_DIR}/tests/target)

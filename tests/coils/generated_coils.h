@@ -36,6 +36,8 @@ public:
     virtual MapResult currents(const Eigen::Vector3d& p, const Eigen::Vector3d& field, const double* gradient) = 0;
     virtual RollResult roll(const Eigen::Vector3d& p, double v, double theta) = 0;
     virtual int actuation(const Eigen::Vector3d& p, Eigen::MatrixXd& A) = 0;
+    /// The 8 field and gradient rows that `currents` make at p (offset included), from the generated _field.
+    virtual int field_rows(const Eigen::Vector3d& p, const Eigen::VectorXd& currents, Eigen::VectorXd& rows) = 0;
     virtual double current_max(int e) const = 0;
     /// The raw C call with NULL / non-finite arguments, for the bad-input tests.
     virtual int currents_raw(const double* p, const double* field, bool null_out) = 0;
@@ -93,6 +95,16 @@ public:
             A.resize(U##_ROWS, U##_NUM_COILS);                                                                     \
             for (int r = 0; r < U##_ROWS; ++r)                                                                     \
                 for (int e = 0; e < U##_NUM_COILS; ++e) A(r, e) = M[r][e];                                         \
+            return status;                                                                                         \
+        }                                                                                                          \
+        int field_rows(const Eigen::Vector3d& p, const Eigen::VectorXd& currents, Eigen::VectorXd& rows) override { \
+            real pr[3] = {static_cast<real>(p(0)), static_cast<real>(p(1)), static_cast<real>(p(2))};             \
+            real I[U##_NUM_COILS], b[3], g[5];                                                                     \
+            for (int e = 0; e < U##_NUM_COILS; ++e) I[e] = static_cast<real>(currents(e));                        \
+            const int status = P##_field(ws_.get(), pr, I, b, g);                                                 \
+            rows.resize(8);                                                                                        \
+            for (int r = 0; r < 3; ++r) rows(r) = b[r];                                                            \
+            for (int r = 0; r < 5; ++r) rows(3 + r) = g[r];                                                        \
             return status;                                                                                         \
         }                                                                                                          \
         double current_max(int e) const override { return P##_current_max(e); }                                    \

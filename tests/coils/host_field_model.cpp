@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <complex>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -233,10 +234,164 @@ private:
 
 Vec3 vec3(const YAML::Node& n) { return Vec3(n[0].as<double>(), n[1].as<double>(), n[2].as<double>()); }
 
+using Complex = std::complex<double>;
+
+/// Hyper-dual numbers a + b ε₁ + c ε₂ + d ε₁ε₂ (ε₁² = ε₂² = 0): evaluating ψ at p + ε₁ e_i + ε₂ e_j gives
+/// ∂²ψ/∂x_i∂x_j in d, exactly to rounding (forward-mode second derivatives, no step size).
+struct HyperDual {
+    double a = 0, b = 0, c = 0, d = 0;
+    HyperDual() = default;
+    HyperDual(double v) : a(v) {}  // NOLINT: a constant
+    HyperDual(double a_, double b_, double c_, double d_) : a(a_), b(b_), c(c_), d(d_) {}
+    /// g applied with its first two derivatives at a.
+    HyperDual apply(double g, double g1, double g2) const { return {g, g1 * b, g1 * c, g1 * d + g2 * b * c}; }
+};
+HyperDual operator+(const HyperDual& x, const HyperDual& y) { return {x.a + y.a, x.b + y.b, x.c + y.c, x.d + y.d}; }
+HyperDual operator-(const HyperDual& x, const HyperDual& y) { return {x.a - y.a, x.b - y.b, x.c - y.c, x.d - y.d}; }
+HyperDual operator*(const HyperDual& x, const HyperDual& y) {
+    return {x.a * y.a, x.a * y.b + x.b * y.a, x.a * y.c + x.c * y.a, x.a * y.d + x.b * y.c + x.c * y.b + x.d * y.a};
+}
+HyperDual operator/(const HyperDual& x, const HyperDual& y) {
+    const double inv = 1.0 / y.a;
+    return x * y.apply(inv, -inv * inv, 2 * inv * inv * inv);
+}
+HyperDual& operator+=(HyperDual& x, const HyperDual& y) { return x = x + y; }
+HyperDual& operator*=(HyperDual& x, const HyperDual& y) { return x = x * y; }
+HyperDual sqrt(const HyperDual& x) {
+    const double r = std::sqrt(x.a);
+    return x.apply(r, 0.5 / r, -0.25 / (r * x.a));
+}
+
+/// ψ at a complex or hyper-dual point: Σ_n (A_n rⁿ + B_n r^-(n+1)) P_n(cos γ), r = √(ρ·ρ) (continued without
+/// a conjugate), cos γ = d·ρ / r; P_n by Bonnet's recurrence.
+template <class T>
+T potential(const HostSource& s, const std::array<T, 3>& p) {
+    using std::sqrt;
+    std::array<T, 3> rho;
+    T r2 = 0.0, t = 0.0;
+    for (std::size_t i = 0; i < 3; ++i) {
+        rho[i] = p[i] - T(s.position(static_cast<int>(i)));
+        r2 += rho[i] * rho[i];
+        t += T(s.direction(static_cast<int>(i))) * rho[i];
+    }
+    const T r = sqrt(r2), c = t / r, inv_r = T(1.0) / r;
+    T prev = 1.0, cur = c, psi = 0.0, r_n = 1.0, r_inv_n = inv_r;
+    const std::size_t order = std::max(s.a.size(), s.b.size());
+    for (std::size_t n = 1; n <= order; ++n) {
+        const double coef_a = n <= s.a.size() ? s.a[n - 1] : 0.0, coef_b = n <= s.b.size() ? s.b[n - 1] : 0.0;
+        r_n *= r;          // rⁿ
+        r_inv_n *= inv_r;  // r^-(n+1)
+        psi += (T(coef_a) * r_n + T(coef_b) * r_inv_n) * cur;
+        const T next = (T(static_cast<double>(2 * n + 1)) * c * cur - T(static_cast<double>(n)) * prev) / T(static_cast<double>(n + 1));
+        prev = cur;
+        cur = next;
+    }
+    return psi;
+}
+
+/// ∂ψ/∂x_i at the real point q by the complex step (no subtraction, so exact to rounding).
+double potential_derivative(const HostSource& s, const Vec3& q, int i) {
+    const double h = 1e-30;
+    std::array<Complex, 3> z = {Complex(q(0)), Complex(q(1)), Complex(q(2))};
+    z[static_cast<std::size_t>(i)] += Complex(0.0, h);
+    return potential(s, z).imag() / h;
+}
+
+/// ∂²ψ/∂x_i∂x_j at q with hyper-dual numbers.
+double potential_second_derivative(const HostSource& s, const Vec3& q, int i, int j) {
+    std::array<HyperDual, 3> z = {HyperDual(q(0)), HyperDual(q(1)), HyperDual(q(2))};
+    z[static_cast<std::size_t>(i)].b = 1;
+    z[static_cast<std::size_t>(j)].c = 1;
+    return potential(s, z).d;
+}
+
+class MpemModel : public HostFieldModel {
+public:
+    std::vector<HostSource> sources;
+    int count = 0;
+
+    int coils() const override { return count; }
+
+    Eigen::MatrixXd actuation(const Vec3& p) const override {
+        Eigen::MatrixXd A = Eigen::MatrixXd::Zero(8, count);
+        for (const auto& s : sources)
+            if (s.coil >= 0) A.col(s.coil) += rows_of(s, p);
+        return A;
+    }
+    Eigen::VectorXd offset_rows(const Vec3& p) const override {
+        Eigen::VectorXd out = HostFieldModel::offset_rows(p);
+        for (const auto& s : sources)
+            if (s.coil < 0) out += rows_of(s, p);
+        return out;
+    }
+    Eigen::Matrix3d gradient(const Vec3& p, const Eigen::VectorXd& currents) const override {
+        Eigen::Matrix3d G = Eigen::Matrix3d::Zero();
+        for (const auto& s : sources) {
+            if (s.coil < 0) continue;
+            Vec3 b;
+            Eigen::Matrix3d g;
+            host_source_field(s, p, b, &g);
+            G += currents(s.coil) * g;
+        }
+        return G;
+    }
+
+private:
+    static Eigen::VectorXd rows_of(const HostSource& s, const Vec3& p) {
+        Vec3 b;
+        Eigen::Matrix3d g;
+        host_source_field(s, p, b, &g);
+        Eigen::VectorXd out(8);
+        out << b, g(0, 0), g(0, 1), g(0, 2), g(1, 1), g(1, 2);
+        return out;
+    }
+};
+
 }  // namespace
 
+std::vector<HostSource> read_mpem_sources(const std::string& path, Vec3* ws_min, Vec3* ws_max) {
+    const YAML::Node root = YAML::LoadFile(path);
+    if (ws_min && ws_max) {
+        const YAML::Node w = root["Workspace_Dimensions"];
+        for (int a = 0; a < 3; ++a) {
+            (*ws_min)(a) = w[static_cast<std::size_t>(a)][0].as<double>();
+            (*ws_max)(a) = w[static_cast<std::size_t>(a)][1].as<double>();
+        }
+    }
+    std::vector<HostSource> out;
+    int coil = 0;
+    for (const auto& entry : root["Coil_List"]) {
+        const std::string name = entry.as<std::string>();
+        const bool offset = name.find("Offset") != std::string::npos;
+        const YAML::Node c = root[name];
+        for (const auto& src : c["Source_List"]) {
+            const YAML::Node n = c[src.as<std::string>()];
+            HostSource s;
+            s.name = name + "/" + src.as<std::string>();
+            s.coil = offset ? -1 : coil;
+            s.position = vec3(n["Source_Position"]);
+            s.direction = vec3(n["Source_Direction"]).normalized();
+            if (n["A_Coeff"] && !n["A_Coeff"].IsNull()) s.a = n["A_Coeff"].as<std::vector<double>>();
+            if (n["B_Coeff"] && !n["B_Coeff"].IsNull()) s.b = n["B_Coeff"].as<std::vector<double>>();
+            out.push_back(std::move(s));
+        }
+        if (!offset) ++coil;
+    }
+    return out;
+}
+
+void host_source_field(const HostSource& s, const Vec3& p, Vec3& b, Eigen::Matrix3d* g) {
+    for (int i = 0; i < 3; ++i) b(i) = -potential_derivative(s, p, i);
+    if (!g) return;
+    // ∂b_i/∂x_j = −∂²ψ/∂x_i∂x_j, every entry evaluated (symmetric by construction; the trace, i.e. that the
+    // file's potential is harmonic as the host evaluates it, is the check)
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) (*g)(i, j) = -potential_second_derivative(s, p, i, j);
+}
+
+
 std::unique_ptr<HostFieldModel> load_host_model(const std::string& spec_path, const std::string& data_dir,
-                                                GridVariant variant, int degree) {
+                                                GridVariant variant, int degree, const std::vector<std::string>& exclude) {
     const YAML::Node coils = YAML::LoadFile(spec_path)["coils"];
     const YAML::Node model = coils["model"];
     std::unique_ptr<HostFieldModel> out;
@@ -247,6 +402,12 @@ std::unique_ptr<HostFieldModel> load_host_model(const std::string& spec_path, co
             d->moment.push_back(vec3(node["moment"]));
         }
         out = std::move(d);
+    } else if (model["type"].as<std::string>() == "mpem") {
+        auto m = std::make_unique<MpemModel>();
+        m->count = coils["count"].as<int>();
+        for (auto& src : read_mpem_sources(data_dir + "/" + model["file"].as<std::string>()))
+            if (std::find(exclude.begin(), exclude.end(), src.name) == exclude.end()) m->sources.push_back(std::move(src));
+        out = std::move(m);
     } else {
         std::vector<RawGrid> grids;
         for (const auto& f : model["files"]) grids.push_back(read_raw(data_dir + "/" + f.as<std::string>()));

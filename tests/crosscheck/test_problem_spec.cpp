@@ -1,8 +1,11 @@
 // The harness's own reading of specs (problem_spec.cpp), checked on its own: the terminal weight of
 // `P: riccati` by the structured doubling algorithm solves the DARE to rounding, and agrees with the
-// generator's (a different algorithm, value iteration) — two independent computations of the same P.
+// generator's (a different algorithm: value iteration, then Newton's method) — two independent computations
+// of the same P. With R = 0 (the doubling needs R ≻ 0) the generator's P is checked against the equation.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
 #include <random>
 
 #include "problem_spec.h"
@@ -49,6 +52,28 @@ TEST(Dare, TheGeneratorsTerminalWeightIsTheHarnesssOwn) {
     ASSERT_NE(lm, nullptr);
     EXPECT_LE(dare_residual(to_eigen(lm->A), to_eigen(lm->B), to_eigen(ours.Q), to_eigen(ours.R), P_ours), 1e-12);
     EXPECT_LE(dare_residual(to_eigen(lm->A), to_eigen(lm->B), to_eigen(ours.Q), to_eigen(ours.R), P_gen), 1e-9);
+}
+
+// A stabilisable and detectable pair with R = 0 whose LQR closed loop has a pole near 1: the value iteration
+// alone converges at that pole's square and ran into its 200 000-step cap (a finding of the spec mutation
+// campaign); Newton's method from the first stabilising gain solves it.
+TEST(Dare, GeneratorSolvesAnRZeroPairWithASlowClosedLoop) {
+    const std::string path = ::testing::TempDir() + "/magmpc_dare_r0.yaml";
+    {
+        std::ofstream out(path);
+        out << "name: r0\nmodel:\n  type: lti\n  A: [[2, 41], [0, 1]]\n  B: [[4.0045], [-0.1]]\nhorizon: 4\n"
+               "sample_time: 1\nweights:\n  Q: [1, 0.1]\n  R: [0]\n  P: riccati\n";
+    }
+    const auto spec = magmpc::gen::load_spec(path);
+    std::remove(path.c_str());
+    const auto* lm = spec.mpc()->linear();
+    ASSERT_NE(lm, nullptr);
+    const Eigen::MatrixXd A = to_eigen(lm->A), B = to_eigen(lm->B), P = to_eigen(spec.mpc()->P);
+    const Eigen::MatrixXd Q = to_eigen(spec.mpc()->Q), R = to_eigen(spec.mpc()->R);
+    EXPECT_LE(dare_residual(A, B, Q, R, P), 1e-10);
+    const Eigen::MatrixXd K = (R + B.transpose() * P * B).ldlt().solve(B.transpose() * P * A);
+    EXPECT_LT(Eigen::EigenSolver<Eigen::MatrixXd>(A - B * K).eigenvalues().cwiseAbs().maxCoeff(), 1.0);
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(P).eigenvalues().minCoeff(), 0.0);
 }
 
 }  // namespace

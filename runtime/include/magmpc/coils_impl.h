@@ -5,9 +5,10 @@
  * Before including, the generated .c defines:
  *   MAGMPC_REAL_IS_FLOAT     1 float32, 0 float64 (then includes magmpc/real.h)
  *   MAGMPC_COILS_NC          number of coils (3..16)
- *   MAGMPC_COILS_MODEL_POLY  1: fitted polynomial field model (from a calibration grid), 0: point dipoles
+ *   MAGMPC_COILS_MODEL       the field model, MAGMPC_COILS_MODEL_DIPOLE, _POLY or _MULTIPOLE (coils_layout.h)
  *   MAGMPC_COILS_DEGREE      total degree of the polynomial model (POLY only)
- *   MAGMPC_COILS_NT          number of basis terms, (D+1)(D+2)(D+3)/6 (1 for dipoles)
+ *   MAGMPC_COILS_NT          number of basis terms, (D+1)(D+2)(D+3)/6 (1 for the other models)
+ *   MAGMPC_COILS_NS, _NO, _NK, _HAS_A   sources, orders, keep-out balls, any A term (MULTIPOLE only)
  *   MAGMPC_COILS_MAP_ROWS    rows the mapping satisfies: 3 (field only) or 8 (field and gradient)
  *   MAGMPC_COILS_WS_T        the generated workspace type (fields: MAGMPC_COILS_FIELDS)
  *
@@ -25,8 +26,12 @@
 #include "magmpc/coils_layout.h"
 
 #if !defined(MAGMPC_COILS_NC) || !defined(MAGMPC_COILS_NT) || !defined(MAGMPC_COILS_MAP_ROWS) || \
-    !defined(MAGMPC_COILS_WS_T) || !defined(MAGMPC_COILS_MODEL_POLY)
-#error "define MAGMPC_COILS_NC, _NT, _MAP_ROWS, _MODEL_POLY and _WS_T before including magmpc/coils_impl.h"
+    !defined(MAGMPC_COILS_WS_T) || !defined(MAGMPC_COILS_MODEL)
+#error "define MAGMPC_COILS_NC, _NT, _MAP_ROWS, _MODEL and _WS_T before including magmpc/coils_impl.h"
+#endif
+#if MAGMPC_COILS_MODEL == MAGMPC_COILS_MODEL_MULTIPOLE && \
+    (!defined(MAGMPC_COILS_NS) || !defined(MAGMPC_COILS_NO) || !defined(MAGMPC_COILS_NK) || !defined(MAGMPC_COILS_HAS_A))
+#error "a multipole model needs MAGMPC_COILS_NS, _NO, _NK and _HAS_A"
 #endif
 #if MAGMPC_COILS_MAP_ROWS != 3 && MAGMPC_COILS_MAP_ROWS != 8
 #error "MAGMPC_COILS_MAP_ROWS must be 3 or 8"
@@ -43,8 +48,11 @@
 #define MAGMPC_COILS_TWO_PI MAGMPC_R(6.283185307179586)
 
 /* Constant data of one coil system (flash), fields as in magmpc/coils_layout.h. */
-#if MAGMPC_COILS_MODEL_POLY
+#if MAGMPC_COILS_MODEL == MAGMPC_COILS_MODEL_POLY
 #define MAGMPC_COILS_MODEL_TABLE MAGMPC_COILS_POLY_MODEL_TABLE
+#elif MAGMPC_COILS_MODEL == MAGMPC_COILS_MODEL_MULTIPOLE
+#define MAGMPC_COILS_MODEL_TABLE(field_, real, NC, NT) \
+    MAGMPC_COILS_MULTIPOLE_MODEL_TABLE(field_, real, MAGMPC_COILS_NS, MAGMPC_COILS_NO, MAGMPC_COILS_NK)
 #else
 #define MAGMPC_COILS_MODEL_TABLE MAGMPC_COILS_DIPOLE_MODEL_TABLE
 #endif
@@ -60,10 +68,23 @@ static int magmpc_coils_inside(const magmpc_coils_data* d, const magmpc_real p[3
     int i;
     for (i = 0; i < 3; ++i)
         if (!magmpc_is_finite(p[i]) || p[i] < d->ws_min[i] || p[i] > d->ws_max[i]) return 0;
+#if MAGMPC_COILS_MODEL == MAGMPC_COILS_MODEL_MULTIPOLE
+    {
+        int k;
+        for (k = 0; k < d->keep_out_count; ++k) {
+            magmpc_real r2 = MAGMPC_R(0.0);
+            for (i = 0; i < 3; ++i) {
+                const magmpc_real t = p[i] - d->keep_out_center[k][i];
+                r2 += t * t;
+            }
+            if (r2 < d->keep_out_radius2) return 0; /* a calibration source's own term dominates here */
+        }
+    }
+#endif
     return 1;
 }
 
-#if MAGMPC_COILS_MODEL_POLY
+#if MAGMPC_COILS_MODEL == MAGMPC_COILS_MODEL_POLY
 /* Monomials x^i y^j z^k with i + j + k ≤ D (i outermost, then j, then k) and their derivatives. */
 static void magmpc_coils_basis(const magmpc_coils_data* d, magmpc_coils_ws* ws, const magmpc_real p[3]) {
     magmpc_real pw[3][MAGMPC_COILS_DEGREE + 1];  /* powers of each normalised coordinate */
@@ -97,7 +118,7 @@ static magmpc_real magmpc_coils_dot(const magmpc_real* a, const magmpc_real* b) 
 }
 
 /* Fills ws->A at p from the polynomial model. */
-static void magmpc_coils_model(const magmpc_coils_data* d, magmpc_coils_ws* ws, const magmpc_real p[3]) {
+static void magmpc_coils_model_columns(const magmpc_coils_data* d, magmpc_coils_ws* ws, const magmpc_real p[3]) {
     int e, c;
     magmpc_coils_basis(d, ws, p);
     for (e = 0; e < MAGMPC_COILS_NC; ++e) {
@@ -109,10 +130,108 @@ static void magmpc_coils_model(const magmpc_coils_data* d, magmpc_coils_ws* ws, 
         ws->A[MAGMPC_COILS_ROW_DZBY][e] = magmpc_coils_dot(d->coef[e][1], ws->basis[3]);
     }
 }
+#elif MAGMPC_COILS_MODEL == MAGMPC_COILS_MODEL_MULTIPOLE
+/*
+ * The scalar potential of one source, ψ = Σ_n (A_n rⁿ + B_n r^-(n+1)) P_n(c) with r = |p − p_s| and
+ * c = d·(p − p_s)/r, written as g(r, t) with t = d·(p − p_s): then ∇ψ = g_r u + g_t d and
+ * ∇∇ψ = g_rr u uᵀ + g_rt (u dᵀ + d uᵀ) + g_tt d dᵀ + g_r (I − u uᵀ)/r (u the unit vector from the source).
+ * The field per ampere is −∇ψ, its gradient −∇∇ψ (symmetric and traceless: ψ is harmonic); adds both to the
+ * rows out[8].
+ */
+static void magmpc_coils_source(const magmpc_coils_data* d, int s, const magmpc_real p[3], magmpc_real out[MAGMPC_COILS_ROWS]) {
+    static const int grad_i[MAGMPC_COILS_GRADIENT_ROWS] = {0, 0, 0, 1, 1}; /* row → (i, j) of ∂B_i/∂r_j */
+    static const int grad_j[MAGMPC_COILS_GRADIENT_ROWS] = {0, 1, 2, 1, 2};
+    const magmpc_real* dir = d->source_direction[s];
+    magmpc_real u[3], r2 = MAGMPC_R(0.0), r, inv_r, c = MAGMPC_R(0.0);
+    magmpc_real P[MAGMPC_COILS_NO + 1], dP[MAGMPC_COILS_NO + 1], ddP[MAGMPC_COILS_NO + 1];
+    magmpc_real g_r = MAGMPC_R(0.0), g_t = MAGMPC_R(0.0), g_rr = MAGMPC_R(0.0), g_rt = MAGMPC_R(0.0), g_tt = MAGMPC_R(0.0);
+    magmpc_real inv_rn; /* r^-(n+1) as n grows */
+#if MAGMPC_COILS_HAS_A
+    magmpc_real rn = MAGMPC_R(1.0); /* r^(n-1) */
+#endif
+    int i, n, g;
+    for (i = 0; i < 3; ++i) {
+        u[i] = p[i] - d->source_position[s][i];
+        r2 += u[i] * u[i];
+    }
+    r = MAGMPC_SQRT(r2);
+    inv_r = MAGMPC_R(1.0) / r;
+    for (i = 0; i < 3; ++i) {
+        u[i] *= inv_r;
+        c += dir[i] * u[i];
+    }
+    /* Legendre P_n(c) and its first two derivatives: (n+1) P_{n+1} = (2n+1) c P_n − n P_{n−1},
+       P'_{n+1} = P'_{n−1} + (2n+1) P_n, P''_{n+1} = P''_{n−1} + (2n+1) P'_n. */
+    P[0] = MAGMPC_R(1.0);
+    dP[0] = MAGMPC_R(0.0);
+    ddP[0] = MAGMPC_R(0.0);
+    P[1] = c;
+    dP[1] = MAGMPC_R(1.0);
+    ddP[1] = MAGMPC_R(0.0);
+    for (n = 1; n < MAGMPC_COILS_NO; ++n) {
+        const magmpc_real k = (magmpc_real)(2 * n + 1);
+        P[n + 1] = (k * c * P[n] - (magmpc_real)n * P[n - 1]) / (magmpc_real)(n + 1);
+        dP[n + 1] = dP[n - 1] + k * P[n];
+        ddP[n + 1] = ddP[n - 1] + k * dP[n];
+    }
+    inv_rn = inv_r;
+    for (n = 1; n <= MAGMPC_COILS_NO; ++n) {
+        const magmpc_real fn = (magmpc_real)n;
+        const magmpc_real Pn = P[n], dPn = dP[n], ddPn = ddP[n];
+        /* g = R(r) P_n(t/r): with R, R', R'' of the term, and dividing by r where the chain rule does */
+        magmpc_real R, R1, R2;
+        inv_rn *= inv_r; /* r^-(n+1) */
+        R = d->source_b[s][n - 1] * inv_rn;
+        R1 = -(fn + MAGMPC_R(1.0)) * R * inv_r;
+        R2 = -(fn + MAGMPC_R(2.0)) * R1 * inv_r;
+#if MAGMPC_COILS_HAS_A
+        {
+            const magmpc_real a = d->source_a[s][n - 1];
+            R += a * rn * r;
+            R1 += fn * a * rn;
+            R2 += n > 1 ? (fn - MAGMPC_R(1.0)) * fn * a * rn * inv_r : MAGMPC_R(0.0);
+            rn *= r;
+        }
+#endif
+        g_t += R * dPn * inv_r;
+        g_tt += R * ddPn * inv_r * inv_r;
+        g_r += R1 * Pn - R * dPn * c * inv_r;
+        g_rt += (R1 * inv_r - R * inv_r * inv_r) * dPn - R * c * ddPn * inv_r * inv_r;
+        g_rr += R2 * Pn - MAGMPC_R(2.0) * R1 * dPn * c * inv_r +
+                R * (ddPn * c * c + MAGMPC_R(2.0) * dPn * c) * inv_r * inv_r;
+    }
+    for (i = 0; i < 3; ++i) out[MAGMPC_COILS_ROW_BX + i] -= g_r * u[i] + g_t * dir[i];
+    for (g = 0; g < MAGMPC_COILS_GRADIENT_ROWS; ++g) {
+        const int a = grad_i[g], b = grad_j[g];
+        const magmpc_real uu = u[a] * u[b];
+        out[MAGMPC_COILS_ROW_DXBX + g] -= g_rr * uu + g_rt * (u[a] * dir[b] + dir[a] * u[b]) + g_tt * dir[a] * dir[b] +
+                                         g_r * ((a == b ? MAGMPC_R(1.0) : MAGMPC_R(0.0)) - uu) * inv_r;
+    }
+}
+
+/* Fills ws->A at p from the multipole sources, and adds the offset field's sources to ws->offset. The
+   generator keeps every source outside the workspace and refuses positions near the close ones, so r > 0. */
+static void magmpc_coils_model_columns(const magmpc_coils_data* d, magmpc_coils_ws* ws, const magmpc_real p[3]) {
+    magmpc_real col[MAGMPC_COILS_ROWS];
+    int s, r;
+    for (r = 0; r < MAGMPC_COILS_ROWS; ++r) {
+        int e;
+        for (e = 0; e < MAGMPC_COILS_NC; ++e) ws->A[r][e] = MAGMPC_R(0.0);
+    }
+    for (s = 0; s < MAGMPC_COILS_NS; ++s) {
+        const int e = d->source_coil[s];
+        for (r = 0; r < MAGMPC_COILS_ROWS; ++r) col[r] = MAGMPC_R(0.0);
+        magmpc_coils_source(d, s, p, col);
+        for (r = 0; r < MAGMPC_COILS_ROWS; ++r) {
+            if (e < MAGMPC_COILS_NC) ws->A[r][e] += col[r];
+            else ws->offset[r] += col[r];
+        }
+    }
+}
 #else
 /* Fills ws->A at p from the point dipoles (DESIGN §2); the generator keeps every dipole outside the
    workspace, so |r| > 0 here. */
-static void magmpc_coils_model(const magmpc_coils_data* d, magmpc_coils_ws* ws, const magmpc_real p[3]) {
+static void magmpc_coils_model_columns(const magmpc_coils_data* d, magmpc_coils_ws* ws, const magmpc_real p[3]) {
     static const int grad_i[MAGMPC_COILS_GRADIENT_ROWS] = {0, 0, 0, 1, 1}; /* row → (i, j) of ∂B_i/∂r_j */
     static const int grad_j[MAGMPC_COILS_GRADIENT_ROWS] = {0, 1, 2, 1, 2};
     int e, i, g;
@@ -141,12 +260,20 @@ static void magmpc_coils_model(const magmpc_coils_data* d, magmpc_coils_ws* ws, 
 }
 #endif
 
+/* The model at p: ws->A and the field and gradient with all currents zero, ws->offset. */
+static void magmpc_coils_model(const magmpc_coils_data* d, magmpc_coils_ws* ws, const magmpc_real p[3]) {
+    int r;
+    for (r = 0; r < MAGMPC_COILS_ROWS; ++r) ws->offset[r] = r < MAGMPC_COILS_FIELD_ROWS ? d->offset[r] : MAGMPC_R(0.0);
+    magmpc_coils_model_columns(d, ws, p);
+}
+
 /* Field and gradient rows produced by currents I at the position of ws->A (offset field included). */
 static void magmpc_coils_apply(const magmpc_coils_data* d, const magmpc_coils_ws* ws, const magmpc_real I[],
                                magmpc_real out[MAGMPC_COILS_ROWS]) {
     int r, e;
+    (void)d;
     for (r = 0; r < MAGMPC_COILS_ROWS; ++r) {
-        magmpc_real sum = r < MAGMPC_COILS_FIELD_ROWS ? d->offset[r] : MAGMPC_R(0.0);
+        magmpc_real sum = ws->offset[r];
         for (e = 0; e < MAGMPC_COILS_NC; ++e) sum += ws->A[r][e] * I[e];
         out[r] = sum;
     }
@@ -313,12 +440,11 @@ static void magmpc_coils_commit(const magmpc_coils_data* d, magmpc_coils_ws* ws,
 }
 
 /* Weighted right-hand side s·(target − offset) − (1 − s)·offset = s·target − offset on the mapping rows. */
-static void magmpc_coils_rhs(const magmpc_coils_data* d, const magmpc_real target[MAGMPC_COILS_ROWS], magmpc_real s,
-                             magmpc_real y[MAGMPC_COILS_MAP_ROWS]) {
+static void magmpc_coils_rhs(const magmpc_coils_data* d, const magmpc_coils_ws* ws,
+                             const magmpc_real target[MAGMPC_COILS_ROWS], magmpc_real s, magmpc_real y[MAGMPC_COILS_MAP_ROWS]) {
     int r;
     for (r = 0; r < MAGMPC_COILS_MAP_ROWS; ++r) {
-        const magmpc_real offset = r < MAGMPC_COILS_FIELD_ROWS ? d->offset[r] : MAGMPC_R(0.0);
-        y[r] = d->row_weight[r] * (s * target[r] - offset);
+        y[r] = d->row_weight[r] * (s * target[r] - ws->offset[r]);
     }
 }
 
@@ -337,9 +463,9 @@ static int magmpc_coils_map(const magmpc_coils_data* d, magmpc_coils_ws* ws, con
     magmpc_coils_free_all(ws);
     *used_null_space = 0;
     if (!magmpc_coils_factor(d, ws)) return MAGMPC_COILS_SINGULAR;
-    magmpc_coils_rhs(d, target, MAGMPC_R(1.0), y);
+    magmpc_coils_rhs(d, ws, target, MAGMPC_R(1.0), y);
     magmpc_coils_solve(d, ws, y, a); /* a − c: currents of the whole request */
-    magmpc_coils_rhs(d, target, MAGMPC_R(0.0), y);
+    magmpc_coils_rhs(d, ws, target, MAGMPC_R(0.0), y);
     magmpc_coils_solve(d, ws, y, c); /* −c: currents that cancel the offset */
     for (e = 0; e < MAGMPC_COILS_NC; ++e) {
         a[e] -= c[e];
@@ -352,7 +478,7 @@ static int magmpc_coils_map(const magmpc_coils_data* d, magmpc_coils_ws* ws, con
     if (s_lin >= MAGMPC_R(1.0)) return MAGMPC_COILS_OK;
     if (MAGMPC_COILS_NC == MAGMPC_COILS_MAP_ROWS || s_lin < MAGMPC_R(0.0)) return MAGMPC_COILS_SATURATED;
     /* the null space: first the whole request, then bisection on the scale between lo (feasible) and hi */
-    magmpc_coils_rhs(d, target, MAGMPC_R(1.0), y);
+    magmpc_coils_rhs(d, ws, target, MAGMPC_R(1.0), y);
     if (magmpc_coils_redistribute(d, ws, y)) {
         for (e = 0; e < MAGMPC_COILS_NC; ++e) I[e] = ws->trial[e];
         *scale = MAGMPC_R(1.0);
@@ -362,7 +488,7 @@ static int magmpc_coils_map(const magmpc_coils_data* d, magmpc_coils_ws* ws, con
     hi = MAGMPC_R(1.0);
     for (step = 0; step < MAGMPC_COILS_BISECTIONS; ++step) {
         const magmpc_real mid = MAGMPC_R(0.5) * (lo + hi);
-        magmpc_coils_rhs(d, target, mid, y);
+        magmpc_coils_rhs(d, ws, target, mid, y);
         if (magmpc_coils_redistribute(d, ws, y)) {
             lo = mid;
             for (e = 0; e < MAGMPC_COILS_NC; ++e) I[e] = ws->trial[e];
@@ -425,15 +551,15 @@ static int magmpc_coils_roll(const magmpc_coils_data* d, magmpc_coils_ws* ws, co
     magmpc_coils_model(d, ws, p);
     magmpc_coils_free_all(ws);
     if (!magmpc_coils_factor(d, ws)) return MAGMPC_COILS_SINGULAR;
-    magmpc_coils_rhs(d, target, MAGMPC_R(0.0), y);
+    magmpc_coils_rhs(d, ws, target, MAGMPC_R(0.0), y);
     magmpc_coils_solve(d, ws, y, I0); /* cancels the offset */
     target[MAGMPC_COILS_ROW_BZ] = B0;
-    magmpc_coils_rhs(d, target, MAGMPC_R(1.0), y);
+    magmpc_coils_rhs(d, ws, target, MAGMPC_R(1.0), y);
     magmpc_coils_solve(d, ws, y, Ic);
     target[MAGMPC_COILS_ROW_BX] = B0 * MAGMPC_COS(theta);
     target[MAGMPC_COILS_ROW_BY] = B0 * MAGMPC_SIN(theta);
     target[MAGMPC_COILS_ROW_BZ] = MAGMPC_R(0.0);
-    magmpc_coils_rhs(d, target, MAGMPC_R(1.0), y);
+    magmpc_coils_rhs(d, ws, target, MAGMPC_R(1.0), y);
     magmpc_coils_solve(d, ws, y, Is);
     for (e = 0; e < MAGMPC_COILS_NC; ++e) {
         Ic[e] -= I0[e];

@@ -8,7 +8,7 @@
 #include "magmpc/mpc_layout.h" /* the field-table convention */
 
 /* ABI version of the coil runtime's instantiation interface; generated headers check it. */
-#define MAGMPC_COILS_ABI 1
+#define MAGMPC_COILS_ABI 2
 
 /* Outcome of a mapping call (the generated <PREFIX>_* status values are these). */
 #define MAGMPC_COILS_OK 0                /* the request is produced exactly */
@@ -16,6 +16,11 @@
 #define MAGMPC_COILS_OUTSIDE_WORKSPACE 2 /* position outside the calibrated workspace: currents ramp to zero */
 #define MAGMPC_COILS_BAD_INPUT 3         /* NaN/Inf or a null pointer: currents ramp to zero */
 #define MAGMPC_COILS_SINGULAR 4          /* the actuation matrix has lost rank here: currents ramp to zero */
+
+/* Field models (MAGMPC_COILS_MODEL of a generated mapping). */
+#define MAGMPC_COILS_MODEL_DIPOLE 0    /* one point dipole per coil */
+#define MAGMPC_COILS_MODEL_POLY 1      /* a polynomial fitted to measured unit-current maps */
+#define MAGMPC_COILS_MODEL_MULTIPOLE 2 /* multipole sources of an MPEM calibration (exact, per source) */
 
 /* Rows of the actuation matrix A(p): field, then the 5 independent gradient entries. */
 #define MAGMPC_COILS_FIELD_ROWS 3
@@ -32,13 +37,14 @@
 
 /*
  * The mapping's storage, as a field table (field_(type, name, extent), as in magmpc/mpc_layout.h). NT is the
- * number of terms of the field model's polynomial basis (1 for the dipole model, which needs no basis scratch).
+ * number of terms of the field model's polynomial basis (1 for the other models, which need no basis scratch).
  */
 #define MAGMPC_COILS_TABLE(field_, real, NC, NT)                                                           \
     field_(real, currents, [NC]) /* the last currents handed out [A]: where a fault ramp starts */         \
     field_(real, phase, )        /* rolling-field phase φ [rad], in [0, 2π), continuous across calls */    \
     field_(real, basis, [4][NT]) /* field-model basis and its x, y, z derivatives at the last position (scratch) */ \
     field_(real, A, [MAGMPC_COILS_ROWS][NC]) /* actuation matrix at the last position [T/A; T/(m·A)] */      \
+    field_(real, offset, [MAGMPC_COILS_ROWS]) /* field and gradient with all currents zero there [T; T/m] */ \
     field_(real, M, [MAGMPC_COILS_ROWS][NC]) /* Q of the mapping rows' LQ factorisation (scratch) */       \
     field_(real, gram, [MAGMPC_COILS_ROWS][MAGMPC_COILS_ROWS]) /* L of that factorisation (scratch) */      \
     field_(real, trial, [NC])    /* currents of a scale being tried (scratch) */                           \
@@ -58,8 +64,18 @@
 #define MAGMPC_COILS_DIPOLE_MODEL_TABLE(field_, real, NC, NT)                                              \
     field_(real, dipole_position, [NC][3]) /* [m] */                                                      \
     field_(real, dipole_moment, [NC][3])   /* per ampere, μ0/4π included [T·m³/A] */
+/* NS sources (the coils' and the offset field's), multipole orders 1..NO, NK keep-out balls (at least 1). */
+#define MAGMPC_COILS_MULTIPOLE_MODEL_TABLE(field_, real, NS, NO, NK)                                       \
+    field_(unsigned char, source_coil, [NS]) /* coil of each source; the coil count: the offset field */   \
+    field_(real, source_position, [NS][3])   /* [m] */                                                    \
+    field_(real, source_direction, [NS][3])  /* unit axis of the source's Legendre terms */               \
+    field_(real, source_b, [NS][NO])         /* B_n, n = 1..NO: terms in r^-(n+1) [T·m^(n+2)/A] */        \
+    field_(real, source_a, [NS][NO])         /* A_n: terms in r^n [T·m^(1-n)/A] */                          \
+    field_(real, keep_out_center, [NK][3])   /* positions refused: within keep_out_radius of these [m] */ \
+    field_(real, keep_out_radius2, )         /* its square [m²] */                                         \
+    field_(int, keep_out_count, )
 #define MAGMPC_COILS_DATA_TAIL_TABLE(field_, real, NC)                                                     \
-    field_(real, offset, [3])              /* field with all currents zero [T] */                          \
+    field_(real, offset, [3])              /* uniform field with all currents zero [T] (besides a model's own) */ \
     field_(real, current_max, [NC])        /* |i_e| ≤ current_max[e] [A] */                                \
     field_(real, resistance, [NC])         /* [Ω] (1 when no power limit is given) */                      \
     field_(real, sqrt_conductance, [NC])   /* 1/√R_e [Ω^-½] */                                             \

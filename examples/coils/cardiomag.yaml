@@ -1,0 +1,22 @@
+# CardioMag (8 iron-core coils; the calibration's Offset entry is the field the cores hold with all currents zero, with its gradient), from its MPEM calibration (../shared/calibration/mpem/README.md: multipole sources per coil,
+# b = −∇ψ). The on-board model is the calibration's sources themselves. Generate with the folder as data dir:
+#   magmpc generate examples/coils/cardiomag.yaml -o OUT --data-dir ../shared/calibration/mpem
+# The current limit is an assumption (the calibration does not state one): set your amplifiers'.
+name: cardiomag
+precision: float32
+coils:
+  count: 8
+  model:
+    type: mpem
+    file: C_Mag_Calibration_06-25-2015.yaml
+  current_limit: 30          # A per coil (assumed)
+  mapping:
+    mode: field_zero_gradient
+  tick_rate: 100
+  fault_ramp_time: 0.1
+  rolling:
+    field: 0.02
+    perimeter: 220e-6
+    slip: 0.8
+    step_out: {frequency: 10, field: 0.02}
+    frequency_margin: 0.9

@@ -55,14 +55,23 @@ set(mpem_dir ${MAGMPC_SHARED_DIR}/calibration/mpem)
 if(TARGET octomag)
   set(mpem_mappings "")
   set(mpem_manifests "")
-  foreach(name octomag minimag cardiomag navion)
-    file(READ ${PROJECT_SOURCE_DIR}/examples/coils/${name}.yaml text)
+  magmpc_add_solver(multipole_orders SPEC ${coil_specs}/multipole_orders.yaml DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/multipole_orders.yaml)
+  foreach(name octomag minimag cardiomag navion multipole_orders)
+    if(name STREQUAL multipole_orders)
+      set(src_spec ${coil_specs}/${name}.yaml)
+      set(src_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+    else()
+      set(src_spec ${PROJECT_SOURCE_DIR}/examples/coils/${name}.yaml)
+      set(src_data ${mpem_dir})
+    endif()
+    file(READ ${src_spec} text)
     string(REPLACE "name: ${name}\n" "name: ${name}_f64\n" text "${text}")
     string(REPLACE "precision: float32" "precision: float64" text "${text}")
     file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}_f64.yaml "${text}")
-    magmpc_spec_data_files(${PROJECT_SOURCE_DIR}/examples/coils/${name}.yaml ${mpem_dir} files)
-    magmpc_add_solver(${name}_f64 SPEC ${CMAKE_CURRENT_BINARY_DIR}/${name}_f64.yaml DATA_DIR ${mpem_dir} DEPENDS ${files}
-      ${PROJECT_SOURCE_DIR}/examples/coils/${name}.yaml)
+    magmpc_spec_data_files(${src_spec} ${src_data} files)
+    magmpc_add_solver(${name}_f64 SPEC ${CMAKE_CURRENT_BINARY_DIR}/${name}_f64.yaml DATA_DIR ${src_data} DEPENDS ${files}
+      ${src_spec})
     list(APPEND mpem_mappings ${name} ${name}_f64)
     foreach(t ${name} ${name}_f64)
       get_target_property(m ${t} MAGMPC_MANIFEST)
@@ -71,7 +80,8 @@ if(TARGET octomag)
   endforeach()
   string(REPLACE ";" "|" mpem_manifests "${mpem_manifests}")
   add_executable(test_mpem test_mpem.cpp)
-  target_compile_definitions(test_mpem PRIVATE MAGMPC_MPEM_DIR="${mpem_dir}"
+  target_compile_definitions(test_mpem PRIVATE MAGMPC_MPEM_DIR="${mpem_dir}" MAGMPC_COIL_SPECS="${coil_specs}"
+    MAGMPC_COIL_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     MAGMPC_EXAMPLE_COILS="${PROJECT_SOURCE_DIR}/examples/coils" MAGMPC_MPEM_MANIFESTS="${mpem_manifests}")
   target_link_libraries(test_mpem PRIVATE ${mpem_mappings} coils_host_model nlohmann_json::nlohmann_json GTest::gtest
     GTest::gtest_main magmpc_sanitizers)
@@ -79,6 +89,8 @@ if(TARGET octomag)
   gtest_discover_tests(test_mpem PROPERTIES LABELS coils)
   list(APPEND coil_mappings ${mpem_mappings})
   set(MAGMPC_COIL_MAPPINGS ${coil_mappings} PARENT_SCOPE)
+  list(APPEND target_coils octomag minimag cardiomag navion)  # their float32 mappings on the M4F too
+  set(MAGMPC_TARGET_COIL_NAMES ${target_coils} PARENT_SCOPE)
 endif()
 
 if(MAGMPC_ENABLE_CROSS AND have_mfg100)

@@ -35,6 +35,9 @@ public:
     virtual void init() = 0;
     virtual MapResult currents(const Eigen::Vector3d& p, const Eigen::Vector3d& field, const double* gradient) = 0;
     virtual RollResult roll(const Eigen::Vector3d& p, double v, double theta) = 0;
+    /// The roll in its two parts: the plan for a whole turn (status only) and one tick of it.
+    virtual int roll_plan(const Eigen::Vector3d& p, double v, double theta) = 0;
+    virtual RollResult roll_tick() = 0;
     virtual int actuation(const Eigen::Vector3d& p, Eigen::MatrixXd& A) = 0;
     /// The 8 field and gradient rows that `currents` make at p (offset included), from the generated _field.
     virtual int field_rows(const Eigen::Vector3d& p, const Eigen::VectorXd& currents, Eigen::VectorXd& rows) = 0;
@@ -78,6 +81,25 @@ public:
             P##_roll_info info;                                                                                    \
             ::magmpc::coils_test::RollResult out;                                                                  \
             out.status = P##_roll(ws_.get(), pr, static_cast<real>(v), static_cast<real>(theta), I, &info);        \
+            out.currents.resize(U##_NUM_COILS);                                                                    \
+            for (int e = 0; e < U##_NUM_COILS; ++e) out.currents(e) = I[e];                                        \
+            for (int i = 0; i < 3; ++i) out.field(i) = info.field[i];                                              \
+            out.amplitude = info.amplitude;                                                                        \
+            out.frequency = info.frequency;                                                                        \
+            out.phase = info.phase;                                                                                \
+            out.saturated = info.saturated != 0;                                                                   \
+            out.capped = info.frequency_capped != 0;                                                               \
+            return out;                                                                                            \
+        }                                                                                                          \
+        int roll_plan(const Eigen::Vector3d& p, double v, double theta) override {                                \
+            real pr[3] = {static_cast<real>(p(0)), static_cast<real>(p(1)), static_cast<real>(p(2))};             \
+            return P##_roll_plan(ws_.get(), pr, static_cast<real>(v), static_cast<real>(theta), nullptr);          \
+        }                                                                                                          \
+        ::magmpc::coils_test::RollResult roll_tick() override {                                                   \
+            real I[U##_NUM_COILS];                                                                                 \
+            P##_roll_info info;                                                                                    \
+            ::magmpc::coils_test::RollResult out;                                                                  \
+            out.status = P##_roll_tick(ws_.get(), I, &info);                                                       \
             out.currents.resize(U##_NUM_COILS);                                                                    \
             for (int e = 0; e < U##_NUM_COILS; ++e) out.currents(e) = I[e];                                        \
             for (int i = 0; i < 3; ++i) out.field(i) = info.field[i];                                              \

@@ -394,6 +394,55 @@ TEST_P(Coils, RollingAmplitudeIsTheLargestThatFitsAWholeTurn) {
     RecordProperty("saturated_positions", saturated);
 }
 
+// The tick/plan split: one plan followed by ticks gives exactly the currents of rolling every tick (the roll
+// is a plan and a tick), the field made — by the host model, from the currents handed out — keeps the planned
+// amplitude at every phase of several turns (a coil clamped at its limit would bend it), the phase continues
+// across a new plan, and a failed plan makes the ticks ramp down with its status.
+TEST_P(Coils, PlanAndTicksAreTheRollAndHoldTheWholeTurn) {
+    std::mt19937_64 rng(21);
+    auto twin = c_->make();
+    for (int i = 0; i < 10; ++i) {
+        const Vec3 p = random_point(rng);
+        const double theta = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
+        mapping_->init();
+        twin->init();
+        const int planned = twin->roll_plan(p, 1e-3, theta);
+        if (planned > 1) continue;  // outside a keep-out or singular: covered below
+        for (int tick = 0; tick < 300; ++tick) {
+            const RollResult a = mapping_->roll(p, 1e-3, theta), b = twin->roll_tick();
+            ASSERT_EQ(a.status, b.status);
+            ASSERT_EQ(a.phase, b.phase);
+            ASSERT_EQ((a.currents - b.currents).cwiseAbs().maxCoeff(), 0.0) << "tick " << tick;
+            expect_within_limits(b.currents);
+            const Vec3 B = host_->rows(p, b.currents).head<3>();
+            EXPECT_NEAR(B.norm(), b.amplitude, 2 * tol_ * b.amplitude) << "tick " << tick;
+            EXPECT_LE((b.field - B).norm(), 2 * tol_ * b.amplitude);
+        }
+    }
+    // the phase runs on across a new plan, at the new plan's frequency
+    const Vec3 centre = 0.5 * (ws_.lo + ws_.hi);
+    ASSERT_LE(twin->roll_plan(centre, 0.3e-3, 0.2), 1);
+    RollResult last = twin->roll_tick();
+    for (int k = 0; k < 5; ++k) last = twin->roll_tick();
+    ASSERT_LE(twin->roll_plan(centre + Vec3(5e-4, 0, 0), 0.8e-3, -1.0), 1);
+    const RollResult next = twin->roll_tick();
+    const double jump = std::remainder(next.phase - (last.phase + 2 * M_PI * next.frequency / 100.0), 2 * M_PI);
+    EXPECT_NEAR(jump, 0.0, mapping_->is_float() ? 1e-5 : 1e-12);
+    EXPECT_NEAR(next.frequency, 0.8e-3 / (0.8 * 220e-6), 1e-4 * next.frequency);
+    // a plan outside the workspace: the ticks ramp down and say why
+    const Vec3 outside = ws_.hi + Vec3(1e-3, 0, 0);
+    EXPECT_EQ(twin->roll_plan(outside, 0.5e-3, 0.0), 2);
+    Eigen::VectorXd prev = next.currents;
+    for (int tick = 0; tick < 12; ++tick) {
+        const RollResult r = twin->roll_tick();
+        EXPECT_EQ(r.status, 2);
+        EXPECT_EQ(r.amplitude, 0.0);
+        EXPECT_LE(r.currents.cwiseAbs().maxCoeff(), prev.cwiseAbs().maxCoeff());
+        prev = r.currents;
+    }
+    EXPECT_EQ(prev.cwiseAbs().maxCoeff(), 0.0) << "not at zero after 0.12 s";
+}
+
 std::vector<std::string> case_labels(const std::function<bool(const Case&)>& keep) {
     std::vector<std::string> out;
     for (const auto& c : all_cases())

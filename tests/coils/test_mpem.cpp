@@ -20,6 +20,8 @@
 #include "cardiomag_f64.h"
 #include "navion.h"
 #include "navion_f64.h"
+#include "multipole_orders.h"
+#include "multipole_orders_f64.h"
 
 namespace magmpc::coils_test {
 namespace {
@@ -32,6 +34,8 @@ MAGMPC_BIND_COILS(cardiomag, CARDIOMAG)
 MAGMPC_BIND_COILS(cardiomag_f64, CARDIOMAG_F64)
 MAGMPC_BIND_COILS(navion, NAVION)
 MAGMPC_BIND_COILS(navion_f64, NAVION_F64)
+MAGMPC_BIND_COILS(multipole_orders, MULTIPOLE_ORDERS)
+MAGMPC_BIND_COILS(multipole_orders_f64, MULTIPOLE_ORDERS_F64)
 
 constexpr int kPoints = 100000;      // random positions per system (both precisions at each)
 constexpr int kFullGradientEvery = 50;  // the host's full 3×3 gradient (symmetry, trace) at every 50th
@@ -39,6 +43,8 @@ constexpr double kKeepOut = 1e-3;    // m: the generator's artefact rule (docs/c
 
 struct System {
     const char* name;
+    const char* spec_dir;  // the spec is SPEC_DIR/NAME.yaml, its calibration DATA_DIR/FILE
+    const char* data_dir;
     const char* file;
     std::unique_ptr<CoilMapping> (*f32)();
     std::unique_ptr<CoilMapping> (*f64)();
@@ -75,8 +81,8 @@ class Mpem : public ::testing::TestWithParam<System> {};
 
 TEST_P(Mpem, BoardModelMatchesTheIndependentHostModel) {
     const System& sys = GetParam();
-    const std::string spec = std::string(MAGMPC_EXAMPLE_COILS) + "/" + sys.name + ".yaml";
-    const std::string file = std::string(MAGMPC_MPEM_DIR) + "/" + sys.file;
+    const std::string spec = std::string(sys.spec_dir) + "/" + sys.name + ".yaml";
+    const std::string file = std::string(sys.data_dir) + "/" + sys.file;
     Vec3 lo, hi;
     const auto sources = read_mpem_sources(file, &lo, &hi);
     // The generator's dropped sources, and the balls the board must refuse: every source within the keep-out
@@ -88,7 +94,7 @@ TEST_P(Mpem, BoardModelMatchesTheIndependentHostModel) {
     for (const auto& s : sources)
         if (box_distance(s.position, lo, hi) < kKeepOut) balls.push_back(s.position);
     EXPECT_EQ(m["field_model"]["keep_out_centres_m"].size(), balls.size());
-    const auto host = load_host_model(spec, MAGMPC_MPEM_DIR, GridVariant::kFit, 0, dropped);
+    const auto host = load_host_model(spec, sys.data_dir, GridVariant::kFit, 0, dropped);
     auto b32 = sys.f32(), b64 = sys.f64();
     const int nc = b64->coils();
     ASSERT_EQ(host->coils(), nc);
@@ -173,7 +179,7 @@ TEST_P(Mpem, BoardModelMatchesTheIndependentHostModel) {
 // (1e-5 of its coil's field at the centre) at random workspace points beyond the keep-out distance from it.
 TEST_P(Mpem, DroppedSourcesAreNegligibleBeyondTheKeepOut) {
     const System& sys = GetParam();
-    const std::string file = std::string(MAGMPC_MPEM_DIR) + "/" + sys.file;
+    const std::string file = std::string(sys.data_dir) + "/" + sys.file;
     Vec3 lo, hi;
     const auto sources = read_mpem_sources(file, &lo, &hi);
     const nlohmann::json m = manifest(std::string(sys.name) + "_f64");
@@ -213,12 +219,15 @@ TEST_P(Mpem, DroppedSourcesAreNegligibleBeyondTheKeepOut) {
 INSTANTIATE_TEST_SUITE_P(Systems, Mpem,
                          ::testing::Values(
                              // OctoMag: coil 6's four sources 13–15 mm out make 2–6 T/A each and cancel to ~1e-3 T/A
-                             System{"octomag", "OctoMag_Calibration.yaml", make_octomag, make_octomag_f64, 1e-9, 7e-3, 3.5e-2},
-                             System{"minimag", "MINIMAG_E090094.yaml", make_minimag, make_minimag_f64, 1e-9, 1.6e-5, 9e-5},
-                             System{"cardiomag", "C_Mag_Calibration_06-25-2015.yaml", make_cardiomag, make_cardiomag_f64, 1e-9,
+                             System{"octomag", MAGMPC_EXAMPLE_COILS, MAGMPC_MPEM_DIR, "OctoMag_Calibration.yaml", make_octomag, make_octomag_f64, 1e-9, 7e-3, 3.5e-2},
+                             System{"minimag", MAGMPC_EXAMPLE_COILS, MAGMPC_MPEM_DIR, "MINIMAG_E090094.yaml", make_minimag, make_minimag_f64, 1e-9, 1.6e-5, 9e-5},
+                             System{"cardiomag", MAGMPC_EXAMPLE_COILS, MAGMPC_MPEM_DIR, "C_Mag_Calibration_06-25-2015.yaml", make_cardiomag, make_cardiomag_f64, 1e-9,
                                     1e-5, 1e-5},
                              // Navion: coil 0's two main sources (0.38 m away, 2.1e-2 T/A each) cancel to 5e-4 T/A
-                             System{"navion", "Navion_2_Calibration_24-02-2020.yaml", make_navion, make_navion_f64, 1e-9, 8.5e-5,
+                             // orders 2 and 3, A terms and an offset, which the four real files lack
+                             System{"multipole_orders", MAGMPC_COIL_SPECS, MAGMPC_COIL_DATA, "multipole_orders.yaml",
+                                    make_multipole_orders, make_multipole_orders_f64, 1e-9, 1e-5, 1e-5},
+                             System{"navion", MAGMPC_EXAMPLE_COILS, MAGMPC_MPEM_DIR, "Navion_2_Calibration_24-02-2020.yaml", make_navion, make_navion_f64, 1e-9, 8.5e-5,
                                     1e-4}),
                          [](const ::testing::TestParamInfo<System>& param_info) { return std::string(param_info.param.name); });
 

@@ -61,8 +61,8 @@ static void emit(int file, const real I[NC], int status, uint32_t instructions) 
 
 int main(void) {
     const uint32_t magic = COILS_SEQ_MAGIC;
-    uint32_t rng = 12345u, roll_max = 0, map_max = 0;
-    uint64_t roll_sum = 0, map_sum = 0;
+    uint32_t rng = 12345u, roll_max = 0, map_max = 0, plan_max = 0, tick_max = 0;
+    uint64_t roll_sum = 0, map_sum = 0, plan_sum = 0, tick_sum = 0;
     int violations = 0, k;
     real I[NC];
     const int file = semihosting_open("coils_results.bin", "wb");
@@ -83,6 +83,24 @@ int main(void) {
         violations += check(I);
         emit(file, I, status, dt);
     }
+    /* the same sequence split: a plan and a tick per step (each timed), from a fresh workspace */
+    CC(_init)(&ws);
+    for (k = 0; k < COILS_SEQ_ROLL_TICKS; ++k) {
+        const coils_roll_input in = coils_seq_roll(k);
+        const real p[3] = {(real)in.position[0], (real)in.position[1], (real)in.position[2]};
+        uint32_t t0, dt;
+        t0 = timer_now();
+        CC(_roll_plan)(&ws, p, (real)in.v, (real)in.theta, 0);
+        dt = timer_now() - t0;
+        plan_sum += dt;
+        if (dt > plan_max) plan_max = dt;
+        t0 = timer_now();
+        CC(_roll_tick)(&ws, I, 0);
+        dt = timer_now() - t0;
+        tick_sum += dt;
+        if (dt > tick_max) tick_max = dt;
+        violations += check(I);
+    }
     for (k = 0; k < COILS_SEQ_MAP_CALLS; ++k) {
         const coils_map_input in = coils_seq_map(&rng);
         const real p[3] = {(real)in.position[0], (real)in.position[1], (real)in.position[2]};
@@ -100,6 +118,10 @@ int main(void) {
     semihosting_close(file);
     put_uint("roll tick, mean instructions: ", (uint32_t)(roll_sum / COILS_SEQ_ROLL_TICKS));
     put_uint("roll tick, max instructions: ", roll_max);
+    put_uint("roll plan, mean instructions: ", (uint32_t)(plan_sum / COILS_SEQ_ROLL_TICKS));
+    put_uint("roll plan, max instructions: ", plan_max);
+    put_uint("roll tick alone, mean instructions: ", (uint32_t)(tick_sum / COILS_SEQ_ROLL_TICKS));
+    put_uint("roll tick alone, max instructions: ", tick_max);
     put_uint("mapping call, mean instructions: ", (uint32_t)(map_sum / COILS_SEQ_MAP_CALLS));
     put_uint("mapping call, max instructions: ", map_max);
     put_uint("currents out of limits or NaN: ", (uint32_t)violations);

@@ -501,14 +501,6 @@ static int magmpc_coils_map(const magmpc_coils_data* d, magmpc_coils_ws* ws, con
     return MAGMPC_COILS_SATURATED;
 }
 
-/* What one rolling-field tick decided. */
-typedef struct magmpc_coils_roll_state {
-    magmpc_real amplitude; /* B0 held over the whole turn [T] */
-    magmpc_real frequency; /* rotation frequency [Hz], signed like the speed */
-    int saturated;         /* amplitude below the requested B0 (coil or power limit over a turn) */
-    int capped;            /* frequency held below step-out */
-} magmpc_coils_roll_state;
-
 /*
  * Largest fraction s ≤ 1 of the rotating field that fits every limit over a whole turn: the currents are
  * s(cos φ I_c + sin φ I_s) + I_0, whose per-coil peak is s·√(I_c² + I_s²) + |I_0|.
@@ -536,50 +528,85 @@ static magmpc_real magmpc_coils_turn_scale(const magmpc_coils_data* d, const mag
 }
 
 /*
- * One rolling-field tick at p: B(t) = B0 [cos φ ẑ + sin φ h], h = (cos θ, sin θ, 0). The phase advances by
- * 2π f·tick_period with f = v / (η·perimeter), held below margin × step-out for the amplitude that fits, so
- * φ is continuous whatever v and θ do. A positive v turns the field from ẑ toward h, i.e. about the rolling
- * axis a = ẑ × h, which rolls the robot along +h. Returns MAGMPC_COILS_OK, _SATURATED or _SINGULAR.
+ * The rolling field at p, planned for a whole turn: B(φ) = B0 [cos φ ẑ + sin φ h], h = (cos θ, sin θ, 0),
+ * made by I(φ) = I0 + cos φ Ic + sin φ Is (the mapping is linear at a fixed position). The amplitude is the
+ * largest that keeps every coil within its limit at every phase of the turn; f = v / (η·perimeter), held
+ * below margin × step-out for that amplitude. A positive v turns the field from ẑ toward h, i.e. about the
+ * rolling axis a = ẑ × h, which rolls the robot along +h. Stores the plan in ws (the phase is untouched, so
+ * it stays continuous across plans). Returns MAGMPC_COILS_OK, _SATURATED or _SINGULAR (then no plan).
  */
-static int magmpc_coils_roll(const magmpc_coils_data* d, magmpc_coils_ws* ws, const magmpc_real p[3], magmpc_real v,
-                             magmpc_real theta, magmpc_real I[], magmpc_coils_roll_state* st) {
-    magmpc_real Ic[MAGMPC_COILS_NC], Is[MAGMPC_COILS_NC], I0[MAGMPC_COILS_NC];
-    magmpc_real target[MAGMPC_COILS_ROWS] = {0}, y[MAGMPC_COILS_MAP_ROWS];
-    magmpc_real s, f, f_cap, cphi, sphi;
+static int magmpc_coils_roll_plan(const magmpc_coils_data* d, magmpc_coils_ws* ws, const magmpc_real p[3], magmpc_real v,
+                                  magmpc_real theta) {
+    magmpc_real target[MAGMPC_COILS_ROWS] = {0}, y[MAGMPC_COILS_MAP_ROWS], rows[MAGMPC_COILS_ROWS];
+    magmpc_real s, f, f_cap;
     const magmpc_real B0 = d->roll_field;
-    int e;
+    int e, i;
     magmpc_coils_model(d, ws, p);
     magmpc_coils_free_all(ws);
-    if (!magmpc_coils_factor(d, ws)) return MAGMPC_COILS_SINGULAR;
+    if (!magmpc_coils_factor(d, ws)) {
+        ws->plan_status = MAGMPC_COILS_SINGULAR;
+        return MAGMPC_COILS_SINGULAR;
+    }
     magmpc_coils_rhs(d, ws, target, MAGMPC_R(0.0), y);
-    magmpc_coils_solve(d, ws, y, I0); /* cancels the offset */
+    magmpc_coils_solve(d, ws, y, ws->plan_I0); /* cancels the offset */
     target[MAGMPC_COILS_ROW_BZ] = B0;
     magmpc_coils_rhs(d, ws, target, MAGMPC_R(1.0), y);
-    magmpc_coils_solve(d, ws, y, Ic);
+    magmpc_coils_solve(d, ws, y, ws->plan_Ic);
     target[MAGMPC_COILS_ROW_BX] = B0 * MAGMPC_COS(theta);
     target[MAGMPC_COILS_ROW_BY] = B0 * MAGMPC_SIN(theta);
     target[MAGMPC_COILS_ROW_BZ] = MAGMPC_R(0.0);
     magmpc_coils_rhs(d, ws, target, MAGMPC_R(1.0), y);
-    magmpc_coils_solve(d, ws, y, Is);
+    magmpc_coils_solve(d, ws, y, ws->plan_Is);
     for (e = 0; e < MAGMPC_COILS_NC; ++e) {
-        Ic[e] -= I0[e];
-        Is[e] -= I0[e];
+        ws->plan_Ic[e] -= ws->plan_I0[e];
+        ws->plan_Is[e] -= ws->plan_I0[e];
     }
-    s = magmpc_coils_turn_scale(d, Ic, Is, I0);
-    st->amplitude = s * B0;
-    st->saturated = s < MAGMPC_R(1.0);
+    s = magmpc_coils_turn_scale(d, ws->plan_Ic, ws->plan_Is, ws->plan_I0);
+    for (e = 0; e < MAGMPC_COILS_NC; ++e) {
+        ws->plan_Ic[e] *= s;
+        ws->plan_Is[e] *= s;
+    }
+    magmpc_coils_apply(d, ws, ws->plan_I0, rows);
+    for (i = 0; i < 3; ++i) ws->plan_field[0][i] = rows[i];
+    magmpc_coils_apply(d, ws, ws->plan_Ic, rows);
+    for (i = 0; i < 3; ++i) ws->plan_field[1][i] = rows[i] - ws->offset[i];
+    magmpc_coils_apply(d, ws, ws->plan_Is, rows);
+    for (i = 0; i < 3; ++i) ws->plan_field[2][i] = rows[i] - ws->offset[i];
+    ws->plan_amplitude = s * B0;
     f = v / d->roll_distance_per_turn;
-    f_cap = d->frequency_margin * d->step_out_per_tesla * st->amplitude;
-    st->capped = f > f_cap || f < -f_cap;
-    st->frequency = magmpc_clamp(f, -f_cap, f_cap);
-    ws->phase += MAGMPC_COILS_TWO_PI * st->frequency * d->tick_period;
+    f_cap = d->frequency_margin * d->step_out_per_tesla * ws->plan_amplitude;
+    ws->plan_flags = (s < MAGMPC_R(1.0) ? 1 : 0) | (f > f_cap || f < -f_cap ? 2 : 0);
+    ws->plan_frequency = magmpc_clamp(f, -f_cap, f_cap);
+    ws->plan_status = s < MAGMPC_R(1.0) ? MAGMPC_COILS_SATURATED : MAGMPC_COILS_OK;
+    return ws->plan_status;
+}
+
+/*
+ * One field tick of the plan in ws: the phase advances by 2π f·tick_period and the currents are the plan's at
+ * the new phase (a handful of operations per coil, whatever the field model). Without a usable plan the
+ * currents ramp toward zero and the plan's fault status is returned. field (may be 0): the field made [T].
+ */
+static int magmpc_coils_roll_tick(const magmpc_coils_data* d, magmpc_coils_ws* ws, magmpc_real I[], magmpc_real field[3]) {
+    magmpc_real cphi, sphi;
+    int e, i;
+    if (ws->plan_status != MAGMPC_COILS_OK && ws->plan_status != MAGMPC_COILS_SATURATED) {
+        magmpc_coils_ramp_down(d, ws, I);
+        if (field)
+            for (i = 0; i < 3; ++i) field[i] = MAGMPC_R(0.0);
+        return ws->plan_status;
+    }
+    ws->phase += MAGMPC_COILS_TWO_PI * ws->plan_frequency * d->tick_period;
     if (!magmpc_is_finite(ws->phase)) ws->phase = MAGMPC_R(0.0);
     if (ws->phase >= MAGMPC_COILS_TWO_PI) ws->phase -= MAGMPC_COILS_TWO_PI;
     if (ws->phase < MAGMPC_R(0.0)) ws->phase += MAGMPC_COILS_TWO_PI;
     cphi = MAGMPC_COS(ws->phase);
     sphi = MAGMPC_SIN(ws->phase);
-    for (e = 0; e < MAGMPC_COILS_NC; ++e) I[e] = s * (cphi * Ic[e] + sphi * Is[e]) + I0[e];
-    return st->saturated ? MAGMPC_COILS_SATURATED : MAGMPC_COILS_OK;
+    for (e = 0; e < MAGMPC_COILS_NC; ++e) I[e] = cphi * ws->plan_Ic[e] + sphi * ws->plan_Is[e] + ws->plan_I0[e];
+    magmpc_coils_commit(d, ws, I, I);
+    if (field)
+        for (i = 0; i < 3; ++i)
+            field[i] = ws->plan_field[0][i] + cphi * ws->plan_field[1][i] + sphi * ws->plan_field[2][i];
+    return ws->plan_status;
 }
 
 #endif /* MAGMPC_COILS_IMPL_H */

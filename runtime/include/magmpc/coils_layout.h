@@ -48,6 +48,14 @@
     field_(real, M, [MAGMPC_COILS_ROWS][NC]) /* Q of the mapping rows' LQ factorisation (scratch) */       \
     field_(real, gram, [MAGMPC_COILS_ROWS][MAGMPC_COILS_ROWS]) /* L of that factorisation (scratch) */      \
     field_(real, trial, [NC])    /* currents of a scale being tried (scratch) */                           \
+    field_(real, plan_I0, [NC])  /* rolling plan: I(φ) = I0 + cos φ Ic + sin φ Is over the whole turn [A] */ \
+    field_(real, plan_Ic, [NC])                                                                             \
+    field_(real, plan_Is, [NC])                                                                             \
+    field_(real, plan_field, [3][3]) /* field of I0 (offset included), Ic and Is at the planned position [T] */ \
+    field_(real, plan_amplitude, )   /* B0 held over the turn [T] */                                        \
+    field_(real, plan_frequency, )   /* rotation frequency [Hz], signed like the speed */                   \
+    field_(int, plan_status, )       /* outcome of the plan the ticks follow; a fault: they ramp down */    \
+    field_(int, plan_flags, )        /* bit 0: amplitude saturated, bit 1: frequency capped */               \
     field_(unsigned char, fixed, [NC]) /* coils held at a limit by the redistribution (scratch) */
 
 #define MAGMPC_COILS_FIELDS(real, NC, NT) MAGMPC_COILS_TABLE(MAGMPC_DECLARE_FIELD, real, NC, NT)

@@ -26,15 +26,6 @@ std::vector<double> per_coil(const Reader& r, const YAML::Node& node, const std:
     return out;
 }
 
-double box_distance(const std::array<double, 3>& p, const std::array<double, 3>& lo, const std::array<double, 3>& hi) {
-    double d2 = 0;
-    for (std::size_t a = 0; a < 3; ++a) {
-        const double d = std::max({lo[a] - p[a], 0.0, p[a] - hi[a]});
-        d2 += d * d;
-    }
-    return std::sqrt(d2);
-}
-
 void parse_model(const Reader& r, const YAML::Node& m, const std::string& data_dir, CoilSpec& c) {
     const std::string type = r.choice(r.required(m, "type", "coils.model"), "coils.model.type", {"dipole", "grid", "mpem"});
     if (type == "mpem") {

@@ -14,15 +14,6 @@ using yaml::Reader;
 
 bool is_offset(const std::string& name) { return name.find("Offset") != std::string::npos; }
 
-double box_distance(const std::array<double, 3>& p, const std::array<double, 3>& lo, const std::array<double, 3>& hi) {
-    double d2 = 0;
-    for (std::size_t a = 0; a < 3; ++a) {
-        const double d = std::max({lo[a] - p[a], 0.0, p[a] - hi[a]});
-        d2 += d * d;
-    }
-    return std::sqrt(d2);
-}
-
 /// A coefficient list: `~` (none) or a list of numbers.
 std::vector<double> coefficients(const Reader& r, const YAML::Node& n, const std::string& path) {
     if (!n || n.IsNull()) return {};
@@ -58,6 +49,15 @@ MultipoleSource read_source(const Reader& r, const YAML::Node& node, const std::
 }
 
 }  // namespace
+
+double box_distance(const std::array<double, 3>& p, const std::array<double, 3>& lo, const std::array<double, 3>& hi) {
+    double d2 = 0;
+    for (std::size_t a = 0; a < 3; ++a) {
+        const double d = std::max({lo[a] - p[a], 0.0, p[a] - hi[a]});
+        d2 += d * d;
+    }
+    return std::sqrt(d2);
+}
 
 MpemCalibration read_mpem(const std::string& path) {
     const yaml::Document doc = yaml::load(path);

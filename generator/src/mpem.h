@@ -56,6 +56,9 @@ inline constexpr double kMpemKeepOut = 1e-3;     // m
 inline constexpr double kMpemNegligible = 1e-5;  // of the coil's centre field: the float32 agreement target
 void select_sources(MpemCalibration& cal, const std::array<double, 3>& ws_min, const std::array<double, 3>& ws_max);
 
+/// Distance from p to the box [lo, hi] (0 inside), m.
+double box_distance(const std::array<double, 3>& p, const std::array<double, 3>& lo, const std::array<double, 3>& hi);
+
 /// Field (T/A) and gradient ∂b_i/∂x_j (T/(m·A)) of one source at p, analytic, in double precision.
 void multipole_field(const MultipoleSource& s, const std::array<double, 3>& p, std::array<double, 3>& b,
                      std::array<std::array<double, 3>, 3>& g);

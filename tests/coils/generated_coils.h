@@ -79,17 +79,8 @@ public:
             real pr[3] = {static_cast<real>(p(0)), static_cast<real>(p(1)), static_cast<real>(p(2))};             \
             real I[U##_NUM_COILS];                                                                                 \
             P##_roll_info info;                                                                                    \
-            ::magmpc::coils_test::RollResult out;                                                                  \
-            out.status = P##_roll(ws_.get(), pr, static_cast<real>(v), static_cast<real>(theta), I, &info);        \
-            out.currents.resize(U##_NUM_COILS);                                                                    \
-            for (int e = 0; e < U##_NUM_COILS; ++e) out.currents(e) = I[e];                                        \
-            for (int i = 0; i < 3; ++i) out.field(i) = info.field[i];                                              \
-            out.amplitude = info.amplitude;                                                                        \
-            out.frequency = info.frequency;                                                                        \
-            out.phase = info.phase;                                                                                \
-            out.saturated = info.saturated != 0;                                                                   \
-            out.capped = info.frequency_capped != 0;                                                               \
-            return out;                                                                                            \
+            const int status = P##_roll(ws_.get(), pr, static_cast<real>(v), static_cast<real>(theta), I, &info);  \
+            return roll_result(status, I, info);                                                                   \
         }                                                                                                          \
         int roll_plan(const Eigen::Vector3d& p, double v, double theta) override {                                \
             real pr[3] = {static_cast<real>(p(0)), static_cast<real>(p(1)), static_cast<real>(p(2))};             \
@@ -98,8 +89,12 @@ public:
         ::magmpc::coils_test::RollResult roll_tick() override {                                                   \
             real I[U##_NUM_COILS];                                                                                 \
             P##_roll_info info;                                                                                    \
+            const int status = P##_roll_tick(ws_.get(), I, &info);                                                 \
+            return roll_result(status, I, info);                                                                   \
+        }                                                                                                          \
+        static ::magmpc::coils_test::RollResult roll_result(int status, const real* I, const P##_roll_info& info) { \
             ::magmpc::coils_test::RollResult out;                                                                  \
-            out.status = P##_roll_tick(ws_.get(), I, &info);                                                       \
+            out.status = status;                                                                                   \
             out.currents.resize(U##_NUM_COILS);                                                                    \
             for (int e = 0; e < U##_NUM_COILS; ++e) out.currents(e) = I[e];                                        \
             for (int i = 0; i < 3; ++i) out.field(i) = info.field[i];                                              \

@@ -42,10 +42,10 @@ fi
 echo
 "$sim/rodbot_report" "${dirs[@]}" | tee "$out/table.md"
 
-if [ -x "$root/build/release/examples/coils/mfg100_capacity_report" ]; then
+if [ -x "$root/build/release/examples/coils/coil_capacity_report" ]; then
   echo
-  echo "=== MFG-100: rotating field held over a turn at 8 A, zero-gradient mode"
-  "$root/build/release/examples/coils/mfg100_capacity_report"
+  echo "=== Coil systems: rotating field held over a turn, zero-gradient and field-only mode"
+  "$root/build/release/examples/coils/coil_capacity_report" | tee "$out/coils_capacity.md"
 fi
 
 testset="$shared/qp-testset"

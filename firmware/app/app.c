@@ -44,6 +44,8 @@ void magmpc_app_init(magmpc_app* app, const magmpc_hal* hal) {
     magmpc_controller_init(&app->ctl, &cs);
     MAGMPC_APP_M(_init)(&app->mpc, 0);
     MAGMPC_APP_C(_init)(&app->coils);
+    MAGMPC_APP_C(_init)(&app->plan[0]);
+    MAGMPC_APP_C(_init)(&app->plan[1]);
     magmpc_link_rx_init(&app->rx);
     hal->set_currents(hal->context, app->outputs.currents);
     app->last_tick_count = hal->counter(hal->context);
@@ -89,27 +91,48 @@ void magmpc_app_tick(magmpc_app* app) {
     /* ticks skipped, by the HAL's counter rather than the tick's own clock (rounded to whole periods) */
     if (app->ticks > 1 && gap > period + period / 2u) app->missed_ticks += (gap + period / 2u) / period - 1u;
     app->last_tick_count = count;
-    if (arm_seq != app->tick_arm_seq) { /* armed again: the latch is cleared */
+    if (arm_seq != app->tick_arm_seq) { /* armed again: the latch is cleared, a plan of this arming awaited */
         app->tick_arm_seq = arm_seq;
         app->tick_faults = 0;
+        app->tick_has_plan = 0;
     }
     if (app->armed && magmpc_controller_pose_age(&app->ctl, now) > app->settings.pose_timeout_ms)
         app->tick_faults |= MAGMPC_APP_FAULT_POSE_TIMEOUT;
+    {
+        const uint32_t seq = app->plan_seq;
+        if (seq != app->adopted_plan_seq && app->plan_arm_seq[seq & 1u] == arm_seq) { /* a new plan: follow it */
+            MAGMPC_APP_C(_roll_adopt)(&app->coils, &app->plan[seq & 1u]);
+            app->adopted_plan_seq = seq;
+            app->tick_has_plan = 1;
+        }
+    }
     if (!app->armed || magmpc_app_faults(app) & 0x0Fu) {
         MAGMPC_APP_C(_ramp_down)(&app->coils, I);
         app->outputs.field[0] = app->outputs.field[1] = app->outputs.field[2] = 0.0f;
         app->outputs.frequency = app->outputs.amplitude = 0.0f;
+        app->outputs.command_tick = 0;
     } else {
         const magmpc_controller_field f = magmpc_controller_tick(&app->ctl, APP_TICK_S);
-        const coil_real p[3] = {(coil_real)(1e-3f * f.x), (coil_real)(1e-3f * f.y), 0};
-        MAGMPC_APP_C(_roll_info) info;
-        const int status = MAGMPC_APP_C(_roll)(&app->coils, p, (coil_real)(1e-3f * f.v), (coil_real)f.plane, I, &info);
-        if (status != MAGMPC_APP_CU(_OK) && status != MAGMPC_APP_CU(_SATURATED)) app->tick_faults |= MAGMPC_APP_FAULT_COILS;
-        app->outputs.field[0] = (float)info.field[0];
-        app->outputs.field[1] = (float)info.field[1];
-        app->outputs.field[2] = (float)info.field[2];
-        app->outputs.frequency = (float)info.frequency;
-        app->outputs.amplitude = (float)info.amplitude;
+        app->outputs.command[0] = f.x;
+        app->outputs.command[1] = f.y;
+        app->outputs.command[2] = f.v;
+        app->outputs.command[3] = f.plane;
+        app->outputs.command_tick = app->ticks;
+        app->outputs.command_arm_seq = arm_seq;
+        if (!app->tick_has_plan) { /* just armed: the loop plans this command, the field waits a tick */
+            MAGMPC_APP_C(_ramp_down)(&app->coils, I);
+            app->outputs.field[0] = app->outputs.field[1] = app->outputs.field[2] = 0.0f;
+            app->outputs.frequency = app->outputs.amplitude = 0.0f;
+        } else {
+            MAGMPC_APP_C(_roll_info) info;
+            const int status = MAGMPC_APP_C(_roll_tick)(&app->coils, I, &info);
+            if (status != MAGMPC_APP_CU(_OK) && status != MAGMPC_APP_CU(_SATURATED)) app->tick_faults |= MAGMPC_APP_FAULT_COILS;
+            app->outputs.field[0] = (float)info.field[0];
+            app->outputs.field[1] = (float)info.field[1];
+            app->outputs.field[2] = (float)info.field[2];
+            app->outputs.frequency = (float)info.frequency;
+            app->outputs.amplitude = (float)info.amplitude;
+        }
     }
     for (e = 0; e < MAGMPC_APP_COILS_N && e < MAGMPC_HAL_COILS; ++e) out[e] = (float)I[e];
     magmpc_app_output(app, out);
@@ -323,11 +346,31 @@ void magmpc_app_receive(magmpc_app* app, uint8_t byte) {
     ++app->rejected_by_kind[kind];
 }
 
+/* The rolling field's plan for the tick's latest command, made here (the mapping's whole-turn solve) and handed
+   to the tick, which only steps its phase: the tick's cost does not depend on the coil model. */
+static void app_plan_field(magmpc_app* app) {
+    magmpc_app_outputs o;
+    uint32_t slot;
+    if (!app->armed) return;
+    magmpc_app_read_outputs(app, &o);
+    if (o.command_tick == 0 || o.command_tick == app->planned_tick || o.command_arm_seq != app->arm_seq) return;
+    slot = (app->plan_seq + 1u) & 1u; /* the slot the tick does not follow */
+    {
+        const coil_real p[3] = {(coil_real)(1e-3f * o.command[0]), (coil_real)(1e-3f * o.command[1]), 0};
+        MAGMPC_APP_C(_roll_plan)(&app->plan[slot], p, (coil_real)(1e-3f * o.command[2]), (coil_real)o.command[3], 0);
+    }
+    app->plan_arm_seq[slot] = o.command_arm_seq;
+    MAGMPC_PREEMPT_POINT();
+    app->plan_seq = app->plan_seq + 1u; /* published */
+    app->planned_tick = o.command_tick;
+}
+
 void magmpc_app_poll(magmpc_app* app) {
     uint8_t byte;
     uint32_t now, ticks;
     int n = 0;
     while (n++ < APP_MAX_BYTES_PER_POLL && app->hal->serial_read(app->hal->context, &byte)) magmpc_app_receive(app, byte);
+    app_plan_field(app);
     now = app->hal->millis(app->hal->context);
     if (app->armed && !(magmpc_app_faults(app) & 0x0Fu) && app->ctl.have_pose && app->have_reference &&
         magmpc_controller_replan_due(&app->ctl, now))

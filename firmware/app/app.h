@@ -1,9 +1,12 @@
 /*
  * The coil driver's control application, board-independent (C99, static storage, no allocation):
- *   - field tick at 100 Hz (magmpc_app_tick, from the board's timer interrupt): rolling field for the command
- *     in force → coil currents through the generated mapping → HAL; safety checks every tick;
- *   - background (magmpc_app_poll, the main loop): received frames, the MPC replan when due, telemetry.
- * The tick pre-empts the background, so a long solve never delays a tick.
+ *   - field tick at 100 Hz (magmpc_app_tick, from the board's timer interrupt): the command in force → the
+ *     rolling field's next phase of the current plan → coil currents → HAL; safety checks every tick;
+ *   - background (magmpc_app_poll, the main loop): received frames, the rolling field's plan for the tick's
+ *     latest command (the mapping's solve for a whole turn, handed to the tick), the MPC replan when due,
+ *     telemetry.
+ * The tick pre-empts the background, so neither a long solve nor the mapping delays a tick; the tick itself
+ * is the controller's step and the plan's phase step.
  *
  * Safety: boots disarmed with zero currents; a pose older than the timeout (default 200 ms) or a fault
  * latches MAGMPC_APP_FAULT_* and ramps the field to zero (the mapping's fault ramp, 100 ms); re-arming
@@ -55,6 +58,9 @@ typedef struct magmpc_app_outputs {
     float currents[MAGMPC_HAL_COILS]; /* last currents handed to the HAL [A] */
     float field[3];
     float frequency, amplitude;       /* of the last tick's rolling field [Hz, T] */
+    float command[4];                 /* what the tick asked of the field: x, y [mm], v [mm/s], plane [rad] */
+    uint32_t command_tick;            /* the tick count of that command; 0: none */
+    uint32_t command_arm_seq;         /* the arming it belongs to */
 } magmpc_app_outputs;
 
 typedef struct magmpc_app {
@@ -67,9 +73,17 @@ typedef struct magmpc_app {
     uint32_t loop_faults;             /* MAGMPC_APP_FAULT_SOLVER */
     uint32_t flags;
     uint32_t kicked_at_tick;          /* the tick count at the last watchdog kick */
+    /* rolling-field plans (main loop): the tick follows slot plan_seq & 1; the loop writes the other slot,
+       then publishes it by bumping plan_seq (one 32-bit write: the tick never sees a half-written plan) */
+    MAGMPC_APP_C(_workspace) plan[2];
+    uint32_t plan_arm_seq[2];         /* the arming each slot's plan was made for */
+    volatile uint32_t plan_seq;
+    uint32_t planned_tick;            /* command_tick of the last plan made */
     /* tick writes */
     volatile uint32_t tick_faults;    /* MAGMPC_APP_FAULT_POSE_TIMEOUT, MAGMPC_APP_FAULT_COILS */
     uint32_t tick_arm_seq;
+    uint32_t adopted_plan_seq;        /* the plan the tick follows (plan_seq when adopted) */
+    int tick_has_plan;                /* a plan of this arming has been adopted */
     volatile uint32_t ticks;
     uint32_t missed_ticks, last_tick_count; /* late ticks, by the HAL's independent counter */
     uint32_t tick_instructions, tick_instructions_max; /* the tick's own cost, by the HAL's counter */

@@ -58,7 +58,7 @@ if(MAGMPC_SANITIZE)
   find_program(MAGMPC_CLANGXX clang++ REQUIRED)
   set(gen ${PROJECT_SOURCE_DIR}/generator)
   set(fuzz_spec_sources ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_spec.cpp ${gen}/src/spec.cpp ${gen}/src/spec_linear.cpp
-    ${gen}/src/coil_spec.cpp ${gen}/src/calibration.cpp ${gen}/src/coil_model.cpp ${gen}/src/m4f_cost.cpp
+    ${gen}/src/coil_spec.cpp ${gen}/src/mpem.cpp ${gen}/src/calibration.cpp ${gen}/src/coil_model.cpp ${gen}/src/m4f_cost.cpp
     ${gen}/yaml/yaml.cpp)
   get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
   add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fuzz_spec

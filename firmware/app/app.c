@@ -77,6 +77,13 @@ void magmpc_app_output(magmpc_app* app, const float currents[MAGMPC_HAL_COILS]) 
     app->hal->set_currents(app->hal->context, app->outputs.currents);
 }
 
+/* No rolling field this tick: the currents ramp toward zero, nothing is reported as made. */
+static void app_field_off(magmpc_app* app, coil_real I[MAGMPC_APP_COILS_N]) {
+    MAGMPC_APP_C(_ramp_down)(&app->coils, I);
+    app->outputs.field[0] = app->outputs.field[1] = app->outputs.field[2] = 0.0f;
+    app->outputs.frequency = app->outputs.amplitude = 0.0f;
+}
+
 void magmpc_app_tick(magmpc_app* app) {
     const uint32_t now = app->hal->millis(app->hal->context);
     const uint32_t count = app->hal->counter(app->hal->context);
@@ -107,9 +114,7 @@ void magmpc_app_tick(magmpc_app* app) {
         }
     }
     if (!app->armed || magmpc_app_faults(app) & 0x0Fu) {
-        MAGMPC_APP_C(_ramp_down)(&app->coils, I);
-        app->outputs.field[0] = app->outputs.field[1] = app->outputs.field[2] = 0.0f;
-        app->outputs.frequency = app->outputs.amplitude = 0.0f;
+        app_field_off(app, I);
         app->outputs.command_tick = 0;
     } else {
         const magmpc_controller_field f = magmpc_controller_tick(&app->ctl, APP_TICK_S);
@@ -120,9 +125,7 @@ void magmpc_app_tick(magmpc_app* app) {
         app->outputs.command_tick = app->ticks;
         app->outputs.command_arm_seq = arm_seq;
         if (!app->tick_has_plan) { /* just armed: the loop plans this command, the field waits a tick */
-            MAGMPC_APP_C(_ramp_down)(&app->coils, I);
-            app->outputs.field[0] = app->outputs.field[1] = app->outputs.field[2] = 0.0f;
-            app->outputs.frequency = app->outputs.amplitude = 0.0f;
+            app_field_off(app, I);
         } else {
             MAGMPC_APP_C(_roll_info) info;
             const int status = MAGMPC_APP_C(_roll_tick)(&app->coils, I, &info);

@@ -41,14 +41,6 @@ std::string coefficient_block(const FieldFit& fit, Precision p) {
     return s;
 }
 
-std::string dipole_block(const std::vector<Dipole>& dipoles, bool moments, Precision p) {
-    std::ostringstream out;
-    for (std::size_t e = 0; e < dipoles.size(); ++e)
-        out << "        { " << vec(moments ? dipoles[e].moment : dipoles[e].position, p) << " }"
-            << (e + 1 < dipoles.size() ? "," : "") << " /* coil " << e << " */" << (e + 1 < dipoles.size() ? "\n" : "");
-    return out.str();
-}
-
 /// One brace per row of `rows`, with a trailing comment naming it.
 std::string rows_block(const std::vector<std::vector<double>>& rows, const std::vector<std::string>& names, Precision p) {
     std::ostringstream out;
@@ -56,6 +48,17 @@ std::string rows_block(const std::vector<std::vector<double>>& rows, const std::
         out << "        { " << literals(rows[k], p) << " }" << (k + 1 < rows.size() ? "," : "") << " /* " << names[k] << " */"
             << (k + 1 < rows.size() ? "\n" : "");
     return out.str();
+}
+
+std::string dipole_block(const std::vector<Dipole>& dipoles, bool moments, Precision p) {
+    std::vector<std::vector<double>> rows;
+    std::vector<std::string> names;
+    for (std::size_t e = 0; e < dipoles.size(); ++e) {
+        const auto& v = moments ? dipoles[e].moment : dipoles[e].position;
+        rows.push_back({v.begin(), v.end()});
+        names.push_back("coil " + std::to_string(e));
+    }
+    return rows_block(rows, names, p);
 }
 
 std::string mode_description(MappingMode m) {

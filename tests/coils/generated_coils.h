@@ -46,6 +46,15 @@ public:
     virtual int currents_raw(const double* p, const double* field, bool null_out) = 0;
 };
 
+/// The manifest path of `name` in a CMake-made list "name=path|name=path|…" ("" when absent).
+inline std::string manifest_path(const std::string& list, const std::string& name) {
+    const std::string all = "|" + list, key = "|" + name + "=";
+    const std::size_t at = all.find(key);
+    if (at == std::string::npos) return "";
+    const std::size_t from = at + key.size(), to = all.find('|', from);
+    return all.substr(from, to == std::string::npos ? std::string::npos : to - from);
+}
+
 /// Binds a generated prefix (and its upper-case form): MAGMPC_BIND_COILS(mfg100, MFG100) defines make_mfg100().
 #define MAGMPC_BIND_COILS(P, U)                                                                                       \
     class P##_binding final : public ::magmpc::coils_test::CoilMapping {                                          \

@@ -94,11 +94,9 @@ Workspace workspace_of(const Case& c) {
 
 /// The polynomial degree the generator chose, from the generated manifest.
 int generated_degree(const std::string& label) {
-    const std::string all = MAGMPC_COIL_MANIFESTS, key = "|" + label + "=";
-    const std::size_t at = ("|" + all).find(key);
-    if (at == std::string::npos) throw std::runtime_error("no manifest for " + label);
-    const std::size_t from = at + key.size() - 1, to = all.find('|', from);
-    std::ifstream in(all.substr(from, to == std::string::npos ? std::string::npos : to - from));
+    const std::string path = manifest_path(MAGMPC_COIL_MANIFESTS, label);
+    if (path.empty()) throw std::runtime_error("no manifest for " + label);
+    std::ifstream in(path);
     return nlohmann::json::parse(in).at("field_model").at("degree").get<int>();
 }
 

@@ -8,7 +8,6 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
-#include <sstream>
 
 #include "generated_coils.h"
 #include "host_field_model.h"
@@ -55,15 +54,12 @@ struct System {
 };
 
 nlohmann::json manifest(const std::string& name) {
-    const std::string all = MAGMPC_MPEM_MANIFESTS;  // "name=path|…"
-    std::stringstream list(all);
-    std::string item;
-    while (std::getline(list, item, '|')) {
-        const auto eq = item.find('=');
-        if (item.substr(0, eq) == name) return nlohmann::json::parse(std::ifstream(item.substr(eq + 1)));
+    const std::string path = manifest_path(MAGMPC_MPEM_MANIFESTS, name);
+    if (path.empty()) {
+        ADD_FAILURE() << "no manifest for " << name;
+        return {};
     }
-    ADD_FAILURE() << "no manifest for " << name;
-    return {};
+    return nlohmann::json::parse(std::ifstream(path));
 }
 
 double box_distance(const Vec3& p, const Vec3& lo, const Vec3& hi) {

@@ -268,10 +268,8 @@ static void magmpc_coils_model(const magmpc_coils_data* d, magmpc_coils_ws* ws, 
 }
 
 /* Field and gradient rows produced by currents I at the position of ws->A (offset field included). */
-static void magmpc_coils_apply(const magmpc_coils_data* d, const magmpc_coils_ws* ws, const magmpc_real I[],
-                               magmpc_real out[MAGMPC_COILS_ROWS]) {
+static void magmpc_coils_apply(const magmpc_coils_ws* ws, const magmpc_real I[], magmpc_real out[MAGMPC_COILS_ROWS]) {
     int r, e;
-    (void)d;
     for (r = 0; r < MAGMPC_COILS_ROWS; ++r) {
         magmpc_real sum = ws->offset[r];
         for (e = 0; e < MAGMPC_COILS_NC; ++e) sum += ws->A[r][e] * I[e];
@@ -566,11 +564,11 @@ static int magmpc_coils_roll_plan(const magmpc_coils_data* d, magmpc_coils_ws* w
         ws->plan_Ic[e] *= s;
         ws->plan_Is[e] *= s;
     }
-    magmpc_coils_apply(d, ws, ws->plan_I0, rows);
+    magmpc_coils_apply(ws, ws->plan_I0, rows);
     for (i = 0; i < 3; ++i) ws->plan_field[0][i] = rows[i];
-    magmpc_coils_apply(d, ws, ws->plan_Ic, rows);
+    magmpc_coils_apply(ws, ws->plan_Ic, rows);
     for (i = 0; i < 3; ++i) ws->plan_field[1][i] = rows[i] - ws->offset[i];
-    magmpc_coils_apply(d, ws, ws->plan_Is, rows);
+    magmpc_coils_apply(ws, ws->plan_Is, rows);
     for (i = 0; i < 3; ++i) ws->plan_field[2][i] = rows[i] - ws->offset[i];
     ws->plan_amplitude = s * B0;
     f = v / d->roll_distance_per_turn;

@@ -56,6 +56,8 @@ foreach(f IN LISTS coils_files)
 endforeach()
 magmpc_add_solver(${MAGMPC_FIRMWARE_COILS} SPEC ${coils_spec} DATA_DIR ${coils_data} DEPENDS ${coils_files})
 set(MAGMPC_FIRMWARE_COILS ${MAGMPC_FIRMWARE_COILS} CACHE INTERNAL "prefix of the firmware's coil mapping")
+set(MAGMPC_FIRMWARE_COILS_SPEC_PATH ${coils_spec} CACHE INTERNAL "the firmware's coil spec")
+set(MAGMPC_FIRMWARE_COILS_DATA_DIR ${coils_data} CACHE INTERNAL "the folder of its calibration files")
 message(STATUS "firmware: coil mapping ${MAGMPC_FIRMWARE_COILS} from ${coils_spec}")
 
 # The controller around the solver (C99, no solver dependency): the firmware's application and the

@@ -19,18 +19,31 @@ cmake --build "$root/build/release" -j "$(nproc 2>/dev/null || echo 2)"
 sim="$root/build/release/examples/rodbot/sim"
 out="$root/results"
 mkdir -p "$out"
-scenarios=(loop obstacle loop_fast obstacle_fast)
-if [ -f "$shared/calibration/mfg-100/coil0.txt" ]; then
-  scenarios+=(loop_coils)
-fi
 echo "=== Closed-loop RodBot simulation (examples/rodbot/*.yaml, $seeds seeds each; plots in results/)"
 dirs=()
-for s in "${scenarios[@]}"; do
-  "$sim/rodbot_sim" "$root/examples/rodbot/$s.yaml" -o "$out/$s" --seeds "$seeds"
-  dirs+=("$out/$s")
-done
+# run NAME SCENARIO [rodbot_sim options]: one row of the table
+run() {
+  local name="$1" scenario="$2"
+  shift 2
+  "$sim/rodbot_sim" "$root/examples/rodbot/$scenario.yaml" -o "$out/$name" --seeds "$seeds" "$@"
+  dirs+=("$out/$name")
+}
+# the harsher plant (the default), then the simple plant and no disturbances (docs/simulation.md)
+run loop loop
+run loop_fast loop_fast
+run obstacle obstacle
+run obstacle_prediction obstacle --obstacles-at prediction
+run obstacle_fast obstacle_fast
+run obstacle_fast_prediction obstacle_fast --obstacles-at prediction
+if [ -f "$shared/calibration/mfg-100/coil0.txt" ]; then
+  run loop_coils loop_coils
+fi
+run loop_simple loop --plant simple --no-plots
+run loop_fast_simple loop_fast --plant simple --no-plots
+run obstacle_simple obstacle --plant simple --no-plots
+run obstacle_prediction_simple obstacle --plant simple --obstacles-at prediction --no-plots
 for s in loop obstacle; do
-  "$sim/rodbot_sim" "$root/examples/rodbot/$s.yaml" -o "$out/${s}_ideal" --ideal --no-plots
+  "$sim/rodbot_sim" "$root/examples/rodbot/$s.yaml" -o "$out/${s}_ideal" --plant ideal --no-plots
   dirs+=("$out/${s}_ideal")
 done
 firmware="$root/build/release/rodbot_firmware_lockstep/rodbot_firmware_lockstep.elf"

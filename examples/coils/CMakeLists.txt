@@ -1,5 +1,12 @@
 # Coil-system examples: mappings of the four MPEM-calibrated systems (needs ../shared/calibration/mpem) and the
 # capacity report of every example system with its data (coil_capacity_report; docs/coils.md).
+# The independent host model of a coil system's field (its own readers, Eigen, double): the coil tests judge the
+# generated mappings by it, and the closed-loop simulation computes the field the robot feels from the currents.
+add_library(magmpc_host_field_model STATIC host_field_model.cpp)
+target_include_directories(magmpc_host_field_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(magmpc_host_field_model PUBLIC Eigen3::Eigen yaml-cpp PRIVATE magmpc_sanitizers)
+magmpc_strict_cxx(magmpc_host_field_model)
+
 set(mpem_dir ${MAGMPC_SHARED_DIR}/calibration/mpem)
 set(mfg100_dir ${MAGMPC_SHARED_DIR}/calibration/mfg-100)
 set(systems "")

@@ -1,6 +1,9 @@
 # The fast-replanning RodBot MPC: the same 4 s look-ahead as rodbot_mpc.yaml at a 10× finer step
 # (N = 40, T_s = 0.1 s), for replanning at 10 Hz. Weights scaled by the step so that the stage cost
 # per second matches the paper's (Q·T_s); the terminal weight kept. Lengths in mm.
+# R on ω (the paper's R is 0): replanned on every third noisy 30 Hz frame with R = 0, the command jumps between
+# its bound and lower values (ω reversed 68–80 times a minute in the loop and obstacle scenarios); a weight on
+# ω − ω_r of 10 per stage stops it (docs/simulation.md has the sweep) and halves the loop's error.
 name: rodbot_mpc_fast
 precision: float32
 length_unit: mm
@@ -10,7 +13,7 @@ horizon: 40
 sample_time: 0.1
 weights:
   Q: [0.1, 0.1, 100]
-  R: [0, 0]
+  R: [0, 10]
   P: [1, 1, 1000]
 constraints:
   input:

@@ -321,11 +321,11 @@ static int app_handle(magmpc_app* app, uint32_t now, int* kind) {
             pose.y = p->y;
             pose.theta = p->theta;
             pose.stamp_ms = p->stamp_ms; /* board time of the exposure: the pose's age, always */
-            if (magmpc_controller_take_pose(&app->ctl, now, &pose) != MAGMPC_CONTROLLER_OK) {
-                *kind = MAGMPC_APP_REJECT_FUTURE;
-                return 0;
+            switch (magmpc_controller_take_pose(&app->ctl, now, &pose)) {
+                case MAGMPC_CONTROLLER_OK: return 1;
+                case MAGMPC_CONTROLLER_OUTLIER: *kind = MAGMPC_APP_REJECT_OUTLIER; return 0;
+                default: *kind = MAGMPC_APP_REJECT_FUTURE; return 0;
             }
-            return 1;
         }
         case magmpc_link_Frame_reference_tag: return app_take_reference(app, &f->payload.reference, now);
         case magmpc_link_Frame_obstacles_tag: return app_take_obstacles(app, &f->payload.obstacles);

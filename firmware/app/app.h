@@ -109,7 +109,7 @@ typedef struct magmpc_app {
     uint8_t tx[MAGMPC_LINK_MAX_WIRE];
     uint32_t tx_seq, last_seq;
     uint32_t accepted_frames, rejected_frames;
-    uint32_t rejected_by_kind[MAGMPC_LINK_ERROR_KINDS + 4]; /* link errors, then the application's kinds */
+    uint32_t rejected_by_kind[MAGMPC_LINK_ERROR_KINDS + 5]; /* link errors, then the application's kinds */
 } magmpc_app;
 
 /* Rejection kinds beyond the link layer's (index into rejected_by_kind). */
@@ -117,6 +117,7 @@ typedef struct magmpc_app {
 #define MAGMPC_APP_REJECT_DIRECTION (MAGMPC_LINK_ERROR_KINDS + 1) /* a board-to-host message sent to the board */
 #define MAGMPC_APP_REJECT_FUTURE (MAGMPC_LINK_ERROR_KINDS + 2)    /* a pose stamped after the board's now */
 #define MAGMPC_APP_REJECT_STALE (MAGMPC_LINK_ERROR_KINDS + 3)     /* arming without a pose younger than the timeout */
+#define MAGMPC_APP_REJECT_OUTLIER (MAGMPC_LINK_ERROR_KINDS + 4)   /* a pose the controller's gate refused */
 
 void magmpc_app_default_settings(magmpc_app_settings* settings);
 

@@ -14,6 +14,10 @@ void magmpc_controller_default_settings(magmpc_controller_settings* s, float sam
     s->slip_scale_max = 3.0f;
     s->estimate_slip = 1;
     s->compensate_latency = 1;
+    s->gate_position = 0.05f;
+    s->gate_heading = 0.35f;
+    s->gate_max_rejects = 5u;
+    s->gate_window_ms = 250u;
 }
 
 void magmpc_controller_init(magmpc_controller* c, const magmpc_controller_settings* settings) {
@@ -23,9 +27,34 @@ void magmpc_controller_init(magmpc_controller* c, const magmpc_controller_settin
     c->slip_scale = 1.0f;
 }
 
+/* The gate: is the pose consistent with the last accepted one rolled forward with the command in force? The
+   robot may have gone anywhere between standing still (stalled, stepped out) and twice the command, so the
+   allowance grows with the whole predicted travel and turn; against a pose older than the window nothing is
+   judged. */
+static int controller_plausible(const magmpc_controller* c, const magmpc_controller_pose* pose) {
+    const magmpc_controller_pose last = c->pose_slot[c->pose_index];
+    const magmpc_controller_command u = c->command_slot[c->command_index];
+    const int32_t age_ms = (int32_t)(pose->stamp_ms - last.stamp_ms);
+    const float dt = age_ms > 0 ? 1e-3f * (float)age_ms : 0.0f;
+    const float turn = u.omega * dt, mid = last.theta + 0.5f * turn, travel = fabsf(u.v) * dt;
+    const float dx = pose->x - (last.x + u.v * dt * cosf(mid)), dy = pose->y - (last.y + u.v * dt * sinf(mid));
+    const float dth = remainderf(pose->theta - (last.theta + turn), CONTROLLER_TWO_PI);
+    const float reach = c->settings.gate_position + travel;
+    if (age_ms > (int32_t)c->settings.gate_window_ms) return 1;
+    return dx * dx + dy * dy <= reach * reach && fabsf(dth) <= c->settings.gate_heading + fabsf(turn);
+}
+
 int magmpc_controller_take_pose(magmpc_controller* c, uint32_t now_ms, const magmpc_controller_pose* pose) {
     const uint32_t slot = c->pose_index ^ 1u;
     if ((int32_t)(pose->stamp_ms - now_ms) > 0) return MAGMPC_CONTROLLER_FUTURE_STAMP;
+    if (c->have_pose && c->settings.gate_position > 0.0f && !controller_plausible(c, pose)) {
+        if (c->outlier_run < c->settings.gate_max_rejects) {
+            ++c->outlier_run;
+            ++c->outliers;
+            return MAGMPC_CONTROLLER_OUTLIER;
+        }
+    }
+    c->outlier_run = 0;
     c->pose_slot[slot] = *pose; /* the slot the tick does not read */
     MAGMPC_PREEMPT_POINT();
     c->pose_index = slot;       /* published */

@@ -2,7 +2,9 @@
  * The controller around the MPC solver, written once (C99, float, no allocation, no solver dependency): the
  * coil driver application (firmware/app) and the closed-loop simulation (examples/rodbot/sim) both run it, so
  * the simulation measures what is flashed.
- *   - poses: the age from the exposure stamp (board time), always; a stamp from the future is refused;
+ *   - poses: the age from the exposure stamp (board time), always; a stamp from the future is refused; a pose
+ *     too far from the last one rolled forward with the command in force is an outlier (a mis-detection of
+ *     the tracker) and refused, up to gate_max_rejects in a row — after that the robot really is there;
  *   - replans: when due, the state to plan from is the last pose rolled forward over its age with the command
  *     in force, its heading unwrapped next to the reference's; the slip estimate is corrected from the travel
  *     measured since the previous replan against the commanded one; a failed solve stops the robot;
@@ -39,9 +41,15 @@ typedef struct magmpc_controller_settings {
     float slip_scale_min, slip_scale_max; /* the field is asked for v · scale; scale = η_c / η̂ */
     int estimate_slip;        /* 0: the scale stays 1 */
     int compensate_latency;   /* 0: plan from the pose as measured */
+    float gate_position;      /* mm a pose may be off its prediction, plus the distance predicted; 0: no gate */
+    float gate_heading;       /* rad the same for the heading, plus the turn predicted */
+    uint32_t gate_max_rejects; /* poses refused in a row before one is taken whatever it says */
+    uint32_t gate_window_ms;  /* a pose more than this after the last accepted one is not judged */
 } magmpc_controller_settings;
 
-/* Defaults: replan 1 s, 0.1 mm, scale in [0.5, 3], both corrections on. */
+/* Defaults: replan 1 s, 0.1 mm, scale in [0.5, 3], both corrections on; the gate at 0.05 mm (10 σ of the
+   vision's position noise) and 0.35 rad (20 σ of its heading noise), 5 in a row (1/6 s at 30 Hz), judged
+   against a pose at most 250 ms older (beyond the 200 ms pose timeout nothing is known of the robot). */
 void magmpc_controller_default_settings(magmpc_controller_settings* s, float sample_time_s);
 
 typedef struct magmpc_controller_pose {
@@ -66,6 +74,8 @@ typedef struct magmpc_controller {
     magmpc_controller_pose pose_slot[2];
     volatile uint32_t pose_index;     /* the slot the tick reads */
     volatile int have_pose;
+    uint32_t outliers;                /* poses refused by the gate */
+    uint32_t outlier_run;             /* in a row, since the last accepted pose */
     magmpc_controller_command command_slot[2];
     volatile uint32_t command_index;
     volatile float slip_scale;
@@ -84,7 +94,8 @@ typedef struct magmpc_controller {
 
 typedef enum magmpc_controller_status {
     MAGMPC_CONTROLLER_OK = 0,
-    MAGMPC_CONTROLLER_FUTURE_STAMP = 1  /* a pose stamped after the board's now: refused */
+    MAGMPC_CONTROLLER_FUTURE_STAMP = 1, /* a pose stamped after the board's now: refused */
+    MAGMPC_CONTROLLER_OUTLIER = 2       /* a pose the gate refused (counted in outliers) */
 } magmpc_controller_status;
 
 void magmpc_controller_init(magmpc_controller* c, const magmpc_controller_settings* settings);

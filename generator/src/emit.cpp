@@ -394,6 +394,8 @@ void unicycle_context(const MpcSpec& s, const UnicycleModel& m, Precision p, dat
     ctx.set("y_min", c_literal(m.workspace_y ? m.workspace_y->lo : 0.0, p));
     ctx.set("y_max", c_literal(m.workspace_y ? m.workspace_y->hi : 0.0, p));
     ctx.set("clearance", c_literal(m.robot_radius + m.safety_margin, p));
+    ctx.set("obstacles_at_prediction", m.obstacles_at_prediction ? "1" : "0");
+    ctx.set("obstacles_linearized_at", m.obstacles_at_prediction ? "prediction" : "reference");
     const std::vector<double> hw = s.terminal.kind == TerminalKind::kBox ? s.terminal.half_widths : std::vector<double>(3, 0.0);
     ctx.set("terminal", literals(hw, p));
 }
@@ -439,6 +441,8 @@ GeneratedFiles generate(const Spec& spec) {
         {"m4f_instructions", m4f_manifest(s, p, layout)},
         {"files", {spec.name + ".h", spec.name + ".c"}},
     };
+    if (const UnicycleModel* m = s.unicycle(); m && m->max_obstacles > 0)
+        manifest["obstacles_linearized_at"] = m->obstacles_at_prediction ? "prediction" : "reference";
     files[spec.name + ".json"] = manifest.dump(2) + "\n";
     return files;
 }

@@ -179,11 +179,14 @@ void parse_unicycle_constraints(const Reader& r, const YAML::Node& c, UnicycleMo
         m.soft_workspace = detail::parse_soft(r, w, "constraints.workspace");
     }
     if (const YAML::Node o = c["obstacles"]) {
-        r.check_keys(o, "constraints.obstacles", {"max", "robot_radius", "safety_margin", "soft"});
+        r.check_keys(o, "constraints.obstacles", {"max", "robot_radius", "safety_margin", "linearize_at", "soft"});
         m.max_obstacles = r.integer(r.required(o, "max", "constraints.obstacles"), "constraints.obstacles.max", 0, 64);
         m.robot_radius = r.non_negative(o, "robot_radius", "constraints.obstacles", 0.0);
         m.safety_margin = r.non_negative(o, "safety_margin", "constraints.obstacles", 0.0);
         m.soft_obstacles = detail::parse_soft(r, o, "constraints.obstacles");
+        if (o["linearize_at"])
+            m.obstacles_at_prediction =
+                r.choice(o["linearize_at"], "constraints.obstacles.linearize_at", {"reference", "prediction"}) == "prediction";
     }
 }
 

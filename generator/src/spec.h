@@ -67,6 +67,9 @@ struct UnicycleModel {
     double robot_radius = 0.0;
     double safety_margin = 0.0;
     double soft_obstacles = 0.0;
+    /// Half-spaces tangent at the point nearest the reference sample (the paper) or the previous solution's
+    /// position for the same instant (`linearize_at: prediction`).
+    bool obstacles_at_prediction = false;
 
     bool has_workspace() const { return workspace_x.has_value(); }
 };

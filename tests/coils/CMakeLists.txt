@@ -30,11 +30,6 @@ if(have_mfg100)
 endif()
 set(MAGMPC_TARGET_COIL_NAMES ${target_coils} PARENT_SCOPE)
 
-add_library(coils_host_model STATIC host_field_model.cpp)
-target_include_directories(coils_host_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(coils_host_model PUBLIC Eigen3::Eigen yaml-cpp PRIVATE magmpc_sanitizers)
-magmpc_strict_cxx(coils_host_model)
-
 # Each mapping's manifest, wherever its target was defined (the firmware defines mfg100): "name=path|…".
 set(manifests "")
 foreach(t IN LISTS coil_mappings)
@@ -46,7 +41,7 @@ add_executable(test_coils test_coils.cpp)
 target_compile_definitions(test_coils PRIVATE MAGMPC_HAVE_MFG100=${have_mfg100} MAGMPC_MFG100_DIR="${mfg100_dir}"
   MAGMPC_COIL_SPECS="${coil_specs}" MAGMPC_EXAMPLE_COILS="${PROJECT_SOURCE_DIR}/examples/coils"
   MAGMPC_COIL_MANIFESTS="${manifests}")
-target_link_libraries(test_coils PRIVATE ${coil_mappings} coils_host_model nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main magmpc_sanitizers)
+target_link_libraries(test_coils PRIVATE ${coil_mappings} magmpc_host_field_model nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main magmpc_sanitizers)
 magmpc_strict_cxx(test_coils)
 gtest_discover_tests(test_coils PROPERTIES LABELS coils)
 
@@ -83,7 +78,7 @@ if(TARGET octomag)
   target_compile_definitions(test_mpem PRIVATE MAGMPC_MPEM_DIR="${mpem_dir}" MAGMPC_COIL_SPECS="${coil_specs}"
     MAGMPC_COIL_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     MAGMPC_EXAMPLE_COILS="${PROJECT_SOURCE_DIR}/examples/coils" MAGMPC_MPEM_MANIFESTS="${mpem_manifests}")
-  target_link_libraries(test_mpem PRIVATE ${mpem_mappings} coils_host_model nlohmann_json::nlohmann_json GTest::gtest
+  target_link_libraries(test_mpem PRIVATE ${mpem_mappings} magmpc_host_field_model nlohmann_json::nlohmann_json GTest::gtest
     GTest::gtest_main magmpc_sanitizers)
   magmpc_strict_cxx(test_mpem)
   gtest_discover_tests(test_mpem PROPERTIES LABELS coils)
@@ -96,7 +91,7 @@ endif()
 if(MAGMPC_ENABLE_CROSS AND have_mfg100)
   add_executable(coils_target_check coils_target_check.cpp)
   target_include_directories(coils_target_check PRIVATE ${PROJECT_SOURCE_DIR}/tests/target)
-  target_link_libraries(coils_target_check PRIVATE mfg100 coils_host_model nlohmann_json::nlohmann_json magmpc_sanitizers)
+  target_link_libraries(coils_target_check PRIVATE mfg100 magmpc_host_field_model nlohmann_json::nlohmann_json magmpc_sanitizers)
   magmpc_strict_cxx(coils_target_check)
   get_target_property(mfg100_manifest mfg100 MAGMPC_MANIFEST)
   add_test(NAME coils_qemu_mfg100

@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     if (argc >= 7 && std::string(argv[5]) == "--workdir") dir = argv[6];
     std::ifstream manifest_in(argv[4]);
     const int degree = nlohmann::json::parse(manifest_in).at("field_model").at("degree").get<int>();
-    const auto model = magmpc::coils_test::load_host_model(argv[2], argv[3], magmpc::coils_test::GridVariant::kFit, degree);
+    const auto model = magmpc::field_model::load_host_model(argv[2], argv[3], magmpc::field_model::GridVariant::kFit, degree);
     std::filesystem::create_directories(dir);
     std::filesystem::remove(dir + "/coils_results.bin");
     const std::string cmd = "cd '" + dir + "' && timeout 300 qemu-system-arm -M netduinoplus2 -nographic -monitor none -serial none "

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace magmpc::coils_test {
+namespace magmpc::field_model {
 
 struct MapResult {
     int status;
@@ -57,14 +57,14 @@ inline std::string manifest_path(const std::string& list, const std::string& nam
 
 /// Binds a generated prefix (and its upper-case form): MAGMPC_BIND_COILS(mfg100, MFG100) defines make_mfg100().
 #define MAGMPC_BIND_COILS(P, U)                                                                                       \
-    class P##_binding final : public ::magmpc::coils_test::CoilMapping {                                          \
+    class P##_binding final : public ::magmpc::field_model::CoilMapping {                                          \
     public:                                                                                                        \
         using real = P##_real;                                                                                     \
         std::string name() const override { return #P; }                                                           \
         bool is_float() const override { return sizeof(real) == sizeof(float); }                                   \
         int coils() const override { return U##_NUM_COILS; }                                                       \
         void init() override { P##_init(ws_.get()); }                                                              \
-        ::magmpc::coils_test::MapResult currents(const Eigen::Vector3d& p, const Eigen::Vector3d& field,           \
+        ::magmpc::field_model::MapResult currents(const Eigen::Vector3d& p, const Eigen::Vector3d& field,           \
                                                  const double* gradient) override {                                \
             real pr[3], fr[3], gr[5], I[U##_NUM_COILS];                                                            \
             for (int i = 0; i < 3; ++i) {                                                                          \
@@ -73,7 +73,7 @@ inline std::string manifest_path(const std::string& list, const std::string& nam
             }                                                                                                      \
             for (int i = 0; i < 5; ++i) gr[i] = gradient ? static_cast<real>(gradient[i]) : real(0);               \
             P##_result res;                                                                                        \
-            ::magmpc::coils_test::MapResult out;                                                                   \
+            ::magmpc::field_model::MapResult out;                                                                   \
             out.status = P##_currents(ws_.get(), pr, fr, gradient ? gr : nullptr, I, &res);                        \
             out.currents.resize(U##_NUM_COILS);                                                                    \
             for (int e = 0; e < U##_NUM_COILS; ++e) out.currents(e) = I[e];                                        \
@@ -84,7 +84,7 @@ inline std::string manifest_path(const std::string& list, const std::string& nam
             out.null_space = res.used_null_space != 0;                                                             \
             return out;                                                                                            \
         }                                                                                                          \
-        ::magmpc::coils_test::RollResult roll(const Eigen::Vector3d& p, double v, double theta) override {        \
+        ::magmpc::field_model::RollResult roll(const Eigen::Vector3d& p, double v, double theta) override {        \
             real pr[3] = {static_cast<real>(p(0)), static_cast<real>(p(1)), static_cast<real>(p(2))};             \
             real I[U##_NUM_COILS];                                                                                 \
             P##_roll_info info;                                                                                    \
@@ -95,14 +95,14 @@ inline std::string manifest_path(const std::string& list, const std::string& nam
             real pr[3] = {static_cast<real>(p(0)), static_cast<real>(p(1)), static_cast<real>(p(2))};             \
             return P##_roll_plan(ws_.get(), pr, static_cast<real>(v), static_cast<real>(theta), nullptr);          \
         }                                                                                                          \
-        ::magmpc::coils_test::RollResult roll_tick() override {                                                   \
+        ::magmpc::field_model::RollResult roll_tick() override {                                                   \
             real I[U##_NUM_COILS];                                                                                 \
             P##_roll_info info;                                                                                    \
             const int status = P##_roll_tick(ws_.get(), I, &info);                                                 \
             return roll_result(status, I, info);                                                                   \
         }                                                                                                          \
-        static ::magmpc::coils_test::RollResult roll_result(int status, const real* I, const P##_roll_info& info) { \
-            ::magmpc::coils_test::RollResult out;                                                                  \
+        static ::magmpc::field_model::RollResult roll_result(int status, const real* I, const P##_roll_info& info) { \
+            ::magmpc::field_model::RollResult out;                                                                  \
             out.status = status;                                                                                   \
             out.currents.resize(U##_NUM_COILS);                                                                    \
             for (int e = 0; e < U##_NUM_COILS; ++e) out.currents(e) = I[e];                                        \
@@ -148,10 +148,10 @@ inline std::string manifest_path(const std::string& list, const std::string& nam
     private:                                                                                                       \
         std::unique_ptr<P##_workspace> ws_ = std::make_unique<P##_workspace>();                                    \
     };                                                                                                             \
-    inline std::unique_ptr<::magmpc::coils_test::CoilMapping> make_##P() {                                        \
+    inline std::unique_ptr<::magmpc::field_model::CoilMapping> make_##P() {                                        \
         auto m = std::make_unique<P##_binding>();                                                                  \
         m->init();                                                                                                 \
         return m;                                                                                                  \
     }
 
-}  // namespace magmpc::coils_test
+}  // namespace magmpc::field_model

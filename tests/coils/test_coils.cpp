@@ -26,7 +26,7 @@
 #endif
 
 
-namespace magmpc::coils_test {
+namespace magmpc::field_model {
 
 MAGMPC_BIND_COILS(dipole8_zg_f64, DIPOLE8_ZG_F64)
 MAGMPC_BIND_COILS(dipole8_zg_f32, DIPOLE8_ZG_F32)
@@ -466,4 +466,4 @@ TEST(CoilsData, Mfg100CalibrationIsPresent) {
 }
 
 }  // namespace
-}  // namespace magmpc::coils_test
+}  // namespace magmpc::field_model

@@ -22,7 +22,7 @@
 #include "multipole_orders.h"
 #include "multipole_orders_f64.h"
 
-namespace magmpc::coils_test {
+namespace magmpc::field_model {
 namespace {
 
 MAGMPC_BIND_COILS(octomag, OCTOMAG)
@@ -228,4 +228,4 @@ INSTANTIATE_TEST_SUITE_P(Systems, Mpem,
                          [](const ::testing::TestParamInfo<System>& param_info) { return std::string(param_info.param.name); });
 
 }  // namespace
-}  // namespace magmpc::coils_test
+}  // namespace magmpc::field_model

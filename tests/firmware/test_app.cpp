@@ -187,6 +187,38 @@ TEST_F(App, APoseFromTheFutureIsRefusedAndCounted) {
     EXPECT_EQ(pose_x(), 1.0f);
 }
 
+TEST_F(App, APoseFarFromItsPredictionIsAnOutlierUntilFiveInARow) {
+    hal_->now_ms = 1000;
+    send(link::pose(1000, 1.0f, 2.0f, 0.5f));
+    magmpc_app_poll(app_.get());
+    ASSERT_EQ(pose_x(), 1.0f);
+    // standing still (command zero): 40 µm off is within the 50 µm gate, 0.2 mm off is a mis-detection,
+    // and so is a heading 0.5 rad off
+    hal_->now_ms = 1033;
+    send(link::pose(1033, 1.04f, 2.0f, 0.5f));
+    magmpc_app_poll(app_.get());
+    EXPECT_EQ(pose_x(), 1.04f);
+    const std::uint32_t rejected = app_->rejected_frames;
+    send(link::pose(1033, 1.24f, 2.0f, 0.5f));
+    send(link::pose(1033, 1.04f, 2.0f, 1.0f));
+    drain();
+    EXPECT_EQ(app_->rejected_frames, rejected + 2);
+    EXPECT_EQ(app_->rejected_by_kind[MAGMPC_APP_REJECT_OUTLIER], 2u);
+    EXPECT_EQ(app_->ctl.outliers, 2u);
+    EXPECT_EQ(pose_x(), 1.04f);
+    // the robot really moved: after 5 refusals in a row the next pose is taken, and the gate follows it
+    for (int i = 0; i < 3; ++i) send(link::pose(1033, 3.0f, 2.0f, 0.5f));
+    drain();
+    EXPECT_EQ(pose_x(), 1.04f) << "five in a row refused";
+    send(link::pose(1033, 3.0f, 2.0f, 0.5f));
+    drain();
+    EXPECT_EQ(pose_x(), 3.0f);
+    send(link::pose(1033, 3.01f, 2.0f, 0.5f));
+    drain();
+    EXPECT_EQ(pose_x(), 3.01f);
+    EXPECT_EQ(app_->rejected_by_kind[MAGMPC_APP_REJECT_OUTLIER], 5u);
+}
+
 TEST_F(App, ArmingNeedsAPoseYoungerThanTheTimeout) {
     send_line(0, 40, true);
     hal_->now_ms = 1000;
@@ -370,6 +402,7 @@ TEST_F(App, TheReferenceRingKeepsItsLimitAndRunsOutGracefully) {
 }
 
 TEST_F(App, EveryKindOfBadFrameIsRejectedCountedAndChangesNothing) {
+    app_->ctl.settings.gate_position = 0;  // the good frame's pose is 2 mm off: not an outlier here
     send(link::pose(0, 1.0f, 2.0f, 0.5f));
     magmpc_app_poll(app_.get());
     ASSERT_EQ(app_->accepted_frames, 1u);
@@ -452,6 +485,7 @@ TEST_F(App, EveryKindOfBadFrameIsRejectedCountedAndChangesNothing) {
 }
 
 TEST_F(App, FramesSplitOrMergedAtAnyByteArriveWhole) {
+    app_->ctl.settings.gate_position = 0;  // poses 1 mm apart: the framing is tested here, not the outlier gate
     std::vector<std::uint8_t> stream;
     for (int i = 0; i < 20; ++i) {
         const auto f = link::encode(link::pose(0, static_cast<float>(i), 0.0f, 0.0f), static_cast<std::uint32_t>(i));
@@ -476,6 +510,7 @@ TEST_F(App, FramesSplitOrMergedAtAnyByteArriveWhole) {
 
 TEST_F(App, RandomBytesNeverReachTheOutputsAsNaNOrOverTheLimits) {
     arm_on_line();
+    app_->ctl.settings.gate_position = 0;  // poses anywhere in the workspace: every one is to arrive
     const std::uint32_t accepted = app_->accepted_frames;
     std::mt19937 rng(3);
     std::uniform_int_distribution<int> byte(0, 255);

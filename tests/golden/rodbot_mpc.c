@@ -46,6 +46,7 @@ static const magmpc_unicycle_data rodbot_mpc_data = {
     .y_min = -5.0f,
     .y_max = 5.0f,
     .clearance = 0.469999999f,
+    .obstacles_at_prediction = 0,
     .terminal = { 0.0f, 0.0f, 0.0f },
 };
 
@@ -59,9 +60,9 @@ static const rodbot_mpc_settings rodbot_mpc_defaults = {
 };
 
 /* The sizes the manifest states (rodbot_mpc.json), checked against the compiler's. */
-typedef char rodbot_mpc_workspace_size_matches_manifest[sizeof(rodbot_mpc_workspace) == 3756 ? 1 : -1];
+typedef char rodbot_mpc_workspace_size_matches_manifest[sizeof(rodbot_mpc_workspace) == 3796 ? 1 : -1];
 typedef char rodbot_mpc_constant_size_matches_manifest[
-    sizeof(rodbot_mpc_costs) + sizeof(rodbot_mpc_data) + sizeof(rodbot_mpc_defaults) == 208 ? 1 : -1];
+    sizeof(rodbot_mpc_costs) + sizeof(rodbot_mpc_data) + sizeof(rodbot_mpc_defaults) == 212 ? 1 : -1];
 
 void rodbot_mpc_default_settings(rodbot_mpc_settings* settings) {
     if (settings) *settings = rodbot_mpc_defaults;
@@ -73,6 +74,8 @@ int rodbot_mpc_init(rodbot_mpc_workspace* ws, const rodbot_mpc_settings* setting
     ws->settings = settings ? *settings : rodbot_mpc_defaults;
     ws->num_obstacles = 0;
     ws->has_reference = 0;
+    ws->has_prediction = 0;
+    ws->obstacles_at_prediction = rodbot_mpc_data.obstacles_at_prediction;
     ws->last_status = RODBOT_MPC_NOT_SOLVED;
     magmpc_ipm_init(ws, &ws->settings);
     return RODBOT_MPC_OK;
@@ -112,6 +115,13 @@ int rodbot_mpc_set_obstacles(rodbot_mpc_workspace* ws, int count, const rodbot_m
     return RODBOT_MPC_OK;
 }
 
+int rodbot_mpc_set_obstacle_linearization(rodbot_mpc_workspace* ws, int at) {
+    if (!ws || (at != RODBOT_MPC_OBSTACLES_AT_REFERENCE && at != RODBOT_MPC_OBSTACLES_AT_PREDICTION))
+        return RODBOT_MPC_ERROR_BAD_INPUT;
+    ws->obstacles_at_prediction = at == RODBOT_MPC_OBSTACLES_AT_PREDICTION;
+    return RODBOT_MPC_OK;
+}
+
 int rodbot_mpc_solve(rodbot_mpc_workspace* ws, const rodbot_mpc_real state[3], rodbot_mpc_info* info) {
     rodbot_mpc_info local;
     rodbot_mpc_info* out = info ? info : &local;
@@ -131,9 +141,11 @@ int rodbot_mpc_solve(rodbot_mpc_workspace* ws, const rodbot_mpc_real state[3], r
     if (!magmpc_unicycle_build(ws, &rodbot_mpc_data, &rodbot_mpc_costs, state)) {
         ws->last_status = RODBOT_MPC_BAD_INPUT;
         ws->iterate.warm = 0;
+        ws->has_prediction = 0;
         return RODBOT_MPC_ERROR_BAD_INPUT;
     }
     ws->last_status = magmpc_ipm_solve(ws, &rodbot_mpc_costs, &ws->settings, out);
+    magmpc_unicycle_keep_prediction(ws, ws->last_status);
     return RODBOT_MPC_OK;
 }
 

@@ -17,8 +17,8 @@
 #include "magmpc/mpc_layout.h"
 #include "magmpc/unicycle.h"
 
-#if MAGMPC_RUNTIME_ABI != 3
-#error "rodbot_mpc.h was generated for magmpc runtime ABI 3; regenerate it for this runtime"
+#if MAGMPC_RUNTIME_ABI != 4
+#error "rodbot_mpc.h was generated for magmpc runtime ABI 4; regenerate it for this runtime"
 #endif
 
 #ifdef __cplusplus
@@ -108,6 +108,20 @@ int rodbot_mpc_set_reference(rodbot_mpc_workspace* ws, const rodbot_mpc_real x_r
  */
 int rodbot_mpc_set_obstacles(rodbot_mpc_workspace* ws, int count, const rodbot_mpc_real* cx, const rodbot_mpc_real* cy,
                        const rodbot_mpc_real* r);
+
+/*
+ * Where an obstacle's half-space of a stage touches the disc (every half-space lies outside it):
+ *   RODBOT_MPC_OBSTACLES_AT_REFERENCE   at the point nearest the reference sample (the paper's eqs. 7–9): while
+ *                                       the reference runs through an obstacle the robot is held back behind it;
+ *   RODBOT_MPC_OBSTACLES_AT_PREDICTION  at the point nearest the last solution's position for that instant (one
+ *                                       stage on: replan every sample time), the reference's after a failed
+ *                                       solve: the robot goes round while the reference goes through.
+ * The spec's constraints.obstacles.linearize_at is the default (reference). Returns
+ * RODBOT_MPC_ERROR_BAD_INPUT for another value.
+ */
+#define RODBOT_MPC_OBSTACLES_AT_REFERENCE 0
+#define RODBOT_MPC_OBSTACLES_AT_PREDICTION 1
+int rodbot_mpc_set_obstacle_linearization(rodbot_mpc_workspace* ws, int at);
 
 /*
  * Solves the MPC problem from the measured state (x [mm], y [mm], θ [rad]).

@@ -55,9 +55,29 @@ void rt_linearize(double T, double theta, double v, double A[3][3], double B[3][
     magmpc_unicycle_linearize(T, theta, v, A, B);
 }
 
-void rt_halfspace(double px, double py, double theta, const double obstacle[3], double clearance, double a[2],
+void rt_halfspace(const double q[3], const double l[2], const double obstacle[3], double clearance, double a[2],
                   double* b) {
-    magmpc_obstacle_halfspace(px, py, theta, obstacle, clearance, a, b);
+    magmpc_obstacle_halfspace(q, l, obstacle, clearance, a, b);
+}
+
+int rt_obstacle_points(int at_prediction, const double reference[3][3], const double iterate_x[2][3], int status,
+                       double points[2][2]) {
+    static test_workspace w;
+    int k;
+    for (k = 0; k < 3; ++k) {
+        w.reference[k][0] = reference[k][0];
+        w.reference[k][1] = reference[k][1];
+        w.reference[k][2] = reference[k][2];
+    }
+    for (k = 0; k < 2; ++k) {
+        w.iterate.x[k][0] = iterate_x[k][0];
+        w.iterate.x[k][1] = iterate_x[k][1];
+        w.iterate.x[k][2] = iterate_x[k][2];
+    }
+    w.obstacles_at_prediction = at_prediction;
+    magmpc_unicycle_keep_prediction(&w, status);
+    for (k = 0; k < 2; ++k) magmpc_obstacle_point(&w, k, reference[k + 1], points[k]);
+    return w.has_prediction;
 }
 
 int rt_cholesky_solve(int n, double* M, double* rhs) {
@@ -120,6 +140,7 @@ int RT_SOLVE(solve_line)(double dy, double u[2], int* iterations) {
     w.iterate.warm = 0;
     if (!magmpc_unicycle_build(&w, &data, &costs, state)) return -1;
     magmpc_admm_solve(&w, &costs, &settings, &info);
+    magmpc_unicycle_keep_prediction(&w, info.status); /* as a generated solve does */
     magmpc_unicycle_command(&w, &data, u);
     *iterations = info.iterations;
     return info.status;

@@ -8,8 +8,12 @@ extern "C" {
 
 double rt_wrap_angle(double a);
 void rt_linearize(double T, double theta, double v, double A[3][3], double B[3][2]);
-void rt_halfspace(double px, double py, double theta, const double obstacle[3], double clearance, double a[2],
+void rt_halfspace(const double q[3], const double l[2], const double obstacle[3], double clearance, double a[2],
                   double* b);
+/* The linearisation points of the two stages (N = 2) after a solve that ended with `status` and left
+   iterate_x (deviations from `reference`) — with the same reference given again. Returns has_prediction. */
+int rt_obstacle_points(int at_prediction, const double reference[3][3], const double iterate_x[2][3], int status,
+                       double points[2][2]);
 int rt_cholesky_solve(int n, double* M, double* rhs);
 void rt_update_row(double relaxed, double lo, double hi, double rho, double weight, double* v, double* y);
 int rt_is_finite(double x);

@@ -56,16 +56,60 @@ TEST(Runtime, LinearisationMatchesFiniteDifferences) {
 TEST(Runtime, ObstacleHalfSpace) {
     const double obstacle[3] = {3.0, 4.0, 1.0};
     double a[2], b;
-    rt_halfspace(0.0, 0.0, 0.0, obstacle, 0.25, a, &b);
+    const double origin[3] = {0.0, 0.0, 0.0};
+    rt_halfspace(origin, origin, obstacle, 0.25, a, &b);
     EXPECT_NEAR(a[0], 0.6, 1e-15);
     EXPECT_NEAR(a[1], 0.8, 1e-15);
     EXPECT_NEAR(b, 5.0 - 1.0 - 0.25, 1e-15);
     // Reference point on the centre: the heading's left normal, and b = −(r + clearance).
     const double on[3] = {1.0, 1.0, 0.5};
-    rt_halfspace(1.0, 1.0, M_PI / 2, on, 0.1, a, &b);
+    const double q[3] = {1.0, 1.0, M_PI / 2};
+    rt_halfspace(q, q, on, 0.1, a, &b);
     EXPECT_NEAR(a[0], -1.0, 1e-12);
     EXPECT_NEAR(a[1], 0.0, 1e-12);
     EXPECT_NEAR(b, -0.6, 1e-15);
+}
+
+TEST(Runtime, ObstacleHalfSpaceAtAnotherPointTouchesTheBoundaryThere) {
+    // Reference sample q inside the disc (centre (1, 0), radius 0.3, clearance 0.2), linearised at l = (1, 2):
+    // the tangent at the boundary's top, y ≥ 0.5, written on p̃ = p − q: −p̃_y ≤ b with b = q_y − 0.5.
+    const double obstacle[3] = {1.0, 0.0, 0.3};
+    const double q[3] = {0.9, 0.1, 0.0}, l[2] = {1.0, 2.0};
+    double a[2], b;
+    rt_halfspace(q, l, obstacle, 0.2, a, &b);
+    EXPECT_NEAR(a[0], 0.0, 1e-15);
+    EXPECT_NEAR(a[1], -1.0, 1e-15);
+    EXPECT_NEAR(b, 0.1 - 0.5, 1e-15);
+    // The half-space excludes the whole disc: its points all violate it (checked on a ring of them).
+    for (int i = 0; i < 64; ++i) {
+        const double phi = 2 * M_PI * i / 64, px = 1.0 + 0.5 * std::cos(phi), py = 0.5 * std::sin(phi);
+        EXPECT_GE(a[0] * (px - q[0]) + a[1] * (py - q[1]), b - 1e-12) << "boundary point " << i;
+    }
+}
+
+TEST(Runtime, ObstacleLinearisationPointsFollowTheShiftedPrediction) {
+    const double ref[3][3] = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+    const double dev[2][3] = {{0.0, 0.3, 0}, {0.1, 0.5, 0}};  // solution: p1 = (1, 0.3), p2 = (2.1, 0.5)
+    double pts[2][2];
+    // The paper: the reference samples, whatever was solved.
+    EXPECT_EQ(rt_obstacle_points(0, ref, dev, 0, pts), 1);
+    EXPECT_DOUBLE_EQ(pts[0][0], 1.0);
+    EXPECT_DOUBLE_EQ(pts[0][1], 0.0);
+    EXPECT_DOUBLE_EQ(pts[1][0], 2.0);
+    // At the prediction: stage 0 takes the old p2, the last stage the old last step repeated (2 p2 − p1).
+    EXPECT_EQ(rt_obstacle_points(1, ref, dev, 0, pts), 1);
+    EXPECT_DOUBLE_EQ(pts[0][0], 2.1);
+    EXPECT_DOUBLE_EQ(pts[0][1], 0.5);
+    EXPECT_DOUBLE_EQ(pts[1][0], 3.2);
+    EXPECT_DOUBLE_EQ(pts[1][1], 0.7);
+    // A solve that did not end solved leaves no prediction: the reference samples again.
+    EXPECT_EQ(rt_obstacle_points(1, ref, dev, 2, pts), 0);  // MAGMPC_STATUS_MAX_ITERATIONS
+    EXPECT_DOUBLE_EQ(pts[0][0], 1.0);
+    EXPECT_DOUBLE_EQ(pts[1][1], 0.0);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double bad[2][3] = {{0.0, nan, 0}, {0.1, 0.5, 0}};
+    EXPECT_EQ(rt_obstacle_points(1, ref, bad, 0, pts), 0);
+    EXPECT_DOUBLE_EQ(pts[0][1], 0.0);
 }
 
 TEST(Runtime, CholeskySolveAndRejection) {

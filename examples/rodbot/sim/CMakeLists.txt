@@ -6,9 +6,10 @@ target_link_libraries(rodbot_sim_core PUBLIC rodbot_mpc rodbot_mpc_fast magmpc_c
   PRIVATE magmpc_sanitizers)
 # The field through the coil mapping the firmware flashes (firmware/CMakeLists.txt).
 string(TOUPPER ${MAGMPC_FIRMWARE_COILS} coils_upper)
-target_link_libraries(rodbot_sim_core PRIVATE ${MAGMPC_FIRMWARE_COILS})
+target_link_libraries(rodbot_sim_core PRIVATE ${MAGMPC_FIRMWARE_COILS} magmpc_host_field_model)
 target_compile_definitions(rodbot_sim_core PRIVATE RODBOT_SIM_COILS=${MAGMPC_FIRMWARE_COILS} RODBOT_SIM_COILS_U=${coils_upper}
-  RODBOT_SIM_COILS_HEADER="${MAGMPC_FIRMWARE_COILS}.h")
+  RODBOT_SIM_COILS_HEADER="${MAGMPC_FIRMWARE_COILS}.h" RODBOT_SIM_COILS_SPEC="${MAGMPC_FIRMWARE_COILS_SPEC_PATH}"
+  RODBOT_SIM_COILS_DATA="${MAGMPC_FIRMWARE_COILS_DATA_DIR}")
 magmpc_strict_cxx(rodbot_sim_core)
 
 add_executable(rodbot_sim rodbot_sim.cpp)

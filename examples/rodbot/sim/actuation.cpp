@@ -7,6 +7,7 @@
 #include "rodbot_mpc.h"
 #include "rodbot_mpc_fast.h"
 #include RODBOT_SIM_COILS_HEADER
+#include "host_field_model.h"
 
 namespace rodbot {
 
@@ -23,6 +24,10 @@ namespace {
         int max_obstacles() const override { return U##_MAX_OBSTACLES; }                                              \
         int status_solved() const override { return U##_SOLVED; }                                                     \
         int status_infeasible() const override { return U##_PRIMAL_INFEASIBLE; }                                      \
+        int max_iterations() const override { return ws_->settings.max_iterations; }                                  \
+        void set_obstacles_at_prediction(bool at) override {                                                          \
+            P##_set_obstacle_linearization(ws_.get(), at ? U##_OBSTACLES_AT_PREDICTION : U##_OBSTACLES_AT_REFERENCE); \
+        }                                                                                                             \
         void reset() override { P##_init(ws_.get(), nullptr); }                                                       \
         MpcOutput solve(const std::vector<std::array<double, 3>>& ref, const std::vector<Obstacle>& obs,              \
                         const std::array<double, 3>& state) override {                                                \
@@ -51,6 +56,9 @@ namespace {
             P##_get_command(ws_.get(), u);                                                                            \
             out.v = u[0];                                                                                             \
             out.omega = u[1];                                                                                         \
+            real px[U##_N + 1][3], pu[U##_N][2];                                                                      \
+            P##_get_trajectory(ws_.get(), px, pu);                                                                    \
+            for (int k = 0; k <= U##_N; ++k) out.predicted.push_back({px[k][0], px[k][1]});                           \
             return out;                                                                                               \
         }                                                                                                             \
         double sample_time_ = 0;                                                                                      \
@@ -65,10 +73,10 @@ RODBOT_BIND_SOLVER(rodbot_mpc_fast, RODBOT_MPC_FAST)
 class IdealField final : public FieldDriver {
 public:
     explicit IdealField(const Scenario& s) : s_(s) {}
-    FieldTick tick(double, double, double v, double) override {
+    FieldTick tick(double, double, double v, double theta) override {
         const double f = v / (s_.controller_slip * s_.plant.perimeter);
         const double cap = s_.plant.frequency_margin * s_.plant.step_out_frequency * s_.plant.field / s_.plant.step_out_field;
-        return {0, std::clamp(f, -cap, cap), s_.plant.field, std::abs(f) > cap};
+        return {0, std::clamp(f, -cap, cap), s_.plant.field, std::abs(f) > cap, theta};
     }
 
 private:
@@ -79,20 +87,45 @@ private:
 #define RODBOT_CAT(a, b) RODBOT_CAT2(a, b)
 #define RODBOT_COILS(name) RODBOT_CAT(RODBOT_SIM_COILS, name)
 
-/// The field of the firmware's coil mapping (RODBOT_SIM_COILS / RODBOT_SIM_COILS_U: the generated mapping's prefix).
+/// The field of the firmware's coil mapping (RODBOT_SIM_COILS / RODBOT_SIM_COILS_U: the generated mapping's
+/// prefix), as the host model of the coil system says its currents make it.
 class CoilField final : public FieldDriver {
 public:
-    CoilField() { RODBOT_COILS(_init)(&ws_); }
+    explicit CoilField(double dt)
+        : dt_(dt), host_(magmpc::field_model::load_host_model(RODBOT_SIM_COILS_SPEC, RODBOT_SIM_COILS_DATA,
+                                                              magmpc::field_model::GridVariant::kInterp)) {
+        RODBOT_COILS(_init)(&ws_);
+    }
     FieldTick tick(double x, double y, double v, double theta) override {
         const float p[3] = {static_cast<float>(x * 1e-3), static_cast<float>(y * 1e-3), 0.0f};
         float currents[RODBOT_CAT(RODBOT_SIM_COILS_U, _NUM_COILS)];
         RODBOT_COILS(_roll_info) info;
         const int status = RODBOT_COILS(_roll)(&ws_, p, static_cast<float>(v * 1e-3), static_cast<float>(theta), currents, &info);
-        return {status, info.frequency, info.amplitude * 1e3, info.frequency_capped != 0};
+        Eigen::VectorXd i(host_->coils());
+        for (int e = 0; e < host_->coils(); ++e) i[e] = currents[e];
+        const Eigen::Vector3d b = host_->rows(Eigen::Vector3d(x * 1e-3, y * 1e-3, 0.0), i).head<3>();
+        FieldTick out{status, 0.0, 1e3 * b.norm(), info.frequency_capped != 0, theta};
+        if (have_last_) {
+            // the rotation from the last tick's field to this one: its rate about the axis of the plane asked for
+            // (forward rolling turns the field about ẑ × heading), its own axis giving the plane felt
+            const Eigen::Vector3d axis_asked(-std::sin(theta), std::cos(theta), 0.0), turn = last_.cross(b);
+            const double angle = std::atan2(turn.dot(axis_asked), last_.dot(b));
+            out.frequency = angle / (2 * M_PI * dt_);
+            out.amplitude = 0.5e3 * (last_.norm() + b.norm());
+            const Eigen::Vector3d axis = angle >= 0 ? turn : Eigen::Vector3d(-turn);
+            if (std::hypot(axis.x(), axis.y()) > 1e-3 * last_.norm() * b.norm()) out.plane = std::atan2(-axis.x(), axis.y());
+        }
+        last_ = b;
+        have_last_ = true;
+        return out;
     }
 
 private:
+    double dt_;
+    std::unique_ptr<magmpc::field_model::HostFieldModel> host_;
     RODBOT_COILS(_workspace) ws_{};
+    Eigen::Vector3d last_ = Eigen::Vector3d::Zero();
+    bool have_last_ = false;
 };
 
 }  // namespace
@@ -113,6 +146,6 @@ std::unique_ptr<MpcSolver> make_solver(const std::string& name) {
 
 std::unique_ptr<FieldDriver> make_ideal_field(const Scenario& s) { return std::make_unique<IdealField>(s); }
 
-std::unique_ptr<FieldDriver> make_coil_field() { return std::make_unique<CoilField>(); }
+std::unique_ptr<FieldDriver> make_coil_field(double dt) { return std::make_unique<CoilField>(dt); }
 
 }  // namespace rodbot

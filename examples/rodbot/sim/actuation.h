@@ -16,6 +16,7 @@ struct MpcOutput {
     int status;      // the solver's outcome (info.status)
     int iterations;
     double v, omega; // the command, always within the bounds
+    std::vector<std::array<double, 2>> predicted;  // the solution's positions x_0 … x_N
 };
 
 class MpcSolver {
@@ -27,6 +28,9 @@ public:
     /// Status codes of the generated solver (the same values for every solver).
     virtual int status_solved() const = 0;
     virtual int status_infeasible() const = 0;
+    virtual int max_iterations() const = 0;
+    /// The obstacles' half-spaces at the prediction (true) or at the reference (the paper).
+    virtual void set_obstacles_at_prediction(bool at_prediction) = 0;
     virtual void reset() = 0;
     /// reference: N+1 samples (x, y, θ); obstacles: centre and radius; state: measured (x, y, θ).
     virtual MpcOutput solve(const std::vector<std::array<double, 3>>& reference, const std::vector<Obstacle>& obstacles,
@@ -36,11 +40,13 @@ public:
 /// "rodbot_mpc" (N = 4, T_s = 1 s) or "rodbot_mpc_fast" (N = 40, T_s = 0.1 s); throws for another name.
 std::unique_ptr<MpcSolver> make_solver(const std::string& name);
 
+/// What the robot feels of one tick's field.
 struct FieldTick {
     int status;          // 0 ok, 1 saturated, > 1 fault (currents ramping down)
-    double frequency;    // Hz, signed
-    double amplitude;    // mT held over the turn
+    double frequency;    // Hz, signed: the field's rotation rate
+    double amplitude;    // mT
     bool capped;         // frequency held below step-out
+    double plane;        // heading of the field's rotation plane [rad]
 };
 
 /// One field tick every 10 ms: the rolling field for speed v [mm/s] and heading θ at the robot's position.
@@ -54,7 +60,11 @@ public:
 /// An ideal field: the plant's nominal amplitude everywhere, f = v / (η_controller · perimeter) capped below step-out.
 std::unique_ptr<FieldDriver> make_ideal_field(const Scenario& s);
 
-/// The coil mapping the firmware flashes (the MFG-100 of examples/coils/mfg100.yaml unless configured otherwise).
-std::unique_ptr<FieldDriver> make_coil_field();
+/// The coil mapping the firmware flashes (the MFG-100 of examples/coils/mfg100.yaml unless configured otherwise),
+/// and the field its currents make judged by the independent host model of that coil system
+/// (examples/coils/host_field_model.h, tricubic interpolation of the measured maps): the frequency, amplitude
+/// and plane the robot feels are those of the field vector from one tick to the next, not what the mapping
+/// reports. Field tick period dt [s].
+std::unique_ptr<FieldDriver> make_coil_field(double dt);
 
 }  // namespace rodbot

@@ -21,6 +21,40 @@ void write_csv(const RunResult& run, const std::string& path) {
     }
 }
 
+int write_predictions(const Scenario& s, const RunResult& run, const std::string& path, int count) {
+    std::vector<const Replan*> chosen;
+    std::vector<const Replan*> candidates;
+    for (const Replan& r : run.replans)
+        if (r.t >= s.transient && r.predicted.size() > 1) candidates.push_back(&r);
+    if (candidates.empty()) return 0;
+    // With obstacles: half of them while passing the nearest one (the replans whose plan comes closest), the
+    // rest spread over the run; without: spread evenly.
+    if (!s.obstacles.empty()) {
+        std::vector<std::pair<double, const Replan*>> by_distance;
+        for (const Replan* r : candidates) {
+            double d = INFINITY;
+            for (const auto& p : r->predicted)
+                for (const Obstacle& o : s.obstacles) d = std::min(d, std::hypot(p[0] - o.x, p[1] - o.y) - o.radius);
+            by_distance.emplace_back(d, r);
+        }
+        std::sort(by_distance.begin(), by_distance.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        // every third of the closest ones, so that the plans drawn are a few replans apart
+        for (std::size_t i = 0; i < by_distance.size() && static_cast<int>(chosen.size()) < count / 2; i += 3) chosen.push_back(by_distance[i].second);
+    }
+    const int rest = count - static_cast<int>(chosen.size());
+    for (int i = 0; i < rest; ++i) chosen.push_back(candidates[candidates.size() * static_cast<std::size_t>(i) / static_cast<std::size_t>(rest)]);
+    std::sort(chosen.begin(), chosen.end(), [](const Replan* a, const Replan* b) { return a->t < b->t; });
+    chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
+    std::ofstream out(path);
+    out << "t,k,x,y\n";
+    for (const Replan* r : chosen) {
+        for (std::size_t k = 0; k < r->predicted.size(); ++k)
+            out << r->t << "," << k << "," << r->predicted[k][0] << "," << r->predicted[k][1] << "\n";
+        out << "\n\n";
+    }
+    return static_cast<int>(chosen.size());
+}
+
 nlohmann::ordered_json metrics_json(const Metrics& m) {
     return {{"rms_error_um", 1e3 * m.rms_error},
             {"sd_error_um", 1e3 * m.sd_error},
@@ -39,6 +73,12 @@ nlohmann::ordered_json metrics_json(const Metrics& m) {
             {"field_fault_ticks", m.field_fault_ticks},
             {"frequency_capped_ticks", m.frequency_capped_ticks},
             {"omega_sign_changes_near_obstacle", m.omega_sign_changes_near_obstacle},
+            {"omega_reversals_per_minute", m.omega_reversals_per_minute},
+            {"omega_variation_per_second", m.omega_variation_per_second},
+            {"replans_at_cap", m.replans_at_cap},
+            {"pose_outliers_rejected", m.pose_outliers_rejected},
+            {"frames_dropped", m.frames_dropped},
+            {"frames_outliers", m.frames_outliers},
             {"firmware_faults", m.firmware_faults},
             {"missed_ticks", m.missed_ticks},
             {"tick_instructions_max", m.tick_instructions_max},
@@ -71,6 +111,10 @@ nlohmann::ordered_json aggregate(const std::vector<Metrics>& runs) {
     stat("not_solved", [](const Metrics& m) { return m.not_solved; }, true);
     stat("inside_boundary_replans", [](const Metrics& m) { return m.inside_boundary_replans; }, true);
     stat("omega_sign_changes_near_obstacle", [](const Metrics& m) { return m.omega_sign_changes_near_obstacle; }, true);
+    stat("omega_reversals_per_minute", [](const Metrics& m) { return m.omega_reversals_per_minute; }, true);
+    stat("omega_variation_per_second", [](const Metrics& m) { return m.omega_variation_per_second; }, true);
+    stat("replans_at_cap", [](const Metrics& m) { return m.replans_at_cap; }, true);
+    stat("pose_outliers_rejected", [](const Metrics& m) { return m.pose_outliers_rejected; }, true);
     stat("missed_ticks", [](const Metrics& m) { return m.missed_ticks; }, true);
     stat("tick_instructions_max", [](const Metrics& m) { return m.tick_instructions_max; }, true);
     stat("solve_instructions_max", [](const Metrics& m) { return m.solve_instructions_max; }, true);
@@ -78,13 +122,17 @@ nlohmann::ordered_json aggregate(const std::vector<Metrics>& runs) {
     return out;
 }
 
-bool write_plots(const Scenario& s, const std::string& csv, const std::string& dir) {
+bool write_plots(const Scenario& s, const std::string& csv, const std::string& predictions, const std::string& dir) {
     const std::string script_path = dir + "/plots.gp";
     std::ofstream gp(script_path);
-    gp << "set datafile separator ','\nset terminal pngcairo size 900,800 font 'DejaVu Sans,11'\n";
-    gp << "set output '" << dir << "/trajectory.png'\nset size ratio -1\nset grid\n"
+    // noenhanced: titles print as written (enhanced text would turn obstacle_fast's '_' into a subscript);
+    // the keys sit outside the plotting area, off the data
+    gp << "set datafile separator ','\nset terminal pngcairo noenhanced size 1000,800 font 'DejaVu Sans,11'\n";
+    gp << "set output '" << dir << "/trajectory.png'\nset size ratio -1\nset grid\nset key outside below\n"
        << "set offsets graph 0.08, graph 0.08, graph 0.08, graph 0.08\n";
-    gp << "set xlabel 'x [mm]'\nset ylabel 'y [mm]'\nset title '" << s.name << ": trajectory'\n";
+    gp << "set xlabel 'x [mm]'\nset ylabel 'y [mm]'\nset title '" << s.name << ": trajectory (" << s.solver << ", "
+       << s.replan_rate << " Hz" << (s.obstacles.empty() ? "" : s.obstacles_at_prediction ? ", half-spaces at the prediction" : ", half-spaces at the reference")
+       << ")'\n";
     int id = 1;
     for (const Obstacle& o : s.obstacles) {
         gp << "set object " << id++ << " circle at " << o.x << "," << o.y << " size " << o.radius
@@ -93,15 +141,21 @@ bool write_plots(const Scenario& s, const std::string& csv, const std::string& d
            << " fs empty border rgb '#cc0000' dt 2\n";
     }
     gp << "plot '" << csv << "' every ::1 using 5:6 with lines lw 2 lc rgb '#888888' title 'reference', \\\n"
-       << "     '' every ::1 using 2:3 with lines lw 1.5 lc rgb '#0055cc' title 'RodBot'\n";
-    gp << "set output '" << dir << "/inputs.png'\nset size noratio\nset offsets 0, 0, 0, 0\nunset object\nunset title\nset terminal pngcairo size 900,700\n"
+       << "     '' every ::1 using 2:3 with lines lw 1.5 lc rgb '#0055cc' title 'RodBot'";
+    if (!predictions.empty())
+        gp << ", \\\n     '" << predictions << "' every ::1 using 3:4 with linespoints lw 1 pt 7 ps 0.5 lc rgb '#e07000' title 'predicted (a few replans)'";
+    if (!s.obstacles.empty()) gp << ", \\\n     NaN with lines lc rgb '#cc0000' dt 2 title 'boundary r_O + r_R'";
+    gp << "\n";
+    gp << "set output '" << dir << "/inputs.png'\nset size noratio\nset offsets 0, 0, 0, 0\nunset object\nunset title\n"
+       << "set terminal pngcairo noenhanced size 1000,700\nset key outside right top\n"
        << "set multiplot layout 2,1 title '" << s.name << ": inputs'\n"
        << "set xlabel 't [s]'\nset ylabel 'v [mm/s]'\nset yrange [-0.1:1.1]\n"
        << "plot '" << csv << "' every ::1 using 1:8 with steps lw 1.5 title 'v', 0 lc rgb 'red' dt 2 notitle, 1 lc rgb 'red' dt 2 title 'bounds'\n"
        << "set ylabel 'ω [rad/s]'\nset yrange [-0.45:0.45]\n"
        << "plot '' every ::1 using 1:9 with steps lw 1.5 title 'ω', 0.3927 lc rgb 'red' dt 2 title '±π/8', -0.3927 lc rgb 'red' dt 2 notitle\n"
        << "unset multiplot\nset yrange [*:*]\n";
-    gp << "set output '" << dir << "/error.png'\nset terminal pngcairo size 900,450\nset title '" << s.name << ": tracking error'\n"
+    gp << "set output '" << dir << "/error.png'\nset terminal pngcairo noenhanced size 1000,450\nset key outside right top\n"
+       << "set title '" << s.name << ": tracking error'\n"
        << "set xlabel 't [s]'\nset ylabel 'error [µm]'\n"
        << "plot '" << csv << "' every ::1 using 1:($12*1000) with lines title '‖p − p_r‖', '' every ::1 using 1:($13*1000) with lines title 'cross-track'\n";
     gp.close();

@@ -1,4 +1,5 @@
-// rodbot_sim SCENARIO.yaml -o DIR [--seeds K] [--ideal] [--no-plots]
+// rodbot_sim SCENARIO.yaml -o DIR [--seeds K] [--plant harsh|simple|ideal] [--obstacles-at reference|prediction]
+//            [--no-plots] [--firmware ELF]
 //
 // Runs a closed-loop scenario of the RodBot with the generated MPC solver; writes DIR/timeseries.csv (seed 0),
 // DIR/metrics.json (every seed and the aggregate), and DIR/{trajectory,inputs,error}.png through gnuplot.
@@ -19,17 +20,25 @@ int main(int argc, char** argv) {
     std::string scenario_path, out_dir;
     int seeds = 1;
     bool ideal = false, no_plots = false;
-    std::string firmware;
+    std::string firmware, plant = "harsh", obstacles_at;
     app.add_option("scenario", scenario_path, "scenario file (YAML)")->required();
     app.add_option("-o,--output", out_dir, "output directory")->required();
     app.add_option("--seeds", seeds, "noise seeds to run (metrics: mean, SD, worst)")->check(CLI::Range(1, 1000));
-    app.add_flag("--ideal", ideal, "no noise, latency, slip or lag mismatch");
+    app.add_option("--plant", plant, "harsh: the scenario's plant (default); simple: constant slip, heading only lagging, "
+                   "every frame good; ideal: the simple plant without noise, latency, slip or lag mismatch")
+        ->check(CLI::IsMember({"harsh", "simple", "ideal"}));
+    app.add_flag("--ideal", ideal, "the same as --plant ideal");
+    app.add_option("--obstacles-at", obstacles_at, "where the obstacles' half-spaces are linearised (default: the scenario's)")
+        ->check(CLI::IsMember({"reference", "prediction"}));
     app.add_flag("--no-plots", no_plots, "skip gnuplot");
     app.add_option("--firmware", firmware, "run with the coil driver firmware in the loop: its lock-step ELF (rodbot_firmware_lockstep.elf) in QEMU -icount, deterministic");
     CLI11_PARSE(app, argc, argv);
     try {
         rodbot::Scenario s = rodbot::load_scenario(scenario_path);
-        if (ideal) s = rodbot::ideal(s);
+        if (ideal) plant = "ideal";
+        if (plant == "ideal") s = rodbot::ideal(s);
+        if (plant == "simple") s = rodbot::simple_plant(s);
+        if (!obstacles_at.empty()) s.obstacles_at_prediction = obstacles_at == "prediction";
         std::filesystem::create_directories(out_dir);
         std::vector<rodbot::Metrics> all;
         nlohmann::ordered_json per_seed = nlohmann::ordered_json::array();
@@ -41,17 +50,20 @@ int main(int argc, char** argv) {
             per_seed.push_back(rodbot::metrics_json(run.metrics));
             if (seed == 0) {
                 rodbot::write_csv(run, out_dir + "/timeseries.csv");
-                if (!no_plots && !rodbot::write_plots(s, out_dir + "/timeseries.csv", out_dir)) return 1;
+                const std::string predictions = out_dir + "/predictions.csv";
+                const bool have_predictions = rodbot::write_predictions(s, run, predictions) > 0;
+                if (!no_plots && !rodbot::write_plots(s, out_dir + "/timeseries.csv", have_predictions ? predictions : "", out_dir)) return 1;
             }
         }
         nlohmann::ordered_json doc = {{"scenario", s.name}, {"solver", s.solver}, {"replan_rate_hz", s.replan_rate},
-                                      {"coils", s.coils}, {"ideal", ideal}, {"firmware", !firmware.empty()},
+                                      {"coils", s.coils}, {"ideal", plant == "ideal"}, {"plant", plant},
+                                      {"obstacles_at", s.obstacles.empty() ? "" : (s.obstacles_at_prediction ? "prediction" : "reference")}, {"firmware", !firmware.empty()},
                                       {"aggregate", rodbot::aggregate(all)},
                                       {"per_seed", per_seed}};
         std::ofstream(out_dir + "/metrics.json") << doc.dump(2) << "\n";
         const auto& a = doc["aggregate"];
         std::printf("%s (%s, %g Hz%s%s%s, %d seed%s): RMS %.1f µm (SD %.1f), peak lateral %.1f µm", s.name.c_str(),
-                    s.solver.c_str(), s.replan_rate, s.coils ? ", MFG-100 coils" : "", ideal ? ", ideal" : "",
+                    s.solver.c_str(), s.replan_rate, s.coils ? ", MFG-100 coils" : "", (", " + plant + " plant").c_str(),
                     firmware.empty() ? "" : ", firmware in QEMU", seeds,
                     seeds > 1 ? "s" : "", a["rms_error_um"]["mean"].get<double>(), a["sd_error_um"]["mean"].get<double>(),
                     a["peak_lateral_um"]["mean"].get<double>());

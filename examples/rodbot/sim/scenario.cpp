@@ -34,7 +34,7 @@ Scenario load_scenario(const std::string& file) {
     const YAML::Node& root = doc.root;
     const Reader r(file);
     r.check_keys(root, "", {"name", "solver", "duration", "replan_rate", "path", "initial_offset", "obstacles",
-                            "robot_radius", "plant", "controller", "vision", "coils", "transient"});
+                            "obstacles_at", "robot_radius", "plant", "controller", "vision", "coils", "transient"});
     Scenario s;
     s.file = file;
     s.name = r.text(r.required(root, "name", ""), "name");
@@ -59,10 +59,13 @@ Scenario load_scenario(const std::string& file) {
             s.obstacles.push_back(o);
         }
     }
+    if (root["obstacles_at"])
+        s.obstacles_at_prediction = r.choice(root["obstacles_at"], "obstacles_at", {"reference", "prediction"}) == "prediction";
     s.robot_radius = r.positive(root, "robot_radius", "", s.robot_radius);
     if (const YAML::Node p = root["plant"]) {
         r.check_keys(p, "plant", {"slip", "perimeter", "step_out_frequency", "step_out_field", "field", "heading_lag",
-                                  "frequency_margin"});
+                                  "frequency_margin", "heading_walk", "slip_patch", "slip_patch_size",
+                                  "slip_patch_period", "step_out_scale"});
         s.plant.slip = r.positive(p, "slip", "plant", s.plant.slip);
         s.plant.perimeter = r.positive(p, "perimeter", "plant", s.plant.perimeter);
         s.plant.step_out_frequency = r.positive(p, "step_out_frequency", "plant", s.plant.step_out_frequency);
@@ -70,6 +73,12 @@ Scenario load_scenario(const std::string& file) {
         s.plant.field = r.positive(p, "field", "plant", s.plant.field);
         s.plant.heading_lag = r.non_negative(p, "heading_lag", "plant", s.plant.heading_lag);
         s.plant.frequency_margin = r.positive(p, "frequency_margin", "plant", s.plant.frequency_margin);
+        s.plant.heading_walk = r.non_negative(p, "heading_walk", "plant", s.plant.heading_walk);
+        s.plant.slip_patch = r.non_negative(p, "slip_patch", "plant", s.plant.slip_patch);
+        if (s.plant.slip_patch >= 1) r.fail(p["slip_patch"], "'plant.slip_patch' must be below 1 (η stays positive)");
+        s.plant.slip_patch_size = r.positive(p, "slip_patch_size", "plant", s.plant.slip_patch_size);
+        s.plant.slip_patch_period = r.positive(p, "slip_patch_period", "plant", s.plant.slip_patch_period);
+        s.plant.step_out_scale = r.positive(p, "step_out_scale", "plant", s.plant.step_out_scale);
     }
     if (const YAML::Node c = root["controller"]) {
         r.check_keys(c, "controller", {"slip", "estimate_slip", "compensate_latency"});
@@ -78,18 +87,33 @@ Scenario load_scenario(const std::string& file) {
         if (c["compensate_latency"]) s.compensate_latency = r.boolean(c["compensate_latency"], "controller.compensate_latency");
     }
     if (const YAML::Node v = root["vision"]) {
-        r.check_keys(v, "vision", {"rate", "position_noise", "heading_noise", "latency"});
+        r.check_keys(v, "vision", {"rate", "position_noise", "heading_noise", "latency", "drop_rate", "outlier_rate",
+                                   "outlier_position", "outlier_heading"});
         s.vision.rate = r.positive(v, "rate", "vision", s.vision.rate);
         s.vision.position_noise = r.non_negative(v, "position_noise", "vision", s.vision.position_noise);
         s.vision.heading_noise = r.non_negative(v, "heading_noise", "vision", s.vision.heading_noise);
         s.vision.latency = r.non_negative(v, "latency", "vision", s.vision.latency);
+        s.vision.drop_rate = r.non_negative(v, "drop_rate", "vision", s.vision.drop_rate);
+        s.vision.outlier_rate = r.non_negative(v, "outlier_rate", "vision", s.vision.outlier_rate);
+        if (s.vision.drop_rate >= 1) r.fail(v["drop_rate"], "'vision.drop_rate' must be below 1");
+        if (s.vision.outlier_rate >= 1) r.fail(v["outlier_rate"], "'vision.outlier_rate' must be below 1");
+        s.vision.outlier_position = r.non_negative(v, "outlier_position", "vision", s.vision.outlier_position);
+        s.vision.outlier_heading = r.non_negative(v, "outlier_heading", "vision", s.vision.outlier_heading);
     }
     if (root["coils"]) s.coils = r.boolean(root["coils"], "coils");
     s.transient = r.non_negative(root, "transient", "", s.transient);
     return s;
 }
 
+Scenario simple_plant(Scenario s) {
+    s.plant.heading_walk = s.plant.slip_patch = 0;
+    s.plant.step_out_scale = 1;
+    s.vision.drop_rate = s.vision.outlier_rate = 0;
+    return s;
+}
+
 Scenario ideal(Scenario s) {
+    s = simple_plant(s);
     s.vision.position_noise = s.vision.heading_noise = s.vision.latency = 0;
     s.plant.slip = s.controller_slip;
     s.plant.heading_lag = 0;

@@ -22,6 +22,13 @@ struct PlantSpec {
     double field = 10.0;               // mT held when the coil mapping is not simulated
     double heading_lag = 0.2;          // s: first-order lag of the heading behind the field's rotation plane
     double frequency_margin = 0.9;     // the field tick keeps f below this fraction of step-out
+    // Where the robot is not the controller's model (0 / 1 switch each off; defaults and their reasons in
+    // docs/simulation.md):
+    double heading_walk = 0.02;        // rad/√s: random walk of the heading's offset from the field plane
+    double slip_patch = 0.2;           // ± fraction of η over the surface and in time
+    double slip_patch_size = 1.0;      // mm between the patches' nodes
+    double slip_patch_period = 30.0;   // s for the patches to go through their two fields
+    double step_out_scale = 0.8;       // the robot's step-out frequency / the one the field driver assumes
 };
 
 struct VisionSpec {
@@ -29,6 +36,10 @@ struct VisionSpec {
     double position_noise = 0.005;    // mm, 1 σ per axis
     double heading_noise = 0.0175;    // rad, 1 σ (1°)
     double latency = 0.05;            // s from exposure to the pose reaching the board
+    double drop_rate = 0.05;          // fraction of frames the tracker loses
+    double outlier_rate = 0.01;       // fraction of delivered frames that are mis-detections
+    double outlier_position = 0.2;    // mm off, in a random direction
+    double outlier_heading = 0.5;     // rad off, either way
 };
 
 struct Scenario {
@@ -40,6 +51,7 @@ struct Scenario {
     PathSpec path;
     double initial_offset[3] = {0.2, -0.2, 0.1};  // mm, mm, rad from the reference at t = 0
     std::vector<Obstacle> obstacles;
+    bool obstacles_at_prediction = false;  // the solver's half-spaces at the prediction (else the reference's)
     double robot_radius = 0.25;         // mm (500 µm wide)
     PlantSpec plant;
     double controller_slip = 0.8;       // the η the controller (and the coil mapping) assume at the start
@@ -55,7 +67,11 @@ struct Scenario {
 /// Reads a scenario; errors name FILE:LINE:COL (std::runtime_error).
 Scenario load_scenario(const std::string& path);
 
-/// The scenario without any disturbance: no noise, no latency, no slip or lag mismatch.
+/// The plant before the harsher disturbances: constant slip, the heading only lagging the field plane, the
+/// step-out frequency the driver assumes, every frame delivered and none an outlier (noise and latency kept).
+Scenario simple_plant(Scenario s);
+
+/// The scenario without any disturbance: the simple plant without noise, latency, slip or lag mismatch.
 Scenario ideal(Scenario s);
 
 }  // namespace rodbot

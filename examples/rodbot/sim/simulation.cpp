@@ -94,16 +94,83 @@ Metrics compute_metrics(const Scenario& s, const RunResult& run) {
         }
     }
     m.iterations_mean = m.replans > 0 ? iter_sum / m.replans : 0;
+    // chatter over the whole run: ω's sign reversals and total variation
+    double last_omega = 0, variation = 0;
+    int reversals = 0;
+    for (std::size_t i = 0; i < run.replans.size(); ++i) {
+        const Replan& r = run.replans[i];
+        if (i > 0) variation += std::abs(r.omega - run.replans[i - 1].omega);
+        if (std::abs(r.omega) > 0.05 * kOmegaMax) {
+            if (last_omega != 0 && r.omega * last_omega < 0) ++reversals;
+            last_omega = r.omega;
+        }
+        if (run.iteration_cap > 0 && r.iterations >= run.iteration_cap) ++m.replans_at_cap;
+    }
+    if (s.duration > 0) {
+        m.omega_reversals_per_minute = 60.0 * reversals / s.duration;
+        m.omega_variation_per_second = variation / s.duration;
+    }
     return m;
 }
 
-void Plant::step(const Scenario& s, double frequency, double amplitude_mT, double field_plane, double dt) {
-    const double f_so = s.plant.step_out_frequency * amplitude_mT / s.plant.step_out_field;
-    const double v = s.plant.slip * s.plant.perimeter * synchronous_rate(frequency, f_so);
-    const double dtheta = std::remainder(field_plane - theta, 2 * M_PI);
-    theta += s.plant.heading_lag > 0 ? dtheta * (1 - std::exp(-dt / s.plant.heading_lag)) : dtheta;
+Plant::Plant(const Scenario& s, std::uint64_t seed, double x0, double y0, double theta0)
+    : x(x0), y(y0), theta(theta0), p_(s.plant), rng_(seed ^ 0x706c616e74ull) {
+    // the patches: two fields of values in [−1, 1] on a grid over ±8 mm (beyond the 10 mm workspace)
+    nodes_ = static_cast<int>(std::ceil(16.0 / p_.slip_patch_size)) + 1;
+    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+    for (int i = 0; i < nodes_ * nodes_; ++i) {
+        patch_a_.push_back(uniform(rng_));
+        patch_b_.push_back(uniform(rng_));
+    }
+}
+
+double Plant::slip_at(double px, double py, double t) const {
+    if (p_.slip_patch <= 0) return p_.slip;
+    const double h = p_.slip_patch_size, half = 0.5 * (nodes_ - 1) * h;
+    const double gx = std::clamp((px + half) / h, 0.0, nodes_ - 1.000001), gy = std::clamp((py + half) / h, 0.0, nodes_ - 1.000001);
+    const int i = static_cast<int>(gx), j = static_cast<int>(gy);
+    const double fx = gx - i, fy = gy - j;
+    auto bilinear = [&](const std::vector<double>& f) {
+        auto at = [&](int a, int b) { return f[static_cast<std::size_t>(b * nodes_ + a)]; };
+        return (1 - fx) * (1 - fy) * at(i, j) + fx * (1 - fy) * at(i + 1, j) + (1 - fx) * fy * at(i, j + 1) + fx * fy * at(i + 1, j + 1);
+    };
+    // cos·a + sin·b of two values in [−1, 1] stays within ±√2: the factor within 1 ± slip_patch
+    const double phase = 2 * M_PI * t / p_.slip_patch_period;
+    return p_.slip * (1 + p_.slip_patch * (std::cos(phase) * bilinear(patch_a_) + std::sin(phase) * bilinear(patch_b_)) / std::sqrt(2.0));
+}
+
+void Plant::step(double frequency, double amplitude_mT, double field_plane, double dt) {
+    const double f_so = p_.step_out_scale * p_.step_out_frequency * amplitude_mT / p_.step_out_field;
+    const double v = slip_at(x, y, t_) * p_.perimeter * synchronous_rate(frequency, f_so);
+    if (p_.heading_walk > 0) offset_ += p_.heading_walk * std::sqrt(dt) * std::normal_distribution<double>(0.0, 1.0)(rng_);
+    const double dtheta = std::remainder(field_plane + offset_ - theta, 2 * M_PI);
+    theta += p_.heading_lag > 0 ? dtheta * (1 - std::exp(-dt / p_.heading_lag)) : dtheta;
     x += v * std::cos(theta) * dt;
     y += v * std::sin(theta) * dt;
+    t_ += dt;
+}
+
+Camera::Camera(const VisionSpec& v, std::uint64_t seed) : v_(v), noise_(seed), events_(seed ^ 0x63616d657261ull) {}
+
+bool Camera::shoot(double px, double py, double pth, double& mx, double& my, double& mth) {
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    mx = px + v_.position_noise * gauss(noise_);
+    my = py + v_.position_noise * gauss(noise_);
+    mth = pth + v_.heading_noise * gauss(noise_);
+    if (v_.drop_rate <= 0 && v_.outlier_rate <= 0) return true;
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    if (uniform(events_) < v_.drop_rate) {
+        ++dropped;
+        return false;
+    }
+    if (uniform(events_) < v_.outlier_rate) {
+        const double dir = 2 * M_PI * uniform(events_);
+        mx += v_.outlier_position * std::cos(dir);
+        my += v_.outlier_position * std::sin(dir);
+        mth += uniform(events_) < 0.5 ? v_.outlier_heading : -v_.outlier_heading;
+        ++outliers;
+    }
+    return true;
 }
 
 namespace {
@@ -126,33 +193,34 @@ magmpc_controller make_controller(const Scenario& s, double Ts) {
 
 RunResult simulate(const Scenario& s, std::uint64_t seed) {
     const auto solver = make_solver(s.solver);
-    std::unique_ptr<FieldDriver> field = s.coils ? make_coil_field() : make_ideal_field(s);
+    std::unique_ptr<FieldDriver> field = s.coils ? make_coil_field(s.field_tick) : make_ideal_field(s);
     const int N = solver->horizon();
     const double Ts = solver->sample_time();
     const ReferencePath path(s.path, s.duration + (N + 2) * Ts + 1.0);
 
-    std::mt19937_64 rng(seed);
-    std::normal_distribution<double> gauss(0.0, 1.0);
     const PathSample r0 = path.at(0);
-    double x = r0.x + s.initial_offset[0], y = r0.y + s.initial_offset[1], theta = r0.theta + s.initial_offset[2];
-    double frequency = 0, amplitude = s.plant.field, field_plane = theta;
+    Plant plant(s, seed, r0.x + s.initial_offset[0], r0.y + s.initial_offset[1], r0.theta + s.initial_offset[2]);
+    Camera camera(s.vision, seed);
+    double frequency = 0, amplitude = s.plant.field, field_plane = plant.theta;
+    if (s.obstacles_at_prediction) solver->set_obstacles_at_prediction(true);
     std::deque<Pose> in_flight;  // measurements taken, not yet delivered
     double next_frame = 0, next_tick = 0;
     // The controller the board runs (pose age, slip estimate, heading unwrapping, field plane, replans): it
     // gets the first pose at t = 0 and is armed with it, as the host does with the board.
     magmpc_controller ctl = make_controller(s, Ts);
-    const magmpc_controller_pose first{static_cast<float>(x), static_cast<float>(y), static_cast<float>(theta), 0};
+    const magmpc_controller_pose first{static_cast<float>(plant.x), static_cast<float>(plant.y), static_cast<float>(plant.theta), 0};
     magmpc_controller_take_pose(&ctl, 0, &first);
     magmpc_controller_arm(&ctl, 0);
 
     RunResult run;
+    run.iteration_cap = solver->max_iterations();
     const auto steps = static_cast<long>(std::llround(s.duration / s.plant_step));
     for (long i = 0; i <= steps; ++i) {
         const double t = i * s.plant_step;
         const std::uint32_t now = to_ms(t);
         if (t + 1e-9 >= next_frame) {  // the camera takes a frame
-            in_flight.push_back({t, x + s.vision.position_noise * gauss(rng), y + s.vision.position_noise * gauss(rng),
-                                 theta + s.vision.heading_noise * gauss(rng)});
+            Pose m{t, 0, 0, 0};
+            if (camera.shoot(plant.x, plant.y, plant.theta, m.x, m.y, m.theta)) in_flight.push_back(m);
             next_frame += 1.0 / s.vision.rate;
         }
         while (!in_flight.empty() && in_flight.front().t + s.vision.latency <= t + 1e-9) {
@@ -161,6 +229,7 @@ RunResult simulate(const Scenario& s, std::uint64_t seed) {
             magmpc_controller_take_pose(&ctl, now, &p);
             in_flight.pop_front();
         }
+        const double x = plant.x, y = plant.y, theta = plant.theta;
         if (t + 1e-9 >= next_tick) {  // field tick (100 Hz)
             if (magmpc_controller_replan_due(&ctl, now)) {
                 std::vector<std::array<double, 3>> ref;
@@ -177,13 +246,13 @@ RunResult simulate(const Scenario& s, std::uint64_t seed) {
                 magmpc_controller_end_replan(&ctl, out.error == 0, static_cast<float>(out.v), static_cast<float>(out.omega));
                 const magmpc_controller_command u = magmpc_controller_get_command(&ctl);
                 run.replans.push_back({t, out.error != 0 ? 4 : out.status, out.iterations, u.v, u.omega,
-                                       clearance(s, t, state[0], state[1]) < 0});
+                                       clearance(s, t, state[0], state[1]) < 0, out.predicted});
             }
             // The field's rotation plane turns at the commanded ω (the controller integrates it): the robot's
             // heading follows it with the plant's lag, and the MPC closes the loop on the measured heading.
             const magmpc_controller_field f = magmpc_controller_tick(&ctl, static_cast<float>(s.field_tick));
-            field_plane = f.plane;
             const FieldTick ft = field->tick(f.x, f.y, f.v, f.plane);
+            field_plane = ft.plane;  // the plane felt
             frequency = ft.frequency;
             amplitude = ft.amplitude;
             const magmpc_controller_command u = magmpc_controller_get_command(&ctl);
@@ -195,14 +264,13 @@ RunResult simulate(const Scenario& s, std::uint64_t seed) {
             if (ft.capped) ++run.metrics.frequency_capped_ticks;
             next_tick += s.field_tick;
         }
-        Plant plant{x, y, theta};
-        plant.step(s, frequency, amplitude, field_plane, s.plant_step);
-        x = plant.x;
-        y = plant.y;
-        theta = plant.theta;
+        plant.step(frequency, amplitude, field_plane, s.plant_step);
     }
     const Metrics counters = run.metrics;
     run.metrics = compute_metrics(s, run);
+    run.metrics.pose_outliers_rejected = static_cast<int>(ctl.outliers);
+    run.metrics.frames_dropped = camera.dropped;
+    run.metrics.frames_outliers = camera.outliers;
     run.metrics.field_saturated_ticks = counters.field_saturated_ticks;
     run.metrics.field_fault_ticks = counters.field_fault_ticks;
     run.metrics.frequency_capped_ticks = counters.frequency_capped_ticks;
@@ -223,6 +291,7 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
     const double Ts = 1.0;  // rodbot_mpc's sample time
     const ReferencePath path(s.path, s.duration + 80.0);
     link::QemuLockstepBoard board(elf, workdir);
+    if (s.obstacles_at_prediction) throw std::runtime_error(s.file + ": the firmware's solver linearises the obstacles at the reference");
 
     // What the host sends at the next tick.
     std::vector<std::uint8_t> out;
@@ -249,12 +318,12 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
         }
     };
 
-    std::mt19937_64 rng(seed);
-    std::normal_distribution<double> gauss(0.0, 1.0);
     const PathSample r0 = path.at(0);
-    Plant plant{r0.x + s.initial_offset[0], r0.y + s.initial_offset[1], r0.theta + s.initial_offset[2]};
+    Plant plant(s, seed, r0.x + s.initial_offset[0], r0.y + s.initial_offset[1], r0.theta + s.initial_offset[2]);
+    Camera camera(s.vision, seed);
     std::deque<Pose> history;  // true poses: the camera's frame `latency` before its delivery
     RunResult run;
+    run.iteration_cap = make_solver(s.solver)->max_iterations();
     link::Receiver rx;
     double v = 0, omega = 0, frequency = 0, amplitude = s.plant.field, field_plane = plant.theta;
     double next_frame = 0;  // exposure time of the next camera frame [s of board time]
@@ -266,7 +335,7 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
         // the plant from the previous tick to this one, in the field the board made, turning at its ω
         for (std::uint32_t ms = last_ms; ms < board_ms; ++ms) {
             field_plane += omega * 1e-3;
-            plant.step(s, frequency, amplitude, field_plane, 1e-3);
+            plant.step(frequency, amplitude, field_plane, 1e-3);
             history.push_back({1e-3 * (ms + 1), plant.x, plant.y, plant.theta});
         }
         while (history.size() > 2000) history.pop_front();
@@ -294,7 +363,7 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
             const double t = 1e-3 * static_cast<double>(tm.time_ms - reference_start_ms);
             if (tm.replans > replans) {
                 replans = tm.replans;
-                run.replans.push_back({t, tm.mpc_status, tm.iterations, v, omega, clearance(s, t, plant.x, plant.y) < 0});
+                run.replans.push_back({t, tm.mpc_status, tm.iterations, v, omega, clearance(s, t, plant.x, plant.y) < 0, {}});
             }
             const PathSample p = path.at(t);
             run.samples.push_back({t, plant.x, plant.y, plant.theta, p.x, p.y, p.theta, v, omega, frequency, amplitude,
@@ -312,12 +381,12 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
             Pose q = history.empty() ? Pose{next_frame, plant.x, plant.y, plant.theta} : history.front();
             for (const Pose& h : history)
                 if (h.t <= next_frame + 1e-9) q = h;
-            send(link::pose(to_ms(q.t),
-                            static_cast<float>(q.x + s.vision.position_noise * gauss(rng)),
-                            static_cast<float>(q.y + s.vision.position_noise * gauss(rng)),
-                            static_cast<float>(q.theta + s.vision.heading_noise * gauss(rng))));
+            double mx, my, mth;
+            if (camera.shoot(q.x, q.y, q.theta, mx, my, mth)) {
+                send(link::pose(to_ms(q.t), static_cast<float>(mx), static_cast<float>(my), static_cast<float>(mth)));
+                delivered = true;
+            }
             next_frame += 1.0 / s.vision.rate;
-            delivered = true;
         }
         // arming (at the start, and after a latched fault) goes right after a pose: it needs a fresh one
         if (delivered && (!armed || faulted)) {
@@ -336,6 +405,8 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
         return m;
     }();
     run.metrics.firmware_faults = firmware_faults;
+    run.metrics.frames_dropped = camera.dropped;
+    run.metrics.frames_outliers = camera.outliers;
     return run;
 }
 

@@ -2,8 +2,10 @@
 #pragma once
 
 #include <cmath>
+#include <array>
 #include <cstdint>
 #include <map>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,7 @@ struct Replan {
     int status, iterations;
     double v, omega;
     bool inside_boundary;  // the measured pose was inside a known obstacle's boundary
+    std::vector<std::array<double, 2>> predicted;  // the solution's positions x_0 … x_N (host runs)
 };
 
 struct Metrics {
@@ -46,6 +49,10 @@ struct Metrics {
     double iterations_mean = 0;
     int field_saturated_ticks = 0, field_fault_ticks = 0, frequency_capped_ticks = 0;
     int omega_sign_changes_near_obstacle = 0;  // oscillation while passing an obstacle
+    double omega_reversals_per_minute = 0;   // sign changes of the commanded ω (|ω| > 5 % of its bound), whole run
+    double omega_variation_per_second = 0;   // Σ |ω_i − ω_{i−1}| over the replans / duration [rad/s²]
+    int replans_at_cap = 0;                  // replans that used the whole iteration cap
+    int pose_outliers_rejected = 0, frames_dropped = 0, frames_outliers = 0;
     int firmware_faults = 0;                 // firmware in the loop: latched faults (each re-armed by the host)
     std::uint32_t missed_ticks = 0;          // firmware in the loop: late ticks (the board's count)
     std::uint32_t tick_instructions_max = 0, solve_instructions_max = 0;  // firmware: the board's maxima
@@ -53,6 +60,7 @@ struct Metrics {
 };
 
 struct RunResult {
+    int iteration_cap = 0;  // the solver's max_iterations
     std::vector<Sample> samples;
     std::vector<Replan> replans;
     Metrics metrics;
@@ -67,11 +75,38 @@ RunResult simulate(const Scenario& s, std::uint64_t seed);
 /// bits on any machine under any load. The plant and the vision are the same as in simulate().
 RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const std::string& elf, const std::string& workdir);
 
-/// The robot: rolls at η·perimeter·(mean rotation rate of the field at frequency f, above step-out the
-/// rotor's f − √(f² − f_so²)), its heading following the field's plane with the plant's lag.
-struct Plant {
+/// The robot: rolls at η·perimeter·(mean rotation rate of the field at frequency f, above its step-out the
+/// rotor's f − √(f² − f_so²)), its heading following the field's plane (plus a drifting offset) with the
+/// plant's lag; η varies over the surface and in time (PlantSpec). The disturbances draw from their own
+/// stream of the seed.
+class Plant {
+public:
+    Plant(const Scenario& s, std::uint64_t seed, double x, double y, double theta);
+    void step(double frequency, double amplitude_mT, double field_plane, double dt);
+    /// The true η at a point and time (slip × the patches' factor).
+    double slip_at(double x, double y, double t) const;
     double x, y, theta;
-    void step(const Scenario& s, double frequency, double amplitude_mT, double field_plane, double dt);
+
+private:
+    PlantSpec p_;
+    double t_ = 0, offset_ = 0;  // time, heading offset from the field plane
+    std::mt19937_64 rng_;
+    int nodes_ = 0;              // per axis, spacing p_.slip_patch_size, centred on the origin
+    std::vector<double> patch_a_, patch_b_;
+};
+
+/// The camera and tracker: Gaussian noise on every frame (the seed's own stream, in the order x, y, θ), frames
+/// lost and mis-detected at the vision's rates (a second stream).
+class Camera {
+public:
+    Camera(const VisionSpec& v, std::uint64_t seed);
+    /// false: the frame is lost.
+    bool shoot(double x, double y, double theta, double& mx, double& my, double& mtheta);
+    int dropped = 0, outliers = 0;
+
+private:
+    VisionSpec v_;
+    std::mt19937_64 noise_, events_;
 };
 
 /// The run's metrics from its samples and replans.

@@ -7,7 +7,9 @@
  * constraint rows of magmpc/mpc_admm.h in deviation form:
  *   input rows  (per stage):  v box, ω box, and optionally the turning pair ±ω − κ v ≤ 0 (no turning on the
  *                              spot), each row scaled to unit norm;
- *   state rows  (per stage):  workspace box on x and y, one half-space per obstacle slot (paper eqs. 7–9),
+ *   state rows  (per stage):  workspace box on x and y, one half-space per obstacle slot (paper eqs. 7–9,
+ *                              tangent to the boundary at the point nearest the reference sample, or (obstacles_at_prediction)
+ *                              nearest the previous solution's position for that instant),
  *                              the terminal box on the last stage, then the terminal ellipsoid's rows
  *                              (MAGMPC_ELLIPSOID_COUNT of them, non-zero on the last stage only).
  *
@@ -45,6 +47,9 @@
     field_(real, obstacles, [(MAX_OBSTACLES) > 0 ? (MAX_OBSTACLES) : 1][3]) /* centre x, y, radius [length] */ \
     field_(int, num_obstacles, )                                                                           \
     field_(int, has_reference, )                                                                           \
+    field_(real, prediction, [N][2])       /* the last solution's positions x_1 … x_N [length] (absolute) */ \
+    field_(int, has_prediction, )          /* 1: prediction holds a solved (or inaccurate) solution */        \
+    field_(int, obstacles_at_prediction, ) /* 1: half-spaces touch where the prediction is (spec default) */ \
     field_(int, last_status, )             /* MAGMPC_STATUS_* of the last solve */
 
 /* Spec constants of the unicycle problem (flash). Lengths in the spec's unit, angles in rad, time in s. */
@@ -55,6 +60,7 @@
     field_(real, kappa, )                  /* |ω| ≤ κ v, κ = 1 / minimum turning radius [1/length] */       \
     field_(real, x_min, ) field_(real, x_max, ) field_(real, y_min, ) field_(real, y_max, ) /* workspace */ \
     field_(real, clearance, )              /* robot radius + safety margin [length] */                     \
+    field_(int, obstacles_at_prediction, ) /* the spec's linearize_at: 0 reference, 1 prediction */        \
     field_(real, terminal, [3])            /* terminal box half-widths on the deviation [length, length, rad] */ \
     field_(real, root_p, [ELLIPSOID_ROWS][3]) /* terminal ellipsoid rows */
 

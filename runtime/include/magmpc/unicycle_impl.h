@@ -47,23 +47,61 @@ static void magmpc_unicycle_linearize(magmpc_real T, magmpc_real theta, magmpc_r
 }
 
 /*
- * Half-space of one obstacle at one reference point (paper eqs. 7–9): aᵀ p̃ ≤ b with a the unit vector from
- * the reference point to the centre and b = distance − radius − clearance. When the reference point sits
- * on the centre, a is the reference heading's left normal (any unit vector is as good; this one is fixed).
+ * Half-space of one obstacle for the position p_{k+1} = q + p̃ (paper eqs. 7–9): aᵀ p̃ ≤ b, the tangent to the
+ * boundary (radius + clearance) at its point nearest the linearisation point l, so a = (c − l)/‖c − l‖ and
+ * b = aᵀ(c − q) − radius − clearance. Whatever l is, the half-space lies outside the boundary: l only decides
+ * where it touches. The paper takes l = q, the reference sample; when l sits on the centre, a is the reference
+ * heading's left normal (any unit vector is as good; this one is fixed).
  */
-static void magmpc_obstacle_halfspace(magmpc_real px, magmpc_real py, magmpc_real theta, const magmpc_real obstacle[3],
+static void magmpc_obstacle_halfspace(const magmpc_real q[3], const magmpc_real l[2], const magmpc_real obstacle[3],
                                       magmpc_real clearance, magmpc_real a[2], magmpc_real* b) {
-    const magmpc_real dx = obstacle[0] - px;
-    const magmpc_real dy = obstacle[1] - py;
+    const magmpc_real dx = obstacle[0] - l[0];
+    const magmpc_real dy = obstacle[1] - l[1];
     const magmpc_real dist = MAGMPC_SQRT(dx * dx + dy * dy);
     if (dist > MAGMPC_MIN_OBSTACLE_DISTANCE) {
         a[0] = dx / dist;
         a[1] = dy / dist;
     } else {
-        a[0] = -MAGMPC_SIN(theta);
-        a[1] = MAGMPC_COS(theta);
+        a[0] = -MAGMPC_SIN(q[2]);
+        a[1] = MAGMPC_COS(q[2]);
     }
-    *b = dist - obstacle[2] - clearance;
+    *b = a[0] * (obstacle[0] - q[0]) + a[1] * (obstacle[1] - q[1]) - obstacle[2] - clearance;
+}
+
+/*
+ * Where the half-spaces of stage k (on p_{k+1}) touch the boundary. The paper: the reference sample q. At the
+ * prediction: the previous solve's position for the same instant — its p_{k+2}, the solver being replanned
+ * every sample time — and for the last stage the previous last step repeated. Linearised there, the constraint
+ * lets the robot go round an obstacle the reference runs through, instead of holding it back behind the
+ * tangent at the reference's point (the sequential convex programme's step of the non-convex disc).
+ */
+static void magmpc_obstacle_point(const MAGMPC_WS_T* w, int k, const magmpc_real q[3], magmpc_real l[2]) {
+    if (w->obstacles_at_prediction && w->has_prediction) {
+        if (k + 1 < MAGMPC_N) {
+            l[0] = w->prediction[k + 1][0];
+            l[1] = w->prediction[k + 1][1];
+        } else { /* the last step repeated (N = 1: the last position) */
+            const int last = MAGMPC_N - 1, before = MAGMPC_N >= 2 ? MAGMPC_N - 2 : 0;
+            l[0] = MAGMPC_R(2.0) * w->prediction[last][0] - w->prediction[before][0];
+            l[1] = MAGMPC_R(2.0) * w->prediction[last][1] - w->prediction[before][1];
+        }
+        return;
+    }
+    l[0] = q[0];
+    l[1] = q[1];
+}
+
+/* After a solve: the solution's positions become the next solve's linearisation points (when it has one). */
+static void magmpc_unicycle_keep_prediction(MAGMPC_WS_T* w, int status) {
+    int k;
+    w->has_prediction = 0;
+    if (status != MAGMPC_STATUS_SOLVED && status != MAGMPC_STATUS_SOLVED_INACCURATE) return;
+    for (k = 0; k < MAGMPC_N; ++k) {
+        w->prediction[k][0] = w->reference[k + 1][0] + w->iterate.x[k][0];
+        w->prediction[k][1] = w->reference[k + 1][1] + w->iterate.x[k][1];
+        if (!magmpc_is_finite(w->prediction[k][0]) || !magmpc_is_finite(w->prediction[k][1])) return;
+    }
+    w->has_prediction = 1;
 }
 
 static void magmpc_unicycle_set_row(magmpc_real* row, int n, const magmpc_real* values) {
@@ -159,9 +197,10 @@ static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, 
         w->qp.ux[k][r + 1] = d->y_max - q[1];
 #endif
         for (j = 0; j < w->num_obstacles; ++j) {
-            magmpc_real a[2];
+            magmpc_real a[2], l[2];
             magmpc_real b;
-            magmpc_obstacle_halfspace(q[0], q[1], q[2], w->obstacles[j], d->clearance, a, &b);
+            magmpc_obstacle_point(w, k, q, l);
+            magmpc_obstacle_halfspace(q, l, w->obstacles[j], d->clearance, a, &b);
             w->qp.G[k][MAGMPC_UNICYCLE_OBSTACLE0_ + j][0] = a[0];
             w->qp.G[k][MAGMPC_UNICYCLE_OBSTACLE0_ + j][1] = a[1];
             w->qp.ux[k][MAGMPC_UNICYCLE_OBSTACLE0_ + j] = b;

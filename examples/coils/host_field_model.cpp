@@ -10,7 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace magmpc::coils_test {
+namespace magmpc::field_model {
 
 namespace {
 
@@ -431,4 +431,4 @@ std::vector<double> spec_current_limits(const std::string& spec_path) {
     return std::vector<double>(static_cast<std::size_t>(count), lim.as<double>());
 }
 
-}  // namespace magmpc::coils_test
+}  // namespace magmpc::field_model

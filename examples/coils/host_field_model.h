@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-namespace magmpc::coils_test {
+namespace magmpc::field_model {
 
 using Vec3 = Eigen::Vector3d;
 
@@ -70,4 +70,4 @@ void host_source_field(const HostSource& s, const Vec3& p, Vec3& b, Eigen::Matri
 /// The current limits of the spec (one per coil).
 std::vector<double> spec_current_limits(const std::string& spec_path);
 
-}  // namespace magmpc::coils_test
+}  // namespace magmpc::field_model

@@ -9,5 +9,5 @@ path: {type: limacon, a: 2.5, b: 1.5, speed: 0.5}
 initial_offset: [0.2, -0.2, 0.1]
 robot_radius: 0.25
 transient: 10
-# Disturbances (defaults, stated in README): true slip 0.7 vs the controller's 0.8, heading lag 0.2 s,
-# vision 30 Hz with 5 µm / 1° noise and 50 ms latency.
+# Disturbances: the harsher plant of docs/simulation.md (slip 0.7 ± 20 % in patches vs the controller's 0.8,
+# heading lag 0.2 s and drift, step-out at 80 %, vision 30 Hz with noise, latency, lost frames and outliers).

@@ -244,9 +244,9 @@ TEST(FirmwareInTheLoop, IsDeterministicWithoutLateTicksAndFollowsTheLoop) {
     EXPECT_EQ(a.metrics.missed_ticks, 0u);
     EXPECT_EQ(a.metrics.firmware_faults, 0);
     EXPECT_EQ(a.metrics.input_violations, 0);
-    // measured 19.2 µm RMS and 46 µm peak lateral (the host controller's row: 19 / 45 over 20 seeds)
-    EXPECT_LT(a.metrics.rms_error, 0.030);
-    EXPECT_LT(a.metrics.peak_lateral, 0.070);
+    // on the harsher plant, seed 1: measured 31.1 µm RMS and 62.6 µm peak lateral (20 seeds: 33.9 / 66.2)
+    EXPECT_LT(a.metrics.rms_error, 0.047);
+    EXPECT_LT(a.metrics.peak_lateral, 0.094);
     // the board's timing: a tick within its 10 ms and a solve within its 1 s at 168 MHz, by instruction count
     EXPECT_GT(a.metrics.tick_instructions_max, 0u);
     EXPECT_LT(a.metrics.tick_instructions_max, 1680000u);

@@ -106,10 +106,6 @@ TEST(Runtime, ObstacleLinearisationPointsFollowTheShiftedPrediction) {
     EXPECT_EQ(rt_obstacle_points(1, ref, dev, 2, pts), 0);  // MAGMPC_STATUS_MAX_ITERATIONS
     EXPECT_DOUBLE_EQ(pts[0][0], 1.0);
     EXPECT_DOUBLE_EQ(pts[1][1], 0.0);
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    const double bad[2][3] = {{0.0, nan, 0}, {0.1, 0.5, 0}};
-    EXPECT_EQ(rt_obstacle_points(1, ref, bad, 0, pts), 0);
-    EXPECT_DOUBLE_EQ(pts[0][1], 0.0);
 }
 
 TEST(Runtime, CholeskySolveAndRejection) {

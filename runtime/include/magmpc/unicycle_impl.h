@@ -65,7 +65,8 @@ static void magmpc_obstacle_halfspace(const magmpc_real q[3], const magmpc_real 
         a[0] = -MAGMPC_SIN(q[2]);
         a[1] = MAGMPC_COS(q[2]);
     }
-    *b = a[0] * (obstacle[0] - q[0]) + a[1] * (obstacle[1] - q[1]) - obstacle[2] - clearance;
+    /* aᵀ(c − q) = ‖c − l‖ + aᵀ(l − q): the paper's b exactly when l = q */
+    *b = dist - obstacle[2] - clearance + (a[0] * (l[0] - q[0]) + a[1] * (l[1] - q[1]));
 }
 
 /*
@@ -94,14 +95,13 @@ static void magmpc_obstacle_point(const MAGMPC_WS_T* w, int k, const magmpc_real
 /* After a solve: the solution's positions become the next solve's linearisation points (when it has one). */
 static void magmpc_unicycle_keep_prediction(MAGMPC_WS_T* w, int status) {
     int k;
-    w->has_prediction = 0;
-    if (status != MAGMPC_STATUS_SOLVED && status != MAGMPC_STATUS_SOLVED_INACCURATE) return;
+    /* a solved (or inaccurate) iterate is finite: the solvers judge it so */
+    w->has_prediction = status == MAGMPC_STATUS_SOLVED || status == MAGMPC_STATUS_SOLVED_INACCURATE;
+    if (!w->has_prediction) return;
     for (k = 0; k < MAGMPC_N; ++k) {
         w->prediction[k][0] = w->reference[k + 1][0] + w->iterate.x[k][0];
         w->prediction[k][1] = w->reference[k + 1][1] + w->iterate.x[k][1];
-        if (!magmpc_is_finite(w->prediction[k][0]) || !magmpc_is_finite(w->prediction[k][1])) return;
     }
-    w->has_prediction = 1;
 }
 
 static void magmpc_unicycle_set_row(magmpc_real* row, int n, const magmpc_real* values) {

@@ -168,14 +168,13 @@ TEST(ClosedLoop, TheCoilsFieldIsFeltFromTheCurrentsByTheHostModel) {
     const auto coils = rodbot::make_coil_field(s.field_tick);
     const auto ideal = rodbot::make_ideal_field(s);
     const rodbot::ReferencePath path(s.path, s.duration);
-    double df = 0, dplane = 0, damp = 0, f_sum = 0, plane_sum = 0, last_plane = 0;
+    double df = 0, dplane = 0, damp = 0, f_sum = 0, plane_sum = 0;
     for (int i = 0; i < 6000; ++i) {  // 60 s along the loop, a tick every 10 ms
         const rodbot::PathSample p = path.at(0.01 * i);
         const double v = 0.3 + 0.0003 * i;
-        const rodbot::FieldTick c = coils->tick(p.x, p.y, v, p.theta), r = ideal->tick(p.x, p.y, v, p.theta);
+        const rodbot::FieldTick c = coils->tick(p.x, p.y, v, p.theta, p.x, p.y), r = ideal->tick(p.x, p.y, v, p.theta, p.x, p.y);
         ASSERT_EQ(c.status, 0) << "tick " << i;
-        const double asked = 0.5 * (last_plane + r.plane);  // the rotation felt is from the last tick's to this one's
-        last_plane = r.plane;
+        const double asked = r.plane;
         if (i == 0) continue;  // the first tick has no rotation to measure
         df = std::max(df, std::abs(c.frequency - r.frequency) / r.frequency);
         dplane = std::max(dplane, std::abs(std::remainder(c.plane - asked, 2 * M_PI)));
@@ -184,13 +183,12 @@ TEST(ClosedLoop, TheCoilsFieldIsFeltFromTheCurrentsByTheHostModel) {
         f_sum += c.frequency;
     }
     EXPECT_GT(f_sum, 0) << "forward rolling turns the field forward";
-    // measured: frequency 4.4e-5 relative, amplitude 4.2e-4 mT; the plane felt is the axis of the rotation from
-    // one tick's field to the next, which tilts while the plane turns (most at the loop's tightest
-    // turn and slowest rotation: 9.4e-3 rad), on average (7e-6 rad) the mean of the two ticks' planes
+    // measured: frequency 4.4e-5 relative, amplitude 4.2e-4 mT, plane (the field's horizontal direction) 3.2e-3 rad
+    // at most and −8.3e-5 rad on average
     EXPECT_LT(df, 1e-4);
     EXPECT_LT(damp, 1e-3);
-    EXPECT_LT(dplane, 0.015);
-    EXPECT_LT(std::abs(plane_sum / 5999), 5e-5);
+    EXPECT_LT(dplane, 5e-3);
+    EXPECT_LT(std::abs(plane_sum / 5999), 1.5e-4);
     std::printf("coil field felt vs asked: frequency %.2e relative, plane %.2e rad (mean %.2e), amplitude %.2e mT\n", df,
                 dplane, plane_sum / 5999, damp);
 }

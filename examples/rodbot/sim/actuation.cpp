@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "rodbot_mpc.h"
 #include "rodbot_mpc_fast.h"
@@ -73,7 +74,7 @@ RODBOT_BIND_SOLVER(rodbot_mpc_fast, RODBOT_MPC_FAST)
 class IdealField final : public FieldDriver {
 public:
     explicit IdealField(const Scenario& s) : s_(s) {}
-    FieldTick tick(double, double, double v, double theta) override {
+    FieldTick tick(double, double, double v, double theta, double, double) override {
         const double f = v / (s_.controller_slip * s_.plant.perimeter);
         const double cap = s_.plant.frequency_margin * s_.plant.step_out_frequency * s_.plant.field / s_.plant.step_out_field;
         return {0, std::clamp(f, -cap, cap), s_.plant.field, std::abs(f) > cap, theta};
@@ -88,45 +89,71 @@ private:
 #define RODBOT_COILS(name) RODBOT_CAT(RODBOT_SIM_COILS, name)
 
 /// The field of the firmware's coil mapping (RODBOT_SIM_COILS / RODBOT_SIM_COILS_U: the generated mapping's
-/// prefix), as the host model of the coil system says its currents make it.
+/// prefix), as the host model of the coil system says its currents make it where the robot is.
 class CoilField final : public FieldDriver {
 public:
-    explicit CoilField(double dt)
-        : dt_(dt), host_(magmpc::field_model::load_host_model(RODBOT_SIM_COILS_SPEC, RODBOT_SIM_COILS_DATA,
-                                                              magmpc::field_model::GridVariant::kInterp)) {
-        RODBOT_COILS(_init)(&ws_);
-    }
-    FieldTick tick(double x, double y, double v, double theta) override {
+    explicit CoilField(double dt) : felt_(dt) { RODBOT_COILS(_init)(&ws_); }
+    FieldTick tick(double x, double y, double v, double theta, double robot_x, double robot_y) override {
         const float p[3] = {static_cast<float>(x * 1e-3), static_cast<float>(y * 1e-3), 0.0f};
         float currents[RODBOT_CAT(RODBOT_SIM_COILS_U, _NUM_COILS)];
         RODBOT_COILS(_roll_info) info;
         const int status = RODBOT_COILS(_roll)(&ws_, p, static_cast<float>(v * 1e-3), static_cast<float>(theta), currents, &info);
-        Eigen::VectorXd i(host_->coils());
-        for (int e = 0; e < host_->coils(); ++e) i[e] = currents[e];
-        const Eigen::Vector3d b = host_->rows(Eigen::Vector3d(x * 1e-3, y * 1e-3, 0.0), i).head<3>();
-        FieldTick out{status, 0.0, 1e3 * b.norm(), info.frequency_capped != 0, theta};
-        if (have_last_) {
-            // the rotation from the last tick's field to this one: its rate about the axis of the plane asked for
-            // (forward rolling turns the field about ẑ × heading), its own axis giving the plane felt
-            const Eigen::Vector3d axis_asked(-std::sin(theta), std::cos(theta), 0.0), turn = last_.cross(b);
-            const double angle = std::atan2(turn.dot(axis_asked), last_.dot(b));
-            out.frequency = angle / (2 * M_PI * dt_);
-            out.amplitude = 0.5e3 * (last_.norm() + b.norm());
-            const Eigen::Vector3d axis = angle >= 0 ? turn : Eigen::Vector3d(-turn);
-            if (std::hypot(axis.x(), axis.y()) > 1e-3 * last_.norm() * b.norm()) out.plane = std::atan2(-axis.x(), axis.y());
-        }
-        last_ = b;
-        have_last_ = true;
+        FieldTick out = felt_.feel(currents, RODBOT_CAT(RODBOT_SIM_COILS_U, _NUM_COILS), robot_x, robot_y, theta);
+        out.status = status;
+        out.capped = info.frequency_capped != 0;
         return out;
     }
 
 private:
-    double dt_;
-    std::unique_ptr<magmpc::field_model::HostFieldModel> host_;
+    FeltField felt_;
     RODBOT_COILS(_workspace) ws_{};
-    Eigen::Vector3d last_ = Eigen::Vector3d::Zero();
-    bool have_last_ = false;
 };
+
+}  // namespace
+
+struct FeltField::Model {
+    std::unique_ptr<magmpc::field_model::HostFieldModel> host;
+    Eigen::Vector3d last = Eigen::Vector3d::Zero();
+    double plane = 0;
+    bool have_last = false;
+};
+
+FeltField::FeltField(double dt) : dt_(dt), model_(std::make_unique<Model>()) {
+    model_->host = magmpc::field_model::load_host_model(RODBOT_SIM_COILS_SPEC, RODBOT_SIM_COILS_DATA,
+                                                        magmpc::field_model::GridVariant::kInterp);
+}
+
+FeltField::~FeltField() = default;
+
+FieldTick FeltField::feel(const float* currents, int count, double robot_x, double robot_y, double theta) {
+    Model& m = *model_;
+    if (count != m.host->coils())
+        throw std::invalid_argument(std::to_string(count) + " currents for a coil model of " + std::to_string(m.host->coils()) + " coils");
+    Eigen::VectorXd i(m.host->coils());
+    for (int e = 0; e < m.host->coils(); ++e) i[e] = currents[e];
+    const Eigen::Vector3d b = m.host->rows(Eigen::Vector3d(robot_x * 1e-3, robot_y * 1e-3, 0.0), i).head<3>();
+    // the plane: the field rolls in the vertical plane through the heading, so its horizontal part points along
+    // ± the heading (the branch nearer the plane asked for); while the field is near vertical, the last plane
+    const double horizontal = std::hypot(b.x(), b.y());
+    double plane = m.have_last ? m.plane : theta;
+    if (horizontal > 0.05 * b.norm() && horizontal > 0) {
+        const double along = std::atan2(b.y(), b.x());
+        plane = std::abs(std::remainder(along - theta, 2 * M_PI)) <= M_PI / 2 ? along : std::remainder(along + M_PI, 2 * M_PI);
+    }
+    FieldTick out{0, 0.0, 1e3 * b.norm(), false, plane};
+    if (m.have_last) {
+        // the rotation's rate about the axis of forward rolling in that plane (ẑ × heading)
+        const Eigen::Vector3d axis_forward(-std::sin(plane), std::cos(plane), 0.0);
+        out.frequency = std::atan2(m.last.cross(b).dot(axis_forward), m.last.dot(b)) / (2 * M_PI * dt_);
+        out.amplitude = 0.5e3 * (m.last.norm() + b.norm());
+    }
+    m.plane = plane;
+    m.last = b;
+    m.have_last = true;
+    return out;
+}
+
+namespace {
 
 }  // namespace
 

@@ -49,12 +49,29 @@ struct FieldTick {
     double plane;        // heading of the field's rotation plane [rad]
 };
 
-/// One field tick every 10 ms: the rolling field for speed v [mm/s] and heading θ at the robot's position.
+/// One field tick every 10 ms: the rolling field for speed v [mm/s] and heading θ at the position (x, y) the
+/// controller knows; the robot, at (robot_x, robot_y), feels what the field is there.
 class FieldDriver {
 public:
     virtual ~FieldDriver() = default;
-    /// slip_scale = η assumed by the driver / η estimated: the speed is scaled by it before the mapping.
-    virtual FieldTick tick(double x, double y, double v, double theta) = 0;
+    virtual FieldTick tick(double x, double y, double v, double theta, double robot_x, double robot_y) = 0;
+};
+
+/// The field the robot feels from the coil currents, by the independent host model of the firmware's coil
+/// system (examples/coils/host_field_model.h, tricubic interpolation of the measured maps): the field vector's
+/// horizontal part gives the plane (± the heading, the branch nearer `theta`, the plane asked for), its rotation
+/// from one tick to the next about that plane's axis the frequency, its magnitude the amplitude.
+class FeltField {
+public:
+    explicit FeltField(double dt);
+    ~FeltField();
+    /// currents: `count` of them, as many as the model's coils (std::invalid_argument otherwise).
+    FieldTick feel(const float* currents, int count, double robot_x, double robot_y, double theta);
+
+private:
+    struct Model;
+    double dt_;
+    std::unique_ptr<Model> model_;
 };
 
 /// An ideal field: the plant's nominal amplitude everywhere, f = v / (η_controller · perimeter) capped below step-out.

@@ -1,4 +1,4 @@
-// rodbot_sim SCENARIO.yaml -o DIR [--seeds K] [--plant harsh|simple|ideal] [--obstacles-at reference|prediction]
+// rodbot_sim SCENARIO.yaml -o DIR [--seeds K] [--first-seed S] [--plant harsh|simple|ideal] [--obstacles-at reference|prediction]
 //            [--no-plots] [--firmware ELF]
 //
 // Runs a closed-loop scenario of the RodBot with the generated MPC solver; writes DIR/timeseries.csv (seed 0),
@@ -18,12 +18,14 @@
 int main(int argc, char** argv) {
     CLI::App app{"rodbot_sim: closed-loop RodBot simulation with the generated MPC solver"};
     std::string scenario_path, out_dir;
-    int seeds = 1;
+    int seeds = 1, first_seed = 1;
     bool ideal = false, no_plots = false;
     std::string firmware, plant = "harsh", obstacles_at;
     app.add_option("scenario", scenario_path, "scenario file (YAML)")->required();
     app.add_option("-o,--output", out_dir, "output directory")->required();
     app.add_option("--seeds", seeds, "noise seeds to run (metrics: mean, SD, worst)")->check(CLI::Range(1, 1000));
+    app.add_option("--first-seed", first_seed, "the first of them (1 by default; the time series and plots are its)")
+        ->check(CLI::Range(1, 1000000));
     app.add_option("--plant", plant, "harsh: the scenario's plant (default); simple: constant slip, heading only lagging, "
                    "every frame good; ideal: the simple plant without noise, latency, slip or lag mismatch")
         ->check(CLI::IsMember({"harsh", "simple", "ideal"}));
@@ -44,8 +46,8 @@ int main(int argc, char** argv) {
         nlohmann::ordered_json per_seed = nlohmann::ordered_json::array();
         for (int seed = 0; seed < seeds; ++seed) {
             const rodbot::RunResult run =
-                firmware.empty() ? rodbot::simulate(s, static_cast<std::uint64_t>(seed) + 1)
-                                 : rodbot::simulate_with_firmware(s, static_cast<std::uint64_t>(seed) + 1, firmware, out_dir + "/qemu");
+                firmware.empty() ? rodbot::simulate(s, static_cast<std::uint64_t>(seed + first_seed))
+                                 : rodbot::simulate_with_firmware(s, static_cast<std::uint64_t>(seed + first_seed), firmware, out_dir + "/qemu");
             all.push_back(run.metrics);
             per_seed.push_back(rodbot::metrics_json(run.metrics));
             if (seed == 0) {

@@ -251,7 +251,7 @@ RunResult simulate(const Scenario& s, std::uint64_t seed) {
             // The field's rotation plane turns at the commanded ω (the controller integrates it): the robot's
             // heading follows it with the plant's lag, and the MPC closes the loop on the measured heading.
             const magmpc_controller_field f = magmpc_controller_tick(&ctl, static_cast<float>(s.field_tick));
-            const FieldTick ft = field->tick(f.x, f.y, f.v, f.plane);
+            const FieldTick ft = field->tick(f.x, f.y, f.v, f.plane, plant.x, plant.y);
             field_plane = ft.plane;  // the plane felt
             frequency = ft.frequency;
             amplitude = ft.amplitude;
@@ -324,6 +324,8 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
     std::deque<Pose> history;  // true poses: the camera's frame `latency` before its delivery
     RunResult run;
     run.iteration_cap = make_solver(s.solver)->max_iterations();
+    FeltField felt(0.01);  // the board's tick period
+    bool felt_plane = false;  // the plane comes from the field the currents make (else the board's ω, integrated)
     link::Receiver rx;
     double v = 0, omega = 0, frequency = 0, amplitude = s.plant.field, field_plane = plant.theta;
     double next_frame = 0;  // exposure time of the next camera frame [s of board time]
@@ -334,7 +336,7 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
     while (board.tick(board_ms, bytes)) {
         // the plant from the previous tick to this one, in the field the board made, turning at its ω
         for (std::uint32_t ms = last_ms; ms < board_ms; ++ms) {
-            field_plane += omega * 1e-3;
+            if (!felt_plane) field_plane += omega * 1e-3;
             plant.step(frequency, amplitude, field_plane, 1e-3);
             history.push_back({1e-3 * (ms + 1), plant.x, plant.y, plant.theta});
         }
@@ -357,8 +359,16 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
             }
             v = tm.v;
             omega = tm.omega;
-            frequency = tm.frequency;
-            amplitude = 1e3 * tm.amplitude;
+            if (tm.currents_count > 0) {  // the field its currents make where the robot is
+                const FieldTick ft = felt.feel(tm.currents, static_cast<int>(tm.currents_count), plant.x, plant.y, field_plane);
+                felt_plane = true;
+                frequency = ft.frequency;
+                amplitude = ft.amplitude;
+                field_plane = ft.plane;
+            } else {
+                frequency = tm.frequency;
+                amplitude = 1e3 * tm.amplitude;
+            }
             if (!armed || !have_start) continue;
             const double t = 1e-3 * static_cast<double>(tm.time_ms - reference_start_ms);
             if (tm.replans > replans) {

@@ -16,8 +16,8 @@ void magmpc_controller_default_settings(magmpc_controller_settings* s, float sam
     s->compensate_latency = 1;
     s->gate_position = 0.05f;
     s->gate_heading = 0.35f;
-    s->gate_max_rejects = 5u;
-    s->gate_window_ms = 250u;
+    s->gate_max_rejects = 3u;
+    s->gate_window_ms = 100u;
 }
 
 void magmpc_controller_init(magmpc_controller* c, const magmpc_controller_settings* settings) {
@@ -29,8 +29,8 @@ void magmpc_controller_init(magmpc_controller* c, const magmpc_controller_settin
 
 /* The gate: is the pose consistent with the last accepted one rolled forward with the command in force? The
    robot may have gone anywhere between standing still (stalled, stepped out) and twice the command, so the
-   allowance grows with the whole predicted travel and turn; against a pose older than the window nothing is
-   judged. */
+   allowance grows with the whole predicted travel and turn; against a pose the window or more older nothing is
+   judged (so that refusals never add up to the pose timeout). */
 static int controller_plausible(const magmpc_controller* c, const magmpc_controller_pose* pose) {
     const magmpc_controller_pose last = c->pose_slot[c->pose_index];
     const magmpc_controller_command u = c->command_slot[c->command_index];
@@ -40,7 +40,7 @@ static int controller_plausible(const magmpc_controller* c, const magmpc_control
     const float dx = pose->x - (last.x + u.v * dt * cosf(mid)), dy = pose->y - (last.y + u.v * dt * sinf(mid));
     const float dth = remainderf(pose->theta - (last.theta + turn), CONTROLLER_TWO_PI);
     const float reach = c->settings.gate_position + travel;
-    if (age_ms > (int32_t)c->settings.gate_window_ms) return 1;
+    if (age_ms >= (int32_t)c->settings.gate_window_ms) return 1;
     return dx * dx + dy * dy <= reach * reach && fabsf(dth) <= c->settings.gate_heading + fabsf(turn);
 }
 

@@ -4,7 +4,8 @@
  * the simulation measures what is flashed.
  *   - poses: the age from the exposure stamp (board time), always; a stamp from the future is refused; a pose
  *     too far from the last one rolled forward with the command in force is an outlier (a mis-detection of
- *     the tracker) and refused, up to gate_max_rejects in a row — after that the robot really is there;
+ *     the tracker) and refused, up to gate_max_rejects in a row and within gate_window_ms of the last accepted
+ *     pose — after that the robot really is there;
  *   - replans: when due, the state to plan from is the last pose rolled forward over its age with the command
  *     in force, its heading unwrapped next to the reference's; the slip estimate is corrected from the travel
  *     measured since the previous replan against the commanded one; a failed solve stops the robot;
@@ -44,12 +45,13 @@ typedef struct magmpc_controller_settings {
     float gate_position;      /* mm a pose may be off its prediction, plus the distance predicted; 0: no gate */
     float gate_heading;       /* rad the same for the heading, plus the turn predicted */
     uint32_t gate_max_rejects; /* poses refused in a row before one is taken whatever it says */
-    uint32_t gate_window_ms;  /* a pose more than this after the last accepted one is not judged */
+    uint32_t gate_window_ms;  /* a pose this long or longer after the last accepted one is not judged */
 } magmpc_controller_settings;
 
 /* Defaults: replan 1 s, 0.1 mm, scale in [0.5, 3], both corrections on; the gate at 0.05 mm (10 σ of the
-   vision's position noise) and 0.35 rad (20 σ of its heading noise), 5 in a row (1/6 s at 30 Hz), judged
-   against a pose at most 250 ms older (beyond the 200 ms pose timeout nothing is known of the robot). */
+   vision's position noise) and 0.35 rad (20 σ of its heading noise), at most 3 in a row, and only against a pose
+   less than 100 ms older: with the 50 ms latency the last accepted pose stays younger than the board's 200 ms
+   pose timeout, which refusals alone must never reach. */
 void magmpc_controller_default_settings(magmpc_controller_settings* s, float sample_time_s);
 
 typedef struct magmpc_controller_pose {

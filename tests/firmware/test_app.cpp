@@ -206,17 +206,23 @@ TEST_F(App, APoseFarFromItsPredictionIsAnOutlierUntilFiveInARow) {
     EXPECT_EQ(app_->rejected_by_kind[MAGMPC_APP_REJECT_OUTLIER], 2u);
     EXPECT_EQ(app_->ctl.outliers, 2u);
     EXPECT_EQ(pose_x(), 1.04f);
-    // the robot really moved: after 5 refusals in a row the next pose is taken, and the gate follows it
-    for (int i = 0; i < 3; ++i) send(link::pose(1033, 3.0f, 2.0f, 0.5f));
+    // the robot really moved: after 3 refusals in a row the next pose is taken, and the gate follows it
+    send(link::pose(1033, 3.0f, 2.0f, 0.5f));
     drain();
-    EXPECT_EQ(pose_x(), 1.04f) << "five in a row refused";
+    EXPECT_EQ(pose_x(), 1.04f) << "three in a row refused";
     send(link::pose(1033, 3.0f, 2.0f, 0.5f));
     drain();
     EXPECT_EQ(pose_x(), 3.0f);
     send(link::pose(1033, 3.01f, 2.0f, 0.5f));
     drain();
     EXPECT_EQ(pose_x(), 3.01f);
-    EXPECT_EQ(app_->rejected_by_kind[MAGMPC_APP_REJECT_OUTLIER], 5u);
+    EXPECT_EQ(app_->rejected_by_kind[MAGMPC_APP_REJECT_OUTLIER], 3u);
+    // 100 ms after the last accepted pose nothing is judged: refusals never add up to the 200 ms pose timeout
+    hal_->now_ms = 1133;
+    send(link::pose(1133, 4.0f, 2.0f, 0.5f));
+    drain();
+    EXPECT_EQ(pose_x(), 4.0f);
+    EXPECT_EQ(app_->rejected_by_kind[MAGMPC_APP_REJECT_OUTLIER], 3u);
 }
 
 TEST_F(App, ArmingNeedsAPoseYoungerThanTheTimeout) {

@@ -112,9 +112,8 @@ TEST(ClosedLoop, TheObstacleOnTheHarsherPlantBothFormulations) {
     EXPECT_EQ(fast.at_cap, 0);
     f.obstacles_at_prediction = true;
     const Means fast_prediction = run_seeds(f);
-    EXPECT_LT(fast_prediction.rms, 0.519) << "measured 346 µm";
-    // allowance, obstacle_fast at the prediction: seed 3 enters the boundary by 0.46 µm
-    EXPECT_GE(fast_prediction.min_clearance, -0.001) << "measured −0.46 µm (seed 3)";
+    EXPECT_LT(fast_prediction.rms, 0.516) << "measured 344 µm";
+    EXPECT_GE(fast_prediction.min_clearance, 0.0) << "measured ≥ 3.0 µm";
 }
 
 TEST(ClosedLoop, TheHarsherPlantIsNotTheControllersModel) {

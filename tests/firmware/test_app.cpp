@@ -187,7 +187,7 @@ TEST_F(App, APoseFromTheFutureIsRefusedAndCounted) {
     EXPECT_EQ(pose_x(), 1.0f);
 }
 
-TEST_F(App, APoseFarFromItsPredictionIsAnOutlierUntilFiveInARow) {
+TEST_F(App, APoseFarFromItsPredictionIsAnOutlierUpToThreeInARow) {
     hal_->now_ms = 1000;
     send(link::pose(1000, 1.0f, 2.0f, 0.5f));
     magmpc_app_poll(app_.get());

@@ -35,13 +35,15 @@ static int controller_plausible(const magmpc_controller* c, const magmpc_control
     const magmpc_controller_pose last = c->pose_slot[c->pose_index];
     const magmpc_controller_command u = c->command_slot[c->command_index];
     const int32_t age_ms = (int32_t)(pose->stamp_ms - last.stamp_ms);
-    const float dt = age_ms > 0 ? 1e-3f * (float)age_ms : 0.0f;
-    const float turn = u.omega * dt, mid = last.theta + 0.5f * turn, travel = fabsf(u.v) * dt;
-    const float dx = pose->x - (last.x + u.v * dt * cosf(mid)), dy = pose->y - (last.y + u.v * dt * sinf(mid));
-    const float dth = remainderf(pose->theta - (last.theta + turn), CONTROLLER_TWO_PI);
-    const float reach = c->settings.gate_position + travel;
     if (age_ms >= (int32_t)c->settings.gate_window_ms) return 1;
-    return dx * dx + dy * dy <= reach * reach && fabsf(dth) <= c->settings.gate_heading + fabsf(turn);
+    {
+        const float dt = age_ms > 0 ? 1e-3f * (float)age_ms : 0.0f;
+        const float turn = u.omega * dt, mid = last.theta + 0.5f * turn, travel = fabsf(u.v) * dt;
+        const float dx = pose->x - (last.x + u.v * dt * cosf(mid)), dy = pose->y - (last.y + u.v * dt * sinf(mid));
+        const float dth = remainderf(pose->theta - (last.theta + turn), CONTROLLER_TWO_PI);
+        const float reach = c->settings.gate_position + travel;
+        return dx * dx + dy * dy <= reach * reach && fabsf(dth) <= c->settings.gate_heading + fabsf(turn);
+    }
 }
 
 int magmpc_controller_take_pose(magmpc_controller* c, uint32_t now_ms, const magmpc_controller_pose* pose) {

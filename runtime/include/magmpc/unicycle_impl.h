@@ -196,14 +196,17 @@ static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, 
         w->qp.lx[k][r + 1] = d->y_min - q[1];
         w->qp.ux[k][r + 1] = d->y_max - q[1];
 #endif
-        for (j = 0; j < w->num_obstacles; ++j) {
-            magmpc_real a[2], l[2];
-            magmpc_real b;
+        if (w->num_obstacles > 0) { /* one touching point per stage, whatever the obstacle */
+            magmpc_real l[2];
             magmpc_obstacle_point(w, k, q, l);
-            magmpc_obstacle_halfspace(q, l, w->obstacles[j], d->clearance, a, &b);
-            w->qp.G[k][MAGMPC_UNICYCLE_OBSTACLE0_ + j][0] = a[0];
-            w->qp.G[k][MAGMPC_UNICYCLE_OBSTACLE0_ + j][1] = a[1];
-            w->qp.ux[k][MAGMPC_UNICYCLE_OBSTACLE0_ + j] = b;
+            for (j = 0; j < w->num_obstacles; ++j) {
+                magmpc_real a[2];
+                magmpc_real b;
+                magmpc_obstacle_halfspace(q, l, w->obstacles[j], d->clearance, a, &b);
+                w->qp.G[k][MAGMPC_UNICYCLE_OBSTACLE0_ + j][0] = a[0];
+                w->qp.G[k][MAGMPC_UNICYCLE_OBSTACLE0_ + j][1] = a[1];
+                w->qp.ux[k][MAGMPC_UNICYCLE_OBSTACLE0_ + j] = b;
+            }
         }
 #if MAGMPC_UNICYCLE_TERMINAL_BOX
         if (k == N - 1)

@@ -159,7 +159,7 @@ static int app_reference_at(const magmpc_app* app, uint32_t t_ms, mpc_real out[3
 }
 
 static void app_replan(magmpc_app* app, uint32_t now) {
-    mpc_real x[MAGMPC_APP_N + 1], y[MAGMPC_APP_N + 1], th[MAGMPC_APP_N + 1], u[2], r[3], state[3];
+    mpc_real x[MAGMPC_APP_N + 1], y[MAGMPC_APP_N + 1], th[MAGMPC_APP_N + 1], u[2], r[3], state[3], in_force[2];
     float s[3];
     uint32_t t0;
     int k, solved;
@@ -174,6 +174,11 @@ static void app_replan(magmpc_app* app, uint32_t now) {
         th[k] = r[2];
     }
     app->flags &= ~MAGMPC_APP_FLAG_REFERENCE_END;
+    {
+        const magmpc_controller_command c = magmpc_controller_get_command(&app->ctl);
+        in_force[0] = (mpc_real)c.v;
+        in_force[1] = (mpc_real)c.omega;
+    }
     magmpc_controller_begin_replan(&app->ctl, now, (float)th[0], s);
     for (k = 0; k < 3; ++k) {
         state[k] = (mpc_real)s[k];
@@ -182,6 +187,7 @@ static void app_replan(magmpc_app* app, uint32_t now) {
     app->replan_reference_ms = now - app->reference_start_ms;
     t0 = app->hal->counter(app->hal->context);
     solved = MAGMPC_APP_M(_set_reference)(&app->mpc, x, y, th) == MAGMPC_APP_MU(_OK) &&
+             MAGMPC_APP_M(_set_previous_input)(&app->mpc, in_force) == MAGMPC_APP_MU(_OK) &&
              MAGMPC_APP_M(_solve)(&app->mpc, state, &app->info) == MAGMPC_APP_MU(_OK);
     if (!solved) app->loop_faults |= MAGMPC_APP_FAULT_SOLVER;
     MAGMPC_APP_M(_get_command)(&app->mpc, u);

@@ -96,21 +96,46 @@ StageRows stage_rows(const MpcSpec& s) {
         return rows;
     }
     const UnicycleModel& m = *s.unicycle();
-    const int turning = m.kappa ? 1 : 0, workspace = m.has_workspace() ? 1 : 0;
+    const int turning = m.kappa ? 1 : 0, workspace = m.has_workspace() ? 1 : 0, rate = m.rate ? 1 : 0;
     const int box = s.terminal.kind == TerminalKind::kBox ? 1 : 0;
-    rows.ncu = MAGMPC_UNICYCLE_NCU(turning);
-    rows.ncx = MAGMPC_UNICYCLE_NCX(workspace, m.max_obstacles, box, e);
+    rows.ncu = MAGMPC_UNICYCLE_NCU(turning, rate);
+    rows.ncx = MAGMPC_UNICYCLE_NCX(workspace, m.max_obstacles, box, e, turning, rate);
     rows.ellipsoid_first = MAGMPC_UNICYCLE_FIRST_ELLIPSOID(workspace, m.max_obstacles, box);
-    rows.soft_u.assign(static_cast<std::size_t>(rows.ncu), m.soft_input);  // the turning pair is an input row too
     rows.soft_x.assign(static_cast<std::size_t>(rows.ncx), 0.0);  // (one inert row when there is none)
     auto fill = [&](int first, int count, double w) {
         std::fill(rows.soft_x.begin() + first, rows.soft_x.begin() + first + count, w);
     };
+    if (rate) {  // the rate box is hard; the rows on ũ_k (v, ω, the turning pair) follow the state rows
+        rows.soft_u.assign(static_cast<std::size_t>(rows.ncu), 0.0);
+        fill(MAGMPC_UNICYCLE_FIRST_INPUT(workspace, m.max_obstacles, box, e), MAGMPC_UNICYCLE_INPUT_ROWS(turning), m.soft_input);
+    } else {
+        rows.soft_u.assign(static_cast<std::size_t>(rows.ncu), m.soft_input);  // the turning pair is an input row too
+    }
     fill(MAGMPC_UNICYCLE_FIRST_WORKSPACE, 2 * workspace, m.soft_workspace);
     fill(MAGMPC_UNICYCLE_FIRST_OBSTACLE(workspace), m.max_obstacles, m.soft_obstacles);
     fill(MAGMPC_UNICYCLE_FIRST_TERMINAL(workspace, m.max_obstacles), 3 * box, s.terminal.soft);
     fill(rows.ellipsoid_first, e, s.terminal.soft);
     return rows;
+}
+
+/// The cost matrices as the QP sees them: the spec's, or with rate terms (magmpc/unicycle.h) the state weights
+/// with R on the input in force appended, Q' = diag(Q, R) and P' = diag(P, R), and the rate weight as R' = S.
+struct QpCosts {
+    Matrix Q, P, R;
+};
+
+QpCosts qp_costs(const MpcSpec& s) {
+    if (s.qp_nx() == s.nx()) return {s.Q, s.P, s.R};
+    auto block = [&](const Matrix& top) {
+        const std::size_t n = top.size(), m = s.R.size();
+        Matrix out(n + m, std::vector<double>(n + m, 0.0));
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t j = 0; j < n; ++j) out[i][j] = top[i][j];
+        for (std::size_t i = 0; i < m; ++i)
+            for (std::size_t j = 0; j < m; ++j) out[n + i][n + j] = s.R[i][j];
+        return out;
+    };
+    return {block(s.Q), block(s.P), s.S};
 }
 
 /// A field of the generated settings or info struct: what the header declares, the template fills and the
@@ -214,7 +239,7 @@ Layout layout_of(const Spec& spec) {
     const StageRows rows = stage_rows(s);
     Layout l{};
     l.N = s.horizon;
-    l.NX = s.nx();
+    l.NX = s.qp_nx();
     l.NU = s.nu();
     l.NCU = rows.ncu;
     l.NCX = rows.ncx;
@@ -270,9 +295,9 @@ namespace {
 
 /// The M4F cost of a solve (m4f_cost.h): per iteration, and at the iteration cap — or why there is none.
 nlohmann::ordered_json m4f_manifest(const MpcSpec& s, Precision p, const Layout& l) {
-    const auto cost = m4f_cost(s.unicycle() != nullptr, s.solver.method == SolverMethod::kIpm, p == Precision::kFloat32,
+    const auto cost = m4f_cost(s.unicycle() != nullptr && s.qp_nx() == 3, s.solver.method == SolverMethod::kIpm, p == Precision::kFloat32,
                                l.N, l.NCU + l.NCX);
-    if (!cost) return {{"model", "none: the cost model covers the unicycle with ipm_riccati in float32"}};
+    if (!cost) return {{"model", "none: the cost model covers the unicycle without rate terms, ipm_riccati, float32"}};
     return {{"model", "fitted to QEMU measurements (BENCHMARKS.md, cost model): an upper bound"},
             {"per_iteration", cost->per_iteration},
             {"setup", cost->setup},
@@ -311,9 +336,10 @@ data common_context(const Spec& spec, const Layout& layout) {
         ctx.set("sample_time", text);
     }
     ctx.set("sample_time_c", c_literal(s.sample_time, p));
-    ctx.set("Q", matrix_rows(s.Q, p));
-    ctx.set("P", matrix_rows(s.P, p));
-    ctx.set("R", matrix_rows(s.R, p));
+    const QpCosts costs = qp_costs(s);
+    ctx.set("Q", matrix_rows(costs.Q, p));
+    ctx.set("P", matrix_rows(costs.P, p));
+    ctx.set("R", matrix_rows(costs.R, p));
     const StageRows rows = stage_rows(s);
     const auto positive = [](double w) { return w > 0; };
     ctx.set("soft_u", literals(rows.soft_u, p));
@@ -395,6 +421,26 @@ void unicycle_context(const MpcSpec& s, const UnicycleModel& m, Precision p, dat
     ctx.set("y_max", c_literal(m.workspace_y ? m.workspace_y->hi : 0.0, p));
     ctx.set("clearance", c_literal(m.robot_radius + m.safety_margin, p));
     ctx.set("obstacles_at_prediction", m.obstacles_at_prediction ? "1" : "0");
+    ctx.set("rate", m.rate);
+    ctx.set("rate_flag", m.rate ? "1" : "0");
+    ctx.set("input_rows_first", std::to_string(MAGMPC_UNICYCLE_FIRST_INPUT(m.has_workspace() ? 1 : 0, m.max_obstacles,
+                                                                         s.terminal.kind == TerminalKind::kBox ? 1 : 0,
+                                                                         stage_rows(s).ellipsoid_count)));
+    ctx.set("rate_min", literals(finite_bounds({m.rate_v.lo, m.rate_omega.lo}), p));
+    ctx.set("rate_max", literals(finite_bounds({m.rate_v.hi, m.rate_omega.hi}), p));
+    {
+        std::ostringstream weight, bounds;
+        weight << s.S[0][0] << ", " << s.S[1][1];
+        auto interval = [&](const char* name, const Interval& b, const char* unit) {
+            if (std::isinf(b.lo) && std::isinf(b.hi)) return;
+            if (!bounds.str().empty()) bounds << ", ";
+            bounds << b.lo << " ≤ " << name << " ≤ " << b.hi << " " << unit;
+        };
+        interval("Δv/T", m.rate_v, (m.length_unit + "/s²").c_str());
+        interval("Δω/T", m.rate_omega, "rad/s²");
+        ctx.set("rate_weight_text", weight.str());
+        ctx.set("rate_bounds_text", bounds.str().empty() ? std::string("none") : bounds.str());
+    }
     ctx.set("obstacles_linearized_at", m.obstacles_at_prediction ? "prediction" : "reference");
     const std::vector<double> hw = s.terminal.kind == TerminalKind::kBox ? s.terminal.half_widths : std::vector<double>(3, 0.0);
     ctx.set("terminal", literals(hw, p));
@@ -443,6 +489,12 @@ GeneratedFiles generate(const Spec& spec) {
     };
     if (const UnicycleModel* m = s.unicycle(); m && m->max_obstacles > 0)
         manifest["obstacles_linearized_at"] = m->obstacles_at_prediction ? "prediction" : "reference";
+    if (const UnicycleModel* m = s.unicycle(); m && m->rate) {
+        auto bound = [](double b) { return std::isinf(b) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(b); };
+        manifest["input_rate"] = {{"weight", {s.S[0][0], s.S[1][1]}},
+                                  {"v_per_s", {bound(m->rate_v.lo), bound(m->rate_v.hi)}},
+                                  {"omega_per_s", {bound(m->rate_omega.lo), bound(m->rate_omega.hi)}}};
+    }
     files[spec.name + ".json"] = manifest.dump(2) + "\n";
     return files;
 }

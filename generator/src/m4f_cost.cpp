@@ -25,8 +25,8 @@ int M4fCost::cap_within(long instructions) const {
     return left <= 0 ? 0 : static_cast<int>(std::min<long>(left / per_iteration, 1000000));
 }
 
-std::optional<M4fCost> m4f_cost(bool unicycle, bool ipm, bool float32, int N, int rows_per_stage) {
-    if (!unicycle || !ipm || !float32) return std::nullopt;
+std::optional<M4fCost> m4f_cost(bool unicycle3, bool ipm, bool float32, int N, int rows_per_stage) {
+    if (!unicycle3 || !ipm || !float32) return std::nullopt;
     M4fCost c;
     c.per_iteration = N * (kStage + kRow * rows_per_stage);
     c.setup = N * kSetupStage;

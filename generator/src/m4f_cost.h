@@ -1,6 +1,7 @@
 // The Cortex-M4F cost of a generated solver: instructions (QEMU -icount, float32, -O2) of one interior-point
 // iteration and of a whole solve at its iteration cap, from a model fitted to measurements (BENCHMARKS.md,
-// "Cost model"). It covers what was measured: the unicycle model (nx = 3, nu = 2) with ipm_riccati in float32;
+// "Cost model"). It covers what was measured: the unicycle model (nx = 3, nu = 2, so without input-rate terms)
+// with ipm_riccati in float32;
 // elsewhere it says so instead of guessing.
 #pragma once
 
@@ -19,7 +20,8 @@ struct M4fCost {
     int cap_within(long instructions) const;
 };
 
-/// The model for N stages of NC = input + state rows each; nullopt outside what it was fitted to.
-std::optional<M4fCost> m4f_cost(bool unicycle, bool ipm, bool float32, int N, int rows_per_stage);
+/// The model for N stages of NC = input + state rows each; nullopt outside what it was fitted to
+/// (`unicycle3`: the unicycle with nx = 3).
+std::optional<M4fCost> m4f_cost(bool unicycle3, bool ipm, bool float32, int N, int rows_per_stage);
 
 }  // namespace magmpc::gen

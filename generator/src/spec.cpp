@@ -155,7 +155,7 @@ namespace {
 using detail::Reader;
 
 void parse_unicycle_constraints(const Reader& r, const YAML::Node& c, UnicycleModel& m) {
-    r.check_keys(c, "constraints", {"input", "turning", "workspace", "obstacles", "terminal"});
+    r.check_keys(c, "constraints", {"input", "input_rate", "turning", "workspace", "obstacles", "terminal"});
     const YAML::Node input = r.required(c, "input", "constraints");
     r.check_keys(input, "constraints.input", {"v", "omega", "soft"});
     m.v = r.interval(r.required(input, "v", "constraints.input"), "constraints.input.v");
@@ -164,6 +164,21 @@ void parse_unicycle_constraints(const Reader& r, const YAML::Node& c, UnicycleMo
     if (!(m.omega.lo <= 0 && m.omega.hi >= 0)) r.fail(input["omega"], "'constraints.input.omega' must contain 0");
     m.soft_input = detail::parse_soft(r, input, "constraints.input");
 
+    if (const YAML::Node rate = c["input_rate"]) {
+        r.check_keys(rate, "constraints.input_rate", {"v", "omega"});
+        if (!rate["v"] && !rate["omega"])
+            r.fail(rate, "'constraints.input_rate' bounds v or omega (or both): [lo, hi] per second");
+        auto bound = [&](const char* key, Interval& out) {
+            if (!rate[key]) return;
+            const std::string path = std::string("constraints.input_rate.") + key;
+            out = r.interval(rate[key], path);
+            if (!(out.lo <= 0 && out.hi >= 0))
+                r.fail(rate[key], "'" + path + "' must contain 0 (holding the input in force is always allowed)");
+        };
+        bound("v", m.rate_v);
+        bound("omega", m.rate_omega);
+        m.rate = true;
+    }
     if (const YAML::Node t = c["turning"]) {
         r.check_keys(t, "constraints.turning", {"kappa"});
         const double kappa = r.number(r.required(t, "kappa", "constraints.turning"), "constraints.turning.kappa");
@@ -196,12 +211,14 @@ void parse_unicycle(const Reader& r, const YAML::Node& root, Precision precision
     if (root["length_unit"]) m.length_unit = r.choice(root["length_unit"], "length_unit", {"m", "mm"});
     detail::parse_horizon(r, root, s);
     const YAML::Node w = r.required(root, "weights", "");
-    r.check_keys(w, "weights", {"Q", "R", "P"});
+    r.check_keys(w, "weights", {"Q", "R", "P", "rate"});
     s.Q = detail::parse_weight(r, r.required(w, "Q", "weights"), "weights.Q", 3, true);
     s.R = w["R"] ? detail::parse_weight(r, w["R"], "weights.R", 2, true) : Matrix(2, std::vector<double>(2, 0.0));
     s.P = w["P"] ? detail::parse_weight(r, w["P"], "weights.P", 3, true) : s.Q;
+    s.S = w["rate"] ? detail::parse_weight(r, w["rate"], "weights.rate", 2, true) : Matrix(2, std::vector<double>(2, 0.0));
     const YAML::Node c = r.required(root, "constraints", "");
     parse_unicycle_constraints(r, c, m);
+    if (w["rate"]) m.rate = true;
     detail::parse_terminal(r, c, 3, s);
     s.model = m;
     detail::parse_solver(r, root, precision, s.terminal.kind, s.solver);
@@ -212,11 +229,12 @@ void parse_unicycle(const Reader& r, const YAML::Node& root, Precision precision
             r.fail(b, "give 'solver.max_instructions' or 'solver.max_iterations', not both");
         const int turning = m.kappa ? 1 : 0, workspace = m.has_workspace() ? 1 : 0;
         const int box = s.terminal.kind == TerminalKind::kBox ? 1 : 0;
-        const int rows = MAGMPC_UNICYCLE_NCU(turning) + MAGMPC_UNICYCLE_NCX(workspace, m.max_obstacles, box, 0);
-        const auto cost = m4f_cost(true, s.solver.method == SolverMethod::kIpm, precision == Precision::kFloat32, s.horizon, rows);
+        const int rate = m.rate ? 1 : 0;
+        const int rows = MAGMPC_UNICYCLE_NCU(turning, rate) + MAGMPC_UNICYCLE_NCX(workspace, m.max_obstacles, box, 0, turning, rate);
+        const auto cost = m4f_cost(!m.rate, s.solver.method == SolverMethod::kIpm, precision == Precision::kFloat32, s.horizon, rows);
         if (!cost)
-            r.fail(b, "'solver.max_instructions' needs the M4F cost model, which covers float32 with solver.method "
-                      "ipm_riccati only: give 'solver.max_iterations' instead");
+            r.fail(b, "'solver.max_instructions' needs the M4F cost model, which covers the unicycle without rate terms, "
+                      "float32, solver.method ipm_riccati only: give 'solver.max_iterations' instead");
         const long budget = r.integer(b, "solver.max_instructions", 1, 2000000000);
         s.solver.max_iterations = cost->cap_within(budget);
         if (s.solver.max_iterations < 1)

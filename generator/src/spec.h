@@ -70,6 +70,10 @@ struct UnicycleModel {
     /// Half-spaces tangent at the point nearest the reference sample (the paper) or the previous solution's
     /// position for the same instant (`linearize_at: prediction`).
     bool obstacles_at_prediction = false;
+    /// Input-rate terms (`weights.rate`, `constraints.input_rate`): the QP's state carries the input in force
+    /// (magmpc/unicycle.h). Bounds on Δu per second, ±infinity where there is none.
+    bool rate = false;
+    Interval rate_v{-kInfinity, kInfinity}, rate_omega{-kInfinity, kInfinity};
 
     bool has_workspace() const { return workspace_x.has_value(); }
 };
@@ -89,6 +93,7 @@ struct MpcSpec {
     int horizon = 4;
     double sample_time = 1.0;
     Matrix Q, R, P;
+    Matrix S;  ///< the input-rate weight (unicycle with rate terms): on each step of the input
     Terminal terminal;
     SolverSettings solver;
     std::variant<UnicycleModel, LinearModel> model;
@@ -97,6 +102,8 @@ struct MpcSpec {
     const LinearModel* linear() const { return std::get_if<LinearModel>(&model); }
     int nx() const { return linear() ? linear()->nx : 3; }
     int nu() const { return linear() ? linear()->nu : 2; }
+    /// The QP's state: the model's, with the input in force appended when there are rate terms.
+    int qp_nx() const { return nx() + (unicycle() && unicycle()->rate ? nu() : 0); }
 };
 
 struct Spec {

@@ -205,6 +205,8 @@ void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Pr
     parse_horizon(r, root, s);
 
     const YAML::Node w = r.required(root, "weights", "");
+    if (w["rate"])
+        r.fail(w["rate"], "'weights.rate': input-rate terms are built for the unicycle model only (not yet ltv/lti)");
     r.check_keys(w, "weights", {"Q", "R", "P"});
     s.Q = parse_weight(r, r.required(w, "Q", "weights"), "weights.Q", lm.nx, true);
     const auto nu = static_cast<std::size_t>(lm.nu);
@@ -222,6 +224,8 @@ void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Pr
     }
 
     const YAML::Node c = root["constraints"];
+    if (c && c.IsMap() && c["input_rate"])
+        r.fail(c["input_rate"], "'constraints.input_rate': input-rate terms are built for the unicycle model only (not yet ltv/lti)");
     if (c) r.check_keys(c, "constraints", {"input", "state", "terminal"});
     // No constraints at all is allowed: an undefined node (a default YAML::Node is a defined null).
     const YAML::Node none(YAML::NodeType::Undefined);

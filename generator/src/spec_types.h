@@ -3,6 +3,7 @@
 
 #include <magmpc/yaml.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -16,5 +17,7 @@ enum class Precision { kFloat32, kFloat64 };
 using Matrix = std::vector<std::vector<double>>;  // row-major, square for weights
 
 using Interval = yaml::Interval;
+
+inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 }  // namespace magmpc::gen

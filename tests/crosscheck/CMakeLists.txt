@@ -89,6 +89,21 @@ foreach(prec f32 f64)
   magmpc_add_crosscheck(${NAME})
 endforeach()
 
+# H's problem with input-rate terms (specs/rate.yaml.in): N = 4 and 20, float64 and float32.
+foreach(N 4 20)
+  foreach(prec f32 f64)
+    set(NAME rate_n${N}_${prec})
+    if(prec STREQUAL "f32")
+      set(PRECISION float32)
+    else()
+      set(PRECISION float64)
+    endif()
+    configure_file(specs/rate.yaml.in ${CMAKE_CURRENT_BINARY_DIR}/specs/${NAME}.yaml @ONLY)
+    magmpc_add_solver(${NAME} SPEC ${CMAKE_CURRENT_BINARY_DIR}/specs/${NAME}.yaml)
+    magmpc_add_crosscheck(${NAME})
+  endforeach()
+endforeach()
+
 # The solver the firmware flashes (examples/rodbot/rodbot_mpc.yaml, float32, N = 4, two obstacle slots; defined
 # in firmware/) with its own harness.
 magmpc_add_crosscheck(rodbot_mpc)
@@ -142,6 +157,14 @@ crosscheck_test(crosscheck_lateral_soft lateral_soft --cases 500 --seed 1)
 # The solver the firmware flashes (soft obstacles, float32) and a terminal ellipsoid (preconditioned, ADMM).
 crosscheck_test(crosscheck_rodbot_mpc rodbot_mpc --cases 500 --seed 7)
 crosscheck_test(crosscheck_ell_n10_f64 ell_n10_f64 --cases 300 --seed 1)
+# Input-rate terms: H's problem with a rate weight and binding rate bounds, and the shipped 10 Hz spec.
+foreach(solver rate_n4_f64 rate_n4_f32 rate_n20_f64 rate_n20_f32)
+  crosscheck_test(crosscheck_${solver} ${solver} --cases 500 --seed 5)
+endforeach()
+if(TARGET rodbot_mpc_fast)
+  magmpc_add_crosscheck(rodbot_mpc_fast)
+  crosscheck_test(crosscheck_rodbot_mpc_fast rodbot_mpc_fast --cases 200 --seed 5)
+endif()
 # Every dumped regression case replays with the solver it was found with.
 file(GLOB regression_cases ${CMAKE_CURRENT_SOURCE_DIR}/regressions/*.json)
 foreach(case IN LISTS regression_cases)

@@ -73,6 +73,12 @@ public:
         int rc = CC(_set_reference)(&ws_, xr, yr, tr);
         if (rc == 0) rc = CC(_set_obstacles)(&ws_, static_cast<int>(in.obstacles.size()), cx.data(), cy.data(), r.data());
         const Real state[3] = {static_cast<Real>(in.state[0]), static_cast<Real>(in.state[1]), static_cast<Real>(in.state[2])};
+        Real previous[2] = {0, 0};
+        if (in.previous_input) {
+            previous[0] = static_cast<Real>((*in.previous_input)[0]);
+            previous[1] = static_cast<Real>((*in.previous_input)[1]);
+        }
+        if (rc == 0) rc = CC(_set_previous_input)(&ws_, in.previous_input ? previous : nullptr);
         if (rc == 0) rc = CC(_solve)(&ws_, state, &info);
         copy_info(info, out);
         Real x[N + 1][3], u[N][2], c[2];

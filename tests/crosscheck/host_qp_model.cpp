@@ -1,5 +1,6 @@
 #include "host_qp_model.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "magmpc/reference/reference_solver.h"
@@ -73,6 +74,32 @@ HostQp build_host_qp(const ProblemSpec& s, const Instance& in) {
             h.rows.push_back({{{u_index(k, 1), -1.0}, {u_index(k, 0), -kappa}}, -kInf, kappa * vr + wr, s.soft_input, "cone"});
         }
     }
+    // Rate rows: T·Δu_min ≤ u_k − u_{k-1} ≤ T·Δu_max, u_{-1} the command in force (when there is none, u_r,0
+    // inside the input bounds and the cone), written on ũ: ũ_k − ũ_{k-1} ∈ T·[lo, hi] − (u_r,k − u_r,k-1), and
+    // ũ_0 ∈ T·[lo, hi] + u_{-1} − u_r,0.
+    Eigen::Vector2d u_prev;
+    if (in.previous_input) {
+        u_prev = Eigen::Vector2d((*in.previous_input)[0], (*in.previous_input)[1]);
+    } else {
+        const double v = std::clamp(h.u_ref[0], s.v.lo, s.v.hi);
+        double w = std::clamp(h.u_ref[1], s.omega.lo, s.omega.hi);
+        if (s.kappa) w = std::clamp(w, -*s.kappa * std::max(v, 0.0), *s.kappa * std::max(v, 0.0));
+        u_prev = Eigen::Vector2d(v, w);
+    }
+    const Eigen::Vector2d u_tilde_prev = u_prev - h.u_ref.head<2>();
+    if (s.rate)
+        for (int k = 0; k < N; ++k)
+            for (int i = 0; i < 2; ++i) {
+                const Interval& b = i == 0 ? s.rate_v : s.rate_omega;
+                if (b.lo < -1e299 && b.hi > 1e299) continue;
+                const double lo = b.lo < -1e299 ? -kInf : b.lo * T, hi = b.hi > 1e299 ? kInf : b.hi * T;
+                if (k == 0) {
+                    h.rows.push_back({{{u_index(0, i), 1.0}}, lo + u_tilde_prev[i], hi + u_tilde_prev[i], 0.0, "rate"});
+                } else {
+                    const double d = h.u_ref[2 * k + i] - h.u_ref[2 * (k - 1) + i];
+                    h.rows.push_back({{{u_index(k, i), 1.0}, {u_index(k - 1, i), -1.0}}, lo - d, hi - d, 0.0, "rate"});
+                }
+            }
     for (int k = 1; k <= N; ++k) {
         const auto& p = ref[static_cast<std::size_t>(k)];
         if (s.has_workspace()) {
@@ -144,6 +171,22 @@ HostQp build_host_qp(const ProblemSpec& s, const Instance& in) {
                 const double v = s.R[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
                 if (v != 0) tP.emplace_back(u_index(k, i), u_index(k, j), v);
             }
+    // The rate weight: ½ Σ_k (ũ_k − ũ_{k-1})ᵀ S (ũ_k − ũ_{k-1}), ũ_{-1} fixed (its constant dropped).
+    if (s.rate)
+        for (int k = 0; k < N; ++k)
+            for (int i = 0; i < 2; ++i)
+                for (int j = 0; j < 2; ++j) {
+                    const double v = s.S[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+                    if (v == 0) continue;
+                    tP.emplace_back(u_index(k, i), u_index(k, j), v);
+                    if (k > 0) {
+                        tP.emplace_back(u_index(k - 1, i), u_index(k - 1, j), v);
+                        tP.emplace_back(u_index(k, i), u_index(k - 1, j), -v);
+                        tP.emplace_back(u_index(k - 1, i), u_index(k, j), -v);
+                    } else {
+                        q[u_index(0, i)] -= v * u_tilde_prev[j];
+                    }
+                }
     for (int k = 1; k <= N; ++k) {
         const auto& W = k == N ? s.P : s.Q;
         for (int i = 0; i < 3; ++i)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "magmpc/reference/qp_problem.h"
@@ -19,6 +20,7 @@ struct Instance {
     std::vector<Pose> reference;  ///< N+1 samples
     std::vector<Obstacle> obstacles;
     Pose state{};
+    std::optional<std::array<double, 2>> previous_input;  ///< the command in force (v, ω), for the rate terms
 };
 
 /// A row of the QP on the deviation variables (before slacks): a·z ∈ [lo, hi], soft with `weight` > 0.
@@ -26,7 +28,7 @@ struct Row {
     std::vector<std::pair<int, double>> coefficients;  // (index into z, value)
     double lo, hi;
     double weight;      // 0: hard
-    const char* group;  // v, w, cone, workspace, obstacle, terminal
+    const char* group;  // v, w, cone, rate, workspace, obstacle, terminal
 };
 
 struct HostQp {

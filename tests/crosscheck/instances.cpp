@@ -78,13 +78,16 @@ Sequence benchmark_sequence(const ProblemSpec& s, const std::function<Pose(const
     Sequence seq{"benchmark", "circle-40", {}};
     // The initial deviation (0.1 mm, −0.1 mm, 0.05 rad) from the circle's start.
     Pose x{circle(0)[0] + 0.1, circle(0)[1] - 0.1, circle(0)[2] + 0.05};
+    std::array<double, 2> previous{0, 0};  // the command in force from the second step on
     for (int t = 0; t < 40; ++t) {
         Instance in;
         in.reference = sample(circle, t * s.sample_time, s.sample_time, s.horizon);
         in.obstacles = fit(s, {{1.5, -1.5, 0.2}});
         in.state = x;
+        if (t > 0) in.previous_input = previous;
         seq.steps.push_back(in);
         const Pose u = exact_command(in);
+        previous = {u[0], u[1]};
         x = plant_step(x, u[0], u[1], s.sample_time);
     }
     return seq;
@@ -111,13 +114,16 @@ Pose hard_reference(double t) {
 Sequence hard_sequence(const ProblemSpec& s, const std::function<Pose(const Instance&)>& exact_command) {
     Sequence seq{"hard", "square-60", {}};
     Pose x{-1.2, -1.5, M_PI};  // facing backwards
+    std::array<double, 2> previous{0, 0};
     for (int t = 0; t < 60; ++t) {
         Instance in;
         in.reference = sample(hard_reference, t * s.sample_time, s.sample_time, s.horizon);
         in.obstacles = fit(s, {{0.0, -2.0, 0.15}, {1.8, 0.6, 0.10}});
         in.state = x;
+        if (t > 0) in.previous_input = previous;
         seq.steps.push_back(in);
         const Pose u = exact_command(in);
+        previous = {u[0], u[1]};
         x = plant_arc(x, u[0], u[1], s.sample_time);
     }
     return seq;
@@ -273,6 +279,18 @@ std::vector<Sequence> degenerate_instances(const ProblemSpec& s, std::mt19937& r
         out.push_back({"degenerate", name + "-" + std::to_string(c), {in}});
     }
     return out;
+}
+
+void add_previous_inputs(const ProblemSpec& s, std::mt19937& rng, std::vector<Sequence>& sequences) {
+    if (!s.rate) return;
+    for (auto& seq : sequences)
+        for (auto& in : seq.steps) {
+            if (in.previous_input) continue;
+            const double v = uniform(rng, s.v.lo, s.v.hi);
+            double w = uniform(rng, s.omega.lo, s.omega.hi);
+            if (s.kappa) w = std::clamp(w, -*s.kappa * v, *s.kappa * v);
+            in.previous_input = std::array<double, 2>{v, w};
+        }
 }
 
 }  // namespace magmpc::crosscheck

@@ -51,4 +51,8 @@ Pose hard_reference(double t);
 /// edge, saturating deviations, references spinning faster than ω allows. Each its own cold sequence.
 std::vector<Sequence> edge_instances(const ProblemSpec& spec, std::mt19937& rng, int count);
 
+/// With rate terms: a command in force, uniform within the input bounds (and the turning cone), for every
+/// instance that has none (the sequences carry their previous command from the second step on).
+void add_previous_inputs(const ProblemSpec& spec, std::mt19937& rng, std::vector<Sequence>& sequences);
+
 }  // namespace magmpc::crosscheck

@@ -121,6 +121,12 @@ ProblemSpec read_problem_spec(const std::string& path) {
         s.omega = interval(in["omega"]);
         s.soft_input = soft_weight(in);
         if (c["turning"]) s.kappa = number(c["turning"]["kappa"]);
+        s.S = w["rate"] ? weight(w["rate"], 2) : Matrix(2, std::vector<double>(2, 0.0));
+        if (const YAML::Node rate = c["input_rate"]) {
+            if (rate["v"]) s.rate_v = interval(rate["v"]);
+            if (rate["omega"]) s.rate_omega = interval(rate["omega"]);
+        }
+        s.rate = w["rate"] || c["input_rate"];
         if (const YAML::Node ws = c["workspace"]) {
             s.workspace_x = interval(ws["x"]);
             s.workspace_y = interval(ws["y"]);

@@ -44,6 +44,10 @@ struct ProblemSpec {
     double soft_workspace = 0;
     int max_obstacles = 0;
     double robot_radius = 0, safety_margin = 0, soft_obstacles = 0;
+    // input-rate terms: weight S on ũ_k − ũ_{k-1}, bounds on (u_k − u_{k-1}) / T
+    bool rate = false;
+    Matrix S;
+    Interval rate_v{-1e300, 1e300}, rate_omega{-1e300, 1e300};
     // linear
     Matrix A, B;
     std::vector<double> u_lo, u_hi, x_lo, x_hi;

@@ -58,13 +58,18 @@ Tolerances tolerances(bool float32) { return float32 ? Tolerances{1e-3, 1e-4, 1e
 /// Margins this close to 0 leave feasibility open: either status is right.
 constexpr double kMarginBand = 1e-6;
 
-json instance_json(const Instance& in) { return {{"reference", in.reference}, {"obstacles", in.obstacles}, {"state", in.state}}; }
+json instance_json(const Instance& in) {
+    json j = {{"reference", in.reference}, {"obstacles", in.obstacles}, {"state", in.state}};
+    if (in.previous_input) j["previous_input"] = *in.previous_input;
+    return j;
+}
 
 Instance instance_from_json(const json& j) {
     Instance in;
     in.reference = j.at("reference").get<std::vector<Pose>>();
     in.obstacles = j.at("obstacles").get<std::vector<Obstacle>>();
     in.state = j.at("state").get<Pose>();
+    if (j.contains("previous_input")) in.previous_input = j.at("previous_input").get<std::array<double, 2>>();
     return in;
 }
 
@@ -391,6 +396,7 @@ int unicycle_harness_main(int argc, char** argv, const SolverTraits& traits, Uni
             for (auto& s : edge_instances(spec, rng, cases / 5)) sequences.push_back(std::move(s));
         if (wanted("degenerate"))
             for (auto& s : degenerate_instances(spec, rng, cases - cases * 3 / 5 - cases / 5)) sequences.push_back(std::move(s));
+        add_previous_inputs(spec, rng, sequences);
     }
 
     if (!compare_h.empty()) {

@@ -20,6 +20,14 @@ target_link_libraries(test_generated_api PRIVATE rodbot_mpc gen_test nlohmann_js
 magmpc_strict_cxx(test_generated_api)
 gtest_discover_tests(test_generated_api PROPERTIES LABELS generator)
 
+add_executable(test_rate_api test_rate_api.cpp)
+get_target_property(rate_manifest rate_n4_f64 MAGMPC_MANIFEST)
+target_compile_definitions(test_rate_api PRIVATE RATE_MANIFEST="${rate_manifest}")
+target_link_libraries(test_rate_api PRIVATE rodbot_mpc rate_n4_f64 nlohmann_json::nlohmann_json GTest::gtest
+  GTest::gtest_main magmpc_sanitizers)
+magmpc_strict_cxx(test_rate_api)
+gtest_discover_tests(test_rate_api PROPERTIES LABELS generator)
+
 add_executable(test_linear_api test_linear_api.cpp)
 target_link_libraries(test_linear_api PRIVATE dint lateral GTest::gtest GTest::gtest_main magmpc_sanitizers)
 magmpc_strict_cxx(test_linear_api)
@@ -29,7 +37,7 @@ gtest_discover_tests(test_linear_api PROPERTIES LABELS generator)
 # them through magmpc_strict_c).
 find_program(MAGMPC_ARM_GCC arm-none-eabi-gcc)
 if(MAGMPC_ARM_GCC)
-  foreach(solver rodbot_mpc gen_test bench_n50_r0_f64 dint lateral ${MAGMPC_COIL_MAPPINGS})
+  foreach(solver rodbot_mpc gen_test bench_n50_r0_f64 rate_n20_f32 dint lateral ${MAGMPC_COIL_MAPPINGS})
     get_target_property(dir ${solver} BINARY_DIR)
     add_test(NAME generated_c_arm_${solver}
       COMMAND ${MAGMPC_ARM_GCC} -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror -Wvla

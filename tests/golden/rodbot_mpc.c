@@ -15,6 +15,7 @@
 #define MAGMPC_UNICYCLE_TURNING 0
 #define MAGMPC_UNICYCLE_WORKSPACE 1
 #define MAGMPC_UNICYCLE_TERMINAL_BOX 0
+#define MAGMPC_UNICYCLE_RATE 0
 #define MAGMPC_SOFT_ROWS 1 /* 1: some rows are soft (exact penalty) */
 #define MAGMPC_WS_T rodbot_mpc_workspace
 #define MAGMPC_SETTINGS_T rodbot_mpc_settings
@@ -47,6 +48,8 @@ static const magmpc_unicycle_data rodbot_mpc_data = {
     .y_max = 5.0f,
     .clearance = 0.469999999f,
     .obstacles_at_prediction = 0,
+    .rate_min = { -1.00000002e+30f, -1.00000002e+30f },
+    .rate_max = { 1.00000002e+30f, 1.00000002e+30f },
     .terminal = { 0.0f, 0.0f, 0.0f },
 };
 
@@ -60,9 +63,9 @@ static const rodbot_mpc_settings rodbot_mpc_defaults = {
 };
 
 /* The sizes the manifest states (rodbot_mpc.json), checked against the compiler's. */
-typedef char rodbot_mpc_workspace_size_matches_manifest[sizeof(rodbot_mpc_workspace) == 3796 ? 1 : -1];
+typedef char rodbot_mpc_workspace_size_matches_manifest[sizeof(rodbot_mpc_workspace) == 3808 ? 1 : -1];
 typedef char rodbot_mpc_constant_size_matches_manifest[
-    sizeof(rodbot_mpc_costs) + sizeof(rodbot_mpc_data) + sizeof(rodbot_mpc_defaults) == 212 ? 1 : -1];
+    sizeof(rodbot_mpc_costs) + sizeof(rodbot_mpc_data) + sizeof(rodbot_mpc_defaults) == 228 ? 1 : -1];
 
 void rodbot_mpc_default_settings(rodbot_mpc_settings* settings) {
     if (settings) *settings = rodbot_mpc_defaults;
@@ -76,6 +79,7 @@ int rodbot_mpc_init(rodbot_mpc_workspace* ws, const rodbot_mpc_settings* setting
     ws->has_reference = 0;
     ws->has_prediction = 0;
     ws->obstacles_at_prediction = rodbot_mpc_data.obstacles_at_prediction;
+    ws->has_previous_input = 0;
     ws->last_status = RODBOT_MPC_NOT_SOLVED;
     magmpc_ipm_init(ws, &ws->settings);
     return RODBOT_MPC_OK;
@@ -119,6 +123,18 @@ int rodbot_mpc_set_obstacle_linearization(rodbot_mpc_workspace* ws, int at) {
     if (!ws || (at != RODBOT_MPC_OBSTACLES_AT_REFERENCE && at != RODBOT_MPC_OBSTACLES_AT_PREDICTION))
         return RODBOT_MPC_ERROR_BAD_INPUT;
     ws->obstacles_at_prediction = at == RODBOT_MPC_OBSTACLES_AT_PREDICTION;
+    return RODBOT_MPC_OK;
+}
+
+int rodbot_mpc_set_previous_input(rodbot_mpc_workspace* ws, const rodbot_mpc_real u[2]) {
+    if (!ws) return RODBOT_MPC_ERROR_BAD_INPUT;
+    if (!u) {
+        ws->has_previous_input = 0;
+        return RODBOT_MPC_OK;
+    }
+    if (!magmpc_is_finite(u[0]) || !magmpc_is_finite(u[1])) return RODBOT_MPC_ERROR_BAD_INPUT;
+    magmpc_unicycle_clamp_input(&rodbot_mpc_data, u[0], u[1], ws->previous_input);
+    ws->has_previous_input = 1;
     return RODBOT_MPC_OK;
 }
 
@@ -169,7 +185,7 @@ int rodbot_mpc_get_trajectory(const rodbot_mpc_workspace* ws, rodbot_mpc_real x[
     for (i = 0; i < 3; ++i) x[0][i] = ws->reference[0][i] + ws->qp.x0[i];
     for (k = 0; k < RODBOT_MPC_N; ++k) {
         for (i = 0; i < 3; ++i) x[k + 1][i] = ws->reference[k + 1][i] + ws->iterate.x[k][i];
-        for (i = 0; i < 2; ++i) u[k][i] = ws->u_ref[k][i] + ws->iterate.u[k][i];
+        for (i = 0; i < 2; ++i) u[k][i] = ws->u_ref[k][i] + magmpc_unicycle_input(ws, k, i);
     }
     return RODBOT_MPC_OK;
 }

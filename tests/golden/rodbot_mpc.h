@@ -6,6 +6,7 @@
  *   rodbot_mpc_init(&ws, NULL);                       once, with default settings
  *   rodbot_mpc_set_reference(&ws, x_r, y_r, theta_r); N+1 samples [mm, rad]
  *   rodbot_mpc_set_obstacles(&ws, count, cx, cy, r);  up to RODBOT_MPC_MAX_OBSTACLES discs
+ *   rodbot_mpc_set_previous_input(&ws, u_now);        the command in force (for the rate terms: none here)
  *   rodbot_mpc_solve(&ws, state, &info);              state = measured (x, y, θ)
  *   rodbot_mpc_get_command(&ws, u);                   u = (v [mm/s], ω [rad/s]), always within bounds
  * All storage is in the workspace the caller provides (make it static); no function allocates, and none
@@ -17,8 +18,8 @@
 #include "magmpc/mpc_layout.h"
 #include "magmpc/unicycle.h"
 
-#if MAGMPC_RUNTIME_ABI != 4
-#error "rodbot_mpc.h was generated for magmpc runtime ABI 4; regenerate it for this runtime"
+#if MAGMPC_RUNTIME_ABI != 5
+#error "rodbot_mpc.h was generated for magmpc runtime ABI 5; regenerate it for this runtime"
 #endif
 
 #ifdef __cplusplus
@@ -31,7 +32,7 @@ extern "C" {
 /* Sizes (compile-time constants of this solver). */
 #define RODBOT_MPC_N 4                   /* horizon [steps] */
 #define RODBOT_MPC_SAMPLE_TIME 1.0        /* time between two stages [s] */
-#define RODBOT_MPC_NX 3                     /* state (x, y, θ) */
+#define RODBOT_MPC_NX 3                     /* QP state: (x, y, θ) */
 #define RODBOT_MPC_NU 2                     /* input (v, ω) */
 #define RODBOT_MPC_MAX_OBSTACLES 2
 #define RODBOT_MPC_NCU 2                 /* input constraint rows per stage */
@@ -122,6 +123,16 @@ int rodbot_mpc_set_obstacles(rodbot_mpc_workspace* ws, int count, const rodbot_m
 #define RODBOT_MPC_OBSTACLES_AT_REFERENCE 0
 #define RODBOT_MPC_OBSTACLES_AT_PREDICTION 1
 int rodbot_mpc_set_obstacle_linearization(rodbot_mpc_workspace* ws, int at);
+
+/*
+ * The command in force u_{-1} = (v [mm/s], ω [rad/s]), what the input-rate terms measure the first step
+ * from: Δu_0 = u_0 − u_{-1}. Call it before each solve with the command the actuator is running (brought inside
+ * the input bounds and the turning cone); NULL forgets it (u_{-1} = u_r,0 then, no rate cost on the first
+ * step). This
+ * spec has no rate terms: the value is kept and has no effect on the solution.
+ * Returns RODBOT_MPC_ERROR_BAD_INPUT (and keeps the previous value) for a non-finite value.
+ */
+int rodbot_mpc_set_previous_input(rodbot_mpc_workspace* ws, const rodbot_mpc_real u[2]);
 
 /*
  * Solves the MPC problem from the measured state (x [mm], y [mm], θ [rad]).

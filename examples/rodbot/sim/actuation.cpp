@@ -31,7 +31,7 @@ namespace {
         }                                                                                                             \
         void reset() override { P##_init(ws_.get(), nullptr); }                                                       \
         MpcOutput solve(const std::vector<std::array<double, 3>>& ref, const std::vector<Obstacle>& obs,              \
-                        const std::array<double, 3>& state) override {                                                \
+                        const std::array<double, 3>& state, const std::array<double, 2>& command) override {          \
             real xr[U##_N + 1], yr[U##_N + 1], tr[U##_N + 1];                                                         \
             for (int k = 0; k <= U##_N; ++k) {                                                                        \
                 xr[k] = static_cast<real>(ref[static_cast<std::size_t>(k)][0]);                                       \
@@ -50,6 +50,8 @@ namespace {
             P##_info info;                                                                                            \
             P##_set_reference(ws_.get(), xr, yr, tr);                                                                 \
             P##_set_obstacles(ws_.get(), n, cx, cy, r);                                                               \
+            const real u0[2] = {static_cast<real>(command[0]), static_cast<real>(command[1])};                        \
+            P##_set_previous_input(ws_.get(), u0);                                                                    \
             out.error = P##_solve(ws_.get(), s, &info);                                                               \
             out.status = info.status;                                                                                 \
             out.iterations = info.iterations;                                                                         \

@@ -32,9 +32,10 @@ public:
     /// The obstacles' half-spaces at the prediction (true) or at the reference (the paper).
     virtual void set_obstacles_at_prediction(bool at_prediction) = 0;
     virtual void reset() = 0;
-    /// reference: N+1 samples (x, y, θ); obstacles: centre and radius; state: measured (x, y, θ).
+    /// reference: N+1 samples (x, y, θ); obstacles: centre and radius; state: measured (x, y, θ); command: the
+    /// (v, ω) in force, which the input-rate terms measure the first step from.
     virtual MpcOutput solve(const std::vector<std::array<double, 3>>& reference, const std::vector<Obstacle>& obstacles,
-                            const std::array<double, 3>& state) = 0;
+                            const std::array<double, 3>& state, const std::array<double, 2>& command) = 0;
 };
 
 /// "rodbot_mpc" (N = 4, T_s = 1 s) or "rodbot_mpc_fast" (N = 40, T_s = 0.1 s); throws for another name.

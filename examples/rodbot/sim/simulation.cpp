@@ -241,8 +241,9 @@ RunResult simulate(const Scenario& s, std::uint64_t seed) {
                 for (const Obstacle& o : s.obstacles)
                     if (t + 1e-9 >= o.appear_at) known.push_back(o);
                 float state[3];
+                const magmpc_controller_command in_force = magmpc_controller_get_command(&ctl);
                 magmpc_controller_begin_replan(&ctl, now, static_cast<float>(ref[0][2]), state);
-                const MpcOutput out = solver->solve(ref, known, {state[0], state[1], state[2]});
+                const MpcOutput out = solver->solve(ref, known, {state[0], state[1], state[2]}, {in_force.v, in_force.omega});
                 magmpc_controller_end_replan(&ctl, out.error == 0, static_cast<float>(out.v), static_cast<float>(out.omega));
                 const magmpc_controller_command u = magmpc_controller_get_command(&ctl);
                 run.replans.push_back({t, out.error != 0 ? 4 : out.status, out.iterations, u.v, u.omega,

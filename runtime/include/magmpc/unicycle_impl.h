@@ -7,8 +7,11 @@
 #include "magmpc/unicycle.h"
 
 
-#if MAGMPC_NX != 3 || MAGMPC_NU != 2
-#error "magmpc/unicycle.h: the unicycle has 3 states and 2 inputs"
+#ifndef MAGMPC_UNICYCLE_RATE
+#define MAGMPC_UNICYCLE_RATE 0
+#endif
+#if MAGMPC_NX != MAGMPC_UNICYCLE_NX(MAGMPC_UNICYCLE_RATE) || MAGMPC_NU != 2
+#error "magmpc/unicycle.h: the unicycle has 3 states (5 with rate terms) and 2 inputs"
 #endif
 
 #define MAGMPC_PI MAGMPC_R(3.14159265358979323846)
@@ -109,24 +112,91 @@ static void magmpc_unicycle_set_row(magmpc_real* row, int n, const magmpc_real* 
     for (i = 0; i < n; ++i) row[i] = values[i];
 }
 
-/*
- * Fills the QP of mpc_admm.h from the reference, the obstacles and the measured state (x, y, θ). The
- * reference and the obstacles were validated when they were set (the generated set_reference and
- * set_obstacles refuse non-finite values), so only the state is checked here. Returns 0 for a non-finite
- * state or a heading beyond MAGMPC_MAX_ANGLE; nothing is changed then.
- */
 /* The first state row of each group (magmpc/unicycle.h). */
 enum {
     MAGMPC_UNICYCLE_OBSTACLE0_ = MAGMPC_UNICYCLE_FIRST_OBSTACLE(MAGMPC_UNICYCLE_WORKSPACE),
     MAGMPC_UNICYCLE_TERMINAL0_ = MAGMPC_UNICYCLE_FIRST_TERMINAL(MAGMPC_UNICYCLE_WORKSPACE, MAGMPC_MAX_OBSTACLES),
     MAGMPC_UNICYCLE_ELLIPSOID0_ =
-        MAGMPC_UNICYCLE_FIRST_ELLIPSOID(MAGMPC_UNICYCLE_WORKSPACE, MAGMPC_MAX_OBSTACLES, MAGMPC_UNICYCLE_TERMINAL_BOX)
+        MAGMPC_UNICYCLE_FIRST_ELLIPSOID(MAGMPC_UNICYCLE_WORKSPACE, MAGMPC_MAX_OBSTACLES, MAGMPC_UNICYCLE_TERMINAL_BOX),
+    MAGMPC_UNICYCLE_INPUT0_ = MAGMPC_UNICYCLE_FIRST_INPUT(MAGMPC_UNICYCLE_WORKSPACE, MAGMPC_MAX_OBSTACLES,
+                                                          MAGMPC_UNICYCLE_TERMINAL_BOX, MAGMPC_ELLIPSOID_COUNT)
 };
 #if MAGMPC_ELLIPSOID_COUNT > 0 && MAGMPC_ELLIPSOID_FIRST != MAGMPC_UNICYCLE_FIRST_ELLIPSOID(MAGMPC_UNICYCLE_WORKSPACE, \
     MAGMPC_MAX_OBSTACLES, MAGMPC_UNICYCLE_TERMINAL_BOX)
 #error "magmpc/unicycle_impl.h: MAGMPC_ELLIPSOID_FIRST must be MAGMPC_UNICYCLE_FIRST_ELLIPSOID of this layout"
 #endif
 
+/*
+ * (v, ω) brought inside the input bounds and the turning cone; (max(v_min, 0) clamped, 0) when either is not
+ * finite.
+ */
+static void magmpc_unicycle_clamp_input(const magmpc_unicycle_data* d, magmpc_real v, magmpc_real om, magmpc_real u[2]) {
+    if (!magmpc_is_finite(v) || !magmpc_is_finite(om)) {
+        v = MAGMPC_R(0.0);
+        om = MAGMPC_R(0.0);
+    }
+    v = magmpc_clamp(v, d->v_min, d->v_max);
+    om = magmpc_clamp(om, d->omega_min, d->omega_max);
+#if MAGMPC_UNICYCLE_TURNING
+    {
+        const magmpc_real cone = d->kappa * magmpc_max(v, MAGMPC_R(0.0));
+        om = magmpc_clamp(om, -cone, cone);
+    }
+#endif
+    u[0] = v;
+    u[1] = om;
+}
+
+/* The deviation input ũ_k of the iterate: an input of the QP, or with rate terms the tail of x'_{k+1}. */
+static magmpc_real magmpc_unicycle_input(const MAGMPC_WS_T* w, int k, int i) {
+#if MAGMPC_UNICYCLE_RATE
+    return w->iterate.x[k][3 + i];
+#else
+    return w->iterate.u[k][i];
+#endif
+}
+
+/* Row r of the rows on ũ_k (magmpc/unicycle.h): an input row of stage k, or with rate terms a state row on
+   the tail of x'_{k+1}. */
+static void magmpc_unicycle_input_row(MAGMPC_WS_T* w, int k, int r, const magmpc_real row[2], magmpc_real lo,
+                                      magmpc_real hi) {
+#if MAGMPC_UNICYCLE_RATE
+    const int s = MAGMPC_UNICYCLE_INPUT0_ + r;
+    w->qp.G[k][s][3] = row[0];
+    w->qp.G[k][s][4] = row[1];
+    w->qp.lx[k][s] = lo;
+    w->qp.ux[k][s] = hi;
+#else
+    magmpc_unicycle_set_row(w->qp.F[k][r], 2, row);
+    w->qp.lu[k][r] = lo;
+    w->qp.uu[k][r] = hi;
+#endif
+}
+
+/* The model's A_k, B_k into the QP's: as they are, or with rate terms [A B; 0 I] and [B; I]. */
+static void magmpc_unicycle_set_dynamics(MAGMPC_WS_T* w, int k, magmpc_real A[3][3], magmpc_real B[3][2]) {
+    int i, j;
+    for (i = 0; i < 3; ++i) {
+        for (j = 0; j < 3; ++j) w->qp.A[k][i][j] = A[i][j];
+        for (j = 0; j < 2; ++j) w->qp.B[k][i][j] = B[i][j];
+#if MAGMPC_UNICYCLE_RATE
+        for (j = 0; j < 2; ++j) w->qp.A[k][i][3 + j] = B[i][j];
+#endif
+    }
+#if MAGMPC_UNICYCLE_RATE
+    for (i = 3; i < 5; ++i)
+        for (j = 0; j < 5; ++j) w->qp.A[k][i][j] = i == j ? MAGMPC_R(1.0) : MAGMPC_R(0.0);
+    for (i = 3; i < 5; ++i)
+        for (j = 0; j < 2; ++j) w->qp.B[k][i][j] = i - 3 == j ? MAGMPC_R(1.0) : MAGMPC_R(0.0);
+#endif
+}
+
+/*
+ * Fills the QP of mpc_admm.h from the reference, the obstacles and the measured state (x, y, θ). The
+ * reference and the obstacles were validated when they were set (the generated set_reference and
+ * set_obstacles refuse non-finite values), so only the state is checked here. Returns 0 for a non-finite
+ * state or a heading beyond MAGMPC_MAX_ANGLE; nothing is changed then.
+ */
 static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, const magmpc_qp_costs* c,
                                  const magmpc_real state[3]) {
     enum { N = MAGMPC_N, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
@@ -148,18 +218,37 @@ static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, 
         const magmpc_real w_r = magmpc_wrap_angle(q[2] - p[2]) / T;
         w->u_ref[k][0] = v_r;
         w->u_ref[k][1] = w_r;
-        magmpc_unicycle_linearize(T, p[2], v_r, w->qp.A[k], w->qp.B[k]);
+        {
+            magmpc_real A[3][3], B[3][2];
+            magmpc_unicycle_linearize(T, p[2], v_r, A, B);
+            magmpc_unicycle_set_dynamics(w, k, A, B);
+        }
 
-        /* Input rows in deviation form: u_min − u_r ≤ ũ ≤ u_max − u_r. */
+        /* State rows on x'_{k+1}: none until set (then the rows on ũ_k with rate terms). */
+        for (r = 0; r < NCX; ++r) {
+            for (j = 0; j < MAGMPC_NX; ++j) w->qp.G[k][r][j] = MAGMPC_R(0.0);
+            w->qp.lx[k][r] = -inf;
+            w->qp.ux[k][r] = inf;
+        }
+        /* Rows on ũ_k in deviation form: u_min − u_r ≤ ũ ≤ u_max − u_r. */
         {
             const magmpc_real row_v[2] = {MAGMPC_R(1.0), MAGMPC_R(0.0)};
             const magmpc_real row_w[2] = {MAGMPC_R(0.0), MAGMPC_R(1.0)};
-            magmpc_unicycle_set_row(w->qp.F[k][MAGMPC_UNICYCLE_ROW_V], 2, row_v);
-            w->qp.lu[k][MAGMPC_UNICYCLE_ROW_V] = d->v_min - v_r;
-            w->qp.uu[k][MAGMPC_UNICYCLE_ROW_V] = d->v_max - v_r;
-            magmpc_unicycle_set_row(w->qp.F[k][MAGMPC_UNICYCLE_ROW_OMEGA], 2, row_w);
-            w->qp.lu[k][MAGMPC_UNICYCLE_ROW_OMEGA] = d->omega_min - w_r;
-            w->qp.uu[k][MAGMPC_UNICYCLE_ROW_OMEGA] = d->omega_max - w_r;
+            magmpc_unicycle_input_row(w, k, MAGMPC_UNICYCLE_ROW_V, row_v, d->v_min - v_r, d->v_max - v_r);
+            magmpc_unicycle_input_row(w, k, MAGMPC_UNICYCLE_ROW_OMEGA, row_w, d->omega_min - w_r, d->omega_max - w_r);
+#if MAGMPC_UNICYCLE_RATE
+            /* The rate box on Δu_k = w_k + Δu_r,k (Δu_r,0 = 0: x'_0 holds u_{-1} − u_r,0). */
+            {
+                const magmpc_real dv_r = k > 0 ? v_r - w->u_ref[k - 1][0] : MAGMPC_R(0.0);
+                const magmpc_real dw_r = k > 0 ? w_r - w->u_ref[k - 1][1] : MAGMPC_R(0.0);
+                magmpc_unicycle_set_row(w->qp.F[k][MAGMPC_UNICYCLE_ROW_RATE_V], 2, row_v);
+                w->qp.lu[k][MAGMPC_UNICYCLE_ROW_RATE_V] = T * d->rate_min[0] - dv_r;
+                w->qp.uu[k][MAGMPC_UNICYCLE_ROW_RATE_V] = T * d->rate_max[0] - dv_r;
+                magmpc_unicycle_set_row(w->qp.F[k][MAGMPC_UNICYCLE_ROW_RATE_OMEGA], 2, row_w);
+                w->qp.lu[k][MAGMPC_UNICYCLE_ROW_RATE_OMEGA] = T * d->rate_min[1] - dw_r;
+                w->qp.uu[k][MAGMPC_UNICYCLE_ROW_RATE_OMEGA] = T * d->rate_max[1] - dw_r;
+            }
+#endif
         }
 #if MAGMPC_UNICYCLE_TURNING
         {
@@ -167,26 +256,17 @@ static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, 
             const magmpc_real scale = MAGMPC_R(1.0) / MAGMPC_SQRT(MAGMPC_R(1.0) + d->kappa * d->kappa);
             const magmpc_real row_plus[2] = {-d->kappa * scale, scale};
             const magmpc_real row_minus[2] = {-d->kappa * scale, -scale};
-            magmpc_unicycle_set_row(w->qp.F[k][MAGMPC_UNICYCLE_ROW_TURN_LEFT], 2, row_plus);
-            w->qp.lu[k][MAGMPC_UNICYCLE_ROW_TURN_LEFT] = -inf;
-            w->qp.uu[k][MAGMPC_UNICYCLE_ROW_TURN_LEFT] = (d->kappa * v_r - w_r) * scale;
-            magmpc_unicycle_set_row(w->qp.F[k][MAGMPC_UNICYCLE_ROW_TURN_RIGHT], 2, row_minus);
-            w->qp.lu[k][MAGMPC_UNICYCLE_ROW_TURN_RIGHT] = -inf;
-            w->qp.uu[k][MAGMPC_UNICYCLE_ROW_TURN_RIGHT] = (d->kappa * v_r + w_r) * scale;
             /* The cone's two rows imply v ≥ |ω|/κ ≥ 0: a lower speed bound at or below 0 is redundant, and kept it
                would make the stop (v = ω = 0) a vertex of three active rows on two inputs, whose multipliers are
                not unique (an interior-point iteration then loses its digits there). */
-            if (d->v_min <= MAGMPC_R(0.0)) w->qp.lu[k][MAGMPC_UNICYCLE_ROW_V] = -inf;
+            const magmpc_real v_lo = d->v_min <= MAGMPC_R(0.0) ? -inf : d->v_min - v_r;
+            const magmpc_real row_v[2] = {MAGMPC_R(1.0), MAGMPC_R(0.0)};
+            magmpc_unicycle_input_row(w, k, MAGMPC_UNICYCLE_ROW_TURN_LEFT, row_plus, -inf, (d->kappa * v_r - w_r) * scale);
+            magmpc_unicycle_input_row(w, k, MAGMPC_UNICYCLE_ROW_TURN_RIGHT, row_minus, -inf, (d->kappa * v_r + w_r) * scale);
+            magmpc_unicycle_input_row(w, k, MAGMPC_UNICYCLE_ROW_V, row_v, v_lo, d->v_max - v_r);
         }
 #endif
         (void)NCU;
-
-        /* State rows on x̃_{k+1}. */
-        for (r = 0; r < NCX; ++r) {
-            w->qp.G[k][r][0] = w->qp.G[k][r][1] = w->qp.G[k][r][2] = MAGMPC_R(0.0);
-            w->qp.lx[k][r] = -inf;
-            w->qp.ux[k][r] = inf;
-        }
 #if MAGMPC_UNICYCLE_WORKSPACE
         r = MAGMPC_UNICYCLE_FIRST_WORKSPACE;
         w->qp.G[k][r][0] = MAGMPC_R(1.0);
@@ -224,30 +304,28 @@ static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, 
                 w->qp.ux[k][MAGMPC_UNICYCLE_ELLIPSOID0_ + j] = c->ellipsoid_radius;
             }
     }
+#if MAGMPC_UNICYCLE_RATE
+    /* x'_0's tail: the command in force against the reference's first input; when none was set, that input
+       brought inside the bounds (held, it meets every row on ũ: the inelastic rows stay satisfiable). */
+    {
+        magmpc_real u[2];
+        if (w->has_previous_input) {
+            u[0] = w->previous_input[0];
+            u[1] = w->previous_input[1];
+        } else {
+            magmpc_unicycle_clamp_input(d, w->u_ref[0][0], w->u_ref[0][1], u);
+        }
+        w->qp.x0[3] = u[0] - w->u_ref[0][0];
+        w->qp.x0[4] = u[1] - w->u_ref[0][1];
+    }
+#endif
     return 1;
 }
 
-/*
- * The first command in absolute terms, u_r,0 + ũ_0, brought inside the input bounds (and the turning
- * cone) whatever state the iterate is in; (max(v_min, 0) clamped, 0) when the iterate is not finite.
- */
+/* The first command in absolute terms, u_r,0 + ũ_0, brought inside the bounds whatever state the iterate is in. */
 static void magmpc_unicycle_command(const MAGMPC_WS_T* w, const magmpc_unicycle_data* d, magmpc_real u[2]) {
-    magmpc_real v = w->u_ref[0][0] + w->iterate.u[0][0];
-    magmpc_real om = w->u_ref[0][1] + w->iterate.u[0][1];
-    if (!magmpc_is_finite(v) || !magmpc_is_finite(om)) {
-        v = MAGMPC_R(0.0);
-        om = MAGMPC_R(0.0);
-    }
-    v = magmpc_clamp(v, d->v_min, d->v_max);
-    om = magmpc_clamp(om, d->omega_min, d->omega_max);
-#if MAGMPC_UNICYCLE_TURNING
-    {
-        const magmpc_real cone = d->kappa * magmpc_max(v, MAGMPC_R(0.0));
-        om = magmpc_clamp(om, -cone, cone);
-    }
-#endif
-    u[0] = v;
-    u[1] = om;
+    magmpc_unicycle_clamp_input(d, w->u_ref[0][0] + magmpc_unicycle_input(w, 0, 0),
+                                w->u_ref[0][1] + magmpc_unicycle_input(w, 0, 1), u);
 }
 
 #endif /* MAGMPC_UNICYCLE_IMPL_H */

@@ -1,4 +1,4 @@
-# expect: max_instructions_float64.yaml:11:21: error: 'solver.max_instructions' needs the M4F cost model, which covers float32 with solver.method ipm_riccati only: give 'solver.max_iterations' instead
+# expect: max_instructions_float64.yaml:11:21: error: 'solver.max_instructions' needs the M4F cost model, which covers the unicycle without rate terms, float32, solver.method ipm_riccati only: give 'solver.max_iterations' instead
 name: bad
 precision: float64
 model: {type: unicycle}

@@ -26,6 +26,13 @@
 /* Slacks and multipliers of a cold start (the row units of the spec: mm, rad, their rates). */
 #define MAGMPC_IPM_START MAGMPC_R(1.0)
 
+/* State rows from this index on need no elastic slack: rows that the model keeps satisfiable whatever the state
+   (a unicycle's rows on the input in force with rate terms: holding the command meets them). Hard, like the
+   input rows. */
+#ifndef MAGMPC_INELASTIC_X_FIRST
+#define MAGMPC_INELASTIC_X_FIRST MAGMPC_NCX
+#endif
+
 /* One row of stage k: its bounds, the weight of its t, its variables and its scratch. r < NCU: an input row;
    then the state rows. */
 typedef struct magmpc_ipm_row {
@@ -50,7 +57,7 @@ static MAGMPC_INLINE magmpc_ipm_row magmpc_ipm_row_at(MAGMPC_WS_T* w, const magm
         row.lo = w->qp.lx[k][j];
         row.hi = w->qp.ux[k][j];
         row.hard = !(c->soft_x[j] > MAGMPC_R(0.0));
-        row.weight = row.hard ? MAGMPC_IPM_ELASTIC_WEIGHT : c->soft_x[j];
+        row.weight = !row.hard ? c->soft_x[j] : j < MAGMPC_INELASTIC_X_FIRST ? MAGMPC_IPM_ELASTIC_WEIGHT : MAGMPC_R(0.0);
         row.q = w->iterate.rx[k][j];
         row.p = w->rows.x[k][j];
     }

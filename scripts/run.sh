@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds (which generates the RodBot solvers and the MFG-100 coil
 # mapping from their specs), runs the paper's two experiments in closed-loop simulation over 20 noise seeds
-# (at 1 Hz as in the paper, and the fast-replanning variant at 10 Hz) and the loop once more with the coil
+# (at 1 Hz as in the paper, and the fast-replanning variant at 10 Hz, also with input-rate terms) and the loop once more with the coil
 # driver firmware in QEMU in the loop, prints the metric table next to the paper's figures and writes the
 # plots to results/. Then the supporting checks: the MFG-100 field capacity,
 # the reference solver on the Maros–Meszaros set, and the RodBot solver against the reference solver on the
@@ -35,6 +35,9 @@ run obstacle obstacle
 run obstacle_prediction obstacle --obstacles-at prediction
 run obstacle_fast obstacle_fast
 run obstacle_fast_prediction obstacle_fast --obstacles-at prediction
+run loop_fast_rate loop_fast_rate
+run obstacle_fast_rate obstacle_fast_rate
+run obstacle_fast_rate_prediction obstacle_fast_rate --obstacles-at prediction
 if [ -f "$shared/calibration/mfg-100/coil0.txt" ]; then
   run loop_coils loop_coils
 fi

@@ -1,12 +1,9 @@
 # The fast-replanning RodBot MPC: the same 4 s look-ahead as rodbot_mpc.yaml at a 10× finer step
 # (N = 40, T_s = 0.1 s), for replanning at 10 Hz. Weights scaled by the step so that the stage cost
 # per second matches the paper's (Q·T_s); the terminal weight kept. Lengths in mm.
-# Input-rate terms (the paper has none): replanned on every third noisy 30 Hz frame with R = 0 and no rate
-# terms, the command jumps between its bound and lower values (ω reversed 68–80 times a minute in the loop and
-# obstacle scenarios). A weight of 30 on each step of ω (measured from the command in force) and a rate box —
-# the field plane turning at most 1.5 rad/s², the rolling frequency changing at most 2 mm/s² (from rest to
-# full speed in 0.5 s, so the robot still stops at an obstacle within a stage or three) — stop it; the sweep
-# against R on ω − ω_r (the previous setting, R = diag(0, 10)) is in docs/simulation.md.
+# R on ω (the paper's R is 0): replanned on every third noisy 30 Hz frame with R = 0, the command jumps between
+# its bound and lower values (ω reversed 68–80 times a minute in the loop and obstacle scenarios); a weight on
+# ω − ω_r of 10 per stage stops it (docs/simulation.md has the sweep) and halves the loop's error.
 name: rodbot_mpc_fast
 precision: float32
 length_unit: mm
@@ -16,16 +13,12 @@ horizon: 40
 sample_time: 0.1
 weights:
   Q: [0.1, 0.1, 100]
-  R: [0, 0]
-  rate: [0, 30]   # on Δv, Δω per stage (weights.rate)
+  R: [0, 10]
   P: [1, 1, 1000]
 constraints:
   input:
     v: [0, 1]
     omega: [-0.39269908169872414, 0.39269908169872414]
-  input_rate:      # per second: Δu_k / T_s
-    v: [-2, 2]
-    omega: [-1.5, 1.5]
   workspace:
     x: [-5, 5]
     y: [-5, 5]

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cfloat>
+#include <cmath>
 #include <filesystem>
 
 #include "coil_spec.h"
@@ -219,6 +220,15 @@ void parse_unicycle(const Reader& r, const YAML::Node& root, Precision precision
     const YAML::Node c = r.required(root, "constraints", "");
     parse_unicycle_constraints(r, c, m);
     if (w["rate"]) m.rate = true;
+    // In float32 an input whose steps have no bound loses the interior point's Newton pivots: the barrier weight of
+    // its bound (a state row on the input in force) cancels in the Riccati recursion (docs/solver.md).
+    if (m.rate && precision == Precision::kFloat32) {
+        const YAML::Node rate = c["input_rate"];
+        for (const auto& [key, b] : {std::pair<const char*, const Interval*>{"v", &m.rate_v}, {"omega", &m.rate_omega}})
+            if (std::isinf(b->lo) && std::isinf(b->hi))
+                r.fail(rate ? rate : w["rate"], std::string("a float32 spec with input-rate terms bounds every input's steps: give "
+                                                            "'constraints.input_rate.") + key + "' (float64 does not need it)");
+    }
     detail::parse_terminal(r, c, 3, s);
     s.model = m;
     detail::parse_solver(r, root, precision, s.terminal.kind, s.solver);

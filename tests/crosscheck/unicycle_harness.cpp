@@ -259,9 +259,11 @@ std::vector<GeneratedResult> run_on_target(const std::string& elf, const SolverT
                                               ? static_cast<float>(in.obstacles[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)])
                                               : 0.0f);
             for (double v : in.state) append_bytes(records, static_cast<float>(v));
+            append_bytes(records, in.previous_input ? 1.0f : 0.0f);
+            for (int i = 0; i < 2; ++i) append_bytes(records, in.previous_input ? static_cast<float>((*in.previous_input)[static_cast<std::size_t>(i)]) : 0.0f);
             ++count;
         }
-    const std::uint32_t header[6] = {0x4d504331u, count, static_cast<std::uint32_t>(N), static_cast<std::uint32_t>(slots),
+    const std::uint32_t header[6] = {0x4d504332u, count, static_cast<std::uint32_t>(N), static_cast<std::uint32_t>(slots),
                                      max_iterations, fixed_iterations ? 1u : 0u};
     std::vector<char> file;
     append_bytes(file, header);

@@ -18,7 +18,7 @@ foreach(l IN LISTS lines)
   string(REGEX REPLACE ":.*" "" n "${l}")
   list(APPEND names ${n})
 endforeach()
-set(product magmpc magmpc_generator magmpc_yaml magmpc_link magmpc-link magmpc_python magmpc_app_host rodbot_mpc rodbot_mpc_fast
+set(product magmpc magmpc_generator magmpc_yaml magmpc_link magmpc-link magmpc_python magmpc_app_host rodbot_mpc rodbot_mpc_fast rodbot_mpc_fast_rate
     rodbot_sim rodbot_report)
 if(CROSS)
   list(APPEND product rodbot_firmware)

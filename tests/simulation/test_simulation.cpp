@@ -116,6 +116,23 @@ TEST(ClosedLoop, TheObstacleOnTheHarsherPlantBothFormulations) {
     EXPECT_GE(fast_prediction.min_clearance, 0.0) << "measured ≥ 3.0 µm";
 }
 
+// The 10 Hz spec with input-rate terms (rodbot_mpc_fast_rate.yaml): as accurate as rodbot_mpc_fast, ω's variation
+// less than half of its (measured 0.57 / 0.62 rad/s² there), the obstacle never entered.
+TEST(ClosedLoop, TheRateTermsAtTenHertzSmoothTheCommand) {
+    const Means loop = run_seeds(scenario("loop_fast_rate.yaml"));
+    EXPECT_LT(loop.rms, 0.0183) << "measured 12.2 µm";
+    EXPECT_LT(loop.peak, 0.056) << "measured 37.3 µm";
+    EXPECT_LE(loop.reversals, 0.75) << "measured 0.5 per minute (one in a run)";
+    EXPECT_LT(loop.variation, 0.36) << "measured 0.237 rad/s²";
+    EXPECT_EQ(loop.at_cap, 0);
+    const Means obstacle = run_seeds(scenario("obstacle_fast_rate.yaml"));
+    EXPECT_LT(obstacle.rms, 0.456) << "measured 304 µm";
+    EXPECT_GE(obstacle.min_clearance, 0.0) << "measured ≥ 22 µm";
+    EXPECT_LT(obstacle.reversals, 1.0) << "measured 0";
+    EXPECT_LT(obstacle.variation, 0.38) << "measured 0.254 rad/s²";
+    EXPECT_EQ(obstacle.at_cap, 0);
+}
+
 TEST(ClosedLoop, TheHarsherPlantIsNotTheControllersModel) {
     const rodbot::Scenario s = scenario("loop.yaml");
     // the patches: η within ±20 % of 0.7 everywhere, and different from place to place and over time

@@ -1,7 +1,7 @@
 /*
  * The cross-check on the Cortex-M4F: reads instances from the host file "instances.bin" through
- * semihosting, runs the generated solver on each as the board would per replan (set the reference and
- * the obstacles, solve, take the command), and writes inputs, status and instruction counts to
+ * semihosting, runs the generated solver on each as the board would per replan (set the reference, the
+ * obstacles and the command in force, solve, take the command), and writes inputs, status and instruction counts to
  * "results.bin". The host harness (NAME_crosscheck --qemu) writes the instances, runs QEMU and compares.
  *
  * Compiled into every solver's target program with MAGMPC_CC_PREFIX, MAGMPC_CC_UPPER and MAGMPC_CC_HEADER;
@@ -23,7 +23,7 @@
 
 #define N CCU(_N)
 #define MAX_OBS (CCU(_MAX_OBSTACLES) > 0 ? CCU(_MAX_OBSTACLES) : 1)
-#define FILE_MAGIC 0x4d504331u /* "MPC1" */
+#define FILE_MAGIC 0x4d504332u /* "MPC2" */
 
 typedef CC(_real) real;
 
@@ -34,6 +34,8 @@ typedef struct {
     float num_obstacles;
     float obstacles[MAX_OBS][3];
     float state[3];
+    float has_previous_input; /* 1: previous_input is the command in force (set_previous_input), 0: none */
+    float previous_input[2];
 } instance_record;
 
 typedef struct {
@@ -42,7 +44,7 @@ typedef struct {
     int32_t status;
     int32_t iterations;
     int32_t polished;
-    uint32_t replan_instructions; /* set_reference + set_obstacles + solve + get_command */
+    uint32_t replan_instructions; /* set_reference + set_obstacles + set_previous_input + solve + get_command */
     uint32_t solve_instructions;
 } result_record;
 
@@ -58,7 +60,7 @@ static CC(_settings) settings;
 static void replan(void) {
     real xr[N + 1], yr[N + 1], tr[N + 1];
     real cx[MAX_OBS], cy[MAX_OBS], r[MAX_OBS];
-    real state[3], u[2];
+    real state[3], u[2], previous[2];
     real xs[N + 1][3], us[N][2];
     CC(_info) info;
     uint32_t t0, t1, t2;
@@ -75,10 +77,13 @@ static void replan(void) {
         r[j] = (real)in.obstacles[j][2];
     }
     for (k = 0; k < 3; ++k) state[k] = (real)in.state[k];
+    previous[0] = (real)in.previous_input[0];
+    previous[1] = (real)in.previous_input[1];
     if (in.cold_start != 0.0f) CC(_init)(&workspace, &settings);
     t0 = timer_now();
     CC(_set_reference)(&workspace, xr, yr, tr);
     CC(_set_obstacles)(&workspace, count, cx, cy, r);
+    CC(_set_previous_input)(&workspace, in.has_previous_input != 0.0f ? previous : 0);
     t1 = timer_now();
     CC(_solve)(&workspace, state, &info);
     t2 = timer_now();

@@ -7,6 +7,7 @@
 
 #include "rodbot_mpc.h"
 #include "rodbot_mpc_fast.h"
+#include "rodbot_mpc_fast_rate.h"
 #include RODBOT_SIM_COILS_HEADER
 #include "host_field_model.h"
 
@@ -72,6 +73,7 @@ namespace {
 
 RODBOT_BIND_SOLVER(rodbot_mpc, RODBOT_MPC)
 RODBOT_BIND_SOLVER(rodbot_mpc_fast, RODBOT_MPC_FAST)
+RODBOT_BIND_SOLVER(rodbot_mpc_fast_rate, RODBOT_MPC_FAST_RATE)
 
 class IdealField final : public FieldDriver {
 public:
@@ -168,6 +170,11 @@ std::unique_ptr<MpcSolver> make_solver(const std::string& name) {
     if (name == "rodbot_mpc_fast") {
         auto s = std::make_unique<rodbot_mpc_fast_solver>();
         s->sample_time_ = RODBOT_MPC_FAST_SAMPLE_TIME;
+        return s;
+    }
+    if (name == "rodbot_mpc_fast_rate") {
+        auto s = std::make_unique<rodbot_mpc_fast_rate_solver>();
+        s->sample_time_ = RODBOT_MPC_FAST_RATE_SAMPLE_TIME;
         return s;
     }
     throw std::invalid_argument("no generated solver " + name);

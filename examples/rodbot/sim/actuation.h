@@ -38,7 +38,8 @@ public:
                             const std::array<double, 3>& state, const std::array<double, 2>& command) = 0;
 };
 
-/// "rodbot_mpc" (N = 4, T_s = 1 s) or "rodbot_mpc_fast" (N = 40, T_s = 0.1 s); throws for another name.
+/// "rodbot_mpc" (N = 4, T_s = 1 s), "rodbot_mpc_fast" (N = 40, T_s = 0.1 s) or "rodbot_mpc_fast_rate" (the same with
+/// input-rate terms); throws for another name.
 std::unique_ptr<MpcSolver> make_solver(const std::string& name);
 
 /// What the robot feels of one tick's field.

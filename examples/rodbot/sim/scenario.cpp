@@ -38,7 +38,7 @@ Scenario load_scenario(const std::string& file) {
     Scenario s;
     s.file = file;
     s.name = r.text(r.required(root, "name", ""), "name");
-    if (root["solver"]) s.solver = r.choice(root["solver"], "solver", {"rodbot_mpc", "rodbot_mpc_fast"});
+    if (root["solver"]) s.solver = r.choice(root["solver"], "solver", {"rodbot_mpc", "rodbot_mpc_fast", "rodbot_mpc_fast_rate"});
     s.duration = r.positive(root, "duration", "", s.duration);
     s.replan_rate = r.positive(root, "replan_rate", "", s.replan_rate);
     if (s.replan_rate > 30) r.fail(root["replan_rate"], "'replan_rate' above the 30 Hz vision rate");

@@ -173,23 +173,20 @@ static void magmpc_unicycle_input_row(MAGMPC_WS_T* w, int k, int r, const magmpc
 #endif
 }
 
-/* The model's A_k, B_k into the QP's: as they are, or with rate terms [A B; 0 I] and [B; I]. */
+#if MAGMPC_UNICYCLE_RATE
+/* The model's A_k, B_k into the QP's with rate terms: [A B; 0 I] and [B; I]. */
 static void magmpc_unicycle_set_dynamics(MAGMPC_WS_T* w, int k, magmpc_real A[3][3], magmpc_real B[3][2]) {
     int i, j;
     for (i = 0; i < 3; ++i) {
         for (j = 0; j < 3; ++j) w->qp.A[k][i][j] = A[i][j];
-        for (j = 0; j < 2; ++j) w->qp.B[k][i][j] = B[i][j];
-#if MAGMPC_UNICYCLE_RATE
-        for (j = 0; j < 2; ++j) w->qp.A[k][i][3 + j] = B[i][j];
-#endif
+        for (j = 0; j < 2; ++j) w->qp.B[k][i][j] = w->qp.A[k][i][3 + j] = B[i][j];
     }
-#if MAGMPC_UNICYCLE_RATE
-    for (i = 3; i < 5; ++i)
+    for (i = 3; i < 5; ++i) {
         for (j = 0; j < 5; ++j) w->qp.A[k][i][j] = i == j ? MAGMPC_R(1.0) : MAGMPC_R(0.0);
-    for (i = 3; i < 5; ++i)
         for (j = 0; j < 2; ++j) w->qp.B[k][i][j] = i - 3 == j ? MAGMPC_R(1.0) : MAGMPC_R(0.0);
-#endif
+    }
 }
+#endif
 
 /*
  * Fills the QP of mpc_admm.h from the reference, the obstacles and the measured state (x, y, θ). The
@@ -218,11 +215,15 @@ static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, 
         const magmpc_real w_r = magmpc_wrap_angle(q[2] - p[2]) / T;
         w->u_ref[k][0] = v_r;
         w->u_ref[k][1] = w_r;
+#if MAGMPC_UNICYCLE_RATE
         {
             magmpc_real A[3][3], B[3][2];
             magmpc_unicycle_linearize(T, p[2], v_r, A, B);
             magmpc_unicycle_set_dynamics(w, k, A, B);
         }
+#else
+        magmpc_unicycle_linearize(T, p[2], v_r, w->qp.A[k], w->qp.B[k]);
+#endif
 
         /* State rows on x'_{k+1}: none until set (then the rows on ũ_k with rate terms). */
         for (r = 0; r < NCX; ++r) {

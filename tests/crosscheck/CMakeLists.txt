@@ -76,31 +76,25 @@ foreach(seq bench hard)
   endforeach()
 endforeach()
 
-# The benchmark problem at N = 10 with an ellipsoidal terminal set, in both precisions.
-foreach(prec f32 f64)
-  set(NAME ell_n10_${prec})
+# spec_solver(TEMPLATE NAME PREC): the solver NAME (with its harness) from specs/TEMPLATE.yaml.in, configured with
+# @NAME@, @PRECISION@ (PREC f32 / f64) and the caller's other variables (@N@).
+function(spec_solver template name prec)
+  set(NAME ${name})
+  set(PRECISION float64)
   if(prec STREQUAL "f32")
     set(PRECISION float32)
-  else()
-    set(PRECISION float64)
   endif()
-  configure_file(specs/ellipsoid.yaml.in ${CMAKE_CURRENT_BINARY_DIR}/specs/${NAME}.yaml @ONLY)
+  configure_file(specs/${template}.yaml.in ${CMAKE_CURRENT_BINARY_DIR}/specs/${NAME}.yaml @ONLY)
   magmpc_add_solver(${NAME} SPEC ${CMAKE_CURRENT_BINARY_DIR}/specs/${NAME}.yaml)
   magmpc_add_crosscheck(${NAME})
-endforeach()
+endfunction()
 
-# H's problem with input-rate terms (specs/rate.yaml.in): N = 4 and 20, float64 and float32.
-foreach(N 4 20)
-  foreach(prec f32 f64)
-    set(NAME rate_n${N}_${prec})
-    if(prec STREQUAL "f32")
-      set(PRECISION float32)
-    else()
-      set(PRECISION float64)
-    endif()
-    configure_file(specs/rate.yaml.in ${CMAKE_CURRENT_BINARY_DIR}/specs/${NAME}.yaml @ONLY)
-    magmpc_add_solver(${NAME} SPEC ${CMAKE_CURRENT_BINARY_DIR}/specs/${NAME}.yaml)
-    magmpc_add_crosscheck(${NAME})
+# The benchmark problem at N = 10 with an ellipsoidal terminal set, in both precisions; H's problem with
+# input-rate terms (specs/rate.yaml.in) at N = 4 and 20, both precisions.
+foreach(prec f32 f64)
+  spec_solver(ellipsoid ell_n10_${prec} ${prec})
+  foreach(N 4 20)
+    spec_solver(rate rate_n${N}_${prec} ${prec})
   endforeach()
 endforeach()
 

@@ -20,10 +20,11 @@ target_link_libraries(test_generated_api PRIVATE rodbot_mpc gen_test nlohmann_js
 magmpc_strict_cxx(test_generated_api)
 gtest_discover_tests(test_generated_api PROPERTIES LABELS generator)
 
+magmpc_add_solver(rate_weight_f64 SPEC ${CMAKE_CURRENT_SOURCE_DIR}/specs/rate_weight.yaml)
 add_executable(test_rate_api test_rate_api.cpp)
 get_target_property(rate_manifest rate_n4_f64 MAGMPC_MANIFEST)
 target_compile_definitions(test_rate_api PRIVATE RATE_MANIFEST="${rate_manifest}")
-target_link_libraries(test_rate_api PRIVATE rodbot_mpc rate_n4_f64 nlohmann_json::nlohmann_json GTest::gtest
+target_link_libraries(test_rate_api PRIVATE rodbot_mpc rate_n4_f64 rate_weight_f64 nlohmann_json::nlohmann_json GTest::gtest
   GTest::gtest_main magmpc_sanitizers)
 magmpc_strict_cxx(test_rate_api)
 gtest_discover_tests(test_rate_api PROPERTIES LABELS generator)

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rate_n4_f64.h"
+#include "rate_weight_f64.h"
 #include "rodbot_mpc.h"
 
 namespace {
@@ -111,6 +112,29 @@ TEST(RateTerms, SetPreviousInputRefusesNonFiniteAndClampsIntoTheBounds) {
     ASSERT_EQ(rate_n4_f64_get_command(&ws, u), RATE_N4_F64_OK);
     EXPECT_NEAR(u[0], 0.5, 1e-6);
     EXPECT_NEAR(u[1], 0.0, 1e-6);
+}
+
+TEST(RateTerms, AWeightAloneLeavesTheRateRowsOpenAndDampsTheFirstStep) {
+    static rate_weight_f64_workspace ws;
+    ASSERT_EQ(rate_weight_f64_init(&ws, nullptr), RATE_WEIGHT_F64_OK);
+    double x[RATE_WEIGHT_F64_N + 1], y[RATE_WEIGHT_F64_N + 1], th[RATE_WEIGHT_F64_N + 1];
+    line(x, y, th);
+    ASSERT_EQ(rate_weight_f64_set_reference(&ws, x, y, th), RATE_WEIGHT_F64_OK);
+    const Instance in;
+    ASSERT_EQ(rate_weight_f64_set_previous_input(&ws, in.previous), RATE_WEIGHT_F64_OK);
+    rate_weight_f64_info info;
+    ASSERT_EQ(rate_weight_f64_solve(&ws, in.state, &info), RATE_WEIGHT_F64_OK);
+    ASSERT_EQ(info.status, RATE_WEIGHT_F64_SOLVED);
+    EXPECT_LE(info.iterations, 15);
+    for (int k = 0; k < RATE_WEIGHT_F64_N; ++k)
+        for (int r = 0; r < RATE_WEIGHT_F64_NCU; ++r) {  // open: not T·1e30, which would pass for a bound
+            EXPECT_LE(ws.qp.lu[k][r], -1e30) << k << ", " << r;
+            EXPECT_GE(ws.qp.uu[k][r], 1e30) << k << ", " << r;
+        }
+    double u[2];
+    ASSERT_EQ(rate_weight_f64_get_command(&ws, u), RATE_WEIGHT_F64_OK);
+    EXPECT_LT(u[1], 0.0);  // turning back toward the line
+    EXPECT_GT(u[1], -0.39269908169872414 + 0.05);  // but not at once to the bound, as rodbot_mpc does
 }
 
 TEST(RateTerms, TheManifestStatesThem) {

@@ -238,16 +238,17 @@ static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, 
             magmpc_unicycle_input_row(w, k, MAGMPC_UNICYCLE_ROW_V, row_v, d->v_min - v_r, d->v_max - v_r);
             magmpc_unicycle_input_row(w, k, MAGMPC_UNICYCLE_ROW_OMEGA, row_w, d->omega_min - w_r, d->omega_max - w_r);
 #if MAGMPC_UNICYCLE_RATE
-            /* The rate box on Δu_k = w_k + Δu_r,k (Δu_r,0 = 0: x'_0 holds u_{-1} − u_r,0). */
+            /* The rate box on Δu_k = w_k + Δu_r,k (Δu_r,0 = 0: x'_0 holds u_{-1} − u_r,0); a side the spec leaves
+               open stays at ±MAGMPC_INFINITY_BOUND (scaled by T it would pass for a bound). */
             {
-                const magmpc_real dv_r = k > 0 ? v_r - w->u_ref[k - 1][0] : MAGMPC_R(0.0);
-                const magmpc_real dw_r = k > 0 ? w_r - w->u_ref[k - 1][1] : MAGMPC_R(0.0);
-                magmpc_unicycle_set_row(w->qp.F[k][MAGMPC_UNICYCLE_ROW_RATE_V], 2, row_v);
-                w->qp.lu[k][MAGMPC_UNICYCLE_ROW_RATE_V] = T * d->rate_min[0] - dv_r;
-                w->qp.uu[k][MAGMPC_UNICYCLE_ROW_RATE_V] = T * d->rate_max[0] - dv_r;
-                magmpc_unicycle_set_row(w->qp.F[k][MAGMPC_UNICYCLE_ROW_RATE_OMEGA], 2, row_w);
-                w->qp.lu[k][MAGMPC_UNICYCLE_ROW_RATE_OMEGA] = T * d->rate_min[1] - dw_r;
-                w->qp.uu[k][MAGMPC_UNICYCLE_ROW_RATE_OMEGA] = T * d->rate_max[1] - dw_r;
+                const magmpc_real step_r[2] = {k > 0 ? v_r - w->u_ref[k - 1][0] : MAGMPC_R(0.0),
+                                               k > 0 ? w_r - w->u_ref[k - 1][1] : MAGMPC_R(0.0)};
+                for (j = 0; j < 2; ++j) {
+                    const int row = j == 0 ? MAGMPC_UNICYCLE_ROW_RATE_V : MAGMPC_UNICYCLE_ROW_RATE_OMEGA;
+                    magmpc_unicycle_set_row(w->qp.F[k][row], 2, j == 0 ? row_v : row_w);
+                    w->qp.lu[k][row] = d->rate_min[j] > -inf ? T * d->rate_min[j] - step_r[j] : -inf;
+                    w->qp.uu[k][row] = d->rate_max[j] < inf ? T * d->rate_max[j] - step_r[j] : inf;
+                }
             }
 #endif
         }

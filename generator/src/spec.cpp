@@ -216,7 +216,14 @@ void parse_unicycle(const Reader& r, const YAML::Node& root, Precision precision
     s.Q = detail::parse_weight(r, r.required(w, "Q", "weights"), "weights.Q", 3, true);
     s.R = w["R"] ? detail::parse_weight(r, w["R"], "weights.R", 2, true) : Matrix(2, std::vector<double>(2, 0.0));
     s.P = w["P"] ? detail::parse_weight(r, w["P"], "weights.P", 3, true) : s.Q;
-    s.S = w["rate"] ? detail::parse_weight(r, w["rate"], "weights.rate", 2, true) : Matrix(2, std::vector<double>(2, 0.0));
+    s.S = Matrix(2, std::vector<double>(2, 0.0));
+    if (const YAML::Node rate = w["rate"]) {  // a weight per input (its steps do not couple v and ω)
+        const auto d = r.numbers(rate, "weights.rate", 2);
+        for (std::size_t i = 0; i < 2; ++i) {
+            if (d[i] < 0) r.fail(rate[i], "'weights.rate' must not be negative");
+            s.S[i][i] = d[i];
+        }
+    }
     const YAML::Node c = r.required(root, "constraints", "");
     parse_unicycle_constraints(r, c, m);
     if (w["rate"]) m.rate = true;

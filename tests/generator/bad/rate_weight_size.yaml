@@ -1,4 +1,4 @@
-# expect: rate_weight_size.yaml:10:9: error: 'weights.rate' must be 2 diagonal entries or a 2x2 matrix
+# expect: rate_weight_size.yaml:10:9: error: 'weights.rate' must be a list of 2 numbers
 name: bad
 precision: float64
 model:

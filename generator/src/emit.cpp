@@ -80,6 +80,7 @@ struct StageRows {
     int ncu = 0, ncx = 0;
     std::vector<double> soft_u, soft_x;
     int ellipsoid_first = 0, ellipsoid_count = 0;
+    int input_first = 0;  ///< unicycle with rate terms: the first state row on the input in force
 };
 
 StageRows stage_rows(const MpcSpec& s) {
@@ -107,7 +108,8 @@ StageRows stage_rows(const MpcSpec& s) {
     };
     if (rate) {  // the rate box is hard; the rows on ũ_k (v, ω, the turning pair) follow the state rows
         rows.soft_u.assign(static_cast<std::size_t>(rows.ncu), 0.0);
-        fill(MAGMPC_UNICYCLE_FIRST_INPUT(workspace, m.max_obstacles, box, e), MAGMPC_UNICYCLE_INPUT_ROWS(turning), m.soft_input);
+        rows.input_first = MAGMPC_UNICYCLE_FIRST_INPUT(workspace, m.max_obstacles, box, e);
+        fill(rows.input_first, MAGMPC_UNICYCLE_INPUT_ROWS(turning), m.soft_input);
     } else {
         rows.soft_u.assign(static_cast<std::size_t>(rows.ncu), m.soft_input);  // the turning pair is an input row too
     }
@@ -295,7 +297,7 @@ namespace {
 
 /// The M4F cost of a solve (m4f_cost.h): per iteration, and at the iteration cap — or why there is none.
 nlohmann::ordered_json m4f_manifest(const MpcSpec& s, Precision p, const Layout& l) {
-    const auto cost = m4f_cost(s.unicycle() != nullptr && s.qp_nx() == 3, s.solver.method == SolverMethod::kIpm, p == Precision::kFloat32,
+    const auto cost = m4f_cost(s.unicycle() && !s.unicycle()->rate, s.solver.method == SolverMethod::kIpm, p == Precision::kFloat32,
                                l.N, l.NCU + l.NCX);
     if (!cost) return {{"model", "none: the cost model covers the unicycle without rate terms, ipm_riccati, float32"}};
     return {{"model", "fitted to QEMU measurements (BENCHMARKS.md, cost model): an upper bound"},
@@ -423,9 +425,7 @@ void unicycle_context(const MpcSpec& s, const UnicycleModel& m, Precision p, dat
     ctx.set("obstacles_at_prediction", m.obstacles_at_prediction ? "1" : "0");
     ctx.set("rate", m.rate);
     ctx.set("rate_flag", m.rate ? "1" : "0");
-    ctx.set("input_rows_first", std::to_string(MAGMPC_UNICYCLE_FIRST_INPUT(m.has_workspace() ? 1 : 0, m.max_obstacles,
-                                                                         s.terminal.kind == TerminalKind::kBox ? 1 : 0,
-                                                                         stage_rows(s).ellipsoid_count)));
+    ctx.set("input_rows_first", std::to_string(stage_rows(s).input_first));
     ctx.set("rate_min", literals(finite_bounds({m.rate_v.lo, m.rate_omega.lo}), p));
     ctx.set("rate_max", literals(finite_bounds({m.rate_v.hi, m.rate_omega.hi}), p));
     {

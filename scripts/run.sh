@@ -38,6 +38,9 @@ run obstacle_fast_prediction obstacle_fast --obstacles-at prediction
 run loop_fast_rate loop_fast_rate
 run obstacle_fast_rate obstacle_fast_rate
 run obstacle_fast_rate_prediction obstacle_fast_rate --obstacles-at prediction
+run obstacle_detour obstacle --detour on
+run obstacle_fast_detour obstacle_fast --detour on
+run obstacle_fast_rate_detour obstacle_fast_rate --detour on
 if [ -f "$shared/calibration/mfg-100/coil0.txt" ]; then
   run loop_coils loop_coils
 fi
@@ -45,10 +48,13 @@ run loop_simple loop --plant simple --no-plots
 run loop_fast_simple loop_fast --plant simple --no-plots
 run obstacle_simple obstacle --plant simple --no-plots
 run obstacle_prediction_simple obstacle --plant simple --obstacles-at prediction --no-plots
+run obstacle_fast_detour_simple obstacle_fast --plant simple --detour on --no-plots
 for s in loop obstacle; do
   "$sim/rodbot_sim" "$root/examples/rodbot/$s.yaml" -o "$out/${s}_ideal" --plant ideal --no-plots
   dirs+=("$out/${s}_ideal")
 done
+"$sim/rodbot_sim" "$root/examples/rodbot/obstacle_fast.yaml" -o "$out/obstacle_fast_detour_ideal" --plant ideal --detour on --no-plots
+dirs+=("$out/obstacle_fast_detour_ideal")
 firmware="$root/build/release/rodbot_firmware_lockstep/rodbot_firmware_lockstep.elf"
 if [ -f "$firmware" ]; then
   echo "=== The loop scenario with the coil driver firmware in the loop (QEMU -icount, lock-step, $seeds seeds)"

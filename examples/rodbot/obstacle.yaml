@@ -11,3 +11,6 @@ obstacles:
   - {center: [2.1, 0.0], radius: 0.25}
 robot_radius: 0.25
 transient: 5
+# The detour planned on the reference (rodbot_sim --detour on; docs/simulation.md): it keeps the solver's
+# 0.22 mm safety margin, else the half-spaces at the (planned) reference would push the robot out to it anyway.
+detour: {enabled: false, margin: 0.22}

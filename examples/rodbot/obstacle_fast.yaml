@@ -11,3 +11,8 @@ obstacles:
   - {center: [2.1, 0.0], radius: 0.25}
 robot_radius: 0.25
 transient: 5
+# The detour planned on the reference (rodbot_sim --detour on; docs/simulation.md), with the solver's 0.01 mm
+# safety margin. Its turning rate kept at 0.15 rad/s or more: a detour that turns the other way round the
+# obstacle is ~20 % closer to the reference (RMS) but reverses ω twice per pass, and the MPC's corrections about
+# a reference turning at nearly zero reverse it more often still.
+detour: {enabled: false, margin: 0.01, omega_min: 0.15}

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rodbot {
@@ -31,6 +32,12 @@ public:
     /// Distance from (x, y) to the path (one whole lap of it), i.e. the cross-track error [mm].
     double distance_to_path(double x, double y) const;
     const std::vector<PathSample>& table() const { return table_; }
+    /// The same path (its cross-track distance) with another time table: a trajectory planned off the path.
+    ReferencePath with_table(std::vector<PathSample> table) const {
+        ReferencePath r = *this;
+        r.table_ = std::move(table);
+        return r;
+    }
     double lap_time() const { return lap_time_; }
 
 private:

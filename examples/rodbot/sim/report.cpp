@@ -11,12 +11,12 @@ namespace rodbot {
 
 void write_csv(const RunResult& run, const std::string& path) {
     std::ofstream out(path);
-    out << "t,x,y,theta,x_ref,y_ref,theta_ref,v_cmd,omega_cmd,frequency,amplitude_mT,error,lateral,clearance\n";
+    out << "t,x,y,theta,x_ref,y_ref,theta_ref,v_cmd,omega_cmd,frequency,amplitude_mT,error,lateral,clearance,x_tracked,y_tracked\n";
     char line[512];
     for (const Sample& q : run.samples) {
-        std::snprintf(line, sizeof line, "%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%.6f,%.6f,%.6f\n", q.t, q.x,
+        std::snprintf(line, sizeof line, "%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%.6f,%.6f,%.6f,%.6f,%.6f\n", q.t, q.x,
                       q.y, q.theta, q.xr, q.yr, q.thetar, q.v_cmd, q.omega_cmd, q.frequency, q.amplitude, q.error,
-                      q.lateral, std::isfinite(q.clearance) ? q.clearance : 1e9);
+                      q.lateral, std::isfinite(q.clearance) ? q.clearance : 1e9, q.xt, q.yt);
         out << line;
     }
 }
@@ -62,6 +62,7 @@ nlohmann::ordered_json metrics_json(const Metrics& m) {
             {"min_clearance_um", std::isfinite(m.min_clearance) ? nlohmann::ordered_json(1e3 * m.min_clearance) : nlohmann::ordered_json(nullptr)},
             {"rms_error_near_obstacle_um", 1e3 * m.rms_error_near_obstacle},
             {"rms_error_away_um", 1e3 * m.rms_error_away},
+            {"rms_error_bound_um", 1e3 * m.rms_error_bound},
             {"input_violations", m.input_violations},
             {"replans", m.replans},
             {"infeasible", m.infeasible},
@@ -106,6 +107,7 @@ nlohmann::ordered_json aggregate(const std::vector<Metrics>& runs) {
         stat("min_clearance_um", [](const Metrics& m) { return 1e3 * m.min_clearance; }, false);
     stat("rms_error_near_obstacle_um", [](const Metrics& m) { return 1e3 * m.rms_error_near_obstacle; }, true);
     stat("rms_error_away_um", [](const Metrics& m) { return 1e3 * m.rms_error_away; }, true);
+    stat("rms_error_bound_um", [](const Metrics& m) { return 1e3 * m.rms_error_bound; }, true);
     stat("input_violations", [](const Metrics& m) { return m.input_violations; }, true);
     stat("infeasible", [](const Metrics& m) { return m.infeasible; }, true);
     stat("not_solved", [](const Metrics& m) { return m.not_solved; }, true);
@@ -132,7 +134,7 @@ bool write_plots(const Scenario& s, const std::string& csv, const std::string& p
        << "set offsets graph 0.08, graph 0.08, graph 0.08, graph 0.08\n";
     gp << "set xlabel 'x [mm]'\nset ylabel 'y [mm]'\nset title '" << s.name << ": trajectory (" << s.solver << ", "
        << s.replan_rate << " Hz" << (s.obstacles.empty() ? "" : s.obstacles_at_prediction ? ", half-spaces at the prediction" : ", half-spaces at the reference")
-       << ")'\n";
+       << (s.detour.enabled ? ", detour planned" : "") << ")'\n";
     int id = 1;
     for (const Obstacle& o : s.obstacles) {
         gp << "set object " << id++ << " circle at " << o.x << "," << o.y << " size " << o.radius
@@ -142,6 +144,7 @@ bool write_plots(const Scenario& s, const std::string& csv, const std::string& p
     }
     gp << "plot '" << csv << "' every ::1 using 5:6 with lines lw 2 lc rgb '#888888' title 'reference', \\\n"
        << "     '' every ::1 using 2:3 with lines lw 1.5 lc rgb '#0055cc' title 'RodBot'";
+    if (s.detour.enabled) gp << ", \\\n     '' every ::1 using 15:16 with lines lw 1.5 dt 3 lc rgb '#008800' title 'detour (the reference the MPC tracks)'";
     if (!predictions.empty())
         gp << ", \\\n     '" << predictions << "' every ::1 using 3:4 with linespoints lw 1 pt 7 ps 0.5 lc rgb '#e07000' title 'predicted (a few replans)'";
     if (!s.obstacles.empty()) gp << ", \\\n     NaN with lines lc rgb '#cc0000' dt 2 title 'boundary r_O + r_R'";

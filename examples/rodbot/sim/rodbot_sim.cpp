@@ -1,5 +1,5 @@
 // rodbot_sim SCENARIO.yaml -o DIR [--seeds K] [--first-seed S] [--plant harsh|simple|ideal] [--obstacles-at reference|prediction]
-//            [--no-plots] [--firmware ELF]
+//            [--detour on|off] [--no-plots] [--firmware ELF]
 //
 // Runs a closed-loop scenario of the RodBot with the generated MPC solver; writes DIR/timeseries.csv (seed 0),
 // DIR/metrics.json (every seed and the aggregate), and DIR/{trajectory,inputs,error}.png through gnuplot.
@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
     std::string scenario_path, out_dir;
     int seeds = 1, first_seed = 1;
     bool ideal = false, no_plots = false;
-    std::string firmware, plant = "harsh", obstacles_at;
+    std::string firmware, plant = "harsh", obstacles_at, detour;
     app.add_option("scenario", scenario_path, "scenario file (YAML)")->required();
     app.add_option("-o,--output", out_dir, "output directory")->required();
     app.add_option("--seeds", seeds, "noise seeds to run (metrics: mean, SD, worst)")->check(CLI::Range(1, 1000));
@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
     app.add_flag("--ideal", ideal, "the same as --plant ideal");
     app.add_option("--obstacles-at", obstacles_at, "where the obstacles' half-spaces are linearised (default: the scenario's)")
         ->check(CLI::IsMember({"reference", "prediction"}));
+    app.add_option("--detour", detour, "plan a detour round the obstacles on the reference (default: the scenario's)")
+        ->check(CLI::IsMember({"on", "off"}));
     app.add_flag("--no-plots", no_plots, "skip gnuplot");
     app.add_option("--firmware", firmware, "run with the coil driver firmware in the loop: its lock-step ELF (rodbot_firmware_lockstep.elf) in QEMU -icount, deterministic");
     CLI11_PARSE(app, argc, argv);
@@ -41,14 +43,17 @@ int main(int argc, char** argv) {
         if (plant == "ideal") s = rodbot::ideal(s);
         if (plant == "simple") s = rodbot::simple_plant(s);
         if (!obstacles_at.empty()) s.obstacles_at_prediction = obstacles_at == "prediction";
+        if (!detour.empty()) s.detour.enabled = detour == "on";
         std::filesystem::create_directories(out_dir);
         std::vector<rodbot::Metrics> all;
+        rodbot::DetourInfo plan;
         nlohmann::ordered_json per_seed = nlohmann::ordered_json::array();
         for (int seed = 0; seed < seeds; ++seed) {
             const rodbot::RunResult run =
                 firmware.empty() ? rodbot::simulate(s, static_cast<std::uint64_t>(seed + first_seed))
                                  : rodbot::simulate_with_firmware(s, static_cast<std::uint64_t>(seed + first_seed), firmware, out_dir + "/qemu");
             all.push_back(run.metrics);
+            plan = run.detour;
             per_seed.push_back(rodbot::metrics_json(run.metrics));
             if (seed == 0) {
                 rodbot::write_csv(run, out_dir + "/timeseries.csv");
@@ -60,6 +65,12 @@ int main(int argc, char** argv) {
         nlohmann::ordered_json doc = {{"scenario", s.name}, {"solver", s.solver}, {"replan_rate_hz", s.replan_rate},
                                       {"coils", s.coils}, {"ideal", plant == "ideal"}, {"plant", plant},
                                       {"obstacles_at", s.obstacles.empty() ? "" : (s.obstacles_at_prediction ? "prediction" : "reference")}, {"firmware", !firmware.empty()},
+                                      {"detour", s.detour.enabled ? nlohmann::ordered_json{{"windows", plan.windows},
+                                                                                          {"rms_offset_um", 1e3 * plan.rms_offset},
+                                                                                          {"min_clearance_um", 1e3 * plan.min_clearance},
+                                                                                          {"max_splice_um", 1e3 * plan.max_splice},
+                                                                                          {"iterations", plan.iterations}}
+                                                                  : nlohmann::ordered_json(nullptr)},
                                       {"aggregate", rodbot::aggregate(all)},
                                       {"per_seed", per_seed}};
         std::ofstream(out_dir + "/metrics.json") << doc.dump(2) << "\n";
@@ -70,6 +81,7 @@ int main(int argc, char** argv) {
                     seeds > 1 ? "s" : "", a["rms_error_um"]["mean"].get<double>(), a["sd_error_um"]["mean"].get<double>(),
                     a["peak_lateral_um"]["mean"].get<double>());
         if (a.contains("min_clearance_um")) std::printf(", min clearance %.1f µm (worst seed)", a["min_clearance_um"]["worst"].get<double>());
+        if (s.detour.enabled) std::printf(", detour planned (%d windows, %.1f µm RMS off the path)", plan.windows, 1e3 * plan.rms_offset);
         std::printf(", input violations %g\n", a["input_violations"]["worst"].get<double>());
     } catch (const magmpc::yaml::Error& e) {
         std::cerr << e.what() << "\n";

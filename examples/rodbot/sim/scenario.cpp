@@ -1,5 +1,6 @@
 #include "scenario.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -10,6 +11,8 @@ namespace rodbot {
 namespace {
 
 using magmpc::yaml::Reader;
+
+constexpr double kRodbotOmegaMax = 0.39269908169872414;  // π/8 rad/s
 
 void parse_path(const Reader& r, const YAML::Node& n, PathSpec& p) {
     r.check_keys(n, "path", {"type", "a", "b", "radius", "center", "speed", "omega_fraction"});
@@ -27,6 +30,26 @@ void parse_path(const Reader& r, const YAML::Node& n, PathSpec& p) {
     if (p.speed > 1.0) r.fail(n["speed"], "'path.speed' is above the RodBot's 1 mm/s");
 }
 
+void parse_detour(const Reader& r, const YAML::Node& n, DetourSpec& d) {
+    r.expect_map(n, "detour");
+    r.check_keys(n, "detour", {"enabled", "margin", "speed_max", "omega_max", "omega_min", "step", "lead", "lag", "smoothing"});
+    d.enabled = n["enabled"] ? r.boolean(n["enabled"], "detour.enabled") : true;
+    d.margin = r.non_negative(n, "margin", "detour", d.margin);
+    d.speed_max = r.positive(n, "speed_max", "detour", d.speed_max);
+    if (d.speed_max > 1.0) r.fail(n["speed_max"], "'detour.speed_max' is above the RodBot's 1 mm/s");
+    d.omega_max = r.positive(n, "omega_max", "detour", d.omega_max);
+    if (d.omega_max > kRodbotOmegaMax) r.fail(n["omega_max"], "'detour.omega_max' is above the RodBot's π/8 rad/s");
+    d.omega_min = n["omega_min"] ? r.number(n["omega_min"], "detour.omega_min") : -d.omega_max;
+    if (d.omega_min < -kRodbotOmegaMax || d.omega_min >= d.omega_max)
+        r.fail(n["omega_min"] ? n["omega_min"] : n, "'detour.omega_min' must lie in [−π/8, detour.omega_max)");
+    d.step = r.positive(n, "step", "detour", d.step);
+    const double ticks = d.step / 0.01;
+    if (std::abs(ticks - std::round(ticks)) > 1e-9) r.fail(n["step"], "'detour.step' must be a multiple of the reference's 0.01 s");
+    d.lead = r.non_negative(n, "lead", "detour", d.lead);
+    d.lag = r.non_negative(n, "lag", "detour", d.lag);
+    d.smoothing = r.non_negative(n, "smoothing", "detour", d.smoothing);
+}
+
 }  // namespace
 
 Scenario load_scenario(const std::string& file) {
@@ -34,7 +57,7 @@ Scenario load_scenario(const std::string& file) {
     const YAML::Node& root = doc.root;
     const Reader r(file);
     r.check_keys(root, "", {"name", "solver", "duration", "replan_rate", "path", "initial_offset", "obstacles",
-                            "obstacles_at", "robot_radius", "plant", "controller", "vision", "coils", "transient"});
+                            "obstacles_at", "detour", "robot_radius", "plant", "controller", "vision", "coils", "transient"});
     Scenario s;
     s.file = file;
     s.name = r.text(r.required(root, "name", ""), "name");
@@ -61,6 +84,7 @@ Scenario load_scenario(const std::string& file) {
     }
     if (root["obstacles_at"])
         s.obstacles_at_prediction = r.choice(root["obstacles_at"], "obstacles_at", {"reference", "prediction"}) == "prediction";
+    if (root["detour"]) parse_detour(r, root["detour"], s.detour);
     s.robot_radius = r.positive(root, "robot_radius", "", s.robot_radius);
     if (const YAML::Node p = root["plant"]) {
         r.check_keys(p, "plant", {"slip", "perimeter", "step_out_frequency", "step_out_field", "field", "heading_lag",

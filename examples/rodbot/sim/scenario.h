@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "detour_spec.h"
 #include "reference_path.h"
 
 namespace rodbot {
@@ -52,6 +53,7 @@ struct Scenario {
     double initial_offset[3] = {0.2, -0.2, 0.1};  // mm, mm, rad from the reference at t = 0
     std::vector<Obstacle> obstacles;
     bool obstacles_at_prediction = false;  // the solver's half-spaces at the prediction (else the reference's)
+    DetourSpec detour;                  // a detour round the obstacles planned on the reference (detour.h)
     double robot_radius = 0.25;         // mm (500 µm wide)
     PlantSpec plant;
     double controller_slip = 0.8;       // the η the controller (and the coil mapping) assume at the start

@@ -9,6 +9,8 @@ extern "C" {
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <mutex>
+#include <sstream>
 #include <random>
 #include <stdexcept>
 
@@ -46,7 +48,7 @@ bool near_obstacle(const Scenario& s, double t, double x, double y) {
 
 Metrics compute_metrics(const Scenario& s, const RunResult& run) {
     Metrics m;
-    double sum = 0, sum2 = 0, near2 = 0, away2 = 0;
+    double sum = 0, sum2 = 0, near2 = 0, away2 = 0, bound2 = 0;
     int count = 0, near = 0, away = 0;
     double last_omega_near = 0;
     for (const Sample& q : run.samples) {
@@ -56,6 +58,8 @@ Metrics compute_metrics(const Scenario& s, const RunResult& run) {
         sum += q.error;
         sum2 += q.error * q.error;
         ++count;
+        const double depth = -std::min(0.0, clearance(s, q.t, q.xr, q.yr));
+        bound2 += depth * depth;
         m.peak_lateral = std::max(m.peak_lateral, q.lateral);
         if (near_obstacle(s, q.t, q.x, q.y)) {
             near2 += q.error * q.error;
@@ -69,6 +73,7 @@ Metrics compute_metrics(const Scenario& s, const RunResult& run) {
         const double mean = sum / count;
         m.rms_error = std::sqrt(sum2 / count);
         m.sd_error = std::sqrt(std::max(0.0, sum2 / count - mean * mean));
+        m.rms_error_bound = std::sqrt(bound2 / count);
     }
     m.rms_error_near_obstacle = near > 0 ? std::sqrt(near2 / near) : 0;
     m.rms_error_away = away > 0 ? std::sqrt(away2 / away) : 0;
@@ -191,12 +196,37 @@ magmpc_controller make_controller(const Scenario& s, double Ts) {
 
 }  // namespace
 
+ReferencePath tracked_reference(const Scenario& s, const ReferencePath& path, DetourInfo* info) {
+    if (!s.detour.enabled) return path;
+    // The plan is deterministic: one per (path table, obstacles, settings), kept for the other seeds.
+    std::ostringstream key;
+    key.precision(17);
+    const DetourSpec& d = s.detour;
+    key << path.table().size() << ' ' << path.table().back().x << ' ' << path.table().back().y << ' ' << path.table()[1].x
+        << ' ' << s.robot_radius << ' ' << d.margin << ' ' << d.speed_max << ' ' << d.omega_max << ' ' << d.omega_min << ' '
+        << d.step << ' ' << d.lead << ' ' << d.lag << ' ' << d.smoothing;
+    for (const Obstacle& o : s.obstacles) key << ' ' << o.x << ' ' << o.y << ' ' << o.radius << ' ' << o.appear_at;
+    static std::mutex mutex;
+    static std::map<std::string, std::pair<std::vector<PathSample>, DetourInfo>> plans;
+    const std::lock_guard<std::mutex> lock(mutex);
+    auto it = plans.find(key.str());
+    if (it == plans.end()) {
+        DetourInfo made;
+        std::vector<PathSample> table = plan_detour(path.table(), s.obstacles, s.robot_radius, d, &made);
+        it = plans.emplace(key.str(), std::make_pair(std::move(table), made)).first;
+    }
+    if (info) *info = it->second.second;
+    return path.with_table(it->second.first);
+}
+
 RunResult simulate(const Scenario& s, std::uint64_t seed) {
     const auto solver = make_solver(s.solver);
     std::unique_ptr<FieldDriver> field = s.coils ? make_coil_field(s.field_tick) : make_ideal_field(s);
     const int N = solver->horizon();
     const double Ts = solver->sample_time();
     const ReferencePath path(s.path, s.duration + (N + 2) * Ts + 1.0);
+    RunResult run;
+    const ReferencePath tracked = tracked_reference(s, path, &run.detour);
 
     const PathSample r0 = path.at(0);
     Plant plant(s, seed, r0.x + s.initial_offset[0], r0.y + s.initial_offset[1], r0.theta + s.initial_offset[2]);
@@ -212,7 +242,6 @@ RunResult simulate(const Scenario& s, std::uint64_t seed) {
     magmpc_controller_take_pose(&ctl, 0, &first);
     magmpc_controller_arm(&ctl, 0);
 
-    RunResult run;
     run.iteration_cap = solver->max_iterations();
     const auto steps = static_cast<long>(std::llround(s.duration / s.plant_step));
     for (long i = 0; i <= steps; ++i) {
@@ -234,7 +263,7 @@ RunResult simulate(const Scenario& s, std::uint64_t seed) {
             if (magmpc_controller_replan_due(&ctl, now)) {
                 std::vector<std::array<double, 3>> ref;
                 for (int k = 0; k <= N; ++k) {
-                    const PathSample p = path.at(t + k * Ts);
+                    const PathSample p = tracked.at(t + k * Ts);
                     ref.push_back({p.x, p.y, p.theta});
                 }
                 std::vector<Obstacle> known;
@@ -257,9 +286,9 @@ RunResult simulate(const Scenario& s, std::uint64_t seed) {
             frequency = ft.frequency;
             amplitude = ft.amplitude;
             const magmpc_controller_command u = magmpc_controller_get_command(&ctl);
-            const PathSample p = path.at(t);
+            const PathSample p = path.at(t), pt = tracked.at(t);
             run.samples.push_back({t, x, y, theta, p.x, p.y, p.theta, u.v, u.omega, frequency, amplitude,
-                                   std::hypot(x - p.x, y - p.y), path.distance_to_path(x, y), clearance(s, t, x, y)});
+                                   std::hypot(x - p.x, y - p.y), path.distance_to_path(x, y), clearance(s, t, x, y), pt.x, pt.y});
             if (ft.status == 1) ++run.metrics.field_saturated_ticks;
             if (ft.status > 1) ++run.metrics.field_fault_ticks;
             if (ft.capped) ++run.metrics.frequency_capped_ticks;
@@ -291,6 +320,8 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
         if (o.appear_at > 0) throw std::runtime_error(s.file + ": obstacles appearing later are not sent to the firmware");
     const double Ts = 1.0;  // rodbot_mpc's sample time
     const ReferencePath path(s.path, s.duration + 80.0);
+    RunResult run;
+    const ReferencePath tracked = tracked_reference(s, path, &run.detour);  // what the board is sent
     link::QemuLockstepBoard board(elf, workdir);
     if (s.obstacles_at_prediction) throw std::runtime_error(s.file + ": the firmware's solver linearises the obstacles at the reference");
 
@@ -311,7 +342,7 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
         while (uploaded < static_cast<std::uint32_t>(t / Ts) + 40u) {
             std::vector<std::array<float, 3>> seg;
             for (std::uint32_t k = uploaded; k < uploaded + 16; ++k) {
-                const PathSample p = path.at(k * Ts);
+                const PathSample p = tracked.at(k * Ts);
                 seg.push_back({static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.theta)});
             }
             send(link::reference(uploaded, seg, uploaded == 0));
@@ -323,7 +354,6 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
     Plant plant(s, seed, r0.x + s.initial_offset[0], r0.y + s.initial_offset[1], r0.theta + s.initial_offset[2]);
     Camera camera(s.vision, seed);
     std::deque<Pose> history;  // true poses: the camera's frame `latency` before its delivery
-    RunResult run;
     run.iteration_cap = make_solver(s.solver)->max_iterations();
     FeltField felt(0.01);  // the board's tick period
     bool felt_plane = false;  // the plane comes from the field the currents make (else the board's ω, integrated)
@@ -376,10 +406,10 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
                 replans = tm.replans;
                 run.replans.push_back({t, tm.mpc_status, tm.iterations, v, omega, clearance(s, t, plant.x, plant.y) < 0, {}});
             }
-            const PathSample p = path.at(t);
+            const PathSample p = path.at(t), pt = tracked.at(t);
             run.samples.push_back({t, plant.x, plant.y, plant.theta, p.x, p.y, p.theta, v, omega, frequency, amplitude,
                                    std::hypot(plant.x - p.x, plant.y - p.y), path.distance_to_path(plant.x, plant.y),
-                                   clearance(s, t, plant.x, plant.y)});
+                                   clearance(s, t, plant.x, plant.y), pt.x, pt.y});
             run.metrics.missed_ticks = tm.missed_ticks;
             run.metrics.tick_instructions_max = tm.tick_instructions_max;
             run.metrics.solve_instructions_max = tm.solve_instructions_max;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "actuation.h"
+#include "detour.h"
 #include "reference_path.h"
 #include "scenario.h"
 
@@ -25,6 +26,7 @@ struct Sample {
     double error;              // ‖p − p_r‖ [mm]
     double lateral;            // distance to the path [mm]
     double clearance;          // to the nearest obstacle boundary r_O + r_R [mm] (+inf without obstacles)
+    double xt, yt;             // the reference the MPC tracks (the path's, or the detour planned on it)
 };
 
 struct Replan {
@@ -41,6 +43,8 @@ struct Metrics {
     double min_clearance = INFINITY;         // [mm], negative = inside a boundary
     double rms_error_near_obstacle = 0;      // within 2 boundary radii of an obstacle (after the transient)
     double rms_error_away = 0;               // elsewhere
+    double rms_error_bound = 0;              // no robot outside the boundaries does better: the RMS of the
+                                             // reference's depth inside them, max(0, r_O + r_R − ‖p_r − c_O‖)
     int input_violations = 0;                // commands outside the input bounds
     int replans = 0, infeasible = 0, not_solved = 0;
     int inside_boundary_replans = 0;         // replans with the measured robot inside an obstacle boundary
@@ -61,10 +65,15 @@ struct Metrics {
 
 struct RunResult {
     int iteration_cap = 0;  // the solver's max_iterations
+    DetourInfo detour;      // the plan round the obstacles, when the scenario asks for one
     std::vector<Sample> samples;
     std::vector<Replan> replans;
     Metrics metrics;
 };
+
+/// The reference the MPC tracks: the scenario's path, or with `detour.enabled` the detour planned on it (the
+/// plan depends on the path and the obstacles only, so it is made once per scenario and kept).
+ReferencePath tracked_reference(const Scenario& s, const ReferencePath& path, DetourInfo* info);
 
 /// Runs the scenario once with the given noise seed.
 RunResult simulate(const Scenario& s, std::uint64_t seed);

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "actuation.h"
+#include "detour.h"
 #include "scenario.h"
 #include "simulation.h"
 
@@ -114,6 +115,104 @@ TEST(ClosedLoop, TheObstacleOnTheHarsherPlantBothFormulations) {
     const Means fast_prediction = run_seeds(f);
     EXPECT_LT(fast_prediction.rms, 0.516) << "measured 344 µm";
     EXPECT_GE(fast_prediction.min_clearance, 0.0) << "measured ≥ 3.0 µm";
+}
+
+// The detour planned on the reference (detour.h): the robot goes round the obstacle on a trajectory of its own
+// model instead of waiting at the boundary; errors are still against the scenario's path.
+TEST(ClosedLoop, TheDetourGoesRoundTheObstacle) {
+    rodbot::Scenario f = scenario("obstacle_fast.yaml");
+    f.detour.enabled = true;
+    const Means fast = run_seeds(f);
+    std::printf("detour 10 Hz: RMS %.1f µm, peak %.1f µm, clearance %.1f µm, reversals %.2f / min, variation %.3f\n",
+                1e3 * fast.rms, 1e3 * fast.peak, 1e3 * fast.min_clearance, fast.reversals, fast.variation);
+    EXPECT_LT(fast.rms, 0.290) << "measured 195 µm (without the detour 306)";
+    EXPECT_LT(fast.peak, 0.64) << "measured 427 µm";
+    EXPECT_GE(fast.min_clearance, 0.0) << "never entered (measured ≥ 8.7 µm)";
+    EXPECT_LE(fast.reversals, 1.0) << "measured 0.67 per minute (two in three runs)";
+    EXPECT_LT(fast.variation, 0.89) << "measured 0.59 rad/s²";
+    EXPECT_EQ(fast.at_cap, 0);
+    rodbot::Scenario s = scenario("obstacle.yaml");
+    s.detour.enabled = true;
+    const Means slow = run_seeds(s);
+    std::printf("detour 1 Hz: RMS %.1f µm, peak %.1f µm, clearance %.1f µm\n", 1e3 * slow.rms, 1e3 * slow.peak, 1e3 * slow.min_clearance);
+    EXPECT_LT(slow.rms, 0.386) << "measured 258 µm (without the detour 364)";
+    EXPECT_GE(slow.min_clearance, 0.0) << "measured ≥ 172 µm";
+}
+
+TEST(Detour, ThePlanIsTheUnicyclesOwnTrajectoryOutsideTheBoundaryWithinItsBounds) {
+    const rodbot::Scenario s = scenario("obstacle_fast.yaml");
+    const rodbot::ReferencePath path(s.path, 70.0);
+    rodbot::DetourSpec spec = s.detour;
+    spec.enabled = true;
+    rodbot::DetourInfo info;
+    const auto plan = rodbot::plan_detour(path.table(), s.obstacles, s.robot_radius, spec, &info);
+    ASSERT_EQ(plan.size(), path.table().size());
+    EXPECT_EQ(info.windows, 3) << "three passes in 70 s";
+    const rodbot::Obstacle& o = s.obstacles.front();
+    double changed = 0, depth2 = 0, offset2 = 0;
+    int count = 0;
+    for (std::size_t i = 0; i + 1 < plan.size(); ++i) {
+        const rodbot::PathSample &a = plan[i], &b = plan[i + 1], &r = path.table()[i];
+        const double dt = b.t - a.t;
+        ASSERT_GE(a.v, 0.0);
+        ASSERT_LE(a.v, spec.speed_max);
+        ASSERT_GE(a.omega, spec.omega_min - 1e-12) << "t " << a.t;
+        ASSERT_LE(a.omega, std::max(spec.omega_max, r.omega) + 1e-12);
+        ASSERT_GE(std::hypot(a.x - o.x, a.y - o.y) - o.radius - s.robot_radius, spec.margin) << "t " << a.t;
+        const bool planned = a.x != r.x || a.y != r.y;
+        if (planned && plan[i + 1].x != path.table()[i + 1].x) {
+            // the unicycle over 10 ms with the plan's inputs: an arc
+            const double chord = a.v * 2 / a.omega * std::sin(0.5 * a.omega * dt);
+            EXPECT_NEAR(b.theta - a.theta, a.omega * dt, 1e-12) << "t " << a.t;
+            EXPECT_NEAR(b.x - a.x, chord * std::cos(a.theta + 0.5 * a.omega * dt), 1e-12) << "t " << a.t;
+            EXPECT_NEAR(b.y - a.y, chord * std::sin(a.theta + 0.5 * a.omega * dt), 1e-12) << "t " << a.t;
+        }
+        changed = std::max(changed, std::hypot(a.x - r.x, a.y - r.y));
+        if (a.t >= s.transient && a.t <= s.duration) {
+            const double d = std::max(0.0, o.radius + s.robot_radius - std::hypot(r.x - o.x, r.y - o.y));
+            depth2 += d * d;
+            offset2 += std::pow(a.x - r.x, 2) + std::pow(a.y - r.y, 2);
+            ++count;
+        }
+    }
+    EXPECT_GT(changed, 0.4) << "the plan leaves the path by more than the boundary's depth";
+    EXPECT_LT(info.max_splice, 2e-3) << "the windows join the path again (measured 0.5 µm)";
+    const double bound = std::sqrt(depth2 / count), offset = std::sqrt(offset2 / count);
+    std::printf("plan: RMS off the path over the scenario's window %.1f µm (pointwise bound %.1f µm), clearance %.1f µm, "
+                "%d iterations\n", 1e3 * offset, 1e3 * bound, 1e3 * info.min_clearance, info.iterations);
+    EXPECT_GT(offset, bound);
+    EXPECT_LT(offset, 0.2) << "measured 190 µm";
+    // With the robot's own bounds, no margin and ω free to reverse: the least error the planner finds for any
+    // robot that does not enter the boundary (a local optimum; the pointwise bound ignores the dynamics)
+    spec.speed_max = 1.0;
+    spec.omega_max = M_PI / 8;
+    spec.omega_min = -M_PI / 8;
+    spec.margin = 0;
+    const auto best = rodbot::plan_detour(path.table(), s.obstacles, s.robot_radius, spec, &info);
+    offset2 = 0;
+    for (std::size_t i = 0; i < best.size(); ++i)
+        if (best[i].t >= s.transient && best[i].t <= s.duration)
+            offset2 += std::pow(best[i].x - path.table()[i].x, 2) + std::pow(best[i].y - path.table()[i].y, 2);
+    const double floor = std::sqrt(offset2 / count);
+    std::printf("plan with the robot's bounds, no margin: RMS %.1f µm, clearance %.1f µm\n", 1e3 * floor, 1e3 * info.min_clearance);
+    EXPECT_GE(info.min_clearance, 0.0);
+    EXPECT_GT(floor, bound);
+    EXPECT_LT(floor, 0.139) << "measured 132 µm (with 0.1 s steps 128)";
+}
+
+TEST(Detour, ABadDetourSettingNamesItsLine) {
+    const std::string file = ::testing::TempDir() + "/bad_detour.yaml";
+    std::FILE* f = std::fopen(file.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("name: bad\npath: {type: circle}\ndetour:\n  margin: 0.01\n  omega_min: 0.5\n", f);
+    std::fclose(f);
+    try {
+        rodbot::load_scenario(file);
+        FAIL() << "accepted omega_min above omega_max";
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("bad_detour.yaml:5:"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("detour.omega_min"), std::string::npos) << e.what();
+    }
 }
 
 // The 10 Hz spec with input-rate terms (rodbot_mpc_fast_rate.yaml): as accurate as rodbot_mpc_fast, ω's variation

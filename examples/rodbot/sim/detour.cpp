@@ -21,8 +21,12 @@ constexpr double kPad = 0.002;
 constexpr double kPenalties[] = {1e2, 1e4, 1e6, 1e8};
 constexpr double kTerminalPosition = 10.0, kTerminalHeading = 1.0;  // the window's end joins the path
 
-/// The unicycle over a window, its inputs z = (v_0, ω_0, v_1, ω_1, …) constant over steps of h: heading
-/// θ_{k+1} = θ_k + ω_k h, position p_{k+1} = p_k + v_k h (cos, sin)(θ_k + ω_k h / 2).
+/// sin(x) / x and its derivative, by their series near 0.
+double sinc(double x) { return std::abs(x) < 1e-4 ? 1 - x * x / 6 : std::sin(x) / x; }
+double sinc_derivative(double x) { return std::abs(x) < 1e-4 ? -x / 3 : (x * std::cos(x) - std::sin(x)) / (x * x); }
+
+/// The unicycle over a window, its inputs z = (v_0, ω_0, v_1, ω_1, …) constant over steps of h, exactly: an arc,
+/// θ_{k+1} = θ_k + ω_k h, p_{k+1} = p_k + v_k h sinc(ω_k h / 2) (cos, sin)(θ_k + ω_k h / 2).
 struct Rollout {
     std::vector<double> x, y, th;
     MatrixXd jx, jy, jth;  // ∂(x, y, θ)_k / ∂z, rows k = 0 … n
@@ -32,34 +36,38 @@ struct Rollout {
         x.assign(static_cast<std::size_t>(n + 1), x0);
         y.assign(x.size(), y0);
         th.assign(x.size(), th0);
-        std::vector<double> mid(static_cast<std::size_t>(n));
+        std::vector<double> mid(static_cast<std::size_t>(n)), chord(mid.size()), dchord(mid.size());
         for (Eigen::Index j = 0; j < n; ++j) {
             const auto i = static_cast<std::size_t>(j);
-            mid[i] = th[i] + 0.5 * h * z(2 * j + 1);
-            x[i + 1] = x[i] + h * z(2 * j) * std::cos(mid[i]);
-            y[i + 1] = y[i] + h * z(2 * j) * std::sin(mid[i]);
+            const double half = 0.5 * h * z(2 * j + 1);
+            mid[i] = th[i] + half;
+            chord[i] = h * sinc(half);                     // the step's chord per unit of v
+            dchord[i] = 0.5 * h * h * sinc_derivative(half);  // its derivative with respect to ω
+            x[i + 1] = x[i] + z(2 * j) * chord[i] * std::cos(mid[i]);
+            y[i + 1] = y[i] + z(2 * j) * chord[i] * std::sin(mid[i]);
             th[i + 1] = th[i] + h * z(2 * j + 1);
         }
         if (!jacobian) return;
         jx.setZero(n + 1, 2 * n);
         jy.setZero(n + 1, 2 * n);
         jth.setZero(n + 1, 2 * n);
-        // a_i = ∂p_{i+1}/∂θ_i = v_i h (−sin, cos)(mid_i); prefix sums A_m = Σ_{i<m} a_i
+        // a_i = ∂p_{i+1}/∂θ_i = v_i chord_i (−sin, cos)(mid_i); prefix sums A_m = Σ_{i<m} a_i
         std::vector<double> ax(static_cast<std::size_t>(n + 1), 0.0), ay(ax.size(), 0.0);
         for (Eigen::Index j = 0; j < n; ++j) {
             const auto i = static_cast<std::size_t>(j);
-            ax[i + 1] = ax[i] - h * z(2 * j) * std::sin(mid[i]);
-            ay[i + 1] = ay[i] + h * z(2 * j) * std::cos(mid[i]);
+            ax[i + 1] = ax[i] - z(2 * j) * chord[i] * std::sin(mid[i]);
+            ay[i + 1] = ay[i] + z(2 * j) * chord[i] * std::cos(mid[i]);
         }
         for (Eigen::Index k = 1; k <= n; ++k) {
             const auto kk = static_cast<std::size_t>(k);
             for (Eigen::Index j = 0; j < k; ++j) {
                 const auto i = static_cast<std::size_t>(j);
-                jx(k, 2 * j) = h * std::cos(mid[i]);
-                jy(k, 2 * j) = h * std::sin(mid[i]);
-                // ω_j turns step j by h/2 at its middle and every later step by h
-                jx(k, 2 * j + 1) = 0.5 * h * (ax[i + 1] - ax[i]) + h * (ax[kk] - ax[i + 1]);
-                jy(k, 2 * j + 1) = 0.5 * h * (ay[i + 1] - ay[i]) + h * (ay[kk] - ay[i + 1]);
+                const double c = std::cos(mid[i]), sn = std::sin(mid[i]), v = z(2 * j);
+                jx(k, 2 * j) = chord[i] * c;
+                jy(k, 2 * j) = chord[i] * sn;
+                // ω_j turns step j by h/2 at its middle and shortens its chord, and turns every later step by h
+                jx(k, 2 * j + 1) = 0.5 * h * (ax[i + 1] - ax[i]) + v * dchord[i] * c + h * (ax[kk] - ax[i + 1]);
+                jy(k, 2 * j + 1) = 0.5 * h * (ay[i + 1] - ay[i]) + v * dchord[i] * sn + h * (ay[kk] - ay[i + 1]);
                 jth(k, 2 * j + 1) = h;
             }
         }
@@ -259,8 +267,9 @@ std::vector<PathSample> plan_detour(const std::vector<PathSample>& table, const 
             const double v = z(static_cast<Eigen::Index>(2 * k)), w = z(static_cast<Eigen::Index>(2 * k + 1));
             PathSample& q = plan[i];
             q.theta = roll.th[k] + w * tau;
-            q.x = roll.x[k] + v * tau * std::cos(roll.th[k] + 0.5 * w * tau);
-            q.y = roll.y[k] + v * tau * std::sin(roll.th[k] + 0.5 * w * tau);
+            const double chord = v * tau * sinc(0.5 * w * tau);
+            q.x = roll.x[k] + chord * std::cos(roll.th[k] + 0.5 * w * tau);
+            q.y = roll.y[k] + chord * std::sin(roll.th[k] + 0.5 * w * tau);
             q.v = v;
             q.omega = w;
             offset2 += std::pow(q.x - table[i].x, 2) + std::pow(q.y - table[i].y, 2);

@@ -80,7 +80,7 @@ struct StageRows {
     int ncu = 0, ncx = 0;
     std::vector<double> soft_u, soft_x;
     int ellipsoid_first = 0, ellipsoid_count = 0;
-    int input_first = 0;  ///< unicycle with rate terms: the first state row on the input in force
+    int input_first = 0;  ///< with rate terms: the first state row on the input in force
 };
 
 StageRows stage_rows(const MpcSpec& s) {
@@ -88,12 +88,19 @@ StageRows stage_rows(const MpcSpec& s) {
     const int e = static_cast<int>(ellipsoid_rows(s).G.size());
     rows.ellipsoid_count = e;
     if (const LinearModel* m = s.linear()) {
+        const int rate = m->rate ? 1 : 0;
         rows.ncu = MAGMPC_LINEAR_NCU(m->nu);
-        rows.ncx = MAGMPC_LINEAR_NCX(m->nx, e);
+        rows.ncx = MAGMPC_LINEAR_NCX(m->nx, e, m->nu, rate);
         rows.ellipsoid_first = MAGMPC_LINEAR_FIRST_ELLIPSOID(m->nx);
-        rows.soft_u.assign(static_cast<std::size_t>(rows.ncu), m->soft_input);
         rows.soft_x.assign(static_cast<std::size_t>(rows.ncx), m->soft_state);
-        std::fill(rows.soft_x.begin() + rows.ellipsoid_first, rows.soft_x.end(), s.terminal.soft);
+        std::fill(rows.soft_x.begin() + rows.ellipsoid_first, rows.soft_x.begin() + rows.ellipsoid_first + e, s.terminal.soft);
+        if (rate) {  // the rate box is hard; the input bounds are the state rows on the input in force, last
+            rows.soft_u.assign(static_cast<std::size_t>(rows.ncu), 0.0);
+            rows.input_first = MAGMPC_LINEAR_FIRST_INPUT(m->nx, e);
+            std::fill(rows.soft_x.begin() + rows.input_first, rows.soft_x.end(), m->soft_input);
+        } else {
+            rows.soft_u.assign(static_cast<std::size_t>(rows.ncu), m->soft_input);
+        }
         return rows;
     }
     const UnicycleModel& m = *s.unicycle();
@@ -258,7 +265,8 @@ Layout layout_of(const Spec& spec) {
             MAGMPC_ADMM_TABLE(MAGMPC_GEN_GROUP, MAGMPC_GEN_FIELD, RealT, n, nx, nu, ncu, ncx)
         }
         if (s.linear()) {
-            MAGMPC_LINEAR_TABLE(MAGMPC_GEN_FIELD, RealT, n, nx, nu)
+            const long model_nx = s.nx();  // the API's bounds are in the model's states
+            MAGMPC_LINEAR_TABLE(MAGMPC_GEN_FIELD, RealT, n, model_nx, nu)
         } else {
             const long obstacles = s.unicycle()->max_obstacles;
             MAGMPC_UNICYCLE_TABLE(MAGMPC_GEN_FIELD, RealT, n, obstacles)
@@ -276,8 +284,10 @@ Layout layout_of(const Spec& spec) {
         std::size_t extra = 0;
         if (const LinearModel* m = s.linear()) {
             CLayout& layout = model;
-            MAGMPC_LINEAR_DATA_TABLE(MAGMPC_GEN_FIELD, RealT, nx, ellipsoid)
-            extra = r * static_cast<std::size_t>(2 * nu + 2 * nx + (m->time_varying ? 0 : nx * nx + nx * nu));
+            const long model_nx = m->nx;
+            MAGMPC_LINEAR_DATA_TABLE(MAGMPC_GEN_FIELD, RealT, model_nx, nu, ellipsoid)
+            // the spec's bounds, and an lti model's A and B
+            extra = r * static_cast<std::size_t>(2 * nu + 2 * model_nx + (m->time_varying ? 0 : model_nx * model_nx + model_nx * nu));
         } else {
             CLayout& layout = model;
             MAGMPC_UNICYCLE_DATA_TABLE(MAGMPC_GEN_FIELD, RealT, ellipsoid)
@@ -325,6 +335,7 @@ data common_context(const Spec& spec, const Layout& layout) {
     ctx.set("N", std::to_string(s.horizon));
     ctx.set("N_plus_1", std::to_string(s.horizon + 1));
     ctx.set("NX", std::to_string(layout.NX));
+    ctx.set("QP_NX", std::to_string(layout.NX));
     ctx.set("NU", std::to_string(layout.NU));
     ctx.set("NCU", std::to_string(layout.NCU));
     ctx.set("NCX", std::to_string(layout.NCX));
@@ -394,6 +405,22 @@ void linear_context(const MpcSpec& s, const LinearModel& m, Precision p, data& c
     if (!m.time_varying) {
         ctx.set("A", matrix_rows(m.A, p));
         ctx.set("B", matrix_rows(m.B, p));
+    }
+    ctx.set("NX", std::to_string(m.nx));  // the model's states (the API's); QP_NX is the QP's
+    ctx.set("rate", m.rate);
+    ctx.set("rate_flag", m.rate ? "1" : "0");
+    ctx.set("input_rows_first", std::to_string(stage_rows(s).input_first));
+    {
+        std::vector<double> lo, hi;  // the box on one step: T·[lower, upper]
+        for (std::size_t i = 0; i < m.rate_lo.size(); ++i) {
+            lo.push_back(s.sample_time * m.rate_lo[i]);
+            hi.push_back(s.sample_time * m.rate_hi[i]);
+        }
+        ctx.set("rate_step_lo", literals(finite_bounds(lo), p));
+        ctx.set("rate_step_hi", literals(finite_bounds(hi), p));
+        std::ostringstream text;
+        for (std::size_t i = 0; i < s.S.size(); ++i) text << (i ? ", " : "") << s.S[i][i];
+        ctx.set("rate_weight_text", text.str());
     }
     ctx.set("u_lo", literals(finite_bounds(m.u_lo), p));
     ctx.set("u_hi", literals(finite_bounds(m.u_hi), p));
@@ -494,6 +521,17 @@ GeneratedFiles generate(const Spec& spec) {
         manifest["input_rate"] = {{"weight", {s.S[0][0], s.S[1][1]}},
                                   {"v_per_s", {bound(m->rate_v.lo), bound(m->rate_v.hi)}},
                                   {"omega_per_s", {bound(m->rate_omega.lo), bound(m->rate_omega.hi)}}};
+    }
+    if (const LinearModel* m = s.linear(); m && m->rate) {
+        auto bounds = [](const std::vector<double>& b) {
+            nlohmann::ordered_json out = nlohmann::ordered_json::array();
+            for (double v : b) out.push_back(std::isinf(v) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v));
+            return out;
+        };
+        std::vector<double> weight;
+        for (std::size_t i = 0; i < s.S.size(); ++i) weight.push_back(s.S[i][i]);
+        manifest["input_rate"] = {{"weight", weight}, {"lower_per_s", bounds(m->rate_lo)}, {"upper_per_s", bounds(m->rate_hi)}};
+        manifest["model_nx"] = m->nx;
     }
     files[spec.name + ".json"] = manifest.dump(2) + "\n";
     return files;

@@ -87,13 +87,17 @@ struct LinearModel {
     std::vector<double> u_lo, u_hi, x_lo, x_hi;  ///< ±infinity where there is none
     double soft_input = 0.0;
     double soft_state = 0.0;
+    /// Input-rate terms (`weights.rate`, `constraints.input_rate`): the QP's state carries the input in force
+    /// (magmpc/linear.h). Bounds on Δu per second, one per input, ±infinity where there is none.
+    bool rate = false;
+    std::vector<double> rate_lo, rate_hi;
 };
 
 struct MpcSpec {
     int horizon = 4;
     double sample_time = 1.0;
     Matrix Q, R, P;
-    Matrix S;  ///< the input-rate weight (unicycle with rate terms): on each step of the input
+    Matrix S;  ///< the input-rate weight (with rate terms): on each step of the input, diagonal
     Terminal terminal;
     SolverSettings solver;
     std::variant<UnicycleModel, LinearModel> model;
@@ -103,7 +107,8 @@ struct MpcSpec {
     int nx() const { return linear() ? linear()->nx : 3; }
     int nu() const { return linear() ? linear()->nu : 2; }
     /// The QP's state: the model's, with the input in force appended when there are rate terms.
-    int qp_nx() const { return nx() + (unicycle() && unicycle()->rate ? nu() : 0); }
+    int qp_nx() const { return nx() + (has_rate() ? nu() : 0); }
+    bool has_rate() const { return unicycle() ? unicycle()->rate : linear()->rate; }
 };
 
 struct Spec {

@@ -205,9 +205,7 @@ void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Pr
     parse_horizon(r, root, s);
 
     const YAML::Node w = r.required(root, "weights", "");
-    if (w["rate"])
-        r.fail(w["rate"], "'weights.rate': input-rate terms are built for the unicycle model only (not yet ltv/lti)");
-    r.check_keys(w, "weights", {"Q", "R", "P"});
+    r.check_keys(w, "weights", {"Q", "R", "P", "rate"});
     s.Q = parse_weight(r, r.required(w, "Q", "weights"), "weights.Q", lm.nx, true);
     const auto nu = static_cast<std::size_t>(lm.nu);
     s.R = w["R"] ? parse_weight(r, w["R"], "weights.R", lm.nu, true) : Matrix(nu, std::vector<double>(nu, 0.0));
@@ -223,14 +221,45 @@ void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Pr
         s.P = w["P"] ? parse_weight(r, w["P"], "weights.P", lm.nx, true) : s.Q;
     }
 
+    s.S = Matrix(nu, std::vector<double>(nu, 0.0));
+    if (const YAML::Node rate = w["rate"]) {  // a weight per input (the steps of two inputs are not coupled)
+        const auto d = r.numbers(rate, "weights.rate", nu);
+        for (std::size_t i = 0; i < nu; ++i) {
+            if (d[i] < 0) r.fail(rate[i], "'weights.rate' must not be negative");
+            s.S[i][i] = d[i];
+        }
+        lm.rate = true;
+    }
+
     const YAML::Node c = root["constraints"];
-    if (c && c.IsMap() && c["input_rate"])
-        r.fail(c["input_rate"], "'constraints.input_rate': input-rate terms are built for the unicycle model only (not yet ltv/lti)");
-    if (c) r.check_keys(c, "constraints", {"input", "state", "terminal"});
+    if (c) r.check_keys(c, "constraints", {"input", "input_rate", "state", "terminal"});
     // No constraints at all is allowed: an undefined node (a default YAML::Node is a defined null).
     const YAML::Node none(YAML::NodeType::Undefined);
     bounds(r, c ? c["input"] : none, "constraints.input", nu, lm.u_lo, lm.u_hi);
     bounds(r, c ? c["state"] : none, "constraints.state", static_cast<std::size_t>(lm.nx), lm.x_lo, lm.x_hi);
+    if (c && c["input_rate"]) {  // per second: the box on a step is T·[lower, upper]; hard
+        const YAML::Node rate = c["input_rate"];
+        if (rate.IsMap() && rate["soft"]) r.fail(rate["soft"], "'constraints.input_rate' is hard (no 'soft')");
+        bounds(r, rate, "constraints.input_rate", nu, lm.rate_lo, lm.rate_hi);
+        if (!rate["lower"] && !rate["upper"])
+            r.fail(rate, "'constraints.input_rate' bounds the inputs' steps: give 'lower' and/or 'upper' (per second)");
+        for (std::size_t i = 0; i < nu; ++i)
+            if (lm.rate_lo[i] > 0 || lm.rate_hi[i] < 0)
+                r.fail(rate, "'constraints.input_rate' entry " + std::to_string(i) +
+                                 " must contain 0 (holding the input in force is always allowed)");
+        lm.rate = true;
+    } else {
+        lm.rate_lo.assign(nu, -kInf);
+        lm.rate_hi.assign(nu, kInf);
+    }
+    // In float32 an input whose steps have no bound loses the interior point's Newton pivots: the barrier weight of
+    // its bound (a state row on the input in force) cancels in the Riccati recursion (docs/solver.md).
+    if (lm.rate && precision == Precision::kFloat32)
+        for (std::size_t i = 0; i < nu; ++i)
+            if (std::isinf(lm.rate_lo[i]) && std::isinf(lm.rate_hi[i]))
+                r.fail(c && c["input_rate"] ? c["input_rate"] : w["rate"],
+                       "a float32 spec with input-rate terms bounds every input's steps: input " + std::to_string(i) +
+                           " has no bound in 'constraints.input_rate' (float64 does not need it)");
     if (c && c["input"]) lm.soft_input = parse_soft(r, c["input"], "constraints.input");
     if (c && c["state"]) lm.soft_state = parse_soft(r, c["state"], "constraints.state");
     if (c) parse_terminal(r, c, lm.nx, s);

@@ -110,6 +110,11 @@ magmpc_add_solver(lateral SPEC ${PROJECT_SOURCE_DIR}/examples/linear/lateral_ltv
 magmpc_add_crosscheck(lateral)
 magmpc_add_solver(lateral_soft SPEC ${CMAKE_CURRENT_SOURCE_DIR}/specs/lateral_soft.yaml)
 magmpc_add_crosscheck(lateral_soft)
+# Input-rate terms on the linear models: lti (float32, every input's steps bounded) and ltv (float64, one bounded).
+magmpc_add_solver(dint_rate SPEC ${PROJECT_SOURCE_DIR}/examples/linear/double_integrator_rate.yaml)
+magmpc_add_crosscheck(dint_rate)
+magmpc_add_solver(lateral_rate SPEC ${CMAKE_CURRENT_SOURCE_DIR}/specs/lateral_rate.yaml)
+magmpc_add_crosscheck(lateral_rate)
 
 # The cross-check runs of the suite (label crosscheck). Fixed seeds, so a failure replays; --dump-failures
 # writes it as a case for regressions/. A failing instance fails the run unless allow-lists/NAME.json names it
@@ -148,6 +153,8 @@ endforeach()
 crosscheck_test(crosscheck_lateral lateral --cases 500 --seed 1)
 crosscheck_test(crosscheck_dint dint --cases 500 --seed 1)
 crosscheck_test(crosscheck_lateral_soft lateral_soft --cases 500 --seed 1)
+crosscheck_test(crosscheck_dint_rate dint_rate --cases 500 --seed 1)
+crosscheck_test(crosscheck_lateral_rate lateral_rate --cases 500 --seed 1)
 # The solver the firmware flashes (soft obstacles, float32) and a terminal ellipsoid (preconditioned, ADMM).
 crosscheck_test(crosscheck_rodbot_mpc rodbot_mpc --cases 500 --seed 7)
 crosscheck_test(crosscheck_ell_n10_f64 ell_n10_f64 --cases 300 --seed 1)
@@ -180,7 +187,7 @@ if(MAGMPC_ENABLE_CROSS)
                         "(scripts/install-deps.sh installs them; or configure with -DMAGMPC_ENABLE_CROSS=OFF)")
   endif()
   include(ExternalProject)
-  set(MAGMPC_TARGET_SOLVER_NAMES rodbot_mpc rodbot_mpc_fast rodbot_mpc_fast_rate rate_n4_f32 ell_n10_f32 dint)
+  set(MAGMPC_TARGET_SOLVER_NAMES rodbot_mpc rodbot_mpc_fast rodbot_mpc_fast_rate rate_n4_f32 ell_n10_f32 dint dint_rate)
   foreach(seq bench hard)
     foreach(N 4 10 20 50 100)
       list(APPEND MAGMPC_TARGET_SOLVER_NAMES ${seq}_n${N}_r0_f32 ${seq}_n${N}_r1_f32)
@@ -227,6 +234,7 @@ if(MAGMPC_ENABLE_CROSS)
   crosscheck_qemu_test(ell_n10_f32 --cases 150 --seed 3)
   crosscheck_qemu_test(rodbot_mpc --cases 150 --seed 3)
   crosscheck_qemu_test(dint --cases 200 --seed 3)
+  crosscheck_qemu_test(dint_rate --cases 200 --seed 3)
   crosscheck_qemu_test(rate_n4_f32 --cases 150 --seed 3)
   # The performance guard (label performance): E and H on the M4F at N = 4 and 50, instructions per replan
   # (median, max) and the solver's .text against tests/performance/budgets.json (today's figures + 5 %).

@@ -130,6 +130,11 @@ public:
             }
             rc = CC(_set_bounds)(&ws_, ul, uh, xl, xh);
         }
+        if (rc == 0) {  // every linear solver has it (without rate terms it changes nothing)
+            Real up[NU];
+            for (int i = 0; i < NU; ++i) up[i] = in.u_prev ? static_cast<Real>((*in.u_prev)[i]) : Real(0);
+            rc = CC(_set_previous_input)(&ws_, in.u_prev ? up : nullptr);
+        }
         CC(_info) info{};
         info.status = -1;
         Real x0[NX];

@@ -103,6 +103,7 @@ json instance_json(const LinearInstance& in) {
     if (in.bounds)
         j["bounds"] = {{"u_lo", bounds_json(in.bounds->u_lo)}, {"u_hi", bounds_json(in.bounds->u_hi)},
                        {"x_lo", bounds_json(in.bounds->x_lo)}, {"x_hi", bounds_json(in.bounds->x_hi)}};
+    if (in.u_prev) j["u_prev"] = std::vector<double>(in.u_prev->data(), in.u_prev->data() + in.u_prev->size());
     return j;
 }
 
@@ -118,6 +119,11 @@ LinearInstance instance_from_json(const json& j) {
         const json& b = j.at("bounds");
         in.bounds = StageBounds{bounds_from_json(b.at("u_lo")), bounds_from_json(b.at("u_hi")), bounds_from_json(b.at("x_lo")),
                                 bounds_from_json(b.at("x_hi"))};
+    }
+    if (j.contains("u_prev")) {
+        const auto u = j.at("u_prev").get<std::vector<double>>();
+        if (u.size() != static_cast<std::size_t>(NU)) throw std::runtime_error("the case's u_prev does not match this solver's NU");
+        in.u_prev = Eigen::Map<const Eigen::VectorXd>(u.data(), NU);
     }
     return in;
 }
@@ -177,6 +183,19 @@ public:
         return x;
     }
 
+    /// An input inside the spec's bounds (N(0, 1) where there is none on a side).
+    Eigen::VectorXd input() {
+        Eigen::VectorXd u(NU);
+        std::uniform_real_distribution<double> uni(0.0, 1.0);
+        std::normal_distribution<double> g(0.0, 1.0);
+        for (int i = 0; i < NU; ++i) {
+            const double lo = s_.u_lo[static_cast<std::size_t>(i)], hi = s_.u_hi[static_cast<std::size_t>(i)];
+            if (std::isinf(lo) || std::isinf(hi)) u[i] = std::clamp(g(rng_), lo, hi);
+            else u[i] = lo + (hi - lo) * uni(rng_);
+        }
+        return u;
+    }
+
     /// Random per-stage bounds inside the spec's (or around 0 where the spec has none).
     StageBounds random_bounds(bool equality_inputs) {
         StageBounds b;
@@ -225,6 +244,7 @@ struct Outcome {
     std::string reason, ref_status, gen_status;
     double u_error = 0, violation = 0, gap = 0;
     int iterations = 0;
+    bool infeasible_at_cap = false;  // rate terms: an infeasible instance the interior point did not certify
     std::string detail;
 };
 
@@ -258,6 +278,7 @@ std::vector<int> hard_rows(const LinearQp& h) {
         if (r.weight > 0) row += 2;
         else out.push_back(row++);
     }
+    for (std::size_t i = 0; i < h.rate_rows.size(); ++i) out.push_back(row++);
     return out;
 }
 
@@ -287,9 +308,16 @@ Outcome evaluate(const ProblemSpec& spec, const LinearInstance& in, const Genera
     o.detail += fmt::format(" margin {:.3e}", margin);
     if (status == magmpc::reference::Status::kPrimalInfeasible || margin < -kMarginBand) {
         // An ellipsoid out of reach is certified only through the box around it, so the generated solver may
-        // then stop at the iteration cap; it must not call the problem solved.
-        const bool ok = g.rc == 0 && (g.status == MAGMPC_STATUS_PRIMAL_INFEASIBLE ||
-                                      (ref.ellipsoid_infeasible && g.status == MAGMPC_STATUS_MAX_ITERATIONS));
+        // then stop at the iteration cap; it must not call the problem solved. With rate terms the interior point
+        // does not certify a state far outside a hard bound either (docs/solver.md: the input bounds are state
+        // rows without an elastic slack, and the elastic problem of the state rows stalls against them); it stops
+        // at the cap or, in float32, on a lost pivot (numerical_error), and get_input gives the clamped zero input
+        // (checked above). Counted in the report.
+        const bool at_cap = g.rc == 0 && g.status == MAGMPC_STATUS_MAX_ITERATIONS;
+        const bool uncertified = spec.rate && g.rc == 0 && (at_cap || g.status == MAGMPC_STATUS_NUMERICAL_ERROR);
+        const bool ok = g.rc == 0 && (g.status == MAGMPC_STATUS_PRIMAL_INFEASIBLE || (ref.ellipsoid_infeasible && at_cap) || uncertified);
+        if (uncertified) o.detail += " (infeasible, not certified)";
+        o.infeasible_at_cap = uncertified;
         if (!ok && !open) {
             o.pass = false;
             o.reason = "reference infeasible, generated " + o.gen_status;
@@ -334,7 +362,7 @@ std::vector<GeneratedResult> run_on_target(const std::string& elf, const std::st
     std::vector<char> file;
     std::uint32_t count = 0;
     for (const auto& seq : sequences) count += static_cast<std::uint32_t>(seq.steps.size());
-    const std::uint32_t header[5] = {0x4c494e31u, count, static_cast<std::uint32_t>(N), static_cast<std::uint32_t>(NX),
+    const std::uint32_t header[5] = {0x4c494e32u, count, static_cast<std::uint32_t>(N), static_cast<std::uint32_t>(NX),
                                      static_cast<std::uint32_t>(NU)};
     append_bytes(file, header);
     auto put = [&](double v) { append_bytes(file, static_cast<float>(bound_value(v))); };
@@ -343,6 +371,8 @@ std::vector<GeneratedResult> run_on_target(const std::string& elf, const std::st
             const LinearInstance& in = seq.steps[t];
             put(t == 0 ? 1.0 : 0.0);
             put(in.bounds ? 1.0 : 0.0);
+            put(in.u_prev ? 1.0 : 0.0);
+            for (int i = 0; i < NU; ++i) put(in.u_prev ? (*in.u_prev)[i] : 0.0);
             for (int i = 0; i < NX; ++i) put(in.x0[i]);
             for (int k = 0; k < N; ++k)
                 for (int i = 0; i < NX; ++i)
@@ -391,12 +421,14 @@ std::vector<Sequence> instances(const ProblemSpec& spec, Generator& gen, int cas
         LinearInstance in;
         gen.dynamics(in);
         in.x0 = gen.state(0.8);
+        if (spec.rate && c % 4 != 3) in.u_prev = gen.input();  // (one in four with the input in force forgotten)
         out.push_back({"regulation", {in}});
     }
     for (int c = 0; c < saturating; ++c) {
         LinearInstance in;
         gen.dynamics(in);
         in.x0 = gen.state(3.0);
+        if (spec.rate) in.u_prev = gen.input();
         out.push_back({"saturating", {in}});
     }
     // Closed loops: the plant is the model itself, driven by the reference solver's first input.
@@ -405,12 +437,14 @@ std::vector<Sequence> instances(const ProblemSpec& spec, Generator& gen, int cas
         LinearInstance in;
         gen.dynamics(in);
         in.x0 = gen.state(0.9);
+        if (spec.rate) in.u_prev = gen.input();
         for (int t = 0; t < 20; ++t) {
             seq.steps.push_back(in);
             const LinearQp host = build_linear_qp(spec, in);
             const LinearReference ref = solve_linear_reference(spec, host);
             if (ref.result.status != magmpc::reference::Status::kSolved) break;
             in.x0 = in.A[0] * in.x0 + in.B[0] * ref.result.x.head(NU);
+            if (spec.rate) in.u_prev = Eigen::VectorXd(ref.result.x.head(NU));  // the input applied is the one in force
             std::rotate(in.A.begin(), in.A.begin() + 1, in.A.end());
             std::rotate(in.B.begin(), in.B.begin() + 1, in.B.end());
         }
@@ -420,7 +454,10 @@ std::vector<Sequence> instances(const ProblemSpec& spec, Generator& gen, int cas
         LinearInstance in;
         gen.dynamics(in);
         switch (c % 4) {
-            case 0: in.x0 = Eigen::VectorXd::Zero(NX); break;  // at the origin: nothing to do
+            case 0:  // at the origin: nothing to do (with rate terms: from an input in force far outside its bounds)
+                in.x0 = Eigen::VectorXd::Zero(NX);
+                if (spec.rate) in.u_prev = 10.0 * gen.input() + Eigen::VectorXd::Constant(NU, 5.0);
+                break;
             case 1:
                 in.x0 = gen.state(0.5);
                 in.bounds = gen.random_bounds(true);  // an equality input bound
@@ -487,7 +524,7 @@ int linear_harness_main(int argc, char** argv, const SolverTraits& traits, Linea
     }
     std::map<std::string, FamilyStats> stats;
     json failures = json::array();
-    int total = 0, failed = 0;
+    int total = 0, failed = 0, infeasible_at_cap = 0;
     std::vector<GeneratedResult> target;
     std::size_t target_index = 0;
     if (!qemu_elf.empty()) {
@@ -518,6 +555,7 @@ int linear_harness_main(int argc, char** argv, const SolverTraits& traits, Linea
                            o.gen_status, o.iterations, o.u_error, o.violation, o.detail);
             stats[seq.family].add(o.u_error, o.violation, o.iterations, o.pass);
             ++total;
+            infeasible_at_cap += o.infeasible_at_cap ? 1 : 0;
             if (o.pass) continue;
             ++failed;
             if (failures.size() < 20) std::cerr << "FAIL " << case_name << ": " << o.reason << "\n";
@@ -535,6 +573,7 @@ int linear_harness_main(int argc, char** argv, const SolverTraits& traits, Linea
                    {"tolerance_u", kTolU}, {"tolerance_violation", kTolViolation}, {"families", json::object()}};
     report_families(stats, report);
     report["failures"] = failures;
+    report["infeasible_at_cap"] = infeasible_at_cap;
     if (!target.empty()) {
         // Instructions of set_* + solve + get_input per instance (QEMU -icount: retired instructions).
         std::vector<double> counts;
@@ -549,6 +588,9 @@ int linear_harness_main(int argc, char** argv, const SolverTraits& traits, Linea
         }
     }
     if (!json_file.empty()) std::ofstream(json_file) << report.dump(2) << "\n";
+    if (infeasible_at_cap > 0)
+        fmt::print("{}: {} infeasible instances not certified (rate terms: stopped at the cap or on a lost pivot, never solved)\n",
+                   traits.header, infeasible_at_cap);
     fmt::print("{}: {} passed ({} allowed by name), {} failed\n", traits.header, total - failed, allowed, failed);
     return failed == 0 ? 0 : 1;
 }

@@ -21,6 +21,17 @@ double bound(double v) { return std::isinf(v) ? (v > 0 ? kInf : -kInf) : v; }
 
 }  // namespace
 
+Eigen::VectorXd input_in_force(const ProblemSpec& s, const LinearInstance& in) {
+    Eigen::VectorXd u = in.u_prev ? *in.u_prev : Eigen::VectorXd::Zero(s.nu);
+    for (int i = 0; i < s.nu; ++i) {
+        const auto I = static_cast<std::size_t>(i);
+        const double lo = in.bounds ? in.bounds->u_lo[0][I] : s.u_lo[I];
+        const double hi = in.bounds ? in.bounds->u_hi[0][I] : s.u_hi[I];
+        u[i] = std::min(std::max(u[i], lo), hi);
+    }
+    return u;
+}
+
 LinearQp build_linear_qp(const ProblemSpec& s, const LinearInstance& in) {
     LinearQp h;
     const int N = s.horizon, nx = s.nx, nu = s.nu;
@@ -52,6 +63,18 @@ LinearQp build_linear_qp(const ProblemSpec& s, const LinearInstance& in) {
             if (!std::isinf(lo) || !std::isinf(hi)) h.rows.push_back({x_index(k + 1, i), bound(lo), bound(hi), s.soft_state});
         }
     }
+
+    // Rate terms: hard rows on each step, T·lower ≤ u_k − u_{k−1} ≤ T·upper, u_{−1} the input in force.
+    const Eigen::VectorXd u_prev = s.rate ? input_in_force(s, in) : Eigen::VectorXd::Zero(nu);
+    if (s.rate)
+        for (int k = 0; k < N; ++k)
+            for (int i = 0; i < nu; ++i) {
+                const auto I = static_cast<std::size_t>(i);
+                const double lo = s.sample_time * s.rate_lo[I], hi = s.sample_time * s.rate_hi[I];
+                if (std::isinf(lo) && std::isinf(hi)) continue;
+                const double shift = k == 0 ? u_prev[i] : 0.0;
+                h.rate_rows.push_back({u_index(k, i), k == 0 ? -1 : u_index(k - 1, i), bound(lo + shift), bound(hi + shift)});
+            }
 
     int num_soft = 0;
     for (const auto& r : h.rows) num_soft += r.weight > 0 ? 1 : 0;
@@ -97,8 +120,32 @@ LinearQp build_linear_qp(const ProblemSpec& s, const LinearInstance& in) {
             ++row;
         }
     }
+    for (const auto& r : h.rate_rows) {
+        tA.emplace_back(row, r.index, 1.0);
+        if (r.previous >= 0) tA.emplace_back(row, r.previous, -1.0);
+        lo.push_back(r.lo);
+        hi.push_back(r.hi);
+        ++row;
+    }
     std::vector<Eigen::Triplet<double>> tP;
     const Eigen::MatrixXd Q = eigen(s.Q), P = eigen(s.P), R = eigen(s.R);
+    if (s.rate) {
+        // ½ Σ_k (u_k − u_{k−1})ᵀ S (u_k − u_{k−1}): u_{−1} fixed, so a linear term on u_0 (the constant dropped)
+        const Eigen::MatrixXd S = eigen(s.S);
+        for (int k = 0; k < N; ++k)
+            for (int i = 0; i < nu; ++i)
+                for (int j = 0; j < nu; ++j) {
+                    if (S(i, j) == 0) continue;
+                    tP.emplace_back(u_index(k, i), u_index(k, j), S(i, j));
+                    if (k > 0) {
+                        tP.emplace_back(u_index(k - 1, i), u_index(k - 1, j), S(i, j));
+                        tP.emplace_back(u_index(k, i), u_index(k - 1, j), -S(i, j));
+                        tP.emplace_back(u_index(k - 1, i), u_index(k, j), -S(i, j));
+                    }
+                }
+        const Eigen::VectorXd g = -S * u_prev;
+        for (int i = 0; i < nu; ++i) q[u_index(0, i)] += g[i];
+    }
     for (int k = 0; k < N; ++k)
         for (int i = 0; i < nu; ++i)
             for (int j = 0; j < nu; ++j)
@@ -130,6 +177,10 @@ double linear_violation(const ProblemSpec& s, const LinearQp& h, const LinearIns
     double worst = 0.0;
     for (const auto& r : h.rows)
         if (r.weight == 0) worst = std::max({worst, z[r.index] - r.hi, r.lo - z[r.index]});
+    for (const auto& r : h.rate_rows) {
+        const double d = z[r.index] - (r.previous >= 0 ? z[r.previous] : 0.0);
+        worst = std::max({worst, d - r.hi, r.lo - d});
+    }
     if (s.terminal == TerminalSet::kEllipsoid) {
         const Eigen::VectorXd xN = z.segment(h.terminal_index, h.nx);
         const double value = xN.dot(eigen(s.P) * xN);

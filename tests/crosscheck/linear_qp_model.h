@@ -26,6 +26,7 @@ struct LinearInstance {
     std::vector<Eigen::MatrixXd> A, B;  ///< N of each (lti: the spec's, repeated)
     Eigen::VectorXd x0;
     std::optional<StageBounds> bounds;  ///< replaces the spec's when set
+    std::optional<Eigen::VectorXd> u_prev;  ///< rate terms: the input in force (set_previous_input); none: forgotten
 };
 
 struct LinearRow {
@@ -34,14 +35,25 @@ struct LinearRow {
     double weight;  ///< 0: hard
 };
 
+/// A hard row on one step of one input: lo ≤ u_k,i − u_{k−1},i ≤ hi (for k = 0 the input in force is in the bounds).
+struct RateRow {
+    int index, previous;  ///< into z; previous = −1 for k = 0
+    double lo, hi;
+};
+
 struct LinearQp {
     reference::QpProblem qp;  ///< variables u_0..u_{N-1} (N·nu), x_1..x_N (N·nx), then one slack per soft row
     int N = 0, nx = 0, nu = 0;
     std::vector<LinearRow> rows;  ///< every bound row on z (the terminal box intersected in)
+    std::vector<RateRow> rate_rows;  ///< after `rows` in the QP's rows
     int terminal_index = 0;       ///< index of x_N in z
 };
 
 LinearQp build_linear_qp(const ProblemSpec& spec, const LinearInstance& instance);
+
+/// The input in force the generated solver uses: the instance's clamped into the first stage's input bounds,
+/// or without one zero clamped so (the header's rule, written again here on the independent side).
+Eigen::VectorXd input_in_force(const ProblemSpec& spec, const LinearInstance& instance);
 
 /// x_1..x_N rolled out exactly from x0 with inputs U (N·nu), as one vector (N·nx).
 Eigen::VectorXd rollout(const LinearQp& host, const LinearInstance& in, const Eigen::VectorXd& U);

@@ -151,6 +151,10 @@ ProblemSpec read_problem_spec(const std::string& path) {
     };
     bounds("input", s.nu, s.u_lo, s.u_hi, s.soft_input);
     bounds("state", s.nx, s.x_lo, s.x_hi, s.soft_state);
+    double hard = 0;
+    bounds("input_rate", s.nu, s.rate_lo, s.rate_hi, hard);
+    s.S = w["rate"] ? weight(w["rate"], s.nu) : Matrix(static_cast<std::size_t>(s.nu), std::vector<double>(static_cast<std::size_t>(s.nu), 0.0));
+    s.rate = w["rate"] || (c && c["input_rate"]);
     return s;
 }
 

@@ -52,6 +52,7 @@ struct ProblemSpec {
     Matrix A, B;
     std::vector<double> u_lo, u_hi, x_lo, x_hi;
     double soft_state = 0;
+    std::vector<double> rate_lo, rate_hi;  // linear with rate terms: bounds on (u_k − u_{k-1}) / T per input
 
     bool has_workspace() const { return workspace_x.has_value(); }
     bool is_linear() const { return model != ModelType::kUnicycle; }

@@ -18,8 +18,8 @@
 #include "magmpc/mpc_layout.h"
 #include "magmpc/unicycle.h"
 
-#if MAGMPC_RUNTIME_ABI != 5
-#error "rodbot_mpc.h was generated for magmpc runtime ABI 5; regenerate it for this runtime"
+#if MAGMPC_RUNTIME_ABI != 6
+#error "rodbot_mpc.h was generated for magmpc runtime ABI 6; regenerate it for this runtime"
 #endif
 
 #ifdef __cplusplus

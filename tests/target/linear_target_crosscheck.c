@@ -25,7 +25,7 @@
 #define N CCU(_N)
 #define NX CCU(_NX)
 #define NU CCU(_NU)
-#define FILE_MAGIC 0x4c494e31u /* "LIN1" */
+#define FILE_MAGIC 0x4c494e32u /* "LIN2": the records carry the input in force */
 
 typedef CC(_real) real;
 
@@ -33,6 +33,8 @@ typedef CC(_real) real;
 typedef struct {
     float cold_start; /* 1: init the workspace first (a new sequence) */
     float has_bounds; /* 1: call set_bounds with the bounds below */
+    float has_previous_input; /* 1: set_previous_input(u_prev), 0: set_previous_input(NULL) */
+    float u_prev[NU];
     float x0[NX];
     float A[N][NX][NX]; /* ltv: the stage dynamics (ignored for lti) */
     float B[N][NX][NU];
@@ -49,7 +51,7 @@ typedef struct {
     int32_t status;
     int32_t iterations;
     int32_t polished;
-    uint32_t solve_instructions; /* set_dynamics + set_bounds + solve + get_input */
+    uint32_t solve_instructions; /* set_dynamics + set_bounds + set_previous_input + solve + get_input */
 } result_record;
 
 static CC(_workspace) workspace;
@@ -87,6 +89,12 @@ static int load_and_solve(CC(_info) * info) {
         /* C99 does not add const to a pointer to array rows implicitly: the casts a C caller writes. */
         rc = CC(_set_bounds)(&workspace, (const real(*)[NU])ul, (const real(*)[NU])uh, (const real(*)[NX])xl,
                              (const real(*)[NX])xh);
+        if (rc != 0) return rc;
+    }
+    {
+        real up[NU];
+        for (i = 0; i < NU; ++i) up[i] = (real)in.u_prev[i];
+        rc = CC(_set_previous_input)(&workspace, in.has_previous_input != 0.0f ? up : NULL);
         if (rc != 0) return rc;
     }
     for (i = 0; i < NX; ++i) x0[i] = (real)in.x0[i];

@@ -88,7 +88,8 @@ typedef struct magmpc_ipm_measure {
  */
 static void magmpc_ipm_linearize(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_ipm_measure* m) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
-    magmpc_real cu[NCU], cx[NCX], gy_u[NCU], gy_x[NCX], h_u[NCU], h_x[NCX], tmp_u[NU], tmp_x[NX];
+    /* gy and h: the input rows' then the state rows' (one array each: written in one loop, gcc sees them filled) */
+    magmpc_real cu[NCU], cx[NCX], gy[NCU + NCX], h_row[NCU + NCX], tmp_u[NU], tmp_x[NX];
     int k, i, r;
     m->primal = m->dual_t = m->complementarity = m->hard_violation = m->elastic = m->scale_p = m->scale_d = m->objective =
         MAGMPC_R(0.0);
@@ -100,15 +101,16 @@ static void magmpc_ipm_linearize(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmp
             const magmpc_real v = r < NCU ? cu[r] : cx[r - NCU];
             const magmpc_real* q = row.q;
             magmpc_real* p = row.p;
-            magmpc_real weight = MAGMPC_R(0.0), gy = MAGMPC_R(0.0), h = MAGMPC_R(0.0);
+            magmpc_real weight = MAGMPC_R(0.0);
+            gy[r] = h_row[r] = MAGMPC_R(0.0);
             if (row.sides.lo || row.sides.hi) {
                 const magmpc_ipm_row_step none = {0, 0, 0, 0, 0, 0};
                 magmpc_ipm_row_linearize(row.sides, row.lo, row.hi, row.weight, v, q, p);
                 magmpc_ipm_row_set_e(row.sides, q, q[MAGMPC_IPM_S_LO] * q[MAGMPC_IPM_Z_LO], q[MAGMPC_IPM_S_HI] * q[MAGMPC_IPM_Z_HI],
                                      q[MAGMPC_IPM_T] * magmpc_ipm_z_t(row.sides, row.weight, q), p);
                 weight = magmpc_ipm_row_weight(row.sides, p);
-                gy = q[MAGMPC_IPM_Z_HI] - q[MAGMPC_IPM_Z_LO];
-                h = magmpc_ipm_row_h(p);
+                gy[r] = q[MAGMPC_IPM_Z_HI] - q[MAGMPC_IPM_Z_LO];
+                h_row[r] = magmpc_ipm_row_h(p);
                 m->primal = magmpc_max(m->primal, magmpc_max(MAGMPC_FABS(p[MAGMPC_IPM_R_LO]), MAGMPC_FABS(p[MAGMPC_IPM_R_HI])));
                 m->dual_t = magmpc_max(m->dual_t, MAGMPC_FABS(p[MAGMPC_IPM_R_T]));
                 m->complementarity += magmpc_ipm_row_complementarity(row.sides, row.weight, q, &none, MAGMPC_R(0.0));
@@ -124,29 +126,22 @@ static void magmpc_ipm_linearize(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmp
                     m->objective += row.weight * q[MAGMPC_IPM_T];
                 }
             }
-            if (r < NCU) {
-                w->factors.weight_u[k][r] = weight;
-                gy_u[r] = gy;
-                h_u[r] = h;
-            } else {
-                w->factors.weight_x[k][r - NCU] = weight;
-                gy_x[r - NCU] = gy;
-                h_x[r - NCU] = h;
-            }
+            if (r < NCU) w->factors.weight_u[k][r] = weight;
+            else w->factors.weight_x[k][r - NCU] = weight;
         }
         /* ∇_z L = Hz + Cᵀ(z_hi − z_lo); the predictor's linear term adds Cᵀh. */
         magmpc_mv(NU, NU, &c->R[0][0], w->iterate.u[k], w->gradient.u[k]);
         magmpc_mv(NX, NX, k == N - 1 ? &c->P[0][0] : &c->Q[0][0], w->iterate.x[k], w->gradient.x[k]);
         MAGMPC_UNROLL for (i = 0; i < NU; ++i) m->objective += MAGMPC_R(0.5) * w->iterate.u[k][i] * w->gradient.u[k][i];
         MAGMPC_UNROLL for (i = 0; i < NX; ++i) m->objective += MAGMPC_R(0.5) * w->iterate.x[k][i] * w->gradient.x[k][i];
-        magmpc_mtv(NCU, NU, &w->qp.F[k][0][0], gy_u, tmp_u);
-        magmpc_mtv(NCX, NX, &w->qp.G[k][0][0], gy_x, tmp_x);
+        magmpc_mtv(NCU, NU, &w->qp.F[k][0][0], gy, tmp_u);
+        magmpc_mtv(NCX, NX, &w->qp.G[k][0][0], gy + NCU, tmp_x);
         m->scale_d = magmpc_max(m->scale_d, magmpc_max(magmpc_norm_inf(NU, w->gradient.u[k]), magmpc_norm_inf(NX, w->gradient.x[k])));
         m->scale_d = magmpc_max(m->scale_d, magmpc_max(magmpc_norm_inf(NU, tmp_u), magmpc_norm_inf(NX, tmp_x)));
         MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->gradient.u[k][i] += tmp_u[i];
         MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->gradient.x[k][i] += tmp_x[i];
-        magmpc_mtv(NCU, NU, &w->qp.F[k][0][0], h_u, tmp_u);
-        magmpc_mtv(NCX, NX, &w->qp.G[k][0][0], h_x, tmp_x);
+        magmpc_mtv(NCU, NU, &w->qp.F[k][0][0], h_row, tmp_u);
+        magmpc_mtv(NCX, NX, &w->qp.G[k][0][0], h_row + NCU, tmp_x);
         MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->scratch.step.d[k][i] = w->gradient.u[k][i] + tmp_u[i];
         MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->scratch.step.s[k][i] = w->gradient.x[k][i] + tmp_x[i];
     }
@@ -182,7 +177,7 @@ static magmpc_real magmpc_ipm_row_steps(MAGMPC_WS_T* w, const magmpc_qp_costs* c
    and the linear terms ∇_z L + Cᵀh into scratch.step (and refine.rhs, for the refinement of its solve). */
 static void magmpc_ipm_corrector(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real sigma_mu) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
-    magmpc_real h_u[NCU], h_x[NCX], tmp_u[NU], tmp_x[NX];
+    magmpc_real h_row[NCU + NCX], tmp_u[NU], tmp_x[NX]; /* the input rows' h, then the state rows' */
     int k, i, r;
     for (k = 0; k < N; ++k) {
         for (r = 0; r < NCU + NCX; ++r) {
@@ -196,11 +191,10 @@ static void magmpc_ipm_corrector(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmp
                                      q[MAGMPC_IPM_T] * magmpc_ipm_z_t(row.sides, row.weight, q) + p[MAGMPC_IPM_DSDZ_T] - sigma_mu, p);
                 h = magmpc_ipm_row_h(p);
             }
-            if (r < NCU) h_u[r] = h;
-            else h_x[r - NCU] = h;
+            h_row[r] = h;
         }
-        magmpc_mtv(NCU, NU, &w->qp.F[k][0][0], h_u, tmp_u);
-        magmpc_mtv(NCX, NX, &w->qp.G[k][0][0], h_x, tmp_x);
+        magmpc_mtv(NCU, NU, &w->qp.F[k][0][0], h_row, tmp_u);
+        magmpc_mtv(NCX, NX, &w->qp.G[k][0][0], h_row + NCU, tmp_x);
         MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->scratch.step.d[k][i] = w->refine.rhs_u[k][i] = w->gradient.u[k][i] + tmp_u[i];
         MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->scratch.step.s[k][i] = w->refine.rhs_x[k][i] = w->gradient.x[k][i] + tmp_x[i];
     }

@@ -8,7 +8,7 @@
 #define MAGMPC_MPC_LAYOUT_H
 
 /* ABI version of the runtime's instantiation interface; generated headers check it. */
-#define MAGMPC_RUNTIME_ABI 5
+#define MAGMPC_RUNTIME_ABI 6
 
 /* Solve outcomes (the generated <PREFIX>_STATUS_* values are these). */
 #define MAGMPC_STATUS_SOLVED 0

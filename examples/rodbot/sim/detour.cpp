@@ -153,9 +153,10 @@ public:
         return cost;
     }
 
-    Rollout roll_;
+    const Rollout& rollout() const { return roll_; }
 
 private:
+    Rollout roll_;
     const std::vector<PathSample>& table_;
     std::size_t i0_, m_;
     Eigen::Index n_;
@@ -255,12 +256,12 @@ std::vector<PathSample> plan_detour(const std::vector<PathSample>& table, const 
             z(2 * j + 1) = std::clamp(q.omega, spec.omega_min, spec.omega_max);
         }
         z = solve_window(p, z, out.iterations);
-        for (Eigen::Index j = 0; j < n; ++j) {  // the penalty's last µ leaves the bounds met to ~1e-4; clamp exactly
+        for (Eigen::Index j = 0; j < n; ++j) {  // the penalty leaves the input bounds met to its residual: clamp exactly
             z(2 * j) = std::clamp(z(2 * j), 0.0, spec.speed_max);
             z(2 * j + 1) = std::clamp(z(2 * j + 1), spec.omega_min, spec.omega_max);
         }
         p.evaluate(z, 0, nullptr, nullptr);
-        const Rollout& roll = p.roll_;
+        const Rollout& roll = p.rollout();
         for (std::size_t i = a; i < end; ++i) {
             const std::size_t k = (i - a) / m;
             const double tau = static_cast<double>(i - a - k * m) * dt;

@@ -198,13 +198,15 @@ magmpc_controller make_controller(const Scenario& s, double Ts) {
 
 ReferencePath tracked_reference(const Scenario& s, const ReferencePath& path, DetourInfo* info) {
     if (!s.detour.enabled) return path;
-    // The plan is deterministic: one per (path table, obstacles, settings), kept for the other seeds.
+    // The plan is deterministic: one per (path, its length, obstacles, settings), kept for the other seeds.
     std::ostringstream key;
     key.precision(17);
     const DetourSpec& d = s.detour;
-    key << path.table().size() << ' ' << path.table().back().x << ' ' << path.table().back().y << ' ' << path.table()[1].x
-        << ' ' << s.robot_radius << ' ' << d.margin << ' ' << d.speed_max << ' ' << d.omega_max << ' ' << d.omega_min << ' '
-        << d.step << ' ' << d.lead << ' ' << d.lag << ' ' << d.smoothing;
+    const PathSpec& p = s.path;
+    key << p.type << ' ' << p.a << ' ' << p.b << ' ' << p.radius << ' ' << p.center[0] << ' ' << p.center[1] << ' ' << p.speed
+        << ' ' << p.omega_max << ' ' << p.omega_fraction << ' ' << path.table().size() << ' ' << s.robot_radius << ' ' << d.margin
+        << ' ' << d.speed_max << ' ' << d.omega_max << ' ' << d.omega_min << ' ' << d.step << ' ' << d.lead << ' ' << d.lag << ' '
+        << d.smoothing;
     for (const Obstacle& o : s.obstacles) key << ' ' << o.x << ' ' << o.y << ' ' << o.radius << ' ' << o.appear_at;
     static std::mutex mutex;
     static std::map<std::string, std::pair<std::vector<PathSample>, DetourInfo>> plans;

@@ -2,7 +2,7 @@
 # The main job: installs what is missing, builds (which generates the RodBot solvers and the MFG-100 coil
 # mapping from their specs), runs the paper's two experiments in closed-loop simulation over 20 noise seeds
 # (at 1 Hz as in the paper, and the fast-replanning variant at 10 Hz, also with input-rate terms) and the loop once more with the coil
-# driver firmware in QEMU in the loop, prints the metric table next to the paper's figures and writes the
+# driver firmware in QEMU in the loop (and the obstacle on its planned detour), prints the metric table next to the paper's figures and writes the
 # plots to results/. Then the supporting checks: the MFG-100 field capacity,
 # the reference solver on the Maros–Meszaros set, and the RodBot solver against the reference solver on the
 # host and on the Cortex-M4F in QEMU.
@@ -60,6 +60,10 @@ if [ -f "$firmware" ]; then
   echo "=== The loop scenario with the coil driver firmware in the loop (QEMU -icount, lock-step, $seeds seeds)"
   "$sim/rodbot_sim" "$root/examples/rodbot/loop.yaml" -o "$out/loop_firmware" --firmware "$firmware" --seeds "$seeds"
   dirs+=("$out/loop_firmware")
+  echo "=== The obstacle scenario on the planned detour with the firmware in the loop ($seeds seeds)"
+  "$sim/rodbot_sim" "$root/examples/rodbot/obstacle.yaml" -o "$out/obstacle_detour_firmware" --detour on --firmware "$firmware" \
+    --seeds "$seeds" --no-plots
+  dirs+=("$out/obstacle_detour_firmware")
 fi
 echo
 "$sim/rodbot_report" "${dirs[@]}" | tee "$out/table.md"

@@ -366,6 +366,20 @@ TEST(FirmwareInTheLoop, IsDeterministicWithoutLateTicksAndFollowsTheLoop) {
     EXPECT_GT(a.metrics.solve_instructions_max, 0u);
     EXPECT_LT(a.metrics.solve_instructions_max, 168000000u);
 }
+
+/// The board round the obstacle: the detour planned on the host is the reference it is sent; its own solver and
+/// half-spaces (at that reference) do the rest.
+TEST(FirmwareInTheLoop, GoesRoundTheObstacleOnTheDetour) {
+    rodbot::Scenario s = rodbot::load_scenario(std::string(RODBOT_SCENARIOS) + "/obstacle.yaml");
+    s.detour.enabled = true;
+    const rodbot::RunResult run = rodbot::simulate_with_firmware(s, 1, RODBOT_LOCKSTEP_ELF, ::testing::TempDir() + "/fil_detour");
+    EXPECT_GT(run.detour.windows, 0);
+    EXPECT_EQ(run.metrics.missed_ticks, 0u);
+    EXPECT_EQ(run.metrics.firmware_faults, 0);
+    EXPECT_EQ(run.metrics.input_violations, 0);
+    EXPECT_GE(run.metrics.min_clearance, 0.0) << "never entered (measured ≥ 217 µm)";
+    EXPECT_LT(run.metrics.rms_error, 0.395) << "measured 263.5 µm (the host controller's 20-seed mean 250.8)";
+}
 #endif
 
 TEST(Simulation, ABadScenarioNamesFileLineAndField) {

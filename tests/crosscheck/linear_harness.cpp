@@ -244,7 +244,6 @@ struct Outcome {
     std::string reason, ref_status, gen_status;
     double u_error = 0, violation = 0, gap = 0;
     int iterations = 0;
-    bool infeasible_at_cap = false;  // rate terms: an infeasible instance the interior point did not certify
     std::string detail;
 };
 
@@ -308,16 +307,9 @@ Outcome evaluate(const ProblemSpec& spec, const LinearInstance& in, const Genera
     o.detail += fmt::format(" margin {:.3e}", margin);
     if (status == magmpc::reference::Status::kPrimalInfeasible || margin < -kMarginBand) {
         // An ellipsoid out of reach is certified only through the box around it, so the generated solver may
-        // then stop at the iteration cap; it must not call the problem solved. With rate terms the interior point
-        // does not certify a state far outside a hard bound either (docs/solver.md: the input bounds are state
-        // rows without an elastic slack, and the elastic problem of the state rows stalls against them); it stops
-        // at the cap or, in float32, on a lost pivot (numerical_error), and get_input gives the clamped zero input
-        // (checked above). Counted in the report.
-        const bool at_cap = g.rc == 0 && g.status == MAGMPC_STATUS_MAX_ITERATIONS;
-        const bool uncertified = spec.rate && g.rc == 0 && (at_cap || g.status == MAGMPC_STATUS_NUMERICAL_ERROR);
-        const bool ok = g.rc == 0 && (g.status == MAGMPC_STATUS_PRIMAL_INFEASIBLE || (ref.ellipsoid_infeasible && at_cap) || uncertified);
-        if (uncertified) o.detail += " (infeasible, not certified)";
-        o.infeasible_at_cap = uncertified;
+        // then stop at the iteration cap; it must not call the problem solved.
+        const bool ok = g.rc == 0 && (g.status == MAGMPC_STATUS_PRIMAL_INFEASIBLE ||
+                                      (ref.ellipsoid_infeasible && g.status == MAGMPC_STATUS_MAX_ITERATIONS));
         if (!ok && !open) {
             o.pass = false;
             o.reason = "reference infeasible, generated " + o.gen_status;
@@ -524,7 +516,7 @@ int linear_harness_main(int argc, char** argv, const SolverTraits& traits, Linea
     }
     std::map<std::string, FamilyStats> stats;
     json failures = json::array();
-    int total = 0, failed = 0, infeasible_at_cap = 0;
+    int total = 0, failed = 0;
     std::vector<GeneratedResult> target;
     std::size_t target_index = 0;
     if (!qemu_elf.empty()) {
@@ -555,7 +547,6 @@ int linear_harness_main(int argc, char** argv, const SolverTraits& traits, Linea
                            o.gen_status, o.iterations, o.u_error, o.violation, o.detail);
             stats[seq.family].add(o.u_error, o.violation, o.iterations, o.pass);
             ++total;
-            infeasible_at_cap += o.infeasible_at_cap ? 1 : 0;
             if (o.pass) continue;
             ++failed;
             if (failures.size() < 20) std::cerr << "FAIL " << case_name << ": " << o.reason << "\n";
@@ -573,7 +564,6 @@ int linear_harness_main(int argc, char** argv, const SolverTraits& traits, Linea
                    {"tolerance_u", kTolU}, {"tolerance_violation", kTolViolation}, {"families", json::object()}};
     report_families(stats, report);
     report["failures"] = failures;
-    report["infeasible_at_cap"] = infeasible_at_cap;
     if (!target.empty()) {
         // Instructions of set_* + solve + get_input per instance (QEMU -icount: retired instructions).
         std::vector<double> counts;
@@ -588,9 +578,6 @@ int linear_harness_main(int argc, char** argv, const SolverTraits& traits, Linea
         }
     }
     if (!json_file.empty()) std::ofstream(json_file) << report.dump(2) << "\n";
-    if (infeasible_at_cap > 0)
-        fmt::print("{}: {} infeasible instances not certified (rate terms: stopped at the cap or on a lost pivot, never solved)\n",
-                   traits.header, infeasible_at_cap);
     fmt::print("{}: {} passed ({} allowed by name), {} failed\n", traits.header, total - failed, allowed, failed);
     return failed == 0 ? 0 : 1;
 }

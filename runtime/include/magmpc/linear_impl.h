@@ -132,6 +132,28 @@ static int magmpc_linear_build(MAGMPC_WS_T* w, const magmpc_linear_data* d, cons
     return 1;
 }
 
+#if MAGMPC_LINEAR_RATE
+/*
+ * With rate terms the inputs alone can be infeasible: per-stage input bounds that the steps' box cannot follow
+ * from the input in force. The interior point cannot certify that (the input bounds are inelastic rows, see
+ * magmpc/linear.h), so it is decided here, exactly and before any iteration: each input's reachable interval,
+ * [u_{-1}] then (R_{k-1} + T·[lower, upper]) ∩ [u_lo,k, u_hi,k], must stay non-empty. Call after the build.
+ * Returns 1 when every stage is reachable.
+ */
+static int magmpc_linear_inputs_reachable(const MAGMPC_WS_T* w, const magmpc_linear_data* d) {
+    int k, i;
+    for (i = 0; i < MAGMPC_NU; ++i) {
+        magmpc_real lo = w->qp.x0[MAGMPC_LINEAR_NX + i], hi = lo;
+        for (k = 0; k < MAGMPC_N; ++k) {
+            lo = magmpc_max(lo + d->step_lo[i], w->bound_u_lo[k][i]); /* ±MAGMPC_INFINITY_BOUND saturate: no bound */
+            hi = magmpc_min(hi + d->step_hi[i], w->bound_u_hi[k][i]);
+            if (lo > hi) return 0;
+        }
+    }
+    return 1;
+}
+#endif
+
 /* u_k of the iterate: an input of the QP, or with rate terms the tail of x'_{k+1}. */
 static magmpc_real magmpc_linear_input(const MAGMPC_WS_T* w, int k, int i) {
 #if MAGMPC_LINEAR_RATE

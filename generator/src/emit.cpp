@@ -336,6 +336,10 @@ data common_context(const Spec& spec, const Layout& layout) {
     ctx.set("N_plus_1", std::to_string(s.horizon + 1));
     ctx.set("NX", std::to_string(layout.NX));
     ctx.set("QP_NX", std::to_string(layout.NX));
+    // Rate terms: the QP's state carries the input in force, and the state rows on it start at input_rows_first.
+    ctx.set("rate", s.has_rate());
+    ctx.set("rate_flag", s.has_rate() ? "1" : "0");
+    ctx.set("input_rows_first", std::to_string(stage_rows(s).input_first));
     ctx.set("NU", std::to_string(layout.NU));
     ctx.set("NCU", std::to_string(layout.NCU));
     ctx.set("NCX", std::to_string(layout.NCX));
@@ -407,9 +411,6 @@ void linear_context(const MpcSpec& s, const LinearModel& m, Precision p, data& c
         ctx.set("B", matrix_rows(m.B, p));
     }
     ctx.set("NX", std::to_string(m.nx));  // the model's states (the API's); QP_NX is the QP's
-    ctx.set("rate", m.rate);
-    ctx.set("rate_flag", m.rate ? "1" : "0");
-    ctx.set("input_rows_first", std::to_string(stage_rows(s).input_first));
     {
         std::vector<double> lo, hi;  // the box on one step: T·[lower, upper]
         for (std::size_t i = 0; i < m.rate_lo.size(); ++i) {
@@ -450,9 +451,6 @@ void unicycle_context(const MpcSpec& s, const UnicycleModel& m, Precision p, dat
     ctx.set("y_max", c_literal(m.workspace_y ? m.workspace_y->hi : 0.0, p));
     ctx.set("clearance", c_literal(m.robot_radius + m.safety_margin, p));
     ctx.set("obstacles_at_prediction", m.obstacles_at_prediction ? "1" : "0");
-    ctx.set("rate", m.rate);
-    ctx.set("rate_flag", m.rate ? "1" : "0");
-    ctx.set("input_rows_first", std::to_string(stage_rows(s).input_first));
     ctx.set("rate_min", literals(finite_bounds({m.rate_v.lo, m.rate_omega.lo}), p));
     ctx.set("rate_max", literals(finite_bounds({m.rate_v.hi, m.rate_omega.hi}), p));
     {

@@ -12,8 +12,6 @@ namespace {
 
 using magmpc::yaml::Reader;
 
-constexpr double kRodbotOmegaMax = 0.39269908169872414;  // π/8 rad/s
-
 void parse_path(const Reader& r, const YAML::Node& n, PathSpec& p) {
     r.check_keys(n, "path", {"type", "a", "b", "radius", "center", "speed", "omega_fraction"});
     p.type = r.choice(r.required(n, "type", "path"), "path.type", {"limacon", "circle"});
@@ -36,7 +34,7 @@ void parse_detour(const Reader& r, const YAML::Node& n, DetourSpec& d) {
     d.enabled = n["enabled"] ? r.boolean(n["enabled"], "detour.enabled") : true;
     d.margin = r.non_negative(n, "margin", "detour", d.margin);
     d.speed_max = r.positive(n, "speed_max", "detour", d.speed_max);
-    if (d.speed_max > 1.0) r.fail(n["speed_max"], "'detour.speed_max' is above the RodBot's 1 mm/s");
+    if (d.speed_max > kRodbotVMax) r.fail(n["speed_max"], "'detour.speed_max' is above the RodBot's 1 mm/s");
     d.omega_max = r.positive(n, "omega_max", "detour", d.omega_max);
     if (d.omega_max > kRodbotOmegaMax) r.fail(n["omega_max"], "'detour.omega_max' is above the RodBot's π/8 rad/s");
     d.omega_min = n["omega_min"] ? r.number(n["omega_min"], "detour.omega_min") : -d.omega_max;

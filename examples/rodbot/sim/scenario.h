@@ -10,6 +10,9 @@
 
 namespace rodbot {
 
+inline constexpr double kRodbotVMax = 1.0;                    // the RodBot's input bounds: mm/s,
+inline constexpr double kRodbotOmegaMax = 0.39269908169872414;  // rad/s (π/8)
+
 struct Obstacle {
     double x, y, radius;      // mm
     double appear_at = 0.0;   // s: the obstacle is known (and there) from this time on

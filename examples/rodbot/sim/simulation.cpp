@@ -18,7 +18,7 @@ namespace rodbot {
 
 namespace {
 
-constexpr double kVMax = 1.0, kOmegaMax = 0.39269908169872414;  // the RodBot's input bounds (mm/s, rad/s)
+constexpr double kVMax = kRodbotVMax, kOmegaMax = kRodbotOmegaMax;
 
 struct Pose {
     double t, x, y, theta;

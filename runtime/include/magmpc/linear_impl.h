@@ -91,7 +91,7 @@ static void magmpc_linear_set_rows(MAGMPC_WS_T* w, const magmpc_linear_data* d) 
  */
 static int magmpc_linear_build(MAGMPC_WS_T* w, const magmpc_linear_data* d, const magmpc_qp_costs* c,
                                const magmpc_real x0[MAGMPC_LINEAR_NX]) {
-    enum { N = MAGMPC_N, NXM = MAGMPC_LINEAR_NX, NU = MAGMPC_NU, NCX = MAGMPC_NCX };
+    enum { N = MAGMPC_N, NXM = MAGMPC_LINEAR_NX, NU = MAGMPC_NU };
     int k, i;
     if (!magmpc_linear_all_finite(NXM, x0)) return 0;
     for (i = 0; i < NXM; ++i) w->qp.x0[i] = x0[i];
@@ -128,7 +128,6 @@ static int magmpc_linear_build(MAGMPC_WS_T* w, const magmpc_linear_data* d, cons
             w->qp.ux[k][i] = radius;
         }
     }
-    (void)NCX;
     return 1;
 }
 

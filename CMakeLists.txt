@@ -43,13 +43,15 @@ endif()
 
 include(MagmpcSolver)
 
-# The product: the runtime, the generator, the firmware (with the solver and the coil mapping it flashes) and
-# the examples. The tests come on top and define nothing that ships.
+# The product: the runtime, the generator, the board's link protocol, the firmware (with the solver and the
+# coil mapping it flashes), the vision PC's side of the link and the examples. The tests come on top and
+# define nothing that ships.
 add_subdirectory(runtime)
 add_subdirectory(generator)
 add_executable(magmpc::magmpc ALIAS magmpc)
+add_subdirectory(protocol)
 add_subdirectory(firmware)
-add_subdirectory(python)
+add_subdirectory(visionpc)
 add_subdirectory(examples)
 if(MAGMPC_BUILD_TESTS)
   add_subdirectory(tests)

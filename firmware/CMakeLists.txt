@@ -1,34 +1,6 @@
-# The coil driver firmware: protocol (nanopb + COBS/CRC framing), HAL, control application, host HAL; the
-# Cortex-M4F build is in boards/ (an external project with the cross toolchain, see tests/target).
-set(MAGMPC_NANOPB_SOURCE_DIR "${PROJECT_SOURCE_DIR}/.deps/nanopb" CACHE PATH
-  "nanopb runtime sources (Debian's source package; scripts/install-deps.sh unpacks it)")
-if(NOT EXISTS "${MAGMPC_NANOPB_SOURCE_DIR}/pb_decode.c")
-  message(FATAL_ERROR "nanopb sources not found in ${MAGMPC_NANOPB_SOURCE_DIR}: run scripts/install-deps.sh "
-                      "(it unpacks Debian's nanopb source package into .deps/) or set MAGMPC_NANOPB_SOURCE_DIR")
-endif()
-find_program(MAGMPC_NANOPB_GENERATOR nanopb_generator.py REQUIRED)
-
-# The messages, generated from the .proto at build time.
-set(proto ${CMAKE_CURRENT_SOURCE_DIR}/protocol/magmpc_link.proto)
-set(pb_out ${CMAKE_CURRENT_BINARY_DIR}/protocol)
-add_custom_command(OUTPUT ${pb_out}/magmpc_link.pb.c ${pb_out}/magmpc_link.pb.h
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${pb_out}
-  COMMAND ${MAGMPC_NANOPB_GENERATOR} -q -I ${CMAKE_CURRENT_SOURCE_DIR}/protocol -D ${pb_out} ${proto}
-  DEPENDS ${proto} ${CMAKE_CURRENT_SOURCE_DIR}/protocol/magmpc_link.options
-  COMMENT "nanopb: generating the link messages" VERBATIM)
-set(MAGMPC_LINK_PB_DIR ${pb_out} CACHE INTERNAL "")
-
-# nanopb's runtime (third-party: its own warnings, not ours)
-add_library(magmpc_nanopb STATIC ${MAGMPC_NANOPB_SOURCE_DIR}/pb_common.c ${MAGMPC_NANOPB_SOURCE_DIR}/pb_encode.c
-  ${MAGMPC_NANOPB_SOURCE_DIR}/pb_decode.c ${pb_out}/magmpc_link.pb.c)
-target_include_directories(magmpc_nanopb SYSTEM PUBLIC ${MAGMPC_NANOPB_SOURCE_DIR} ${pb_out})
-target_link_libraries(magmpc_nanopb PRIVATE magmpc_sanitizers)
-
-add_library(magmpc_link_c STATIC protocol/link_frame.c)
-target_include_directories(magmpc_link_c PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/protocol)
-target_link_libraries(magmpc_link_c PUBLIC magmpc_nanopb PRIVATE magmpc_sanitizers)
-magmpc_strict_c(magmpc_link_c)
-
+# The coil driver firmware: what is flashed (the HAL interface, the control application, the controller and
+# the board). The Cortex-M4F build is in boards/ (an external project with the cross toolchain, see
+# tests/target); the link protocol it speaks is in protocol/.
 # What the board flashes: the RodBot solver (examples/rodbot/rodbot_mpc.yaml) and the coil mapping of the
 # coil system it drives — the MFG-100 from its measured maps unless another coil spec is chosen explicitly.
 magmpc_add_solver(rodbot_mpc SPEC ${PROJECT_SOURCE_DIR}/examples/rodbot/rodbot_mpc.yaml)
@@ -72,24 +44,6 @@ string(TOUPPER ${MAGMPC_FIRMWARE_COILS} coils_upper)
 set(MAGMPC_APP_DEFINITIONS MAGMPC_APP_MPC=rodbot_mpc MAGMPC_APP_MPC_U=RODBOT_MPC MAGMPC_APP_MPC_HEADER="rodbot_mpc.h"
   MAGMPC_APP_COILS=${MAGMPC_FIRMWARE_COILS} MAGMPC_APP_COILS_U=${coils_upper}
   MAGMPC_APP_COILS_HEADER="${MAGMPC_FIRMWARE_COILS}.h" CACHE INTERNAL "")
-# Its own build of the controller: with the host HAL's pre-emption hook at MAGMPC_PREEMPT_POINT().
-add_library(magmpc_app_host STATIC app/app.c control/controller.c hal/host_hal.c)
-target_include_directories(magmpc_app_host PUBLIC app control hal)
-target_compile_definitions(magmpc_app_host PUBLIC ${MAGMPC_APP_DEFINITIONS}
-  PRIVATE MAGMPC_PREEMPT_HOOK=magmpc_host_preempt_point)
-target_link_libraries(magmpc_app_host PUBLIC magmpc_link_c rodbot_mpc ${MAGMPC_FIRMWARE_COILS} m PRIVATE magmpc_sanitizers)
-magmpc_strict_c(magmpc_app_host)
-
-# magmpc::link, the host library of the protocol, and its CLI.
-add_library(magmpc_link host/link.cpp host/qemu_board.cpp host/serial_port.cpp host/bridge.cpp)
-add_library(magmpc::link ALIAS magmpc_link)
-target_include_directories(magmpc_link PUBLIC host)
-target_link_libraries(magmpc_link PUBLIC magmpc_link_c PRIVATE nlohmann_json::nlohmann_json magmpc_sanitizers)
-magmpc_strict_cxx(magmpc_link)
-add_executable(magmpc-link host/magmpc_link_cli.cpp)
-target_link_libraries(magmpc-link PRIVATE magmpc_link CLI11::CLI11 magmpc_sanitizers)
-magmpc_strict_cxx(magmpc-link)
-
 # magmpc_add_firmware(NAME MPC solver_target COILS mapping_target [FLASH_BUDGET bytes] [RAM_BUDGET bytes] [LOCKSTEP])
 #
 # Builds the coil driver firmware for the netduinoplus2 (Cortex-M4F) from two generated targets (made with
@@ -117,7 +71,7 @@ function(magmpc_add_firmware name)
                -DMAGMPC_FW_MPC=${ARG_MPC} -DMAGMPC_FW_MPC_DIR=${mpc_dir}/${ARG_MPC}_generated
                -DMAGMPC_FW_COILS=${ARG_COILS} -DMAGMPC_FW_COILS_DIR=${coils_dir}/${ARG_COILS}_generated
                -DMAGMPC_NANOPB_DIR=${MAGMPC_NANOPB_SOURCE_DIR} -DMAGMPC_PB_DIR=${MAGMPC_LINK_PB_DIR}
-               -DMAGMPC_FIRMWARE_DIR=${MAGMPC_FIRMWARE_SOURCE_DIR}
+               -DMAGMPC_FIRMWARE_DIR=${MAGMPC_FIRMWARE_SOURCE_DIR} -DMAGMPC_PROTOCOL_DIR=${MAGMPC_PROTOCOL_SOURCE_DIR}
                -DMAGMPC_RUNTIME_INCLUDE=${PROJECT_SOURCE_DIR}/runtime/include
                -DMAGMPC_FLASH_BUDGET=${ARG_FLASH_BUDGET} -DMAGMPC_RAM_BUDGET=${ARG_RAM_BUDGET}
                -DMAGMPC_FW_LOCKSTEP=${ARG_LOCKSTEP}

@@ -26,7 +26,11 @@ add_custom_command(OUTPUT ${_embedded}
   VERBATIM)
 
 add_library(magmpc_generator STATIC src/spec.cpp src/coil_spec.cpp src/calibration.cpp src/coil_model.cpp
-  src/spec_linear.cpp src/mpem.cpp src/c_layout.cpp src/m4f_cost.cpp src/emit.cpp src/emit_coils.cpp src/emit_util.cpp ${_embedded})
+  src/spec_linear.cpp src/mpem.cpp src/c_layout.cpp src/m4f_cost.cpp
+  # emission: the spec lowered to the QP, the settings and info structs, the memory layout and cost estimate,
+  # the manifest, the rendering of the templates, the writing of the files; the coil mapping's emitter
+  src/lower.cpp src/api_fields.cpp src/layout.cpp src/manifest.cpp src/render_mpc.cpp src/write.cpp src/emit_coils.cpp
+  src/emit_util.cpp ${_embedded})
 target_include_directories(magmpc_generator PUBLIC src)
 # The runtime's layout headers: the generator measures the runtime's own field tables.
 target_link_libraries(magmpc_generator PUBLIC magmpc_yaml Eigen3::Eigen nlohmann_json::nlohmann_json magmpc_runtime

@@ -15,7 +15,7 @@ PACKAGES=(
   gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi qemu-system-arm
   # board protocol, plots
   nanopb libnanopb-dev protobuf-compiler python3-protobuf gnuplot-nox dpkg-dev
-  # the vision PC's side: Python package (python/magmpc_link) and its tests
+  # the vision PC's side: Python package (visionpc/python/magmpc_link) and its tests
   python3 python3-serial python3-pytest
 )
 

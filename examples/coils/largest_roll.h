@@ -1,6 +1,6 @@
 // The largest rotating field a coil system holds over a whole turn at one position, solved on the host as a
 // second-order cone programme by a barrier method (Newton steps on the cone's logarithmic barrier, Eigen,
-// double) — a different method from the board's (Lawson's re-weighted least squares, magmpc/coils_impl.h), so
+// double) — a different method from the board's (Lawson's re-weighted least squares, magmpc/coils/roll.h), so
 // that the board's amplitude can be judged against it.
 //
 //   maximise s  over I0, Ic, Is

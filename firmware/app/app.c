@@ -137,7 +137,7 @@ void magmpc_app_tick(magmpc_app* app) {
             app->outputs.amplitude = (float)info.amplitude;
         }
     }
-    for (e = 0; e < MAGMPC_APP_COILS_N && e < MAGMPC_HAL_COILS; ++e) out[e] = (float)I[e];
+    for (e = 0; e < MAGMPC_APP_COILS_N; ++e) out[e] = (float)I[e];
     magmpc_app_output(app, out);
     ++app->outputs_seq; /* even: done */
     app->tick_instructions = app->hal->counter(app->hal->context) - count;

@@ -36,6 +36,9 @@
 
 #define MAGMPC_APP_N MAGMPC_APP_MU(_N)
 #define MAGMPC_APP_COILS_N MAGMPC_APP_CU(_NUM_COILS)
+/* The board drives MAGMPC_HAL_COILS amplifiers: a mapping with more coils cannot be flashed on it (its last
+   coils would never be driven). C99 has no _Static_assert: an array of negative size stops the build. */
+typedef char magmpc_app_mapping_fits_the_hal[(MAGMPC_APP_COILS_N <= MAGMPC_HAL_COILS) ? 1 : -1];
 #define MAGMPC_APP_MAX_OBSTACLES MAGMPC_APP_MU(_MAX_OBSTACLES)
 #define MAGMPC_APP_RING 64         /* reference samples held (the horizon needs N + 1) */
 #define MAGMPC_APP_TICK_MS 10u     /* field tick period */

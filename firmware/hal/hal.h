@@ -2,7 +2,7 @@
  * The board interface the control application needs: 8 coil current outputs, a millisecond time base
  * (the periodic 100 Hz tick calls magmpc_app_tick from the board's timer interrupt), a serial port, a
  * watchdog and an instruction/cycle counter. One implementation per board (boards/<board>/), one for host
- * tests (hal/host_hal.*).
+ * tests (tests/firmware/host_hal.*).
  */
 #ifndef MAGMPC_HAL_H
 #define MAGMPC_HAL_H

@@ -65,6 +65,9 @@ inline std::size_t CLayout::size_of<unsigned char>() const { return 1; }
 }  // namespace magmpc::gen
 
 /// Table callbacks for a CLayout named `layout` in scope.
+/// A runtime macro's value as the header writes it (MAGMPC_NO_BOUND → "1e30").
+#define MAGMPC_GEN_STRING_(x) #x
+#define MAGMPC_GEN_STRING(x) MAGMPC_GEN_STRING_(x)
 #define MAGMPC_GEN_FIELD(type, name, extent) layout.field(layout.size_of<type>(), (::magmpc::gen::Extent{} extent).n);
 #define MAGMPC_GEN_GROUP(kind, name, fields) \
     layout.open(std::string(#kind) == "union");  \

@@ -24,18 +24,4 @@ GeneratedFiles generate_coils(const Spec& spec);
 /// failure leaves no half-written file. Throws std::runtime_error.
 void write_files(const GeneratedFiles& files, const std::string& dir);
 
-/// FNV-1a 64-bit hash of the text, as 16 hex digits.
-std::string fnv1a64(const std::string& text);
-
-/// Layout figures that the manifest reports (and every generated .c asserts against sizeof).
-struct Layout {
-    int N, NX, NU, NCU, NCX;
-    std::size_t workspace_bytes;
-    std::size_t constant_bytes;  ///< costs + model data + default settings (flash)
-    long flops_per_iteration;    ///< multiply-adds × 2 of one iteration (estimate), termination check excluded
-    long flops_per_check;        ///< the same for one termination check
-};
-
-Layout layout_of(const Spec& spec);
-
 }  // namespace magmpc::gen

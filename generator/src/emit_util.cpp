@@ -3,6 +3,7 @@
 #include <kainjow/mustache.hpp>
 
 #include <cctype>
+#include <cstdint>
 #include <cstdio>
 #include <stdexcept>
 
@@ -39,6 +40,17 @@ std::string render(const std::string& template_name, const kainjow::mustache::da
     const std::string out = tmpl.render(context);
     if (!tmpl.is_valid()) throw std::runtime_error(template_name + ": " + tmpl.error_message());
     return out;
+}
+
+std::string fnv1a64(const std::string& text) {
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (unsigned char c : text) {
+        h ^= c;
+        h *= 0x100000001b3ULL;
+    }
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
 }
 
 }  // namespace magmpc::gen

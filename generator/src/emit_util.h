@@ -21,6 +21,9 @@ std::string literals(const std::vector<double>& values, Precision p);
 
 std::string upper(std::string s);
 
+/// FNV-1a 64-bit hash of the text, as 16 hex digits (the spec's hash in every generated file).
+std::string fnv1a64(const std::string& text);
+
 /// Renders an embedded template; the output is C, so nothing is escaped.
 std::string render(const std::string& template_name, const kainjow::mustache::data& context);
 

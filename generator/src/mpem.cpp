@@ -140,7 +140,7 @@ MpemCalibration read_mpem(const std::string& path) {
 
 void multipole_field(const MultipoleSource& s, const std::array<double, 3>& p, std::array<double, 3>& b,
                      std::array<std::array<double, 3>, 3>& g) {
-    // ψ = g(r, t) with t = d·(p − p_s); see magmpc/coils_impl.h for the derivation (same formulas, double).
+    // ψ = g(r, t) with t = d·(p − p_s); see magmpc/coils/model.h for the derivation (same formulas, double).
     std::array<double, 3> u{};
     double r2 = 0;
     for (std::size_t i = 0; i < 3; ++i) {

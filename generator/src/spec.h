@@ -36,7 +36,9 @@ enum class SolverMethod {
 /// The `solver:` settings (docs/solver.md). Common keys, then those of one method (the parser refuses the
 /// other method's).
 struct SolverSettings {
-    SolverMethod method = SolverMethod::kAdmm;
+    /// The default method, as the parser chooses when the spec names none: the interior point, or ADMM for an
+    /// ellipsoid terminal set (its second-order cone rows are ADMM's).
+    SolverMethod method = SolverMethod::kIpm;
     int max_iterations = 200;
     double eps_abs = 1e-5;
     double eps_rel = 1e-5;

@@ -1,3 +1,14 @@
+# The coil driver application on the tests' HAL (host_hal.{h,c}: coil outputs, clock, serial and watchdog the
+# tests drive), with its pre-emption hook at MAGMPC_PREEMPT_POINT(), and the solver and coil mapping the
+# firmware flashes.
+set(fw ${PROJECT_SOURCE_DIR}/firmware)
+add_library(magmpc_app_host STATIC ${fw}/app/app.c ${fw}/control/controller.c host_hal.c)
+target_include_directories(magmpc_app_host PUBLIC ${fw}/app ${fw}/control ${fw}/hal ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(magmpc_app_host PUBLIC ${MAGMPC_APP_DEFINITIONS}
+  PRIVATE MAGMPC_PREEMPT_HOOK=magmpc_host_preempt_point)
+target_link_libraries(magmpc_app_host PUBLIC magmpc_link_c rodbot_mpc ${MAGMPC_FIRMWARE_COILS} m PRIVATE magmpc_sanitizers)
+magmpc_strict_c(magmpc_app_host)
+
 # The coil driver application on the host HAL, the protocol library (label firmware).
 add_executable(test_app test_app.cpp)
 target_link_libraries(test_app PRIVATE magmpc_app_host magmpc_link GTest::gtest GTest::gtest_main magmpc_sanitizers)
@@ -29,8 +40,7 @@ if(MAGMPC_SANITIZE)
   find_program(MAGMPC_CLANG clang REQUIRED)
   get_target_property(mpc_dir rodbot_mpc BINARY_DIR)
   get_target_property(coils_dir ${MAGMPC_FIRMWARE_COILS} BINARY_DIR)
-  set(fw ${PROJECT_SOURCE_DIR}/firmware)
-  set(fuzz_sources ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_link.c ${fw}/app/app.c ${fw}/control/controller.c ${fw}/hal/host_hal.c ${fw}/protocol/link_frame.c
+  set(fuzz_sources ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_link.c ${fw}/app/app.c ${fw}/control/controller.c ${CMAKE_CURRENT_SOURCE_DIR}/host_hal.c ${MAGMPC_PROTOCOL_SOURCE_DIR}/link_frame.c
     ${MAGMPC_NANOPB_SOURCE_DIR}/pb_common.c ${MAGMPC_NANOPB_SOURCE_DIR}/pb_encode.c ${MAGMPC_NANOPB_SOURCE_DIR}/pb_decode.c
     ${MAGMPC_LINK_PB_DIR}/magmpc_link.pb.c ${mpc_dir}/rodbot_mpc_generated/rodbot_mpc.c
     ${coils_dir}/${MAGMPC_FIRMWARE_COILS}_generated/${MAGMPC_FIRMWARE_COILS}.c)
@@ -40,7 +50,7 @@ if(MAGMPC_SANITIZE)
   foreach(d ${MAGMPC_APP_DEFINITIONS})
     list(APPEND fuzz_flags -D${d})
   endforeach()
-  foreach(i ${fw}/app ${fw}/control ${fw}/hal ${fw}/protocol ${MAGMPC_LINK_PB_DIR} ${MAGMPC_NANOPB_SOURCE_DIR}
+  foreach(i ${fw}/app ${fw}/control ${fw}/hal ${CMAKE_CURRENT_SOURCE_DIR} ${MAGMPC_PROTOCOL_SOURCE_DIR} ${MAGMPC_LINK_PB_DIR} ${MAGMPC_NANOPB_SOURCE_DIR}
       ${mpc_dir}/rodbot_mpc_generated ${coils_dir}/${MAGMPC_FIRMWARE_COILS}_generated ${PROJECT_SOURCE_DIR}/runtime/include)
     list(APPEND fuzz_flags -I${i})
   endforeach()

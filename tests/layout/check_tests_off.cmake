@@ -18,7 +18,7 @@ foreach(l IN LISTS lines)
   string(REGEX REPLACE ":.*" "" n "${l}")
   list(APPEND names ${n})
 endforeach()
-set(product magmpc magmpc_generator magmpc_yaml magmpc_link magmpc-link magmpc_python magmpc_app_host rodbot_mpc rodbot_mpc_fast rodbot_mpc_fast_rate
+set(product magmpc magmpc_generator magmpc_yaml magmpc_link magmpc-link magmpc_python rodbot_mpc rodbot_mpc_fast rodbot_mpc_fast_rate
     rodbot_sim rodbot_report)
 if(CROSS)
   list(APPEND product rodbot_firmware)
@@ -30,7 +30,7 @@ foreach(t IN LISTS product)
 endforeach()
 set(test_like "")
 foreach(n IN LISTS names)
-  if(n MATCHES "^(test_|bench_|gen_test|magmpc_reference|magmpc-reference|magmpc_crosscheck|magmpc_target|coils_|dipole8_|ell_n|dint|lateral|fuzz)"
+  if(n MATCHES "^(test_|bench_|gen_test|magmpc_reference|magmpc-reference|magmpc_crosscheck|magmpc_target|coils_|dipole8_|ell_n|dint|lateral|fuzz|magmpc_app_host)"
      OR n MATCHES "_crosscheck$")
     list(APPEND test_like ${n})
   endif()

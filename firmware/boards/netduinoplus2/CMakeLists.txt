@@ -4,7 +4,7 @@
 #   MAGMPC_FW_MPC / MAGMPC_FW_MPC_DIR        generated RodBot solver (prefix, folder)
 #   MAGMPC_FW_COILS / MAGMPC_FW_COILS_DIR    generated coil mapping (prefix, folder)
 #   MAGMPC_NANOPB_DIR, MAGMPC_PB_DIR         nanopb runtime sources, generated link messages
-#   MAGMPC_FIRMWARE_DIR, MAGMPC_RUNTIME_INCLUDE
+#   MAGMPC_FIRMWARE_DIR, MAGMPC_PROTOCOL_DIR, MAGMPC_RUNTIME_INCLUDE   firmware/, protocol/, runtime/include
 #   MAGMPC_FLASH_BUDGET, MAGMPC_RAM_BUDGET   bytes; the build fails above them
 #   MAGMPC_FW_LOCKSTEP                       ON: the lock-step link of the firmware-in-the-loop instead of USART1
 cmake_minimum_required(VERSION 3.20)
@@ -23,9 +23,9 @@ target_include_directories(fw_nanopb SYSTEM PUBLIC ${MAGMPC_NANOPB_DIR} ${MAGMPC
 target_compile_options(fw_nanopb PRIVATE -O2 -fstack-usage)
 
 add_executable(${MAGMPC_FW_NAME}.elf ${board}/firmware_main.c ${board}/board_hal.c ${board}/usart.c ${board}/startup.c
-  ${board}/semihosting.c ${board}/timer.c ${fw}/app/app.c ${fw}/control/controller.c ${fw}/protocol/link_frame.c
+  ${board}/semihosting.c ${board}/timer.c ${fw}/app/app.c ${fw}/control/controller.c ${MAGMPC_PROTOCOL_DIR}/link_frame.c
   ${MAGMPC_FW_MPC_DIR}/${MAGMPC_FW_MPC}.c ${MAGMPC_FW_COILS_DIR}/${MAGMPC_FW_COILS}.c)
-target_include_directories(${MAGMPC_FW_NAME}.elf PRIVATE ${board} ${fw}/app ${fw}/control ${fw}/hal ${fw}/protocol ${MAGMPC_FW_MPC_DIR}
+target_include_directories(${MAGMPC_FW_NAME}.elf PRIVATE ${board} ${fw}/app ${fw}/control ${fw}/hal ${MAGMPC_PROTOCOL_DIR} ${MAGMPC_FW_MPC_DIR}
   ${MAGMPC_FW_COILS_DIR} ${MAGMPC_RUNTIME_INCLUDE})
 target_compile_definitions(${MAGMPC_FW_NAME}.elf PRIVATE MAGMPC_APP_MPC=${MAGMPC_FW_MPC} MAGMPC_APP_MPC_U=${mpc_upper}
   MAGMPC_APP_MPC_HEADER="${MAGMPC_FW_MPC}.h" MAGMPC_APP_COILS=${MAGMPC_FW_COILS} MAGMPC_APP_COILS_U=${coils_upper}

@@ -1,16 +1,17 @@
 #include "board_hal.h"
 
+#include "lockstep.h"
+#include "mmio.h"
 #include "semihosting.h"
 #include "timer.h"
 #include "usart.h"
 
-#define REG(addr) (*(volatile uint32_t*)(addr))
-#define SYST_CSR REG(0xE000E010u)
-#define SYST_RVR REG(0xE000E014u)
-#define SYST_CVR REG(0xE000E018u)
-#define IWDG_KR REG(0x40003000u)
-#define IWDG_PR REG(0x40003004u)
-#define IWDG_RLR REG(0x40003008u)
+#define SYST_CSR MMIO32(0xE000E010u)
+#define SYST_RVR MMIO32(0xE000E014u)
+#define SYST_CVR MMIO32(0xE000E018u)
+#define IWDG_KR MMIO32(0x40003000u)
+#define IWDG_PR MMIO32(0x40003004u)
+#define IWDG_RLR MMIO32(0x40003008u)
 
 volatile float board_coil_setpoints[MAGMPC_HAL_COILS];
 static volatile uint32_t board_ticks;
@@ -63,13 +64,11 @@ static uint32_t board_millis(void* c) {
  * hands the host what it wrote since the last tick and takes what the host has for it, through semihosting
  * on two FIFOs the host created in QEMU's working directory. The vCPU stands still during the calls, so the
  * board's virtual time and everything it computes depend only on its instructions and these bytes: two runs
- * give the same bits whatever else the machine does.
- *   board → host: u32 'LSTP', u32 board ms, u32 n, n bytes;   host → board: u32 n, n bytes (n ≤ RX ring).
- * The host ends the run by closing its FIFO: the board exits (status 0).
+ * give the same bits whatever else the machine does. The words of the exchange: protocol/lockstep.h. The host
+ * ends the run by closing its FIFO: the board exits (status 0).
  */
-#define LOCKSTEP_MAGIC 0x5054534Cu /* "LSTP" */
-#define LOCKSTEP_TX 8192u
-#define LOCKSTEP_RX 2048u
+#define LOCKSTEP_TX MAGMPC_LOCKSTEP_TX_CAPACITY
+#define LOCKSTEP_RX MAGMPC_LOCKSTEP_RX_RING
 static uint8_t lockstep_tx[LOCKSTEP_TX];
 static uint32_t lockstep_tx_length, lockstep_tx_dropped;
 static uint8_t lockstep_rx[LOCKSTEP_RX];
@@ -89,7 +88,7 @@ static void lockstep_read_all(void* buffer, size_t size) {
 static void lockstep_exchange(uint32_t now_ms) {
     uint32_t header[3], n, i;
     uint8_t chunk[256];
-    header[0] = LOCKSTEP_MAGIC;
+    header[0] = MAGMPC_LOCKSTEP_MAGIC;
     header[1] = now_ms;
     header[2] = lockstep_tx_length;
     semihosting_write(lockstep_out, header, sizeof header);
@@ -155,10 +154,10 @@ static const magmpc_hal board_hal = {0, board_set_currents, board_millis, board_
 
 const magmpc_hal* board_hal_init(void) {
 #if MAGMPC_BOARD_LOCKSTEP
-    lockstep_out = semihosting_open("lockstep.out", "wb"); /* the host opens them in the same order */
-    lockstep_in = semihosting_open("lockstep.in", "rb");
+    lockstep_out = semihosting_open(MAGMPC_LOCKSTEP_TO_HOST, "wb"); /* the host opens them in the same order */
+    lockstep_in = semihosting_open(MAGMPC_LOCKSTEP_TO_BOARD, "rb");
     if (lockstep_out < 0 || lockstep_in < 0) {
-        semihosting_write0("lockstep: cannot open lockstep.out / lockstep.in\n");
+        semihosting_write0("lockstep: cannot open " MAGMPC_LOCKSTEP_TO_HOST " / " MAGMPC_LOCKSTEP_TO_BOARD "\n");
         semihosting_exit(98);
     }
 #else

@@ -5,6 +5,7 @@
 #include <stdint.h>
 
 #include "semihosting.h"
+#include "mmio.h"
 
 extern uint32_t _data_load, _data_start, _data_end, _bss_start, _bss_end, _stack_top;
 int main(void);
@@ -15,7 +16,7 @@ void magmpc_systick_handler(void) __attribute__((weak, alias("magmpc_fault_handl
 void magmpc_tim3_handler(void) __attribute__((weak, alias("magmpc_fault_handler")));
 
 /* CPACR: full access to CP10 and CP11 (the single-precision FPU). */
-#define SCB_CPACR (*(volatile uint32_t*)0xE000ED88u)
+#define SCB_CPACR MMIO32(0xE000ED88u)
 #define CPACR_FPU_FULL_ACCESS (0xFu << 20)
 /* Exit status of a fault, distinct from any test's own. */
 #define FAULT_EXIT_STATUS 99

@@ -1,25 +1,26 @@
 #include "timer.h"
+#include "mmio.h"
 
-#define RCC_APB1ENR (*(volatile uint32_t*)0x40023840u)
+#define RCC_APB1ENR MMIO32(0x40023840u)
 #define RCC_APB1ENR_TIM2EN (1u << 0)
 #define RCC_APB1ENR_TIM3EN (1u << 1)
-#define TIM3_CR1 (*(volatile uint32_t*)0x40000400u)
-#define TIM3_DIER (*(volatile uint32_t*)0x4000040Cu)
-#define TIM3_SR (*(volatile uint32_t*)0x40000410u)
-#define TIM3_EGR (*(volatile uint32_t*)0x40000414u)
-#define TIM3_CNT (*(volatile uint32_t*)0x40000424u)
-#define TIM3_PSC (*(volatile uint32_t*)0x40000428u)
-#define TIM3_ARR (*(volatile uint32_t*)0x4000042Cu)
-#define NVIC_ISER0 (*(volatile uint32_t*)0xE000E100u)
+#define TIM3_CR1 MMIO32(0x40000400u)
+#define TIM3_DIER MMIO32(0x4000040Cu)
+#define TIM3_SR MMIO32(0x40000410u)
+#define TIM3_EGR MMIO32(0x40000414u)
+#define TIM3_CNT MMIO32(0x40000424u)
+#define TIM3_PSC MMIO32(0x40000428u)
+#define TIM3_ARR MMIO32(0x4000042Cu)
+#define NVIC_ISER0 MMIO32(0xE000E100u)
 #define TIM3_IRQ 29u
 #define TIM_DIER_UIE (1u << 0)
 /* The timers' input clock: 1 GHz in QEMU's model (84 MHz on a real STM32F405's APB1 timers). */
 #define TIMER_CLOCK_HZ 1000000000u
-#define TIM2_CR1 (*(volatile uint32_t*)0x40000000u)
-#define TIM2_EGR (*(volatile uint32_t*)0x40000014u)
-#define TIM2_CNT (*(volatile uint32_t*)0x40000024u)
-#define TIM2_PSC (*(volatile uint32_t*)0x40000028u)
-#define TIM2_ARR (*(volatile uint32_t*)0x4000002Cu)
+#define TIM2_CR1 MMIO32(0x40000000u)
+#define TIM2_EGR MMIO32(0x40000014u)
+#define TIM2_CNT MMIO32(0x40000024u)
+#define TIM2_PSC MMIO32(0x40000028u)
+#define TIM2_ARR MMIO32(0x4000002Cu)
 #define TIM_CR1_CEN (1u << 0)
 #define TIM_EGR_UG (1u << 0)
 

@@ -1,14 +1,14 @@
 #include "usart.h"
+#include "mmio.h"
 
-#define REG(addr) (*(volatile uint32_t*)(addr))
-#define RCC_AHB1ENR REG(0x40023830u)
-#define RCC_APB2ENR REG(0x40023844u)
-#define GPIOA_MODER REG(0x40020000u)
-#define GPIOA_AFRH REG(0x40020024u)
-#define USART1_SR REG(0x40011000u)
-#define USART1_DR REG(0x40011004u)
-#define USART1_BRR REG(0x40011008u)
-#define USART1_CR1 REG(0x4001100Cu)
+#define RCC_AHB1ENR MMIO32(0x40023830u)
+#define RCC_APB2ENR MMIO32(0x40023844u)
+#define GPIOA_MODER MMIO32(0x40020000u)
+#define GPIOA_AFRH MMIO32(0x40020024u)
+#define USART1_SR MMIO32(0x40011000u)
+#define USART1_DR MMIO32(0x40011004u)
+#define USART1_BRR MMIO32(0x40011008u)
+#define USART1_CR1 MMIO32(0x4001100Cu)
 
 #define SR_RXNE (1u << 5)
 #define SR_TXE (1u << 7)

@@ -7,13 +7,10 @@
 
 #include "magmpc/linear.h"
 
-/* The model's states (the API's); MAGMPC_NX is the QP's: these plus the input in force with rate terms. */
-#ifndef MAGMPC_LINEAR_RATE
-#define MAGMPC_LINEAR_RATE 0
-#endif
-#ifndef MAGMPC_LINEAR_NX
-#define MAGMPC_LINEAR_NX MAGMPC_NX
-#endif
+/* MAGMPC_LINEAR_NX: the model's states (the API's); MAGMPC_NX is the QP's: these plus the input in force with
+   rate terms (magmpc/instance.h). */
+#define MAGMPC_INSTANCE_PART_LINEAR
+#include "magmpc/instance.h"
 #if MAGMPC_NX != MAGMPC_LINEAR_NX + (MAGMPC_LINEAR_RATE ? MAGMPC_NU : 0)
 #error "magmpc/linear_impl.h: the QP's state is the model's (plus the input in force with rate terms)"
 #endif

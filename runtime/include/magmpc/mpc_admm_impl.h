@@ -10,18 +10,17 @@
  *   magmpc/admm/polish.h                       polishing on the guessed active set
  * and here the solve itself: iterate, check, adapt ρ, polish, certify.
  *
- * Instantiation (only the generated .c includes this file): before including it define MAGMPC_REAL_IS_FLOAT,
- * MAGMPC_N, MAGMPC_NX, MAGMPC_NU, MAGMPC_NCU, MAGMPC_NCX and the type names MAGMPC_WS_T (a struct holding
- * MAGMPC_ADMM_FIELDS of magmpc/mpc_layout.h), MAGMPC_SETTINGS_T and MAGMPC_INFO_T (the generated settings and
- * info structs, whose field names the runtime uses). All functions are static: each generated solver gets its
+ * Instantiation (only the generated .c includes this file): the defines of magmpc/instance.h (parts QP,
+ * SOLVER and ADMM), with MAGMPC_WS_T a struct holding MAGMPC_ADMM_FIELDS of magmpc/mpc_layout.h and
+ * MAGMPC_SETTINGS_T / MAGMPC_INFO_T the generated settings and info structs, whose field names the runtime uses. All functions are static: each generated solver gets its
  * own copy, sized at compile time.
  */
 #ifndef MAGMPC_MPC_ADMM_IMPL_H
 #define MAGMPC_MPC_ADMM_IMPL_H
 
-#if !defined(MAGMPC_SETTINGS_T) || !defined(MAGMPC_INFO_T)
-#error "magmpc/mpc_admm_impl.h: define MAGMPC_SETTINGS_T and MAGMPC_INFO_T before including it (see above)"
-#endif
+#define MAGMPC_INSTANCE_PART_SOLVER
+#define MAGMPC_INSTANCE_PART_ADMM
+#include "magmpc/instance.h"
 
 #include "magmpc/admm/infeasibility.h"
 #include "magmpc/admm/polish.h"
@@ -34,15 +33,8 @@
    active set is often right after a few iterations; 0: no such try), then from MAGMPC_EARLY_POLISH_START on, at
    twice the iteration of each rejected try, whenever the residuals are within MAGMPC_EARLY_POLISH_SCALE of the
    tolerance. */
-#ifndef MAGMPC_FIRST_POLISH
-#define MAGMPC_FIRST_POLISH 3
-#endif
-#ifndef MAGMPC_EARLY_POLISH_START
 #define MAGMPC_EARLY_POLISH_START 50
-#endif
-#ifndef MAGMPC_EARLY_POLISH_SCALE
 #define MAGMPC_EARLY_POLISH_SCALE MAGMPC_R(100.0)
-#endif
 /* A rejected polish tightens the ADMM tolerance tenfold, down to this fraction of the settings' one. */
 #define MAGMPC_TIGHTEST_TOLERANCE_SCALE MAGMPC_R(1e-3)
 

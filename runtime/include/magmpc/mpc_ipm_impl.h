@@ -22,9 +22,8 @@
 #ifndef MAGMPC_MPC_IPM_IMPL_H
 #define MAGMPC_MPC_IPM_IMPL_H
 
-#if !defined(MAGMPC_SETTINGS_T) || !defined(MAGMPC_INFO_T)
-#error "magmpc/mpc_ipm_impl.h: define MAGMPC_SETTINGS_T and MAGMPC_INFO_T before including it"
-#endif
+#define MAGMPC_INSTANCE_PART_SOLVER
+#include "magmpc/instance.h"
 
 #include "magmpc/ipm/polish.h"
 #include "magmpc/ipm/stage.h"

@@ -10,6 +10,10 @@
 /* ABI version of the runtime's instantiation interface; generated headers check it. */
 #define MAGMPC_RUNTIME_ABI 6
 
+/* "No bound": a bound at or beyond this magnitude is none. The one home of the number: the runtime's
+   MAGMPC_INFINITY_BOUND (magmpc/real.h), the generator's bounds and the generated <PREFIX>_NO_BOUND. */
+#define MAGMPC_NO_BOUND 1e30
+
 /* Solve outcomes (the generated <PREFIX>_STATUS_* values are these). */
 #define MAGMPC_STATUS_SOLVED 0
 #define MAGMPC_STATUS_SOLVED_INACCURATE 1

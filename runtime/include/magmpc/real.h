@@ -11,6 +11,8 @@
 
 #include <math.h>
 
+#include "magmpc/mpc_layout.h"
+
 #ifndef MAGMPC_REAL_IS_FLOAT
 #error "define MAGMPC_REAL_IS_FLOAT to 1 (float32) or 0 (float64) before including magmpc/real.h"
 #endif
@@ -74,8 +76,8 @@ typedef double magmpc_real;
 #define MAGMPC_INLINE inline
 #endif
 
-/* Bounds at or beyond this magnitude are "no bound". */
-#define MAGMPC_INFINITY_BOUND (MAGMPC_R(1e30))
+/* Bounds at or beyond this magnitude are "no bound" (MAGMPC_NO_BOUND, magmpc/mpc_layout.h). */
+#define MAGMPC_INFINITY_BOUND ((magmpc_real)MAGMPC_NO_BOUND)
 
 /* 1 when x is neither NaN nor ±Inf, without calling isfinite (not in every freestanding libm). */
 static inline int magmpc_is_finite(magmpc_real x) {

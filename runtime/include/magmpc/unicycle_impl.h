@@ -7,9 +7,8 @@
 #include "magmpc/unicycle.h"
 
 
-#ifndef MAGMPC_UNICYCLE_RATE
-#define MAGMPC_UNICYCLE_RATE 0
-#endif
+#define MAGMPC_INSTANCE_PART_UNICYCLE
+#include "magmpc/instance.h"
 #if MAGMPC_NX != MAGMPC_UNICYCLE_NX(MAGMPC_UNICYCLE_RATE) || MAGMPC_NU != 2
 #error "magmpc/unicycle.h: the unicycle has 3 states (5 with rate terms) and 2 inputs"
 #endif
@@ -189,7 +188,7 @@ static void magmpc_unicycle_set_dynamics(MAGMPC_WS_T* w, int k, magmpc_real A[3]
 #endif
 
 /*
- * Fills the QP of mpc_admm.h from the reference, the obstacles and the measured state (x, y, θ). The
+ * Fills the stage-wise QP (qp/problem.h) from the reference, the obstacles and the measured state (x, y, θ). The
  * reference and the obstacles were validated when they were set (the generated set_reference and
  * set_obstacles refuse non-finite values), so only the state is checked here. Returns 0 for a non-finite
  * state or a heading beyond MAGMPC_MAX_ANGLE; nothing is changed then.

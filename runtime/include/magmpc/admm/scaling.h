@@ -12,10 +12,8 @@
 
 #include "magmpc/qp/problem.h"
 
-/* Ruiz equilibration passes per solve (0: no preconditioning, the code folds away) and the range of a scale. */
-#ifndef MAGMPC_SCALING_ITERATIONS
-#define MAGMPC_SCALING_ITERATIONS 0
-#endif
+/* MAGMPC_SCALING_ITERATIONS (the instance's, magmpc/instance.h): Ruiz equilibration passes per solve (0: no
+   preconditioning, the code folds away). The range of a scale: */
 #define MAGMPC_SCALING_MIN MAGMPC_R(1e-4)
 #define MAGMPC_SCALING_MAX MAGMPC_R(1e4)
 

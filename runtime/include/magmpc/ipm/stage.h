@@ -28,10 +28,7 @@
 
 /* State rows from this index on need no elastic slack: rows that the model keeps satisfiable whatever the state
    (a unicycle's rows on the input in force with rate terms: holding the command meets them). Hard, like the
-   input rows. */
-#ifndef MAGMPC_INELASTIC_X_FIRST
-#define MAGMPC_INELASTIC_X_FIRST MAGMPC_NCX
-#endif
+   input rows. The instance sets it (magmpc/instance.h): MAGMPC_NCX when there are none. */
 
 /* One row of stage k: its bounds, the weight of its t, its variables and its scratch. r < NCU: an input row;
    then the state rows. */

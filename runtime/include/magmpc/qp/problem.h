@@ -12,8 +12,8 @@
  * ball, a valid relaxation of it. The data live in the workspace's `qp` group (magmpc/mpc_layout.h), written
  * by the model's builder; the costs are constant (flash).
  *
- * Instantiation: MAGMPC_N, MAGMPC_NX, MAGMPC_NU, MAGMPC_NCU, MAGMPC_NCX, and MAGMPC_WS_T (the generated
- * workspace struct), defined before the runtime's implementation headers are included.
+ * Instantiation: the sizes, the row kinds and MAGMPC_WS_T (the generated workspace struct), defined before the
+ * runtime's implementation headers are included: the contract is magmpc/instance.h.
  */
 #ifndef MAGMPC_QP_PROBLEM_H
 #define MAGMPC_QP_PROBLEM_H
@@ -23,22 +23,13 @@
 #include "magmpc/mpc_layout.h"
 #include "magmpc/qp/kernels.h"
 
-#if !defined(MAGMPC_N) || !defined(MAGMPC_NX) || !defined(MAGMPC_NU) || !defined(MAGMPC_NCU) || !defined(MAGMPC_NCX) || \
-    !defined(MAGMPC_WS_T)
-#error "magmpc/qp/problem.h: define the sizes and the workspace type before including the runtime (see above)"
-#endif
+#define MAGMPC_INSTANCE_PART_QP
+#include "magmpc/instance.h"
 
 /* The ellipsoid rows: MAGMPC_ELLIPSOID_FIRST .. + MAGMPC_ELLIPSOID_COUNT − 1 of the last stage's state rows. */
-#ifndef MAGMPC_ELLIPSOID_COUNT
-#define MAGMPC_ELLIPSOID_COUNT 0
-#define MAGMPC_ELLIPSOID_FIRST 0
-#endif
 enum { MAGMPC_ELLIPSOID_ROWS_ = MAGMPC_ELLIPSOID_COUNT > 0 ? MAGMPC_ELLIPSOID_COUNT : 1 };
 
-/* 0 when no row has a soft weight: the soft rows' tests fold away (the generator knows). */
-#ifndef MAGMPC_SOFT_ROWS
-#define MAGMPC_SOFT_ROWS 1
-#endif
+/* MAGMPC_SOFT_ROWS is 0 when no row has a soft weight: the soft rows' tests fold away (the generator knows). */
 
 /* Cost matrices and per-row penalty weights, constant for a generated solver (they live in flash). */
 typedef struct magmpc_qp_costs {

@@ -1,4 +1,4 @@
-"""The bridge, as `magmpc-link run` (firmware/host/bridge.cpp): poses in (CSV `stamp_ms x y theta` on stdin or
+"""The bridge, as `magmpc-link run` (visionpc/cpp/bridge.cpp): poses in (CSV `stamp_ms x y theta` on stdin or
 UDP datagrams), the reference and obstacles uploaded, arm/disarm, telemetry out as CSV or JSON lines, every
 line and frame recorded (JSON lines: t_ms, dir tx|rx|in, hex|line — the C++ bridge's format)."""
 

@@ -1,4 +1,4 @@
-"""Builders of the host-to-board frames, the same fields set as magmpc::link's (firmware/host/link.cpp), so
+"""Builders of the host-to-board frames, the same fields set as magmpc::link's (visionpc/cpp/link.cpp), so
 that both encoders give the same bytes."""
 
 from . import magmpc_link_pb2 as pb

@@ -1,7 +1,7 @@
 // magmpc::link::run_bridge — the vision PC's bridge to the coil driver board: poses in (CSV lines on
 // standard input or UDP datagrams), the reference and obstacles uploaded, arm/disarm, telemetry out (CSV or
 // JSON lines), everything on the wire recorded for replay and plots. `magmpc-link run` is its CLI; the
-// Python package (python/magmpc_link) implements the same bridge and the same record format.
+// Python package (visionpc/python/magmpc_link) implements the same bridge and the same record format.
 #pragma once
 
 #include <array>

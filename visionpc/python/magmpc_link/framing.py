@@ -1,4 +1,4 @@
-"""COBS + CRC-32 framing of the board protocol, the same rules as firmware/protocol/link_frame.c."""
+"""COBS + CRC-32 framing of the board protocol, the same rules as protocol/link_frame.c."""
 
 import zlib
 

@@ -15,6 +15,9 @@
 #include <thread>
 #include <vector>
 #include <stdexcept>
+#include <string>
+
+#include "lockstep.h"
 
 namespace magmpc::link {
 
@@ -176,14 +179,14 @@ bool read_exact(int fd, void* buffer, std::size_t n, int timeout_ms) {
 QemuLockstepBoard::QemuLockstepBoard(const std::string& elf, const std::string& dir) : dir_(dir) {
     if (!std::filesystem::exists(elf)) throw std::runtime_error("no firmware ELF at " + elf);
     std::filesystem::create_directories(dir);
-    const std::string out = dir + "/lockstep.out", in = dir + "/lockstep.in";
+    const std::string out = dir + "/" MAGMPC_LOCKSTEP_TO_HOST, in = dir + "/" MAGMPC_LOCKSTEP_TO_BOARD;
     std::filesystem::remove(out);
     std::filesystem::remove(in);
     if (mkfifo(out.c_str(), 0600) != 0 || mkfifo(in.c_str(), 0600) != 0) throw std::runtime_error("mkfifo failed in " + dir);
     const std::string abs_elf = std::filesystem::absolute(elf).string();
     // in `dir`: the board opens its FIFOs relative to QEMU's directory
     pid_ = spawn_qemu(abs_elf, {"-serial", "none", "-icount", "shift=0,align=off,sleep=off"}, "qemu.log", dir);
-    // The board opens lockstep.out, then lockstep.in: the same order here (each open waits for the other end).
+    // The board opens its output FIFO, then its input: the same order here (each open waits for the other end).
     from_ = open(out.c_str(), O_RDONLY);
     to_ = open(in.c_str(), O_WRONLY);
     if (from_ < 0 || to_ < 0) throw std::runtime_error("cannot open the lock-step FIFOs in " + dir);
@@ -205,14 +208,15 @@ QemuLockstepBoard::~QemuLockstepBoard() {
 bool QemuLockstepBoard::tick(std::uint32_t& board_ms, std::vector<std::uint8_t>& from_board) {
     std::uint32_t header[3];
     if (!read_exact(from_, header, sizeof header, 60000)) return false;
-    if (header[0] != 0x5054534Cu) throw std::runtime_error("the lock-step link is out of step (bad magic)");
+    if (header[0] != MAGMPC_LOCKSTEP_MAGIC) throw std::runtime_error("the lock-step link is out of step (bad magic)");
     board_ms = header[1];
     from_board.resize(header[2]);
     return header[2] == 0 || read_exact(from_, from_board.data(), from_board.size(), 60000);
 }
 
 void QemuLockstepBoard::reply(const std::vector<std::uint8_t>& to_board) {
-    if (to_board.size() > 2000) throw std::runtime_error("the lock-step board takes at most 2000 bytes per tick");
+    if (to_board.size() > MAGMPC_LOCKSTEP_HOST_MAX)
+        throw std::runtime_error("the lock-step board takes at most " + std::to_string(MAGMPC_LOCKSTEP_HOST_MAX) + " bytes per tick");
     const std::uint32_t n = static_cast<std::uint32_t>(to_board.size());
     std::vector<std::uint8_t> buf(sizeof n + to_board.size());
     std::memcpy(buf.data(), &n, sizeof n);

@@ -1,8 +1,8 @@
 """magmpc_link: the vision PC's side of the magmpc coil driver protocol.
 
-Frames are the messages of firmware/protocol/magmpc_link.proto (``magmpc_link_pb2``, generated at build time
+Frames are the messages of protocol/magmpc_link.proto (``magmpc_link_pb2``, generated at build time
 by Debian's protobuf compiler); on the wire a frame is ``0x00 COBS(protobuf ‖ CRC-32 little endian) 0x00``,
-exactly as the board's C framing (firmware/protocol/link_frame.c) and the C++ library magmpc::link.
+exactly as the board's C framing (protocol/link_frame.c) and the C++ library magmpc::link.
 
     from magmpc_link import Board, frames
     with Board("/dev/ttyUSB0") as board:

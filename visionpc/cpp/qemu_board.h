@@ -56,9 +56,9 @@ private:
     std::string device_;
 };
 
-/// A firmware ELF built with the lock-step link (MAGMPC_BOARD_LOCKSTEP, boards/netduinoplus2/board_hal.c) in
-/// QEMU under -icount shift=0,align=off,sleep=off: virtual time counts instructions and the board stands still
-/// while the host answers a tick, so a run is deterministic (the same bits, whatever else the machine does).
+/// A firmware ELF built with the lock-step link (MAGMPC_BOARD_LOCKSTEP, firmware/boards/netduinoplus2/board_hal.c;
+/// the words both sides use: protocol/lockstep.h) in QEMU under -icount shift=0,align=off,sleep=off: virtual
+/// time counts instructions and the board stands still while the host answers a tick, so a run is deterministic (the same bits, whatever else the machine does).
 /// Each tick: tick() gives the board's time and the bytes it wrote since the last tick; reply() hands it the
 /// bytes it reads before its next poll.
 class QemuLockstepBoard {

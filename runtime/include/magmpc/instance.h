@@ -1,0 +1,162 @@
+/*
+ * magmpc runtime: the instantiation contract. A generated .c (or a test that instantiates the runtime by hand)
+ * defines these before it includes the runtime's implementation headers; each of those headers asks for its
+ * part here, and a define that is missing stops the build with its name. Nothing has a default: a forgotten
+ * define is an error, never a silent value.
+ *
+ * Every instance
+ *   MAGMPC_REAL_IS_FLOAT        1: float32, 0: float64 (magmpc/real.h checks it)
+ * An MPC solver (part QP: magmpc/qp/problem.h)
+ *   MAGMPC_N                    horizon (stages)
+ *   MAGMPC_NX, MAGMPC_NU        the QP's state and input sizes (with rate terms the state carries the input in
+ *                               force: the model's own state size is MAGMPC_LINEAR_NX, or 3 for the unicycle)
+ *   MAGMPC_NCU, MAGMPC_NCX      input rows and state rows per stage
+ *   MAGMPC_SOFT_ROWS            1: some row has a soft (exact-penalty) weight; 0: the soft tests fold away
+ *   MAGMPC_ELLIPSOID_FIRST      first row of the terminal ellipsoid among the last stage's state rows
+ *   MAGMPC_ELLIPSOID_COUNT      its rows (0: no ellipsoid; then FIRST is 0)
+ *   MAGMPC_INELASTIC_X_FIRST    state rows from this index on need no elastic slack (the rows on the input in
+ *                               force with rate terms; MAGMPC_NCX when there are none)
+ *   MAGMPC_WS_T                 the generated workspace struct
+ * Its method (part SOLVER: magmpc/mpc_ipm_impl.h or magmpc/mpc_admm_impl.h)
+ *   MAGMPC_SETTINGS_T, MAGMPC_INFO_T   the generated settings and info structs
+ *   ADMM only: MAGMPC_SCALING_ITERATIONS (Ruiz passes of the on-board preconditioner, 0: none) and
+ *              MAGMPC_FIRST_POLISH (iteration of the first polishing try, 0: none before convergence)
+ * Its model (part UNICYCLE: magmpc/unicycle_impl.h; part LINEAR: magmpc/linear_impl.h)
+ *   unicycle: MAGMPC_MAX_OBSTACLES (≥ 0), MAGMPC_UNICYCLE_TURNING, MAGMPC_UNICYCLE_WORKSPACE,
+ *             MAGMPC_UNICYCLE_TERMINAL_BOX, MAGMPC_UNICYCLE_RATE (each 0 or 1)
+ *   linear:   MAGMPC_LINEAR_NX (the model's states), MAGMPC_LINEAR_RATE (0 or 1)
+ * A coil mapping (part COILS: magmpc/coils_impl.h)
+ *   MAGMPC_COILS_NC, MAGMPC_COILS_NT   coils, terms of the field model
+ *   MAGMPC_COILS_MODEL                 MAGMPC_COILS_MODEL_DIPOLE, _POLY or _MULTIPOLE (magmpc/coils_layout.h)
+ *   MAGMPC_COILS_DEGREE                the polynomial's total degree (read by the POLY model only)
+ *   MAGMPC_COILS_MAP_ROWS              3 (field) or 8 (field and gradient)
+ *   MAGMPC_COILS_ROLL_LARGEST          1: the rolling field's largest amplitude in the null space
+ *   MAGMPC_COILS_WS_T                  the generated workspace struct
+ *   multipole only: MAGMPC_COILS_NS, MAGMPC_COILS_NO, MAGMPC_COILS_NK, MAGMPC_COILS_HAS_A
+ *
+ * The runtime's own constants (the ADMM's early-polish schedule, the coil mapping's bisection steps and the
+ * largest roll's stopping rule) are the algorithm's, the same for every instance; they are not part of this
+ * contract. The one a test may set is MAGMPC_COILS_ROLL_GAP (0: the largest roll runs to its iteration cap,
+ * the worst case the M4F budget measures).
+ *
+ * No include guard: each header defines MAGMPC_INSTANCE_PART_<NAME> before including this file, and each
+ * part is checked once.
+ */
+
+#if defined(MAGMPC_INSTANCE_PART_QP) && !defined(MAGMPC_INSTANCE_QP_CHECKED)
+#define MAGMPC_INSTANCE_QP_CHECKED
+#ifndef MAGMPC_REAL_IS_FLOAT
+#error "magmpc instance: define MAGMPC_REAL_IS_FLOAT (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_N
+#error "magmpc instance: define MAGMPC_N (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_NX
+#error "magmpc instance: define MAGMPC_NX (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_NU
+#error "magmpc instance: define MAGMPC_NU (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_NCU
+#error "magmpc instance: define MAGMPC_NCU (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_NCX
+#error "magmpc instance: define MAGMPC_NCX (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_SOFT_ROWS
+#error "magmpc instance: define MAGMPC_SOFT_ROWS (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_ELLIPSOID_FIRST
+#error "magmpc instance: define MAGMPC_ELLIPSOID_FIRST (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_ELLIPSOID_COUNT
+#error "magmpc instance: define MAGMPC_ELLIPSOID_COUNT (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_INELASTIC_X_FIRST
+#error "magmpc instance: define MAGMPC_INELASTIC_X_FIRST (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_WS_T
+#error "magmpc instance: define MAGMPC_WS_T (magmpc/instance.h)"
+#endif
+#endif /* part QP */
+
+#if defined(MAGMPC_INSTANCE_PART_SOLVER) && !defined(MAGMPC_INSTANCE_SOLVER_CHECKED)
+#define MAGMPC_INSTANCE_SOLVER_CHECKED
+#ifndef MAGMPC_SETTINGS_T
+#error "magmpc instance: define MAGMPC_SETTINGS_T (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_INFO_T
+#error "magmpc instance: define MAGMPC_INFO_T (magmpc/instance.h)"
+#endif
+#endif /* part SOLVER */
+
+#if defined(MAGMPC_INSTANCE_PART_ADMM) && !defined(MAGMPC_INSTANCE_ADMM_CHECKED)
+#define MAGMPC_INSTANCE_ADMM_CHECKED
+#ifndef MAGMPC_SCALING_ITERATIONS
+#error "magmpc instance: define MAGMPC_SCALING_ITERATIONS (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_FIRST_POLISH
+#error "magmpc instance: define MAGMPC_FIRST_POLISH (magmpc/instance.h)"
+#endif
+#endif /* part ADMM */
+
+#if defined(MAGMPC_INSTANCE_PART_UNICYCLE) && !defined(MAGMPC_INSTANCE_UNICYCLE_CHECKED)
+#define MAGMPC_INSTANCE_UNICYCLE_CHECKED
+#ifndef MAGMPC_MAX_OBSTACLES
+#error "magmpc instance: define MAGMPC_MAX_OBSTACLES (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_UNICYCLE_TURNING
+#error "magmpc instance: define MAGMPC_UNICYCLE_TURNING (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_UNICYCLE_WORKSPACE
+#error "magmpc instance: define MAGMPC_UNICYCLE_WORKSPACE (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_UNICYCLE_TERMINAL_BOX
+#error "magmpc instance: define MAGMPC_UNICYCLE_TERMINAL_BOX (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_UNICYCLE_RATE
+#error "magmpc instance: define MAGMPC_UNICYCLE_RATE (magmpc/instance.h)"
+#endif
+#endif /* part UNICYCLE */
+
+#if defined(MAGMPC_INSTANCE_PART_LINEAR) && !defined(MAGMPC_INSTANCE_LINEAR_CHECKED)
+#define MAGMPC_INSTANCE_LINEAR_CHECKED
+#ifndef MAGMPC_LINEAR_NX
+#error "magmpc instance: define MAGMPC_LINEAR_NX (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_LINEAR_RATE
+#error "magmpc instance: define MAGMPC_LINEAR_RATE (magmpc/instance.h)"
+#endif
+#endif /* part LINEAR */
+
+#if defined(MAGMPC_INSTANCE_PART_COILS) && !defined(MAGMPC_INSTANCE_COILS_CHECKED)
+#define MAGMPC_INSTANCE_COILS_CHECKED
+#ifndef MAGMPC_REAL_IS_FLOAT
+#error "magmpc instance: define MAGMPC_REAL_IS_FLOAT (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_COILS_NC
+#error "magmpc instance: define MAGMPC_COILS_NC (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_COILS_NT
+#error "magmpc instance: define MAGMPC_COILS_NT (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_COILS_MODEL
+#error "magmpc instance: define MAGMPC_COILS_MODEL (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_COILS_DEGREE
+#error "magmpc instance: define MAGMPC_COILS_DEGREE (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_COILS_MAP_ROWS
+#error "magmpc instance: define MAGMPC_COILS_MAP_ROWS (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_COILS_ROLL_LARGEST
+#error "magmpc instance: define MAGMPC_COILS_ROLL_LARGEST (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_COILS_WS_T
+#error "magmpc instance: define MAGMPC_COILS_WS_T (magmpc/instance.h)"
+#endif
+#if MAGMPC_COILS_MODEL == MAGMPC_COILS_MODEL_MULTIPOLE && \
+    (!defined(MAGMPC_COILS_NS) || !defined(MAGMPC_COILS_NO) || !defined(MAGMPC_COILS_NK) || !defined(MAGMPC_COILS_HAS_A))
+#error "magmpc instance: a multipole model needs MAGMPC_COILS_NS, _NO, _NK and _HAS_A (magmpc/instance.h)"
+#endif
+#endif /* part COILS */

@@ -77,8 +77,8 @@ data common_context(const Spec& spec, const Layout& layout) {
     ctx.set("real_is_float", p == Precision::kFloat32 ? "1" : "0");
     ctx.set("N", std::to_string(s.horizon));
     ctx.set("N_plus_1", std::to_string(s.horizon + 1));
-    ctx.set("NX", std::to_string(layout.NX));
-    ctx.set("QP_NX", std::to_string(layout.NX));
+    ctx.set("NX", std::to_string(s.nx()));        // the model's state (the API's), as every header names it
+    ctx.set("QP_NX", std::to_string(layout.NX));  // the QP's: with rate terms the input in force too
     // Rate terms: the QP's state carries the input in force, and the state rows on it start at input_rows_first.
     ctx.set("rate", s.has_rate());
     ctx.set("rate_flag", s.has_rate() ? "1" : "0");
@@ -146,7 +146,6 @@ void linear_context(const MpcSpec& s, const LinearModel& m, Precision p, data& c
         ctx.set("A", matrix_rows(m.A, p));
         ctx.set("B", matrix_rows(m.B, p));
     }
-    ctx.set("NX", std::to_string(m.nx));  // the model's states (the API's); QP_NX is the QP's
     {
         std::vector<double> lo, hi;  // the box on one step: T·[lower, upper]
         for (std::size_t i = 0; i < m.rate_lo.size(); ++i) {

@@ -55,7 +55,8 @@ TEST(RateTerms, WithoutThemTheFirstCommandJumpsToTheBound) {
 TEST(RateTerms, TheRateBoxHoldsFromTheCommandInForceAtEveryStage) {
     static rate_n4_f64_workspace ws;
     ASSERT_EQ(rate_n4_f64_init(&ws, nullptr), RATE_N4_F64_OK);
-    EXPECT_EQ(RATE_N4_F64_NX, 5);  // (x, y, θ) and the input in force
+    EXPECT_EQ(RATE_N4_F64_NX, 3);     // the model's state (x, y, θ), as a linear header names it
+    EXPECT_EQ(RATE_N4_F64_QP_NX, 5);  // the QP's: and the input in force
     double x[RATE_N4_F64_N + 1], y[RATE_N4_F64_N + 1], th[RATE_N4_F64_N + 1];
     line(x, y, th);
     ASSERT_EQ(rate_n4_f64_set_reference(&ws, x, y, th), RATE_N4_F64_OK);

@@ -32,7 +32,8 @@ extern "C" {
 /* Sizes (compile-time constants of this solver). */
 #define RODBOT_MPC_N 4                   /* horizon [steps] */
 #define RODBOT_MPC_SAMPLE_TIME 1.0        /* time between two stages [s] */
-#define RODBOT_MPC_NX 3                     /* QP state: (x, y, θ) */
+#define RODBOT_MPC_NX 3                     /* state (x, y, θ) */
+#define RODBOT_MPC_QP_NX 3                  /* the QP's state: (x, y, θ) */
 #define RODBOT_MPC_NU 2                     /* input (v, ω) */
 #define RODBOT_MPC_MAX_OBSTACLES 2
 #define RODBOT_MPC_NCU 2                 /* input constraint rows per stage */
@@ -42,9 +43,9 @@ typedef float rodbot_mpc_real;
 
 /* Return codes of every function (separate from the solve outcome in info.status). */
 typedef enum rodbot_mpc_error {
-    RODBOT_MPC_OK = 0,
-    RODBOT_MPC_ERROR_BAD_INPUT = -1, /* a NaN/Inf, an angle beyond 1e6 rad, or a count over the maximum */
-    RODBOT_MPC_ERROR_NO_REFERENCE = -2 /* solve called before set_reference */
+    RODBOT_MPC_OK = MAGMPC_OK,
+    RODBOT_MPC_ERROR_BAD_INPUT = MAGMPC_ERROR_BAD_INPUT,      /* a NaN/Inf, an angle beyond 1e6 rad, or a count over the maximum */
+    RODBOT_MPC_ERROR_NO_REFERENCE = MAGMPC_ERROR_NO_REFERENCE /* solve called before set_reference */
 } rodbot_mpc_error;
 
 /* Outcome of a solve. */
@@ -81,7 +82,7 @@ typedef struct rodbot_mpc_info {
 } rodbot_mpc_info;
 /* Workspace: complete so it can be static; its fields are the runtime's business. */
 typedef struct rodbot_mpc_workspace {
-    MAGMPC_IPM_FIELDS(rodbot_mpc_real, RODBOT_MPC_N, RODBOT_MPC_NX, RODBOT_MPC_NU, RODBOT_MPC_NCU, RODBOT_MPC_NCX)
+    MAGMPC_IPM_FIELDS(rodbot_mpc_real, RODBOT_MPC_N, RODBOT_MPC_QP_NX, RODBOT_MPC_NU, RODBOT_MPC_NCU, RODBOT_MPC_NCX)
     MAGMPC_UNICYCLE_FIELDS(rodbot_mpc_real, RODBOT_MPC_N, RODBOT_MPC_MAX_OBSTACLES)
     rodbot_mpc_settings settings;
 } rodbot_mpc_workspace;
@@ -120,8 +121,8 @@ int rodbot_mpc_set_obstacles(rodbot_mpc_workspace* ws, int count, const rodbot_m
  * The spec's constraints.obstacles.linearize_at is the default (reference). Returns
  * RODBOT_MPC_ERROR_BAD_INPUT for another value.
  */
-#define RODBOT_MPC_OBSTACLES_AT_REFERENCE 0
-#define RODBOT_MPC_OBSTACLES_AT_PREDICTION 1
+#define RODBOT_MPC_OBSTACLES_AT_REFERENCE MAGMPC_UNICYCLE_OBSTACLES_AT_REFERENCE
+#define RODBOT_MPC_OBSTACLES_AT_PREDICTION MAGMPC_UNICYCLE_OBSTACLES_AT_PREDICTION
 int rodbot_mpc_set_obstacle_linearization(rodbot_mpc_workspace* ws, int at);
 
 /*

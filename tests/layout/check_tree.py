@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Two rules of the tree. No source file is over MAX_LINES lines. Every repository path the prose names exists: README.md, BENCHMARKS.md, docs/ and the comments of the
-sources are read for (a) paths under one of the repository's top-level folders and (b) bare file names of
+"""Three rules of the tree. No source file is over MAX_LINES lines. No template holds C logic (if, for, while,
+switch: the runtime's). Every repository path the prose names exists: README.md, BENCHMARKS.md, docs/ and the
+comments of the sources are read for (a) paths under one of the repository's top-level folders and (b) bare file names of
 source kinds (foo.h, bar.cpp, …), and each must name something in the tree — or, for a bare name, a file the
 build generates (listed below with where it comes from). Globs (emit*.cpp), braces (link_frame.{h,c}) and
 placeholders (<prefix>.h, NAME.elf) match as patterns.
@@ -16,6 +17,7 @@ import subprocess
 import sys
 
 MAX_LINES = 600
+TEMPLATE_LOGIC = re.compile(r"\b(if|for|while|switch)\s*\(")
 SOURCE_FILE = re.compile(r"\.(h|c|cpp|py|mustache|cmake|proto|sh)$|(^|/)CMakeLists\.txt$")
 TOP = ("generator", "templates", "runtime", "protocol", "firmware", "visionpc", "examples", "tests", "cmake",
        "scripts", "docs", ".ci")
@@ -34,12 +36,16 @@ FOREIGN = {"my_spec.yaml", "ref.csv", "run.jsonl", "run.png", "main.c", "my_robo
            "file.cpp", "a.mustache", "b.mustache"}  # a usage line's placeholders
 
 PATH_RE = re.compile(r"(?<![\w./-])((?:%s)/[\w.*{},<>/-]*[\w*}>])" % "|".join(re.escape(t) for t in TOP))
+# A runtime header as its users include it: magmpc/qp/problem.h is runtime/include/magmpc/qp/problem.h.
+RUNTIME_RE = re.compile(r"(?<![\w./-])(magmpc/[\w/{},*]*\.h)(?![\w])")
 NAME_RE = re.compile(r"(?<![\w./<>{}*-])([\w<>*{},-][\w<>*{},.-]*\.(?:%s))(?!\w|\.\w)" % "|".join(SOURCE_EXT))
 
 
 def tracked(root):
-    out = subprocess.run(["git", "-C", root, "ls-files"], capture_output=True, text=True, check=True).stdout
-    return [l for l in out.splitlines() if l]
+    """The tree's files: tracked, and new ones git does not ignore (a local run before the commit)."""
+    out = subprocess.run(["git", "-C", root, "ls-files", "--cached", "--others", "--exclude-standard"],
+                         capture_output=True, text=True, check=True).stdout
+    return sorted({l for l in out.splitlines() if l and os.path.exists(os.path.join(root, l))})
 
 
 def to_pattern(p):
@@ -168,6 +174,9 @@ def check(root):
                 p = m.group(1).rstrip(".,;:)")
                 if not exists(p):
                     missing.append(f"{f}:{n}: {p}")
+            for m in RUNTIME_RE.finditer(line):
+                if not exists("runtime/include/" + m.group(1)):
+                    missing.append(f"{f}:{n}: {m.group(1)}")
             for m in NAME_RE.finditer(line):
                 name = m.group(1)
                 if not name_exists(name):
@@ -179,6 +188,13 @@ def check(root):
                 n = sum(1 for _ in h)
             if n > MAX_LINES:
                 long_files.append(f"{f}:{n}: over {MAX_LINES} lines")
+    # Templates are data: every statement of C logic is the runtime's (compiled and tested as C99).
+    for f in files:
+        if f.startswith("templates/") and f.endswith(".mustache"):
+            with open(os.path.join(root, f), encoding="utf-8") as h:
+                for n, line in enumerate(h, 1):
+                    if TEMPLATE_LOGIC.search(line):
+                        long_files.append(f"{f}:{n}: C logic in a template (it belongs in runtime/)")
     return readers, missing, long_files
 
 
@@ -187,7 +203,7 @@ def report(root):
     for m in missing + long_files:
         print(m)
     print(f"check_tree: {len(readers)} files read, {len(missing)} named paths missing, "
-          f"{len(long_files)} source files over {MAX_LINES} lines")
+          f"{len(long_files)} breaks of the size and template rules")
     return 1 if missing or long_files else 0
 
 
@@ -199,23 +215,28 @@ def self_test():
             with open(os.path.join(d, path), "w") as h:
                 h.write(text)
         subprocess.run(["git", "init", "-q", d], check=True)
-        write("README.md", "See `runtime/include/gone.h` and docs/there.md, and stale.cpp.\n")
+        write("README.md", "See `runtime/include/gone.h` and docs/there.md, and stale.cpp and magmpc/gone.h.\n")
         write("docs/there.md", "ok\n")
         write("runtime/include/here.h", "/* names here.h and docs/there.md */\n" + "int x;\n" * (MAX_LINES + 1))
+        write("templates/t.c.mustache", "int f(int a) {\n    if (a) return 1;\n    return 0;\n}\n")
         subprocess.run(["git", "-C", d, "add", "-A"], check=True)
         _, missing, long_files = check(d)
-        want = {"README.md:1: runtime/include/gone.h", "README.md:1: stale.cpp"}
-        if set(missing) != want or long_files != [f"runtime/include/here.h:{MAX_LINES + 2}: over {MAX_LINES} lines"]:
+        want = {"README.md:1: runtime/include/gone.h", "README.md:1: stale.cpp", "README.md:1: magmpc/gone.h"}
+        want_rules = [f"runtime/include/here.h:{MAX_LINES + 2}: over {MAX_LINES} lines",
+                      "templates/t.c.mustache:2: C logic in a template (it belongs in runtime/)"]
+        if set(missing) != want or long_files != want_rules:
             print("self-test: the broken tree gave", missing, long_files)
             return 1
-        write("README.md", "See `runtime/include/here.h` and docs/there.md.\n")
+        write("README.md", "See `runtime/include/here.h`, magmpc/here.h and docs/there.md.\n")
         write("runtime/include/here.h", "int x;\n")
+        write("templates/t.c.mustache", "int f(int a) {\n    return g(a);\n}\n")
+        write("runtime/include/magmpc/here.h", "int y;\n")
         subprocess.run(["git", "-C", d, "add", "-A"], check=True)
         _, missing, long_files = check(d)
         if missing or long_files:
             print("self-test: the mended tree gave", missing, long_files)
             return 1
-    print("check_tree self-test: 2 named paths missing and 1 long file found in the broken tree, none in the mended one")
+    print("check_tree self-test: 3 named paths missing and 1 long file found in the broken tree, and a template with an if; none in the mended one")
     return 0
 
 

@@ -2,7 +2,8 @@
  * One instantiation of the runtime (float64, N = 2) with extern wrappers, so that GoogleTest can unit-test
  * the static C functions directly. Compiled twice: as is, and with RT_SCALING = 2 (the diagonal
  * preconditioner on), which gives the whole-solve wrappers an rts_ prefix and leaves the building blocks to
- * the first copy.
+ * the first copy. The entry points of magmpc/unicycle_api.h are wrapped too, as a generated .c forwards to them
+ * (rt_api_* and rts_api_*), so that they are compiled under the strict flags and tested without the generator.
  */
 #include "runtime_instance.h"
 
@@ -21,6 +22,7 @@ typedef struct test_info {
 typedef struct test_workspace {
     MAGMPC_ADMM_FIELDS(double, 2, 3, 2, 2, 1)
     MAGMPC_UNICYCLE_FIELDS(double, 2, 1)
+    test_settings settings;
 } test_workspace;
 
 #define MAGMPC_REAL_IS_FLOAT 0
@@ -33,7 +35,8 @@ typedef struct test_workspace {
 #define MAGMPC_UNICYCLE_TURNING 0
 #define MAGMPC_UNICYCLE_WORKSPACE 0
 #define MAGMPC_UNICYCLE_TERMINAL_BOX 0
-#define MAGMPC_UNICYCLE_RATE 0
+#define MAGMPC_RATE 0
+#define MAGMPC_MODEL_NX 3
 #define MAGMPC_SOFT_ROWS 1
 #define MAGMPC_ELLIPSOID_FIRST 0
 #define MAGMPC_ELLIPSOID_COUNT 0
@@ -49,6 +52,7 @@ typedef struct test_workspace {
 #include "magmpc/real.h"
 #include "magmpc/mpc_admm_impl.h"
 #include "magmpc/unicycle_impl.h"
+#include "magmpc/unicycle_api.h"
 
 #if RT_SCALING
 #define RT_SOLVE(name) rts_##name
@@ -160,3 +164,51 @@ void RT_SOLVE(scales)(double scale_x[3], double scale_u[2]) {
     for (i = 0; i < 2; ++i) scale_u[i] = w.scaling.u[i];
 }
 #endif
+
+/* ---- the entry points, as a generated .c binds them (magmpc/unicycle_api.h) ---- */
+
+static const magmpc_qp_costs api_costs = {
+    .Q = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1000}},
+    .P = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1000}},
+    .R = {{0, 0}, {0, 0}},
+    .soft_u = {0, 0},
+    .soft_x = {0},
+};
+static const magmpc_unicycle_data api_data = {
+    .sample_time = 1.0, .v_min = 0.0, .v_max = 1.0, .omega_min = -0.4, .omega_max = 0.4, .kappa = 0.0,
+    .x_min = 0, .x_max = 0, .y_min = 0, .y_max = 0, .clearance = 0.25, .terminal = {0, 0, 0},
+};
+static const test_settings api_defaults = {.rho = 0.1, .sigma = 1e-6, .alpha = 1.6, .eps_abs = 1e-8, .eps_rel = 1e-8,
+                                           .max_iterations = 4000, .check_every = 5, .warm_start = 1,
+                                           .adaptive_rho = 1, .polish = 1};
+static test_workspace api_ws;
+
+int RT_SOLVE(api_init)(int null_workspace) {
+    test_settings s;
+    magmpc_mpc_api_default_settings(&s, &api_defaults);
+    return magmpc_unicycle_api_init(null_workspace ? 0 : &api_ws, &s, &api_defaults, &api_data);
+}
+
+int RT_SOLVE(api_set_reference)(const double x[3], const double y[3], const double theta[3]) {
+    return magmpc_unicycle_api_set_reference(&api_ws, x, y, theta);
+}
+
+int RT_SOLVE(api_set_obstacles)(int count, const double* cx, const double* cy, const double* r) {
+    return magmpc_unicycle_api_set_obstacles(&api_ws, count, cx, cy, r);
+}
+
+int RT_SOLVE(api_set_obstacle_linearization)(int at) { return magmpc_unicycle_api_set_obstacle_linearization(&api_ws, at); }
+
+int RT_SOLVE(api_set_previous_input)(const double* u) { return magmpc_unicycle_api_set_previous_input(&api_ws, u, &api_data); }
+
+int RT_SOLVE(api_solve)(const double* state, int* status, int* iterations) {
+    test_info info;
+    const int rc = magmpc_unicycle_api_solve(&api_ws, state, &info, &api_data, &api_costs);
+    *status = info.status;
+    *iterations = info.iterations;
+    return rc;
+}
+
+int RT_SOLVE(api_get_command)(double u[2]) { return magmpc_unicycle_api_get_command(&api_ws, u, &api_data); }
+
+int RT_SOLVE(api_get_trajectory)(double x[3][3], double u[2][2]) { return magmpc_unicycle_api_get_trajectory(&api_ws, x, u); }

@@ -28,6 +28,21 @@ int rt_solve_line(double dy, double u[2], int* iterations);
 int rts_solve_line(double dy, double u[2], int* iterations);
 void rts_scales(double scale_x[3], double scale_u[2]);
 
+/* The entry points of magmpc/unicycle_api.h on one workspace of this instance (N = 2, one obstacle slot), as a
+   generated .c forwards to them; rts_api_* the same with the preconditioner. Return the MAGMPC_OK /
+   MAGMPC_ERROR_* codes. */
+#define RT_API_DECLARATIONS(p)                                                                              \
+    int p##api_init(int null_workspace);                                                                    \
+    int p##api_set_reference(const double x[3], const double y[3], const double theta[3]);                  \
+    int p##api_set_obstacles(int count, const double* cx, const double* cy, const double* r);               \
+    int p##api_set_obstacle_linearization(int at);                                                          \
+    int p##api_set_previous_input(const double* u);                                                         \
+    int p##api_solve(const double* state, int* status, int* iterations);                                    \
+    int p##api_get_command(double u[2]);                                                                    \
+    int p##api_get_trajectory(double x[3][3], double u[2][2]);
+RT_API_DECLARATIONS(rt_)
+RT_API_DECLARATIONS(rts_)
+
 #ifdef __cplusplus
 }
 #endif

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "magmpc/mpc_layout.h"
+#include "magmpc/unicycle.h"
 #include "runtime_instance.h"
 
 namespace {
@@ -262,3 +264,47 @@ TEST(Runtime, PolishActiveSetCorrection) {
 }
 
 }  // namespace
+
+// The entry points of magmpc/unicycle_api.h, bound by hand as a generated .c binds them: every error code and a
+// whole solve, without the generator.
+TEST(RuntimeApi, EntryPointsCheckTheirInputAndSolveThroughTheMethod) {
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(rt_api_init(1), MAGMPC_ERROR_BAD_INPUT);
+    ASSERT_EQ(rt_api_init(0), MAGMPC_OK);
+    const double state[3] = {0.0, 0.1, 0.0};
+    int status = -1, iterations = -1;
+    EXPECT_EQ(rt_api_solve(state, &status, &iterations), MAGMPC_ERROR_NO_REFERENCE);
+    EXPECT_EQ(status, MAGMPC_STATUS_BAD_INPUT);
+    double u[2] = {nan, nan};
+    ASSERT_EQ(rt_api_get_command(u), MAGMPC_OK);  // never solved: the stop command
+    EXPECT_EQ(u[0], 0.0);
+    EXPECT_EQ(u[1], 0.0);
+
+    const double x[3] = {0.0, 0.5, 1.0}, y[3] = {0, 0, 0}, bad_theta[3] = {0, nan, 0}, theta[3] = {0, 0, 0};
+    EXPECT_EQ(rt_api_set_reference(x, y, bad_theta), MAGMPC_ERROR_BAD_INPUT);
+    ASSERT_EQ(rt_api_set_reference(x, y, theta), MAGMPC_OK);
+    const double cx[2] = {3, 4}, cy[2] = {3, 4}, r[2] = {0.5, -1};
+    EXPECT_EQ(rt_api_set_obstacles(2, cx, cy, r), MAGMPC_ERROR_BAD_INPUT);  // one slot
+    EXPECT_EQ(rt_api_set_obstacles(1, cx, cy, r + 1), MAGMPC_ERROR_BAD_INPUT);  // negative radius
+    EXPECT_EQ(rt_api_set_obstacles(1, cx, cy, r), MAGMPC_OK);  // far from the path: inactive
+    EXPECT_EQ(rt_api_set_obstacle_linearization(2), MAGMPC_ERROR_BAD_INPUT);
+    EXPECT_EQ(rt_api_set_obstacle_linearization(MAGMPC_UNICYCLE_OBSTACLES_AT_PREDICTION), MAGMPC_OK);
+    const double bad_u[2] = {nan, 0};
+    EXPECT_EQ(rt_api_set_previous_input(bad_u), MAGMPC_ERROR_BAD_INPUT);
+    EXPECT_EQ(rt_api_set_previous_input(nullptr), MAGMPC_OK);
+    EXPECT_EQ(rt_api_solve(nullptr, &status, &iterations), MAGMPC_ERROR_BAD_INPUT);
+
+    ASSERT_EQ(rt_api_solve(state, &status, &iterations), MAGMPC_OK);
+    EXPECT_EQ(status, MAGMPC_STATUS_SOLVED);
+    EXPECT_GT(iterations, 0);
+    ASSERT_EQ(rt_api_get_command(u), MAGMPC_OK);
+    EXPECT_GE(u[0], 0.0);
+    EXPECT_LE(u[0], 1.0);
+    EXPECT_LT(u[1], 0.0);  // 0.1 to the left of the line: turn right, back toward it
+    EXPECT_GE(u[1], -0.4);
+    double traj_x[3][3], traj_u[2][2];
+    ASSERT_EQ(rt_api_get_trajectory(traj_x, traj_u), MAGMPC_OK);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(traj_x[0][i], state[i], 1e-12) << i;  // x_0 is the measured state
+    EXPECT_NEAR(traj_u[0][0], u[0], 1e-9);
+    EXPECT_NEAR(traj_u[0][1], u[1], 1e-9);
+}

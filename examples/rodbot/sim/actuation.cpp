@@ -22,7 +22,7 @@ namespace {
         using real = P##_real;                                                                                        \
         P##_solver() { reset(); }                                                                                     \
         int horizon() const override { return U##_N; }                                                                \
-        double sample_time() const override { return sample_time_; }                                                 \
+        double sample_time() const override { return U##_SAMPLE_TIME; }                                               \
         int max_obstacles() const override { return U##_MAX_OBSTACLES; }                                              \
         int status_solved() const override { return U##_SOLVED; }                                                     \
         int status_infeasible() const override { return U##_PRIMAL_INFEASIBLE; }                                      \
@@ -65,7 +65,6 @@ namespace {
             for (int k = 0; k <= U##_N; ++k) out.predicted.push_back({px[k][0], px[k][1]});                           \
             return out;                                                                                               \
         }                                                                                                             \
-        double sample_time_ = 0;                                                                                      \
                                                                                                                       \
     private:                                                                                                          \
         std::unique_ptr<P##_workspace> ws_ = std::make_unique<P##_workspace>();                                       \
@@ -157,26 +156,10 @@ FieldTick FeltField::feel(const float* currents, int count, double robot_x, doub
     return out;
 }
 
-namespace {
-
-}  // namespace
-
 std::unique_ptr<MpcSolver> make_solver(const std::string& name) {
-    if (name == "rodbot_mpc") {
-        auto s = std::make_unique<rodbot_mpc_solver>();
-        s->sample_time_ = RODBOT_MPC_SAMPLE_TIME;
-        return s;
-    }
-    if (name == "rodbot_mpc_fast") {
-        auto s = std::make_unique<rodbot_mpc_fast_solver>();
-        s->sample_time_ = RODBOT_MPC_FAST_SAMPLE_TIME;
-        return s;
-    }
-    if (name == "rodbot_mpc_fast_rate") {
-        auto s = std::make_unique<rodbot_mpc_fast_rate_solver>();
-        s->sample_time_ = RODBOT_MPC_FAST_RATE_SAMPLE_TIME;
-        return s;
-    }
+    if (name == "rodbot_mpc") return std::make_unique<rodbot_mpc_solver>();
+    if (name == "rodbot_mpc_fast") return std::make_unique<rodbot_mpc_fast_solver>();
+    if (name == "rodbot_mpc_fast_rate") return std::make_unique<rodbot_mpc_fast_rate_solver>();
     throw std::invalid_argument("no generated solver " + name);
 }
 

@@ -320,7 +320,7 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
     if (s.solver != "rodbot_mpc") throw std::runtime_error(s.file + ": the firmware runs rodbot_mpc; this scenario asks for " + s.solver);
     for (const Obstacle& o : s.obstacles)
         if (o.appear_at > 0) throw std::runtime_error(s.file + ": obstacles appearing later are not sent to the firmware");
-    const double Ts = 1.0;  // rodbot_mpc's sample time
+    const double Ts = make_solver(s.solver)->sample_time();  // the board's solver: the scenario's (checked above)
     const ReferencePath path(s.path, s.duration + 80.0);
     RunResult run;
     const ReferencePath tracked = tracked_reference(s, path, &run.detour);  // what the board is sent

@@ -25,6 +25,8 @@
 #ifndef MAGMPC_COILS_IMPL_H
 #define MAGMPC_COILS_IMPL_H
 
+#include <string.h> /* memcpy: a planned turn adopted field by field */
+
 #include "magmpc/coils_layout.h"
 
 #define MAGMPC_INSTANCE_PART_COILS
@@ -71,5 +73,6 @@
 #include "magmpc/coils/model.h"
 #include "magmpc/coils/solve.h"
 #include "magmpc/coils/roll.h"
+#include "magmpc/coils/api.h"
 
 #endif /* MAGMPC_COILS_IMPL_H */

@@ -8,8 +8,10 @@
  *   MAGMPC_REAL_IS_FLOAT        1: float32, 0: float64 (magmpc/real.h checks it)
  * An MPC solver (part QP: magmpc/qp/problem.h)
  *   MAGMPC_N                    horizon (stages)
- *   MAGMPC_NX, MAGMPC_NU        the QP's state and input sizes (with rate terms the state carries the input in
- *                               force: the model's own state size is MAGMPC_LINEAR_NX, or 3 for the unicycle)
+ *   MAGMPC_MODEL_NX             the model's state size (the API's: 3 for the unicycle)
+ *   MAGMPC_RATE                 1: input-rate terms (magmpc/qp/rate.h: the QP's state carries the input in force)
+ *   MAGMPC_NX, MAGMPC_NU        the QP's state and input sizes: MAGMPC_NX = MAGMPC_MODEL_NX (+ MAGMPC_NU with rate
+ *                               terms), the same meaning as the generated <PREFIX>_QP_NX; <PREFIX>_NX is the model's
  *   MAGMPC_NCU, MAGMPC_NCX      input rows and state rows per stage
  *   MAGMPC_SOFT_ROWS            1: some row has a soft (exact-penalty) weight; 0: the soft tests fold away
  *   MAGMPC_ELLIPSOID_FIRST      first row of the terminal ellipsoid among the last stage's state rows
@@ -23,15 +25,17 @@
  *              MAGMPC_FIRST_POLISH (iteration of the first polishing try, 0: none before convergence)
  * Its model (part UNICYCLE: magmpc/unicycle_impl.h; part LINEAR: magmpc/linear_impl.h)
  *   unicycle: MAGMPC_MAX_OBSTACLES (≥ 0), MAGMPC_UNICYCLE_TURNING, MAGMPC_UNICYCLE_WORKSPACE,
- *             MAGMPC_UNICYCLE_TERMINAL_BOX, MAGMPC_UNICYCLE_RATE (each 0 or 1)
- *   linear:   MAGMPC_LINEAR_NX (the model's states), MAGMPC_LINEAR_RATE (0 or 1)
+ *             MAGMPC_UNICYCLE_TERMINAL_BOX (each 0 or 1)
+ *   linear:   MAGMPC_LINEAR_TIME_VARYING (1: ltv, the dynamics set at run time; 0: lti, the spec's)
  * A coil mapping (part COILS: magmpc/coils_impl.h)
  *   MAGMPC_COILS_NC, MAGMPC_COILS_NT   coils, terms of the field model
  *   MAGMPC_COILS_MODEL                 MAGMPC_COILS_MODEL_DIPOLE, _POLY or _MULTIPOLE (magmpc/coils_layout.h)
  *   MAGMPC_COILS_DEGREE                the polynomial's total degree (read by the POLY model only)
  *   MAGMPC_COILS_MAP_ROWS              3 (field) or 8 (field and gradient)
  *   MAGMPC_COILS_ROLL_LARGEST          1: the rolling field's largest amplitude in the null space
+ *   MAGMPC_COILS_GRADIENT_REQUESTED    1: the gradient rows take the caller's gradient (0: zero, or none)
  *   MAGMPC_COILS_WS_T                  the generated workspace struct
+ *   MAGMPC_COILS_RESULT_T, MAGMPC_COILS_ROLL_INFO_T   the generated result and roll info structs
  *   multipole only: MAGMPC_COILS_NS, MAGMPC_COILS_NO, MAGMPC_COILS_NK, MAGMPC_COILS_HAS_A
  *
  * The runtime's own constants (the ADMM's early-polish schedule, the coil mapping's bisection steps and the
@@ -50,6 +54,12 @@
 #endif
 #ifndef MAGMPC_N
 #error "magmpc instance: define MAGMPC_N (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_MODEL_NX
+#error "magmpc instance: define MAGMPC_MODEL_NX (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_RATE
+#error "magmpc instance: define MAGMPC_RATE (magmpc/instance.h)"
 #endif
 #ifndef MAGMPC_NX
 #error "magmpc instance: define MAGMPC_NX (magmpc/instance.h)"
@@ -77,6 +87,9 @@
 #endif
 #ifndef MAGMPC_WS_T
 #error "magmpc instance: define MAGMPC_WS_T (magmpc/instance.h)"
+#endif
+#if MAGMPC_NX != MAGMPC_MODEL_NX + (MAGMPC_RATE ? MAGMPC_NU : 0)
+#error "magmpc instance: MAGMPC_NX is the model's state, plus the input in force with rate terms"
 #endif
 #endif /* part QP */
 
@@ -114,18 +127,12 @@
 #ifndef MAGMPC_UNICYCLE_TERMINAL_BOX
 #error "magmpc instance: define MAGMPC_UNICYCLE_TERMINAL_BOX (magmpc/instance.h)"
 #endif
-#ifndef MAGMPC_UNICYCLE_RATE
-#error "magmpc instance: define MAGMPC_UNICYCLE_RATE (magmpc/instance.h)"
-#endif
 #endif /* part UNICYCLE */
 
 #if defined(MAGMPC_INSTANCE_PART_LINEAR) && !defined(MAGMPC_INSTANCE_LINEAR_CHECKED)
 #define MAGMPC_INSTANCE_LINEAR_CHECKED
-#ifndef MAGMPC_LINEAR_NX
-#error "magmpc instance: define MAGMPC_LINEAR_NX (magmpc/instance.h)"
-#endif
-#ifndef MAGMPC_LINEAR_RATE
-#error "magmpc instance: define MAGMPC_LINEAR_RATE (magmpc/instance.h)"
+#ifndef MAGMPC_LINEAR_TIME_VARYING
+#error "magmpc instance: define MAGMPC_LINEAR_TIME_VARYING (magmpc/instance.h)"
 #endif
 #endif /* part LINEAR */
 
@@ -152,8 +159,17 @@
 #ifndef MAGMPC_COILS_ROLL_LARGEST
 #error "magmpc instance: define MAGMPC_COILS_ROLL_LARGEST (magmpc/instance.h)"
 #endif
+#ifndef MAGMPC_COILS_GRADIENT_REQUESTED
+#error "magmpc instance: define MAGMPC_COILS_GRADIENT_REQUESTED (magmpc/instance.h)"
+#endif
 #ifndef MAGMPC_COILS_WS_T
 #error "magmpc instance: define MAGMPC_COILS_WS_T (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_COILS_RESULT_T
+#error "magmpc instance: define MAGMPC_COILS_RESULT_T (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_COILS_ROLL_INFO_T
+#error "magmpc instance: define MAGMPC_COILS_ROLL_INFO_T (magmpc/instance.h)"
 #endif
 #if MAGMPC_COILS_MODEL == MAGMPC_COILS_MODEL_MULTIPOLE && \
     (!defined(MAGMPC_COILS_NS) || !defined(MAGMPC_COILS_NO) || !defined(MAGMPC_COILS_NK) || !defined(MAGMPC_COILS_HAS_A))

@@ -9,12 +9,13 @@
  *                           box), then, with an ellipsoidal terminal set, MAGMPC_ELLIPSOID_COUNT rows holding
  *                           a square root of P on the last stage (inert elsewhere).
  * With input-rate terms (a weight S on Δu_k = u_k − u_{k−1}, bounds on Δu_k / T; u_{−1} the input in force)
- * the QP's state is x'_k = (x_k, u_{k−1}) and its input w_k = Δu_k:
+ * the QP's state is x'_k = (x_k, u_{k−1}) and its input w_k = Δu_k (the lifting: magmpc/qp/rate.h):
  *   x'_{k+1} = [A_k B_k; 0 I] x'_k + [B_k; I] w_k,   cost ½ Σ (x'_{k+1}ᵀ diag(Q, R) x'_{k+1} + w_kᵀ S w_k)
  * (diag(P, R) on the last stage); the input rows bound w_k (the rate box, hard), and the input bounds become
  * state rows on the tail of x'_{k+1}, after the rows above: holding the input in force meets them, so the
  * interior point keeps them inelastic (MAGMPC_INELASTIC_X_FIRST). The API stays in the model's terms.
- * The algorithm is in magmpc/linear_impl.h, instantiated by the generated .c after magmpc/mpc_admm_impl.h.
+ * The algorithm is in magmpc/linear_impl.h, instantiated by the generated .c after the method's implementation
+ * with the defines of magmpc/instance.h.
  */
 #ifndef MAGMPC_LINEAR_H
 #define MAGMPC_LINEAR_H

@@ -6,22 +6,20 @@
 #define MAGMPC_LINEAR_IMPL_H
 
 #include "magmpc/linear.h"
+#include "magmpc/qp/rate.h"
 
-/* MAGMPC_LINEAR_NX: the model's states (the API's); MAGMPC_NX is the QP's: these plus the input in force with
-   rate terms (magmpc/instance.h). */
+/* MAGMPC_MODEL_NX: the model's states (the API's); MAGMPC_NX is the QP's: these plus the input in force with
+   rate terms (magmpc/instance.h, magmpc/qp/rate.h). */
 #define MAGMPC_INSTANCE_PART_LINEAR
 #include "magmpc/instance.h"
-#if MAGMPC_NX != MAGMPC_LINEAR_NX + (MAGMPC_LINEAR_RATE ? MAGMPC_NU : 0)
-#error "magmpc/linear_impl.h: the QP's state is the model's (plus the input in force with rate terms)"
-#endif
-#if MAGMPC_NCX != MAGMPC_LINEAR_NCX(MAGMPC_LINEAR_NX, MAGMPC_ELLIPSOID_COUNT, MAGMPC_NU, MAGMPC_LINEAR_RATE)
+#if MAGMPC_NCX != MAGMPC_LINEAR_NCX(MAGMPC_MODEL_NX, MAGMPC_ELLIPSOID_COUNT, MAGMPC_NU, MAGMPC_RATE)
 #error "magmpc/linear_impl.h: MAGMPC_NCX must be MAGMPC_LINEAR_NCX of this layout"
 #endif
-enum { MAGMPC_LINEAR_INPUT0_ = MAGMPC_LINEAR_FIRST_INPUT(MAGMPC_LINEAR_NX, MAGMPC_ELLIPSOID_COUNT) };
+enum { MAGMPC_LINEAR_INPUT0_ = MAGMPC_LINEAR_FIRST_INPUT(MAGMPC_MODEL_NX, MAGMPC_ELLIPSOID_COUNT) };
 
 /* Spec constants of a linear problem (flash), fields as in magmpc/linear.h. */
 typedef struct magmpc_linear_data {
-    MAGMPC_LINEAR_DATA_TABLE(MAGMPC_DECLARE_FIELD, magmpc_real, MAGMPC_LINEAR_NX, MAGMPC_NU, MAGMPC_ELLIPSOID_ROWS_)
+    MAGMPC_LINEAR_DATA_TABLE(MAGMPC_DECLARE_FIELD, magmpc_real, MAGMPC_MODEL_NX, MAGMPC_NU, MAGMPC_ELLIPSOID_ROWS_)
 } magmpc_linear_data;
 
 /* 1 when every value is finite. */
@@ -49,25 +47,10 @@ static magmpc_real magmpc_linear_bound(magmpc_real b) {
     return magmpc_clamp(b, -MAGMPC_INFINITY_BOUND, MAGMPC_INFINITY_BOUND);
 }
 
-/* The model's A_k (NX×NX) and B_k (NX×NU) into the QP's: as they are, or with rate terms [A B; 0 I], [B; I]. */
-static void magmpc_linear_set_model(MAGMPC_WS_T* w, int k, const magmpc_real* A, const magmpc_real* B) {
-    enum { NX = MAGMPC_LINEAR_NX, NU = MAGMPC_NU, NQ = MAGMPC_NX };
-    int i, j;
-    for (i = 0; i < NQ; ++i) {
-        for (j = 0; j < NQ; ++j) {
-            magmpc_real a;
-            if (i < NX) a = j < NX ? A[i * NX + j] : B[i * NU + (j - NX)];
-            else a = i == j ? MAGMPC_R(1.0) : MAGMPC_R(0.0);
-            w->qp.A[k][i][j] = a;
-        }
-        for (j = 0; j < NU; ++j) w->qp.B[k][i][j] = i < NX ? B[i * NU + j] : (i - NX == j ? MAGMPC_R(1.0) : MAGMPC_R(0.0));
-    }
-}
-
 /* The constant rows: unit input rows on every stage (on u_k, or on Δu_k with rate terms), unit rows on the
    model's states, the ellipsoid rows on the last stage, and with rate terms unit rows on the input in force. */
 static void magmpc_linear_set_rows(MAGMPC_WS_T* w, const magmpc_linear_data* d) {
-    enum { N = MAGMPC_N, NXM = MAGMPC_LINEAR_NX, NX = MAGMPC_NX, NU = MAGMPC_NU, NCX = MAGMPC_NCX };
+    enum { N = MAGMPC_N, NXM = MAGMPC_MODEL_NX, NX = MAGMPC_NX, NU = MAGMPC_NU, NCX = MAGMPC_NCX };
     int k, r, i;
     for (k = 0; k < N; ++k) {
         for (r = 0; r < NU; ++r)
@@ -87,12 +70,12 @@ static void magmpc_linear_set_rows(MAGMPC_WS_T* w, const magmpc_linear_data* d) 
  * changed) for a non-finite state.
  */
 static int magmpc_linear_build(MAGMPC_WS_T* w, const magmpc_linear_data* d, const magmpc_qp_costs* c,
-                               const magmpc_real x0[MAGMPC_LINEAR_NX]) {
-    enum { N = MAGMPC_N, NXM = MAGMPC_LINEAR_NX, NU = MAGMPC_NU };
+                               const magmpc_real x0[MAGMPC_MODEL_NX]) {
+    enum { N = MAGMPC_N, NXM = MAGMPC_MODEL_NX, NU = MAGMPC_NU };
     int k, i;
     if (!magmpc_linear_all_finite(NXM, x0)) return 0;
     for (i = 0; i < NXM; ++i) w->qp.x0[i] = x0[i];
-#if MAGMPC_LINEAR_RATE
+#if MAGMPC_RATE
     /* x'_0's tail: the input in force; when none was set, zero brought inside the first stage's bounds (held,
        it meets every row on the input: the inelastic rows stay satisfiable). */
     for (i = 0; i < NU; ++i)
@@ -101,7 +84,7 @@ static int magmpc_linear_build(MAGMPC_WS_T* w, const magmpc_linear_data* d, cons
 #endif
     for (k = 0; k < N; ++k) {
         for (i = 0; i < NU; ++i) {
-#if MAGMPC_LINEAR_RATE
+#if MAGMPC_RATE
             w->qp.lu[k][i] = d->step_lo[i];
             w->qp.uu[k][i] = d->step_hi[i];
             w->qp.lx[k][MAGMPC_LINEAR_INPUT0_ + i] = w->bound_u_lo[k][i];
@@ -128,7 +111,7 @@ static int magmpc_linear_build(MAGMPC_WS_T* w, const magmpc_linear_data* d, cons
     return 1;
 }
 
-#if MAGMPC_LINEAR_RATE
+#if MAGMPC_RATE
 /*
  * With rate terms the inputs alone can be infeasible: per-stage input bounds that the steps' box cannot follow
  * from the input in force. The interior point cannot certify that (the input bounds are inelastic rows, see
@@ -139,7 +122,7 @@ static int magmpc_linear_build(MAGMPC_WS_T* w, const magmpc_linear_data* d, cons
 static int magmpc_linear_inputs_reachable(const MAGMPC_WS_T* w, const magmpc_linear_data* d) {
     int k, i;
     for (i = 0; i < MAGMPC_NU; ++i) {
-        magmpc_real lo = w->qp.x0[MAGMPC_LINEAR_NX + i], hi = lo;
+        magmpc_real lo = w->qp.x0[MAGMPC_MODEL_NX + i], hi = lo;
         for (k = 0; k < MAGMPC_N; ++k) {
             lo = magmpc_max(lo + d->step_lo[i], w->bound_u_lo[k][i]); /* ±MAGMPC_INFINITY_BOUND saturate: no bound */
             hi = magmpc_min(hi + d->step_hi[i], w->bound_u_hi[k][i]);
@@ -150,20 +133,11 @@ static int magmpc_linear_inputs_reachable(const MAGMPC_WS_T* w, const magmpc_lin
 }
 #endif
 
-/* u_k of the iterate: an input of the QP, or with rate terms the tail of x'_{k+1}. */
-static magmpc_real magmpc_linear_input(const MAGMPC_WS_T* w, int k, int i) {
-#if MAGMPC_LINEAR_RATE
-    return w->iterate.x[k][MAGMPC_LINEAR_NX + i];
-#else
-    return w->iterate.u[k][i];
-#endif
-}
-
 /* The input to apply now, u_0 clamped into its bounds; the clamped zero input when the iterate is unusable. */
 static void magmpc_linear_command(const MAGMPC_WS_T* w, int usable, magmpc_real* u) {
     int i;
     for (i = 0; i < MAGMPC_NU; ++i) {
-        magmpc_real v = usable ? magmpc_linear_input(w, 0, i) : MAGMPC_R(0.0);
+        magmpc_real v = usable ? magmpc_rate_input(w, 0, i) : MAGMPC_R(0.0);
         if (!magmpc_is_finite(v)) v = MAGMPC_R(0.0);
         u[i] = magmpc_clamp(v, w->bound_u_lo[0][i], w->bound_u_hi[0][i]);
     }

@@ -22,6 +22,9 @@
 #define MAGMPC_INSTANCE_PART_ADMM
 #include "magmpc/instance.h"
 
+/* The method's entry points (settings_valid, init, solve) under the name the models' APIs call. */
+#define MAGMPC_METHOD(name) magmpc_admm_##name
+
 #include "magmpc/admm/infeasibility.h"
 #include "magmpc/admm/polish.h"
 

@@ -25,6 +25,9 @@
 #define MAGMPC_INSTANCE_PART_SOLVER
 #include "magmpc/instance.h"
 
+/* The method's entry points (settings_valid, init, solve) under the name the models' APIs call. */
+#define MAGMPC_METHOD(name) magmpc_ipm_##name
+
 #include "magmpc/ipm/polish.h"
 #include "magmpc/ipm/stage.h"
 #include "magmpc/qp/riccati.h"

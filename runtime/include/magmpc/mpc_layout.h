@@ -14,6 +14,13 @@
    MAGMPC_INFINITY_BOUND (magmpc/real.h), the generator's bounds and the generated <PREFIX>_NO_BOUND. */
 #define MAGMPC_NO_BOUND 1e30
 
+/* Return codes of every API call (the generated <PREFIX>_OK, <PREFIX>_ERROR_* are these), apart from the
+   solve's outcome in info.status. */
+#define MAGMPC_OK 0
+#define MAGMPC_ERROR_BAD_INPUT (-1)    /* a NULL pointer, a NaN/Inf, a value out of its range */
+#define MAGMPC_ERROR_NO_REFERENCE (-2) /* unicycle: solve called before set_reference */
+#define MAGMPC_ERROR_NO_DYNAMICS (-2)  /* ltv: solve called before set_dynamics */
+
 /* Solve outcomes (the generated <PREFIX>_STATUS_* values are these). */
 #define MAGMPC_STATUS_SOLVED 0
 #define MAGMPC_STATUS_SOLVED_INACCURATE 1

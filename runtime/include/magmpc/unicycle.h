@@ -4,7 +4,7 @@
  * From N+1 reference samples (x_r, y_r, θ_r) it computes the reference inputs (paper eqs. 4–5),
  *   v_r,k = ‖p_r,k+1 − p_r,k‖ / T,   ω_r,k = wrap(θ_r,k+1 − θ_r,k) / T,
  * the exact discretisation of the linearisation about the reference (paper eq. 3), and the stage-wise
- * constraint rows of magmpc/mpc_admm.h in deviation form:
+ * constraint rows of the stage-wise QP (magmpc/qp/problem.h) in deviation form:
  *   input rows  (per stage):  v box, ω box, and optionally the turning pair ±ω − κ v ≤ 0 (no turning on the
  *                              spot), each row scaled to unit norm;
  *   state rows  (per stage):  workspace box on x and y, one half-space per obstacle slot (paper eqs. 7–9,
@@ -13,8 +13,8 @@
  *                              the terminal box on the last stage, then the terminal ellipsoid's rows
  *                              (MAGMPC_ELLIPSOID_COUNT of them, non-zero on the last stage only).
  *
- * Input-rate terms (MAGMPC_UNICYCLE_RATE = 1): the QP's state is augmented with the input in force,
- * x'_k = (x̃_k, ũ_{k-1}), and its input is the input's step w_k = ũ_k − ũ_{k-1}:
+ * Input-rate terms (MAGMPC_RATE = 1; the lifting is magmpc/qp/rate.h's): the QP's state is augmented with the
+ * input in force, x'_k = (x̃_k, ũ_{k-1}), and its input is the input's step w_k = ũ_k − ũ_{k-1}:
  *   x'_{k+1} = [A_k B_k; 0 I] x'_k + [B_k; I] w_k,   x'_0 = (x̃_0, u_{-1} − u_r,0),
  * u_{-1} the command in force (set_previous_input). The stage is then still the QP of magmpc/qp/problem.h: the
  * weight on ũ_k becomes a state weight on x'_{k+1} (Q' = diag(Q, R), P' = diag(P, R)), the rate weight S the
@@ -25,15 +25,19 @@
  * The weight S acts on w_k: on the first step Δu_0 itself, on later ones the step relative to the
  * reference's own (a linear cost term would be needed for Δu_k there, and the QP has none).
  *
- * The algorithm is in magmpc/unicycle_impl.h, instantiated by the generated .c after magmpc/mpc_admm_impl.h, with MAGMPC_UNICYCLE_TURNING (0/1),
- * MAGMPC_UNICYCLE_WORKSPACE (0/1), MAGMPC_MAX_OBSTACLES (≥ 0) and MAGMPC_UNICYCLE_TERMINAL_BOX (0/1)
- * MAGMPC_UNICYCLE_RATE (0/1) defined, with MAGMPC_NX = MAGMPC_UNICYCLE_NX(rate), MAGMPC_NU = 2 and MAGMPC_NCU,
- * MAGMPC_NCX as MAGMPC_UNICYCLE_NCU/NCX give.
+ * The algorithm is in magmpc/unicycle_impl.h, instantiated by the generated .c after the method's implementation
+ * (magmpc/mpc_ipm_impl.h or magmpc/mpc_admm_impl.h) with the defines of magmpc/instance.h: MAGMPC_NX =
+ * MAGMPC_UNICYCLE_NX(rate), MAGMPC_NU = 2, and MAGMPC_NCU, MAGMPC_NCX as MAGMPC_UNICYCLE_NCU/NCX give.
  */
 #ifndef MAGMPC_UNICYCLE_H
 #define MAGMPC_UNICYCLE_H
 
 #include "magmpc/mpc_layout.h"
+
+/* Where the obstacles' half-spaces are linearised (set_obstacle_linearization; the generated
+   <PREFIX>_OBSTACLES_AT_* are these). */
+#define MAGMPC_UNICYCLE_OBSTACLES_AT_REFERENCE 0
+#define MAGMPC_UNICYCLE_OBSTACLES_AT_PREDICTION 1
 
 /* The row layout above: the rows on the input v, ω, then the turning pair (input rows, or with rate terms state
    rows from MAGMPC_UNICYCLE_FIRST_INPUT on); state rows by group, each group's first row. */

@@ -4,12 +4,12 @@
 #ifndef MAGMPC_UNICYCLE_IMPL_H
 #define MAGMPC_UNICYCLE_IMPL_H
 
+#include "magmpc/qp/rate.h"
 #include "magmpc/unicycle.h"
-
 
 #define MAGMPC_INSTANCE_PART_UNICYCLE
 #include "magmpc/instance.h"
-#if MAGMPC_NX != MAGMPC_UNICYCLE_NX(MAGMPC_UNICYCLE_RATE) || MAGMPC_NU != 2
+#if MAGMPC_MODEL_NX != 3 || MAGMPC_NX != MAGMPC_UNICYCLE_NX(MAGMPC_RATE) || MAGMPC_NU != 2
 #error "magmpc/unicycle.h: the unicycle has 3 states (5 with rate terms) and 2 inputs"
 #endif
 
@@ -146,20 +146,11 @@ static void magmpc_unicycle_clamp_input(const magmpc_unicycle_data* d, magmpc_re
     u[1] = om;
 }
 
-/* The deviation input ũ_k of the iterate: an input of the QP, or with rate terms the tail of x'_{k+1}. */
-static magmpc_real magmpc_unicycle_input(const MAGMPC_WS_T* w, int k, int i) {
-#if MAGMPC_UNICYCLE_RATE
-    return w->iterate.x[k][3 + i];
-#else
-    return w->iterate.u[k][i];
-#endif
-}
-
 /* Row r of the rows on ũ_k (magmpc/unicycle.h): an input row of stage k, or with rate terms a state row on
    the tail of x'_{k+1}. */
 static void magmpc_unicycle_input_row(MAGMPC_WS_T* w, int k, int r, const magmpc_real row[2], magmpc_real lo,
                                       magmpc_real hi) {
-#if MAGMPC_UNICYCLE_RATE
+#if MAGMPC_RATE
     const int s = MAGMPC_UNICYCLE_INPUT0_ + r;
     w->qp.G[k][s][3] = row[0];
     w->qp.G[k][s][4] = row[1];
@@ -171,21 +162,6 @@ static void magmpc_unicycle_input_row(MAGMPC_WS_T* w, int k, int r, const magmpc
     w->qp.uu[k][r] = hi;
 #endif
 }
-
-#if MAGMPC_UNICYCLE_RATE
-/* The model's A_k, B_k into the QP's with rate terms: [A B; 0 I] and [B; I]. */
-static void magmpc_unicycle_set_dynamics(MAGMPC_WS_T* w, int k, magmpc_real A[3][3], magmpc_real B[3][2]) {
-    int i, j;
-    for (i = 0; i < 3; ++i) {
-        for (j = 0; j < 3; ++j) w->qp.A[k][i][j] = A[i][j];
-        for (j = 0; j < 2; ++j) w->qp.B[k][i][j] = w->qp.A[k][i][3 + j] = B[i][j];
-    }
-    for (i = 3; i < 5; ++i) {
-        for (j = 0; j < 5; ++j) w->qp.A[k][i][j] = i == j ? MAGMPC_R(1.0) : MAGMPC_R(0.0);
-        for (j = 0; j < 2; ++j) w->qp.B[k][i][j] = i - 3 == j ? MAGMPC_R(1.0) : MAGMPC_R(0.0);
-    }
-}
-#endif
 
 /*
  * Fills the stage-wise QP (qp/problem.h) from the reference, the obstacles and the measured state (x, y, θ). The
@@ -214,11 +190,11 @@ static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, 
         const magmpc_real w_r = magmpc_wrap_angle(q[2] - p[2]) / T;
         w->u_ref[k][0] = v_r;
         w->u_ref[k][1] = w_r;
-#if MAGMPC_UNICYCLE_RATE
+#if MAGMPC_RATE
         {
             magmpc_real A[3][3], B[3][2];
             magmpc_unicycle_linearize(T, p[2], v_r, A, B);
-            magmpc_unicycle_set_dynamics(w, k, A, B);
+            magmpc_rate_set_dynamics(w, k, &A[0][0], &B[0][0]);
         }
 #else
         magmpc_unicycle_linearize(T, p[2], v_r, w->qp.A[k], w->qp.B[k]);
@@ -236,7 +212,7 @@ static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, 
             const magmpc_real row_w[2] = {MAGMPC_R(0.0), MAGMPC_R(1.0)};
             magmpc_unicycle_input_row(w, k, MAGMPC_UNICYCLE_ROW_V, row_v, d->v_min - v_r, d->v_max - v_r);
             magmpc_unicycle_input_row(w, k, MAGMPC_UNICYCLE_ROW_OMEGA, row_w, d->omega_min - w_r, d->omega_max - w_r);
-#if MAGMPC_UNICYCLE_RATE
+#if MAGMPC_RATE
             /* The rate box on Δu_k = w_k + Δu_r,k (Δu_r,0 = 0: x'_0 holds u_{-1} − u_r,0); a side the spec leaves
                open stays at ±MAGMPC_INFINITY_BOUND (scaled by T it would pass for a bound). */
             {
@@ -305,7 +281,7 @@ static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, 
                 w->qp.ux[k][MAGMPC_UNICYCLE_ELLIPSOID0_ + j] = c->ellipsoid_radius;
             }
     }
-#if MAGMPC_UNICYCLE_RATE
+#if MAGMPC_RATE
     /* x'_0's tail: the command in force against the reference's first input; when none was set, that input
        brought inside the bounds (held, it meets every row on ũ: the inelastic rows stay satisfiable). */
     {
@@ -325,8 +301,8 @@ static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, 
 
 /* The first command in absolute terms, u_r,0 + ũ_0, brought inside the bounds whatever state the iterate is in. */
 static void magmpc_unicycle_command(const MAGMPC_WS_T* w, const magmpc_unicycle_data* d, magmpc_real u[2]) {
-    magmpc_unicycle_clamp_input(d, w->u_ref[0][0] + magmpc_unicycle_input(w, 0, 0),
-                                w->u_ref[0][1] + magmpc_unicycle_input(w, 0, 1), u);
+    magmpc_unicycle_clamp_input(d, w->u_ref[0][0] + magmpc_rate_input(w, 0, 0),
+                                w->u_ref[0][1] + magmpc_rate_input(w, 0, 1), u);
 }
 
 #endif /* MAGMPC_UNICYCLE_IMPL_H */

@@ -1,0 +1,164 @@
+/*
+ * magmpc runtime: the linear (ltv / lti) solver's entry points, written once for every instance. A generated
+ * .c (templates/linear_solver.c.mustache) holds the instance's constants — the costs, the model's data, the
+ * spec's bounds and, lti, its dynamics, the default settings — and forwards each function of its header to the
+ * one here of the same name, passing them. Included after the method's implementation and
+ * magmpc/linear_impl.h; returns MAGMPC_OK or MAGMPC_ERROR_* (magmpc/mpc_layout.h), the values of the generated
+ * <PREFIX>_OK and <PREFIX>_ERROR_*. Sizes: MAGMPC_MODEL_NX the model's states (the API's), MAGMPC_NX the QP's.
+ */
+#ifndef MAGMPC_LINEAR_API_H
+#define MAGMPC_LINEAR_API_H
+
+#ifndef MAGMPC_LINEAR_IMPL_H
+#error "magmpc/linear_api.h: include the method's implementation and magmpc/linear_impl.h first"
+#endif
+
+#include "magmpc/mpc_api.h"
+
+/* The spec's bounds (±MAGMPC_INFINITY_BOUND: none) on every stage; with an lti model its A and B (row-major,
+   NX × NX and NX × NU) on every stage, with an ltv one zero dynamics until set_dynamics. */
+static int magmpc_linear_api_init(MAGMPC_WS_T* ws, const MAGMPC_SETTINGS_T* settings, const MAGMPC_SETTINGS_T* defaults,
+                                  const magmpc_linear_data* d, const magmpc_real u_lo[MAGMPC_NU],
+                                  const magmpc_real u_hi[MAGMPC_NU], const magmpc_real x_lo[MAGMPC_MODEL_NX],
+                                  const magmpc_real x_hi[MAGMPC_MODEL_NX], const magmpc_real* A, const magmpc_real* B) {
+    int k, i;
+#if MAGMPC_LINEAR_TIME_VARYING
+    int j;
+    (void)A;
+    (void)B;
+#endif
+    if (!ws) return MAGMPC_ERROR_BAD_INPUT;
+    if (settings && !MAGMPC_METHOD(settings_valid)(settings)) return MAGMPC_ERROR_BAD_INPUT;
+    ws->settings = settings ? *settings : *defaults;
+    ws->last_status = MAGMPC_STATUS_NOT_SOLVED;
+    for (k = 0; k < MAGMPC_N; ++k) {
+        for (i = 0; i < MAGMPC_NU; ++i) {
+            ws->bound_u_lo[k][i] = u_lo[i];
+            ws->bound_u_hi[k][i] = u_hi[i];
+        }
+        for (i = 0; i < MAGMPC_MODEL_NX; ++i) {
+            ws->bound_x_lo[k][i] = x_lo[i];
+            ws->bound_x_hi[k][i] = x_hi[i];
+        }
+#if MAGMPC_LINEAR_TIME_VARYING
+        for (i = 0; i < MAGMPC_NX; ++i) {
+            for (j = 0; j < MAGMPC_NX; ++j) ws->qp.A[k][i][j] = 0;
+            for (j = 0; j < MAGMPC_NU; ++j) ws->qp.B[k][i][j] = 0;
+        }
+#else
+        magmpc_rate_set_dynamics(ws, k, A, B);
+#endif
+    }
+    for (i = 0; i < MAGMPC_NU; ++i) ws->previous_input[i] = 0;
+    ws->has_previous_input = 0;
+    ws->has_dynamics = !MAGMPC_LINEAR_TIME_VARYING;
+    magmpc_linear_set_rows(ws, d);
+    MAGMPC_METHOD(init)(ws, &ws->settings);
+    return MAGMPC_OK;
+}
+
+#if MAGMPC_LINEAR_TIME_VARYING
+static int magmpc_linear_api_set_dynamics(MAGMPC_WS_T* ws, const magmpc_real A[MAGMPC_N][MAGMPC_MODEL_NX][MAGMPC_MODEL_NX],
+                                          const magmpc_real B[MAGMPC_N][MAGMPC_MODEL_NX][MAGMPC_NU]) {
+    int k;
+    if (!ws || !A || !B) return MAGMPC_ERROR_BAD_INPUT;
+    if (!magmpc_linear_all_finite(MAGMPC_N * MAGMPC_MODEL_NX * MAGMPC_MODEL_NX, &A[0][0][0]) ||
+        !magmpc_linear_all_finite(MAGMPC_N * MAGMPC_MODEL_NX * MAGMPC_NU, &B[0][0][0]))
+        return MAGMPC_ERROR_BAD_INPUT;
+    for (k = 0; k < MAGMPC_N; ++k) magmpc_rate_set_dynamics(ws, k, &A[k][0][0], &B[k][0][0]);
+    ws->has_dynamics = 1;
+    return MAGMPC_OK;
+}
+#endif
+
+/* 1 when the last stage's state box meets the terminal box (so no run-time bound empties the set). */
+static int magmpc_linear_meets_terminal(const magmpc_linear_data* d, const magmpc_real lo[MAGMPC_MODEL_NX],
+                                        const magmpc_real hi[MAGMPC_MODEL_NX]) {
+    int i;
+    for (i = 0; i < MAGMPC_MODEL_NX; ++i)
+        if (lo[i] > d->terminal[i] || hi[i] < -d->terminal[i]) return 0;
+    return 1;
+}
+
+static int magmpc_linear_api_set_bounds(MAGMPC_WS_T* ws, const magmpc_real u_lo[MAGMPC_N][MAGMPC_NU],
+                                        const magmpc_real u_hi[MAGMPC_N][MAGMPC_NU],
+                                        const magmpc_real x_lo[MAGMPC_N][MAGMPC_MODEL_NX],
+                                        const magmpc_real x_hi[MAGMPC_N][MAGMPC_MODEL_NX], const magmpc_linear_data* d) {
+    int k, i;
+    if (!ws || !u_lo != !u_hi || !x_lo != !x_hi) return MAGMPC_ERROR_BAD_INPUT;
+    if (u_lo && !magmpc_linear_bounds_valid(MAGMPC_N * MAGMPC_NU, &u_lo[0][0], &u_hi[0][0])) return MAGMPC_ERROR_BAD_INPUT;
+    if (x_lo && (!magmpc_linear_bounds_valid(MAGMPC_N * MAGMPC_MODEL_NX, &x_lo[0][0], &x_hi[0][0]) ||
+                 !magmpc_linear_meets_terminal(d, x_lo[MAGMPC_N - 1], x_hi[MAGMPC_N - 1])))
+        return MAGMPC_ERROR_BAD_INPUT;
+    for (k = 0; k < MAGMPC_N; ++k) {
+        for (i = 0; u_lo && i < MAGMPC_NU; ++i) {
+            ws->bound_u_lo[k][i] = magmpc_linear_bound(u_lo[k][i]);
+            ws->bound_u_hi[k][i] = magmpc_linear_bound(u_hi[k][i]);
+        }
+        for (i = 0; x_lo && i < MAGMPC_MODEL_NX; ++i) {
+            ws->bound_x_lo[k][i] = magmpc_linear_bound(x_lo[k][i]);
+            ws->bound_x_hi[k][i] = magmpc_linear_bound(x_hi[k][i]);
+        }
+    }
+    return MAGMPC_OK;
+}
+
+static int magmpc_linear_api_set_previous_input(MAGMPC_WS_T* ws, const magmpc_real u[MAGMPC_NU]) {
+    int i;
+    if (!ws) return MAGMPC_ERROR_BAD_INPUT;
+    if (!u) {
+        ws->has_previous_input = 0;
+        return MAGMPC_OK;
+    }
+    if (!magmpc_linear_all_finite(MAGMPC_NU, u)) return MAGMPC_ERROR_BAD_INPUT;
+    for (i = 0; i < MAGMPC_NU; ++i) ws->previous_input[i] = magmpc_clamp(u[i], ws->bound_u_lo[0][i], ws->bound_u_hi[0][i]);
+    ws->has_previous_input = 1;
+    return MAGMPC_OK;
+}
+
+static int magmpc_linear_api_solve(MAGMPC_WS_T* ws, const magmpc_real x0[MAGMPC_MODEL_NX], MAGMPC_INFO_T* info,
+                                   const magmpc_linear_data* d, const magmpc_qp_costs* c) {
+    MAGMPC_INFO_T local;
+    MAGMPC_INFO_T* out = magmpc_mpc_api_info(info, &local);
+    if (!ws || !x0) return MAGMPC_ERROR_BAD_INPUT;
+    if (!ws->has_dynamics) {
+        ws->last_status = MAGMPC_STATUS_BAD_INPUT;
+        return MAGMPC_ERROR_NO_DYNAMICS;
+    }
+    if (!magmpc_linear_build(ws, d, c, x0)) {
+        ws->last_status = MAGMPC_STATUS_BAD_INPUT;
+        ws->iterate.warm = 0;
+        return MAGMPC_ERROR_BAD_INPUT;
+    }
+#if MAGMPC_RATE
+    if (!magmpc_linear_inputs_reachable(ws, d)) { /* certified without iterating */
+        ws->iterate.warm = 0;
+        out->status = ws->last_status = MAGMPC_STATUS_PRIMAL_INFEASIBLE;
+        return MAGMPC_OK;
+    }
+#endif
+    ws->last_status = MAGMPC_METHOD(solve)(ws, c, &ws->settings, out);
+    return MAGMPC_OK;
+}
+
+static int magmpc_linear_api_get_input(const MAGMPC_WS_T* ws, magmpc_real u[MAGMPC_NU]) {
+    if (!ws || !u) return MAGMPC_ERROR_BAD_INPUT;
+    /* No usable iterate (an infeasible problem's iterate heads anywhere, and one stopped at the cap away from
+       the hard constraints too): the clamped zero input. */
+    magmpc_linear_command(ws, ws->last_status == MAGMPC_STATUS_SOLVED || ws->last_status == MAGMPC_STATUS_SOLVED_INACCURATE, u);
+    return MAGMPC_OK;
+}
+
+static int magmpc_linear_api_get_trajectory(const MAGMPC_WS_T* ws, magmpc_real x[MAGMPC_N + 1][MAGMPC_MODEL_NX],
+                                            magmpc_real u[MAGMPC_N][MAGMPC_NU]) {
+    int k, i;
+    if (!ws || !x || !u) return MAGMPC_ERROR_BAD_INPUT;
+    for (i = 0; i < MAGMPC_MODEL_NX; ++i) x[0][i] = ws->qp.x0[i];
+    for (k = 0; k < MAGMPC_N; ++k) {
+        for (i = 0; i < MAGMPC_MODEL_NX; ++i) x[k + 1][i] = ws->iterate.x[k][i];
+        for (i = 0; i < MAGMPC_NU; ++i) u[k][i] = magmpc_rate_input(ws, k, i);
+    }
+    return MAGMPC_OK;
+}
+
+#endif /* MAGMPC_LINEAR_API_H */

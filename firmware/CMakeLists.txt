@@ -39,11 +39,10 @@ target_include_directories(magmpc_controller PUBLIC control)
 target_link_libraries(magmpc_controller PRIVATE magmpc_sanitizers m)
 magmpc_strict_c(magmpc_controller)
 
-# The application on the host HAL, with the solver and the coil mapping the firmware uses.
-string(TOUPPER ${MAGMPC_FIRMWARE_COILS} coils_upper)
-set(MAGMPC_APP_DEFINITIONS MAGMPC_APP_MPC=rodbot_mpc MAGMPC_APP_MPC_U=RODBOT_MPC MAGMPC_APP_MPC_HEADER="rodbot_mpc.h"
-  MAGMPC_APP_COILS=${MAGMPC_FIRMWARE_COILS} MAGMPC_APP_COILS_U=${coils_upper}
-  MAGMPC_APP_COILS_HEADER="${MAGMPC_FIRMWARE_COILS}.h" CACHE INTERNAL "")
+# The application's binding to the solver and the coil mapping the firmware flashes: their headers, whose
+# descriptors give the application its names (firmware/app/app.h); the host builds of the tests use it too.
+set(MAGMPC_APP_DEFINITIONS MAGMPC_APP_MPC_HEADER="rodbot_mpc.h" MAGMPC_APP_COILS_HEADER="${MAGMPC_FIRMWARE_COILS}.h"
+  CACHE INTERNAL "")
 # magmpc_add_firmware(NAME MPC solver_target COILS mapping_target [FLASH_BUDGET bytes] [RAM_BUDGET bytes] [LOCKSTEP])
 #
 # Builds the coil driver firmware for the netduinoplus2 (Cortex-M4F) from two generated targets (made with

@@ -23,16 +23,19 @@ struct Mapping {
     std::function<int(const double p[3], double theta, double* amplitude)> plan;
 };
 
-#define CAPACITY_MAPPING(P, SYSTEM, MODE)                                           \
-    Mapping{SYSTEM, MODE, [](double lo[3], double hi[3]) { P##_workspace_box(lo, hi); }, \
-            [](const double p[3], double theta, double* amplitude) {               \
-                static P##_workspace ws;                                           \
-                P##_init(&ws);                                                     \
-                P##_roll_info info;                                                \
-                const int status = P##_roll_plan(&ws, p, 0.0, theta, &info);       \
-                *amplitude = info.amplitude;                                       \
-                return status;                                                     \
-            }}
+/// A generated mapping through its descriptor (the generated <prefix>_descriptor).
+template <class D>
+Mapping capacity_mapping(const char* system, const char* mode) {
+    return Mapping{system, mode, [](double lo[3], double hi[3]) { D::workspace_box(lo, hi); },
+                   [](const double p[3], double theta, double* amplitude) {
+                       static typename D::workspace ws;
+                       D::init(&ws);
+                       typename D::roll_info info;
+                       const int status = D::roll_plan(&ws, p, 0.0, theta, &info);
+                       *amplitude = info.amplitude;
+                       return status;
+                   }};
+}
 
 constexpr const char* kLargestMode = "field-only, largest amplitude";  // examples/coils/CMakeLists.txt's title
 

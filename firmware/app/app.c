@@ -3,14 +3,14 @@
 #include <math.h>
 #include <string.h>
 
-#define APP_SAMPLE_MS ((uint32_t)(MAGMPC_APP_MU(_SAMPLE_TIME) * 1000.0 + 0.5))
+#define APP_SAMPLE_MS ((uint32_t)(MAGMPC_MPC_SAMPLE_TIME * 1000.0 + 0.5))
 #define APP_TICK_S (0.001f * (float)MAGMPC_APP_TICK_MS)
 #define APP_MAX_BYTES_PER_POLL 1024 /* bounds the time one poll spends on received bytes */
 #define APP_POSITION_LIMIT 1e4f     /* mm: anything beyond is not a pose of this robot */
 #define APP_ANGLE_LIMIT 1e3f        /* rad */
 
-typedef MAGMPC_APP_M(_real) mpc_real;
-typedef MAGMPC_APP_C(_real) coil_real;
+typedef magmpc_mpc_real mpc_real;
+typedef magmpc_mapping_real coil_real;
 
 static int app_finite(float x) { return x == x && x <= 3.4e38f && x >= -3.4e38f; }
 
@@ -30,7 +30,7 @@ void magmpc_app_default_settings(magmpc_app_settings* settings) {
 }
 
 static void app_controller_settings(const magmpc_app* app, magmpc_controller_settings* s) {
-    magmpc_controller_default_settings(s, (float)MAGMPC_APP_MU(_SAMPLE_TIME));
+    magmpc_controller_default_settings(s, (float)MAGMPC_MPC_SAMPLE_TIME);
     s->replan_period_ms = app->settings.replan_period_ms;
 }
 
@@ -42,10 +42,10 @@ void magmpc_app_init(magmpc_app* app, const magmpc_hal* hal) {
     magmpc_app_default_settings(&app->settings);
     app_controller_settings(app, &cs);
     magmpc_controller_init(&app->ctl, &cs);
-    MAGMPC_APP_M(_init)(&app->mpc, 0);
-    MAGMPC_APP_C(_init)(&app->coils);
-    MAGMPC_APP_C(_init)(&app->plan[0]);
-    MAGMPC_APP_C(_init)(&app->plan[1]);
+    magmpc_mpc_init(&app->mpc, 0);
+    magmpc_mapping_init(&app->coils);
+    magmpc_mapping_init(&app->plan[0]);
+    magmpc_mapping_init(&app->plan[1]);
     magmpc_link_rx_init(&app->rx);
     hal->set_currents(hal->context, app->outputs.currents);
     app->last_tick_count = hal->counter(hal->context);
@@ -69,7 +69,7 @@ void magmpc_app_read_outputs(const magmpc_app* app, magmpc_app_outputs* out) {
 void magmpc_app_output(magmpc_app* app, const float currents[MAGMPC_HAL_COILS]) {
     int e;
     for (e = 0; e < MAGMPC_HAL_COILS; ++e) {
-        const float limit = e < MAGMPC_APP_COILS_N ? (float)MAGMPC_APP_C(_current_max)(e) : 0.0f;
+        const float limit = e < MAGMPC_APP_COILS_N ? (float)magmpc_mapping_current_max(e) : 0.0f;
         float c = e < MAGMPC_APP_COILS_N ? currents[e] : 0.0f;
         if (!app_finite(c)) c = 0.0f;
         app->outputs.currents[e] = c > limit ? limit : (c < -limit ? -limit : c);
@@ -79,7 +79,7 @@ void magmpc_app_output(magmpc_app* app, const float currents[MAGMPC_HAL_COILS]) 
 
 /* No rolling field this tick: the currents ramp toward zero, nothing is reported as made. */
 static void app_field_off(magmpc_app* app, coil_real I[MAGMPC_APP_COILS_N]) {
-    MAGMPC_APP_C(_ramp_down)(&app->coils, I);
+    magmpc_mapping_ramp_down(&app->coils, I);
     app->outputs.field[0] = app->outputs.field[1] = app->outputs.field[2] = 0.0f;
     app->outputs.frequency = app->outputs.amplitude = 0.0f;
 }
@@ -108,7 +108,7 @@ void magmpc_app_tick(magmpc_app* app) {
     {
         const uint32_t seq = app->plan_seq;
         if (seq != app->adopted_plan_seq && app->plan_arm_seq[seq & 1u] == arm_seq) { /* a new plan: follow it */
-            MAGMPC_APP_C(_roll_adopt)(&app->coils, &app->plan[seq & 1u]);
+            magmpc_mapping_roll_adopt(&app->coils, &app->plan[seq & 1u]);
             app->adopted_plan_seq = seq;
             app->tick_has_plan = 1;
         }
@@ -127,9 +127,9 @@ void magmpc_app_tick(magmpc_app* app) {
         if (!app->tick_has_plan) { /* just armed: the loop plans this command, the field waits a tick */
             app_field_off(app, I);
         } else {
-            MAGMPC_APP_C(_roll_info) info;
-            const int status = MAGMPC_APP_C(_roll_tick)(&app->coils, I, &info);
-            if (status != MAGMPC_APP_CU(_OK) && status != MAGMPC_APP_CU(_SATURATED)) app->tick_faults |= MAGMPC_APP_FAULT_COILS;
+            magmpc_mapping_roll_info info;
+            const int status = magmpc_mapping_roll_tick(&app->coils, I, &info);
+            if (status != MAGMPC_COILS_OK && status != MAGMPC_COILS_SATURATED) app->tick_faults |= MAGMPC_APP_FAULT_COILS;
             app->outputs.field[0] = (float)info.field[0];
             app->outputs.field[1] = (float)info.field[1];
             app->outputs.field[2] = (float)info.field[2];
@@ -186,11 +186,11 @@ static void app_replan(magmpc_app* app, uint32_t now) {
     }
     app->replan_reference_ms = now - app->reference_start_ms;
     t0 = app->hal->counter(app->hal->context);
-    solved = MAGMPC_APP_M(_set_reference)(&app->mpc, x, y, th) == MAGMPC_APP_MU(_OK) &&
-             MAGMPC_APP_M(_set_previous_input)(&app->mpc, in_force) == MAGMPC_APP_MU(_OK) &&
-             MAGMPC_APP_M(_solve)(&app->mpc, state, &app->info) == MAGMPC_APP_MU(_OK);
+    solved = magmpc_mpc_set_reference(&app->mpc, x, y, th) == MAGMPC_OK &&
+             magmpc_mpc_set_previous_input(&app->mpc, in_force) == MAGMPC_OK &&
+             magmpc_mpc_solve(&app->mpc, state, &app->info) == MAGMPC_OK;
     if (!solved) app->loop_faults |= MAGMPC_APP_FAULT_SOLVER;
-    MAGMPC_APP_M(_get_command)(&app->mpc, u);
+    magmpc_mpc_get_command(&app->mpc, u);
     app->solve_instructions = app->hal->counter(app->hal->context) - t0;
     if (app->solve_instructions > app->solve_instructions_max) app->solve_instructions_max = app->solve_instructions;
     ++app->replans;
@@ -279,7 +279,7 @@ static int app_take_obstacles(magmpc_app* app, const magmpc_link_Obstacles* o) {
         cy[j] = (mpc_real)o->obstacles[j].y;
         r[j] = (mpc_real)o->obstacles[j].radius;
     }
-    return MAGMPC_APP_M(_set_obstacles)(&app->mpc, (int)o->obstacles_count, cx, cy, r) == MAGMPC_APP_MU(_OK);
+    return magmpc_mpc_set_obstacles(&app->mpc, (int)o->obstacles_count, cx, cy, r) == MAGMPC_OK;
 }
 
 static int app_take_params(magmpc_app* app, const magmpc_link_Params* p) {
@@ -366,7 +366,7 @@ static void app_plan_field(magmpc_app* app) {
     slot = (app->plan_seq + 1u) & 1u; /* the slot the tick does not follow */
     {
         const coil_real p[3] = {(coil_real)(1e-3f * o.command[0]), (coil_real)(1e-3f * o.command[1]), 0};
-        MAGMPC_APP_C(_roll_plan)(&app->plan[slot], p, (coil_real)(1e-3f * o.command[2]), (coil_real)o.command[3], 0);
+        magmpc_mapping_roll_plan(&app->plan[slot], p, (coil_real)(1e-3f * o.command[2]), (coil_real)o.command[3], 0);
     }
     app->plan_arm_seq[slot] = o.command_arm_seq;
     MAGMPC_PREEMPT_POINT();

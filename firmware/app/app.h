@@ -12,9 +12,9 @@
  * latches MAGMPC_APP_FAULT_* and ramps the field to zero (the mapping's fault ramp, 100 ms); re-arming
  * clears the latch. Currents are clamped to their limits after every computation and are never NaN.
  *
- * Built with MAGMPC_APP_MPC=<prefix of a generated unicycle solver> and MAGMPC_APP_COILS=<prefix of a
- * generated coil mapping> (with the upper-case forms MAGMPC_APP_MPC_U / MAGMPC_APP_COILS_U and headers
- * MAGMPC_APP_MPC_HEADER / MAGMPC_APP_COILS_HEADER).
+ * Built with MAGMPC_APP_MPC_HEADER (the header of a generated unicycle solver, "<prefix>.h") and
+ * MAGMPC_APP_COILS_HEADER (that of a generated coil mapping): each header's descriptor binds it under the names
+ * magmpc_mpc_* / MAGMPC_MPC_* and magmpc_mapping_* / MAGMPC_MAPPING_* (MAGMPC_BIND_MPC, MAGMPC_BIND_COILS).
  */
 #ifndef MAGMPC_APP_H
 #define MAGMPC_APP_H
@@ -24,31 +24,29 @@
 #include "controller.h"
 #include "hal.h"
 #include "link_frame.h"
+#define MAGMPC_BIND_MPC
 #include MAGMPC_APP_MPC_HEADER
+#define MAGMPC_BIND_COILS
 #include MAGMPC_APP_COILS_HEADER
 
-#define MAGMPC_APP_CAT2(a, b) a##b
-#define MAGMPC_APP_CAT(a, b) MAGMPC_APP_CAT2(a, b)
-#define MAGMPC_APP_M(name) MAGMPC_APP_CAT(MAGMPC_APP_MPC, name)
-#define MAGMPC_APP_MU(name) MAGMPC_APP_CAT(MAGMPC_APP_MPC_U, name)
-#define MAGMPC_APP_C(name) MAGMPC_APP_CAT(MAGMPC_APP_COILS, name)
-#define MAGMPC_APP_CU(name) MAGMPC_APP_CAT(MAGMPC_APP_COILS_U, name)
-
-#define MAGMPC_APP_N MAGMPC_APP_MU(_N)
-#define MAGMPC_APP_COILS_N MAGMPC_APP_CU(_NUM_COILS)
+#if MAGMPC_MPC_MODEL != MAGMPC_MODEL_UNICYCLE
+#error "the coil driver application runs a unicycle solver (a spec with model: unicycle)"
+#endif
+#define MAGMPC_APP_N MAGMPC_MPC_N
+#define MAGMPC_APP_COILS_N MAGMPC_MAPPING_NUM_COILS
 /* The board drives MAGMPC_HAL_COILS amplifiers: a mapping with more coils cannot be flashed on it (its last
    coils would never be driven). C99 has no _Static_assert: an array of negative size stops the build. */
 typedef char magmpc_app_mapping_fits_the_hal[(MAGMPC_APP_COILS_N <= MAGMPC_HAL_COILS) ? 1 : -1];
-#define MAGMPC_APP_MAX_OBSTACLES MAGMPC_APP_MU(_MAX_OBSTACLES)
+#define MAGMPC_APP_MAX_OBSTACLES MAGMPC_MPC_MAX_OBSTACLES
 #define MAGMPC_APP_RING 64         /* reference samples held (the horizon needs N + 1) */
 #define MAGMPC_APP_TICK_MS 10u     /* field tick period */
 
-/* Latched faults (bits). */
-#define MAGMPC_APP_FAULT_POSE_TIMEOUT 0x01u /* the last pose's exposure older than pose_timeout_ms while armed */
-#define MAGMPC_APP_FAULT_COILS 0x02u        /* the coil mapping reported a fault (outside workspace, …) */
-#define MAGMPC_APP_FAULT_SOLVER 0x04u       /* the solver returned bad input or a numerical error */
-/* Conditions (not latched). */
-#define MAGMPC_APP_FLAG_REFERENCE_END 0x10u /* the reference ran out: stopped at its end */
+/* Latched faults and conditions (bits): the link's table of them (protocol/magmpc_link.proto, enum Fault), so
+   that the board and the vision PC read the same bits. */
+#define MAGMPC_APP_FAULT_POSE_TIMEOUT ((uint32_t)magmpc_link_Fault_FAULT_POSE_TIMEOUT) /* latched */
+#define MAGMPC_APP_FAULT_COILS ((uint32_t)magmpc_link_Fault_FAULT_COILS)               /* latched */
+#define MAGMPC_APP_FAULT_SOLVER ((uint32_t)magmpc_link_Fault_FAULT_SOLVER)             /* latched */
+#define MAGMPC_APP_FLAG_REFERENCE_END ((uint32_t)magmpc_link_Fault_FLAG_REFERENCE_END) /* a condition, not latched */
 
 typedef struct magmpc_app_settings {
     uint32_t pose_timeout_ms;     /* default 200 */
@@ -78,7 +76,7 @@ typedef struct magmpc_app {
     uint32_t kicked_at_tick;          /* the tick count at the last watchdog kick */
     /* rolling-field plans (main loop): the tick follows slot plan_seq & 1; the loop writes the other slot,
        then publishes it by bumping plan_seq (one 32-bit write: the tick never sees a half-written plan) */
-    MAGMPC_APP_C(_workspace) plan[2];
+    magmpc_mapping_workspace plan[2];
     uint32_t plan_arm_seq[2];         /* the arming each slot's plan was made for */
     volatile uint32_t plan_seq;
     uint32_t planned_tick;            /* command_tick of the last plan made */
@@ -100,9 +98,9 @@ typedef struct magmpc_app {
     float obstacles[MAGMPC_APP_MAX_OBSTACLES > 0 ? MAGMPC_APP_MAX_OBSTACLES : 1][3];
     int num_obstacles;
     /* solver (main loop) and mapping (tick) */
-    MAGMPC_APP_M(_workspace) mpc;
-    MAGMPC_APP_M(_info) info;
-    MAGMPC_APP_C(_workspace) coils;
+    magmpc_mpc_workspace mpc;
+    magmpc_mpc_info info;
+    magmpc_mapping_workspace coils;
     uint32_t solve_instructions, solve_instructions_max, replans, next_telemetry_ms;
     float replan_state[3];            /* the last replan's state and its time since the reference start */
     uint32_t replan_reference_ms;

@@ -4,7 +4,7 @@
 //
 //   bench_NAME [--benchmark_repetitions=5]
 //
-// Compiled once per generated solver (MAGMPC_CC_PREFIX, MAGMPC_CC_UPPER, MAGMPC_CC_HEADER, MAGMPC_CC_SPEC).
+// Compiled once per generated solver (MAGMPC_CC_HEADER, MAGMPC_CC_DESCRIPTOR, MAGMPC_CC_SPEC).
 #include <benchmark/benchmark.h>
 
 #include "generated_binding.h"
@@ -14,6 +14,8 @@
 namespace {
 
 using namespace magmpc::crosscheck;
+using D = Descriptor;
+using Real = D::real;
 
 /// The reference solver's first input (so the sequence's QPs do not depend on the solver measured).
 Pose exact_command(const ProblemSpec& spec, const Instance& in) {
@@ -30,8 +32,8 @@ const Sequence& sequence(bool hard) {
 }
 
 /// The board's replan: reference, obstacles, solve, command.
-void replan(CC(_workspace) & ws, const Instance& in, Real u[2], CC(_info) & info) {
-    constexpr int N = CCU(_N);
+void replan(D::workspace& ws, const Instance& in, Real u[2], D::info& info) {
+    constexpr int N = D::N;
     Real xr[N + 1], yr[N + 1], tr[N + 1], cx[4], cy[4], r[4];
     for (std::size_t k = 0; k <= N; ++k) {
         xr[k] = static_cast<Real>(in.reference[k][0]);
@@ -45,26 +47,26 @@ void replan(CC(_workspace) & ws, const Instance& in, Real u[2], CC(_info) & info
         r[j] = static_cast<Real>(in.obstacles[static_cast<std::size_t>(j)][2]);
     }
     const Real state[3] = {static_cast<Real>(in.state[0]), static_cast<Real>(in.state[1]), static_cast<Real>(in.state[2])};
-    CC(_set_reference)(&ws, xr, yr, tr);
-    CC(_set_obstacles)(&ws, n, cx, cy, r);
-    CC(_solve)(&ws, state, &info);
-    CC(_get_command)(&ws, u);
+    D::set_reference(&ws, xr, yr, tr);
+    D::set_obstacles(&ws, n, cx, cy, r);
+    D::solve(&ws, state, &info);
+    D::get_command(&ws, u);
 }
 
 /// One iteration = one QP of the sequence (cycling through it with warm start).
 void run(benchmark::State& state, bool hard) {
-    static CC(_workspace) ws;
-    CC(_init)(&ws, nullptr);
+    static D::workspace ws;
+    D::init(&ws, nullptr);
     const auto& seq = sequence(hard);
     std::size_t t = 0;
     long iterations = 0, qps = 0;
     for (auto _ : state) {
         if (t == seq.steps.size()) {
             t = 0;
-            CC(_init)(&ws, nullptr);
+            D::init(&ws, nullptr);
         }
         Real u[2];
-        CC(_info) info;
+        D::info info;
         replan(ws, seq.steps[t++], u, info);
         benchmark::DoNotOptimize(u[0]);
         iterations += info.iterations;

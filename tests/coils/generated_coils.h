@@ -58,111 +58,114 @@ inline std::string manifest_path(const std::string& list, const std::string& nam
     return all.substr(from, to == std::string::npos ? std::string::npos : to - from);
 }
 
-/// Binds a generated prefix (and its upper-case form): MAGMPC_BIND_COILS(mfg100, MFG100) defines make_mfg100().
-#define MAGMPC_BIND_COILS(P, U)                                                                                       \
-    class P##_binding final : public ::magmpc::field_model::CoilMapping {                                          \
-    public:                                                                                                        \
-        using real = P##_real;                                                                                     \
-        std::string name() const override { return #P; }                                                           \
-        bool is_float() const override { return sizeof(real) == sizeof(float); }                                   \
-        int coils() const override { return U##_NUM_COILS; }                                                       \
-        void init() override { P##_init(ws_.get()); }                                                              \
-        ::magmpc::field_model::MapResult currents(const Eigen::Vector3d& p, const Eigen::Vector3d& field,           \
-                                                 const double* gradient) override {                                \
-            real pr[3], fr[3], gr[5], I[U##_NUM_COILS];                                                            \
-            for (int i = 0; i < 3; ++i) {                                                                          \
-                pr[i] = static_cast<real>(p(i));                                                                   \
-                fr[i] = static_cast<real>(field(i));                                                               \
-            }                                                                                                      \
-            for (int i = 0; i < 5; ++i) gr[i] = gradient ? static_cast<real>(gradient[i]) : real(0);               \
-            P##_result res;                                                                                        \
-            ::magmpc::field_model::MapResult out;                                                                   \
-            out.status = P##_currents(ws_.get(), pr, fr, gradient ? gr : nullptr, I, &res);                        \
-            out.currents.resize(U##_NUM_COILS);                                                                    \
-            for (int e = 0; e < U##_NUM_COILS; ++e) out.currents(e) = I[e];                                        \
-            for (int i = 0; i < 3; ++i) out.field(i) = res.field[i];                                               \
-            for (int i = 0; i < 5; ++i) out.gradient(i) = res.gradient[i];                                         \
-            out.scale = res.scale;                                                                                 \
-            out.saturated = res.saturated != 0;                                                                    \
-            out.null_space = res.used_null_space != 0;                                                             \
-            return out;                                                                                            \
-        }                                                                                                          \
-        ::magmpc::field_model::RollResult roll(const Eigen::Vector3d& p, double v, double theta) override {        \
-            real pr[3] = {static_cast<real>(p(0)), static_cast<real>(p(1)), static_cast<real>(p(2))};             \
-            real I[U##_NUM_COILS];                                                                                 \
-            P##_roll_info info;                                                                                    \
-            const int status = P##_roll(ws_.get(), pr, static_cast<real>(v), static_cast<real>(theta), I, &info);  \
-            return roll_result(status, I, info);                                                                   \
-        }                                                                                                          \
-        int roll_plan(const Eigen::Vector3d& p, double v, double theta) override {                                \
-            real pr[3] = {static_cast<real>(p(0)), static_cast<real>(p(1)), static_cast<real>(p(2))};             \
-            return P##_roll_plan(ws_.get(), pr, static_cast<real>(v), static_cast<real>(theta), nullptr);          \
-        }                                                                                                          \
-        ::magmpc::field_model::RollResult roll_tick() override {                                                   \
-            real I[U##_NUM_COILS];                                                                                 \
-            P##_roll_info info;                                                                                    \
-            const int status = P##_roll_tick(ws_.get(), I, &info);                                                 \
-            return roll_result(status, I, info);                                                                   \
-        }                                                                                                          \
-        static ::magmpc::field_model::RollResult roll_result(int status, const real* I, const P##_roll_info& info) { \
-            ::magmpc::field_model::RollResult out;                                                                  \
-            out.status = status;                                                                                   \
-            out.currents.resize(U##_NUM_COILS);                                                                    \
-            for (int e = 0; e < U##_NUM_COILS; ++e) out.currents(e) = I[e];                                        \
-            for (int i = 0; i < 3; ++i) out.field(i) = info.field[i];                                              \
-            out.amplitude = info.amplitude;                                                                        \
-            out.amplitude_bound = info.amplitude_bound;                                                            \
-            out.iterations = info.iterations;                                                                      \
-            out.frequency = info.frequency;                                                                        \
-            out.phase = info.phase;                                                                                \
-            out.saturated = info.saturated != 0;                                                                   \
-            out.capped = info.frequency_capped != 0;                                                               \
-            return out;                                                                                            \
-        }                                                                                                          \
-        void workspace_box(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const override {                              \
-            real l[3], h[3];                                                                                       \
-            P##_workspace_box(l, h);                                                                               \
-            lo = Eigen::Vector3d(l[0], l[1], l[2]);                                                                \
-            hi = Eigen::Vector3d(h[0], h[1], h[2]);                                                                \
-        }                                                                                                          \
-        int actuation(const Eigen::Vector3d& p, Eigen::MatrixXd& A) override {                                     \
-            real pr[3] = {static_cast<real>(p(0)), static_cast<real>(p(1)), static_cast<real>(p(2))};             \
-            real M[U##_ROWS][U##_NUM_COILS];                                                                       \
-            const int status = P##_actuation_matrix(ws_.get(), pr, M);                                             \
-            A.resize(U##_ROWS, U##_NUM_COILS);                                                                     \
-            for (int r = 0; r < U##_ROWS; ++r)                                                                     \
-                for (int e = 0; e < U##_NUM_COILS; ++e) A(r, e) = M[r][e];                                         \
-            return status;                                                                                         \
-        }                                                                                                          \
-        int field_rows(const Eigen::Vector3d& p, const Eigen::VectorXd& currents, Eigen::VectorXd& rows) override { \
-            real pr[3] = {static_cast<real>(p(0)), static_cast<real>(p(1)), static_cast<real>(p(2))};             \
-            real I[U##_NUM_COILS], b[3], g[5];                                                                     \
-            for (int e = 0; e < U##_NUM_COILS; ++e) I[e] = static_cast<real>(currents(e));                        \
-            const int status = P##_field(ws_.get(), pr, I, b, g);                                                 \
-            rows.resize(8);                                                                                        \
-            for (int r = 0; r < 3; ++r) rows(r) = b[r];                                                            \
-            for (int r = 0; r < 5; ++r) rows(3 + r) = g[r];                                                        \
-            return status;                                                                                         \
-        }                                                                                                          \
-        double current_max(int e) const override { return P##_current_max(e); }                                    \
-        int currents_raw(const double* p, const double* field, bool null_out) override {                          \
-            real pr[3], fr[3], I[U##_NUM_COILS];                                                                   \
-            for (int i = 0; i < 3; ++i) {                                                                          \
-                pr[i] = p ? static_cast<real>(p[i]) : real(0);                                                     \
-                fr[i] = field ? static_cast<real>(field[i]) : real(0);                                             \
-            }                                                                                                      \
-            return P##_currents(ws_.get(), p ? pr : nullptr, field ? fr : nullptr, nullptr, null_out ? nullptr : I, \
-                                nullptr);                                                                          \
-        }                                                                                                          \
-        P##_workspace& workspace() { return *ws_; }                                                                \
-                                                                                                                   \
-    private:                                                                                                       \
-        std::unique_ptr<P##_workspace> ws_ = std::make_unique<P##_workspace>();                                    \
-    };                                                                                                             \
-    inline std::unique_ptr<::magmpc::field_model::CoilMapping> make_##P() {                                        \
-        auto m = std::make_unique<P##_binding>();                                                                  \
-        m->init();                                                                                                 \
-        return m;                                                                                                  \
+/// Binds a generated mapping through its descriptor (the generated <prefix>_descriptor: sizes and entry points),
+/// the same code for every mapping: bind_coils<mfg100_descriptor>().
+template <class D>
+class CoilBinding final : public ::magmpc::field_model::CoilMapping {
+public:
+    using real = typename D::real;
+    std::string name() const override { return D::name; }
+    bool is_float() const override { return sizeof(real) == sizeof(float); }
+    int coils() const override { return D::num_coils; }
+    void init() override { D::init(ws_.get()); }
+    ::magmpc::field_model::MapResult currents(const Eigen::Vector3d& p, const Eigen::Vector3d& field,
+                                             const double* gradient) override {
+        real pr[3], fr[3], gr[5], I[D::num_coils];
+        for (int i = 0; i < 3; ++i) {
+            pr[i] = static_cast<real>(p(i));
+            fr[i] = static_cast<real>(field(i));
+        }
+        for (int i = 0; i < 5; ++i) gr[i] = gradient ? static_cast<real>(gradient[i]) : real(0);
+        typename D::result res;
+        ::magmpc::field_model::MapResult out;
+        out.status = D::currents(ws_.get(), pr, fr, gradient ? gr : nullptr, I, &res);
+        out.currents.resize(D::num_coils);
+        for (int e = 0; e < D::num_coils; ++e) out.currents(e) = I[e];
+        for (int i = 0; i < 3; ++i) out.field(i) = res.field[i];
+        for (int i = 0; i < 5; ++i) out.gradient(i) = res.gradient[i];
+        out.scale = res.scale;
+        out.saturated = res.saturated != 0;
+        out.null_space = res.used_null_space != 0;
+        return out;
     }
+    ::magmpc::field_model::RollResult roll(const Eigen::Vector3d& p, double v, double theta) override {
+        real pr[3] = {static_cast<real>(p(0)), static_cast<real>(p(1)), static_cast<real>(p(2))};
+        real I[D::num_coils];
+        typename D::roll_info info;
+        const int status = D::roll(ws_.get(), pr, static_cast<real>(v), static_cast<real>(theta), I, &info);
+        return roll_result(status, I, info);
+    }
+    int roll_plan(const Eigen::Vector3d& p, double v, double theta) override {
+        real pr[3] = {static_cast<real>(p(0)), static_cast<real>(p(1)), static_cast<real>(p(2))};
+        return D::roll_plan(ws_.get(), pr, static_cast<real>(v), static_cast<real>(theta), nullptr);
+    }
+    ::magmpc::field_model::RollResult roll_tick() override {
+        real I[D::num_coils];
+        typename D::roll_info info;
+        const int status = D::roll_tick(ws_.get(), I, &info);
+        return roll_result(status, I, info);
+    }
+    static ::magmpc::field_model::RollResult roll_result(int status, const real* I, const typename D::roll_info& info) {
+        ::magmpc::field_model::RollResult out;
+        out.status = status;
+        out.currents.resize(D::num_coils);
+        for (int e = 0; e < D::num_coils; ++e) out.currents(e) = I[e];
+        for (int i = 0; i < 3; ++i) out.field(i) = info.field[i];
+        out.amplitude = info.amplitude;
+        out.amplitude_bound = info.amplitude_bound;
+        out.iterations = info.iterations;
+        out.frequency = info.frequency;
+        out.phase = info.phase;
+        out.saturated = info.saturated != 0;
+        out.capped = info.frequency_capped != 0;
+        return out;
+    }
+    void workspace_box(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const override {
+        real l[3], h[3];
+        D::workspace_box(l, h);
+        lo = Eigen::Vector3d(l[0], l[1], l[2]);
+        hi = Eigen::Vector3d(h[0], h[1], h[2]);
+    }
+    int actuation(const Eigen::Vector3d& p, Eigen::MatrixXd& A) override {
+        real pr[3] = {static_cast<real>(p(0)), static_cast<real>(p(1)), static_cast<real>(p(2))};
+        real M[D::rows][D::num_coils];
+        const int status = D::actuation_matrix(ws_.get(), pr, M);
+        A.resize(D::rows, D::num_coils);
+        for (int r = 0; r < D::rows; ++r)
+            for (int e = 0; e < D::num_coils; ++e) A(r, e) = M[r][e];
+        return status;
+    }
+    int field_rows(const Eigen::Vector3d& p, const Eigen::VectorXd& currents, Eigen::VectorXd& rows) override {
+        real pr[3] = {static_cast<real>(p(0)), static_cast<real>(p(1)), static_cast<real>(p(2))};
+        real I[D::num_coils], b[3], g[5];
+        for (int e = 0; e < D::num_coils; ++e) I[e] = static_cast<real>(currents(e));
+        const int status = D::field(ws_.get(), pr, I, b, g);
+        rows.resize(8);
+        for (int r = 0; r < 3; ++r) rows(r) = b[r];
+        for (int r = 0; r < 5; ++r) rows(3 + r) = g[r];
+        return status;
+    }
+    double current_max(int e) const override { return D::current_max(e); }
+    int currents_raw(const double* p, const double* field, bool null_out) override {
+        real pr[3], fr[3], I[D::num_coils];
+        for (int i = 0; i < 3; ++i) {
+            pr[i] = p ? static_cast<real>(p[i]) : real(0);
+            fr[i] = field ? static_cast<real>(field[i]) : real(0);
+        }
+        return D::currents(ws_.get(), p ? pr : nullptr, field ? fr : nullptr, nullptr, null_out ? nullptr : I, nullptr);
+    }
+    typename D::workspace& workspace() { return *ws_; }
+
+private:
+    std::unique_ptr<typename D::workspace> ws_ = std::make_unique<typename D::workspace>();
+};
+
+/// The mapping of the descriptor D (a generated <prefix>_descriptor), initialised.
+template <class D>
+std::unique_ptr<::magmpc::field_model::CoilMapping> bind_coils() {
+    auto m = std::make_unique<CoilBinding<D>>();
+    m->init();
+    return m;
+}
 
 }  // namespace magmpc::field_model

@@ -28,16 +28,16 @@
 
 namespace magmpc::field_model {
 
-MAGMPC_BIND_COILS(dipole8_zg_f64, DIPOLE8_ZG_F64)
-MAGMPC_BIND_COILS(dipole8_zg_f32, DIPOLE8_ZG_F32)
-MAGMPC_BIND_COILS(dipole8_fo_f64, DIPOLE8_FO_F64)
-MAGMPC_BIND_COILS(dipole8_fo_f32, DIPOLE8_FO_F32)
-MAGMPC_BIND_COILS(dipole8_fg_f64, DIPOLE8_FG_F64)
-MAGMPC_BIND_COILS(dipole8_pw_f32, DIPOLE8_PW_F32)
+inline auto make_dipole8_zg_f64() { return magmpc::field_model::bind_coils<dipole8_zg_f64_descriptor>(); }
+inline auto make_dipole8_zg_f32() { return magmpc::field_model::bind_coils<dipole8_zg_f32_descriptor>(); }
+inline auto make_dipole8_fo_f64() { return magmpc::field_model::bind_coils<dipole8_fo_f64_descriptor>(); }
+inline auto make_dipole8_fo_f32() { return magmpc::field_model::bind_coils<dipole8_fo_f32_descriptor>(); }
+inline auto make_dipole8_fg_f64() { return magmpc::field_model::bind_coils<dipole8_fg_f64_descriptor>(); }
+inline auto make_dipole8_pw_f32() { return magmpc::field_model::bind_coils<dipole8_pw_f32_descriptor>(); }
 #if MAGMPC_HAVE_MFG100
-MAGMPC_BIND_COILS(mfg100, MFG100)
-MAGMPC_BIND_COILS(mfg100_zg_f64, MFG100_ZG_F64)
-MAGMPC_BIND_COILS(mfg100_fo_f64, MFG100_FO_F64)
+inline auto make_mfg100() { return magmpc::field_model::bind_coils<mfg100_descriptor>(); }
+inline auto make_mfg100_zg_f64() { return magmpc::field_model::bind_coils<mfg100_zg_f64_descriptor>(); }
+inline auto make_mfg100_fo_f64() { return magmpc::field_model::bind_coils<mfg100_fo_f64_descriptor>(); }
 #endif
 
 namespace {

@@ -34,17 +34,17 @@ namespace {
 
 using namespace magmpc::field_model;
 
-MAGMPC_BIND_COILS(octomag_fl_f32, OCTOMAG_FL_F32)
-MAGMPC_BIND_COILS(octomag_fl_f64, OCTOMAG_FL_F64)
-MAGMPC_BIND_COILS(minimag_fl_f32, MINIMAG_FL_F32)
-MAGMPC_BIND_COILS(minimag_fl_f64, MINIMAG_FL_F64)
-MAGMPC_BIND_COILS(navion_fo_f32, NAVION_FO_F32)
-MAGMPC_BIND_COILS(navion_fo_f64, NAVION_FO_F64)
-MAGMPC_BIND_COILS(cardiomag_fl_f32, CARDIOMAG_FL_F32)
-MAGMPC_BIND_COILS(cardiomag_fl_f64, CARDIOMAG_FL_F64)
+inline auto make_octomag_fl_f32() { return magmpc::field_model::bind_coils<octomag_fl_f32_descriptor>(); }
+inline auto make_octomag_fl_f64() { return magmpc::field_model::bind_coils<octomag_fl_f64_descriptor>(); }
+inline auto make_minimag_fl_f32() { return magmpc::field_model::bind_coils<minimag_fl_f32_descriptor>(); }
+inline auto make_minimag_fl_f64() { return magmpc::field_model::bind_coils<minimag_fl_f64_descriptor>(); }
+inline auto make_navion_fo_f32() { return magmpc::field_model::bind_coils<navion_fo_f32_descriptor>(); }
+inline auto make_navion_fo_f64() { return magmpc::field_model::bind_coils<navion_fo_f64_descriptor>(); }
+inline auto make_cardiomag_fl_f32() { return magmpc::field_model::bind_coils<cardiomag_fl_f32_descriptor>(); }
+inline auto make_cardiomag_fl_f64() { return magmpc::field_model::bind_coils<cardiomag_fl_f64_descriptor>(); }
 #if MAGMPC_HAVE_MFG100
-MAGMPC_BIND_COILS(mfg100_fl_f32, MFG100_FL_F32)
-MAGMPC_BIND_COILS(mfg100_fl_f64, MFG100_FL_F64)
+inline auto make_mfg100_fl_f32() { return magmpc::field_model::bind_coils<mfg100_fl_f32_descriptor>(); }
+inline auto make_mfg100_fl_f64() { return magmpc::field_model::bind_coils<mfg100_fl_f64_descriptor>(); }
 #endif
 
 constexpr int kPoints = 1000;

@@ -25,16 +25,16 @@
 namespace magmpc::field_model {
 namespace {
 
-MAGMPC_BIND_COILS(octomag, OCTOMAG)
-MAGMPC_BIND_COILS(octomag_f64, OCTOMAG_F64)
-MAGMPC_BIND_COILS(minimag, MINIMAG)
-MAGMPC_BIND_COILS(minimag_f64, MINIMAG_F64)
-MAGMPC_BIND_COILS(cardiomag, CARDIOMAG)
-MAGMPC_BIND_COILS(cardiomag_f64, CARDIOMAG_F64)
-MAGMPC_BIND_COILS(navion, NAVION)
-MAGMPC_BIND_COILS(navion_f64, NAVION_F64)
-MAGMPC_BIND_COILS(multipole_orders, MULTIPOLE_ORDERS)
-MAGMPC_BIND_COILS(multipole_orders_f64, MULTIPOLE_ORDERS_F64)
+inline auto make_octomag() { return magmpc::field_model::bind_coils<octomag_descriptor>(); }
+inline auto make_octomag_f64() { return magmpc::field_model::bind_coils<octomag_f64_descriptor>(); }
+inline auto make_minimag() { return magmpc::field_model::bind_coils<minimag_descriptor>(); }
+inline auto make_minimag_f64() { return magmpc::field_model::bind_coils<minimag_f64_descriptor>(); }
+inline auto make_cardiomag() { return magmpc::field_model::bind_coils<cardiomag_descriptor>(); }
+inline auto make_cardiomag_f64() { return magmpc::field_model::bind_coils<cardiomag_f64_descriptor>(); }
+inline auto make_navion() { return magmpc::field_model::bind_coils<navion_descriptor>(); }
+inline auto make_navion_f64() { return magmpc::field_model::bind_coils<navion_f64_descriptor>(); }
+inline auto make_multipole_orders() { return magmpc::field_model::bind_coils<multipole_orders_descriptor>(); }
+inline auto make_multipole_orders_f64() { return magmpc::field_model::bind_coils<multipole_orders_f64_descriptor>(); }
 
 constexpr int kPoints = 100000;      // random positions per system (both precisions at each)
 constexpr int kFullGradientEvery = 50;  // the host's full 3×3 gradient (symmetry, trace) at every 50th

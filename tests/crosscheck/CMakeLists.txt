@@ -13,12 +13,11 @@ magmpc_strict_cxx(magmpc_crosscheck_core)
 set(MAGMPC_CROSSCHECK_MAIN ${CMAKE_CURRENT_SOURCE_DIR}/crosscheck_main.cpp CACHE INTERNAL "")
 
 # magmpc_add_crosscheck(NAME): NAME_crosscheck, the harness bound to the generated solver NAME (a target of
-# magmpc_add_solver); the generated header's <PREFIX>_MODEL chooses the unicycle or the linear harness.
+# magmpc_add_solver) through its descriptor, whose model chooses the unicycle or the linear harness.
 function(magmpc_add_crosscheck name)
   get_target_property(spec ${name} MAGMPC_SPEC)
-  string(TOUPPER ${name} upper)
   add_executable(${name}_crosscheck ${MAGMPC_CROSSCHECK_MAIN})
-  target_compile_definitions(${name}_crosscheck PRIVATE MAGMPC_CC_PREFIX=${name} MAGMPC_CC_UPPER=${upper}
+  target_compile_definitions(${name}_crosscheck PRIVATE MAGMPC_CC_DESCRIPTOR=${name}_descriptor
     MAGMPC_CC_HEADER="${name}.h" MAGMPC_CC_SPEC="${spec}")
   target_link_libraries(${name}_crosscheck PRIVATE ${name} magmpc_crosscheck_core magmpc_sanitizers)
   magmpc_strict_cxx(${name}_crosscheck)

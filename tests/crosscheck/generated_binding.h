@@ -1,43 +1,37 @@
-// Binds one generated solver, chosen at compile time by MAGMPC_CC_PREFIX (the C prefix), MAGMPC_CC_UPPER (it in
-// capitals), MAGMPC_CC_HEADER ("NAME.h") and MAGMPC_CC_SPEC (its spec), to the harness's interface
-// (solver_binding.h): magmpc::crosscheck::GeneratedSolver and generated_traits(). The generated header's
-// <PREFIX>_MODEL says which interface it implements.
+// Binds one generated solver, chosen at compile time by MAGMPC_CC_HEADER ("NAME.h"), MAGMPC_CC_DESCRIPTOR (its
+// descriptor type, NAME_descriptor) and MAGMPC_CC_SPEC (its spec), to the harness's interface (solver_binding.h):
+// magmpc::crosscheck::GeneratedSolver and generated_traits(). The descriptor's model says which interface it
+// implements.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "solver_binding.h"
 #include MAGMPC_CC_HEADER
 
-#define CC_CAT2(a, b) a##b
-#define CC_CAT(a, b) CC_CAT2(a, b)
-#define CC(name) CC_CAT(MAGMPC_CC_PREFIX, name)
-#define CCU(name) CC_CAT(MAGMPC_CC_UPPER, name)
-
 namespace magmpc::crosscheck {
 
-using Real = CC(_real);
-
-inline SolverTraits generated_traits() {
+template <class D>
+SolverTraits traits_of() {
     SolverTraits t;
     t.header = MAGMPC_CC_HEADER;
-    t.name = t.header.substr(0, t.header.size() - 2);
+    t.name = D::name;
     t.spec = MAGMPC_CC_SPEC;
-    t.model = CCU(_MODEL);
-    t.method = CCU(_METHOD);
-    t.float32 = sizeof(Real) == sizeof(float);
-    t.N = CCU(_N);
-    t.NX = CCU(_NX);
-    t.NU = CCU(_NU);
-#if CCU(_MODEL) == MAGMPC_MODEL_UNICYCLE
-    t.max_obstacles = CCU(_MAX_OBSTACLES);
-#endif
+    t.model = D::model;
+    t.method = D::method;
+    t.float32 = sizeof(typename D::real) == sizeof(float);
+    t.N = D::N;
+    t.NX = D::NX;
+    t.NU = D::NU;
+    if constexpr (D::model == MAGMPC_MODEL_UNICYCLE) t.max_obstacles = D::max_obstacles;
     return t;
 }
 
-inline void copy_info(const CC(_info) & info, SolveInfo& out) {
+template <class Info>
+void copy_info(const Info& info, SolveInfo& out) {
     out.status = info.status;
     out.iterations = info.iterations;
     out.primal_residual = static_cast<double>(info.primal_residual);
@@ -45,14 +39,15 @@ inline void copy_info(const CC(_info) & info, SolveInfo& out) {
     out.objective = static_cast<double>(info.objective);
 }
 
-#if CCU(_MODEL) == MAGMPC_MODEL_UNICYCLE
+template <class D>
+class GeneratedUnicycle final : public UnicycleSolver {
+    using Real = typename D::real;
 
-class GeneratedSolver final : public UnicycleSolver {
 public:
-    void init() override { CC(_init)(&ws_, nullptr); }
+    void init() override { D::init(&ws_, nullptr); }
 
     int solve(const Instance& in, SolveInfo& out, std::vector<double>& U, std::array<double, 2>& command) override {
-        constexpr int N = CCU(_N);
+        constexpr int N = D::N;
         Real xr[N + 1], yr[N + 1], tr[N + 1];
         for (std::size_t k = 0; k <= N; ++k) {
             xr[k] = static_cast<Real>(in.reference[k][0]);
@@ -68,22 +63,22 @@ public:
         cx.push_back(0);  // never empty
         cy.push_back(0);
         r.push_back(0);
-        CC(_info) info{};
+        typename D::info info{};
         info.status = -1;
-        int rc = CC(_set_reference)(&ws_, xr, yr, tr);
-        if (rc == 0) rc = CC(_set_obstacles)(&ws_, static_cast<int>(in.obstacles.size()), cx.data(), cy.data(), r.data());
+        int rc = D::set_reference(&ws_, xr, yr, tr);
+        if (rc == 0) rc = D::set_obstacles(&ws_, static_cast<int>(in.obstacles.size()), cx.data(), cy.data(), r.data());
         const Real state[3] = {static_cast<Real>(in.state[0]), static_cast<Real>(in.state[1]), static_cast<Real>(in.state[2])};
         Real previous[2] = {0, 0};
         if (in.previous_input) {
             previous[0] = static_cast<Real>((*in.previous_input)[0]);
             previous[1] = static_cast<Real>((*in.previous_input)[1]);
         }
-        if (rc == 0) rc = CC(_set_previous_input)(&ws_, in.previous_input ? previous : nullptr);
-        if (rc == 0) rc = CC(_solve)(&ws_, state, &info);
+        if (rc == 0) rc = D::set_previous_input(&ws_, in.previous_input ? previous : nullptr);
+        if (rc == 0) rc = D::solve(&ws_, state, &info);
         copy_info(info, out);
         Real x[N + 1][3], u[N][2], c[2];
-        CC(_get_trajectory)(&ws_, x, u);
-        CC(_get_command)(&ws_, c);
+        D::get_trajectory(&ws_, x, u);
+        D::get_command(&ws_, c);
         U.assign(2 * N, 0.0);
         for (int k = 0; k < N; ++k)
             for (int i = 0; i < 2; ++i) U[static_cast<std::size_t>(2 * k + i)] = static_cast<double>(u[k][i]);
@@ -91,31 +86,32 @@ public:
         return rc;
     }
 
-    CC(_workspace) & workspace() { return ws_; }
+    typename D::workspace & workspace() { return ws_; }
 
 private:
-    static inline CC(_workspace) ws_;  // static, as on the board
+    static inline typename D::workspace ws_;  // static, as on the board
 };
 
-#else
+template <class D>
+class GeneratedLinear final : public LinearSolver {
+    using Real = typename D::real;
 
-class GeneratedSolver final : public LinearSolver {
 public:
-    void init() override { CC(_init)(&ws_, nullptr); }
+    void init() override { D::init(&ws_, nullptr); }
 
     int solve(const LinearInstance& in, SolveInfo& out, Eigen::VectorXd& U, std::vector<double>& input) override {
-        constexpr int N = CCU(_N), NX = CCU(_NX), NU = CCU(_NU);
-        auto bound = [](double v) { return static_cast<Real>(std::isinf(v) ? (v > 0 ? 1e30 : -1e30) : v); };
+        constexpr int N = D::N, NX = D::NX, NU = D::NU;
+        auto bound = [](double v) { return static_cast<Real>(std::isinf(v) ? (v > 0 ? MAGMPC_NO_BOUND : -MAGMPC_NO_BOUND) : v); };
         int rc = 0;
-#if CCU(_MODEL) == MAGMPC_MODEL_LTV
-        static Real A[N][NX][NX], B[N][NX][NU];
-        for (int k = 0; k < N; ++k)
-            for (int i = 0; i < NX; ++i) {
-                for (int j = 0; j < NX; ++j) A[k][i][j] = static_cast<Real>(in.A[static_cast<std::size_t>(k)](i, j));
-                for (int j = 0; j < NU; ++j) B[k][i][j] = static_cast<Real>(in.B[static_cast<std::size_t>(k)](i, j));
-            }
-        rc = CC(_set_dynamics)(&ws_, A, B);
-#endif
+        if constexpr (D::model == MAGMPC_MODEL_LTV) {
+            static Real A[N][NX][NX], B[N][NX][NU];
+            for (int k = 0; k < N; ++k)
+                for (int i = 0; i < NX; ++i) {
+                    for (int j = 0; j < NX; ++j) A[k][i][j] = static_cast<Real>(in.A[static_cast<std::size_t>(k)](i, j));
+                    for (int j = 0; j < NU; ++j) B[k][i][j] = static_cast<Real>(in.B[static_cast<std::size_t>(k)](i, j));
+                }
+            rc = D::set_dynamics(&ws_, A, B);
+        }
         if (rc == 0 && in.bounds) {
             static Real ul[N][NU], uh[N][NU], xl[N][NX], xh[N][NX];
             for (std::size_t k = 0; k < static_cast<std::size_t>(N); ++k) {
@@ -128,24 +124,24 @@ public:
                     xh[k][i] = bound(in.bounds->x_hi[k][i]);
                 }
             }
-            rc = CC(_set_bounds)(&ws_, ul, uh, xl, xh);
+            rc = D::set_bounds(&ws_, ul, uh, xl, xh);
         }
         if (rc == 0) {  // every linear solver has it (without rate terms it changes nothing)
             Real up[NU];
             for (int i = 0; i < NU; ++i) up[i] = in.u_prev ? static_cast<Real>((*in.u_prev)[i]) : Real(0);
-            rc = CC(_set_previous_input)(&ws_, in.u_prev ? up : nullptr);
+            rc = D::set_previous_input(&ws_, in.u_prev ? up : nullptr);
         }
-        CC(_info) info{};
+        typename D::info info{};
         info.status = -1;
         Real x0[NX];
         for (int i = 0; i < NX; ++i) x0[i] = static_cast<Real>(in.x0[i]);
-        if (rc == 0) rc = CC(_solve)(&ws_, x0, &info);
+        if (rc == 0) rc = D::solve(&ws_, x0, &info);
         copy_info(info, out);
         Real u0[NU];
-        CC(_get_input)(&ws_, u0);
+        D::get_input(&ws_, u0);
         input.assign(u0, u0 + NU);
         Real x[N + 1][NX], u[N][NU];
-        CC(_get_trajectory)(&ws_, x, u);
+        D::get_trajectory(&ws_, x, u);
         U.resize(N * NU);
         for (int k = 0; k < N; ++k)
             for (int i = 0; i < NU; ++i) U[NU * k + i] = static_cast<double>(u[k][i]);
@@ -153,9 +149,12 @@ public:
     }
 
 private:
-    static inline CC(_workspace) ws_;
+    static inline typename D::workspace ws_;
 };
 
-#endif
+using Descriptor = MAGMPC_CC_DESCRIPTOR;
+using GeneratedSolver =
+    std::conditional_t<Descriptor::model == MAGMPC_MODEL_UNICYCLE, GeneratedUnicycle<Descriptor>, GeneratedLinear<Descriptor>>;
+inline SolverTraits generated_traits() { return traits_of<Descriptor>(); }
 
 }  // namespace magmpc::crosscheck

@@ -289,14 +289,14 @@ TEST_F(App, TheTicksClampHoldsWhateverTheMappingReturns) {
     const float bad[MAGMPC_HAL_COILS] = {nan, inf, -inf, 1e6f, -1e6f, 8.5f, -8.0001f, 3.0f};
     magmpc_app_output(app_.get(), bad);
     for (int e = 0; e < MAGMPC_HAL_COILS; ++e) {
-        const float limit = static_cast<float>(MAGMPC_APP_C(_current_max)(e));
+        const float limit = static_cast<float>(magmpc_mapping_current_max(e));
         ASSERT_TRUE(std::isfinite(hal_->currents[e])) << e;
         EXPECT_LE(std::abs(hal_->currents[e]), limit) << e;
     }
     EXPECT_EQ(hal_->currents[0], 0.0f);  // NaN: no current
     EXPECT_EQ(hal_->currents[1], 0.0f);  // ±inf: not finite either
-    EXPECT_EQ(hal_->currents[3], static_cast<float>(MAGMPC_APP_C(_current_max)(3)));
-    EXPECT_EQ(hal_->currents[4], -static_cast<float>(MAGMPC_APP_C(_current_max)(4)));
+    EXPECT_EQ(hal_->currents[3], static_cast<float>(magmpc_mapping_current_max(3)));
+    EXPECT_EQ(hal_->currents[4], -static_cast<float>(magmpc_mapping_current_max(4)));
     EXPECT_EQ(hal_->currents[7], 3.0f);
 }
 

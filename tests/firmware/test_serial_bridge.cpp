@@ -67,6 +67,16 @@ std::vector<std::uint8_t> read_all(int fd, std::chrono::milliseconds for_how_lon
     return out;
 }
 
+// The names and bits of the .proto's enum Fault, which the board's bits are (firmware/app/app.h); the Python
+// side names them the same (tests/python/test_framing.py).
+TEST(Link, FaultBitsByTheProtocolsNames) {
+    EXPECT_EQ(magmpc::link::fault_names(0), "none");
+    EXPECT_EQ(magmpc::link::fault_names(1), "FAULT_POSE_TIMEOUT");
+    EXPECT_EQ(magmpc::link::fault_names(1 | 2 | 4), "FAULT_POSE_TIMEOUT|FAULT_COILS|FAULT_SOLVER");
+    EXPECT_EQ(magmpc::link::fault_names(16), "FLAG_REFERENCE_END");
+    EXPECT_EQ(magmpc::link::fault_names(8 | 2), "FAULT_COILS|bit 3");
+}
+
 TEST(SerialPort, CarriesEveryByteValueUnchangedBothWays) {
     Pty pty;
     link::SerialPort port(pty.name, 115200);

@@ -156,8 +156,68 @@ int rodbot_mpc_get_command(const rodbot_mpc_workspace* ws, rodbot_mpc_real u[2])
 int rodbot_mpc_get_trajectory(const rodbot_mpc_workspace* ws, rodbot_mpc_real x[RODBOT_MPC_N + 1][3],
                         rodbot_mpc_real u[RODBOT_MPC_N][2]);
 
+/*
+ * The solver's descriptor: its sizes, sample time and entry points under one name, for a binder written once for
+ * every generated solver (the codes are the runtime's MAGMPC_OK, MAGMPC_ERROR_*, MAGMPC_STATUS_*). In C, define
+ * MAGMPC_BIND_MPC before including this header and use the magmpc_mpc_* / MAGMPC_MPC_* names (one solver per
+ * translation unit: the coil driver firmware); in C++, the type rodbot_mpc_descriptor (any number side by side:
+ * the simulation, the cross-check harness).
+ */
+#ifdef MAGMPC_BIND_MPC
+#ifdef MAGMPC_MPC_BOUND
+#error "MAGMPC_BIND_MPC binds one solver per translation unit"
+#endif
+#define MAGMPC_MPC_BOUND "rodbot_mpc"
+typedef rodbot_mpc_real magmpc_mpc_real;
+typedef rodbot_mpc_workspace magmpc_mpc_workspace;
+typedef rodbot_mpc_settings magmpc_mpc_settings;
+typedef rodbot_mpc_info magmpc_mpc_info;
+#define MAGMPC_MPC_MODEL RODBOT_MPC_MODEL
+#define MAGMPC_MPC_METHOD RODBOT_MPC_METHOD
+#define MAGMPC_MPC_N RODBOT_MPC_N
+#define MAGMPC_MPC_SAMPLE_TIME RODBOT_MPC_SAMPLE_TIME
+#define MAGMPC_MPC_NX RODBOT_MPC_NX
+#define MAGMPC_MPC_QP_NX RODBOT_MPC_QP_NX
+#define MAGMPC_MPC_NU RODBOT_MPC_NU
+#define MAGMPC_MPC_MAX_OBSTACLES RODBOT_MPC_MAX_OBSTACLES
+#define magmpc_mpc_default_settings rodbot_mpc_default_settings
+#define magmpc_mpc_init rodbot_mpc_init
+#define magmpc_mpc_set_reference rodbot_mpc_set_reference
+#define magmpc_mpc_set_obstacles rodbot_mpc_set_obstacles
+#define magmpc_mpc_set_obstacle_linearization rodbot_mpc_set_obstacle_linearization
+#define magmpc_mpc_set_previous_input rodbot_mpc_set_previous_input
+#define magmpc_mpc_solve rodbot_mpc_solve
+#define magmpc_mpc_get_command rodbot_mpc_get_command
+#define magmpc_mpc_get_trajectory rodbot_mpc_get_trajectory
+#endif /* MAGMPC_BIND_MPC */
+
 #ifdef __cplusplus
 }
+
+struct rodbot_mpc_descriptor {
+    using real = rodbot_mpc_real;
+    using workspace = rodbot_mpc_workspace;
+    using settings = rodbot_mpc_settings;
+    using info = rodbot_mpc_info;
+    static constexpr const char* name = "rodbot_mpc";
+    static constexpr int model = RODBOT_MPC_MODEL;
+    static constexpr int method = RODBOT_MPC_METHOD;
+    static constexpr int N = RODBOT_MPC_N;
+    static constexpr double sample_time = RODBOT_MPC_SAMPLE_TIME;
+    static constexpr int NX = RODBOT_MPC_NX;
+    static constexpr int QP_NX = RODBOT_MPC_QP_NX;
+    static constexpr int NU = RODBOT_MPC_NU;
+    static constexpr int max_obstacles = RODBOT_MPC_MAX_OBSTACLES;
+    static constexpr auto default_settings = &rodbot_mpc_default_settings;
+    static constexpr auto init = &rodbot_mpc_init;
+    static constexpr auto set_reference = &rodbot_mpc_set_reference;
+    static constexpr auto set_obstacles = &rodbot_mpc_set_obstacles;
+    static constexpr auto set_obstacle_linearization = &rodbot_mpc_set_obstacle_linearization;
+    static constexpr auto set_previous_input = &rodbot_mpc_set_previous_input;
+    static constexpr auto solve = &rodbot_mpc_solve;
+    static constexpr auto get_command = &rodbot_mpc_get_command;
+    static constexpr auto get_trajectory = &rodbot_mpc_get_trajectory;
+};
 #endif
 
 #endif /* RODBOT_MPC_H */

@@ -21,11 +21,10 @@ function(target_program entry suffix main)
   string(REPLACE ":" ";" parts "${entry}")
   list(GET parts 0 name)
   list(GET parts 1 dir)
-  string(TOUPPER ${name} upper)
   set(elf ${name}_${suffix}.elf)
   add_executable(${elf} ${main} ${dir}/${name}.c)
   target_include_directories(${elf} PRIVATE ${dir} ${MAGMPC_RUNTIME_INCLUDE} ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${elf} PRIVATE MAGMPC_CC_PREFIX=${name} MAGMPC_CC_UPPER=${upper} MAGMPC_CC_HEADER="${name}.h")
+  target_compile_definitions(${elf} PRIVATE MAGMPC_CC_HEADER="${name}.h")  # its descriptor binds it
   # -ffp-contract=off: no fused multiply-adds, so host and target round alike where they can.
   target_compile_options(${elf} PRIVATE ${strict} -O2 -ffp-contract=off -fno-math-errno -fstack-usage)
   target_link_libraries(${elf} PRIVATE netduinoplus2 m)

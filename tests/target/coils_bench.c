@@ -1,7 +1,7 @@
 /*
  * The coil mapping on the Cortex-M4F: runs the workload of coils_sequence.h through a generated mapping
- * (MAGMPC_CC_PREFIX / _UPPER / _HEADER), counts instructions per call with TIM2 under -icount, checks on the
- * board that no current is NaN or over its limit, and writes every current to "coils_results.bin" for the
+ * (MAGMPC_CC_HEADER, whose descriptor binds it), counts instructions per call with TIM2 under -icount, checks
+ * on the board that no current is NaN or over its limit, and writes every current to "coils_results.bin" for the
  * host to compare with its own build of the same mapping (tests/coils/coils_target_check).
  */
 #include <stdint.h>
@@ -9,15 +9,12 @@
 #include "coils_sequence.h"
 #include "semihosting.h"
 #include "timer.h"
+#define MAGMPC_BIND_COILS /* the mapping under magmpc_mapping_* / MAGMPC_MAPPING_* (its header's descriptor) */
 #include MAGMPC_CC_HEADER
 
-#define CC_CAT2(a, b) a##b
-#define CC_CAT(a, b) CC_CAT2(a, b)
-#define CC(name) CC_CAT(MAGMPC_CC_PREFIX, name)
-#define CCU(name) CC_CAT(MAGMPC_CC_UPPER, name)
-#define NC CCU(_NUM_COILS)
+#define NC MAGMPC_MAPPING_NUM_COILS
 
-typedef CC(_real) real;
+typedef magmpc_mapping_real real;
 
 typedef struct {
     float currents[NC];
@@ -25,13 +22,13 @@ typedef struct {
     uint32_t instructions;
 } coils_record;
 
-static CC(_workspace) ws;
+static magmpc_mapping_workspace ws;
 static coils_record record;
 
 static int check(const real I[NC]) {
     int e, bad = 0;
     for (e = 0; e < NC; ++e)
-        if (!(I[e] == I[e]) || I[e] > CC(_current_max)(e) || I[e] < -CC(_current_max)(e)) bad = 1;
+        if (!(I[e] == I[e]) || I[e] > magmpc_mapping_current_max(e) || I[e] < -magmpc_mapping_current_max(e)) bad = 1;
     return bad;
 }
 
@@ -69,14 +66,14 @@ int main(void) {
     if (file < 0) semihosting_exit(2);
     semihosting_write(file, &magic, sizeof magic);
     timer_start();
-    CC(_init)(&ws);
+    magmpc_mapping_init(&ws);
     for (k = 0; k < COILS_SEQ_ROLL_TICKS; ++k) {
         const coils_roll_input in = coils_seq_roll(k);
         const real p[3] = {(real)in.position[0], (real)in.position[1], (real)in.position[2]};
         uint32_t t0, dt;
         int status;
         t0 = timer_now();
-        status = CC(_roll)(&ws, p, (real)in.v, (real)in.theta, I, 0);
+        status = magmpc_mapping_roll(&ws, p, (real)in.v, (real)in.theta, I, 0);
         dt = timer_now() - t0;
         roll_sum += dt;
         if (dt > roll_max) roll_max = dt;
@@ -84,18 +81,18 @@ int main(void) {
         emit(file, I, status, dt);
     }
     /* the same sequence split: a plan and a tick per step (each timed), from a fresh workspace */
-    CC(_init)(&ws);
+    magmpc_mapping_init(&ws);
     for (k = 0; k < COILS_SEQ_ROLL_TICKS; ++k) {
         const coils_roll_input in = coils_seq_roll(k);
         const real p[3] = {(real)in.position[0], (real)in.position[1], (real)in.position[2]};
         uint32_t t0, dt;
         t0 = timer_now();
-        CC(_roll_plan)(&ws, p, (real)in.v, (real)in.theta, 0);
+        magmpc_mapping_roll_plan(&ws, p, (real)in.v, (real)in.theta, 0);
         dt = timer_now() - t0;
         plan_sum += dt;
         if (dt > plan_max) plan_max = dt;
         t0 = timer_now();
-        CC(_roll_tick)(&ws, I, 0);
+        magmpc_mapping_roll_tick(&ws, I, 0);
         dt = timer_now() - t0;
         tick_sum += dt;
         if (dt > tick_max) tick_max = dt;
@@ -108,7 +105,7 @@ int main(void) {
         uint32_t t0, dt;
         int status;
         t0 = timer_now();
-        status = CC(_currents)(&ws, p, B, 0, I, 0);
+        status = magmpc_mapping_currents(&ws, p, B, 0, I, 0);
         dt = timer_now() - t0;
         map_sum += dt;
         if (dt > map_max) map_max = dt;

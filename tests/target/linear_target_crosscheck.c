@@ -5,29 +5,27 @@
  * instruction count of the solve to "results.bin". The host harness (NAME_crosscheck --qemu, the linear one)
  * writes the instances, runs QEMU and compares.
  *
- * Compiled into every solver's target program with MAGMPC_CC_PREFIX, MAGMPC_CC_UPPER and MAGMPC_CC_HEADER;
+ * Compiled into every solver's target program with MAGMPC_CC_HEADER (the solver's header, whose descriptor
+ * binds it);
  * the program when the generated header's model is ltv or lti.
  */
 #include <stdint.h>
 
+#define MAGMPC_BIND_MPC /* the solver under magmpc_mpc_* / MAGMPC_MPC_* (its header's descriptor) */
 #include MAGMPC_CC_HEADER
 
-#define CC_CAT2(a, b) a##b
-#define CC_CAT(a, b) CC_CAT2(a, b)
-#define CC(name) CC_CAT(MAGMPC_CC_PREFIX, name)
-#define CCU(name) CC_CAT(MAGMPC_CC_UPPER, name)
 
 /* The program for a linear solver (the generated header's <PREFIX>_MODEL); empty otherwise. */
-#if CCU(_MODEL) != MAGMPC_MODEL_UNICYCLE
+#if MAGMPC_MPC_MODEL != MAGMPC_MODEL_UNICYCLE
 #include "record_io.h"
 #include "timer.h"
 
-#define N CCU(_N)
-#define NX CCU(_NX)
-#define NU CCU(_NU)
+#define N MAGMPC_MPC_N
+#define NX MAGMPC_MPC_NX
+#define NU MAGMPC_MPC_NU
 #define FILE_MAGIC 0x4c494e32u /* "LIN2": the records carry the input in force */
 
-typedef CC(_real) real;
+typedef magmpc_mpc_real real;
 
 /* One instance as the host writes it (float32 throughout; a missing bound is ±1e30). */
 typedef struct {
@@ -54,16 +52,16 @@ typedef struct {
     uint32_t solve_instructions; /* set_dynamics + set_bounds + set_previous_input + solve + get_input */
 } result_record;
 
-static CC(_workspace) workspace;
+static magmpc_mpc_workspace workspace;
 static instance_record in;
 static result_record out;
-static CC(_settings) settings;
+static magmpc_mpc_settings settings;
 
 /* The calls of one instance; returns the first failing one's code (0: all accepted). */
-static int load_and_solve(CC(_info) * info) {
+static int load_and_solve(magmpc_mpc_info * info) {
     real x0[NX];
     int k, i, rc;
-#if CCU(_MODEL) == MAGMPC_MODEL_LTV
+#if MAGMPC_MPC_MODEL == MAGMPC_MODEL_LTV
     static real A[N][NX][NX], B[N][NX][NU];
     int j;
     for (k = 0; k < N; ++k)
@@ -71,7 +69,7 @@ static int load_and_solve(CC(_info) * info) {
             for (j = 0; j < NX; ++j) A[k][i][j] = (real)in.A[k][i][j];
             for (j = 0; j < NU; ++j) B[k][i][j] = (real)in.B[k][i][j];
         }
-    rc = CC(_set_dynamics)(&workspace, (const real(*)[NX][NX])A, (const real(*)[NX][NU])B);
+    rc = magmpc_mpc_set_dynamics(&workspace, (const real(*)[NX][NX])A, (const real(*)[NX][NU])B);
     if (rc != 0) return rc;
 #endif
     if (in.has_bounds != 0.0f) {
@@ -87,39 +85,39 @@ static int load_and_solve(CC(_info) * info) {
             }
         }
         /* C99 does not add const to a pointer to array rows implicitly: the casts a C caller writes. */
-        rc = CC(_set_bounds)(&workspace, (const real(*)[NU])ul, (const real(*)[NU])uh, (const real(*)[NX])xl,
+        rc = magmpc_mpc_set_bounds(&workspace, (const real(*)[NU])ul, (const real(*)[NU])uh, (const real(*)[NX])xl,
                              (const real(*)[NX])xh);
         if (rc != 0) return rc;
     }
     {
         real up[NU];
         for (i = 0; i < NU; ++i) up[i] = (real)in.u_prev[i];
-        rc = CC(_set_previous_input)(&workspace, in.has_previous_input != 0.0f ? up : NULL);
+        rc = magmpc_mpc_set_previous_input(&workspace, in.has_previous_input != 0.0f ? up : NULL);
         if (rc != 0) return rc;
     }
     for (i = 0; i < NX; ++i) x0[i] = (real)in.x0[i];
-    return CC(_solve)(&workspace, x0, info);
+    return magmpc_mpc_solve(&workspace, x0, info);
 }
 
 static void run_instance(void) {
     real x[N + 1][NX], u[N][NU], input[NU];
-    CC(_info) info;
+    magmpc_mpc_info info;
     uint32_t t0;
     int k, i;
-    if (in.cold_start != 0.0f) CC(_init)(&workspace, &settings);
+    if (in.cold_start != 0.0f) magmpc_mpc_init(&workspace, &settings);
     info.status = 0;
     info.iterations = 0;
     t0 = timer_now();
     out.rc = load_and_solve(&info);
-    CC(_get_input)(&workspace, input);
+    magmpc_mpc_get_input(&workspace, input);
     out.solve_instructions = timer_now() - t0;
-    CC(_get_trajectory)(&workspace, x, u);
+    magmpc_mpc_get_trajectory(&workspace, x, u);
     for (k = 0; k < N; ++k)
         for (i = 0; i < NU; ++i) out.u[k][i] = (float)u[k][i];
     for (i = 0; i < NU; ++i) out.input[i] = (float)input[i];
     out.status = info.status;
     out.iterations = info.iterations;
-#if CCU(_METHOD) == MAGMPC_METHOD_ADMM
+#if MAGMPC_MPC_METHOD == MAGMPC_METHOD_ADMM
     out.polished = info.polished;
 #else
     out.polished = 0;
@@ -135,7 +133,7 @@ int main(void) {
     if (rc != 0) return rc;
     if (header[2] != (uint32_t)N || header[3] != (uint32_t)NX || header[4] != (uint32_t)NU)
         return record_fail(&files, ": instances.bin does not match this solver\n", 3);
-    CC(_default_settings)(&settings);
+    magmpc_mpc_default_settings(&settings);
     return record_run(&files, header[1], &in, sizeof in, &out, sizeof out, run_instance);
 }
 

@@ -4,28 +4,26 @@
  * obstacles and the command in force, solve, take the command), and writes inputs, status and instruction counts to
  * "results.bin". The host harness (NAME_crosscheck --qemu) writes the instances, runs QEMU and compares.
  *
- * Compiled into every solver's target program with MAGMPC_CC_PREFIX, MAGMPC_CC_UPPER and MAGMPC_CC_HEADER;
+ * Compiled into every solver's target program with MAGMPC_CC_HEADER (the solver's header, whose descriptor
+ * binds it);
  * the program when the generated header's model is the unicycle.
  */
 #include <stdint.h>
 
+#define MAGMPC_BIND_MPC /* the solver under magmpc_mpc_* / MAGMPC_MPC_* (its header's descriptor) */
 #include MAGMPC_CC_HEADER
 
-#define CC_CAT2(a, b) a##b
-#define CC_CAT(a, b) CC_CAT2(a, b)
-#define CC(name) CC_CAT(MAGMPC_CC_PREFIX, name)
-#define CCU(name) CC_CAT(MAGMPC_CC_UPPER, name)
 
 /* The program for a unicycle solver (the generated header's <PREFIX>_MODEL); empty otherwise. */
-#if CCU(_MODEL) == MAGMPC_MODEL_UNICYCLE
+#if MAGMPC_MPC_MODEL == MAGMPC_MODEL_UNICYCLE
 #include "record_io.h"
 #include "timer.h"
 
-#define N CCU(_N)
-#define MAX_OBS (CCU(_MAX_OBSTACLES) > 0 ? CCU(_MAX_OBSTACLES) : 1)
+#define N MAGMPC_MPC_N
+#define MAX_OBS (MAGMPC_MPC_MAX_OBSTACLES > 0 ? MAGMPC_MPC_MAX_OBSTACLES : 1)
 #define FILE_MAGIC 0x4d504332u /* "MPC2" */
 
-typedef CC(_real) real;
+typedef magmpc_mpc_real real;
 
 /* One instance as the host writes it (float32 throughout, whatever the solver's precision). */
 typedef struct {
@@ -48,21 +46,21 @@ typedef struct {
     uint32_t solve_instructions;
 } result_record;
 
-static CC(_workspace) workspace;
+static magmpc_mpc_workspace workspace;
 static instance_record in;
 static result_record out;
 
 /* Settings for a cold start: the spec's, or a fixed iteration count for per-iteration measurements
    (flags bit 0: no polishing and tolerances of 0, so exactly max_iterations iterations run), or another cap
    (the budget's check). */
-static CC(_settings) settings;
+static magmpc_mpc_settings settings;
 
 static void replan(void) {
     real xr[N + 1], yr[N + 1], tr[N + 1];
     real cx[MAX_OBS], cy[MAX_OBS], r[MAX_OBS];
     real state[3], u[2], previous[2];
     real xs[N + 1][3], us[N][2];
-    CC(_info) info;
+    magmpc_mpc_info info;
     uint32_t t0, t1, t2;
     int k, j;
     const int count = (int)in.num_obstacles;
@@ -79,18 +77,18 @@ static void replan(void) {
     for (k = 0; k < 3; ++k) state[k] = (real)in.state[k];
     previous[0] = (real)in.previous_input[0];
     previous[1] = (real)in.previous_input[1];
-    if (in.cold_start != 0.0f) CC(_init)(&workspace, &settings);
+    if (in.cold_start != 0.0f) magmpc_mpc_init(&workspace, &settings);
     t0 = timer_now();
-    CC(_set_reference)(&workspace, xr, yr, tr);
-    CC(_set_obstacles)(&workspace, count, cx, cy, r);
-    CC(_set_previous_input)(&workspace, in.has_previous_input != 0.0f ? previous : 0);
+    magmpc_mpc_set_reference(&workspace, xr, yr, tr);
+    magmpc_mpc_set_obstacles(&workspace, count, cx, cy, r);
+    magmpc_mpc_set_previous_input(&workspace, in.has_previous_input != 0.0f ? previous : 0);
     t1 = timer_now();
-    CC(_solve)(&workspace, state, &info);
+    magmpc_mpc_solve(&workspace, state, &info);
     t2 = timer_now();
-    CC(_get_command)(&workspace, u);
+    magmpc_mpc_get_command(&workspace, u);
     out.replan_instructions = timer_now() - t0;
     out.solve_instructions = t2 - t1;
-    CC(_get_trajectory)(&workspace, xs, us);
+    magmpc_mpc_get_trajectory(&workspace, xs, us);
     for (k = 0; k < N; ++k) {
         out.u[k][0] = (float)us[k][0];
         out.u[k][1] = (float)us[k][1];
@@ -99,7 +97,7 @@ static void replan(void) {
     out.command[1] = (float)u[1];
     out.status = info.status;
     out.iterations = info.iterations;
-#if CCU(_METHOD) == MAGMPC_METHOD_ADMM
+#if MAGMPC_MPC_METHOD == MAGMPC_METHOD_ADMM
     out.polished = info.polished;
 #else
     out.polished = 0;
@@ -115,10 +113,10 @@ int main(void) {
     if (rc != 0) return rc;
     if (header[2] != (uint32_t)N || header[3] != (uint32_t)MAX_OBS)
         return record_fail(&files, ": instances.bin does not match this solver\n", 3);
-    CC(_default_settings)(&settings);
+    magmpc_mpc_default_settings(&settings);
     if (header[4] > 0) settings.max_iterations = (int)header[4];
     if (header[5] & 1u) {
-#if CCU(_METHOD) == MAGMPC_METHOD_ADMM
+#if MAGMPC_MPC_METHOD == MAGMPC_METHOD_ADMM
         settings.polish = 0;
 #else
         settings.eps_mu = 0;

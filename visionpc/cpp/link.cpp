@@ -85,6 +85,20 @@ std::vector<Frame> Receiver::push(const std::uint8_t* data, std::size_t length) 
     return frames;
 }
 
+std::string fault_names(std::uint32_t faults) {
+    if (faults == 0) return "none";
+    std::string out;
+    for (int bit = 0; bit < 32; ++bit) {
+        const std::uint32_t b = 1u << bit;
+        if (!(faults & b)) continue;
+        const char* name = magmpc_link_Fault_name(static_cast<magmpc_link_Fault>(b));
+        // nanopb names a value outside the enum "unknown"
+        const std::string text = name && std::string(name) != "unknown" ? name : "bit " + std::to_string(bit);
+        out += (out.empty() ? "" : "|") + text;
+    }
+    return out;
+}
+
 const char* reject_name(magmpc_link_event kind) {
     switch (kind) {
         case MAGMPC_LINK_ERR_OVERSIZE: return "oversize";

@@ -44,6 +44,10 @@ private:
     std::uint32_t foreign_version_ = 0;
 };
 
+/// The fault and condition bits of Telemetry.faults by name, as the .proto's enum Fault spells them
+/// ("FAULT_POSE_TIMEOUT|FAULT_COILS"; "none" for 0; an unknown bit as "bit N").
+std::string fault_names(std::uint32_t faults);
+
 /// The name of a rejection kind ("crc", "cobs", …) for messages and logs.
 const char* reject_name(magmpc_link_event kind);
 

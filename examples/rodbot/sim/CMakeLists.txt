@@ -6,9 +6,8 @@ target_include_directories(rodbot_sim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rodbot_sim_core PUBLIC rodbot_mpc rodbot_mpc_fast rodbot_mpc_fast_rate magmpc_controller magmpc_yaml magmpc_link nlohmann_json::nlohmann_json Eigen3::Eigen
   PRIVATE magmpc_sanitizers)
 # The field through the coil mapping the firmware flashes (firmware/CMakeLists.txt).
-string(TOUPPER ${MAGMPC_FIRMWARE_COILS} coils_upper)
 target_link_libraries(rodbot_sim_core PRIVATE ${MAGMPC_FIRMWARE_COILS} magmpc_host_field_model)
-target_compile_definitions(rodbot_sim_core PRIVATE RODBOT_SIM_COILS=${MAGMPC_FIRMWARE_COILS} RODBOT_SIM_COILS_U=${coils_upper}
+target_compile_definitions(rodbot_sim_core PRIVATE RODBOT_SIM_COILS_DESCRIPTOR=${MAGMPC_FIRMWARE_COILS}_descriptor
   RODBOT_SIM_COILS_HEADER="${MAGMPC_FIRMWARE_COILS}.h" RODBOT_SIM_COILS_SPEC="${MAGMPC_FIRMWARE_COILS_SPEC_PATH}"
   RODBOT_SIM_COILS_DATA="${MAGMPC_FIRMWARE_COILS_DATA_DIR}")
 magmpc_strict_cxx(rodbot_sim_core)

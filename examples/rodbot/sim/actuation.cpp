@@ -15,64 +15,62 @@ namespace rodbot {
 
 namespace {
 
-/// Binds a generated MPC solver (prefix P, upper-case U) to MpcSolver.
-#define RODBOT_BIND_SOLVER(P, U)                                                                                      \
-    class P##_solver final : public MpcSolver {                                                                       \
-    public:                                                                                                           \
-        using real = P##_real;                                                                                        \
-        P##_solver() { reset(); }                                                                                     \
-        int horizon() const override { return U##_N; }                                                                \
-        double sample_time() const override { return U##_SAMPLE_TIME; }                                               \
-        int max_obstacles() const override { return U##_MAX_OBSTACLES; }                                              \
-        int status_solved() const override { return U##_SOLVED; }                                                     \
-        int status_infeasible() const override { return U##_PRIMAL_INFEASIBLE; }                                      \
-        int max_iterations() const override { return ws_->settings.max_iterations; }                                  \
-        void set_obstacles_at_prediction(bool at) override {                                                          \
-            P##_set_obstacle_linearization(ws_.get(), at ? U##_OBSTACLES_AT_PREDICTION : U##_OBSTACLES_AT_REFERENCE); \
-        }                                                                                                             \
-        void reset() override { P##_init(ws_.get(), nullptr); }                                                       \
-        MpcOutput solve(const std::vector<std::array<double, 3>>& ref, const std::vector<Obstacle>& obs,              \
-                        const std::array<double, 3>& state, const std::array<double, 2>& command) override {          \
-            real xr[U##_N + 1], yr[U##_N + 1], tr[U##_N + 1];                                                         \
-            for (int k = 0; k <= U##_N; ++k) {                                                                        \
-                xr[k] = static_cast<real>(ref[static_cast<std::size_t>(k)][0]);                                       \
-                yr[k] = static_cast<real>(ref[static_cast<std::size_t>(k)][1]);                                       \
-                tr[k] = static_cast<real>(ref[static_cast<std::size_t>(k)][2]);                                       \
-            }                                                                                                         \
-            real cx[U##_MAX_OBSTACLES + 1], cy[U##_MAX_OBSTACLES + 1], r[U##_MAX_OBSTACLES + 1];                       \
-            const int n = static_cast<int>(std::min<std::size_t>(obs.size(), U##_MAX_OBSTACLES));                     \
-            for (int j = 0; j < n; ++j) {                                                                             \
-                cx[j] = static_cast<real>(obs[static_cast<std::size_t>(j)].x);                                        \
-                cy[j] = static_cast<real>(obs[static_cast<std::size_t>(j)].y);                                        \
-                r[j] = static_cast<real>(obs[static_cast<std::size_t>(j)].radius);                                    \
-            }                                                                                                         \
-            const real s[3] = {static_cast<real>(state[0]), static_cast<real>(state[1]), static_cast<real>(state[2])}; \
-            MpcOutput out{};                                                                                          \
-            P##_info info;                                                                                            \
-            P##_set_reference(ws_.get(), xr, yr, tr);                                                                 \
-            P##_set_obstacles(ws_.get(), n, cx, cy, r);                                                               \
-            const real u0[2] = {static_cast<real>(command[0]), static_cast<real>(command[1])};                        \
-            P##_set_previous_input(ws_.get(), u0);                                                                    \
-            out.error = P##_solve(ws_.get(), s, &info);                                                               \
-            out.status = info.status;                                                                                 \
-            out.iterations = info.iterations;                                                                         \
-            real u[2];                                                                                                \
-            P##_get_command(ws_.get(), u);                                                                            \
-            out.v = u[0];                                                                                             \
-            out.omega = u[1];                                                                                         \
-            real px[U##_N + 1][3], pu[U##_N][2];                                                                      \
-            P##_get_trajectory(ws_.get(), px, pu);                                                                    \
-            for (int k = 0; k <= U##_N; ++k) out.predicted.push_back({px[k][0], px[k][1]});                           \
-            return out;                                                                                               \
-        }                                                                                                             \
-                                                                                                                      \
-    private:                                                                                                          \
-        std::unique_ptr<P##_workspace> ws_ = std::make_unique<P##_workspace>();                                       \
-    };
+/// Binds a generated MPC solver to MpcSolver through its descriptor (the generated <prefix>_descriptor: sizes,
+/// sample time, entry points), the same code for every solver.
+template <class D>
+class BoundSolver final : public MpcSolver {
+public:
+    using real = typename D::real;
+    BoundSolver() { reset(); }
+    int horizon() const override { return D::N; }
+    double sample_time() const override { return D::sample_time; }
+    int max_obstacles() const override { return D::max_obstacles; }
+    int status_solved() const override { return MAGMPC_STATUS_SOLVED; }
+    int status_infeasible() const override { return MAGMPC_STATUS_PRIMAL_INFEASIBLE; }
+    int max_iterations() const override { return ws_->settings.max_iterations; }
+    void set_obstacles_at_prediction(bool at) override {
+        D::set_obstacle_linearization(ws_.get(),
+                                      at ? MAGMPC_UNICYCLE_OBSTACLES_AT_PREDICTION : MAGMPC_UNICYCLE_OBSTACLES_AT_REFERENCE);
+    }
+    void reset() override { D::init(ws_.get(), nullptr); }
+    MpcOutput solve(const std::vector<std::array<double, 3>>& ref, const std::vector<Obstacle>& obs,
+                    const std::array<double, 3>& state, const std::array<double, 2>& command) override {
+        real xr[D::N + 1], yr[D::N + 1], tr[D::N + 1];
+        for (int k = 0; k <= D::N; ++k) {
+            xr[k] = static_cast<real>(ref[static_cast<std::size_t>(k)][0]);
+            yr[k] = static_cast<real>(ref[static_cast<std::size_t>(k)][1]);
+            tr[k] = static_cast<real>(ref[static_cast<std::size_t>(k)][2]);
+        }
+        real cx[D::max_obstacles + 1], cy[D::max_obstacles + 1], r[D::max_obstacles + 1];
+        const int n = static_cast<int>(std::min<std::size_t>(obs.size(), D::max_obstacles));
+        for (int j = 0; j < n; ++j) {
+            cx[j] = static_cast<real>(obs[static_cast<std::size_t>(j)].x);
+            cy[j] = static_cast<real>(obs[static_cast<std::size_t>(j)].y);
+            r[j] = static_cast<real>(obs[static_cast<std::size_t>(j)].radius);
+        }
+        const real s[3] = {static_cast<real>(state[0]), static_cast<real>(state[1]), static_cast<real>(state[2])};
+        MpcOutput out{};
+        typename D::info info;
+        D::set_reference(ws_.get(), xr, yr, tr);
+        D::set_obstacles(ws_.get(), n, cx, cy, r);
+        const real u0[2] = {static_cast<real>(command[0]), static_cast<real>(command[1])};
+        D::set_previous_input(ws_.get(), u0);
+        out.error = D::solve(ws_.get(), s, &info);
+        out.status = info.status;
+        out.iterations = info.iterations;
+        real u[2];
+        D::get_command(ws_.get(), u);
+        out.v = u[0];
+        out.omega = u[1];
+        real px[D::N + 1][3], pu[D::N][2];
+        D::get_trajectory(ws_.get(), px, pu);
+        for (int k = 0; k <= D::N; ++k) out.predicted.push_back({px[k][0], px[k][1]});
+        return out;
+    }
 
-RODBOT_BIND_SOLVER(rodbot_mpc, RODBOT_MPC)
-RODBOT_BIND_SOLVER(rodbot_mpc_fast, RODBOT_MPC_FAST)
-RODBOT_BIND_SOLVER(rodbot_mpc_fast_rate, RODBOT_MPC_FAST_RATE)
+private:
+    std::unique_ptr<typename D::workspace> ws_ = std::make_unique<typename D::workspace>();
+};
 
 class IdealField final : public FieldDriver {
 public:
@@ -87,21 +85,19 @@ private:
     Scenario s_;
 };
 
-#define RODBOT_CAT2(a, b) a##b
-#define RODBOT_CAT(a, b) RODBOT_CAT2(a, b)
-#define RODBOT_COILS(name) RODBOT_CAT(RODBOT_SIM_COILS, name)
-
-/// The field of the firmware's coil mapping (RODBOT_SIM_COILS / RODBOT_SIM_COILS_U: the generated mapping's
-/// prefix), as the host model of the coil system says its currents make it where the robot is.
+/// The field of the firmware's coil mapping (RODBOT_SIM_COILS_DESCRIPTOR: the generated mapping's descriptor), as
+/// the host model of the coil system says its currents make it where the robot is.
 class CoilField final : public FieldDriver {
+    using D = RODBOT_SIM_COILS_DESCRIPTOR;
+
 public:
-    explicit CoilField(double dt) : felt_(dt) { RODBOT_COILS(_init)(&ws_); }
+    explicit CoilField(double dt) : felt_(dt) { D::init(&ws_); }
     FieldTick tick(double x, double y, double v, double theta, double robot_x, double robot_y) override {
         const float p[3] = {static_cast<float>(x * 1e-3), static_cast<float>(y * 1e-3), 0.0f};
-        float currents[RODBOT_CAT(RODBOT_SIM_COILS_U, _NUM_COILS)];
-        RODBOT_COILS(_roll_info) info;
-        const int status = RODBOT_COILS(_roll)(&ws_, p, static_cast<float>(v * 1e-3), static_cast<float>(theta), currents, &info);
-        FieldTick out = felt_.feel(currents, RODBOT_CAT(RODBOT_SIM_COILS_U, _NUM_COILS), robot_x, robot_y, theta);
+        float currents[D::num_coils];
+        D::roll_info info;
+        const int status = D::roll(&ws_, p, static_cast<float>(v * 1e-3), static_cast<float>(theta), currents, &info);
+        FieldTick out = felt_.feel(currents, D::num_coils, robot_x, robot_y, theta);
         out.status = status;
         out.capped = info.frequency_capped != 0;
         return out;
@@ -109,7 +105,7 @@ public:
 
 private:
     FeltField felt_;
-    RODBOT_COILS(_workspace) ws_{};
+    D::workspace ws_{};
 };
 
 }  // namespace
@@ -157,9 +153,9 @@ FieldTick FeltField::feel(const float* currents, int count, double robot_x, doub
 }
 
 std::unique_ptr<MpcSolver> make_solver(const std::string& name) {
-    if (name == "rodbot_mpc") return std::make_unique<rodbot_mpc_solver>();
-    if (name == "rodbot_mpc_fast") return std::make_unique<rodbot_mpc_fast_solver>();
-    if (name == "rodbot_mpc_fast_rate") return std::make_unique<rodbot_mpc_fast_rate_solver>();
+    if (name == rodbot_mpc_descriptor::name) return std::make_unique<BoundSolver<rodbot_mpc_descriptor>>();
+    if (name == rodbot_mpc_fast_descriptor::name) return std::make_unique<BoundSolver<rodbot_mpc_fast_descriptor>>();
+    if (name == rodbot_mpc_fast_rate_descriptor::name) return std::make_unique<BoundSolver<rodbot_mpc_fast_rate_descriptor>>();
     throw std::invalid_argument("no generated solver " + name);
 }
 

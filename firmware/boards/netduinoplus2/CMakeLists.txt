@@ -13,8 +13,6 @@ project(magmpc_firmware C)
 set(strict -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror -Wvla)
 set(fw ${MAGMPC_FIRMWARE_DIR})
 set(board ${fw}/boards/netduinoplus2)
-string(TOUPPER ${MAGMPC_FW_MPC} mpc_upper)
-string(TOUPPER ${MAGMPC_FW_COILS} coils_upper)
 
 add_library(fw_nanopb STATIC ${MAGMPC_NANOPB_DIR}/pb_common.c ${MAGMPC_NANOPB_DIR}/pb_encode.c
   ${MAGMPC_NANOPB_DIR}/pb_decode.c ${MAGMPC_PB_DIR}/magmpc_link.pb.c)
@@ -27,8 +25,7 @@ add_executable(${MAGMPC_FW_NAME}.elf ${board}/firmware_main.c ${board}/board_hal
   ${MAGMPC_FW_MPC_DIR}/${MAGMPC_FW_MPC}.c ${MAGMPC_FW_COILS_DIR}/${MAGMPC_FW_COILS}.c)
 target_include_directories(${MAGMPC_FW_NAME}.elf PRIVATE ${board} ${fw}/app ${fw}/control ${fw}/hal ${MAGMPC_PROTOCOL_DIR} ${MAGMPC_FW_MPC_DIR}
   ${MAGMPC_FW_COILS_DIR} ${MAGMPC_RUNTIME_INCLUDE})
-target_compile_definitions(${MAGMPC_FW_NAME}.elf PRIVATE MAGMPC_APP_MPC=${MAGMPC_FW_MPC} MAGMPC_APP_MPC_U=${mpc_upper}
-  MAGMPC_APP_MPC_HEADER="${MAGMPC_FW_MPC}.h" MAGMPC_APP_COILS=${MAGMPC_FW_COILS} MAGMPC_APP_COILS_U=${coils_upper}
+target_compile_definitions(${MAGMPC_FW_NAME}.elf PRIVATE MAGMPC_APP_MPC_HEADER="${MAGMPC_FW_MPC}.h"
   MAGMPC_APP_COILS_HEADER="${MAGMPC_FW_COILS}.h" MAGMPC_BOARD_LOCKSTEP=$<BOOL:${MAGMPC_FW_LOCKSTEP}>)
 target_compile_options(${MAGMPC_FW_NAME}.elf PRIVATE ${strict} -O2 -ffp-contract=off -fno-math-errno -fstack-usage
   -ffunction-sections -fdata-sections)

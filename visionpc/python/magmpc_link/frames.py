@@ -67,3 +67,16 @@ def params(pose_timeout_ms=None, replan_period_ms=None, telemetry_period_ms=None
 def kind(frame) -> str:
     """The payload's name: pose, reference, obstacles, arm, params, telemetry, ready (or None)."""
     return frame.WhichOneof("payload")
+
+
+def fault_names(faults: int) -> str:
+    """The fault and condition bits of Telemetry.faults by name, as the .proto's enum Fault spells them
+    ("FAULT_POSE_TIMEOUT|FAULT_COILS"; "none" for 0; an unknown bit as "bit N"), as magmpc::link::fault_names."""
+    if faults == 0:
+        return "none"
+    names = []
+    for bit in range(32):
+        b = 1 << bit
+        if faults & b:
+            names.append(pb.Fault.Name(b) if b in pb.Fault.values() else f"bit {bit}")
+    return "|".join(names)

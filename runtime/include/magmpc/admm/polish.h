@@ -5,6 +5,15 @@
  * Between rounds the guess is corrected as in a primal-dual active-set method; an active terminal ellipsoid
  * is linearised on its tangent plane. A polished point is kept only when it meets the complementarity of its
  * hard rows, the penalty's subdifferential on its soft rows, and beats the ADMM tolerance by far.
+ *
+ * Two polishers, one per method, on purpose: what they share — the optimality tests of a candidate on its
+ * active set (magmpc/qp/optimality.h) and the Riccati factorisation and solve each multiplier step runs on
+ * (magmpc/qp/riccati.h) — is written once; the rest follows the method's iterate and rows. ADMM guesses the active set from (z, y) by OSQP's rule on bounds
+ * it holds as lo/hi pairs, from an iterate only good to its loose tolerance, so it must beat that tolerance by
+ * far before a point is kept; the interior point reads it from slacks against multipliers on rows whose sides
+ * it knows (magmpc/ipm/rows.h), from an iterate already near the optimum, and its acceptance is its own
+ * termination test. Their penalties and acceptance factors are tuned for those iterates, and named for their
+ * method (MAGMPC_ADMM_POLISH_*, MAGMPC_IPM_POLISH_*).
  */
 #ifndef MAGMPC_ADMM_POLISH_H
 #define MAGMPC_ADMM_POLISH_H
@@ -16,19 +25,19 @@
    and tries a rejected polish once more at a lower one still, where the steps keep more digits at the price of
    slower multiplier steps. */
 #if MAGMPC_REAL_IS_FLOAT
-#define MAGMPC_POLISH_RHO MAGMPC_R(1e4)
-#define MAGMPC_POLISH_RHO_RETRY MAGMPC_R(1e2)
-#define MAGMPC_POLISH_ACCEPT_SCALE MAGMPC_R(0.1)
+#define MAGMPC_ADMM_POLISH_RHO MAGMPC_R(1e4)
+#define MAGMPC_ADMM_POLISH_RHO_RETRY MAGMPC_R(1e2)
+#define MAGMPC_ADMM_POLISH_ACCEPT_SCALE MAGMPC_R(0.1)
 #else
-#define MAGMPC_POLISH_ACCEPT_SCALE MAGMPC_R(1e-3)
-#define MAGMPC_POLISH_RHO MAGMPC_R(1e6)
+#define MAGMPC_ADMM_POLISH_ACCEPT_SCALE MAGMPC_R(1e-3)
+#define MAGMPC_ADMM_POLISH_RHO MAGMPC_R(1e6)
 #endif
 /* Method-of-multipliers steps per round at most. */
-#define MAGMPC_POLISH_ITERATIONS 8
+#define MAGMPC_ADMM_POLISH_ITERATIONS 8
 /* Polishing rounds at most (each a factorisation and multiplier steps): the first on the guessed active set,
    the others after correcting it (wrong-sign multipliers released, violated rows fixed) or re-linearising an
    active ellipsoid's tangent plane. */
-#define MAGMPC_POLISH_ROUNDS 3
+#define MAGMPC_ADMM_POLISH_ROUNDS 3
 
 /*
  * Active-set guess of one row (OSQP's rule): lower if c − lo < −y, upper if hi − c < y. Sets the row's
@@ -225,20 +234,20 @@ MAGMPC_COLD static int magmpc_admm_polish_at(MAGMPC_WS_T* w, const magmpc_qp_cos
     ellipsoid_active = magmpc_admm_ellipsoid_active(w, c);
     if (ellipsoid_active) ok = ok && magmpc_admm_tangent_row(w, c, ellipsoid_rows, 1);
     w->iterate.rho = polish_rho / MAGMPC_RHO_EQUALITY_SCALE; /* active rows are equalities: they get polish_rho */
-    for (round = 0; ok && round < MAGMPC_POLISH_ROUNDS; ++round) {
+    for (round = 0; ok && round < MAGMPC_ADMM_POLISH_ROUNDS; ++round) {
         if (round > 0) { /* another round only for a corrected active set or a re-linearised tangent */
             const int refined = magmpc_admm_refine_active_set(w, c, settings->eps_abs);
             if (!refined && !ellipsoid_active) break;
             if (ellipsoid_active) ok = magmpc_admm_tangent_row(w, c, ellipsoid_rows, 0);
         }
         ok = ok && magmpc_admm_factor(w, c, settings->sigma, 0);
-        for (it = 0; ok && it < MAGMPC_POLISH_ITERATIONS; ++it) {
+        for (it = 0; ok && it < MAGMPC_ADMM_POLISH_ITERATIONS; ++it) {
             magmpc_real gap;
             magmpc_admm_step(w, settings->sigma);
             /* α = 1 and v fixed at the bound: the update is y ← y + ρ(Cz̃ − b), the method of multipliers,
                done once the active rows are met far inside the tolerance. */
             gap = magmpc_admm_update(w, c, MAGMPC_R(1.0));
-            if (it > 0 && gap <= MAGMPC_R(0.01) * MAGMPC_POLISH_ACCEPT_SCALE * settings->eps_abs) break;
+            if (it > 0 && gap <= MAGMPC_R(0.01) * MAGMPC_ADMM_POLISH_ACCEPT_SCALE * settings->eps_abs) break;
         }
     }
     if (ellipsoid_active) ok = magmpc_admm_tangent_end(w, ellipsoid_rows, settings->eps_abs) && ok;
@@ -272,8 +281,8 @@ MAGMPC_COLD static int magmpc_admm_polish_at(MAGMPC_WS_T* w, const magmpc_qp_cos
            those of an early, rough iterate; the larger would loosen a relative test). */
         scale_p = magmpc_min(scale_p, scale_p_admm);
         scale_d = magmpc_min(scale_d, scale_d_admm);
-        if (ok && info->primal_residual <= MAGMPC_POLISH_ACCEPT_SCALE * (settings->eps_abs + settings->eps_rel * scale_p) &&
-            info->dual_residual <= MAGMPC_POLISH_ACCEPT_SCALE * (settings->eps_abs + settings->eps_rel * scale_d))
+        if (ok && info->primal_residual <= MAGMPC_ADMM_POLISH_ACCEPT_SCALE * (settings->eps_abs + settings->eps_rel * scale_p) &&
+            info->dual_residual <= MAGMPC_ADMM_POLISH_ACCEPT_SCALE * (settings->eps_abs + settings->eps_rel * scale_d))
             return 1;
         ok = 0;
     }
@@ -290,12 +299,12 @@ MAGMPC_COLD static int magmpc_admm_polish_at(MAGMPC_WS_T* w, const magmpc_qp_cos
 }
 
 
-/* Polishing at MAGMPC_POLISH_RHO, and for float32 once more at MAGMPC_POLISH_RHO_RETRY. Returns 1 when accepted. */
+/* Polishing at MAGMPC_ADMM_POLISH_RHO, and for float32 once more at MAGMPC_ADMM_POLISH_RHO_RETRY. Returns 1 when accepted. */
 static int magmpc_admm_polish(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGMPC_SETTINGS_T* settings,
                               MAGMPC_INFO_T* info, magmpc_real scale_p_admm, magmpc_real scale_d_admm) {
-    if (magmpc_admm_polish_at(w, c, settings, info, scale_p_admm, scale_d_admm, MAGMPC_POLISH_RHO)) return 1;
-#ifdef MAGMPC_POLISH_RHO_RETRY
-    if (magmpc_admm_polish_at(w, c, settings, info, scale_p_admm, scale_d_admm, MAGMPC_POLISH_RHO_RETRY)) return 1;
+    if (magmpc_admm_polish_at(w, c, settings, info, scale_p_admm, scale_d_admm, MAGMPC_ADMM_POLISH_RHO)) return 1;
+#ifdef MAGMPC_ADMM_POLISH_RHO_RETRY
+    if (magmpc_admm_polish_at(w, c, settings, info, scale_p_admm, scale_d_admm, MAGMPC_ADMM_POLISH_RHO_RETRY)) return 1;
 #endif
     return 0;
 }

@@ -4,8 +4,9 @@
  * the row weights multiplier/slack grow past what the Riccati step can resolve, and the last iterations gain
  * nothing. So the equality-constrained QP on that active set is solved instead — a few method-of-multipliers
  * steps, each a Newton step of the augmented Lagrangian on the Riccati step with a moderate penalty on the
- * active rows (a violated soft row enters as its fixed multiplier ±w) — and its point is kept only when it passes on its own: the hard rows met, every multiplier
- * right for its row (magmpc/qp/optimality.h), the reduced gradient within the tolerance.
+ * active rows (a violated soft row enters as its fixed multiplier ±w) — and its point is kept only when it
+ * passes on its own: the hard rows met, every multiplier right for its row (magmpc/qp/optimality.h), the
+ * reduced gradient within the tolerance. Why ADMM has a polisher of its own: magmpc/admm/polish.h.
  */
 #ifndef MAGMPC_IPM_POLISH_H
 #define MAGMPC_IPM_POLISH_H

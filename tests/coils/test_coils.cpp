@@ -25,19 +25,9 @@
 #include "../require_shared.h"
 #endif
 
-
 namespace magmpc::field_model {
 
-inline auto make_dipole8_zg_f64() { return magmpc::field_model::bind_coils<dipole8_zg_f64_descriptor>(); }
-inline auto make_dipole8_zg_f32() { return magmpc::field_model::bind_coils<dipole8_zg_f32_descriptor>(); }
-inline auto make_dipole8_fo_f64() { return magmpc::field_model::bind_coils<dipole8_fo_f64_descriptor>(); }
-inline auto make_dipole8_fo_f32() { return magmpc::field_model::bind_coils<dipole8_fo_f32_descriptor>(); }
-inline auto make_dipole8_fg_f64() { return magmpc::field_model::bind_coils<dipole8_fg_f64_descriptor>(); }
-inline auto make_dipole8_pw_f32() { return magmpc::field_model::bind_coils<dipole8_pw_f32_descriptor>(); }
 #if MAGMPC_HAVE_MFG100
-inline auto make_mfg100() { return magmpc::field_model::bind_coils<mfg100_descriptor>(); }
-inline auto make_mfg100_zg_f64() { return magmpc::field_model::bind_coils<mfg100_zg_f64_descriptor>(); }
-inline auto make_mfg100_fo_f64() { return magmpc::field_model::bind_coils<mfg100_fo_f64_descriptor>(); }
 #endif
 
 namespace {
@@ -59,17 +49,17 @@ std::string spec_path(const Case& c) {
 
 std::vector<Case> all_cases() {
     std::vector<Case> v = {
-        {"dipole8_zg_f64", make_dipole8_zg_f64, "dipole8_zg_f64.yaml", false, "field_zero_gradient", "dipole8_fo_f64"},
-        {"dipole8_zg_f32", make_dipole8_zg_f32, "dipole8_zg_f32.yaml", false, "field_zero_gradient", "dipole8_fo_f32"},
-        {"dipole8_fo_f64", make_dipole8_fo_f64, "dipole8_fo_f64.yaml", false, "field", ""},
-        {"dipole8_fo_f32", make_dipole8_fo_f32, "dipole8_fo_f32.yaml", false, "field", ""},
-        {"dipole8_fg_f64", make_dipole8_fg_f64, "dipole8_fg_f64.yaml", false, "field_gradient", ""},
-        {"dipole8_pw_f32", make_dipole8_pw_f32, "dipole8_pw_f32.yaml", false, "field", ""},
+        {"dipole8_zg_f64", magmpc::field_model::bind_coils<dipole8_zg_f64_descriptor>, "dipole8_zg_f64.yaml", false, "field_zero_gradient", "dipole8_fo_f64"},
+        {"dipole8_zg_f32", magmpc::field_model::bind_coils<dipole8_zg_f32_descriptor>, "dipole8_zg_f32.yaml", false, "field_zero_gradient", "dipole8_fo_f32"},
+        {"dipole8_fo_f64", magmpc::field_model::bind_coils<dipole8_fo_f64_descriptor>, "dipole8_fo_f64.yaml", false, "field", ""},
+        {"dipole8_fo_f32", magmpc::field_model::bind_coils<dipole8_fo_f32_descriptor>, "dipole8_fo_f32.yaml", false, "field", ""},
+        {"dipole8_fg_f64", magmpc::field_model::bind_coils<dipole8_fg_f64_descriptor>, "dipole8_fg_f64.yaml", false, "field_gradient", ""},
+        {"dipole8_pw_f32", magmpc::field_model::bind_coils<dipole8_pw_f32_descriptor>, "dipole8_pw_f32.yaml", false, "field", ""},
     };
 #if MAGMPC_HAVE_MFG100
-    v.push_back({"mfg100", make_mfg100, "mfg100.yaml", true, "field_zero_gradient", ""});
-    v.push_back({"mfg100_zg_f64", make_mfg100_zg_f64, "mfg100_zg_f64.yaml", true, "field_zero_gradient", "mfg100_fo_f64"});
-    v.push_back({"mfg100_fo_f64", make_mfg100_fo_f64, "mfg100_fo_f64.yaml", true, "field", ""});
+    v.push_back({"mfg100", magmpc::field_model::bind_coils<mfg100_descriptor>, "mfg100.yaml", true, "field_zero_gradient", ""});
+    v.push_back({"mfg100_zg_f64", magmpc::field_model::bind_coils<mfg100_zg_f64_descriptor>, "mfg100_zg_f64.yaml", true, "field_zero_gradient", "mfg100_fo_f64"});
+    v.push_back({"mfg100_fo_f64", magmpc::field_model::bind_coils<mfg100_fo_f64_descriptor>, "mfg100_fo_f64.yaml", true, "field", ""});
 #endif
     return v;
 }

@@ -34,17 +34,7 @@ namespace {
 
 using namespace magmpc::field_model;
 
-inline auto make_octomag_fl_f32() { return magmpc::field_model::bind_coils<octomag_fl_f32_descriptor>(); }
-inline auto make_octomag_fl_f64() { return magmpc::field_model::bind_coils<octomag_fl_f64_descriptor>(); }
-inline auto make_minimag_fl_f32() { return magmpc::field_model::bind_coils<minimag_fl_f32_descriptor>(); }
-inline auto make_minimag_fl_f64() { return magmpc::field_model::bind_coils<minimag_fl_f64_descriptor>(); }
-inline auto make_navion_fo_f32() { return magmpc::field_model::bind_coils<navion_fo_f32_descriptor>(); }
-inline auto make_navion_fo_f64() { return magmpc::field_model::bind_coils<navion_fo_f64_descriptor>(); }
-inline auto make_cardiomag_fl_f32() { return magmpc::field_model::bind_coils<cardiomag_fl_f32_descriptor>(); }
-inline auto make_cardiomag_fl_f64() { return magmpc::field_model::bind_coils<cardiomag_fl_f64_descriptor>(); }
 #if MAGMPC_HAVE_MFG100
-inline auto make_mfg100_fl_f32() { return magmpc::field_model::bind_coils<mfg100_fl_f32_descriptor>(); }
-inline auto make_mfg100_fl_f64() { return magmpc::field_model::bind_coils<mfg100_fl_f64_descriptor>(); }
 #endif
 
 constexpr int kPoints = 1000;
@@ -63,19 +53,19 @@ struct Case {
 
 std::vector<Case> cases() {
     std::vector<Case> v = {
-        {"octomag_fl_f32", MAGMPC_MPEM_DIR, make_octomag_fl_f32, 5e-4},
-        {"octomag_fl_f64", MAGMPC_MPEM_DIR, make_octomag_fl_f64, 1e-7},
-        {"minimag_fl_f32", MAGMPC_MPEM_DIR, make_minimag_fl_f32, 1e-4},
-        {"minimag_fl_f64", MAGMPC_MPEM_DIR, make_minimag_fl_f64, 1e-7},
-        {"cardiomag_fl_f32", MAGMPC_MPEM_DIR, make_cardiomag_fl_f32, 1e-4},
-        {"cardiomag_fl_f64", MAGMPC_MPEM_DIR, make_cardiomag_fl_f64, 1e-7},
+        {"octomag_fl_f32", MAGMPC_MPEM_DIR, magmpc::field_model::bind_coils<octomag_fl_f32_descriptor>, 5e-4},
+        {"octomag_fl_f64", MAGMPC_MPEM_DIR, magmpc::field_model::bind_coils<octomag_fl_f64_descriptor>, 1e-7},
+        {"minimag_fl_f32", MAGMPC_MPEM_DIR, magmpc::field_model::bind_coils<minimag_fl_f32_descriptor>, 1e-4},
+        {"minimag_fl_f64", MAGMPC_MPEM_DIR, magmpc::field_model::bind_coils<minimag_fl_f64_descriptor>, 1e-7},
+        {"cardiomag_fl_f32", MAGMPC_MPEM_DIR, magmpc::field_model::bind_coils<cardiomag_fl_f32_descriptor>, 1e-4},
+        {"cardiomag_fl_f64", MAGMPC_MPEM_DIR, magmpc::field_model::bind_coils<cardiomag_fl_f64_descriptor>, 1e-7},
         // Navion (3 coils, field only): no null space, the minimum-power turn is the only one (5.6e-5 float32 field)
-        {"navion_fo_f32", MAGMPC_MPEM_DIR, make_navion_fo_f32, 1e-4},
-        {"navion_fo_f64", MAGMPC_MPEM_DIR, make_navion_fo_f64, 1e-7},
+        {"navion_fo_f32", MAGMPC_MPEM_DIR, magmpc::field_model::bind_coils<navion_fo_f32_descriptor>, 1e-4},
+        {"navion_fo_f64", MAGMPC_MPEM_DIR, magmpc::field_model::bind_coils<navion_fo_f64_descriptor>, 1e-7},
     };
 #if MAGMPC_HAVE_MFG100
-    v.push_back({"mfg100_fl_f32", MAGMPC_MFG100_DIR, make_mfg100_fl_f32, 1e-4});
-    v.push_back({"mfg100_fl_f64", MAGMPC_MFG100_DIR, make_mfg100_fl_f64, 1e-7});
+    v.push_back({"mfg100_fl_f32", MAGMPC_MFG100_DIR, magmpc::field_model::bind_coils<mfg100_fl_f32_descriptor>, 1e-4});
+    v.push_back({"mfg100_fl_f64", MAGMPC_MFG100_DIR, magmpc::field_model::bind_coils<mfg100_fl_f64_descriptor>, 1e-7});
 #endif
     return v;
 }

@@ -25,17 +25,6 @@
 namespace magmpc::field_model {
 namespace {
 
-inline auto make_octomag() { return magmpc::field_model::bind_coils<octomag_descriptor>(); }
-inline auto make_octomag_f64() { return magmpc::field_model::bind_coils<octomag_f64_descriptor>(); }
-inline auto make_minimag() { return magmpc::field_model::bind_coils<minimag_descriptor>(); }
-inline auto make_minimag_f64() { return magmpc::field_model::bind_coils<minimag_f64_descriptor>(); }
-inline auto make_cardiomag() { return magmpc::field_model::bind_coils<cardiomag_descriptor>(); }
-inline auto make_cardiomag_f64() { return magmpc::field_model::bind_coils<cardiomag_f64_descriptor>(); }
-inline auto make_navion() { return magmpc::field_model::bind_coils<navion_descriptor>(); }
-inline auto make_navion_f64() { return magmpc::field_model::bind_coils<navion_f64_descriptor>(); }
-inline auto make_multipole_orders() { return magmpc::field_model::bind_coils<multipole_orders_descriptor>(); }
-inline auto make_multipole_orders_f64() { return magmpc::field_model::bind_coils<multipole_orders_f64_descriptor>(); }
-
 constexpr int kPoints = 100000;      // random positions per system (both precisions at each)
 constexpr int kFullGradientEvery = 50;  // the host's full 3×3 gradient (symmetry, trace) at every 50th
 constexpr double kKeepOut = 1e-3;    // m: the generator's artefact rule (docs/coils.md)
@@ -215,15 +204,15 @@ TEST_P(Mpem, DroppedSourcesAreNegligibleBeyondTheKeepOut) {
 INSTANTIATE_TEST_SUITE_P(Systems, Mpem,
                          ::testing::Values(
                              // OctoMag: coil 6's four sources 13–15 mm out make 2–6 T/A each and cancel to ~1e-3 T/A
-                             System{"octomag", MAGMPC_EXAMPLE_COILS, MAGMPC_MPEM_DIR, "OctoMag_Calibration.yaml", make_octomag, make_octomag_f64, 1e-9, 7e-3, 3.5e-2},
-                             System{"minimag", MAGMPC_EXAMPLE_COILS, MAGMPC_MPEM_DIR, "MINIMAG_E090094.yaml", make_minimag, make_minimag_f64, 1e-9, 1.6e-5, 9e-5},
-                             System{"cardiomag", MAGMPC_EXAMPLE_COILS, MAGMPC_MPEM_DIR, "C_Mag_Calibration_06-25-2015.yaml", make_cardiomag, make_cardiomag_f64, 1e-9,
+                             System{"octomag", MAGMPC_EXAMPLE_COILS, MAGMPC_MPEM_DIR, "OctoMag_Calibration.yaml", magmpc::field_model::bind_coils<octomag_descriptor>, magmpc::field_model::bind_coils<octomag_f64_descriptor>, 1e-9, 7e-3, 3.5e-2},
+                             System{"minimag", MAGMPC_EXAMPLE_COILS, MAGMPC_MPEM_DIR, "MINIMAG_E090094.yaml", magmpc::field_model::bind_coils<minimag_descriptor>, magmpc::field_model::bind_coils<minimag_f64_descriptor>, 1e-9, 1.6e-5, 9e-5},
+                             System{"cardiomag", MAGMPC_EXAMPLE_COILS, MAGMPC_MPEM_DIR, "C_Mag_Calibration_06-25-2015.yaml", magmpc::field_model::bind_coils<cardiomag_descriptor>, magmpc::field_model::bind_coils<cardiomag_f64_descriptor>, 1e-9,
                                     1e-5, 1e-5},
                              // Navion: coil 0's two main sources (0.38 m away, 2.1e-2 T/A each) cancel to 5e-4 T/A
                              // orders 2 and 3, A terms and an offset, which the four real files lack
                              System{"multipole_orders", MAGMPC_COIL_SPECS, MAGMPC_COIL_DATA, "multipole_orders.yaml",
-                                    make_multipole_orders, make_multipole_orders_f64, 1e-9, 1e-5, 1e-5},
-                             System{"navion", MAGMPC_EXAMPLE_COILS, MAGMPC_MPEM_DIR, "Navion_2_Calibration_24-02-2020.yaml", make_navion, make_navion_f64, 1e-9, 8.5e-5,
+                                    magmpc::field_model::bind_coils<multipole_orders_descriptor>, magmpc::field_model::bind_coils<multipole_orders_f64_descriptor>, 1e-9, 1e-5, 1e-5},
+                             System{"navion", MAGMPC_EXAMPLE_COILS, MAGMPC_MPEM_DIR, "Navion_2_Calibration_24-02-2020.yaml", magmpc::field_model::bind_coils<navion_descriptor>, magmpc::field_model::bind_coils<navion_f64_descriptor>, 1e-9, 8.5e-5,
                                     1e-4}),
                          [](const ::testing::TestParamInfo<System>& param_info) { return std::string(param_info.param.name); });
 

@@ -101,7 +101,9 @@ public:
 
     int solve(const LinearInstance& in, SolveInfo& out, Eigen::VectorXd& U, std::vector<double>& input) override {
         constexpr int N = D::N, NX = D::NX, NU = D::NU;
-        auto bound = [](double v) { return static_cast<Real>(std::isinf(v) ? (v > 0 ? MAGMPC_NO_BOUND : -MAGMPC_NO_BOUND) : v); };
+        auto bound = [](double v) {
+            return static_cast<Real>(std::isinf(v) ? (v > 0 ? MAGMPC_NO_BOUND : -MAGMPC_NO_BOUND) : v);
+        };
         int rc = 0;
         if constexpr (D::model == MAGMPC_MODEL_LTV) {
             static Real A[N][NX][NX], B[N][NX][NU];

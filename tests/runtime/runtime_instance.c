@@ -121,19 +121,21 @@ int rt_refine_row(double cz, double lo0, double hi0, double tol, double* lo, dou
 
 static test_workspace w;
 
+/* The RodBot's weights and an unconstrained workspace, for the whole solves below. */
+static const magmpc_qp_costs line_costs = {
+    .Q = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1000}},
+    .P = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1000}},
+    .R = {{0, 0}, {0, 0}},
+    .soft_u = {0, 0},
+    .soft_x = {0},
+};
+static const magmpc_unicycle_data line_data = {
+    .sample_time = 1.0, .v_min = 0.0, .v_max = 1.0, .omega_min = -0.4, .omega_max = 0.4, .kappa = 0.0,
+    .x_min = 0, .x_max = 0, .y_min = 0, .y_max = 0, .clearance = 0.25, .terminal = {0, 0, 0},
+};
+
 /* A whole solve through the runtime: straight reference along x at 0.5 length/s, robot dy to the side. */
 int RT_SOLVE(solve_line)(double dy, double u[2], int* iterations) {
-    static const magmpc_qp_costs costs = {
-        .Q = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1000}},
-        .P = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1000}},
-        .R = {{0, 0}, {0, 0}},
-        .soft_u = {0, 0},
-        .soft_x = {0},
-    };
-    static const magmpc_unicycle_data data = {
-        .sample_time = 1.0, .v_min = 0.0, .v_max = 1.0, .omega_min = -0.4, .omega_max = 0.4, .kappa = 0.0,
-        .x_min = 0, .x_max = 0, .y_min = 0, .y_max = 0, .clearance = 0.0, .terminal = {0, 0, 0},
-    };
     const test_settings settings = {.rho = 0.1, .sigma = 1e-6, .alpha = 1.6, .eps_abs = 1e-8, .eps_rel = 1e-8,
                                     .max_iterations = 4000, .check_every = 5, .warm_start = 0,
                                     .adaptive_rho = 1, .polish = 1};
@@ -148,10 +150,10 @@ int RT_SOLVE(solve_line)(double dy, double u[2], int* iterations) {
     w.num_obstacles = 0;
     w.iterate.rho = 0.0;
     w.iterate.warm = 0;
-    if (!magmpc_unicycle_build(&w, &data, &costs, state)) return -1;
-    magmpc_admm_solve(&w, &costs, &settings, &info);
+    if (!magmpc_unicycle_build(&w, &line_data, &line_costs, state)) return -1;
+    magmpc_admm_solve(&w, &line_costs, &settings, &info);
     magmpc_unicycle_keep_prediction(&w, info.status); /* as a generated solve does */
-    magmpc_unicycle_command(&w, &data, u);
+    magmpc_unicycle_command(&w, &line_data, u);
     *iterations = info.iterations;
     return info.status;
 }
@@ -167,17 +169,6 @@ void RT_SOLVE(scales)(double scale_x[3], double scale_u[2]) {
 
 /* ---- the entry points, as a generated .c binds them (magmpc/unicycle_api.h) ---- */
 
-static const magmpc_qp_costs api_costs = {
-    .Q = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1000}},
-    .P = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1000}},
-    .R = {{0, 0}, {0, 0}},
-    .soft_u = {0, 0},
-    .soft_x = {0},
-};
-static const magmpc_unicycle_data api_data = {
-    .sample_time = 1.0, .v_min = 0.0, .v_max = 1.0, .omega_min = -0.4, .omega_max = 0.4, .kappa = 0.0,
-    .x_min = 0, .x_max = 0, .y_min = 0, .y_max = 0, .clearance = 0.25, .terminal = {0, 0, 0},
-};
 static const test_settings api_defaults = {.rho = 0.1, .sigma = 1e-6, .alpha = 1.6, .eps_abs = 1e-8, .eps_rel = 1e-8,
                                            .max_iterations = 4000, .check_every = 5, .warm_start = 1,
                                            .adaptive_rho = 1, .polish = 1};
@@ -186,7 +177,7 @@ static test_workspace api_ws;
 int RT_SOLVE(api_init)(int null_workspace) {
     test_settings s;
     magmpc_mpc_api_default_settings(&s, &api_defaults);
-    return magmpc_unicycle_api_init(null_workspace ? 0 : &api_ws, &s, &api_defaults, &api_data);
+    return magmpc_unicycle_api_init(null_workspace ? 0 : &api_ws, &s, &api_defaults, &line_data);
 }
 
 int RT_SOLVE(api_set_reference)(const double x[3], const double y[3], const double theta[3]) {
@@ -199,16 +190,16 @@ int RT_SOLVE(api_set_obstacles)(int count, const double* cx, const double* cy, c
 
 int RT_SOLVE(api_set_obstacle_linearization)(int at) { return magmpc_unicycle_api_set_obstacle_linearization(&api_ws, at); }
 
-int RT_SOLVE(api_set_previous_input)(const double* u) { return magmpc_unicycle_api_set_previous_input(&api_ws, u, &api_data); }
+int RT_SOLVE(api_set_previous_input)(const double* u) { return magmpc_unicycle_api_set_previous_input(&api_ws, u, &line_data); }
 
 int RT_SOLVE(api_solve)(const double* state, int* status, int* iterations) {
     test_info info;
-    const int rc = magmpc_unicycle_api_solve(&api_ws, state, &info, &api_data, &api_costs);
+    const int rc = magmpc_unicycle_api_solve(&api_ws, state, &info, &line_data, &line_costs);
     *status = info.status;
     *iterations = info.iterations;
     return rc;
 }
 
-int RT_SOLVE(api_get_command)(double u[2]) { return magmpc_unicycle_api_get_command(&api_ws, u, &api_data); }
+int RT_SOLVE(api_get_command)(double u[2]) { return magmpc_unicycle_api_get_command(&api_ws, u, &line_data); }
 
 int RT_SOLVE(api_get_trajectory)(double x[3][3], double u[2][2]) { return magmpc_unicycle_api_get_trajectory(&api_ws, x, u); }

@@ -121,15 +121,8 @@ static int magmpc_linear_api_solve(MAGMPC_WS_T* ws, const magmpc_real x0[MAGMPC_
     MAGMPC_INFO_T local;
     MAGMPC_INFO_T* out = magmpc_mpc_api_info(info, &local);
     if (!ws || !x0) return MAGMPC_ERROR_BAD_INPUT;
-    if (!ws->has_dynamics) {
-        ws->last_status = MAGMPC_STATUS_BAD_INPUT;
-        return MAGMPC_ERROR_NO_DYNAMICS;
-    }
-    if (!magmpc_linear_build(ws, d, c, x0)) {
-        ws->last_status = MAGMPC_STATUS_BAD_INPUT;
-        ws->iterate.warm = 0;
-        return MAGMPC_ERROR_BAD_INPUT;
-    }
+    if (!ws->has_dynamics) return magmpc_mpc_api_refuse(ws, MAGMPC_ERROR_NO_DYNAMICS, 0);
+    if (!magmpc_linear_build(ws, d, c, x0)) return magmpc_mpc_api_refuse(ws, MAGMPC_ERROR_BAD_INPUT, 1);
 #if MAGMPC_RATE
     if (!magmpc_linear_inputs_reachable(ws, d)) { /* certified without iterating */
         ws->iterate.warm = 0;

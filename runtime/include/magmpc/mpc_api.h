@@ -23,4 +23,12 @@ static MAGMPC_INFO_T* magmpc_mpc_api_info(MAGMPC_INFO_T* info, MAGMPC_INFO_T* lo
     return out;
 }
 
+/* A solve refused before the method runs: the workspace keeps a bad-input outcome (its command is the stop
+   command until a solve runs), and a failed build also drops the warm start. Returns `error`. */
+static int magmpc_mpc_api_refuse(MAGMPC_WS_T* ws, int error, int drop_warm_start) {
+    ws->last_status = MAGMPC_STATUS_BAD_INPUT;
+    if (drop_warm_start) ws->iterate.warm = 0;
+    return error;
+}
+
 #endif /* MAGMPC_MPC_API_H */

@@ -87,15 +87,10 @@ static int magmpc_unicycle_api_solve(MAGMPC_WS_T* ws, const magmpc_real state[3]
     MAGMPC_INFO_T local;
     MAGMPC_INFO_T* out = magmpc_mpc_api_info(info, &local);
     if (!ws || !state) return MAGMPC_ERROR_BAD_INPUT;
-    if (!ws->has_reference) {
-        ws->last_status = MAGMPC_STATUS_BAD_INPUT;
-        return MAGMPC_ERROR_NO_REFERENCE;
-    }
+    if (!ws->has_reference) return magmpc_mpc_api_refuse(ws, MAGMPC_ERROR_NO_REFERENCE, 0);
     if (!magmpc_unicycle_build(ws, d, c, state)) {
-        ws->last_status = MAGMPC_STATUS_BAD_INPUT;
-        ws->iterate.warm = 0;
         ws->has_prediction = 0;
-        return MAGMPC_ERROR_BAD_INPUT;
+        return magmpc_mpc_api_refuse(ws, MAGMPC_ERROR_BAD_INPUT, 1);
     }
     ws->last_status = MAGMPC_METHOD(solve)(ws, c, &ws->settings, out);
     magmpc_unicycle_keep_prediction(ws, ws->last_status);

@@ -422,6 +422,74 @@ TEST(Bridge, ADeviceThatVanishesMidRunEndsTheBridgeCleanly) {
     EXPECT_NE(err.str().find("the board's pose timeout takes over"), std::string::npos) << err.str();
 }
 
+/// Sends `lines` as one datagram each to 127.0.0.1:port from the loopback address `from`.
+void send_from(const char* from, int port, const std::vector<std::string>& lines) {
+    const int s = ::socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in src{};
+    src.sin_family = AF_INET;
+    ::inet_pton(AF_INET, from, &src.sin_addr);
+    ASSERT_EQ(::bind(s, reinterpret_cast<sockaddr*>(&src), sizeof src), 0) << from;
+    sockaddr_in to{};
+    to.sin_family = AF_INET;
+    to.sin_port = htons(static_cast<std::uint16_t>(port));
+    to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    for (const auto& l : lines) {
+        ::sendto(s, l.data(), l.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to);
+        std::this_thread::sleep_for(20ms);
+    }
+    ::close(s);
+}
+
+// The UDP input listens on loopback unless told otherwise, and with an allow-list drops (and counts) every
+// datagram from anyone else: here 127.0.0.2, another address of this machine.
+TEST(Bridge, UdpTakesPosesOnlyFromItsAllowedSenders) {
+    EXPECT_EQ(link::BridgeOptions{}.udp_bind, "127.0.0.1");
+    Pty pty;
+    FakeBoard board(pty);
+    link::BridgeOptions o;
+    o.port = pty.name;
+    o.udp_port = 47233;
+    o.udp_allow = {"127.0.0.1"};
+    o.stamp = link::StampMode::now;
+    o.duration_s = 0.8;
+    std::ostringstream out, err;
+    link::BridgeStats stats;
+    std::thread sender([&] {
+        std::this_thread::sleep_for(300ms);
+        send_from("127.0.0.2", 47233, {"0 9 9 0\n", "0 9 9 0\n", "0 9 9 0\n"});
+        send_from("127.0.0.1", 47233, {"0 1 2 0.5\n", "0 2 2 0.5\n"});
+    });
+    EXPECT_EQ(link::run_bridge(o, out, err, &stats), link::kBridgeOk) << err.str();
+    sender.join();
+    board.stop();
+    EXPECT_EQ(stats.poses_sent, 2u);
+    EXPECT_EQ(stats.udp_dropped, 3u);
+    EXPECT_NE(err.str().find("udp: a datagram from 127.0.0.2 dropped"), std::string::npos) << err.str();
+    EXPECT_NE(err.str().find("udp datagrams dropped 3"), std::string::npos) << err.str();
+    std::vector<float> xs;
+    for (const auto& f : board.received())
+        if (f.which_payload == magmpc_link_Frame_pose_tag) xs.push_back(f.payload.pose.x);
+    EXPECT_EQ(xs, (std::vector<float>{1, 2}));
+}
+
+// Beyond loopback the bridge refuses to start without an allow-list, and names the option; a malformed
+// address is a usage error too. Nothing is opened in either case.
+TEST(Bridge, UdpBeyondLoopbackNeedsAnAllowList) {
+    link::BridgeOptions o;
+    o.port = "/nonexistent/device";
+    o.udp_port = 47234;
+    o.udp_bind = "0.0.0.0";
+    std::ostringstream out, err;
+    EXPECT_EQ(link::run_bridge(o, out, err), link::kBridgeUsage);
+    EXPECT_NE(err.str().find("--udp-bind 0.0.0.0 listens beyond this machine"), std::string::npos) << err.str();
+    EXPECT_NE(err.str().find("--udp-allow"), std::string::npos) << err.str();
+    o.udp_bind = "127.0.0.1";
+    o.udp_allow = {"10.0.0"};
+    std::ostringstream err2;
+    EXPECT_EQ(link::run_bridge(o, out, err2), link::kBridgeUsage);
+    EXPECT_NE(err2.str().find("--udp-allow 10.0.0: not an IPv4 address"), std::string::npos) << err2.str();
+}
+
 TEST(Bridge, PosesFromUdpStampedWithTheBoardsClock) {
     Pty pty;
     FakeBoard board(pty);

@@ -3,6 +3,7 @@ protocol version from the board, the device vanishing; and its record read by th
 
 import io
 import os
+import socket
 import subprocess
 import termios
 import threading
@@ -222,3 +223,48 @@ def test_input_files_have_located_errors(tmp_path):
     bad.write_text('{"t_ms": 1, "dir": "tx", "hex": "zz"}\n')
     rc, out, err = run_with_input(options(replay=str(bad)), [])
     assert rc == bridge.USAGE and f"{bad}:1: field 'hex' missing or not hexadecimal" in err
+
+
+def _send_from(source, port, lines):
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    s.bind((source, 0))
+    for line in lines:
+        s.sendto(line.encode(), ("127.0.0.1", port))
+        time.sleep(0.02)
+    s.close()
+
+
+def test_udp_takes_poses_only_from_its_allowed_senders():
+    # as the C++ bridge (tests/firmware/test_serial_bridge.cpp, Bridge.UdpTakesPosesOnlyFromItsAllowedSenders):
+    # loopback by default, and with an allow-list every datagram from anyone else dropped and counted
+    board = FakeBoard()
+
+    def send():
+        time.sleep(0.3)
+        _send_from("127.0.0.2", 47235, ["0 9 9 0\n"] * 3)
+        _send_from("127.0.0.1", 47235, ["0 1 2 0.5\n", "0 2 2 0.5\n"])
+
+    th = threading.Thread(target=send)
+    th.start()
+    out, err = io.StringIO(), io.StringIO()
+    rc = bridge.run(options(port=board.device, udp=47235, udp_allow=["127.0.0.1"], stamp="now", duration=0.8),
+                    out=out, err=err)
+    th.join()
+    time.sleep(0.05)
+    board.stop()
+    assert rc == 0, err.getvalue()
+    assert "udp: a datagram from 127.0.0.2 dropped" in err.getvalue()
+    assert "udp datagrams dropped 3" in err.getvalue()
+    xs = [f.pose.x for f in board.received if f.WhichOneof("payload") == "pose"]
+    assert xs == [1.0, 2.0]
+
+
+def test_udp_beyond_loopback_needs_an_allow_list():
+    err = io.StringIO()
+    assert bridge.run(options(port="/nonexistent/device", udp=47236, udp_bind="0.0.0.0"), out=io.StringIO(),
+                      err=err) == bridge.USAGE
+    assert "--udp-bind 0.0.0.0 listens beyond this machine" in err.getvalue()
+    err = io.StringIO()
+    assert bridge.run(options(port="/nonexistent/device", udp=47236, udp_allow=["10.0.0"]), out=io.StringIO(),
+                      err=err) == bridge.USAGE
+    assert "--udp-allow 10.0.0: not an IPv4 address" in err.getvalue()

@@ -133,6 +133,7 @@ void print_stats(std::ostream& err, const BridgeStats& s, const Receiver& rx) {
         err << ")";
     }
     err << ", bad input lines " << s.bad_input_lines << ", board's rejected count " << s.board_rejected;
+    if (s.udp_dropped) err << ", udp datagrams dropped " << s.udp_dropped;
     if (!s.pose_latency_us.empty())
         err << ", pose latency median " << std::fixed << std::setprecision(1) << median(s.pose_latency_us) << " us max "
             << *std::max_element(s.pose_latency_us.begin(), s.pose_latency_us.end()) << " us";
@@ -240,6 +241,34 @@ std::vector<RecordEntry> read_record(const std::string& path) {
     return out;
 }
 
+namespace {
+
+/// The UDP input's network face: its address and the senders it accepts, checked before anything is opened.
+struct UdpFace {
+    in_addr_t bind = 0;                // network order
+    std::vector<in_addr_t> allow;      // empty: any sender (loopback only)
+};
+
+in_addr_t ipv4(const std::string& text, const char* option) {
+    in_addr a{};
+    if (::inet_pton(AF_INET, text.c_str(), &a) != 1)
+        throw std::runtime_error(std::string(option) + " " + text + ": not an IPv4 address");
+    return a.s_addr;
+}
+
+UdpFace udp_face(const BridgeOptions& o) {
+    UdpFace f;
+    f.bind = ipv4(o.udp_bind, "--udp-bind");
+    for (const auto& a : o.udp_allow) f.allow.push_back(ipv4(a, "--udp-allow"));
+    const bool loopback = (ntohl(f.bind) >> 24) == 127;
+    if (!loopback && f.allow.empty())
+        throw std::runtime_error("--udp-bind " + o.udp_bind + " listens beyond this machine: anyone who can reach it "
+                                 "could steer the coils; name the senders with --udp-allow");
+    return f;
+}
+
+}  // namespace
+
 int run_bridge(const BridgeOptions& o, std::ostream& out, std::ostream& err, BridgeStats* stats_out) {
     BridgeStats stats;
     Receiver rx;
@@ -255,7 +284,9 @@ int run_bridge(const BridgeOptions& o, std::ostream& out, std::ostream& err, Bri
 
     std::vector<RecordEntry> replay;
     std::vector<std::array<float, 3>> reference_rows, obstacle_rows;
+    UdpFace face;
     try {
+        if (o.udp_port >= 0) face = udp_face(o);
         if (!o.replay_file.empty()) replay = read_record(o.replay_file);
         static const char* const ref_names[3] = {"x", "y", "theta"};
         static const char* const obs_names[3] = {"x", "y", "radius"};
@@ -415,10 +446,11 @@ int run_bridge(const BridgeOptions& o, std::ostream& out, std::ostream& err, Bri
             udp = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
             sockaddr_in a{};
             a.sin_family = AF_INET;
-            a.sin_addr.s_addr = htonl(INADDR_ANY);
+            a.sin_addr.s_addr = face.bind;
             a.sin_port = htons(static_cast<std::uint16_t>(o.udp_port));
             if (udp < 0 || ::bind(udp, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0)
-                throw std::runtime_error("cannot listen on UDP port " + std::to_string(o.udp_port) + ": " + std::strerror(errno));
+                throw std::runtime_error("cannot listen on UDP " + o.udp_bind + ":" + std::to_string(o.udp_port) + ": " +
+                                         std::strerror(errno));
             in_fd = udp;
         }
         std::string pending;
@@ -472,8 +504,18 @@ int run_bridge(const BridgeOptions& o, std::ostream& out, std::ostream& err, Bri
             if (n == 2 && p[1].revents) {
                 char buf[4096];
                 if (udp >= 0) {
-                    const ssize_t k = ::recv(udp, buf, sizeof buf, 0);
-                    if (k > 0) {
+                    sockaddr_in from{};
+                    socklen_t from_len = sizeof from;
+                    const ssize_t k = ::recvfrom(udp, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&from), &from_len);
+                    const bool allowed = face.allow.empty() || std::find(face.allow.begin(), face.allow.end(),
+                                                                         from.sin_addr.s_addr) != face.allow.end();
+                    if (k > 0 && !allowed) {
+                        if (stats.udp_dropped++ == 0) {
+                            char who[INET_ADDRSTRLEN] = "?";
+                            ::inet_ntop(AF_INET, &from.sin_addr, who, sizeof who);
+                            err << "magmpc-link: udp: a datagram from " << who << " dropped (not a sender of --udp-allow)\n";
+                        }
+                    } else if (k > 0) {
                         std::string d(buf, static_cast<std::size_t>(k));
                         std::istringstream lines(d);
                         for (std::string l; std::getline(lines, l);) handle_line(l, host_ms());

@@ -26,6 +26,9 @@ struct BridgeOptions {
     unsigned baud = 115200;
     int input_fd = 0;                  // pose lines from this descriptor (standard input)
     int udp_port = -1;                 // ≥ 0: poses from UDP datagrams on this port instead
+    std::string udp_bind = "127.0.0.1";  // the IPv4 address it listens on: loopback, only this machine, by default
+    std::vector<std::string> udp_allow;  // senders accepted (IPv4); needed to listen beyond loopback, where a
+                                         // datagram from anyone else is dropped and counted
     std::string reference_file;        // CSV `x y theta` per line, samples at the MPC's T_s
     std::string obstacles_file;        // CSV `x y radius` per line
     bool arm = false;                  // arm once the reference is uploaded (and disarm on the way out)
@@ -43,6 +46,7 @@ struct BridgeOptions {
 struct BridgeStats {
     std::uint64_t poses_sent = 0, frames_sent = 0, frames_received = 0, telemetry = 0, rejected_from_board = 0;
     std::uint64_t bad_input_lines = 0;
+    std::uint64_t udp_dropped = 0;        // datagrams from a sender not in udp_allow
     std::vector<double> pose_latency_us;  // line complete → bytes written to the device
     std::uint32_t board_rejected = 0;     // the board's own count of rejected frames (last telemetry)
 };

@@ -45,6 +45,10 @@ int main(int argc, char** argv) {
     run->add_option("--port", o.port, "serial device (/dev/ttyUSB0, a pty)");
     run->add_option("--baud", o.baud, "baud rate")->capture_default_str();
     run->add_option("--udp", o.udp_port, "poses from UDP datagrams on this port instead of stdin")->check(CLI::Range(0, 65535));
+    run->add_option("--udp-bind", o.udp_bind, "the IPv4 address the UDP input listens on (loopback: this machine only)")
+        ->capture_default_str();
+    run->add_option("--udp-allow", o.udp_allow,
+                    "a sender the UDP input accepts (repeat for more); needed beyond loopback, others are dropped");
     run->add_option("--reference", o.reference_file, "reference CSV: x y theta per line, at the MPC's sample time");
     run->add_option("--obstacles", o.obstacles_file, "obstacles CSV: x y radius per line");
     run->add_flag("--arm", o.arm, "arm after the upload (disarm on exit)");

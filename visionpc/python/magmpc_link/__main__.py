@@ -15,6 +15,8 @@ def main(argv=None) -> int:
     r.add_argument("--port")
     r.add_argument("--baud", type=int, default=115200)
     r.add_argument("--udp", type=int)
+    r.add_argument("--udp-bind", default="127.0.0.1", help="the IPv4 address the UDP input listens on")
+    r.add_argument("--udp-allow", action="append", help="a sender the UDP input accepts (repeat for more)")
     r.add_argument("--reference")
     r.add_argument("--obstacles")
     r.add_argument("--arm", action="store_true")

@@ -140,12 +140,30 @@ class _Recorder:
             self._f.close()
 
 
+def udp_face(opts):
+    """The UDP input's address and the senders it accepts (an empty tuple: any sender, loopback only), checked
+    before anything is opened, as the C++ bridge: beyond loopback an allow-list is required."""
+    bind = getattr(opts, "udp_bind", None) or "127.0.0.1"
+    allow = tuple(getattr(opts, "udp_allow", None) or ())
+    for option, address in [("--udp-bind", bind)] + [("--udp-allow", a) for a in allow]:
+        try:
+            socket.inet_pton(socket.AF_INET, address)
+        except OSError:
+            raise InputError(f"{option} {address}: not an IPv4 address") from None
+    if not bind.startswith("127.") and not allow:
+        raise InputError(f"--udp-bind {bind} listens beyond this machine: anyone who can reach it could steer the "
+                         "coils; name the senders with --udp-allow")
+    return bind, allow
+
+
 def _stats_line(stats, rx: Receiver) -> str:
     s = (f"magmpc-link: poses sent {stats['poses_sent']}, frames sent {stats['frames_sent']}, frames received "
          f"{stats['frames_received']} (telemetry {stats['telemetry']}), rejected from the board {rx.rejected_total}")
     if rx.rejected_total:
         s += " (" + ", ".join(f"{k} {rx.rejected[k]}" for k in REJECT_KINDS if rx.rejected[k]) + ")"
     s += f", bad input lines {stats['bad_input_lines']}, board's rejected count {stats['board_rejected']}"
+    if stats.get("udp_dropped"):
+        s += f", udp datagrams dropped {stats['udp_dropped']}"
     lat = stats["latency_us"]
     if lat:
         s += f", pose latency median {statistics.median(lat):.1f} us max {max(lat):.1f} us"
@@ -169,6 +187,7 @@ def run(opts, out=sys.stdout, err=sys.stderr, input_fd=None) -> int:
     if opts.format == "csv":
         out.write(CSV_COLUMNS + "\n")
     try:
+        face = udp_face(opts) if opts.udp is not None else None
         replay = read_record(opts.replay) if opts.replay else []
         reference = read_triples(opts.reference, "reference", ("x", "y", "theta")) if opts.reference else []
         obstacles = read_triples(opts.obstacles, "obstacles", ("x", "y", "radius")) if opts.obstacles else []
@@ -286,7 +305,7 @@ def run(opts, out=sys.stdout, err=sys.stderr, input_fd=None) -> int:
         if not replay:
             if opts.udp is not None:
                 udp = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-                udp.bind(("", opts.udp))
+                udp.bind((face[0], opts.udp))
                 in_fd = udp.fileno()
             else:
                 in_fd = sys.stdin.fileno() if input_fd is None else input_fd
@@ -345,9 +364,14 @@ def run(opts, out=sys.stdout, err=sys.stderr, input_fd=None) -> int:
                 receive(0)
             if in_fd is not None and in_fd in ready:
                 if udp:
-                    data = udp.recv(4096)
-                    for l in data.split(b"\n"):
-                        handle_line(l, now_ms())
+                    data, (sender, _) = udp.recvfrom(4096)
+                    if face[1] and sender not in face[1]:
+                        stats["udp_dropped"] = stats.get("udp_dropped", 0) + 1
+                        if stats["udp_dropped"] == 1:
+                            err.write(f"magmpc-link: udp: a datagram from {sender} dropped (not a sender of --udp-allow)\n")
+                    else:
+                        for l in data.split(b"\n"):
+                            handle_line(l, now_ms())
                 else:
                     data = os.read(in_fd, 4096)
                     if not data:

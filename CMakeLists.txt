@@ -63,8 +63,11 @@ include(GNUInstallDirs)
 set(MAGMPC_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/magmpc)
 configure_package_config_file(cmake/magmpcConfig.cmake.in ${PROJECT_BINARY_DIR}/magmpcConfig.cmake
   INSTALL_DESTINATION ${MAGMPC_CMAKE_DIR})
-write_basic_package_version_file(${PROJECT_BINARY_DIR}/magmpcConfigVersion.cmake COMPATIBILITY SameMinorVersion)
-foreach(f MagmpcWarnings.cmake MagmpcSolver.cmake)
+# ARCH_INDEPENDENT: a board project (arm-none-eabi, 32-bit) uses the same package as the host: the generator runs
+# on the host, the runtime is headers.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/magmpcConfigVersion.cmake COMPATIBILITY SameMinorVersion
+  ARCH_INDEPENDENT)
+foreach(f MagmpcWarnings.cmake MagmpcSolver.cmake arm-none-eabi.cmake)
   configure_file(cmake/${f} ${PROJECT_BINARY_DIR}/${f} COPYONLY)
 endforeach()
 export(TARGETS magmpc magmpc_runtime NAMESPACE magmpc:: FILE ${PROJECT_BINARY_DIR}/magmpcTargets.cmake)
@@ -72,4 +75,4 @@ install(TARGETS magmpc magmpc_runtime EXPORT magmpcTargets RUNTIME DESTINATION $
 install(DIRECTORY runtime/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT magmpcTargets NAMESPACE magmpc:: DESTINATION ${MAGMPC_CMAKE_DIR})
 install(FILES ${PROJECT_BINARY_DIR}/magmpcConfig.cmake ${PROJECT_BINARY_DIR}/magmpcConfigVersion.cmake
-  cmake/MagmpcWarnings.cmake cmake/MagmpcSolver.cmake DESTINATION ${MAGMPC_CMAKE_DIR})
+  cmake/MagmpcWarnings.cmake cmake/MagmpcSolver.cmake cmake/arm-none-eabi.cmake DESTINATION ${MAGMPC_CMAKE_DIR})

@@ -4,7 +4,5 @@ add_library(magmpc::runtime ALIAS magmpc_runtime)
 set_target_properties(magmpc_runtime PROPERTIES EXPORT_NAME runtime)
 target_include_directories(magmpc_runtime INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-find_library(MAGMPC_LIBM m)
-if(MAGMPC_LIBM)
-  target_link_libraries(magmpc_runtime INTERFACE ${MAGMPC_LIBM})
-endif()
+# libm by name, not by the host's path: a board project links its own toolchain's (newlib's) libm.
+target_link_libraries(magmpc_runtime INTERFACE m)

@@ -59,6 +59,20 @@ add_test(NAME package_consumer
           --test-command ${CMAKE_CURRENT_BINARY_DIR}/consumer/consumer)
 set_tests_properties(package_consumer PROPERTIES LABELS generator)
 
+# The same from an install: the host consumer, and a board project cross-compiled with the installed toolchain
+# file against the install and run in QEMU (tests/consumer/check_install.cmake).
+set(install_qemu "")
+if(MAGMPC_ENABLE_CROSS)
+  find_program(MAGMPC_QEMU qemu-system-arm REQUIRED)
+  set(install_qemu ${MAGMPC_QEMU})
+endif()
+add_test(NAME package_install
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_consumer -DGENERATOR=${CMAKE_GENERATOR} -DQEMU=${install_qemu}
+          -DBOARD_DIR=${PROJECT_SOURCE_DIR}/firmware/boards/netduinoplus2
+          -P ${PROJECT_SOURCE_DIR}/tests/consumer/check_install.cmake)
+set_tests_properties(package_install PROPERTIES LABELS "generator;qemu" TIMEOUT 600)
+
 # libFuzzer target of the spec reader (sanitizer configuration; clang and libclang-rt-14-dev): a bounded run in
 # the suite from the seed corpus (the examples and every bad spec); a longer one by hand, e.g.
 #   build/sanitize/tests/generator/fuzz_spec -runs=1000000 build/sanitize/tests/generator/fuzz_corpus \

@@ -16,7 +16,7 @@ PACKAGES=(
   # board protocol, plots
   nanopb libnanopb-dev protobuf-compiler python3-protobuf gnuplot-nox dpkg-dev
   # the vision PC's side: Python package (visionpc/python/magmpc_link) and its tests
-  python3 python3-serial python3-pytest
+  python3 python3-serial python3-pytest python3-pip python3-setuptools python3-venv
 )
 
 missing=()

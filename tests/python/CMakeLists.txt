@@ -11,3 +11,9 @@ if(MAGMPC_ENABLE_CROSS)
   # alone, as firmware_qemu_e2e: QEMU runs in real time
   set_tests_properties(python_link_qemu PROPERTIES LABELS "firmware;qemu" TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
+
+# The package installed with pip, offline, as a user would (tests/python/check_package.cmake).
+add_test(NAME python_package
+  COMMAND ${CMAKE_COMMAND} -DPYTHON=${MAGMPC_PYTHON} -DPACKAGE=${MAGMPC_PYTHON_PATH} -DCLI=$<TARGET_FILE:magmpc-link>
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package -P ${CMAKE_CURRENT_SOURCE_DIR}/check_package.cmake)
+set_tests_properties(python_package PROPERTIES LABELS firmware TIMEOUT 300)

@@ -12,6 +12,17 @@ exactly as the board's C framing (protocol/link_frame.c) and the C++ library mag
         for frame in board.frames(timeout=1.0): ...
 """
 
+try:  # the package's two dependencies, both Debian's: say which package to install when one is missing
+    import google.protobuf  # noqa: F401
+except ImportError as e:
+    raise ImportError("magmpc_link needs protobuf for Python: on Debian, apt-get install python3-protobuf "
+                      "(and run it with that interpreter, /usr/bin/python3)") from e
+try:
+    import serial  # noqa: F401
+except ImportError as e:
+    raise ImportError("magmpc_link needs pyserial: on Debian, apt-get install python3-serial "
+                      "(and run it with that interpreter, /usr/bin/python3)") from e
+
 from .framing import (MAX_WIRE, PROTOCOL_VERSION, REJECT_KINDS, Receiver, cobs_decode, cobs_encode, crc32,
                       decode_payload, encode)
 from . import frames

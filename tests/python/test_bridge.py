@@ -2,6 +2,7 @@
 protocol version from the board, the device vanishing; and its record read by the C++ bridge (one format)."""
 
 import io
+import math
 import os
 import socket
 import subprocess
@@ -268,3 +269,34 @@ def test_udp_beyond_loopback_needs_an_allow_list():
     assert bridge.run(options(port="/nonexistent/device", udp=47236, udp_allow=["10.0.0"]), out=io.StringIO(),
                       err=err) == bridge.USAGE
     assert "--udp-allow 10.0.0: not an IPv4 address" in err.getvalue()
+
+
+def _clock_lag(rate, lag_ms):
+    # as tests/firmware/test_serial_bridge.cpp's clock_lag: telemetry every 100 ms of host time, the board's
+    # crystal at `rate`, delays of 1 ms + up to 20 ms (every 13th up to 80 ms), the same pseudo-random sequence
+    from magmpc_link.board_clock import BoardClock
+    clock, lcg, worst = BoardClock(), 12345, 0.0
+
+    def uniform():
+        nonlocal lcg
+        lcg = (lcg * 1664525 + 1013904223) % 2 ** 32
+        return (lcg >> 8) / 16777216.0
+
+    board = lambda host: 1000.0 + rate * host  # noqa: E731
+    for i in range(300):
+        sent = 100.0 * i
+        delay = 1.0 + (80.0 if i % 13 == 0 else 20.0) * uniform()
+        clock.observe(sent + delay, math.floor(board(sent)))
+        for _ in range(4):
+            t = sent + delay + 100.0 * uniform()
+            est, truth = clock.board_now(t), board(t)
+            assert est <= truth, f"rate {rate}, frame {i}: a stamp in the board's future"
+            if sent >= 2000.0:
+                worst = max(worst, truth - est)
+                assert truth - est <= lag_ms, f"rate {rate}, frame {i}"
+    return worst
+
+
+@pytest.mark.parametrize("rate", [0.85, 1.0, 1.15])
+def test_the_board_clock_is_never_ahead_at_any_drift(rate):
+    assert _clock_lag(rate, 18.0) > 0.0  # the C++ estimator's bound, on the same sequence

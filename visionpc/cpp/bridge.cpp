@@ -22,6 +22,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "board_clock.h"
 #include "serial_port.h"
 
 namespace magmpc::link {
@@ -338,11 +339,8 @@ int run_bridge(const BridgeOptions& o, std::ostream& out, std::ostream& err, Bri
         Recorder rec(o.record_file);
         const double t0 = host_ms();
         std::uint32_t seq = 1;
-        std::deque<double> offsets;  // board time − host time at each telemetry frame's arrival
-        auto board_now = [&](double host) -> std::uint32_t {
-            const double off = offsets.empty() ? 0.0 : *std::max_element(offsets.begin(), offsets.end());
-            return static_cast<std::uint32_t>(std::max(0.0, host + off));
-        };
+        BoardClock clock;  // the board's time from the telemetry's (board_clock.h): never ahead of the board
+        auto board_now = [&](double host) -> std::uint32_t { return clock.board_now(host); };
         auto send = [&](Frame f) {
             const auto wire = encode(f, seq++);
             port.write(wire);
@@ -368,8 +366,7 @@ int run_bridge(const BridgeOptions& o, std::ostream& out, std::ostream& err, Bri
                     }
                 }
                 if (f.which_payload == magmpc_link_Frame_telemetry_tag) {
-                    offsets.push_back(static_cast<double>(f.payload.telemetry.time_ms) - (now - t0));
-                    if (offsets.size() > 32) offsets.pop_front();
+                    clock.observe(now - t0, static_cast<double>(f.payload.telemetry.time_ms));
                     if (on_telemetry) on_telemetry(f);
                 }
                 emit(f);

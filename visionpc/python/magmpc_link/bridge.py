@@ -14,6 +14,7 @@ import time
 
 from . import frames
 from .board import Board, DeviceGone
+from .board_clock import BoardClock
 from .framing import PROTOCOL_VERSION, REJECT_KINDS, Receiver
 from ._limits import MAX_COUNT
 
@@ -216,7 +217,7 @@ def run(opts, out=sys.stdout, err=sys.stderr, input_fd=None) -> int:
     rec = _Recorder(opts.record)
     t0 = time.monotonic()
     now_ms = lambda: 1e3 * (time.monotonic() - t0)  # noqa: E731
-    offsets = []
+    clock = BoardClock()  # the board's time from the telemetry's: never ahead of the board
     try:
         board = Board(opts.port, opts.baud)
     except OSError as e:
@@ -224,7 +225,7 @@ def run(opts, out=sys.stdout, err=sys.stderr, input_fd=None) -> int:
         return BOARD
     try:
         def board_now(host):
-            return max(0, int(host + (max(offsets) if offsets else 0.0)))
+            return clock.board_now(host)
 
         def send(frame):
             wire = board.send(frame)
@@ -269,8 +270,7 @@ def run(opts, out=sys.stdout, err=sys.stderr, input_fd=None) -> int:
                         err.write(f"magmpc-link: the board speaks protocol {f.ready.protocol}, this bridge {PROTOCOL_VERSION}\n")
                         status = BOARD
                 elif k == "telemetry":
-                    offsets.append(f.telemetry.time_ms - t)
-                    del offsets[:-32]
+                    clock.observe(t, f.telemetry.time_ms)
                     on_telemetry(f.telemetry)
                 emit(f)
             if rx.foreign_version and not reported["foreign"]:

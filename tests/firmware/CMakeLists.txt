@@ -15,7 +15,13 @@ target_link_libraries(test_app PRIVATE magmpc_app_host magmpc_link GTest::gtest 
 magmpc_strict_cxx(test_app)
 gtest_discover_tests(test_app PROPERTIES LABELS firmware)
 
-# The vision PC's side: the serial device and the bridge on pseudo-terminals.
+# The vision PC's side: the link library's fault names and board clock; the serial device and the bridge on
+# pseudo-terminals.
+add_executable(test_link test_link.cpp)
+target_link_libraries(test_link PRIVATE magmpc_link GTest::gtest GTest::gtest_main magmpc_sanitizers)
+magmpc_strict_cxx(test_link)
+gtest_discover_tests(test_link PROPERTIES LABELS firmware)
+
 add_executable(test_serial_bridge test_serial_bridge.cpp)
 target_link_libraries(test_serial_bridge PRIVATE magmpc_link util GTest::gtest GTest::gtest_main magmpc_sanitizers)
 magmpc_strict_cxx(test_serial_bridge)

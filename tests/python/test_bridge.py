@@ -272,7 +272,7 @@ def test_udp_beyond_loopback_needs_an_allow_list():
 
 
 def _clock_lag(rate, lag_ms):
-    # as tests/firmware/test_serial_bridge.cpp's clock_lag: telemetry every 100 ms of host time, the board's
+    # as tests/firmware/test_link.cpp's clock_lag: telemetry every 100 ms of host time, the board's
     # crystal at `rate`, delays of 1 ms + up to 20 ms (every 13th up to 80 ms), the same pseudo-random sequence
     from magmpc_link.board_clock import BoardClock
     clock, lcg, worst = BoardClock(), 12345, 0.0

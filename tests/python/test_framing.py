@@ -152,7 +152,7 @@ def test_oversized_frames_refused_on_the_way_out():
 
 def test_fault_bits_by_the_protocols_names():
     # The names and bits of the .proto's enum Fault, which the board's bits are (firmware/app/app.h); the C++
-    # side names them the same (tests/firmware/test_serial_bridge.cpp, Link.FaultBitsByTheProtocolsNames).
+    # side names them the same (tests/firmware/test_link.cpp, Link.FaultBitsByTheProtocolsNames).
     assert frames.fault_names(0) == "none"
     assert frames.fault_names(1) == "FAULT_POSE_TIMEOUT"
     assert frames.fault_names(1 | 2 | 4) == "FAULT_POSE_TIMEOUT|FAULT_COILS|FAULT_SOLVER"

@@ -344,7 +344,15 @@ TEST(Bridge, UploadsInSegmentsSendsPosesAndSkipsBadLines) {
     p.read(magic, 8);
     EXPECT_EQ(std::string(magic + 1, 3), "PNG");
     EXPECT_GT(fs::file_size(png), 10000u);
+    // what was drawn, kept beside the image: titles as written, the tracking error, the currents' envelope, v
+    // and ω, the status and each fault bit by its protocol name
+    std::ifstream gp(png.string() + ".gp");
+    const std::string script((std::istreambuf_iterator<char>(gp)), std::istreambuf_iterator<char>());
+    for (const char* needle : {"noenhanced", "tracking error", "envelope", "v [mm/s]", "MPC status", "FAULT_POSE_TIMEOUT",
+                               "FAULT_COILS", "FAULT_SOLVER", "FLAG_REFERENCE_END"})
+        EXPECT_NE(script.find(needle), std::string::npos) << needle;
     fs::remove(png);
+    fs::remove(png.string() + ".gp");
     fs::remove(rec);
     fs::remove(ref);
 }

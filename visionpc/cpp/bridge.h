@@ -77,8 +77,10 @@ struct RecordEntry {
 };
 std::vector<RecordEntry> read_record(const std::string& path);
 
-/// PNG of a recorded run with gnuplot: trajectory (poses) against the reference, currents, field, solve
-/// instructions and faults over board time. Throws std::runtime_error when gnuplot fails.
+/// PNG of a recorded run with gnuplot: trajectory (poses) against the reference and the tracking error, the
+/// command in force (v, ω), the coil currents' envelope, the field, the solve's instructions and status and each
+/// fault bit by name over board time; the gnuplot script kept beside it as PNG.gp. Throws std::runtime_error
+/// when gnuplot fails.
 void plot_record(const std::string& record, const std::string& png);
 
 }  // namespace magmpc::link

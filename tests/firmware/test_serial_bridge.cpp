@@ -24,6 +24,7 @@
 
 #include "bridge.h"
 #include "link.h"
+#include "fake_board.h"
 #include "serial_port.h"
 
 namespace {
@@ -31,29 +32,9 @@ namespace {
 namespace link = magmpc::link;
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
-
-struct Pty {
-    int master = -1, slave = -1;
-    std::string name;
-    Pty() {
-        char n[128];
-        if (openpty(&master, &slave, n, nullptr, nullptr) != 0) throw std::runtime_error("openpty failed");
-        name = n;
-        termios t{};
-        tcgetattr(master, &t);
-        cfmakeraw(&t);
-        tcsetattr(master, TCSANOW, &t);
-        fcntl(master, F_SETFL, fcntl(master, F_GETFL) | O_NONBLOCK);
-    }
-    ~Pty() {
-        close_master();
-        if (slave >= 0) ::close(slave);
-    }
-    void close_master() {
-        if (master >= 0) ::close(master);
-        master = -1;
-    }
-};
+using magmpc::test::FakeBoard;
+using magmpc::test::Input;
+using magmpc::test::Pty;
 
 std::vector<std::uint8_t> read_all(int fd, std::chrono::milliseconds for_how_long) {
     std::vector<std::uint8_t> out;
@@ -153,104 +134,6 @@ TEST(Bridge, PoseLinesAndFilesParseWithLocatedErrors) {
     }
     fs::remove(f);
 }
-
-/// The board's end of the pty: answers with telemetry every 20 ms, keeps what it receives.
-class FakeBoard {
-public:
-    explicit FakeBoard(Pty& pty, std::uint32_t version = MAGMPC_LINK_VERSION) : pty_(pty), version_(version) {
-        thread_ = std::thread([this] { loop(); });
-    }
-    ~FakeBoard() { stop(); }
-    void stop() {
-        done_ = true;
-        if (thread_.joinable()) thread_.join();
-    }
-    std::vector<link::Frame> received() {
-        std::lock_guard<std::mutex> lock(mutex_);
-        return frames_;
-    }
-    std::atomic<bool> garbage{false}, silent{false};
-
-private:
-    void loop() {
-        std::uint32_t t = 1000, seq = 1;
-        link::Receiver rx;
-        while (!done_) {
-            std::uint8_t buf[512];
-            const ssize_t n = pty_.master >= 0 ? ::read(pty_.master, buf, sizeof buf) : -1;
-            if (n > 0) {
-                std::lock_guard<std::mutex> lock(mutex_);
-                for (const auto& f : rx.push(buf, static_cast<std::size_t>(n))) {
-                    frames_.push_back(f);
-                    last_seq_ = f.seq;  // as the board: the last accepted frame, armed by an arm frame
-                    if (f.which_payload == magmpc_link_Frame_arm_tag) armed_ = f.payload.arm.armed;
-                }
-            }
-            if (!silent && pty_.master >= 0) {
-                link::Frame f{};
-                f.which_payload = magmpc_link_Frame_telemetry_tag;
-                f.payload.telemetry.time_ms = t;
-                f.payload.telemetry.last_seq = last_seq_;
-                f.payload.telemetry.armed = armed_;
-                f.payload.telemetry.currents_count = 8;
-                f.payload.telemetry.currents[3] = 0.5f;
-                auto wire = link::encode(f, seq++);
-                if (version_ != MAGMPC_LINK_VERSION) {  // the same frame from a board of another protocol version
-                    f.version = version_;
-                    std::uint8_t out[MAGMPC_LINK_MAX_WIRE];
-                    std::uint8_t pb[MAGMPC_LINK_MAX_PAYLOAD];
-                    pb_ostream_t s = pb_ostream_from_buffer(pb, sizeof pb - 4);
-                    pb_encode(&s, magmpc_link_Frame_fields, &f);
-                    std::size_t len = s.bytes_written;
-                    const std::uint32_t crc = magmpc_link_crc32(pb, len);
-                    for (int k = 0; k < 4; ++k) pb[len++] = static_cast<std::uint8_t>(crc >> (8 * k));
-                    out[0] = 0;
-                    const std::size_t w = magmpc_link_cobs_encode(pb, len, out + 1, sizeof out - 2);
-                    out[w + 1] = 0;
-                    wire.assign(out, out + w + 2);
-                }
-                if (garbage) {
-                    auto bad = wire;
-                    bad[5] ^= 0x40;  // CRC
-                    const std::uint8_t noise[] = {0x00, 0x02, 0x41, 0x00, 0x05, 0x41, 0x00};  // short, then not COBS
-                    bad.insert(bad.end(), noise, noise + sizeof noise);
-                    wire.insert(wire.begin(), bad.begin(), bad.end());
-                }
-                if (::write(pty_.master, wire.data(), wire.size()) < 0) {
-                }
-            }
-            t += 20;
-            std::this_thread::sleep_for(20ms);
-        }
-    }
-    Pty& pty_;
-    std::uint32_t version_;
-    std::atomic<bool> done_{false};
-    std::thread thread_;
-    std::mutex mutex_;
-    std::vector<link::Frame> frames_;
-    std::uint32_t last_seq_ = 0;
-    bool armed_ = false;
-};
-
-struct Input {  // the bridge's standard input, a pipe the test writes
-    int fd[2] = {-1, -1};
-    Input() {
-        if (pipe(fd) != 0) throw std::runtime_error("pipe");
-    }
-    ~Input() {
-        end();
-        ::close(fd[0]);
-    }
-    void line(const std::string& l) {
-        const std::string s = l + "\n";
-        if (::write(fd[1], s.data(), s.size()) != static_cast<ssize_t>(s.size())) throw std::runtime_error("write");
-    }
-    void end() {
-        if (fd[1] >= 0) ::close(fd[1]);
-        fd[1] = -1;
-    }
-};
 
 /// The bridge on the pty's other end, its standard input the test's pipe.
 link::BridgeOptions options_for(const Pty& pty, const Input& in) {
@@ -486,6 +369,34 @@ TEST(Bridge, UdpBeyondLoopbackNeedsAnAllowList) {
     std::ostringstream err2;
     EXPECT_EQ(link::run_bridge(o, out, err2), link::kBridgeUsage);
     EXPECT_NE(err2.str().find("--udp-allow 10.0.0: not an IPv4 address"), std::string::npos) << err2.str();
+}
+
+// A fault the board reports is named at once, by the protocol's names, once per fresh bit.
+TEST(Bridge, ReportsTheBoardsFaultsByNameAtOnce) {
+    Pty pty;
+    FakeBoard board(pty);
+    link::BridgeOptions o;
+    o.port = pty.name;
+    o.duration_s = 0.8;
+    int never[2];
+    ASSERT_EQ(::pipe(never), 0);  // an input that stays open and silent
+    o.input_fd = never[0];
+    std::ostringstream out, err;
+    std::thread faults([&] {
+        std::this_thread::sleep_for(300ms);
+        board.faults = magmpc_link_Fault_FAULT_POSE_TIMEOUT;
+        std::this_thread::sleep_for(200ms);
+        board.faults = magmpc_link_Fault_FAULT_POSE_TIMEOUT | magmpc_link_Fault_FAULT_COILS;
+    });
+    EXPECT_EQ(link::run_bridge(o, out, err), link::kBridgeOk) << err.str();
+    faults.join();
+    board.stop();
+    ::close(never[0]);
+    ::close(never[1]);
+    const std::string e = err.str();
+    EXPECT_NE(e.find("the board reports FAULT_POSE_TIMEOUT at board time"), std::string::npos) << e;
+    EXPECT_NE(e.find("the board reports FAULT_COILS at board time"), std::string::npos) << e;
+    EXPECT_EQ(e.find("FAULT_POSE_TIMEOUT|FAULT_COILS"), std::string::npos) << "an old bit named again:\n" << e;
 }
 
 TEST(Bridge, PosesFromUdpStampedWithTheBoardsClock) {

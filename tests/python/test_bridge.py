@@ -30,6 +30,7 @@ class FakeBoard:
         self.version, self.garbage, self.silent = version, garbage, silent
         self.received = []
         self.armed, self.last_seq = False, 0  # as the board: the last accepted frame, armed by an arm frame
+        self.faults = 0  # the fault bits its telemetry reports
         self._rx = ml.Receiver()
         self._stop = False
         self._thread = threading.Thread(target=self._loop, daemon=True)
@@ -38,7 +39,7 @@ class FakeBoard:
     def _telemetry(self, t, seq):
         f = frames.Frame(version=0, seq=0)
         tel = f.telemetry
-        tel.time_ms, tel.armed, tel.faults, tel.mpc_status, tel.iterations = t, self.armed, 0, 0, 3
+        tel.time_ms, tel.armed, tel.faults, tel.mpc_status, tel.iterations = t, self.armed, self.faults, 0, 3
         tel.primal_residual, tel.solve_instructions, tel.rejected_frames, tel.reference_available = 0, 1000, 0, 5
         tel.v, tel.omega, tel.replans, tel.missed_ticks, tel.last_seq = 0.5, 0.1, 1, 0, self.last_seq
         tel.replan_reference_ms = tel.reference_start_ms = 0
@@ -300,3 +301,28 @@ def _clock_lag(rate, lag_ms):
 @pytest.mark.parametrize("rate", [0.85, 1.0, 1.15])
 def test_the_board_clock_is_never_ahead_at_any_drift(rate):
     assert _clock_lag(rate, 18.0) > 0.0  # the C++ estimator's bound, on the same sequence
+
+
+def test_the_boards_faults_are_named_at_once():
+    # as the C++ bridge (Bridge.ReportsTheBoardsFaultsByNameAtOnce): each fresh bit once, by the protocol's name
+    board = FakeBoard()
+    r, w = os.pipe()  # an input that stays open and silent
+
+    def faults():
+        time.sleep(0.3)
+        board.faults = 1
+        time.sleep(0.2)
+        board.faults = 1 | 2
+
+    th = threading.Thread(target=faults)
+    th.start()
+    out, err = io.StringIO(), io.StringIO()
+    rc = bridge.run(options(port=board.device, duration=0.8), out=out, err=err, input_fd=r)
+    th.join()
+    board.stop()
+    os.close(r)
+    os.close(w)
+    assert rc == 0, err.getvalue()
+    assert "the board reports FAULT_POSE_TIMEOUT at board time" in err.getvalue()
+    assert "the board reports FAULT_COILS at board time" in err.getvalue()
+    assert "FAULT_POSE_TIMEOUT|FAULT_COILS" not in err.getvalue()

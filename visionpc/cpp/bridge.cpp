@@ -414,8 +414,13 @@ int run_bridge(const BridgeOptions& o, std::ostream& out, std::ostream& err, Bri
         bool arm_wanted = o.arm;
         std::uint32_t first_pose_seq = 0, arm_tries = 0;
         double arm_sent_at = -1e9;
+        std::uint32_t faults_seen = 0;
         on_telemetry = [&](const Frame& f) {
             const auto& t = f.payload.telemetry;
+            // a fault or condition the board reports anew, at once and by its name (enum Fault)
+            if (const std::uint32_t fresh = t.faults & ~faults_seen; fresh)
+                err << "magmpc-link: the board reports " << fault_names(fresh) << " at board time " << t.time_ms << " ms\n";
+            faults_seen = t.faults;
             if (!arm_wanted) return;
             if (t.armed) {
                 arm_wanted = false;
@@ -424,7 +429,7 @@ int run_bridge(const BridgeOptions& o, std::ostream& out, std::ostream& err, Bri
             }
             if (first_pose_seq == 0 || t.last_seq < first_pose_seq || host_ms() - arm_sent_at < 300) return;
             if (arm_tries == 10) {
-                err << "magmpc-link: the board did not arm after 10 tries (faults " << t.faults
+                err << "magmpc-link: the board did not arm after 10 tries (faults " << fault_names(t.faults)
                     << "): are the poses stamped in board time?\n";
                 arm_wanted = false;
                 return;

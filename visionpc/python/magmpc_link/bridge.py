@@ -233,9 +233,14 @@ def run(opts, out=sys.stdout, err=sys.stderr, input_fd=None) -> int:
             stats["frames_sent"] += 1
 
         reported = {"foreign": False}
-        arm_state = {"wanted": False, "first_pose_seq": 0, "tries": 0, "sent_at": -1e9}
+        arm_state = {"wanted": False, "first_pose_seq": 0, "tries": 0, "sent_at": -1e9, "faults_seen": 0}
 
         def on_telemetry(t):
+            # a fault or condition the board reports anew, at once and by its name (enum Fault)
+            fresh = t.faults & ~arm_state["faults_seen"]
+            if fresh:
+                err.write(f"magmpc-link: the board reports {frames.fault_names(fresh)} at board time {t.time_ms} ms\n")
+            arm_state["faults_seen"] = t.faults
             if not arm_state["wanted"]:
                 return
             if t.armed:
@@ -246,8 +251,8 @@ def run(opts, out=sys.stdout, err=sys.stderr, input_fd=None) -> int:
                     or now_ms() - arm_state["sent_at"] < 300):
                 return
             if arm_state["tries"] == 10:
-                err.write(f"magmpc-link: the board did not arm after 10 tries (faults {t.faults}): are the poses "
-                          "stamped in board time?\n")
+                err.write(f"magmpc-link: the board did not arm after 10 tries (faults {frames.fault_names(t.faults)}): "
+                          "are the poses stamped in board time?\n")
                 arm_state["wanted"] = False
                 return
             arm_state["tries"] += 1

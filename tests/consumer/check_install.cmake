@@ -6,13 +6,7 @@
 #      on the Cortex-M4F in QEMU (-icount: the run does not depend on the machine's load).
 # Arguments: BUILD, SOURCE, WORK, GENERATOR, QEMU (empty: no board consumer), BOARD_DIR.
 file(REMOVE_RECURSE ${WORK})
-function(run what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
-  endif()
-  set(last_out "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/../run_step.cmake)
 set(prefix ${WORK}/install)
 run("installing magmpc" ${CMAKE_COMMAND} --install ${BUILD} --prefix ${prefix})
 set(config ${prefix}/lib/cmake/magmpc)

@@ -5,13 +5,7 @@
 # WORK.
 file(REMOVE_RECURSE ${WORK})
 file(COPY ${PACKAGE}/ DESTINATION ${WORK}/src PATTERN "__pycache__" EXCLUDE)
-function(run what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
-  endif()
-  set(last_out "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/../run_step.cmake)
 run("making the virtual environment" ${PYTHON} -m venv --system-site-packages ${WORK}/venv)
 run("pip install (offline)" ${WORK}/venv/bin/python -m pip install --no-index --no-build-isolation
     --disable-pip-version-check --quiet ${WORK}/src)

@@ -27,7 +27,6 @@ GENERATED = {
     "magmpc_link.pb.h", "magmpc_link.pb.c",  # nanopb, protocol/CMakeLists.txt
     "magmpc_link_pb2.py", "_limits.py",      # protoc and cmake/MagmpcPythonLimits.cmake
     "pb_encode.c", "pb_decode.c", "pb_common.c", "pb.h", "pb_encode.h", "pb_decode.h",  # nanopb's runtime (.deps)
-    "generated_binding.h",
 }
 # Names of another project's files or of the user's that the prose cites as examples.
 FOREIGN = {"my_spec.yaml", "ref.csv", "run.jsonl", "run.png", "main.c", "my_robot.yaml", "my_tracker.py",

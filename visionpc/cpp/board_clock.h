@@ -24,9 +24,6 @@ public:
     void observe(double host_ms, double board_ms);
     /// The board's time at host time host_ms (0 before any frame): never ahead of the board.
     std::uint32_t board_now(double host_ms) const;
-    /// Board ms per host ms (1 until frames a second apart).
-    double rate() const { return rate_; }
-    std::size_t frames() const { return samples_.size(); }
 
 private:
     struct Sample {

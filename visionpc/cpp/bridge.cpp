@@ -340,7 +340,6 @@ int run_bridge(const BridgeOptions& o, std::ostream& out, std::ostream& err, Bri
         const double t0 = host_ms();
         std::uint32_t seq = 1;
         BoardClock clock;  // the board's time from the telemetry's (board_clock.h): never ahead of the board
-        auto board_now = [&](double host) -> std::uint32_t { return clock.board_now(host); };
         auto send = [&](Frame f) {
             const auto wire = encode(f, seq++);
             port.write(wire);
@@ -474,8 +473,8 @@ int run_bridge(const BridgeOptions& o, std::ostream& out, std::ostream& err, Bri
                 err << "magmpc-link: " << (udp >= 0 ? "udp" : "stdin") << ":" << line_no << ": " << why << " (line skipped)\n";
                 return;
             }
-            if (o.stamp == StampMode::host) stamp = board_now(static_cast<double>(stamp) - t0);
-            else if (o.stamp == StampMode::now) stamp = board_now(t_line - t0);
+            if (o.stamp == StampMode::host) stamp = clock.board_now(static_cast<double>(stamp) - t0);
+            else if (o.stamp == StampMode::now) stamp = clock.board_now(t_line - t0);
             send(link::pose(stamp, pose[0], pose[1], pose[2]));
             ++stats.poses_sent;
             stats.pose_latency_us.push_back(1e3 * (host_ms() - t_line));

@@ -224,9 +224,6 @@ def run(opts, out=sys.stdout, err=sys.stderr, input_fd=None) -> int:
         err.write(f"magmpc-link: {e}\n")
         return BOARD
     try:
-        def board_now(host):
-            return clock.board_now(host)
-
         def send(frame):
             wire = board.send(frame)
             rec.frame(now_ms(), "tx", wire)
@@ -335,9 +332,9 @@ def run(opts, out=sys.stdout, err=sys.stderr, input_fd=None) -> int:
                 err.write(f"magmpc-link: {'udp' if udp else 'stdin'}:{line_no}: {e} (line skipped)\n")
                 return
             if opts.stamp == "host":
-                stamp = board_now(stamp - 1e3 * t0)
+                stamp = clock.board_now(stamp - 1e3 * t0)
             elif opts.stamp == "now":
-                stamp = board_now(t_line)
+                stamp = clock.board_now(t_line)
             send(frames.pose(stamp, x, y, th))
             stats["poses_sent"] += 1
             stats["latency_us"].append(1e3 * (now_ms() - t_line))

@@ -19,15 +19,20 @@
 static inline void magmpc_rate_set_dynamics(MAGMPC_WS_T* w, int k, const magmpc_real* A, const magmpc_real* B) {
     enum { NXM = MAGMPC_MODEL_NX, NU = MAGMPC_NU, NQ = MAGMPC_NX };
     int i, j;
-    for (i = 0; i < NQ; ++i) {
-        for (j = 0; j < NQ; ++j) {
-            magmpc_real a;
-            if (i < NXM) a = j < NXM ? A[i * NXM + j] : B[i * NU + (j - NXM)];
-            else a = i == j ? MAGMPC_R(1.0) : MAGMPC_R(0.0);
-            w->qp.A[k][i][j] = a;
-        }
-        for (j = 0; j < NU; ++j) w->qp.B[k][i][j] = i < NXM ? B[i * NU + j] : (i - NXM == j ? MAGMPC_R(1.0) : MAGMPC_R(0.0));
+    /* block by block, no branch in the loops: the model's rows, then (rate terms) the input in force's */
+    for (i = 0; i < NXM; ++i) {
+        for (j = 0; j < NXM; ++j) w->qp.A[k][i][j] = A[i * NXM + j];
+        for (j = 0; j < NU; ++j) w->qp.B[k][i][j] = B[i * NU + j];
+#if MAGMPC_RATE
+        for (j = 0; j < NU; ++j) w->qp.A[k][i][NXM + j] = B[i * NU + j];
+#endif
     }
+#if MAGMPC_RATE
+    for (i = NXM; i < NQ; ++i) {
+        for (j = 0; j < NQ; ++j) w->qp.A[k][i][j] = i == j ? MAGMPC_R(1.0) : MAGMPC_R(0.0);
+        for (j = 0; j < NU; ++j) w->qp.B[k][i][j] = i - NXM == j ? MAGMPC_R(1.0) : MAGMPC_R(0.0);
+    }
+#endif
 }
 
 /* Input i of stage k of the iterate, in the QP's variables: an input of the QP, or with rate terms the tail of

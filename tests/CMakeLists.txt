@@ -17,6 +17,7 @@ add_subdirectory(simulation)
 add_subdirectory(firmware)
 add_subdirectory(python)
 add_subdirectory(layout)
+add_subdirectory(scale)
 add_test(NAME reference_cli
   COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:magmpc-reference> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/cli
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli.cmake)

@@ -11,9 +11,9 @@ std::vector<ApiField> settings_fields(const MpcSpec& s, Precision p) {
     auto integer = [](const char* name, long x, const char* doc) { return ApiField{false, name, doc, std::to_string(x)}; };
     if (v.method == SolverMethod::kIpm)
         return {
-            real("eps_abs", v.eps_abs, "absolute tolerance on the primal and dual residuals"),
-            real("eps_rel", v.eps_rel, "relative tolerance on the primal residual"),
-            real("eps_mu", v.eps_mu, "tolerance on the barrier parameter (mean slack · multiplier)"),
+            real("eps_abs", v.eps_abs, "tolerance on the residuals, each in its row's own scale (units do not matter)"),
+            real("eps_rel", v.eps_rel, "relative tolerance on the primal and dual residuals"),
+            real("eps_mu", v.eps_mu, "tolerance on the barrier parameter, relative to the cost's scale"),
             integer("max_iterations", v.max_iterations, "hard cap: bounds the worst-case solve time"),
             integer("warm_start", v.warm_start, "1: start from the previous solution shifted by one step"),
             integer("polish", v.polish, "1: solve the QP on the active set the iteration found, keep it if it checks"),
@@ -36,7 +36,9 @@ std::vector<ApiField> info_fields(const MpcSpec& s, const std::string& prefix, c
     std::vector<ApiField> f = {
         {false, "status", "the outcome, a " + prefix + "_status", ""},
         {false, "iterations", "iterations of this solve", ""},
-        {true, "primal_residual", "largest constraint residual [" + residual_units + "]", ""},
+        s.solver.method == SolverMethod::kIpm
+            ? ApiField{true, "primal_residual", "largest constraint residual, relative to its row's scale [-]", ""}
+            : ApiField{true, "primal_residual", "largest constraint residual [" + residual_units + "]", ""},
         {true, "dual_residual", "reduced-gradient ‖·‖∞ of the Lagrangian", ""},
         {true, "objective", "½ Σ x̃ᵀQx̃ + ũᵀRũ over stages 1..N (x̃_0's term excluded), plus the soft rows' penalties", ""},
     };

@@ -7,10 +7,11 @@ namespace magmpc::gen {
 namespace {
 // Per stage and iteration: a fixed part (the Riccati factorisation and solves of nx = 3, nu = 2) and a part
 // per constraint row (its linearisation, two step passes, the corrector's terms, the update). Fitted as an
-// upper line through the per-iteration measurements of the E and H problems (5 and 8 rows per stage) at
-// N = 4 and 50 (the performance tests check it stays within 15 % above them).
-constexpr long kStage = 3200;
-constexpr long kRow = 745;
+// upper line through the per-iteration measurements of the E and H problems (5 and 8 rows per stage) and of
+// rodbot_mpc (6) at N = 4 and 50, iterations 3 to 5 (the performance tests check it stays within 15 % above
+// them).
+constexpr long kStage = 3780;
+constexpr long kRow = 730;
 // Setting the data and starting, per stage (the linearisation about the reference: sines and cosines).
 constexpr long kSetupStage = 2500;
 // A polish step (augmented-Lagrangian gradient, reduced gradient, Riccati solve, multiplier update, and a

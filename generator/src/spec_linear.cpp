@@ -113,7 +113,8 @@ Matrix solve_dare(const Matrix& A_, const Matrix& B_, const Matrix& Q_, const Ma
     const auto gain = [&](const Eigen::MatrixXd& P, Eigen::LDLT<Eigen::MatrixXd>& ldlt) {
         const Eigen::MatrixXd M = R + B.transpose() * P * B;
         ldlt.compute(M);
-        if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-12 * std::max(1.0, M.norm())))
+        // relative to M itself: weights in small units are small numbers, not a singular matrix
+        if (ldlt.info() != Eigen::Success || !(M.norm() > 0.0) || !(ldlt.vectorD().minCoeff() > 1e-12 * M.norm()))
             throw std::runtime_error("R + BᵀPB is singular during the Riccati iteration (R = 0 needs B of full column rank)");
         return Eigen::MatrixXd(ldlt.solve(B.transpose() * P * A));
     };
@@ -121,7 +122,7 @@ Matrix solve_dare(const Matrix& A_, const Matrix& B_, const Matrix& Q_, const Ma
     const auto residual = [&](const Eigen::MatrixXd& P) {
         Eigen::LDLT<Eigen::MatrixXd> ldlt;
         const Eigen::MatrixXd K = gain(P, ldlt);
-        return (Q + A.transpose() * P * (A - B * K) - P).norm() / std::max(1.0, P.norm());
+        return (Q + A.transpose() * P * (A - B * K) - P).norm() / std::max(P.norm(), std::numeric_limits<double>::min());
     };
     // Newton's method on the equation (Hewer): from a stabilising gain K, P solves the closed loop's Lyapunov
     // equation P = (A − BK)ᵀ P (A − BK) + Q + KᵀRK, and K is recomputed from P. Every gain stays stabilising
@@ -145,7 +146,7 @@ Matrix solve_dare(const Matrix& A_, const Matrix& B_, const Matrix& Q_, const Ma
             P = next;
             Eigen::LDLT<Eigen::MatrixXd> ldlt;
             K = gain(P, ldlt);
-            if (change <= 1e-14 * std::max(1.0, P.norm())) break;
+            if (change <= 1e-14 * P.norm()) break;
             if (it > 4 && change >= best) break;  // rounding floor reached
             best = std::min(best, change);
         }
@@ -175,7 +176,7 @@ Matrix solve_dare(const Matrix& A_, const Matrix& B_, const Matrix& Q_, const Ma
             throw std::runtime_error("the Riccati iteration diverges: (A, B) is not stabilisable");
         const double change = (next - P).norm();
         P = next;
-        if (change <= 1e-13 * std::max(1.0, P.norm())) return accept(P);
+        if (change <= 1e-13 * P.norm()) return accept(P);
     }
     throw std::runtime_error("the Riccati iteration did not converge in 200000 steps");
 }

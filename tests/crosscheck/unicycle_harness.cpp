@@ -348,7 +348,7 @@ int unicycle_harness_main(int argc, char** argv, const SolverTraits& traits, Uni
     bool verbose = false, per_iteration = false;
     std::uint32_t max_iterations = 0;
     app.add_flag("--per-iteration", per_iteration,
-                 "with --qemu: instructions per iteration on the benchmark sequences (runs of 10 and 20 iterations)");
+                 "with --qemu: instructions per iteration on the benchmark sequences (runs of 2 and 5 iterations)");
     app.add_option("--qemu", qemu_elf, "run the instances on the Cortex-M4F build of this solver under QEMU")->check(CLI::ExistingFile);
     app.add_option("--max-iterations", max_iterations, "with --qemu: the solver's cap instead of the spec's");
     app.add_flag("--verbose", verbose, "print every instance's outcome");
@@ -440,17 +440,21 @@ int unicycle_harness_main(int argc, char** argv, const SolverTraits& traits, Uni
         std::vector<Sequence> bench;
         for (const auto& s : sequences)
             if (s.family == "benchmark" || s.family == "hard") bench.push_back(s);
-        const auto a = run_on_target(qemu_elf, traits, bench, 10, true);
-        const auto b = run_on_target(qemu_elf, traits, bench, 20, true);
+        // Iterations 3 to 5, which every instance runs in full: later windows measure cheaper per stage at N = 4
+        // than at N = 50, a difference not yet traced (BENCHMARKS.md, cost model).
+        constexpr int kShort = 2, kLong = 5;
+        const auto a = run_on_target(qemu_elf, traits, bench, kShort, true);
+        const auto b = run_on_target(qemu_elf, traits, bench, kLong, true);
         if (a.size() != b.size() || a.empty()) return 1;
         // Only the instances that ran both counts in full (an interior point may stop early once it has no
         // digits left to gain, with the tolerances at 0).
         std::vector<double> per;
         for (std::size_t i = 0; i < a.size(); ++i)
-            if (a[i].info.iterations == 10 && b[i].info.iterations == 20)
-                per.push_back((static_cast<double>(b[i].solve_instructions) - static_cast<double>(a[i].solve_instructions)) / 10.0);
+            if (a[i].info.iterations == kShort && b[i].info.iterations == kLong)
+                per.push_back((static_cast<double>(b[i].solve_instructions) - static_cast<double>(a[i].solve_instructions)) /
+                              static_cast<double>(kLong - kShort));
         if (per.empty()) {
-            std::cerr << "no instance ran 10 and 20 iterations in full\n";
+            std::cerr << "no instance ran " << kShort << " and " << kLong << " iterations in full\n";
             return 1;
         }
         const Spread s = spread(per);

@@ -33,6 +33,25 @@ TEST(LinearApi, LtiSolvesAndKeepsTheInputInsideItsBounds) {
     }
 }
 
+TEST(LinearApi, AColdStartIsColdInEverything) {
+    // warm_start 0: the same problem solved twice does the same work twice — the adapted ADMM penalty of the
+    // first solve does not carry over (dint is ADMM: its terminal set is an ellipsoid).
+    dint_settings settings;
+    dint_default_settings(&settings);
+    settings.warm_start = 0;
+    static dint_workspace ws;
+    ASSERT_EQ(dint_init(&ws, &settings), DINT_OK);
+    const dint_real x0[DINT_NX] = {-2.0f, 1.4f};  // a solve that adapts ρ (0.1 → 0.63, 105 iterations)
+    dint_info first, second;
+    ASSERT_EQ(dint_solve(&ws, x0, &first), DINT_OK);
+    ASSERT_EQ(dint_solve(&ws, x0, &second), DINT_OK);
+    EXPECT_EQ(first.status, DINT_SOLVED);
+    EXPECT_EQ(second.status, first.status);
+    EXPECT_EQ(second.iterations, first.iterations);
+    EXPECT_EQ(second.rho, first.rho);
+    EXPECT_NE(first.rho, settings.rho);  // the first solve adapted its penalty
+}
+
 TEST(LinearApi, BadInputIsRefusedAndTheCommandStaysSafe) {
     static dint_workspace ws;
     ASSERT_EQ(dint_init(&ws, nullptr), DINT_OK);

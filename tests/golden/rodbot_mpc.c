@@ -68,7 +68,7 @@ static const rodbot_mpc_settings rodbot_mpc_defaults = {
 };
 
 /* The sizes the manifest states (rodbot_mpc.json), checked against the compiler's. */
-typedef char rodbot_mpc_workspace_size_matches_manifest[sizeof(rodbot_mpc_workspace) == 3808 ? 1 : -1];
+typedef char rodbot_mpc_workspace_size_matches_manifest[sizeof(rodbot_mpc_workspace) == 3940 ? 1 : -1];
 typedef char rodbot_mpc_constant_size_matches_manifest[
     sizeof(rodbot_mpc_costs) + sizeof(rodbot_mpc_data) + sizeof(rodbot_mpc_defaults) == 228 ? 1 : -1];
 

@@ -62,9 +62,9 @@ typedef enum rodbot_mpc_status {
 
 /* Solver settings; rodbot_mpc_default_settings() gives the spec's values. */
 typedef struct rodbot_mpc_settings {
-    rodbot_mpc_real eps_abs; /* absolute tolerance on the primal and dual residuals */
-    rodbot_mpc_real eps_rel; /* relative tolerance on the primal residual */
-    rodbot_mpc_real eps_mu;  /* tolerance on the barrier parameter (mean slack · multiplier) */
+    rodbot_mpc_real eps_abs; /* tolerance on the residuals, each in its row's own scale (units do not matter) */
+    rodbot_mpc_real eps_rel; /* relative tolerance on the primal and dual residuals */
+    rodbot_mpc_real eps_mu;  /* tolerance on the barrier parameter, relative to the cost's scale */
     int max_iterations;      /* hard cap: bounds the worst-case solve time */
     int warm_start;          /* 1: start from the previous solution shifted by one step */
     int polish;              /* 1: solve the QP on the active set the iteration found, keep it if it checks */
@@ -74,7 +74,7 @@ typedef struct rodbot_mpc_settings {
 typedef struct rodbot_mpc_info {
     int status;                      /* the outcome, a rodbot_mpc_status */
     int iterations;                  /* iterations of this solve */
-    rodbot_mpc_real primal_residual; /* largest constraint residual [mm, rad, or their rates] */
+    rodbot_mpc_real primal_residual; /* largest constraint residual, relative to its row's scale [-] */
     rodbot_mpc_real dual_residual;   /* reduced-gradient ‖·‖∞ of the Lagrangian */
     rodbot_mpc_real objective;       /* ½ Σ x̃ᵀQx̃ + ũᵀRũ over stages 1..N (x̃_0's term excluded), plus the soft rows' penalties */
     rodbot_mpc_real mu;              /* final barrier parameter (mean slack · multiplier) */

@@ -69,8 +69,14 @@ static int magmpc_admm_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAG
     int it;
     info->status = MAGMPC_STATUS_MAX_ITERATIONS;
     info->polished = 0;
-    if (settings->warm_start && w->iterate.warm) magmpc_admm_shift(w);
-    else magmpc_admm_cold_start(w);
+    /* A cold start is cold in everything: the adapted ρ of the last solve goes too (warm_start 0 solving the
+       same problem twice must do the same work twice). */
+    if (settings->warm_start && w->iterate.warm) {
+        magmpc_admm_shift(w);
+    } else {
+        magmpc_admm_cold_start(w);
+        w->iterate.rho = settings->rho;
+    }
     if (MAGMPC_SOFT_ROWS) magmpc_admm_clear_inert_duals(w); /* (without soft rows the update keeps them 0) */
     magmpc_admm_snapshot_duals(w);
     if (MAGMPC_SCALING_ITERATIONS > 0) magmpc_admm_equilibrate(w, c);

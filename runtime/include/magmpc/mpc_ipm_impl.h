@@ -29,6 +29,7 @@
 #define MAGMPC_METHOD(name) magmpc_ipm_##name
 
 #include "magmpc/ipm/polish.h"
+#include "magmpc/ipm/scale.h"
 #include "magmpc/ipm/stage.h"
 #include "magmpc/qp/riccati.h"
 
@@ -37,8 +38,73 @@
 #endif
 
 /*
+ * This solve's scales (magmpc/ipm/scale.h), at the start point: every row's bound scale b and curvature h (held
+ * in the scratch's residual slots until the first linearisation writes them), the cost scale κ from them, then
+ * ρ (b where the row has no curvature), kept as 1/ρ; η = κ/ρ follows (magmpc_ipm_row_at). Once per solve:
+ * compiled for size.
+ */
+MAGMPC_COLD static void magmpc_ipm_scale_rows(MAGMPC_WS_T* w, const magmpc_qp_costs* c) {
+    enum { N = MAGMPC_N, NU = MAGMPC_NU, NX = MAGMPC_NX, NCU = MAGMPC_NCU, NC = MAGMPC_NCU + MAGMPC_NCX };
+    enum { B = MAGMPC_IPM_R_LO, H = MAGMPC_IPM_R_HI };
+    magmpc_real cu[MAGMPC_NCU], cx[MAGMPC_NCX], curv_u[NU], curv_x[NX], costs[2 * NC];
+    int k, r, count = 0;
+    magmpc_ipm_scale_components(w, c, MAGMPC_IPM_REGULARIZATION, curv_u, curv_x);
+    for (k = 0; k < N; ++k) {
+        magmpc_ipm_row_values(w, k, w->iterate.u[k], w->iterate.x[k], cu, cx);
+        for (r = 0; r < NC; ++r) {
+            const int is_u = r < NCU;
+            const magmpc_real lo = is_u ? w->qp.lu[k][r] : w->qp.lx[k][r - NCU];
+            const magmpc_real hi = is_u ? w->qp.uu[k][r] : w->qp.ux[k][r - NCU];
+            const magmpc_ipm_sides sd = magmpc_ipm_row_sides(lo, hi, MAGMPC_R(0.0), 0);
+            magmpc_real* p = is_u ? w->rows.u[k][r] : w->rows.x[k][r - NCU];
+            p[B] = magmpc_ipm_row_scale(sd, lo, hi, is_u ? cu[r] : cx[r - NCU]);
+            p[H] = !(sd.lo || sd.hi) ? MAGMPC_R(0.0)
+                 : is_u ? magmpc_ipm_row_curvature(NU, w->qp.F[k][r], curv_u) : magmpc_ipm_row_curvature(NX, w->qp.G[k][r - NCU], curv_x);
+        }
+    }
+    /* A row's b is its largest over the stages before the last (the same row in the same units: an offset that
+       happens to be near 0 at one stage is not its scale); the last stage's rows (terminal) keep their own.
+       A row's b counts at most MAGMPC_IPM_FAR_BOUND times its curvature's distance √(κ h). */
+    for (r = 0; r < NC; ++r) {
+        magmpc_real largest = MAGMPC_R(0.0);
+        for (k = 0; k < N - 1; ++k) largest = magmpc_max(largest, r < NCU ? w->rows.u[k][r][B] : w->rows.x[k][r - NCU][B]);
+        for (k = 0; k < N; ++k) {
+            magmpc_real* p = r < NCU ? w->rows.u[k][r] : w->rows.x[k][r - NCU];
+            if (k < N - 1) p[B] = largest;
+            if (!(p[B] > MAGMPC_R(0.0))) p[B] = MAGMPC_R(1.0);
+        }
+        for (k = N - 2 < 0 ? 0 : N - 2; k < N; ++k) { /* a stage before the last, and the last */
+            const magmpc_real* p = r < NCU ? w->rows.u[k][r] : w->rows.x[k][r - NCU];
+            if (p[H] > MAGMPC_R(0.0)) costs[count++] = p[B] / p[H] * p[B];
+        }
+    }
+    /* κ: the geometric mean of the smallest and the largest b²/h, each b²/h first capped at MAGMPC_IPM_FAR_BOUND²
+       times their median (a finite bound far from anything the problem does — 1e20 — must not set it). */
+    if (count > 0) {
+        const magmpc_real cap = MAGMPC_IPM_FAR_BOUND * MAGMPC_IPM_FAR_BOUND * magmpc_ipm_median(costs, count);
+        w->scale.cost = MAGMPC_SQRT(costs[0]) * MAGMPC_SQRT(magmpc_min(costs[count - 1], cap)); /* sorted */
+    } else {
+        w->scale.cost = MAGMPC_R(1.0);
+    }
+    w->scale.gain = MAGMPC_R(1.0);
+    w->scale.raises = 0;
+    w->scale.dual = MAGMPC_R(0.0);
+    for (k = 0; k < N; ++k)
+        for (r = 0; r < NC; ++r) {
+            const int is_u = r < NCU;
+            magmpc_real* p = is_u ? w->rows.u[k][r] : w->rows.x[k][r - NCU];
+            const magmpc_real reach = MAGMPC_SQRT(w->scale.cost) * MAGMPC_SQRT(p[H]); /* √(κ h) */
+            const magmpc_real scale = p[H] > MAGMPC_R(0.0) ? MAGMPC_SQRT(magmpc_min(p[B], MAGMPC_IPM_FAR_BOUND * reach) * reach) : p[B];
+            p[MAGMPC_IPM_INV_SCALE] = MAGMPC_R(1.0) / scale;
+            w->scale.dual = magmpc_max(w->scale.dual, w->scale.cost / scale * magmpc_norm_inf(is_u ? NU : NX, is_u ? w->qp.F[k][r] : w->qp.G[k][r - NCU]));
+        }
+    if (!(w->scale.dual > MAGMPC_R(0.0))) w->scale.dual = MAGMPC_R(1.0);
+}
+
+/*
  * The start of a solve: the inputs of the previous solution shifted by one stage (warm) or zero deviations
- * (cold), the states their rollout, and every row's variables a fixed distance inside its sides.
+ * (cold), the states their rollout; this solve's scales (magmpc/ipm/scale.h); every row's variables a
+ * distance inside its sides in its own units.
  */
 static void magmpc_ipm_start(MAGMPC_WS_T* w, const magmpc_qp_costs* c, int warm) {
     enum { N = MAGMPC_N, NU = MAGMPC_NU, NC = MAGMPC_NCU + MAGMPC_NCX };
@@ -48,21 +114,27 @@ static void magmpc_ipm_start(MAGMPC_WS_T* w, const magmpc_qp_costs* c, int warm)
         for (i = 0; i < NU; ++i)
             w->iterate.u[k][i] = warm ? w->iterate.u[k + 1 < N ? k + 1 : N - 1][i] : MAGMPC_R(0.0);
     magmpc_ipm_rollout(w);
+    magmpc_ipm_scale_rows(w, c);
     for (k = 0; k < N; ++k) {
         magmpc_ipm_row_values(w, k, w->iterate.u[k], w->iterate.x[k], cu, cx);
         for (r = 0; r < NC; ++r) {
             const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
             const magmpc_real v = r < MAGMPC_NCU ? cu[r] : cx[r - MAGMPC_NCU];
+            const magmpc_real s0 = MAGMPC_IPM_START / row.inv_scale, z0 = MAGMPC_IPM_START * row.dual;
             magmpc_real* q = row.q;
             const magmpc_real violation = magmpc_max(row.sides.lo ? row.lo - v : MAGMPC_R(0.0), row.sides.hi ? v - row.hi : MAGMPC_R(0.0));
-            q[MAGMPC_IPM_T] = row.sides.t ? magmpc_max(violation, MAGMPC_R(0.0)) + MAGMPC_IPM_START : MAGMPC_R(0.0);
-            q[MAGMPC_IPM_S_LO] = row.sides.lo ? magmpc_max(v - row.lo + q[MAGMPC_IPM_T], MAGMPC_IPM_START) : MAGMPC_R(1.0);
-            q[MAGMPC_IPM_S_HI] = row.sides.hi ? magmpc_max(row.hi - v + q[MAGMPC_IPM_T], MAGMPC_IPM_START) : MAGMPC_R(1.0);
-            q[MAGMPC_IPM_Z_LO] = row.sides.lo ? MAGMPC_IPM_START : MAGMPC_R(0.0);
-            q[MAGMPC_IPM_Z_HI] = row.sides.hi ? MAGMPC_IPM_START : MAGMPC_R(0.0);
+            /* An elastic row's z_t starts near its weight w (t's dual residual 0): its t so that t·z_t is the
+               start's slack · multiplier of every other side too (a centred start; t = s0 would be w/η times it). */
+            q[MAGMPC_IPM_T] = !row.sides.t ? MAGMPC_R(0.0)
+                            : magmpc_max(violation, MAGMPC_R(0.0)) + (row.sides.elastic ? s0 * z0 / row.weight : s0);            q[MAGMPC_IPM_S_LO] = row.sides.lo ? magmpc_max(v - row.lo + q[MAGMPC_IPM_T], s0) : MAGMPC_R(1.0);
+            q[MAGMPC_IPM_S_HI] = row.sides.hi ? magmpc_max(row.hi - v + q[MAGMPC_IPM_T], s0) : MAGMPC_R(1.0);
+            /* a side far away (a finite bound far beyond the row's scale) starts centred: its multiplier such that
+               slack · multiplier is every other side's, not a product that would set μ by itself */
+            q[MAGMPC_IPM_Z_LO] = !row.sides.lo ? MAGMPC_R(0.0) : q[MAGMPC_IPM_S_LO] > MAGMPC_IPM_FAR_BOUND * s0 ? s0 * z0 / q[MAGMPC_IPM_S_LO] : z0;
+            q[MAGMPC_IPM_Z_HI] = !row.sides.hi ? MAGMPC_R(0.0) : q[MAGMPC_IPM_S_HI] > MAGMPC_IPM_FAR_BOUND * s0 ? s0 * z0 / q[MAGMPC_IPM_S_HI] : z0;
             /* z_t = w − z_lo − z_hi (t's dual residual 0), at least the start value; an elastic row keeps w − z_t */
             {
-                const magmpc_real z_t = magmpc_max(row.weight - q[MAGMPC_IPM_Z_LO] - q[MAGMPC_IPM_Z_HI], MAGMPC_IPM_START);
+                const magmpc_real z_t = magmpc_max(row.weight - q[MAGMPC_IPM_Z_LO] - q[MAGMPC_IPM_Z_HI], z0);
                 q[MAGMPC_IPM_Z_T] = !row.sides.t ? MAGMPC_R(0.0)
                                   : row.sides.elastic ? q[MAGMPC_IPM_Z_LO] + q[MAGMPC_IPM_Z_HI] : z_t;
             }
@@ -71,14 +143,17 @@ static void magmpc_ipm_start(MAGMPC_WS_T* w, const magmpc_qp_costs* c, int warm)
 }
 
 /* What the linearisation of the iterate measures. */
-typedef struct magmpc_ipm_measure {
-    magmpc_real primal;          /* largest residual of a side */
-    magmpc_real dual_t;          /* largest dual residual of a t */
+typedef struct magmpc_ipm_measure {   /* row quantities relative to the row's scales ρ, η (magmpc/ipm/scale.h) */
+    magmpc_real primal;          /* largest residual of a side / ρ */
+    magmpc_real dual_t;          /* largest dual residual of a t / max(η, z_lo + z_hi) */
     magmpc_real complementarity; /* Σ slack · multiplier */
     int sides;
-    magmpc_real hard_violation; /* of the hard rows by the iterate's row values (t not counted) */
-    magmpc_real elastic;        /* the largest t of a hard state row */
-    magmpc_real scale_p;        /* the largest |row value| or finite bound of a constrained row */
+    magmpc_real hard_violation; /* of the hard rows by the iterate's row values (t not counted) / ρ */
+    magmpc_real elastic;        /* the largest t / ρ of a hard state row */
+    magmpc_real elastic_push;   /* that row's weight · ‖c‖∞: the largest gradient its penalty can oppose */
+    magmpc_real elastic_free;   /* that row's z_t / w: 0 where its penalty is saturated (z_lo + z_hi = w) */
+    magmpc_real cost_gradient;  /* the largest entry of Hz */
+    magmpc_real scale_p;        /* the largest |row value| / ρ of a constrained row (not its bounds: one may be far) */
     magmpc_real scale_d;        /* the largest entry of Hz and of Cᵀ(z_hi − z_lo): the dual residual's scale */
     magmpc_real objective;      /* ½zᵀHz + Σ w t over the soft rows */
 } magmpc_ipm_measure;
@@ -93,8 +168,8 @@ static void magmpc_ipm_linearize(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmp
     /* gy and h: the input rows' then the state rows' (one array each: written in one loop, gcc sees them filled) */
     magmpc_real cu[NCU], cx[NCX], gy[NCU + NCX], h_row[NCU + NCX], tmp_u[NU], tmp_x[NX];
     int k, i, r;
-    m->primal = m->dual_t = m->complementarity = m->hard_violation = m->elastic = m->scale_p = m->scale_d = m->objective =
-        MAGMPC_R(0.0);
+    m->primal = m->dual_t = m->complementarity = m->hard_violation = m->elastic = m->elastic_push = m->elastic_free = m->cost_gradient = m->scale_p =
+        m->scale_d = m->objective = MAGMPC_R(0.0);
     m->sides = 0;
     for (k = 0; k < N; ++k) {
         magmpc_ipm_row_values(w, k, w->iterate.u[k], w->iterate.x[k], cu, cx);
@@ -113,17 +188,22 @@ static void magmpc_ipm_linearize(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmp
                 weight = magmpc_ipm_row_weight(row.sides, p);
                 gy[r] = q[MAGMPC_IPM_Z_HI] - q[MAGMPC_IPM_Z_LO];
                 h_row[r] = magmpc_ipm_row_h(p);
-                m->primal = magmpc_max(m->primal, magmpc_max(MAGMPC_FABS(p[MAGMPC_IPM_R_LO]), MAGMPC_FABS(p[MAGMPC_IPM_R_HI])));
-                m->dual_t = magmpc_max(m->dual_t, MAGMPC_FABS(p[MAGMPC_IPM_R_T]));
+                const magmpc_real inv_scale = row.inv_scale;
+                m->primal = magmpc_max(m->primal, magmpc_max(MAGMPC_FABS(p[MAGMPC_IPM_R_LO]), MAGMPC_FABS(p[MAGMPC_IPM_R_HI])) * inv_scale);
+                /* t's dual residual relative to the terms it balances (z_lo + z_hi near w on a saturated row) */
+                if (row.sides.t)
+                    m->dual_t = magmpc_max(m->dual_t, MAGMPC_FABS(p[MAGMPC_IPM_R_T]) / magmpc_max(row.dual, q[MAGMPC_IPM_Z_LO] + q[MAGMPC_IPM_Z_HI]));
                 m->complementarity += magmpc_ipm_row_complementarity(row.sides, row.weight, q, &none, MAGMPC_R(0.0));
                 m->sides += row.sides.lo + row.sides.hi + row.sides.t;
-                m->scale_p = magmpc_max(m->scale_p, MAGMPC_FABS(v));
-                if (row.sides.lo) m->scale_p = magmpc_max(m->scale_p, MAGMPC_FABS(row.lo));
-                if (row.sides.hi) m->scale_p = magmpc_max(m->scale_p, MAGMPC_FABS(row.hi));
+                m->scale_p = magmpc_max(m->scale_p, MAGMPC_FABS(v) * inv_scale); /* an active bound is v */
                 if (row.hard) {
-                    m->hard_violation = magmpc_max(m->hard_violation, row.sides.lo ? row.lo - v : MAGMPC_R(0.0));
-                    m->hard_violation = magmpc_max(m->hard_violation, row.sides.hi ? v - row.hi : MAGMPC_R(0.0));
-                    if (row.sides.t) m->elastic = magmpc_max(m->elastic, q[MAGMPC_IPM_T]);
+                    m->hard_violation = magmpc_max(m->hard_violation, (row.sides.lo ? row.lo - v : MAGMPC_R(0.0)) * inv_scale);
+                    m->hard_violation = magmpc_max(m->hard_violation, (row.sides.hi ? v - row.hi : MAGMPC_R(0.0)) * inv_scale);
+                    if (row.sides.t && q[MAGMPC_IPM_T] * inv_scale > m->elastic) {
+                        m->elastic = q[MAGMPC_IPM_T] * inv_scale;
+                        m->elastic_push = row.weight * magmpc_norm_inf(r < NCU ? NU : NX, r < NCU ? w->qp.F[k][r] : w->qp.G[k][r - NCU]);
+                        m->elastic_free = magmpc_ipm_z_t(row.sides, row.weight, q) / row.weight;
+                    }
                 } else if (row.sides.t) {
                     m->objective += row.weight * q[MAGMPC_IPM_T];
                 }
@@ -138,8 +218,8 @@ static void magmpc_ipm_linearize(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmp
         MAGMPC_UNROLL for (i = 0; i < NX; ++i) m->objective += MAGMPC_R(0.5) * w->iterate.x[k][i] * w->gradient.x[k][i];
         magmpc_mtv(NCU, NU, &w->qp.F[k][0][0], gy, tmp_u);
         magmpc_mtv(NCX, NX, &w->qp.G[k][0][0], gy + NCU, tmp_x);
-        m->scale_d = magmpc_max(m->scale_d, magmpc_max(magmpc_norm_inf(NU, w->gradient.u[k]), magmpc_norm_inf(NX, w->gradient.x[k])));
-        m->scale_d = magmpc_max(m->scale_d, magmpc_max(magmpc_norm_inf(NU, tmp_u), magmpc_norm_inf(NX, tmp_x)));
+        m->cost_gradient = magmpc_max(m->cost_gradient, magmpc_max(magmpc_norm_inf(NU, w->gradient.u[k]), magmpc_norm_inf(NX, w->gradient.x[k])));
+        m->scale_d = magmpc_max(m->scale_d, magmpc_max(m->cost_gradient, magmpc_max(magmpc_norm_inf(NU, tmp_u), magmpc_norm_inf(NX, tmp_x))));
         MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->gradient.u[k][i] += tmp_u[i];
         MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->gradient.x[k][i] += tmp_x[i];
         magmpc_mtv(NCU, NU, &w->qp.F[k][0][0], h_row, tmp_u);
@@ -231,6 +311,21 @@ static void magmpc_ipm_update(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_r
     }
 }
 
+/* The step's factorisation. Where a pivot is lost (the weights multiplier/slack of the active rows grow without
+   bound as μ → 0, past what the working precision resolves), again with σ raised MAGMPC_IPM_SIGMA_STEP-fold, at
+   most MAGMPC_IPM_SIGMA_RAISES times in a solve: a damped step still makes progress, the refinement of the
+   corrector takes back most of the damping, and the polish does not depend on it. Returns 0 when none holds. */
+static int magmpc_ipm_factor(MAGMPC_WS_T* w, const magmpc_qp_costs* c) {
+    int i;
+    while (!magmpc_riccati_factor(w, c, w->scale.sigma_u, w->scale.sigma_x)) {
+        if (w->scale.raises >= MAGMPC_IPM_SIGMA_RAISES) return 0;
+        ++w->scale.raises;
+        for (i = 0; i < MAGMPC_NU; ++i) w->scale.sigma_u[i] *= MAGMPC_IPM_SIGMA_STEP;
+        for (i = 0; i < MAGMPC_NX; ++i) w->scale.sigma_x[i] *= MAGMPC_IPM_SIGMA_STEP;
+    }
+    return 1;
+}
+
 /* The solve's settings in range: tolerances nonnegative, a cap of at least one iteration. */
 static inline int magmpc_ipm_settings_valid(const MAGMPC_SETTINGS_T* s) {
     return s->eps_abs >= 0 && s->eps_rel >= 0 && s->eps_mu >= 0 && s->max_iterations > 0;
@@ -262,8 +357,9 @@ static int magmpc_ipm_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGM
     magmpc_ipm_start(w, c, settings->warm_start && w->iterate.warm);
     for (it = 0;; ++it) {
         magmpc_real mu, dual, alpha, mu_p, sigma, tol_p, tol_d, tol_mu, sums[3];
+        int converged;
         magmpc_ipm_linearize(w, c, &m);
-        dual = magmpc_max(magmpc_qp_reduced_gradient(w, &w->gradient.u[0][0], &w->gradient.x[0][0], lambda1, 0), m.dual_t);
+        dual = magmpc_qp_reduced_gradient(w, &w->gradient.u[0][0], &w->gradient.x[0][0], lambda1, 0);
         mu = m.sides > 0 ? m.complementarity / (magmpc_real)m.sides : MAGMPC_R(0.0);
         info->iterations = it;
         info->primal_residual = m.primal;
@@ -274,17 +370,41 @@ static int magmpc_ipm_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGM
             info->status = MAGMPC_STATUS_NUMERICAL_ERROR;
             break;
         }
+        /* Every test in the problem's own units: rows relative to their ρ, t's dual residual to η, the reduced
+           gradient to the multipliers' scale through their rows, μ to the cost's scale (magmpc/ipm/scale.h). */
         tol_p = settings->eps_abs + settings->eps_rel * m.scale_p;
-        tol_d = settings->eps_abs + settings->eps_rel * m.scale_d;
-        tol_mu = settings->eps_mu * magmpc_max(MAGMPC_R(1.0), MAGMPC_FABS(m.objective));
-        if (m.primal <= tol_p && dual <= tol_d && mu <= tol_mu) {
-            /* A hard row held only by its elastic slack: the hard problem has no solution. */
-            info->status = m.elastic > tol_p ? MAGMPC_STATUS_PRIMAL_INFEASIBLE : MAGMPC_STATUS_SOLVED;
+        tol_d = settings->eps_abs * w->scale.dual + settings->eps_rel * m.scale_d;
+        tol_mu = settings->eps_mu * magmpc_max(w->scale.cost, MAGMPC_FABS(m.objective));
+        converged = m.primal <= tol_p && dual <= tol_d && m.dual_t <= settings->eps_abs + settings->eps_rel;
+        /* Infeasible without waiting for μ: a converged point whose violated hard row has its penalty saturated
+           (z_lo + z_hi = w, z_t → 0) while the cost's gradient is far below that penalty — the rows' multipliers
+           balance among themselves, a certificate that no point meets them (μ on such a row stalls at t·ε·w in
+           float32). */
+        if (converged && m.elastic > tol_p && m.elastic_free <= MAGMPC_IPM_SATURATED &&
+            m.cost_gradient < MAGMPC_IPM_GAIN_PUSH * m.elastic_push) {
+            info->status = MAGMPC_STATUS_PRIMAL_INFEASIBLE;
             break;
         }
+        if (converged && mu <= tol_mu) {
+            if (m.elastic <= tol_p) {
+                info->status = MAGMPC_STATUS_SOLVED;
+                break;
+            }
+            /* A hard row held by its elastic slack: the hard problem has no solution — or the weight is below
+               its multiplier, which shows as a cost gradient as large as the penalty it pushes against (where the
+               rows contradict each other, their saturated multipliers balance among themselves and the cost's
+               gradient is far below them). Then raise the weights (t's dual residual w − z_t − z_lo − z_hi is kept
+               as it is, z_t grows) and go on; otherwise, or at the largest gain, infeasible. */
+            if (!(w->scale.gain < MAGMPC_IPM_GAIN_MAX) || m.cost_gradient < MAGMPC_IPM_GAIN_PUSH * m.elastic_push) {
+                info->status = MAGMPC_STATUS_PRIMAL_INFEASIBLE;
+                break;
+            }
+            w->scale.gain *= MAGMPC_IPM_GAIN_STEP;
+            magmpc_ipm_linearize(w, c, &m);
+        }
         /* Close enough to tell the active set: polish once (a rejected polish leaves the iterate as it was). */
-        if (settings->polish && polish_tried < 0 && m.primal <= tol_p && dual <= tol_d && m.elastic <= tol_p &&
-            mu <= MAGMPC_IPM_POLISH_FROM * magmpc_max(MAGMPC_R(1.0), MAGMPC_FABS(m.objective))) {
+        if (settings->polish && polish_tried < 0 && converged && m.elastic <= tol_p &&
+            mu <= MAGMPC_IPM_POLISH_FROM * magmpc_max(w->scale.cost, MAGMPC_FABS(m.objective))) {
             polish_tried = it;
             if (magmpc_ipm_polish(w, c, settings, &polished)) {
                 info->status = MAGMPC_STATUS_SOLVED;
@@ -295,8 +415,12 @@ static int magmpc_ipm_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGM
         }
         /* At the cap, or where the Newton system cannot be factored any more (the multipliers of the active rows
            grow without bound as μ → 0, which only the last digits of the iterate notice): the point as it is. */
-        if (it >= settings->max_iterations || !magmpc_riccati_factor(w, c, MAGMPC_IPM_REGULARIZATION)) {
+        if (it >= settings->max_iterations) {
             info->status = m.hard_violation <= tol_p ? MAGMPC_STATUS_SOLVED_INACCURATE : MAGMPC_STATUS_MAX_ITERATIONS;
+            break;
+        }
+        if (!magmpc_ipm_factor(w, c)) {
+            info->status = m.hard_violation <= tol_p ? MAGMPC_STATUS_SOLVED_INACCURATE : MAGMPC_STATUS_NUMERICAL_ERROR;
             break;
         }
         /* Predictor (affine scaling), Mehrotra's centring, corrector (its Riccati solve refined once). */
@@ -308,18 +432,21 @@ static int magmpc_ipm_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGM
         sigma = magmpc_clamp(sigma * sigma * sigma, MAGMPC_R(0.0), MAGMPC_R(1.0));
         magmpc_ipm_corrector(w, c, sigma * mu);
         magmpc_riccati_solve(w, 0);
-        magmpc_riccati_refine(w, c, MAGMPC_IPM_REGULARIZATION, &w->refine.rhs_u[0][0], &w->refine.rhs_x[0][0],
+        magmpc_riccati_refine(w, c, w->scale.sigma_u, w->scale.sigma_x, &w->refine.rhs_u[0][0], &w->refine.rhs_x[0][0],
                               &w->refine.keep_u[0][0], &w->refine.keep_x[0][0]);
         alpha = magmpc_min(MAGMPC_R(1.0), MAGMPC_IPM_STEP_FRACTION * magmpc_ipm_row_steps(w, c, 0));
         if (!(alpha > MAGMPC_IPM_MIN_STEP)) { /* no progress left: the point as it is */
-            info->status = m.hard_violation <= tol_p ? MAGMPC_STATUS_SOLVED_INACCURATE : MAGMPC_STATUS_MAX_ITERATIONS;
+            info->status = m.hard_violation <= tol_p ? MAGMPC_STATUS_SOLVED_INACCURATE : MAGMPC_STATUS_NUMERICAL_ERROR;
             break;
         }
         magmpc_ipm_update(w, c, alpha);
     }
-    /* A point that stopped short, or one the early polish did not improve: polish (again) where it moved since. */
+    /* A point that stopped short (at the cap, or where the step could not be factored or made no progress: a
+       polished point is judged on its own, so even one the iteration left short of the hard rows may pass), or
+       one the early polish did not improve: polish (again) where it moved since. */
     if (settings->polish && !info->polished && polish_tried != it &&
-        (info->status == MAGMPC_STATUS_SOLVED || info->status == MAGMPC_STATUS_SOLVED_INACCURATE) &&
+        (info->status == MAGMPC_STATUS_SOLVED || info->status == MAGMPC_STATUS_SOLVED_INACCURATE ||
+         (info->status == MAGMPC_STATUS_NUMERICAL_ERROR && magmpc_is_finite(m.primal) && magmpc_is_finite(m.objective))) &&
         magmpc_ipm_polish(w, c, settings, &polished)) {
         info->status = MAGMPC_STATUS_SOLVED;
         info->polished = 1;

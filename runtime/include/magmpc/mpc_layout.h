@@ -96,7 +96,9 @@
  *   rows      per row, what one iteration needs after it linearised the row (residuals, ratios, the e terms:
  *             magmpc/ipm/rows.h) and the row's step (Δv, Δt), at the indices MAGMPC_IPM_R_LO .. MAGMPC_IPM_DT;
  *   gradient  the Lagrangian's gradient of the iterate (gu, gx);
- *   refine    the corrector's linear terms and a copy of its step, for the refinement of its Riccati solve.
+ *   refine    the corrector's linear terms and a copy of its step, for the refinement of its Riccati solve;
+ *   scale     this solve's scales (magmpc/ipm/scale.h): the step's regularisation per component (and how often
+ *             it was raised), the factor on the elastic weights, the problem's cost and multiplier scales.
  */
 #define MAGMPC_IPM_ROW_VARIABLES 6
 #define MAGMPC_IPM_T 0     /* elastic slack t ≥ 0 (soft rows; hard state rows with a large weight) */
@@ -122,7 +124,8 @@
 #define MAGMPC_IPM_DSDZ_LO 12  /* the predictor's Δs Δz of each side (the corrector's second-order terms) */
 #define MAGMPC_IPM_DSDZ_HI 13
 #define MAGMPC_IPM_DSDZ_T 14
-#define MAGMPC_IPM_ROW_SCRATCH 15
+#define MAGMPC_IPM_INV_SCALE 15 /* 1/ρ, the row's scale for this solve (magmpc/ipm/scale.h); kept while polishing */
+#define MAGMPC_IPM_ROW_SCRATCH 16
 /* The same scratch while polishing (magmpc/ipm/polish.h), after the iteration: */
 #define MAGMPC_IPM_POLISH_MODE 0 /* MAGMPC_IPM_FREE, _ACTIVE (an equality at POLISH_B), _FIXED (multiplier ±w) */
 #define MAGMPC_IPM_POLISH_Y 1    /* the row's multiplier y (z_hi − z_lo) */
@@ -138,7 +141,9 @@
     group_(struct, rows, field_(real, u, [N][NCU][MAGMPC_IPM_ROW_SCRATCH]) field_(real, x, [N][NCX][MAGMPC_IPM_ROW_SCRATCH])) \
     group_(struct, gradient, field_(real, u, [N][NU]) field_(real, x, [N][NX]))                           \
     group_(struct, refine, field_(real, rhs_u, [N][NU]) field_(real, rhs_x, [N][NX])                      \
-           field_(real, keep_u, [N][NU]) field_(real, keep_x, [N][NX]))
+           field_(real, keep_u, [N][NU]) field_(real, keep_x, [N][NX]))                                  \
+    group_(struct, scale, field_(real, sigma_u, [NU]) field_(real, sigma_x, [NX]) field_(real, gain, )      \
+           field_(real, cost, ) field_(real, dual, ) field_(int, raises, ))
 
 /* Cost matrices and per-row exact-penalty weights of a generated solver (constant, in flash). */
 #define MAGMPC_QP_COSTS_TABLE(field_, real, NX, NU, NCU, NCX)                                               \

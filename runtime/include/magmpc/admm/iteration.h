@@ -84,9 +84,12 @@ static void magmpc_admm_linear_terms(const MAGMPC_WS_T* w, magmpc_real sigma, in
 /* The step's factorisation for the current ρ: each row's ρ_r, then the Riccati factors. `weighted`: the rows' ρ
    carry the preconditioner's weights (not while polishing). Returns 0 on failure. */
 static int magmpc_admm_factor(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real sigma, int weighted) {
+    magmpc_real sigma_u[MAGMPC_NU], sigma_x[MAGMPC_NX];
     int k;
+    for (k = 0; k < MAGMPC_NU; ++k) sigma_u[k] = sigma;
+    for (k = 0; k < MAGMPC_NX; ++k) sigma_x[k] = sigma;
     for (k = 0; k < MAGMPC_N; ++k) magmpc_admm_stage_rho(w, k, weighted);
-    return magmpc_riccati_factor(w, c, sigma);
+    return magmpc_riccati_factor(w, c, sigma_u, sigma_x);
 }
 
 /* The equality-constrained step z̃: the linear terms of every stage, then the Riccati solve. */

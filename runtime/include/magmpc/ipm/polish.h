@@ -48,7 +48,7 @@ enum { MAGMPC_IPM_FREE = 0, MAGMPC_IPM_ACTIVE = 1, MAGMPC_IPM_FIXED = 2 };
 typedef struct magmpc_ipm_check {
     magmpc_real primal;    /* largest violation of a hard row, or distance of an active row from its bound */
     magmpc_real dual;      /* ‖reduced gradient of the Lagrangian‖∞ */
-    magmpc_real scale_p;   /* largest |row value| or finite bound */
+    magmpc_real scale_p;   /* largest |row value| / ρ */
     magmpc_real scale_d;   /* largest entry of Hz and of Cᵀy */
     magmpc_real objective; /* ½zᵀHz + Σ w·dist(c z, [lo, hi]) over the soft rows */
     int rows_ok;           /* every row's multiplier right for its value */
@@ -63,15 +63,16 @@ static void magmpc_ipm_polish_row(const magmpc_ipm_row* row) {
     p[MAGMPC_IPM_POLISH_Y] = MAGMPC_R(0.0);
     p[MAGMPC_IPM_POLISH_B] = MAGMPC_R(0.0);
     if (!row->sides.lo && !row->sides.hi) return;
-    if (row->sides.t && !row->hard && q[MAGMPC_IPM_T] > magmpc_ipm_z_t(row->sides, row->weight, q)) {
+    /* slack against multiplier, each in its own units (ρ, η) */
+    if (row->sides.t && !row->hard && q[MAGMPC_IPM_T] * row->dual * row->inv_scale > magmpc_ipm_z_t(row->sides, row->weight, q)) {
         /* Violated: the penalty's gradient is the constant ±w there. */
         p[MAGMPC_IPM_POLISH_MODE] = MAGMPC_IPM_FIXED;
         p[MAGMPC_IPM_POLISH_Y] = y > MAGMPC_R(0.0) ? row->weight : -row->weight;
-    } else if (row->sides.lo && q[MAGMPC_IPM_S_LO] < q[MAGMPC_IPM_Z_LO]) {
+    } else if (row->sides.lo && q[MAGMPC_IPM_S_LO] * row->dual * row->inv_scale < q[MAGMPC_IPM_Z_LO]) {
         p[MAGMPC_IPM_POLISH_MODE] = MAGMPC_IPM_ACTIVE;
         p[MAGMPC_IPM_POLISH_Y] = y;
         p[MAGMPC_IPM_POLISH_B] = row->lo;
-    } else if (row->sides.hi && q[MAGMPC_IPM_S_HI] < q[MAGMPC_IPM_Z_HI]) {
+    } else if (row->sides.hi && q[MAGMPC_IPM_S_HI] * row->dual * row->inv_scale < q[MAGMPC_IPM_Z_HI]) {
         p[MAGMPC_IPM_POLISH_MODE] = MAGMPC_IPM_ACTIVE;
         p[MAGMPC_IPM_POLISH_Y] = y;
         p[MAGMPC_IPM_POLISH_B] = row->hi;
@@ -125,18 +126,24 @@ static void magmpc_ipm_polish_check(MAGMPC_WS_T* w, const magmpc_qp_costs* c, ma
             if (r < NCU) yu[r] = y;
             else yx[r - NCU] = y;
             if (!row.sides.lo && !row.sides.hi) continue;
-            m->scale_p = magmpc_max(m->scale_p, MAGMPC_FABS(v));
-            if (row.sides.lo) m->scale_p = magmpc_max(m->scale_p, MAGMPC_FABS(row.lo));
-            if (row.sides.hi) m->scale_p = magmpc_max(m->scale_p, MAGMPC_FABS(row.hi));
-            if (p[MAGMPC_IPM_POLISH_MODE] == MAGMPC_IPM_ACTIVE) m->primal = magmpc_max(m->primal, MAGMPC_FABS(v - p[MAGMPC_IPM_POLISH_B]));
-            if (row.hard) {
-                m->primal = magmpc_max(m->primal, magmpc_max(row.sides.lo ? row.lo - v : MAGMPC_R(0.0), row.sides.hi ? v - row.hi : MAGMPC_R(0.0)));
-            } else {
+            {
+                /* the row in its own units (ρ, η: magmpc/ipm/scale.h) */
+                const magmpc_real inv_scale = row.inv_scale, inv_dual = MAGMPC_R(1.0) / row.dual;
+                m->scale_p = magmpc_max(m->scale_p, MAGMPC_FABS(v) * inv_scale); /* an active bound is v */
+                if (p[MAGMPC_IPM_POLISH_MODE] == MAGMPC_IPM_ACTIVE)
+                    m->primal = magmpc_max(m->primal, MAGMPC_FABS(v - p[MAGMPC_IPM_POLISH_B]) * inv_scale);
+                if (row.hard)
+                    m->primal = magmpc_max(m->primal, magmpc_max(row.sides.lo ? row.lo - v : MAGMPC_R(0.0), row.sides.hi ? v - row.hi : MAGMPC_R(0.0)) *
+                                                          inv_scale);
+                m->rows_ok = m->rows_ok &&
+                             magmpc_qp_row_dual_ok(v * inv_scale, y * inv_dual, row.sides.lo ? row.lo * inv_scale : -MAGMPC_INFINITY_BOUND,
+                                                   row.sides.hi ? row.hi * inv_scale : MAGMPC_INFINITY_BOUND,
+                                                   row.hard ? MAGMPC_R(0.0) : row.weight * inv_dual, tol);
+            }
+            if (!row.hard) {
                 m->objective += row.weight * magmpc_max(MAGMPC_R(0.0), magmpc_max(row.sides.lo ? row.lo - v : MAGMPC_R(0.0),
                                                                                    row.sides.hi ? v - row.hi : MAGMPC_R(0.0)));
             }
-            m->rows_ok = m->rows_ok && magmpc_qp_row_dual_ok(v, y, row.sides.lo ? row.lo : -MAGMPC_INFINITY_BOUND,
-                                                             row.sides.hi ? row.hi : MAGMPC_INFINITY_BOUND, row.hard ? MAGMPC_R(0.0) : row.weight, tol);
         }
         /* ∇_z L = Hz + Cᵀy. */
         magmpc_mv(NU, NU, &c->R[0][0], w->iterate.u[k], w->gradient.u[k]);
@@ -159,7 +166,7 @@ static int magmpc_ipm_polish_accept(MAGMPC_WS_T* w, const magmpc_qp_costs* c, co
     magmpc_ipm_polish_check(w, c, settings->eps_abs, m);
     return m->rows_ok && magmpc_is_finite(m->dual) && magmpc_is_finite(m->objective) &&
            m->primal <= MAGMPC_IPM_POLISH_ACCEPT * (settings->eps_abs + settings->eps_rel * m->scale_p) &&
-           m->dual <= MAGMPC_IPM_POLISH_ACCEPT * (settings->eps_abs + settings->eps_rel * m->scale_d);
+           m->dual <= MAGMPC_IPM_POLISH_ACCEPT * (settings->eps_abs * w->scale.dual + settings->eps_rel * m->scale_d);
 }
 
 /*
@@ -193,14 +200,14 @@ static int magmpc_ipm_polish_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, con
     for (k = 0; k < N; ++k)
         for (r = 0; r < NCU + NCX; ++r) {
             const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
-            row.p[MAGMPC_IPM_POLISH_RHO_ROW] = rho;
+            row.p[MAGMPC_IPM_POLISH_RHO_ROW] = rho * row.dual * row.inv_scale; /* ρ in the row's units: η/ρ */
             row.p[MAGMPC_IPM_POLISH_GAP] = MAGMPC_INFINITY_BOUND;
         }
     for (it = 0; it < MAGMPC_IPM_POLISH_ITERATIONS; ++it) {
         magmpc_real grad;
         if (stiff) {
             magmpc_ipm_polish_weights(w, c);
-            if (!magmpc_riccati_factor(w, c, MAGMPC_IPM_REGULARIZATION)) return 0;
+            if (!magmpc_riccati_factor(w, c, w->scale.sigma_u, w->scale.sigma_x)) return 0;
             stiff = 0;
         }
         magmpc_ipm_polish_gradient(w, c);
@@ -219,11 +226,11 @@ static int magmpc_ipm_polish_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, con
             for (r = 0; r < NCU + NCX; ++r) {
                 const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
                 magmpc_real* p = row.p;
-                const magmpc_real g = (r < NCU ? cu[r] : cx[r - NCU]) - p[MAGMPC_IPM_POLISH_B];
+                const magmpc_real d = (r < NCU ? cu[r] : cx[r - NCU]) - p[MAGMPC_IPM_POLISH_B], g = d * row.inv_scale;
                 if (p[MAGMPC_IPM_POLISH_MODE] != MAGMPC_IPM_ACTIVE) continue;
-                p[MAGMPC_IPM_POLISH_Y] += p[MAGMPC_IPM_POLISH_RHO_ROW] * g;
+                p[MAGMPC_IPM_POLISH_Y] += p[MAGMPC_IPM_POLISH_RHO_ROW] * d;
                 if (MAGMPC_FABS(g) > MAGMPC_R(0.01) * settings->eps_abs && MAGMPC_FABS(g) > MAGMPC_R(0.5) * p[MAGMPC_IPM_POLISH_GAP] &&
-                    p[MAGMPC_IPM_POLISH_RHO_ROW] < MAGMPC_IPM_POLISH_RHO_MAX) {
+                    p[MAGMPC_IPM_POLISH_RHO_ROW] < MAGMPC_IPM_POLISH_RHO_MAX * row.dual * row.inv_scale) {
                     p[MAGMPC_IPM_POLISH_RHO_ROW] *= MAGMPC_R(10.0);
                     stiff = 1;
                 }
@@ -252,24 +259,25 @@ static int magmpc_ipm_polish_correct(MAGMPC_WS_T* w, const magmpc_qp_costs* c, m
             magmpc_real* p = row.p;
             const magmpc_real v = r < MAGMPC_NCU ? cu[r] : cx[r - MAGMPC_NCU];
             const magmpc_real y = p[MAGMPC_IPM_POLISH_Y];
+            const magmpc_real tol_v = tol / row.inv_scale, tol_y = tol * row.dual; /* the row's own units */
             const int at_hi = row.sides.hi && p[MAGMPC_IPM_POLISH_B] == row.hi;
             const int mode = (int)p[MAGMPC_IPM_POLISH_MODE];
             int next = mode;
             if (!row.sides.lo && !row.sides.hi) continue;
             if (mode == MAGMPC_IPM_ACTIVE) {
                 if (!row.hard && MAGMPC_FABS(y) > row.weight) next = MAGMPC_IPM_FIXED;
-                else if (row.lo != row.hi && (at_hi ? y < -tol : y > tol)) next = MAGMPC_IPM_FREE;
+                else if (row.lo != row.hi && (at_hi ? y < -tol_y : y > tol_y)) next = MAGMPC_IPM_FREE;
             } else if (mode == MAGMPC_IPM_FREE) {
-                if (row.sides.hi && v > row.hi + tol) {
+                if (row.sides.hi && v > row.hi + tol_v) {
                     next = row.hard ? MAGMPC_IPM_ACTIVE : MAGMPC_IPM_FIXED;
                     p[MAGMPC_IPM_POLISH_B] = row.hi;
                     p[MAGMPC_IPM_POLISH_Y] = row.hard ? MAGMPC_R(0.0) : row.weight;
-                } else if (row.sides.lo && v < row.lo - tol) {
+                } else if (row.sides.lo && v < row.lo - tol_v) {
                     next = row.hard ? MAGMPC_IPM_ACTIVE : MAGMPC_IPM_FIXED;
                     p[MAGMPC_IPM_POLISH_B] = row.lo;
                     p[MAGMPC_IPM_POLISH_Y] = row.hard ? MAGMPC_R(0.0) : -row.weight;
                 }
-            } else if (y > MAGMPC_R(0.0) ? v < row.hi - tol : v > row.lo + tol) { /* fixed, and back inside */
+            } else if (y > MAGMPC_R(0.0) ? v < row.hi - tol_v : v > row.lo + tol_v) { /* fixed, and back inside */
                 next = MAGMPC_IPM_ACTIVE;
                 p[MAGMPC_IPM_POLISH_B] = y > MAGMPC_R(0.0) ? row.hi : row.lo;
             }
@@ -309,7 +317,8 @@ MAGMPC_COLD static int magmpc_ipm_polish(MAGMPC_WS_T* w, const magmpc_qp_costs* 
     if (solved && !ok && m->rows_ok && magmpc_is_finite(m->scale_d)) {
         /* The multipliers' rounding noise ρ·ε·|c z| against the dual tolerance: a few more steps at a lower ρ
            where that is what failed (not below MAGMPC_IPM_POLISH_RHO_FINAL: stiff rows would converge too slowly). */
-        magmpc_real rho = (settings->eps_abs + settings->eps_rel * m->scale_d) / (MAGMPC_R(16.0) * FLT_EPSILON * magmpc_max(MAGMPC_R(1.0), m->scale_p));
+        magmpc_real rho = (settings->eps_abs * w->scale.dual + settings->eps_rel * m->scale_d) /
+                          (MAGMPC_R(16.0) * FLT_EPSILON * w->scale.dual * magmpc_max(MAGMPC_R(1.0), m->scale_p));
         rho = magmpc_max(rho, MAGMPC_IPM_POLISH_RHO_FINAL);
         ok = rho < MAGMPC_IPM_POLISH_RHO && magmpc_ipm_polish_solve(w, c, settings, rho) && magmpc_ipm_polish_accept(w, c, settings, m);
     }

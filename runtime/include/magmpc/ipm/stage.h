@@ -9,8 +9,17 @@
 #include "magmpc/ipm/rows.h"
 #include "magmpc/qp/problem.h"
 
-/* The penalty on the elastic slack of a hard state row: far above any multiplier of the problems solved. */
+/* The penalty on the elastic slack of a hard state row, in units of its multipliers' scale η (magmpc/ipm/scale.h):
+   far above the multipliers of a feasible problem, and raised by MAGMPC_IPM_GAIN_STEP, up to MAGMPC_IPM_GAIN_MAX
+   times, while a converged point still leans on an elastic slack (an exact penalty is exact only above the
+   largest multiplier, which no scale estimate bounds). */
 #define MAGMPC_IPM_ELASTIC_WEIGHT MAGMPC_R(1e5)
+#define MAGMPC_IPM_GAIN_STEP MAGMPC_R(100.0)
+#define MAGMPC_IPM_GAIN_MAX MAGMPC_R(1e4)
+/* ... and only while the cost's gradient is at least this fraction of the penalty's (magmpc/mpc_ipm_impl.h). */
+#define MAGMPC_IPM_GAIN_PUSH MAGMPC_R(0.1)
+/* An elastic row's penalty is saturated once its z_t is below this fraction of its weight. */
+#define MAGMPC_IPM_SATURATED MAGMPC_R(1e-3)
 /* Fraction of the step to the boundary. */
 #define MAGMPC_IPM_STEP_FRACTION MAGMPC_R(0.995)
 /* The Riccati step's σ: only keeps its pivots positive (every row already adds a positive weight). */
@@ -21,10 +30,13 @@
 #define MAGMPC_IPM_REGULARIZATION MAGMPC_R(1e-10)
 #define MAGMPC_IPM_TINY MAGMPC_R(1e-200)
 #endif
+/* σ's raise where the factorisation loses a pivot, and how many a solve may make (magmpc/mpc_ipm_impl.h). */
+#define MAGMPC_IPM_SIGMA_STEP MAGMPC_R(100.0)
+#define MAGMPC_IPM_SIGMA_RAISES 2
 /* A step shorter than this makes no progress. */
 #define MAGMPC_IPM_MIN_STEP MAGMPC_R(1e-10)
-/* Slacks and multipliers of a cold start (the row units of the spec: mm, rad, their rates). */
-#define MAGMPC_IPM_START MAGMPC_R(1.0)
+/* Slacks and multipliers of a start, in units of their row's scales ρ and η (magmpc/ipm/scale.h). */
+#define MAGMPC_IPM_START MAGMPC_R(0.3)
 
 /* State rows from this index on need no elastic slack: rows that the model keeps satisfiable whatever the state
    (a unicycle's rows on the input in force with rate terms: holding the command meets them). Hard, like the
@@ -34,6 +46,7 @@
    then the state rows. */
 typedef struct magmpc_ipm_row {
     magmpc_real lo, hi, weight;
+    magmpc_real inv_scale, dual; /* 1/ρ and η of magmpc/ipm/scale.h: the row's units and its multipliers' */
     int hard; /* a hard row (a violation of it makes the problem infeasible) */
     magmpc_real* q;
     magmpc_real* p;
@@ -49,14 +62,20 @@ static MAGMPC_INLINE magmpc_ipm_row magmpc_ipm_row_at(MAGMPC_WS_T* w, const magm
         row.hard = !(c->soft_u[r] > MAGMPC_R(0.0));
         row.q = w->iterate.ru[k][r];
         row.p = w->rows.u[k][r];
+        row.inv_scale = row.p[MAGMPC_IPM_INV_SCALE];
+        row.dual = w->scale.cost * row.inv_scale;
     } else {
         const int j = r - MAGMPC_NCU;
         row.lo = w->qp.lx[k][j];
         row.hi = w->qp.ux[k][j];
         row.hard = !(c->soft_x[j] > MAGMPC_R(0.0));
-        row.weight = !row.hard ? c->soft_x[j] : j < MAGMPC_INELASTIC_X_FIRST ? MAGMPC_IPM_ELASTIC_WEIGHT : MAGMPC_R(0.0);
         row.q = w->iterate.rx[k][j];
         row.p = w->rows.x[k][j];
+        row.inv_scale = row.p[MAGMPC_IPM_INV_SCALE];
+        row.dual = w->scale.cost * row.inv_scale;
+        row.weight = !row.hard ? c->soft_x[j]
+                   : j < MAGMPC_INELASTIC_X_FIRST ? MAGMPC_IPM_ELASTIC_WEIGHT * w->scale.gain * row.dual
+                                                  : MAGMPC_R(0.0);
     }
     row.sides = magmpc_ipm_row_sides(row.lo, row.hi, row.weight, r >= MAGMPC_NCU && row.hard);
     return row;

@@ -1,8 +1,9 @@
 /*
  * magmpc runtime: the stage-wise Riccati recursion of the QP's equality-constrained step (magmpc/qp/problem.h):
  * minimise ½zᵀ(H + σI + Cᵀ W C)z + linear terms subject to the dynamics, for diagonal row weights W — the
- * factorisation once per set of weights, then a backward and a forward pass per right-hand side. σ > 0 keeps
- * every pivot positive definite, so R = 0 (H only positive semidefinite) is fine. Nothing is precomputed
+ * factorisation once per set of weights, then a backward and a forward pass per right-hand side. σ > 0 (one per
+ * input and state component, so that it can follow each one's units) keeps every pivot positive definite, so
+ * R = 0 (H only positive semidefinite) is fine. Nothing is precomputed
  * offline: A_k and B_k are this solve's.
  */
 #ifndef MAGMPC_QP_RICCATI_H
@@ -10,14 +11,14 @@
 
 #include "magmpc/qp/problem.h"
 
-/* Q̄_k = (P at the last stage, Q otherwise) + σI + Σ_r w_r g_r g_rᵀ over stage k's state rows (w_r their
+/* Q̄_k = (P at the last stage, Q otherwise) + diag(σ_x) + Σ_r w_r g_r g_rᵀ over stage k's state rows (w_r their
    weights): the Hessian of x_{k+1} in the step's LQR problem. */
-static void magmpc_riccati_stage_hessian(const MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real sigma, int k,
+static void magmpc_riccati_stage_hessian(const MAGMPC_WS_T* w, const magmpc_qp_costs* c, const magmpc_real* sigma_x, int k,
                                       magmpc_real Qbar[MAGMPC_NX][MAGMPC_NX]) {
     const magmpc_real(*W)[MAGMPC_NX] = k == MAGMPC_N - 1 ? c->P : c->Q;
     int i, j, r;
     for (i = 0; i < MAGMPC_NX; ++i)
-        MAGMPC_UNROLL for (j = 0; j < MAGMPC_NX; ++j) Qbar[i][j] = W[i][j] + (i == j ? sigma : MAGMPC_R(0.0));
+        MAGMPC_UNROLL for (j = 0; j < MAGMPC_NX; ++j) Qbar[i][j] = W[i][j] + (i == j ? sigma_x[i] : MAGMPC_R(0.0));
     for (r = 0; r < MAGMPC_NCX; ++r) {
         const magmpc_real weight = w->factors.weight_x[k][r];
         if (weight == MAGMPC_R(0.0)) continue;
@@ -29,18 +30,18 @@ static void magmpc_riccati_stage_hessian(const MAGMPC_WS_T* w, const magmpc_qp_c
 /*
  * Riccati factorisation of the step's LQR problem for the rows' weights (factors.weight_u/x) and σ, backward
  * from S_{N-1} = Q̄_{N-1}:
- *   M_k = R + σI + Σ w f fᵀ + B_kᵀ S_k B_k = L_k L_kᵀ,   K_k = −M_k⁻¹ B_kᵀ S_k A_k,
+ *   M_k = R + diag(σ_u) + Σ w f fᵀ + B_kᵀ S_k B_k = L_k L_kᵀ,   K_k = −M_k⁻¹ B_kᵀ S_k A_k,
  *   S_{k-1} = Q̄_{k-1} + A_kᵀ S_k A_k + (A_kᵀ S_k B_k) K_k.
  * Only the innermost products are unrolled (the rest runs a few times per solve). Returns 0 on a pivot that is
  * not positive.
  */
-static int magmpc_riccati_factor(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real sigma) {
+static int magmpc_riccati_factor(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const magmpc_real* sigma_u, const magmpc_real* sigma_x) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU };
     magmpc_real Qbar[NX][NX];
     magmpc_real SB[NX][NU];
     magmpc_real SA[NX][NX];
     int k, i, j, l, r;
-    magmpc_riccati_stage_hessian(w, c, sigma, N - 1, w->factors.S[N - 1]);
+    magmpc_riccati_stage_hessian(w, c, sigma_x, N - 1, w->factors.S[N - 1]);
     for (k = N - 1; k >= 0; --k) {
         for (i = 0; i < NX; ++i) {
             for (j = 0; j < NU; ++j) {
@@ -56,7 +57,7 @@ static int magmpc_riccati_factor(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmp
         }
         for (i = 0; i < NU; ++i)
             for (j = 0; j < NU; ++j) {
-                magmpc_real acc = c->R[i][j] + (i == j ? sigma : MAGMPC_R(0.0));
+                magmpc_real acc = c->R[i][j] + (i == j ? sigma_u[i] : MAGMPC_R(0.0));
                 MAGMPC_UNROLL for (l = 0; l < NX; ++l) acc += w->qp.B[k][l][i] * SB[l][j];
                 w->factors.L[k][i][j] = acc;
             }
@@ -88,7 +89,7 @@ static int magmpc_riccati_factor(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmp
                     MAGMPC_UNROLL for (l = 0; l < NX; ++l) acc += w->qp.A[k][l][i] * SB[l][j];
                     ATSB[i][j] = acc;
                 }
-            magmpc_riccati_stage_hessian(w, c, sigma, k - 1, Qbar);
+            magmpc_riccati_stage_hessian(w, c, sigma_x, k - 1, Qbar);
             for (i = 0; i < NX; ++i)
                 for (j = 0; j < NX; ++j) {
                     magmpc_real acc = Qbar[i][j];
@@ -153,7 +154,8 @@ static void magmpc_riccati_solve(MAGMPC_WS_T* w, int from_x0) {
  * solution (matrix-vector products only, so it keeps the digits the factorisation's subtractions lose when the
  * row weights span many decades); the correction is the LQR solve of that residual.
  */
-static inline void magmpc_riccati_refine(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real sigma, const magmpc_real* rhs_u,
+static inline void magmpc_riccati_refine(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const magmpc_real* sigma_u,
+                                         const magmpc_real* sigma_x, const magmpc_real* rhs_u,
                                   const magmpc_real* rhs_x, magmpc_real* keep_u, magmpc_real* keep_x) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
     magmpc_real lambda[NX], tmp[NX], gx[NX], bl[NU];
@@ -167,7 +169,7 @@ static inline void magmpc_riccati_refine(MAGMPC_WS_T* w, const magmpc_qp_costs* 
         const magmpc_real* x = &keep_x[k * NX];
         const magmpc_real* u = &keep_u[k * NU];
         magmpc_mv(NX, NX, k == N - 1 ? &c->P[0][0] : &c->Q[0][0], x, gx);
-        MAGMPC_UNROLL for (i = 0; i < NX; ++i) gx[i] += sigma * x[i] + rhs_x[k * NX + i];
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) gx[i] += sigma_x[i] * x[i] + rhs_x[k * NX + i];
         for (r = 0; r < NCX; ++r) {
             const magmpc_real weight = w->factors.weight_x[k][r];
             magmpc_real v = MAGMPC_R(0.0);
@@ -183,7 +185,7 @@ static inline void magmpc_riccati_refine(MAGMPC_WS_T* w, const magmpc_qp_costs* 
         }
         magmpc_mv(NU, NU, &c->R[0][0], u, w->scratch.step.d[k]);
         magmpc_mtv(NX, NU, &w->qp.B[k][0][0], lambda, bl);
-        MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->scratch.step.d[k][i] += sigma * u[i] + rhs_u[k * NU + i] + bl[i];
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->scratch.step.d[k][i] += sigma_u[i] * u[i] + rhs_u[k * NU + i] + bl[i];
         for (r = 0; r < NCU; ++r) {
             const magmpc_real weight = w->factors.weight_u[k][r];
             magmpc_real v = MAGMPC_R(0.0);

@@ -21,8 +21,8 @@
  * The start puts every slack MAGMPC_IPM_START·ρ_r inside its side and every multiplier at MAGMPC_IPM_START·η_r;
  * a hard state row's elastic weight is MAGMPC_IPM_ELASTIC_WEIGHT·η_r (times a gain that grows when that is
  * not enough, magmpc/mpc_ipm_impl.h); the residuals of a row are measured relative to ρ_r; the Riccati step's
- * σ is MAGMPC_IPM_REGULARIZATION·H̃_j per component. A row or component with no scale of its own (no bound,
- * value or weight) takes the largest of its kind, or 1.
+ * σ is MAGMPC_IPM_REGULARIZATION·H̃_j per component (one with no curvature takes the largest of its kind, or
+ * 1); a row with no finite bound and a zero value has b = 1.
  */
 #ifndef MAGMPC_IPM_SCALE_H
 #define MAGMPC_IPM_SCALE_H

@@ -163,6 +163,12 @@ crosscheck_test(crosscheck_ell_n10_f64 ell_n10_f64 --cases 300 --seed 1)
 foreach(solver rate_n4_f64 rate_n4_f32 rate_n20_f64)
   crosscheck_test(crosscheck_${solver} ${solver} --cases 500 --seed 5)
 endforeach()
+# The generator's valid spec (tests/generator/specs/valid.yaml: turning cone, soft workspace, hard terminal box,
+# R ≠ 0), whose infeasible instances must be certified primal_infeasible (issue 32). Defined here, before
+# tests/generator uses it.
+magmpc_add_solver(gen_test SPEC ${PROJECT_SOURCE_DIR}/tests/generator/specs/valid.yaml)
+magmpc_add_crosscheck(gen_test)
+crosscheck_test(crosscheck_gen_test gen_test --cases 2000 --seed 11)
 # The 10 Hz specs of the simulation (examples/rodbot), without and with the rate terms.
 foreach(solver rodbot_mpc_fast rodbot_mpc_fast_rate)
   magmpc_add_crosscheck(${solver})

@@ -1,6 +1,6 @@
 # Generator tests (label generator): spec errors, determinism, golden files, the generated API, strict
 # compilation for the host and the Cortex-M4F.
-magmpc_add_solver(gen_test SPEC ${CMAKE_CURRENT_SOURCE_DIR}/specs/valid.yaml)
+# gen_test (specs/valid.yaml) is defined in tests/crosscheck, which cross-checks it.
 
 add_test(NAME generator_cli
   COMMAND ${CMAKE_COMMAND} -DMAGMPC=$<TARGET_FILE:magmpc> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}

@@ -11,7 +11,7 @@ namespace {
 // rodbot_mpc (6) at N = 4 and 50, iterations 3 to 5 (the performance tests check it stays within 15 % above
 // them).
 constexpr long kStage = 3780;
-constexpr long kRow = 730;
+constexpr long kRow = 740;
 // Setting the data and starting, per stage (the linearisation about the reference: sines and cosines).
 constexpr long kSetupStage = 2500;
 // A polish step (augmented-Lagrangian gradient, reduced gradient, Riccati solve, multiplier update, and a

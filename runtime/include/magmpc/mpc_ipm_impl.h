@@ -38,14 +38,14 @@
 #endif
 
 /*
- * This solve's scales (magmpc/ipm/scale.h), at the start point: every row's bound scale b and curvature h (held
- * in the scratch's residual slots until the first linearisation writes them), the cost scale κ from them, then
- * ρ (b where the row has no curvature), kept as 1/ρ; η = κ/ρ follows (magmpc_ipm_row_at). Once per solve:
- * compiled for size.
+ * This solve's scales (magmpc/ipm/scale.h), at the start point: every row's bound scale b and curvature h (held,
+ * with the row's value v for magmpc_ipm_start, in the scratch's residual slots until the first linearisation
+ * writes them), the cost scale κ from them, then ρ (b where the row has no curvature), kept as 1/ρ; η = κ/ρ
+ * follows (magmpc_ipm_row_at). Once per solve: compiled for size.
  */
 MAGMPC_COLD static void magmpc_ipm_scale_rows(MAGMPC_WS_T* w, const magmpc_qp_costs* c) {
     enum { N = MAGMPC_N, NU = MAGMPC_NU, NX = MAGMPC_NX, NCU = MAGMPC_NCU, NC = MAGMPC_NCU + MAGMPC_NCX };
-    enum { B = MAGMPC_IPM_R_LO, H = MAGMPC_IPM_R_HI };
+    enum { B = MAGMPC_IPM_R_LO, H = MAGMPC_IPM_R_HI, V = MAGMPC_IPM_R_T };
     magmpc_real cu[MAGMPC_NCU], cx[MAGMPC_NCX], curv_u[NU], curv_x[NX], costs[2 * NC];
     int k, r, count = 0;
     magmpc_ipm_scale_components(w, c, MAGMPC_IPM_REGULARIZATION, curv_u, curv_x);
@@ -57,7 +57,8 @@ MAGMPC_COLD static void magmpc_ipm_scale_rows(MAGMPC_WS_T* w, const magmpc_qp_co
             const magmpc_real hi = is_u ? w->qp.uu[k][r] : w->qp.ux[k][r - NCU];
             const magmpc_ipm_sides sd = magmpc_ipm_row_sides(lo, hi, MAGMPC_R(0.0), 0);
             magmpc_real* p = is_u ? w->rows.u[k][r] : w->rows.x[k][r - NCU];
-            p[B] = magmpc_ipm_row_scale(sd, lo, hi, is_u ? cu[r] : cx[r - NCU]);
+            p[V] = is_u ? cu[r] : cx[r - NCU];
+            p[B] = magmpc_ipm_row_scale(sd, lo, hi, p[V]);
             p[H] = !(sd.lo || sd.hi) ? MAGMPC_R(0.0)
                  : is_u ? magmpc_ipm_row_curvature(NU, w->qp.F[k][r], curv_u) : magmpc_ipm_row_curvature(NX, w->qp.G[k][r - NCU], curv_x);
         }
@@ -108,7 +109,6 @@ MAGMPC_COLD static void magmpc_ipm_scale_rows(MAGMPC_WS_T* w, const magmpc_qp_co
  */
 static void magmpc_ipm_start(MAGMPC_WS_T* w, const magmpc_qp_costs* c, int warm) {
     enum { N = MAGMPC_N, NU = MAGMPC_NU, NC = MAGMPC_NCU + MAGMPC_NCX };
-    magmpc_real cu[MAGMPC_NCU], cx[MAGMPC_NCX];
     int k, i, r;
     for (k = 0; k < N; ++k)
         for (i = 0; i < NU; ++i)
@@ -116,10 +116,9 @@ static void magmpc_ipm_start(MAGMPC_WS_T* w, const magmpc_qp_costs* c, int warm)
     magmpc_ipm_rollout(w);
     magmpc_ipm_scale_rows(w, c);
     for (k = 0; k < N; ++k) {
-        magmpc_ipm_row_values(w, k, w->iterate.u[k], w->iterate.x[k], cu, cx);
         for (r = 0; r < NC; ++r) {
             const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
-            const magmpc_real v = r < MAGMPC_NCU ? cu[r] : cx[r - MAGMPC_NCU];
+            const magmpc_real v = row.p[MAGMPC_IPM_R_T]; /* the row's value, from magmpc_ipm_scale_rows */
             const magmpc_real s0 = MAGMPC_IPM_START / row.inv_scale, z0 = MAGMPC_IPM_START * row.dual;
             magmpc_real* q = row.q;
             const magmpc_real violation = magmpc_max(row.sides.lo ? row.lo - v : MAGMPC_R(0.0), row.sides.hi ? v - row.hi : MAGMPC_R(0.0));
@@ -376,31 +375,30 @@ static int magmpc_ipm_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGM
         tol_d = settings->eps_abs * w->scale.dual + settings->eps_rel * m.scale_d;
         tol_mu = settings->eps_mu * magmpc_max(w->scale.cost, MAGMPC_FABS(m.objective));
         converged = m.primal <= tol_p && dual <= tol_d && m.dual_t <= settings->eps_abs + settings->eps_rel;
-        /* Infeasible without waiting for μ: a converged point whose violated hard row has its penalty saturated
-           (z_lo + z_hi = w, z_t → 0) while the cost's gradient is far below that penalty — the rows' multipliers
-           balance among themselves, a certificate that no point meets them (μ on such a row stalls at t·ε·w in
-           float32). */
-        if (converged && m.elastic > tol_p && m.elastic_free <= MAGMPC_IPM_SATURATED &&
-            m.cost_gradient < MAGMPC_IPM_GAIN_PUSH * m.elastic_push) {
-            info->status = MAGMPC_STATUS_PRIMAL_INFEASIBLE;
-            break;
-        }
-        if (converged && mu <= tol_mu) {
-            if (m.elastic <= tol_p) {
-                info->status = MAGMPC_STATUS_SOLVED;
-                break;
-            }
-            /* A hard row held by its elastic slack: the hard problem has no solution — or the weight is below
-               its multiplier, which shows as a cost gradient as large as the penalty it pushes against (where the
-               rows contradict each other, their saturated multipliers balance among themselves and the cost's
-               gradient is far below them). Then raise the weights (t's dual residual w − z_t − z_lo − z_hi is kept
-               as it is, z_t grows) and go on; otherwise, or at the largest gain, infeasible. */
-            if (!(w->scale.gain < MAGMPC_IPM_GAIN_MAX) || m.cost_gradient < MAGMPC_IPM_GAIN_PUSH * m.elastic_push) {
+        /* A converged point that still leans on a hard row's elastic slack: the hard problem has no solution — or
+           the weight is below the row's multiplier. The cost's gradient tells them apart: where it is far below the
+           penalty, the rows' saturated multipliers balance among themselves, a certificate that no point meets
+           them — infeasible, without waiting for μ once the penalty is saturated (z_lo + z_hi = w: μ on such a row
+           stalls at t·ε·w in float32). Where it is as large as the penalty it pushes against, the weights are
+           raised (t's dual residual w − z_t − z_lo − z_hi is kept as it is, z_t grows) once μ has converged, and
+           the iteration goes on; at the largest gain, infeasible. */
+        if (converged && m.elastic > tol_p) {
+            const int balanced = m.cost_gradient < MAGMPC_IPM_GAIN_PUSH * m.elastic_push;
+            if (balanced && (m.elastic_free <= MAGMPC_IPM_SATURATED || mu <= tol_mu)) {
                 info->status = MAGMPC_STATUS_PRIMAL_INFEASIBLE;
                 break;
             }
-            w->scale.gain *= MAGMPC_IPM_GAIN_STEP;
-            magmpc_ipm_linearize(w, c, &m);
+            if (mu <= tol_mu) {
+                if (!(w->scale.gain < MAGMPC_IPM_GAIN_MAX)) {
+                    info->status = MAGMPC_STATUS_PRIMAL_INFEASIBLE;
+                    break;
+                }
+                w->scale.gain *= MAGMPC_IPM_GAIN_STEP;
+                magmpc_ipm_linearize(w, c, &m);
+            }
+        } else if (converged && mu <= tol_mu) {
+            info->status = MAGMPC_STATUS_SOLVED;
+            break;
         }
         /* Close enough to tell the active set: polish once (a rejected polish leaves the iterate as it was). */
         if (settings->polish && polish_tried < 0 && converged && m.elastic <= tol_p &&

@@ -1,4 +1,4 @@
-# expect: max_instructions_small.yaml:11:21: error: 'solver.max_instructions' 200000 does not cover one iteration and the polish: the cost model's bound for that is 1180120 instructions on the M4F
+# expect: max_instructions_small.yaml:11:21: error: 'solver.max_instructions' 200000 does not cover one iteration and the polish: the cost model's bound for that is 1186000 instructions on the M4F
 name: bad
 precision: float32
 model: {type: unicycle}

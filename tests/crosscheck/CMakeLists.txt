@@ -97,6 +97,22 @@ foreach(prec f32 f64)
   endforeach()
 endforeach()
 
+# Sequence HF (specs/hf.yaml.in: H at T_s = 0.1 s, N = 40, the 10 Hz spec's weights; 600 steps, the same 60 s of
+# the square as H's 60) in both precisions, and with the 10 Hz spec's rate terms (hf_rate_*): measured with
+# MAGMPC_ALL_CROSSCHECKS (BENCHMARKS.md has the command), not yet run by the suite (issue 32: its float32 statuses).
+set(MAGMPC_HF_SOLVERS "")
+if(MAGMPC_ALL_CROSSCHECKS)
+  foreach(prec f32 f64)
+    set(WEIGHTS "  R: [0, 10]")
+    set(INPUT_RATE "")
+    spec_solver(hf hf_${prec} ${prec})
+    set(WEIGHTS "  R: [0, 0]\n  rate: [0, 30]")
+    set(INPUT_RATE "  input_rate:\n    v: [-2, 2]\n    omega: [-1.5, 1.5]")
+    spec_solver(hf hf_rate_${prec} ${prec})
+  endforeach()
+  set(MAGMPC_HF_SOLVERS hf_f32 hf_rate_f32)
+endif()
+
 # The solver the firmware flashes (examples/rodbot/rodbot_mpc.yaml, float32, N = 4, two obstacle slots; defined
 # in firmware/) with its own harness.
 magmpc_add_crosscheck(rodbot_mpc)
@@ -192,7 +208,8 @@ if(MAGMPC_ENABLE_CROSS)
                         "(scripts/install-deps.sh installs them; or configure with -DMAGMPC_ENABLE_CROSS=OFF)")
   endif()
   include(ExternalProject)
-  set(MAGMPC_TARGET_SOLVER_NAMES rodbot_mpc rodbot_mpc_fast rodbot_mpc_fast_rate rate_n4_f32 ell_n10_f32 dint dint_rate)
+  set(MAGMPC_TARGET_SOLVER_NAMES rodbot_mpc rodbot_mpc_fast rodbot_mpc_fast_rate rate_n4_f32 ell_n10_f32 dint dint_rate
+      ${MAGMPC_HF_SOLVERS})
   foreach(seq bench hard)
     foreach(N 4 10 20 50 100)
       list(APPEND MAGMPC_TARGET_SOLVER_NAMES ${seq}_n${N}_r0_f32 ${seq}_n${N}_r1_f32)

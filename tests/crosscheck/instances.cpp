@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 namespace magmpc::crosscheck {
 
 namespace {
@@ -111,11 +113,11 @@ Pose hard_reference(double t) {
     return {-a, a - 0.6 * (tau - 18.0), -M_PI / 2};
 }
 
-Sequence hard_sequence(const ProblemSpec& s, const std::function<Pose(const Instance&)>& exact_command) {
-    Sequence seq{"hard", "square-60", {}};
+Sequence hard_sequence(const ProblemSpec& s, const std::function<Pose(const Instance&)>& exact_command, int steps) {
+    Sequence seq{"hard", fmt::format("square-{}", steps), {}};
     Pose x{-1.2, -1.5, M_PI};  // facing backwards
     std::array<double, 2> previous{0, 0};
-    for (int t = 0; t < 60; ++t) {
+    for (int t = 0; t < steps; ++t) {
         Instance in;
         in.reference = sample(hard_reference, t * s.sample_time, s.sample_time, s.horizon);
         in.obstacles = fit(s, {{0.0, -2.0, 0.15}, {1.8, 0.6, 0.10}});

@@ -40,9 +40,10 @@ Pose plant_step(const Pose& x, double v, double omega, double T);
 /// The exact arc of constant v, ω over T (sequence H's plant).
 Pose plant_arc(const Pose& x, double v, double omega, double T);
 
-/// Sequence H of shared/BENCHMARK.md: the square with a too-fast side, two obstacles, the backwards start, 60
-/// steps; the plant moves by `exact_command` (the reference solver's first input) along an exact arc.
-Sequence hard_sequence(const ProblemSpec& spec, const std::function<Pose(const Instance&)>& exact_command);
+/// Sequence H of shared/BENCHMARK.md: the square with a too-fast side, two obstacles, the backwards start, `steps`
+/// steps (H: 60; HF, at T_s = 0.1 s: 600, the same 60 s); the plant moves by `exact_command` (the reference
+/// solver's first input) along an exact arc.
+Sequence hard_sequence(const ProblemSpec& spec, const std::function<Pose(const Instance&)>& exact_command, int steps = 60);
 
 /// Sequence H's reference at time t.
 Pose hard_reference(double t);

@@ -347,6 +347,7 @@ int unicycle_harness_main(int argc, char** argv, const SolverTraits& traits, Uni
     std::vector<std::string> replay, families;
     bool verbose = false, per_iteration = false;
     std::uint32_t max_iterations = 0;
+    int hard_steps = 60;
     app.add_flag("--per-iteration", per_iteration,
                  "with --qemu: instructions per iteration on the benchmark sequences (runs of 2 and 5 iterations)");
     app.add_option("--qemu", qemu_elf, "run the instances on the Cortex-M4F build of this solver under QEMU")->check(CLI::ExistingFile);
@@ -354,6 +355,7 @@ int unicycle_harness_main(int argc, char** argv, const SolverTraits& traits, Uni
     app.add_flag("--verbose", verbose, "print every instance's outcome");
     app.add_option("--cases", cases, "random, edge and degenerate instances (besides the benchmark and paper families)");
     app.add_option("--seed", seed, "random seed");
+    app.add_option("--hard-steps", hard_steps, "steps of the hard sequence (H: 60; HF, at the 10 Hz step: 600)")->check(CLI::Range(1, 100000));
     app.add_option("--json", json_file, "write a JSON report");
     app.add_option("--dump-failures", dump_dir, "write each failing instance as a replayable case");
     app.add_option("--replay", replay, "replay dumped cases instead of generating instances")->check(CLI::ExistingFile);
@@ -382,7 +384,7 @@ int unicycle_harness_main(int argc, char** argv, const SolverTraits& traits, Uni
         // BENCHMARK.md: each sequence in order (warm), then every QP once more cold.
         for (const auto& [family, make] :
              std::vector<std::pair<std::string, std::function<Sequence()>>>{{"benchmark", [&] { return benchmark_sequence(spec, exact); }},
-                                                                            {"hard", [&] { return hard_sequence(spec, exact); }}}) {
+                                                                            {"hard", [&] { return hard_sequence(spec, exact, hard_steps); }}}) {
             if (!wanted(family) && !wanted(family + "_cold")) continue;
             const Sequence seq = make();
             if (wanted(family)) sequences.push_back(seq);
@@ -490,8 +492,9 @@ int unicycle_harness_main(int argc, char** argv, const SolverTraits& traits, Uni
             iterations[seq.family].push_back(g.info.iterations);
             if (!target.empty()) instructions[seq.family].push_back(g.replan_instructions);
             if (verbose)
-                fmt::print("{} step {}: ref {} gen {} it {} |U-U*| {:.3e} viol {:.3e} gap {:.2e} {}\n", seq.name, t, o.ref_status,
-                           o.gen_status, o.iterations, o.u_error, o.violation, o.gap, o.detail);
+                fmt::print("{} step {}: ref {} gen {} it {} |U-U*| {:.3e} viol {:.3e} gap {:.2e} {}{}\n", seq.name, t, o.ref_status,
+                           o.gen_status, o.iterations, o.u_error, o.violation, o.gap, o.detail,
+                           target.empty() ? std::string() : fmt::format(" polished {} instructions {}", g.polished, g.replan_instructions));
             const std::string case_name = fmt::format("{}:{}", seq.name, t);
             bool pass = o.pass;
             if (!pass) {

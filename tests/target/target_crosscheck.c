@@ -97,11 +97,7 @@ static void replan(void) {
     out.command[1] = (float)u[1];
     out.status = info.status;
     out.iterations = info.iterations;
-#if MAGMPC_MPC_METHOD == MAGMPC_METHOD_ADMM
     out.polished = info.polished;
-#else
-    out.polished = 0;
-#endif
 }
 
 int main(void) {

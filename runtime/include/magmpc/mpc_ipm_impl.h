@@ -404,7 +404,7 @@ static int magmpc_ipm_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGM
         if (settings->polish && polish_tried < 0 && converged && m.elastic <= tol_p &&
             mu <= MAGMPC_IPM_POLISH_FROM * magmpc_max(w->scale.cost, MAGMPC_FABS(m.objective))) {
             polish_tried = it;
-            if (magmpc_ipm_polish(w, c, settings, &polished)) {
+            if (magmpc_ipm_polish(w, c, settings, MAGMPC_IPM_POLISH_EARLY_ROUNDS, &polished)) {
                 info->status = MAGMPC_STATUS_SOLVED;
                 info->polished = 1;
                 break;
@@ -445,7 +445,7 @@ static int magmpc_ipm_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGM
     if (settings->polish && !info->polished && polish_tried != it &&
         (info->status == MAGMPC_STATUS_SOLVED || info->status == MAGMPC_STATUS_SOLVED_INACCURATE ||
          (info->status == MAGMPC_STATUS_NUMERICAL_ERROR && magmpc_is_finite(m.primal) && magmpc_is_finite(m.objective))) &&
-        magmpc_ipm_polish(w, c, settings, &polished)) {
+        magmpc_ipm_polish(w, c, settings, MAGMPC_IPM_POLISH_ROUNDS, &polished)) {
         info->status = MAGMPC_STATUS_SOLVED;
         info->polished = 1;
     }

@@ -131,7 +131,8 @@
 #define MAGMPC_IPM_POLISH_Y 1    /* the row's multiplier y (z_hi − z_lo) */
 #define MAGMPC_IPM_POLISH_B 2    /* the bound an active row is held at */
 #define MAGMPC_IPM_POLISH_RHO_ROW 3 /* an active row's penalty */
-#define MAGMPC_IPM_POLISH_GAP 4     /* its last |c z − b| */
+#define MAGMPC_IPM_POLISH_GAP 4     /* its last |c z − b| / ρ */
+#define MAGMPC_IPM_POLISH_D 5       /* c z − b at the current point (summed wide, then rounded) */
 #define MAGMPC_IPM_TABLE(group_, field_, real, N, NX, NU, NCU, NCX)                                          \
     MAGMPC_QP_GROUPS(group_, field_, real, N, NX, NU, NCU, NCX)                                              \
     group_(struct, iterate,                                                                                  \

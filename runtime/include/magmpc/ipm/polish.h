@@ -6,7 +6,12 @@
  * steps, each a Newton step of the augmented Lagrangian on the Riccati step with a moderate penalty on the
  * active rows (a violated soft row enters as its fixed multiplier ±w) — and its point is kept only when it
  * passes on its own: the hard rows met, every multiplier right for its row (magmpc/qp/optimality.h), the
- * reduced gradient within the tolerance. Why ADMM has a polisher of its own: magmpc/admm/polish.h.
+ * reduced gradient within the tolerance. Each step is iterative refinement in mixed precision: the point (u and
+ * the states rolled out from it) and the Lagrangian's reduced gradient are kept and summed wide
+ * (magmpc/qp/wide.h), the step is solved in the working precision. In float32 the gradient's own rounding,
+ * ε·‖Hz‖ summed through the costates, divided by the smallest curvature of an ill-conditioned horizon, was the
+ * error of the inputs (up to 1e-2 at N ≥ 10); summed wide it no longer is. Why ADMM has a polisher of its own:
+ * magmpc/admm/polish.h.
  */
 #ifndef MAGMPC_IPM_POLISH_H
 #define MAGMPC_IPM_POLISH_H
@@ -16,6 +21,7 @@
 #include "magmpc/ipm/stage.h"
 #include "magmpc/qp/optimality.h"
 #include "magmpc/qp/riccati.h"
+#include "magmpc/qp/wide.h"
 
 /* Penalty on the active rows: float32 keeps it where the Riccati pivots keep their digits, and may end with a few
    steps at a lower one: the update y ← y + ρ(c z − b) passes the rounding of c z times ρ to the multipliers. */
@@ -30,7 +36,7 @@
 /* A polished point is meant to be exact on its active set: its residuals must beat the tolerances by this factor
    (in float32 the tolerances already sit a few hundred roundings above the residuals' floor). */
 #if MAGMPC_REAL_IS_FLOAT
-#define MAGMPC_IPM_POLISH_ACCEPT MAGMPC_R(1.0)
+#define MAGMPC_IPM_POLISH_ACCEPT MAGMPC_R(0.1)
 #else
 #define MAGMPC_IPM_POLISH_ACCEPT MAGMPC_R(0.1)
 #endif
@@ -38,24 +44,16 @@
    the active set is told apart by then, most digits of the iteration's end are not. */
 #define MAGMPC_IPM_POLISH_FROM MAGMPC_R(1e-4)
 /* Method-of-multipliers steps at most per round, and rounds at most (the first on the iterate's active set,
-   the others after correcting it). */
+   the others after correcting it: at long horizons the iterate's active set can hold a few rows whose
+   multipliers push away, and each round's correction can uncover another). */
 #define MAGMPC_IPM_POLISH_ITERATIONS 10
-#define MAGMPC_IPM_POLISH_ROUNDS 3
+#define MAGMPC_IPM_POLISH_ROUNDS 5
+#define MAGMPC_IPM_POLISH_EARLY_ROUNDS 2
 
 enum { MAGMPC_IPM_FREE = 0, MAGMPC_IPM_ACTIVE = 1, MAGMPC_IPM_FIXED = 2 };
 
-/* What the polished point measures. */
-typedef struct magmpc_ipm_check {
-    magmpc_real primal;    /* largest violation of a hard row, or distance of an active row from its bound */
-    magmpc_real dual;      /* ‖reduced gradient of the Lagrangian‖∞ */
-    magmpc_real scale_p;   /* largest |row value| / ρ */
-    magmpc_real scale_d;   /* largest entry of Hz and of Cᵀy */
-    magmpc_real objective; /* ½zᵀHz + Σ w·dist(c z, [lo, hi]) over the soft rows */
-    int rows_ok;           /* every row's multiplier right for its value */
-} magmpc_ipm_check;
-
 /* A row's polishing mode, multiplier and bound from the iterate, into its scratch. */
-static void magmpc_ipm_polish_row(const magmpc_ipm_row* row) {
+MAGMPC_COLD static void magmpc_ipm_polish_row(const magmpc_ipm_row* row) {
     const magmpc_real* q = row->q;
     magmpc_real* p = row->p;
     const magmpc_real y = (row->sides.hi ? q[MAGMPC_IPM_Z_HI] : MAGMPC_R(0.0)) - (row->sides.lo ? q[MAGMPC_IPM_Z_LO] : MAGMPC_R(0.0));
@@ -79,102 +77,167 @@ static void magmpc_ipm_polish_row(const magmpc_ipm_row* row) {
     }
 }
 
-/* The gradient of the augmented Lagrangian ½zᵀHz + Σ_active (y (c z − b) + ρ/2 (c z − b)²) + Σ_fixed y c z at
-   the iterate, into scratch.step (d, s): a Riccati solve of it is the Newton step to the minimiser (one step
-   for a quadratic, and each step corrects the rounding of the last). */
-static void magmpc_ipm_polish_gradient(MAGMPC_WS_T* w, const magmpc_qp_costs* c) {
-    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
-    magmpc_real cu[NCU], cx[NCX], yu[NCU], yx[NCX], tmp_u[NU], tmp_x[NX];
-    int k, i, r;
+/* The wide input u_k: iterate.u its rounding, refine.rhs_u the rest. */
+static MAGMPC_INLINE magmpc_wide magmpc_ipm_polish_u(const MAGMPC_WS_T* w, int k, int i) {
+    magmpc_wide u;
+    u.hi = w->iterate.u[k][i];
+    u.lo = w->refine.rhs_u[k][i];
+    return u;
+}
+
+/* x ← the rollout of the inputs from x0 in the wide type (magmpc/qp/wide.h): iterate.x holds its rounding,
+   refine.rhs_x the rest, so that the states meet the dynamics to twice the working precision. */
+static void magmpc_ipm_polish_rollout(MAGMPC_WS_T* w) {
+    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU };
+    magmpc_wide prev[NX], next[NX];
+    int k, i, j;
+    MAGMPC_UNROLL for (i = 0; i < NX; ++i) prev[i] = magmpc_wide_of(w->qp.x0[i]);
     for (k = 0; k < N; ++k) {
-        magmpc_ipm_row_values(w, k, w->iterate.u[k], w->iterate.x[k], cu, cx);
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) {
+            next[i] = magmpc_wide_of(MAGMPC_R(0.0));
+            MAGMPC_UNROLL for (j = 0; j < NX; ++j) next[i] = magmpc_wide_mac_wide(next[i], prev[j], w->qp.A[k][i][j]);
+            MAGMPC_UNROLL for (j = 0; j < NU; ++j) next[i] = magmpc_wide_mac_wide(next[i], magmpc_ipm_polish_u(w, k, j), w->qp.B[k][i][j]);
+        }
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) {
+            prev[i] = magmpc_wide_normalise(next[i]);
+            w->iterate.x[k][i] = prev[i].hi;
+            w->refine.rhs_x[k][i] = prev[i].lo;
+        }
+    }
+}
+
+/* The wide state x_{k+1} of the rollout. */
+static MAGMPC_INLINE magmpc_wide magmpc_ipm_polish_x(const MAGMPC_WS_T* w, int k, int i) {
+    magmpc_wide x;
+    x.hi = w->iterate.x[k][i];
+    x.lo = w->refine.rhs_x[k][i];
+    return x;
+}
+
+
+/* Row r's value of stage k, wide. */
+static magmpc_wide magmpc_ipm_polish_value(const MAGMPC_WS_T* w, int k, int r) {
+    magmpc_wide v = magmpc_wide_of(MAGMPC_R(0.0));
+    int j;
+    if (r < MAGMPC_NCU) {
+        MAGMPC_UNROLL for (j = 0; j < MAGMPC_NU; ++j) v = magmpc_wide_mac_wide(v, magmpc_ipm_polish_u(w, k, j), w->qp.F[k][r][j]);
+    } else {
+        MAGMPC_UNROLL for (j = 0; j < MAGMPC_NX; ++j) v = magmpc_wide_mac_wide(v, magmpc_ipm_polish_x(w, k, j), w->qp.G[k][r - MAGMPC_NCU][j]);
+    }
+    return v;
+}
+
+/* What the polished point measures. */
+typedef struct magmpc_ipm_check {
+    magmpc_real primal;    /* largest violation of a hard row, or distance of an active row from its bound */
+    magmpc_real dual;      /* ‖reduced gradient of the Lagrangian‖∞ */
+    magmpc_real scale_p;   /* largest |row value| / ρ */
+    magmpc_real scale_d;   /* largest entry of Hz and of Cᵀy */
+    magmpc_real objective; /* ½zᵀHz + Σ w·dist(c z, [lo, hi]) over the soft rows */
+    int rows_ok;           /* every row's multiplier right for its value */
+} magmpc_ipm_check;
+
+/* One row judged on its own at value v with the multiplier y (magmpc_ipm_polish_check). */
+MAGMPC_COLD static void magmpc_ipm_polish_measure_row(const magmpc_ipm_row* row, magmpc_wide v, magmpc_real y, magmpc_real tol, magmpc_ipm_check* m) {
+    const magmpc_real* p = row->p;
+    const magmpc_real value = magmpc_wide_round(v);
+    const magmpc_real below = row->sides.lo ? magmpc_wide_round(magmpc_wide_sub_real(v, row->lo)) : MAGMPC_INFINITY_BOUND;
+    const magmpc_real above = row->sides.hi ? magmpc_wide_round(magmpc_wide_sub_real(v, row->hi)) : -MAGMPC_INFINITY_BOUND;
+    const magmpc_real outside = magmpc_max(MAGMPC_R(0.0), magmpc_max(-below, above));
+    if (!row->sides.lo && !row->sides.hi) return;
+    {
+        /* the row in its own units (ρ, η: magmpc/ipm/scale.h) */
+        const magmpc_real inv_scale = row->inv_scale, inv_dual = MAGMPC_R(1.0) / row->dual;
+        m->scale_p = magmpc_max(m->scale_p, MAGMPC_FABS(value) * inv_scale); /* an active bound is v */
+        if (p[MAGMPC_IPM_POLISH_MODE] == MAGMPC_IPM_ACTIVE)
+            m->primal = magmpc_max(m->primal, MAGMPC_FABS(p[MAGMPC_IPM_POLISH_B] == row->hi && row->sides.hi ? above : below) * inv_scale);
+        if (row->hard) m->primal = magmpc_max(m->primal, outside * inv_scale);
+        m->rows_ok = m->rows_ok &&
+                     magmpc_qp_row_dual_ok(value * inv_scale, y * inv_dual, row->sides.lo ? row->lo * inv_scale : -MAGMPC_INFINITY_BOUND,
+                                           row->sides.hi ? row->hi * inv_scale : MAGMPC_INFINITY_BOUND,
+                                           row->hard ? MAGMPC_R(0.0) : row->weight * inv_dual, tol);
+    }
+    if (!row->hard) m->objective += row->weight * outside;
+}
+
+/*
+ * The reduced gradient of the Lagrangian at the rolled-out iterate (magmpc_ipm_polish_rollout), every sum wide:
+ * the rows' multipliers are their polishing y — plus ρ(c z − b) on the active rows when augmented (POLISH_D, the gradient
+ * of the augmented Lagrangian ½zᵀHz + Σ_active (y (c z − b) + ρ/2 (c z − b)²) + Σ_fixed y c z) — and the
+ * costates run backwards through the dynamics. Its rounding goes to scratch.step.d, with step.s = 0: the Riccati
+ * solve of it is the Newton step (the step depends on the gradient only through its reduced form, x_0 being
+ * fixed), and each solve corrects the rounding of the last. Returns its ∞-norm; with m, measures the point.
+ */
+static magmpc_real magmpc_ipm_polish_residual(MAGMPC_WS_T* w, const magmpc_qp_costs* c, int augmented, magmpc_real tol, magmpc_ipm_check* m) {
+    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
+    magmpc_wide lambda[NX], next[NX];
+    magmpc_real y[NCU + NCX];
+    magmpc_real worst = MAGMPC_R(0.0);
+    int k, i, j, r;
+    MAGMPC_UNROLL for (i = 0; i < NX; ++i) lambda[i] = magmpc_wide_of(MAGMPC_R(0.0));
+    if (m) {
+        m->primal = m->scale_p = m->scale_d = m->objective = MAGMPC_R(0.0);
+        m->rows_ok = 1;
+    }
+    for (k = N - 1; k >= 0; --k) {
+        const magmpc_real* H = k == N - 1 ? &c->P[0][0] : &c->Q[0][0];
         for (r = 0; r < NCU + NCX; ++r) {
             const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
             const magmpc_real* p = row.p;
             const magmpc_real mode = p[MAGMPC_IPM_POLISH_MODE];
-            const magmpc_real v = r < NCU ? cu[r] : cx[r - NCU];
-            const magmpc_real y = mode == MAGMPC_IPM_ACTIVE   ? p[MAGMPC_IPM_POLISH_Y] + p[MAGMPC_IPM_POLISH_RHO_ROW] * (v - p[MAGMPC_IPM_POLISH_B])
-                                  : mode == MAGMPC_IPM_FIXED ? p[MAGMPC_IPM_POLISH_Y]
-                                                              : MAGMPC_R(0.0);
-            if (r < NCU) yu[r] = y;
-            else yx[r - NCU] = y;
+            y[r] = mode == MAGMPC_IPM_FREE ? MAGMPC_R(0.0) : p[MAGMPC_IPM_POLISH_Y];
+            if (augmented && mode == MAGMPC_IPM_ACTIVE) y[r] += p[MAGMPC_IPM_POLISH_RHO_ROW] * p[MAGMPC_IPM_POLISH_D];
+            if (m) magmpc_ipm_polish_measure_row(&row, magmpc_ipm_polish_value(w, k, r), y[r], tol, m);
         }
-        magmpc_mv(NU, NU, &c->R[0][0], w->iterate.u[k], w->scratch.step.d[k]);
-        magmpc_mv(NX, NX, k == N - 1 ? &c->P[0][0] : &c->Q[0][0], w->iterate.x[k], w->scratch.step.s[k]);
-        magmpc_mtv(NCU, NU, &w->qp.F[k][0][0], yu, tmp_u);
-        magmpc_mtv(NCX, NX, &w->qp.G[k][0][0], yx, tmp_x);
-        MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->scratch.step.d[k][i] += tmp_u[i];
-        MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->scratch.step.s[k][i] += tmp_x[i];
-    }
-}
-
-/* The point (u, x) judged on its own with the rows' polishing multipliers: see magmpc_ipm_check. tol: the
-   multipliers' and rows' tolerance. */
-static void magmpc_ipm_polish_check(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real tol, magmpc_ipm_check* m) {
-    enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
-    magmpc_real cu[NCU], cx[NCX], yu[NCU], yx[NCX], tmp_u[NU], tmp_x[NX], lambda1[NX];
-    int k, i, r;
-    m->primal = m->scale_p = m->scale_d = m->objective = MAGMPC_R(0.0);
-    m->rows_ok = 1;
-    for (k = 0; k < N; ++k) {
-        magmpc_ipm_row_values(w, k, w->iterate.u[k], w->iterate.x[k], cu, cx);
-        for (r = 0; r < NCU + NCX; ++r) {
-            const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
-            const magmpc_real v = r < NCU ? cu[r] : cx[r - NCU];
-            const magmpc_real* p = row.p;
-            const magmpc_real y = p[MAGMPC_IPM_POLISH_Y];
-            if (r < NCU) yu[r] = y;
-            else yx[r - NCU] = y;
-            if (!row.sides.lo && !row.sides.hi) continue;
-            {
-                /* the row in its own units (ρ, η: magmpc/ipm/scale.h) */
-                const magmpc_real inv_scale = row.inv_scale, inv_dual = MAGMPC_R(1.0) / row.dual;
-                m->scale_p = magmpc_max(m->scale_p, MAGMPC_FABS(v) * inv_scale); /* an active bound is v */
-                if (p[MAGMPC_IPM_POLISH_MODE] == MAGMPC_IPM_ACTIVE)
-                    m->primal = magmpc_max(m->primal, MAGMPC_FABS(v - p[MAGMPC_IPM_POLISH_B]) * inv_scale);
-                if (row.hard)
-                    m->primal = magmpc_max(m->primal, magmpc_max(row.sides.lo ? row.lo - v : MAGMPC_R(0.0), row.sides.hi ? v - row.hi : MAGMPC_R(0.0)) *
-                                                          inv_scale);
-                m->rows_ok = m->rows_ok &&
-                             magmpc_qp_row_dual_ok(v * inv_scale, y * inv_dual, row.sides.lo ? row.lo * inv_scale : -MAGMPC_INFINITY_BOUND,
-                                                   row.sides.hi ? row.hi * inv_scale : MAGMPC_INFINITY_BOUND,
-                                                   row.hard ? MAGMPC_R(0.0) : row.weight * inv_dual, tol);
+        /* λ_{k+1} ← Q_k x_{k+1} + G_kᵀ y_x + A_{k+1}ᵀ λ_{k+2} */
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) {
+            magmpc_wide hx = magmpc_wide_of(MAGMPC_R(0.0)), cy = magmpc_wide_of(MAGMPC_R(0.0));
+            MAGMPC_UNROLL for (j = 0; j < NX; ++j) hx = magmpc_wide_mac_wide(hx, magmpc_ipm_polish_x(w, k, j), H[i * NX + j]);
+            MAGMPC_UNROLL for (j = 0; j < NCX; ++j) cy = magmpc_wide_mac(cy, w->qp.G[k][j][i], y[NCU + j]);
+            if (m) {
+                const magmpc_real hxi = magmpc_wide_round(hx);
+                m->objective += MAGMPC_R(0.5) * w->iterate.x[k][i] * hxi;
+                m->scale_d = magmpc_max(m->scale_d, magmpc_max(MAGMPC_FABS(hxi), MAGMPC_FABS(magmpc_wide_round(cy))));
             }
-            if (!row.hard) {
-                m->objective += row.weight * magmpc_max(MAGMPC_R(0.0), magmpc_max(row.sides.lo ? row.lo - v : MAGMPC_R(0.0),
-                                                                                   row.sides.hi ? v - row.hi : MAGMPC_R(0.0)));
-            }
+            next[i] = magmpc_wide_add(hx, cy);
+            if (k < N - 1) MAGMPC_UNROLL for (j = 0; j < NX; ++j) next[i] = magmpc_wide_mac_wide(next[i], lambda[j], w->qp.A[k + 1][j][i]);
         }
-        /* ∇_z L = Hz + Cᵀy. */
-        magmpc_mv(NU, NU, &c->R[0][0], w->iterate.u[k], w->gradient.u[k]);
-        magmpc_mv(NX, NX, k == N - 1 ? &c->P[0][0] : &c->Q[0][0], w->iterate.x[k], w->gradient.x[k]);
-        MAGMPC_UNROLL for (i = 0; i < NU; ++i) m->objective += MAGMPC_R(0.5) * w->iterate.u[k][i] * w->gradient.u[k][i];
-        MAGMPC_UNROLL for (i = 0; i < NX; ++i) m->objective += MAGMPC_R(0.5) * w->iterate.x[k][i] * w->gradient.x[k][i];
-        magmpc_mtv(NCU, NU, &w->qp.F[k][0][0], yu, tmp_u);
-        magmpc_mtv(NCX, NX, &w->qp.G[k][0][0], yx, tmp_x);
-        m->scale_d = magmpc_max(m->scale_d, magmpc_max(magmpc_norm_inf(NU, w->gradient.u[k]), magmpc_norm_inf(NX, w->gradient.x[k])));
-        m->scale_d = magmpc_max(m->scale_d, magmpc_max(magmpc_norm_inf(NU, tmp_u), magmpc_norm_inf(NX, tmp_x)));
-        MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->gradient.u[k][i] += tmp_u[i];
-        MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->gradient.x[k][i] += tmp_x[i];
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) {
+            lambda[i] = next[i];
+            w->scratch.step.s[k][i] = MAGMPC_R(0.0);
+        }
+        /* the inputs' reduced gradient R u_k + F_kᵀ y_u + B_kᵀ λ_{k+1} */
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i) {
+            magmpc_wide hu = magmpc_wide_of(MAGMPC_R(0.0)), cy = magmpc_wide_of(MAGMPC_R(0.0)), g;
+            MAGMPC_UNROLL for (j = 0; j < NU; ++j) hu = magmpc_wide_mac_wide(hu, magmpc_ipm_polish_u(w, k, j), c->R[i][j]);
+            MAGMPC_UNROLL for (j = 0; j < NCU; ++j) cy = magmpc_wide_mac(cy, w->qp.F[k][j][i], y[j]);
+            if (m) {
+                const magmpc_real hui = magmpc_wide_round(hu);
+                m->objective += MAGMPC_R(0.5) * w->iterate.u[k][i] * hui;
+                m->scale_d = magmpc_max(m->scale_d, magmpc_max(MAGMPC_FABS(hui), MAGMPC_FABS(magmpc_wide_round(cy))));
+            }
+            g = magmpc_wide_add(hu, cy);
+            MAGMPC_UNROLL for (j = 0; j < NX; ++j) g = magmpc_wide_mac_wide(g, lambda[j], w->qp.B[k][j][i]);
+            w->scratch.step.d[k][i] = magmpc_wide_round(g);
+            worst = magmpc_max(worst, MAGMPC_FABS(w->scratch.step.d[k][i]));
+        }
     }
-    m->dual = magmpc_qp_reduced_gradient(w, &w->gradient.u[0][0], &w->gradient.x[0][0], lambda1, 0);
+    if (m) m->dual = worst;
+    return worst;
 }
 
 /* Measures the polished point (*m) and returns 1 when it passes: every row's multiplier right, the residuals
    within MAGMPC_IPM_POLISH_ACCEPT times their tolerances. */
-static int magmpc_ipm_polish_accept(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGMPC_SETTINGS_T* settings, magmpc_ipm_check* m) {
-    magmpc_ipm_polish_check(w, c, settings->eps_abs, m);
+MAGMPC_COLD static int magmpc_ipm_polish_accept(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGMPC_SETTINGS_T* settings, magmpc_ipm_check* m) {
+    magmpc_ipm_polish_rollout(w);
+    (void)magmpc_ipm_polish_residual(w, c, 0, MAGMPC_IPM_POLISH_ACCEPT * settings->eps_abs, m);
     return m->rows_ok && magmpc_is_finite(m->dual) && magmpc_is_finite(m->objective) &&
            m->primal <= MAGMPC_IPM_POLISH_ACCEPT * (settings->eps_abs + settings->eps_rel * m->scale_p) &&
            m->dual <= MAGMPC_IPM_POLISH_ACCEPT * (settings->eps_abs * w->scale.dual + settings->eps_rel * m->scale_d);
 }
 
-/*
- * Polishes the iterate (the interior-point iteration is done; its row scratch is free). On success the
- * polished point is the iterate and *m its measures; otherwise the iterate is restored. Returns 1 when kept.
- */
 /* The rows' penalty weights: each active row's own ρ, 0 elsewhere. */
-static void magmpc_ipm_polish_weights(MAGMPC_WS_T* w, const magmpc_qp_costs* c) {
+MAGMPC_COLD static void magmpc_ipm_polish_weights(MAGMPC_WS_T* w, const magmpc_qp_costs* c) {
     int k, r;
     for (k = 0; k < MAGMPC_N; ++k)
         for (r = 0; r < MAGMPC_NCU + MAGMPC_NCX; ++r) {
@@ -194,14 +257,20 @@ static void magmpc_ipm_polish_weights(MAGMPC_WS_T* w, const magmpc_qp_costs* c) 
  */
 static int magmpc_ipm_polish_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGMPC_SETTINGS_T* settings, magmpc_real rho) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
-    magmpc_real cu[NCU], cx[NCX], lambda1[NX];
-    magmpc_real gap = MAGMPC_INFINITY_BOUND, grad_prev = MAGMPC_INFINITY_BOUND;
+    magmpc_real gap = MAGMPC_INFINITY_BOUND, gap_last = MAGMPC_INFINITY_BOUND, grad_prev = MAGMPC_INFINITY_BOUND;
     int k, i, r, it, stiff = 1;
     for (k = 0; k < N; ++k)
         for (r = 0; r < NCU + NCX; ++r) {
             const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
             row.p[MAGMPC_IPM_POLISH_RHO_ROW] = rho * row.dual * row.inv_scale; /* ρ in the row's units: η/ρ */
             row.p[MAGMPC_IPM_POLISH_GAP] = MAGMPC_INFINITY_BOUND;
+        }
+    magmpc_ipm_polish_rollout(w);
+    for (k = 0; k < N; ++k)
+        for (r = 0; r < NCU + NCX; ++r) {
+            const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
+            if (row.p[MAGMPC_IPM_POLISH_MODE] == MAGMPC_IPM_ACTIVE)
+                row.p[MAGMPC_IPM_POLISH_D] = magmpc_wide_round(magmpc_wide_sub_real(magmpc_ipm_polish_value(w, k, r), row.p[MAGMPC_IPM_POLISH_B]));
         }
     for (it = 0; it < MAGMPC_IPM_POLISH_ITERATIONS; ++it) {
         magmpc_real grad;
@@ -210,24 +279,32 @@ static int magmpc_ipm_polish_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, con
             if (!magmpc_riccati_factor(w, c, w->scale.sigma_u, w->scale.sigma_x)) return 0;
             stiff = 0;
         }
-        magmpc_ipm_polish_gradient(w, c);
-        grad = magmpc_qp_reduced_gradient(w, &w->scratch.step.d[0][0], &w->scratch.step.s[0][0], lambda1, 0);
+        grad = magmpc_ipm_polish_residual(w, c, 1, MAGMPC_R(0.0), 0);
         if (!magmpc_is_finite(grad)) return 0;
-        if (gap <= MAGMPC_R(0.01) * settings->eps_abs && !(grad < MAGMPC_R(0.5) * grad_prev)) break;
+        /* Done when the active rows are met and the gradient is far below its tolerance or stops shrinking (at the
+           floor of the point's own precision: summed wide, far below the working precision's). */
+        if (gap <= MAGMPC_R(0.01) * settings->eps_abs &&
+            (grad <= MAGMPC_R(0.01) * settings->eps_abs * w->scale.dual || !(grad < MAGMPC_R(0.9) * grad_prev)))
+            break;
         grad_prev = grad;
         magmpc_riccati_solve(w, 0);
-        for (k = 0; k < N; ++k) {
-            MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->iterate.u[k][i] += w->scratch.step.u[k][i];
-            MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->iterate.x[k][i] += w->scratch.step.x[k][i];
-        }
+        for (k = 0; k < N; ++k)
+            MAGMPC_UNROLL for (i = 0; i < NU; ++i) {
+                const magmpc_wide u = magmpc_wide_normalise(magmpc_wide_add_real(magmpc_ipm_polish_u(w, k, i), w->scratch.step.u[k][i]));
+                w->iterate.u[k][i] = u.hi;
+                w->refine.rhs_u[k][i] = u.lo;
+            }
+        magmpc_ipm_polish_rollout(w); /* the states from the inputs, not from the step's own rollout */
+        gap_last = gap;
         gap = MAGMPC_R(0.0);
         for (k = 0; k < N; ++k) {
-            magmpc_ipm_row_values(w, k, w->iterate.u[k], w->iterate.x[k], cu, cx);
             for (r = 0; r < NCU + NCX; ++r) {
                 const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
                 magmpc_real* p = row.p;
-                const magmpc_real d = (r < NCU ? cu[r] : cx[r - NCU]) - p[MAGMPC_IPM_POLISH_B], g = d * row.inv_scale;
+                magmpc_real d, g;
                 if (p[MAGMPC_IPM_POLISH_MODE] != MAGMPC_IPM_ACTIVE) continue;
+                d = p[MAGMPC_IPM_POLISH_D] = magmpc_wide_round(magmpc_wide_sub_real(magmpc_ipm_polish_value(w, k, r), p[MAGMPC_IPM_POLISH_B]));
+                g = d * row.inv_scale;
                 p[MAGMPC_IPM_POLISH_Y] += p[MAGMPC_IPM_POLISH_RHO_ROW] * d;
                 if (MAGMPC_FABS(g) > MAGMPC_R(0.01) * settings->eps_abs && MAGMPC_FABS(g) > MAGMPC_R(0.5) * p[MAGMPC_IPM_POLISH_GAP] &&
                     p[MAGMPC_IPM_POLISH_RHO_ROW] < MAGMPC_IPM_POLISH_RHO_MAX * row.dual * row.inv_scale) {
@@ -239,6 +316,9 @@ static int magmpc_ipm_polish_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, con
             }
         }
         if (!magmpc_is_finite(gap)) return 0;
+        /* The active rows stopped closing: on this active set the method of multipliers is not converging (rows
+           that cannot all be met, or a penalty at its cap); the round's point goes to the mode correction. */
+        if (it >= 2 && gap > settings->eps_abs && gap > MAGMPC_R(0.9) * gap_last) break;
     }
     return 1;
 }
@@ -249,7 +329,7 @@ static int magmpc_ipm_polish_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, con
  * free row the point violates is held at the bound it crosses (a soft one gets its fixed multiplier), a fixed
  * soft row the point no longer violates is held at its bound. Returns 1 when a mode changed.
  */
-static int magmpc_ipm_polish_correct(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real tol) {
+MAGMPC_COLD static int magmpc_ipm_polish_correct(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real tol) {
     magmpc_real cu[MAGMPC_NCU], cx[MAGMPC_NCX];
     int k, r, changed = 0;
     for (k = 0; k < MAGMPC_N; ++k) {
@@ -295,24 +375,28 @@ static int magmpc_ipm_polish_correct(MAGMPC_WS_T* w, const magmpc_qp_costs* c, m
  * iterate, the method of multipliers on them, up to MAGMPC_IPM_POLISH_ROUNDS with corrected modes. On success
  * the polished point is the iterate and *m its measures; otherwise the iterate is restored. Returns 1 when kept.
  */
-MAGMPC_COLD static int magmpc_ipm_polish(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGMPC_SETTINGS_T* settings,
+MAGMPC_COLD static int magmpc_ipm_polish(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGMPC_SETTINGS_T* settings, int rounds,
                                          magmpc_ipm_check* m) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
     int k, i, r, round, solved = 1, ok;
     m->rows_ok = 0;
     for (k = 0; k < N; ++k) {
-        MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->refine.keep_u[k][i] = w->iterate.u[k][i];
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i) {
+            w->refine.keep_u[k][i] = w->iterate.u[k][i];
+            w->refine.rhs_u[k][i] = MAGMPC_R(0.0);
+        }
         MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->refine.keep_x[k][i] = w->iterate.x[k][i];
         for (r = 0; r < NCU + NCX; ++r) {
             const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
             magmpc_ipm_polish_row(&row);
         }
     }
-    for (round = 0; solved && round < MAGMPC_IPM_POLISH_ROUNDS; ++round) {
+    ok = 0;
+    for (round = 0; solved && !ok && round < rounds; ++round) {
         if (round > 0 && !magmpc_ipm_polish_correct(w, c, settings->eps_abs)) break;
         solved = magmpc_ipm_polish_solve(w, c, settings, MAGMPC_IPM_POLISH_RHO);
+        ok = solved && magmpc_ipm_polish_accept(w, c, settings, m);
     }
-    ok = solved && magmpc_ipm_polish_accept(w, c, settings, m);
 #if MAGMPC_REAL_IS_FLOAT
     if (solved && !ok && m->rows_ok && magmpc_is_finite(m->scale_d)) {
         /* The multipliers' rounding noise ρ·ε·|c z| against the dual tolerance: a few more steps at a lower ρ

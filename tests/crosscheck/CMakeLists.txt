@@ -52,7 +52,8 @@ endfunction()
 option(MAGMPC_ALL_CROSSCHECKS "Build a cross-check harness for every benchmark solver" ON)
 set(MAGMPC_TESTED_CROSSCHECKS bench_n4_r0_f64 bench_n4_r0_f32 bench_n50_r0_f64 hard_n4_r0_f64 hard_n4_r0_f32
     hard_n50_r0_f64 hard_n20_r1_f64 bench_admm_n4_r0_f64 bench_admm_n4_r0_f32 hard_admm_n4_r0_f64 bench_n50_r0_f32
-    hard_n50_r0_f32 hard_n4_r1_f64 hard_n10_r0_f64 hard_n10_r1_f64 hard_n20_r0_f64 hard_n50_r1_f64)
+    hard_n50_r0_f32 hard_n4_r1_f64 hard_n10_r0_f64 hard_n10_r1_f64 hard_n20_r0_f64 hard_n50_r1_f64 hard_n10_r0_f32
+    hard_n20_r0_f32)
 # ... and its harness where it is to be built.
 function(benchmark_solver_checked name seq N rv prec method)
   benchmark_solver(${name} ${seq} ${N} ${rv} ${prec} ${method})
@@ -143,6 +144,13 @@ function(crosscheck_test name solver)
                                 --dump-failures ${CMAKE_CURRENT_BINARY_DIR}/failures)
   set_tests_properties(${name} PROPERTIES LABELS crosscheck)
 endfunction()
+# Float32 at every horizon (issue 32): sequences E and H on H's problem at N = 10, 20 and 50, every solve within
+# 2e-5 of U* with no allowance for a flat U* (measured: 9.5e-6 at most, the same on the M4F).
+foreach(N 10 20 50)
+  add_test(NAME crosscheck_float32_hard_n${N} COMMAND hard_n${N}_r0_f32_crosscheck --cases 0 --seed 3
+           --families benchmark benchmark_cold hard hard_cold --max-u-error 2e-5)
+  set_tests_properties(crosscheck_float32_hard_n${N} PROPERTIES LABELS crosscheck)
+endforeach()
 # E's problem and H's at N = 4 (every family), in both precisions, with the default method and with ADMM.
 foreach(solver bench_n4_r0_f64 bench_n4_r0_f32 hard_n4_r0_f64 hard_n4_r0_f32 bench_admm_n4_r0_f64 bench_admm_n4_r0_f32
         hard_admm_n4_r0_f64)
@@ -253,6 +261,8 @@ if(MAGMPC_ENABLE_CROSS)
   endfunction()
   crosscheck_qemu_test(bench_n4_r0_f32 --cases 150 --seed 3)
   crosscheck_qemu_test(hard_n4_r0_f32 --cases 150 --seed 3)
+  # Float32 at a long horizon on the board itself (issue 32): H at N = 50 within 2e-5 of U* (measured 9.5e-6).
+  crosscheck_qemu_test(hard_n50_r0_f32 --cases 0 --seed 3 --families benchmark benchmark_cold hard hard_cold --max-u-error 2e-5)
   crosscheck_qemu_test(ell_n10_f32 --cases 150 --seed 3)
   crosscheck_qemu_test(rodbot_mpc --cases 150 --seed 3)
   crosscheck_qemu_test(dint --cases 200 --seed 3)

@@ -52,6 +52,7 @@ using json = nlohmann::ordered_json;
 /// The tolerances of a precision (mm, rad and their rates; relative for the objective gap and the KKT test).
 struct Tolerances {
     double u, violation, gap, kkt, active;
+    bool strict_u = false;  // |U - U*| within u, with no allowance for a flat U* (--max-u-error)
 };
 Tolerances tolerances(bool float32) { return float32 ? Tolerances{1e-3, 1e-4, 1e-5, 1e-2, 1e-4} : Tolerances{1e-4, 1e-5, 1e-7, 1e-5, 1e-6}; }
 
@@ -128,7 +129,13 @@ ActiveSet active_set(const HostQp& host, const Eigen::VectorXd& U) {
 
 class Harness {
 public:
-    Harness(ProblemSpec spec, SolverTraits traits) : spec_(std::move(spec)), traits_(std::move(traits)), tol_(tolerances(traits_.float32)) {}
+    Harness(ProblemSpec spec, SolverTraits traits, double max_u_error = 0)
+        : spec_(std::move(spec)), traits_(std::move(traits)), tol_(tolerances(traits_.float32)) {
+        if (max_u_error > 0) {
+            tol_.u = max_u_error;
+            tol_.strict_u = true;
+        }
+    }
 
     const ProblemSpec& spec() const { return spec_; }
     const SolverTraits& traits() const { return traits_; }
@@ -228,7 +235,7 @@ public:
             // U* may not be unique (R = 0, flat costs): then the point must be as good and satisfy the KKT conditions.
             const auto& qp = spec_.terminal == TerminalSet::kEllipsoid ? with_terminal_weight(t.host.qp, terminal_index(t.host), terminal_P(), t.ref.mu) : t.host.qp;
             o.kkt = kkt_residual(qp, rollout_point(t.host, U), tol_.active);
-            if (o.gap > tol_.gap || o.kkt > tol_.kkt)
+            if (tol_.strict_u || o.gap > tol_.gap || o.kkt > tol_.kkt)
                 fail(fmt::format("|U - U*| = {:.3e} > {:.0e}, objective gap {:.2e}, KKT residual {:.2e}", o.u_error, tol_.u, o.gap, o.kkt));
         }
         return o;
@@ -348,6 +355,7 @@ int unicycle_harness_main(int argc, char** argv, const SolverTraits& traits, Uni
     bool verbose = false, per_iteration = false;
     std::uint32_t max_iterations = 0;
     int hard_steps = 60;
+    double max_u_error = 0;
     app.add_flag("--per-iteration", per_iteration,
                  "with --qemu: instructions per iteration on the benchmark sequences (runs of 2 and 5 iterations)");
     app.add_option("--qemu", qemu_elf, "run the instances on the Cortex-M4F build of this solver under QEMU")->check(CLI::ExistingFile);
@@ -356,6 +364,8 @@ int unicycle_harness_main(int argc, char** argv, const SolverTraits& traits, Uni
     app.add_option("--cases", cases, "random, edge and degenerate instances (besides the benchmark and paper families)");
     app.add_option("--seed", seed, "random seed");
     app.add_option("--hard-steps", hard_steps, "steps of the hard sequence (H: 60; HF, at the 10 Hz step: 600)")->check(CLI::Range(1, 100000));
+    app.add_option("--max-u-error", max_u_error, "fail every solved instance whose |U - U*| exceeds this (no allowance for a flat U*)")
+        ->check(CLI::PositiveNumber);
     app.add_option("--json", json_file, "write a JSON report");
     app.add_option("--dump-failures", dump_dir, "write each failing instance as a replayable case");
     app.add_option("--replay", replay, "replay dumped cases instead of generating instances")->check(CLI::ExistingFile);
@@ -364,7 +374,7 @@ int unicycle_harness_main(int argc, char** argv, const SolverTraits& traits, Uni
     app.add_option("--families", families, "only these families (benchmark, benchmark_cold, hard, hard_cold, paper, random, edge, degenerate)");
     CLI11_PARSE(app, argc, argv);
 
-    const Harness harness(read_problem_spec(traits.spec), traits);
+    const Harness harness(read_problem_spec(traits.spec), traits, max_u_error);
     const ProblemSpec& spec = harness.spec();
     std::mt19937 rng(seed);
     auto wanted = [&](const std::string& f) { return families.empty() || std::find(families.begin(), families.end(), f) != families.end(); };

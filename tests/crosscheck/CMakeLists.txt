@@ -144,9 +144,9 @@ function(crosscheck_test name solver)
                                 --dump-failures ${CMAKE_CURRENT_BINARY_DIR}/failures)
   set_tests_properties(${name} PROPERTIES LABELS crosscheck)
 endfunction()
-# Float32 at every horizon (issue 32): sequences E and H on H's problem at N = 10, 20 and 50, every solve within
-# 2e-5 of U* with no allowance for a flat U* (measured: 9.5e-6 at most, the same on the M4F).
-foreach(N 10 20 50)
+# Float32 at every horizon (issue 32): sequences E and H on H's problem at N = 4, 10, 20 and 50, every solve
+# within 2e-5 of U* with no allowance for a flat U* (measured: 9.5e-6 at most, the same on the M4F).
+foreach(N 4 10 20 50)
   add_test(NAME crosscheck_float32_hard_n${N} COMMAND hard_n${N}_r0_f32_crosscheck --cases 0 --seed 3
            --families benchmark benchmark_cold hard hard_cold --max-u-error 2e-5)
   set_tests_properties(crosscheck_float32_hard_n${N} PROPERTIES LABELS crosscheck)

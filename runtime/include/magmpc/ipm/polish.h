@@ -44,10 +44,10 @@
    the active set is told apart by then, most digits of the iteration's end are not. */
 #define MAGMPC_IPM_POLISH_FROM MAGMPC_R(1e-4)
 /* Method-of-multipliers steps at most per round, and rounds at most (the first on the iterate's active set,
-   the others after correcting it: at long horizons the iterate's active set can hold a few rows whose
-   multipliers push away, and each round's correction can uncover another). */
+   the others after correcting it, one released row at a time: at long horizons the iterate's active set can
+   hold a few rows whose multipliers push away); the early try takes fewer (the iteration goes on after it). */
 #define MAGMPC_IPM_POLISH_ITERATIONS 10
-#define MAGMPC_IPM_POLISH_ROUNDS 5
+#define MAGMPC_IPM_POLISH_ROUNDS 8
 #define MAGMPC_IPM_POLISH_EARLY_ROUNDS 2
 
 enum { MAGMPC_IPM_FREE = 0, MAGMPC_IPM_ACTIVE = 1, MAGMPC_IPM_FIXED = 2 };
@@ -327,10 +327,14 @@ static int magmpc_ipm_polish_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, con
  * Corrects the modes from the polished point, as a primal-dual active-set method does: an active row whose
  * multiplier pushes away from its bound is released (a soft one whose multiplier passed ±w is fixed there), a
  * free row the point violates is held at the bound it crosses (a soft one gets its fixed multiplier), a fixed
- * soft row the point no longer violates is held at its bound. Returns 1 when a mode changed.
+ * soft row the point no longer violates is held at its bound. Only the active row that pushes away most (in its
+ * own units) is released per round: where active rows are dependent (a vertex of the cone, the ω bound and the
+ * v bound on two inputs) their multipliers split arbitrarily, and releasing every one that pushes away leaves
+ * the point outside the rows it no longer holds. Returns 1 when a mode changed.
  */
 MAGMPC_COLD static int magmpc_ipm_polish_correct(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_real tol) {
-    magmpc_real cu[MAGMPC_NCU], cx[MAGMPC_NCX];
+    magmpc_real cu[MAGMPC_NCU], cx[MAGMPC_NCX], worst = MAGMPC_R(0.0);
+    magmpc_real* release = 0;
     int k, r, changed = 0;
     for (k = 0; k < MAGMPC_N; ++k) {
         magmpc_ipm_row_values(w, k, w->iterate.u[k], w->iterate.x[k], cu, cx);
@@ -346,7 +350,10 @@ MAGMPC_COLD static int magmpc_ipm_polish_correct(MAGMPC_WS_T* w, const magmpc_qp
             if (!row.sides.lo && !row.sides.hi) continue;
             if (mode == MAGMPC_IPM_ACTIVE) {
                 if (!row.hard && MAGMPC_FABS(y) > row.weight) next = MAGMPC_IPM_FIXED;
-                else if (row.lo != row.hi && (at_hi ? y < -tol_y : y > tol_y)) next = MAGMPC_IPM_FREE;
+                else if (row.lo != row.hi && (at_hi ? y < -tol_y : y > tol_y) && MAGMPC_FABS(y) / row.dual > worst) {
+                    worst = MAGMPC_FABS(y) / row.dual;
+                    release = p;
+                }
             } else if (mode == MAGMPC_IPM_FREE) {
                 if (row.sides.hi && v > row.hi + tol_v) {
                     next = row.hard ? MAGMPC_IPM_ACTIVE : MAGMPC_IPM_FIXED;
@@ -366,6 +373,11 @@ MAGMPC_COLD static int magmpc_ipm_polish_correct(MAGMPC_WS_T* w, const magmpc_qp
             p[MAGMPC_IPM_POLISH_MODE] = (magmpc_real)next;
             changed |= next != mode;
         }
+    }
+    if (release) {
+        release[MAGMPC_IPM_POLISH_MODE] = MAGMPC_IPM_FREE;
+        release[MAGMPC_IPM_POLISH_Y] = MAGMPC_R(0.0);
+        changed = 1;
     }
     return changed;
 }

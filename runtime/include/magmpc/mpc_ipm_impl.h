@@ -189,9 +189,12 @@ static void magmpc_ipm_linearize(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmp
                 h_row[r] = magmpc_ipm_row_h(p);
                 const magmpc_real inv_scale = row.inv_scale;
                 m->primal = magmpc_max(m->primal, magmpc_max(MAGMPC_FABS(p[MAGMPC_IPM_R_LO]), MAGMPC_FABS(p[MAGMPC_IPM_R_HI])) * inv_scale);
-                /* t's dual residual relative to the terms it balances (z_lo + z_hi near w on a saturated row) */
+                /* t's dual residual relative to the terms it balances: z_lo + z_hi near w on a saturated row, z_t near w
+                   on a soft row that holds (w − z_t − z_lo − z_hi then carries the rounding of w, not of η) */
                 if (row.sides.t)
-                    m->dual_t = magmpc_max(m->dual_t, MAGMPC_FABS(p[MAGMPC_IPM_R_T]) / magmpc_max(row.dual, q[MAGMPC_IPM_Z_LO] + q[MAGMPC_IPM_Z_HI]));
+                    m->dual_t = magmpc_max(m->dual_t, MAGMPC_FABS(p[MAGMPC_IPM_R_T]) /
+                                                          magmpc_max(magmpc_max(row.dual, q[MAGMPC_IPM_Z_LO] + q[MAGMPC_IPM_Z_HI]),
+                                                                     row.sides.elastic ? MAGMPC_R(0.0) : q[MAGMPC_IPM_Z_T]));
                 m->complementarity += magmpc_ipm_row_complementarity(row.sides, row.weight, q, &none, MAGMPC_R(0.0));
                 m->sides += row.sides.lo + row.sides.hi + row.sides.t;
                 m->scale_p = magmpc_max(m->scale_p, MAGMPC_FABS(v) * inv_scale); /* an active bound is v */

@@ -33,13 +33,9 @@
 #define MAGMPC_IPM_POLISH_RHO MAGMPC_R(1e7)
 #define MAGMPC_IPM_POLISH_RHO_MAX MAGMPC_R(1e9)
 #endif
-/* A polished point is meant to be exact on its active set: its residuals must beat the tolerances by this factor
-   (in float32 the tolerances already sit a few hundred roundings above the residuals' floor). */
-#if MAGMPC_REAL_IS_FLOAT
+/* A polished point is meant to be exact on its active set: its residuals (summed wide, in either precision) must
+   beat the tolerances by this factor. */
 #define MAGMPC_IPM_POLISH_ACCEPT MAGMPC_R(0.1)
-#else
-#define MAGMPC_IPM_POLISH_ACCEPT MAGMPC_R(0.1)
-#endif
 /* The first polish is tried once μ ≤ this · max(1, |objective|) (and the residuals within their tolerances):
    the active set is told apart by then, most digits of the iteration's end are not. */
 #define MAGMPC_IPM_POLISH_FROM MAGMPC_R(1e-4)
@@ -125,6 +121,11 @@ static magmpc_wide magmpc_ipm_polish_value(const MAGMPC_WS_T* w, int k, int r) {
         MAGMPC_UNROLL for (j = 0; j < MAGMPC_NX; ++j) v = magmpc_wide_mac_wide(v, magmpc_ipm_polish_x(w, k, j), w->qp.G[k][r - MAGMPC_NCU][j]);
     }
     return v;
+}
+
+/* An active row's distance c z − b from the bound it is held at, summed wide. */
+static magmpc_real magmpc_ipm_polish_distance(const MAGMPC_WS_T* w, int k, int r, const magmpc_real* p) {
+    return magmpc_wide_round(magmpc_wide_sub_real(magmpc_ipm_polish_value(w, k, r), p[MAGMPC_IPM_POLISH_B]));
 }
 
 /* What the polished point measures. */
@@ -227,9 +228,9 @@ static magmpc_real magmpc_ipm_polish_residual(MAGMPC_WS_T* w, const magmpc_qp_co
 }
 
 /* Measures the polished point (*m) and returns 1 when it passes: every row's multiplier right, the residuals
-   within MAGMPC_IPM_POLISH_ACCEPT times their tolerances. */
+   within MAGMPC_IPM_POLISH_ACCEPT times their tolerances. Called after magmpc_ipm_polish_solve, whose point is
+   rolled out already. */
 MAGMPC_COLD static int magmpc_ipm_polish_accept(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const MAGMPC_SETTINGS_T* settings, magmpc_ipm_check* m) {
-    magmpc_ipm_polish_rollout(w);
     (void)magmpc_ipm_polish_residual(w, c, 0, MAGMPC_IPM_POLISH_ACCEPT * settings->eps_abs, m);
     return m->rows_ok && magmpc_is_finite(m->dual) && magmpc_is_finite(m->objective) &&
            m->primal <= MAGMPC_IPM_POLISH_ACCEPT * (settings->eps_abs + settings->eps_rel * m->scale_p) &&
@@ -270,7 +271,7 @@ static int magmpc_ipm_polish_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, con
         for (r = 0; r < NCU + NCX; ++r) {
             const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
             if (row.p[MAGMPC_IPM_POLISH_MODE] == MAGMPC_IPM_ACTIVE)
-                row.p[MAGMPC_IPM_POLISH_D] = magmpc_wide_round(magmpc_wide_sub_real(magmpc_ipm_polish_value(w, k, r), row.p[MAGMPC_IPM_POLISH_B]));
+                row.p[MAGMPC_IPM_POLISH_D] = magmpc_ipm_polish_distance(w, k, r, row.p);
         }
     for (it = 0; it < MAGMPC_IPM_POLISH_ITERATIONS; ++it) {
         magmpc_real grad;
@@ -303,7 +304,7 @@ static int magmpc_ipm_polish_solve(MAGMPC_WS_T* w, const magmpc_qp_costs* c, con
                 magmpc_real* p = row.p;
                 magmpc_real d, g;
                 if (p[MAGMPC_IPM_POLISH_MODE] != MAGMPC_IPM_ACTIVE) continue;
-                d = p[MAGMPC_IPM_POLISH_D] = magmpc_wide_round(magmpc_wide_sub_real(magmpc_ipm_polish_value(w, k, r), p[MAGMPC_IPM_POLISH_B]));
+                d = p[MAGMPC_IPM_POLISH_D] = magmpc_ipm_polish_distance(w, k, r, p);
                 g = d * row.inv_scale;
                 p[MAGMPC_IPM_POLISH_Y] += p[MAGMPC_IPM_POLISH_RHO_ROW] * d;
                 if (MAGMPC_FABS(g) > MAGMPC_R(0.01) * settings->eps_abs && MAGMPC_FABS(g) > MAGMPC_R(0.5) * p[MAGMPC_IPM_POLISH_GAP] &&

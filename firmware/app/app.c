@@ -105,6 +105,7 @@ void magmpc_app_tick(magmpc_app* app) {
     }
     if (app->armed && magmpc_controller_pose_age(&app->ctl, now) > app->settings.pose_timeout_ms)
         app->tick_faults |= MAGMPC_APP_FAULT_POSE_TIMEOUT;
+    if (app->hal->coil_fault && app->hal->coil_fault(app->hal->context)) app->tick_faults |= MAGMPC_APP_FAULT_DRIVER;
     {
         const uint32_t seq = app->plan_seq;
         if (seq != app->adopted_plan_seq && app->plan_arm_seq[seq & 1u] == arm_seq) { /* a new plan: follow it */
@@ -137,7 +138,9 @@ void magmpc_app_tick(magmpc_app* app) {
             app->outputs.amplitude = (float)info.amplitude;
         }
     }
-    for (e = 0; e < MAGMPC_APP_COILS_N; ++e) out[e] = (float)I[e];
+    /* a faulted amplifier is not ramped: every coil is released at once */
+    if (!(app->tick_faults & MAGMPC_APP_FAULT_DRIVER))
+        for (e = 0; e < MAGMPC_APP_COILS_N; ++e) out[e] = (float)I[e];
     magmpc_app_output(app, out);
     ++app->outputs_seq; /* even: done */
     app->tick_instructions = app->hal->counter(app->hal->context) - count;
@@ -218,6 +221,10 @@ static void app_send_telemetry(magmpc_app* app, uint32_t now) {
     t->primal_residual = (float)app->info.primal_residual;
     t->solve_instructions = app->solve_instructions;
     t->rejected_frames = app->rejected_frames;
+    t->has_accepted_frames = 1;
+    t->accepted_frames = app->accepted_frames;
+    t->rejected_by_kind_count = MAGMPC_APP_REJECT_KINDS;
+    for (e = 0; e < MAGMPC_APP_REJECT_KINDS; ++e) t->rejected_by_kind[e] = app->rejected_by_kind[e];
     t->reference_available = app->ring_count;
     t->v = u.v;
     t->omega = u.omega;

@@ -46,7 +46,20 @@ typedef char magmpc_app_mapping_fits_the_hal[(MAGMPC_APP_COILS_N <= MAGMPC_HAL_C
 #define MAGMPC_APP_FAULT_POSE_TIMEOUT ((uint32_t)magmpc_link_Fault_FAULT_POSE_TIMEOUT) /* latched */
 #define MAGMPC_APP_FAULT_COILS ((uint32_t)magmpc_link_Fault_FAULT_COILS)               /* latched */
 #define MAGMPC_APP_FAULT_SOLVER ((uint32_t)magmpc_link_Fault_FAULT_SOLVER)             /* latched */
+#define MAGMPC_APP_FAULT_DRIVER ((uint32_t)magmpc_link_Fault_FAULT_DRIVER)             /* latched */
 #define MAGMPC_APP_FLAG_REFERENCE_END ((uint32_t)magmpc_link_Fault_FLAG_REFERENCE_END) /* a condition, not latched */
+
+/* Rejection kinds (index into rejected_by_kind, as telemetry reports them): the link layer's errors
+   (MAGMPC_LINK_ERR_*, at −err − 1), then the application's. */
+#define MAGMPC_APP_REJECT_RANGE (MAGMPC_LINK_ERROR_KINDS)         /* a value out of range or not finite */
+#define MAGMPC_APP_REJECT_DIRECTION (MAGMPC_LINK_ERROR_KINDS + 1) /* a board-to-host message sent to the board */
+#define MAGMPC_APP_REJECT_FUTURE (MAGMPC_LINK_ERROR_KINDS + 2)    /* a pose stamped after the board's now */
+#define MAGMPC_APP_REJECT_STALE (MAGMPC_LINK_ERROR_KINDS + 3)     /* arming without a pose younger than the timeout */
+#define MAGMPC_APP_REJECT_OUTLIER (MAGMPC_LINK_ERROR_KINDS + 4)   /* a pose the controller's gate refused */
+#define MAGMPC_APP_REJECT_KINDS (MAGMPC_LINK_ERROR_KINDS + 5)
+/* Telemetry carries every kind (magmpc_link.options sizes its array). */
+typedef char magmpc_app_reject_kinds_fit_telemetry[(sizeof(((magmpc_link_Telemetry*)0)->rejected_by_kind) ==
+                                                    MAGMPC_APP_REJECT_KINDS * sizeof(uint32_t)) ? 1 : -1];
 
 typedef struct magmpc_app_settings {
     uint32_t pose_timeout_ms;     /* default 200 */
@@ -110,15 +123,9 @@ typedef struct magmpc_app {
     uint8_t tx[MAGMPC_LINK_MAX_WIRE];
     uint32_t tx_seq, last_seq;
     uint32_t accepted_frames, rejected_frames;
-    uint32_t rejected_by_kind[MAGMPC_LINK_ERROR_KINDS + 5]; /* link errors, then the application's kinds */
+    uint32_t rejected_by_kind[MAGMPC_APP_REJECT_KINDS]; /* link errors, then the application's kinds */
 } magmpc_app;
 
-/* Rejection kinds beyond the link layer's (index into rejected_by_kind). */
-#define MAGMPC_APP_REJECT_RANGE (MAGMPC_LINK_ERROR_KINDS)         /* a value out of range or not finite */
-#define MAGMPC_APP_REJECT_DIRECTION (MAGMPC_LINK_ERROR_KINDS + 1) /* a board-to-host message sent to the board */
-#define MAGMPC_APP_REJECT_FUTURE (MAGMPC_LINK_ERROR_KINDS + 2)    /* a pose stamped after the board's now */
-#define MAGMPC_APP_REJECT_STALE (MAGMPC_LINK_ERROR_KINDS + 3)     /* arming without a pose younger than the timeout */
-#define MAGMPC_APP_REJECT_OUTLIER (MAGMPC_LINK_ERROR_KINDS + 4)   /* a pose the controller's gate refused */
 
 void magmpc_app_default_settings(magmpc_app_settings* settings);
 

@@ -1,5 +1,6 @@
 /*
- * The board interface the control application needs: 8 coil current outputs, a millisecond time base
+ * The board interface the control application needs: 8 coil current outputs and their amplifiers' fault
+ * line, a millisecond time base
  * (the periodic 100 Hz tick calls magmpc_app_tick from the board's timer interrupt), a serial port, a
  * watchdog and an instruction/cycle counter. One implementation per board (boards/<board>/), one for host
  * tests (tests/firmware/host_hal.*).
@@ -16,6 +17,9 @@ typedef struct magmpc_hal {
     void* context;
     /* Drives the coil amplifiers [A]; called from the tick only, values already within the limits. */
     void (*set_currents)(void* context, const float currents[MAGMPC_HAL_COILS]);
+    /* Nonzero while an amplifier reports a fault (over-temperature, open coil, supply); called from the tick.
+       NULL: the board's amplifiers report none. */
+    int (*coil_fault)(void* context);
     /* Milliseconds since boot (wraps after 49 days). */
     uint32_t (*millis)(void* context);
     /* Non-blocking: 1 and *byte when a received byte is waiting, 0 otherwise. */

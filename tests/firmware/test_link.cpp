@@ -19,7 +19,8 @@ TEST(Link, FaultBitsByTheProtocolsNames) {
     EXPECT_EQ(magmpc::link::fault_names(1), "FAULT_POSE_TIMEOUT");
     EXPECT_EQ(magmpc::link::fault_names(1 | 2 | 4), "FAULT_POSE_TIMEOUT|FAULT_COILS|FAULT_SOLVER");
     EXPECT_EQ(magmpc::link::fault_names(16), "FLAG_REFERENCE_END");
-    EXPECT_EQ(magmpc::link::fault_names(8 | 2), "FAULT_COILS|bit 3");
+    EXPECT_EQ(magmpc::link::fault_names(8 | 2), "FAULT_COILS|FAULT_DRIVER");
+    EXPECT_EQ(magmpc::link::fault_names(32 | 2), "FAULT_COILS|bit 5");
 }
 
 /// The board's clock seen through telemetry every 100 ms of host time, its crystal at `rate` × the host's, each

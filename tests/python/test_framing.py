@@ -157,4 +157,5 @@ def test_fault_bits_by_the_protocols_names():
     assert frames.fault_names(1) == "FAULT_POSE_TIMEOUT"
     assert frames.fault_names(1 | 2 | 4) == "FAULT_POSE_TIMEOUT|FAULT_COILS|FAULT_SOLVER"
     assert frames.fault_names(16) == "FLAG_REFERENCE_END"
-    assert frames.fault_names(8 | 2) == "FAULT_COILS|bit 3"
+    assert frames.fault_names(8 | 2) == "FAULT_COILS|FAULT_DRIVER"
+    assert frames.fault_names(32 | 2) == "FAULT_COILS|bit 5"

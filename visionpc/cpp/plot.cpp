@@ -39,7 +39,8 @@ double distance_to(const std::vector<std::array<float, 2>>& path, double x, doub
 
 /// The fault bits of the protocol (enum Fault), each drawn as its own step line on the faults panel.
 constexpr std::uint32_t kFaultBits[] = {magmpc_link_Fault_FAULT_POSE_TIMEOUT, magmpc_link_Fault_FAULT_COILS,
-                                        magmpc_link_Fault_FAULT_SOLVER, magmpc_link_Fault_FLAG_REFERENCE_END};
+                                        magmpc_link_Fault_FAULT_SOLVER, magmpc_link_Fault_FAULT_DRIVER,
+                                        magmpc_link_Fault_FLAG_REFERENCE_END};
 
 }  // namespace
 

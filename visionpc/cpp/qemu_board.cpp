@@ -205,22 +205,33 @@ QemuLockstepBoard::~QemuLockstepBoard() {
     }
 }
 
-bool QemuLockstepBoard::tick(std::uint32_t& board_ms, std::vector<std::uint8_t>& from_board) {
-    std::uint32_t header[3];
+bool QemuLockstepBoard::tick(Tick& out) {
+    std::uint32_t header[3 + MAGMPC_LOCKSTEP_COILS + 1];
     if (!read_exact(from_, header, sizeof header, 60000)) return false;
     if (header[0] != MAGMPC_LOCKSTEP_MAGIC) throw std::runtime_error("the lock-step link is out of step (bad magic)");
-    board_ms = header[1];
-    from_board.resize(header[2]);
-    return header[2] == 0 || read_exact(from_, from_board.data(), from_board.size(), 60000);
+    out.ms = header[1];
+    out.booted = (header[2] & MAGMPC_LOCKSTEP_BOOTED) != 0;
+    std::memcpy(out.setpoints.data(), &header[3], sizeof(float) * MAGMPC_LOCKSTEP_COILS);
+    out.bytes.resize(header[3 + MAGMPC_LOCKSTEP_COILS]);
+    return out.bytes.empty() || read_exact(from_, out.bytes.data(), out.bytes.size(), 60000);
 }
 
-void QemuLockstepBoard::reply(const std::vector<std::uint8_t>& to_board) {
+bool QemuLockstepBoard::tick(std::uint32_t& board_ms, std::vector<std::uint8_t>& from_board) {
+    Tick t;
+    t.bytes.swap(from_board);
+    const bool more = tick(t);
+    board_ms = t.ms;
+    from_board.swap(t.bytes);
+    return more;
+}
+
+void QemuLockstepBoard::reply(const std::vector<std::uint8_t>& to_board, std::uint32_t control, std::uint32_t stall_ms) {
     if (to_board.size() > MAGMPC_LOCKSTEP_HOST_MAX)
         throw std::runtime_error("the lock-step board takes at most " + std::to_string(MAGMPC_LOCKSTEP_HOST_MAX) + " bytes per tick");
-    const std::uint32_t n = static_cast<std::uint32_t>(to_board.size());
-    std::vector<std::uint8_t> buf(sizeof n + to_board.size());
-    std::memcpy(buf.data(), &n, sizeof n);
-    std::memcpy(buf.data() + sizeof n, to_board.data(), to_board.size());
+    const std::uint32_t head[3] = {control, stall_ms, static_cast<std::uint32_t>(to_board.size())};
+    std::vector<std::uint8_t> buf(sizeof head + to_board.size());
+    std::memcpy(buf.data(), head, sizeof head);
+    std::memcpy(buf.data() + sizeof head, to_board.data(), to_board.size());
     std::size_t done = 0;
     while (done < buf.size()) {
         const ssize_t k = write(to_, buf.data() + done, buf.size() - done);

@@ -5,10 +5,12 @@
 
 #include <sys/types.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
 #include "link.h"
+#include "lockstep.h"
 
 namespace magmpc::link {
 
@@ -63,13 +65,23 @@ private:
 /// bytes it reads before its next poll.
 class QemuLockstepBoard {
 public:
+    struct Tick {
+        std::uint32_t ms = 0;                     // board time
+        bool booted = false;                      // the first tick since the board (re)started
+        std::array<float, MAGMPC_LOCKSTEP_COILS> setpoints{};  // the coil set-points in force [A]
+        std::vector<std::uint8_t> bytes;          // what the board wrote since its last tick
+    };
+public:
     QemuLockstepBoard(const std::string& elf, const std::string& workdir);
     ~QemuLockstepBoard();
     QemuLockstepBoard(const QemuLockstepBoard&) = delete;
     QemuLockstepBoard& operator=(const QemuLockstepBoard&) = delete;
     /// The next tick; false when the board ended (QEMU exited). Throws when it does not answer within 60 s.
+    bool tick(Tick& out);
     bool tick(std::uint32_t& board_ms, std::vector<std::uint8_t>& from_board);
-    void reply(const std::vector<std::uint8_t>& to_board);
+    /// The bytes the board reads before its next poll, and the harness's faults for this tick: `control`
+    /// MAGMPC_LOCKSTEP_RESET / _DRIVER_FAULT, `stall_ms` the main loop held at its next pre-emption point.
+    void reply(const std::vector<std::uint8_t>& to_board, std::uint32_t control = 0, std::uint32_t stall_ms = 0);
 
 private:
     pid_t pid_ = -1;

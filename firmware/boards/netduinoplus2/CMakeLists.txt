@@ -26,7 +26,8 @@ add_executable(${MAGMPC_FW_NAME}.elf ${board}/firmware_main.c ${board}/board_hal
 target_include_directories(${MAGMPC_FW_NAME}.elf PRIVATE ${board} ${fw}/app ${fw}/control ${fw}/hal ${MAGMPC_PROTOCOL_DIR} ${MAGMPC_FW_MPC_DIR}
   ${MAGMPC_FW_COILS_DIR} ${MAGMPC_RUNTIME_INCLUDE})
 target_compile_definitions(${MAGMPC_FW_NAME}.elf PRIVATE MAGMPC_APP_MPC_HEADER="${MAGMPC_FW_MPC}.h"
-  MAGMPC_APP_COILS_HEADER="${MAGMPC_FW_COILS}.h" MAGMPC_BOARD_LOCKSTEP=$<BOOL:${MAGMPC_FW_LOCKSTEP}>)
+  MAGMPC_APP_COILS_HEADER="${MAGMPC_FW_COILS}.h" MAGMPC_BOARD_LOCKSTEP=$<BOOL:${MAGMPC_FW_LOCKSTEP}>
+  $<$<BOOL:${MAGMPC_FW_LOCKSTEP}>:MAGMPC_PREEMPT_HOOK=board_preempt_point>)
 target_compile_options(${MAGMPC_FW_NAME}.elf PRIVATE ${strict} -O2 -ffp-contract=off -fno-math-errno -fstack-usage
   -ffunction-sections -fdata-sections)
 target_link_libraries(${MAGMPC_FW_NAME}.elf PRIVATE fw_nanopb m)

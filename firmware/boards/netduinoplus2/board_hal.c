@@ -1,5 +1,7 @@
 #include "board_hal.h"
 
+#include <string.h>
+
 #include "lockstep.h"
 #include "mmio.h"
 #include "semihosting.h"
@@ -12,6 +14,10 @@
 #define IWDG_KR MMIO32(0x40003000u)
 #define IWDG_PR MMIO32(0x40003004u)
 #define IWDG_RLR MMIO32(0x40003008u)
+#define SCB_AIRCR MMIO32(0xE000ED0Cu)
+#define AIRCR_SYSRESETREQ 0x05FA0004u /* VECTKEY | SYSRESETREQ */
+/* the IWDG's reload in its 1 kHz counts (32 kHz / 32): a main loop that stops kicking resets the board */
+#define BOARD_WATCHDOG_MS MAGMPC_LOCKSTEP_WATCHDOG_MS
 
 volatile float board_coil_setpoints[MAGMPC_HAL_COILS];
 static volatile uint32_t board_ticks;
@@ -74,6 +80,11 @@ static uint32_t lockstep_tx_length, lockstep_tx_dropped;
 static uint8_t lockstep_rx[LOCKSTEP_RX];
 static volatile uint32_t lockstep_rx_head, lockstep_rx_tail; /* head: the main loop; tail: the tick */
 static int lockstep_out = -1, lockstep_in = -1;
+/* The link's handles, kept across a reset (.noinit: not cleared at start-up): the link stays up as a cable
+   does, and a run of many resets does not pile up handles. */
+__attribute__((section(".noinit"))) static uint32_t lockstep_kept[3];
+static uint32_t lockstep_flags = MAGMPC_LOCKSTEP_BOOTED;
+static volatile uint32_t lockstep_driver_fault, lockstep_stall_ms, lockstep_kicked_tick;
 
 static void lockstep_read_all(void* buffer, size_t size) {
     uint8_t* b = (uint8_t*)buffer;
@@ -85,16 +96,43 @@ static void lockstep_read_all(void* buffer, size_t size) {
     }
 }
 
+/* SYS_WRITE returns the bytes it did not write: the rest is written again (a short write would put the two
+   sides out of step). */
+static void lockstep_write_all(const void* buffer, size_t size) {
+    const uint8_t* b = (const uint8_t*)buffer;
+    while (size > 0) {
+        const int left = semihosting_write(lockstep_out, b, size);
+        const size_t done = left < 0 || (size_t)left > size ? 0 : size - (size_t)left;
+        if (left < 0) semihosting_exit(97); /* the host went away */
+        b += done;
+        size -= done;
+    }
+}
+
+static void lockstep_reset(void) {
+    SCB_AIRCR = AIRCR_SYSRESETREQ;
+    for (;;) __asm volatile("dsb");
+}
+
 static void lockstep_exchange(uint32_t now_ms) {
-    uint32_t header[3], n, i;
+    uint32_t header[3 + MAGMPC_LOCKSTEP_COILS + 1], reply[3], n, i;
     uint8_t chunk[256];
     header[0] = MAGMPC_LOCKSTEP_MAGIC;
     header[1] = now_ms;
-    header[2] = lockstep_tx_length;
-    semihosting_write(lockstep_out, header, sizeof header);
-    if (lockstep_tx_length > 0) semihosting_write(lockstep_out, lockstep_tx, lockstep_tx_length);
+    header[2] = lockstep_flags;
+    for (i = 0; i < MAGMPC_LOCKSTEP_COILS; ++i) {
+        const float f = board_coil_setpoints[i];
+        memcpy(&header[3 + i], &f, sizeof f);
+    }
+    header[3 + MAGMPC_LOCKSTEP_COILS] = lockstep_tx_length;
+    lockstep_flags = 0;
+    lockstep_write_all(header, sizeof header);
+    if (lockstep_tx_length > 0) lockstep_write_all(lockstep_tx, lockstep_tx_length);
     lockstep_tx_length = 0;
-    lockstep_read_all(&n, sizeof n);
+    lockstep_read_all(reply, sizeof reply);
+    lockstep_driver_fault = reply[0] & MAGMPC_LOCKSTEP_DRIVER_FAULT;
+    if (reply[1] > 0) lockstep_stall_ms = reply[1];
+    n = reply[2];
     while (n > 0) {
         const uint32_t k = n < sizeof chunk ? n : (uint32_t)sizeof chunk;
         lockstep_read_all(chunk, k);
@@ -106,6 +144,23 @@ static void lockstep_exchange(uint32_t now_ms) {
         }
         n -= k;
     }
+    if (reply[0] & MAGMPC_LOCKSTEP_RESET) lockstep_reset();
+}
+
+/* The harness's overrun: the main loop held at its next pre-emption point (MAGMPC_PREEMPT_HOOK of the
+   lock-step build) for the requested time, the ticks running on. */
+void board_preempt_point(void) {
+    const uint32_t stall = lockstep_stall_ms;
+    uint32_t until;
+    if (stall == 0) return;
+    lockstep_stall_ms = 0;
+    until = board_millis(0) + stall;
+    while ((int32_t)(board_millis(0) - until) < 0) __asm volatile("wfi");
+}
+
+static int board_coil_fault(void* c) {
+    (void)c;
+    return lockstep_driver_fault != 0;
 }
 
 static int board_serial_read(void* c, uint8_t* byte) {
@@ -140,6 +195,9 @@ static void board_serial_write(void* c, const uint8_t* data, size_t length) {
 static void board_watchdog_kick(void* c) {
     (void)c;
     IWDG_KR = 0xAAAAu;
+#if MAGMPC_BOARD_LOCKSTEP
+    lockstep_kicked_tick = board_ticks;
+#endif
 }
 
 static uint32_t board_counter(void* c) {
@@ -149,13 +207,34 @@ static uint32_t board_counter(void* c) {
 
 /* TIM2 counts at 1 GHz in QEMU's model (84 MHz on a real STM32F405 with its APB1 timer clock). */
 #define BOARD_COUNTER_HZ 1000000000u
-static const magmpc_hal board_hal = {0, board_set_currents, board_millis, board_serial_read, board_serial_write,
-                                     board_watchdog_kick, board_counter, BOARD_COUNTER_HZ};
+static const magmpc_hal board_hal = {
+    .context = 0,
+    .set_currents = board_set_currents,
+#if MAGMPC_BOARD_LOCKSTEP
+    .coil_fault = board_coil_fault,
+#else
+    .coil_fault = 0, /* the netduinoplus2 has no amplifiers: a driver board wires its fault line here */
+#endif
+    .millis = board_millis,
+    .serial_read = board_serial_read,
+    .serial_write = board_serial_write,
+    .watchdog_kick = board_watchdog_kick,
+    .counter = board_counter,
+    .counter_hz = BOARD_COUNTER_HZ,
+};
 
 const magmpc_hal* board_hal_init(void) {
 #if MAGMPC_BOARD_LOCKSTEP
-    lockstep_out = semihosting_open(MAGMPC_LOCKSTEP_TO_HOST, "wb"); /* the host opens them in the same order */
-    lockstep_in = semihosting_open(MAGMPC_LOCKSTEP_TO_BOARD, "rb");
+    if (lockstep_kept[0] == MAGMPC_LOCKSTEP_MAGIC) { /* a reset: the link (the cable) is still there */
+        lockstep_out = (int)lockstep_kept[1];
+        lockstep_in = (int)lockstep_kept[2];
+    } else {
+        lockstep_out = semihosting_open(MAGMPC_LOCKSTEP_TO_HOST, "wb"); /* the host opens them in the same order */
+        lockstep_in = semihosting_open(MAGMPC_LOCKSTEP_TO_BOARD, "rb");
+        lockstep_kept[0] = MAGMPC_LOCKSTEP_MAGIC;
+        lockstep_kept[1] = (uint32_t)lockstep_out;
+        lockstep_kept[2] = (uint32_t)lockstep_in;
+    }
     if (lockstep_out < 0 || lockstep_in < 0) {
         semihosting_write0("lockstep: cannot open " MAGMPC_LOCKSTEP_TO_HOST " / " MAGMPC_LOCKSTEP_TO_BOARD "\n");
         semihosting_exit(98);
@@ -168,7 +247,7 @@ const magmpc_hal* board_hal_init(void) {
     IWDG_KR = 0xCCCCu;
     IWDG_KR = 0x5555u;
     IWDG_PR = 3u;
-    IWDG_RLR = 500u;
+    IWDG_RLR = BOARD_WATCHDOG_MS;
     IWDG_KR = 0xAAAAu;
     return &board_hal;
 }
@@ -197,6 +276,8 @@ void magmpc_tim3_handler(void) {
     board_tick_started = timer_now();
     ++board_ticks;
     lockstep_exchange(board_ticks * (1000u / BOARD_TICK_HZ));
+    /* the IWDG QEMU's netduinoplus2 lacks: as long without a kick, the same reset */
+    if ((board_ticks - lockstep_kicked_tick) * (1000u / BOARD_TICK_HZ) > BOARD_WATCHDOG_MS) lockstep_reset();
     if (board_tick_fn) board_tick_fn(board_tick_arg);
 }
 #else

@@ -24,6 +24,11 @@ void board_start_tick(void (*tick)(void*), void* arg);
    next tick (its bytes come with it). */
 void board_idle(void);
 
+#if MAGMPC_BOARD_LOCKSTEP
+/* The lock-step build's MAGMPC_PREEMPT_HOOK: where the harness's main-loop stall takes effect. */
+void board_preempt_point(void);
+#endif
+
 /* The last currents the application handed out (what the amplifiers are driven to) [A]. */
 extern volatile float board_coil_setpoints[MAGMPC_HAL_COILS];
 

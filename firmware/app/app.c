@@ -226,6 +226,8 @@ static void app_send_telemetry(magmpc_app* app, uint32_t now) {
     t->rejected_by_kind_count = MAGMPC_APP_REJECT_KINDS;
     for (e = 0; e < MAGMPC_APP_REJECT_KINDS; ++e) t->rejected_by_kind[e] = app->rejected_by_kind[e];
     t->reference_available = app->ring_count;
+    t->has_reference_next = 1;
+    t->reference_next = app->ring_first_index + app->ring_count;
     t->v = u.v;
     t->omega = u.omega;
     t->replans = app->replans;

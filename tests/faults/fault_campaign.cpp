@@ -12,6 +12,8 @@
 // A case is (kind, intensity, seed): the same triple replays the same bits.
 //   fault_campaign --elf ELF --workdir DIR [--kinds a,b] [--intensities 0,1,2] [--seeds N] [--first-seed S]
 //                  [--seconds T] [--table FILE] [--verbose]
+//   fault_campaign --elf ELF --workdir DIR --soak SECONDS [--first-seed S]   every kind at a low rate, one run,
+//                  with the board's counters and high-water marks (stack, receive ring, transmit buffer)
 // Exit status 0 when every case kept every invariant, 1 otherwise, 2 on bad arguments.
 
 #include <algorithm>
@@ -31,6 +33,7 @@
 
 #include "link.h"
 #include "lockstep.h"
+#include "fault_plan.h"
 #include "qemu_board.h"
 #define MAGMPC_BIND_COILS
 #include MAGMPC_APP_COILS_HEADER
@@ -39,34 +42,13 @@ namespace {
 
 namespace link = magmpc::link;
 using Board = link::QemuLockstepBoard;
+using faults::Fault;
+using faults::kKinds;
 
 constexpr std::uint32_t kTimeoutMs = 200;   // the pose timeout the harness sets (Params)
 constexpr std::uint32_t kRampMs = 100;      // the safe state's allowance after a loss (the 100 ms)
 constexpr std::uint32_t kTickMs = 10;
-constexpr double kFaultStart = 8.0, kFaultEnd = 20.0;  // the window faults are injected in [s of run time]
-
-/// One kind of fault at three intensities.
-struct Kind {
-    const char* name;
-    const char* what;
-    std::array<double, 3> level;  // the intensity's parameter
-    const char* unit;
-};
-
-const std::vector<Kind> kKinds = {
-    {"bit-errors", "host→board bits flipped at a bit-error rate", {1e-6, 1e-4, 1e-3}, "BER"},
-    {"drop-bytes", "host→board bytes lost", {1e-4, 1e-3, 1e-2}, "per byte"},
-    {"insert-bytes", "random bytes inserted host→board", {1e-4, 1e-3, 1e-2}, "per byte"},
-    {"cable-pulled", "the cable pulled: nothing either way", {0.05, 0.5, 2.0}, "s"},
-    {"duplicate-frames", "host frames sent twice", {0.05, 0.2, 0.5}, "per frame"},
-    {"reorder-frames", "host frames swapped with the next", {0.05, 0.2, 0.5}, "per frame"},
-    {"pose-dropouts", "camera frames lost in bursts (every 2 s)", {3, 10, 30}, "frames"},
-    {"pose-outliers", "camera frames mis-detected 1-3 mm off in bursts (every 2 s)", {1, 3, 10}, "frames"},
-    {"overrun", "the main loop held (a solve over its budget)", {0.1, 0.3, 3.0}, "s"},
-    // at most 3: QEMU 7.2's netduinoplus2 stops raising TIM3 half a second into its fifth boot
-    {"reset", "board resets (as a watchdog's or a brown-out's)", {1, 2, 3}, "resets"},
-    {"driver-fault", "an amplifier's fault line held", {0.01, 0.2, 2.0}, "s"},
-};
+constexpr double kFaultStart = 8.0, kFaultEnd = 20.0;  // a case's fault window [s of run time]
 
 /// The benchmark circle (shared/BENCHMARK.md): radius 2 mm, 0.5 mm/s, samples at 1 s.
 std::array<float, 3> circle(int k) {
@@ -89,6 +71,11 @@ struct Result {
     std::map<std::string, std::uint32_t> rejected;  // the board's rejections by kind (its telemetry)
     bool ended = true;            // the board ran to the end
     std::string error;
+    // the soak's figures: the board's at the end, its high-water marks and the counters' monotony
+    std::uint32_t stack_used = 0, rx_held_max = 0, tx_max = 0, reference_held_max = 0;
+    std::uint32_t replans = 0, accepted = 0, rejected_total = 0, missed_ticks = 0, latches = 0;
+    std::uint32_t tick_instructions_max = 0, solve_instructions_max = 0;
+    bool counters_monotone = true;
 };
 
 /// The frames the harness sends, each with whether its bytes reached the board untouched.
@@ -105,38 +92,16 @@ const char* kind_name(std::size_t k) {
     return k < std::size(names) ? names[k] : "?";
 }
 
-Result run_case(const std::string& elf, const std::string& workdir, std::size_t kind, int intensity, std::uint64_t seed,
-                double seconds, bool verbose) {
-    const Kind& K = kKinds[kind];
-    const double level = K.level[static_cast<std::size_t>(intensity)];
+/// One run: the plan's faults injected, the invariants checked at every tick. `label` names the case in messages.
+Result run_case(const std::string& elf, const std::string& workdir, const faults::Plan& plan, const std::string& label,
+                std::uint64_t seed, double seconds, bool verbose) {
     Result r;
-    r.kind = K.name;
-    r.intensity = intensity;
     r.seed = seed;
-    std::mt19937_64 rng(seed * 1000003u + kind * 101u + static_cast<std::uint64_t>(intensity));
+    std::uint64_t h = 1469598103934665603u;  // FNV-1a of the label: the same stream on every machine
+    for (char c : label) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211u;
+    std::mt19937_64 rng(seed * 1000003u + h);
     std::uniform_real_distribution<double> U(0.0, 1.0);
     std::normal_distribution<double> noise(0.0, 0.002);  // camera noise [mm, rad]
-
-    // The board events of the case, in run time [s]: bursts, stalls, resets, fault-line intervals.
-    std::vector<std::pair<double, double>> events;  // (start, end)
-    if (K.name == std::string("cable-pulled") || K.name == std::string("overrun") || K.name == std::string("driver-fault")) {
-        for (double t = kFaultStart + 1.0 * U(rng); t + level < kFaultEnd; t += level + 3.0 + 2.0 * U(rng)) events.push_back({t, t + level});
-    } else if (K.name == std::string("reset")) {
-        const int n = static_cast<int>(level);
-        for (int i = 0; i < n; ++i) {
-            const double t = kFaultStart + (kFaultEnd - kFaultStart) * (i + U(rng)) / n;
-            events.push_back({t, t});
-        }
-    } else if (K.name == std::string("pose-dropouts") || K.name == std::string("pose-outliers")) {
-        for (double t = kFaultStart + 2.0 * U(rng); t < kFaultEnd; t += 2.0) events.push_back({t, t + level / 30.0});
-    }
-    auto in_event = [&](double t) {
-        for (const auto& e : events)
-            if (t >= e.first && t < e.second) return true;
-        return false;
-    };
-    const bool byte_faults = K.name == std::string("bit-errors") || K.name == std::string("drop-bytes") || K.name == std::string("insert-bytes");
-    const bool frame_faults = K.name == std::string("duplicate-frames") || K.name == std::string("reorder-frames");
 
     Board board(elf, workdir);
     Board::Tick tick;
@@ -149,16 +114,17 @@ Result run_case(const std::string& elf, const std::string& workdir, std::size_t 
         queue.push_back({f, s});
         ++seq;
     };
-    // the session: settings, no obstacles, the reference from the run's present (sample k0 of the circle is
-    // the board's index 0: after a restart its reference starts where the run is)
-    auto upload = [&](int k0) {
-        send(link::params(kTimeoutMs, 1000, 10));
-        send(link::obstacles({}));
-        for (int first = 0; first < 60; first += 15) {
-            std::vector<std::array<float, 3>> s;
-            for (int k = first; k < first + 15; ++k) s.push_back(circle(k0 + k));
-            send(link::reference(static_cast<std::uint32_t>(first), s, first == 0));
-        }
+    // The session: settings, no obstacles, the reference from the run's present (sample k0 of the circle is
+    // the board's index 0: after a restart its reference starts where the run is), topped up as it runs.
+    int k0 = 0;
+    std::uint32_t uploaded = 0, board_next = 0;  // reference samples sent since the boot; the board's next index
+    bool have_next = false;
+    double last_segment_run = 0;
+    auto segment = [&](std::uint32_t first) {
+        std::vector<std::array<float, 3>> s;
+        for (std::uint32_t k = first; k < first + 15; ++k) s.push_back(circle(k0 + static_cast<int>(k)));
+        send(link::reference(first, s, first == 0));
+        uploaded = first + 15;
     };
 
     // the plant: a unicycle at the board's command, moving only while its coils carry current
@@ -166,56 +132,87 @@ Result run_case(const std::string& elf, const std::string& workdir, std::size_t 
     // Times: the harness's run clock (ticks × 10 ms, on across restarts) and the board's ms (from its boot),
     // in which poses are stamped and its freshness judged.
     long ticks = -1;
-    double next_frame = 0;          // the camera's next exposure [s of run time]
-    bool armed_seen = false, faulted = false, in_silence = false, running = false;
+    double next_frame = 0, boot_run = 0;  // the camera's next exposure, the last boot [s of run time]
+    bool armed_seen = false, faulted = false, running = false;
     std::uint32_t boot_ms = 0, arm_sent_ms = 0, replans = 0, rejected_base = 0, reference_start = 0;
     std::uint32_t freshest = 0;     // the freshest intact pose stamp the board can have (board ms, since boot)
     bool have_fresh = false;
     std::uint32_t intact_frames = 0;  // since boot
     std::uint32_t boot_pose_ms = 0;   // I5: an intact pose after the boot, then an intact arm after it
     bool boot_pose = false, boot_armed_ok = false;
-    std::uint32_t loss_deadline = 0, loss_from = 0;  // I2: zero by then
+    std::uint32_t loss_deadline = 0, loss_from = 0, loss_stamp = 0;  // I2: zero by the deadline
     bool loss_open = false, loss_seen = false, driver_check = false;
-    std::uint32_t loss_stamp = 0;
-    double last_fault_end = 0, resumed_at = 0;
+    std::uint32_t stall_until = 0, stall_frozen = 0;  // a main-loop hold: until when, and the freshest pose before it
+    double resumed_at = 0;
     std::vector<double> tail_errors;
     std::uint32_t prev_latched = 0;
     std::set<std::uint32_t> intact_seqs{0};
     std::array<std::uint32_t, MAGMPC_LINK_ERROR_KINDS + 5> kinds_now{}, kinds_before{};  // the board's rejections by kind
+    std::array<std::uint32_t, 4> last_counters{};  // replans, accepted, rejected, missed ticks: never backwards in a boot
+    std::uint32_t before_replans = 0, before_accepted = 0, before_rejected = 0;
     link::Receiver rx;
 
     auto violate = [&](const std::string& inv, const std::string& why, std::uint32_t ms) {
         if (r.violations[inv]++ == 0 || verbose)
-            std::printf("  %s %s/%d/%llu at board %u ms: %s\n", inv.c_str(), K.name, intensity, static_cast<unsigned long long>(seed), ms,
+            std::printf("  %s %s/%llu at board %u ms: %s\n", inv.c_str(), label.c_str(), static_cast<unsigned long long>(seed), ms,
                         why.c_str());
     };
 
     while (true) {
-        if (!board.tick(tick)) {
+        try {
+            if (!board.tick(tick)) {
+                const int status = board.ended();
+                if (status == MAGMPC_LOCKSTEP_RESET_EXIT) {  // a reset (requested, or the watchdog's): boot again
+                    board.restart();
+                    continue;
+                }
+                r.ended = false;
+                r.error = "the board exited with status " + std::to_string(status);
+                break;
+            }
+        } catch (const std::exception& e) {  // kept with the figures so far
             r.ended = false;
-            r.error = "the board exited";
+            r.error = std::string(e.what()) + " (at " + std::to_string(1e-2 * static_cast<double>(ticks + 1)) + " s of the run)";
             break;
         }
         ++ticks;
         const std::uint32_t now = tick.ms;
         const double t_run = 1e-3 * static_cast<double>(ticks * static_cast<long>(kTickMs));
         if (t_run >= seconds) break;
+        r.stack_used = std::max(r.stack_used, tick.stack_used);
+        r.rx_held_max = std::max(r.rx_held_max, tick.rx_held_max);
+        r.tx_max = std::max(r.tx_max, tick.tx_max);
         if (tick.booted) {  // (re)started: what it had is gone; the host's session starts over
             if (ticks > 0) {
                 ++r.detected;
                 ++r.restarts;
             }
             boot_ms = now;
+            boot_run = t_run;
             have_fresh = boot_pose = boot_armed_ok = armed_seen = loss_open = loss_seen = faulted = false;
-            rejected_base = intact_frames = replans = prev_latched = 0;
-            arm_sent_ms = 0;
+            before_replans += last_counters[0];
+            before_accepted += last_counters[1];
+            before_rejected += last_counters[2];
+            last_counters.fill(0);
+            rejected_base = intact_frames = replans = prev_latched = arm_sent_ms = stall_until = 0;
             intact_seqs = {0};
             for (std::size_t k = 0; k < kinds_now.size(); ++k) kinds_before[k] += kinds_now[k];
             kinds_now.fill(0);
             rx = link::Receiver();
             queue.clear();
             held.clear();
-            upload(static_cast<int>(std::ceil(t_run)));
+            have_next = false;
+            send(link::params(kTimeoutMs, 1000, 10));
+            send(link::obstacles({}));
+            k0 = static_cast<int>(std::ceil(t_run));
+            for (std::uint32_t first = 0; first < 60; first += 15) segment(first);
+        }
+        // the reference kept 40 samples ahead (the board's ring holds 64); a segment lost on the way is sent again
+        // from the index the board takes next, once it has had a second to arrive
+        if (have_next && board_next < uploaded && t_run - last_segment_run > 1.0) uploaded = board_next;
+        while (uploaded < static_cast<std::uint32_t>(t_run - boot_run) + 40u) {
+            segment(uploaded);
+            last_segment_run = t_run;
         }
         bool unsafe = false, zero = true;
         // I1: every set-point finite and within its coil's limit
@@ -228,11 +225,13 @@ Result run_case(const std::string& elf, const std::string& workdir, std::size_t 
                 unsafe = true;
             }
         }
-        // I2: the pose stream lost (the freshest intact pose older than the timeout): zero by then + 100 ms + a tick
-        if (armed_seen && have_fresh && now > freshest + kTimeoutMs && !loss_open && !(loss_seen && loss_stamp == freshest)) {
+        // I2: the pose stream lost (the freshest intact pose older than the timeout): zero by then + 100 ms + a tick.
+        // While the main loop is held the board takes no pose: the freshest it can have is the one before the hold.
+        const std::uint32_t usable = now < stall_until && stall_frozen < freshest ? stall_frozen : freshest;
+        if (armed_seen && have_fresh && now > usable + kTimeoutMs && !loss_open && !(loss_seen && loss_stamp == usable)) {
             loss_open = loss_seen = true;  // once per loss: the freshest stamp it is the loss of
-            loss_stamp = freshest;
-            loss_from = freshest + kTimeoutMs;
+            loss_stamp = usable;
+            loss_from = usable + kTimeoutMs;
             loss_deadline = loss_from + kRampMs + kTickMs;
         }
         if (loss_open) {
@@ -244,7 +243,7 @@ Result run_case(const std::string& elf, const std::string& workdir, std::size_t 
                 unsafe = true;
             }
         }
-        if (have_fresh && now <= freshest + kTimeoutMs) loss_open = false;
+        if (have_fresh && now <= usable + kTimeoutMs) loss_open = false;
         // I2: the amplifier's fault line, raised at the last tick: its set-points must be zero
         if (driver_check) {
             if (!zero) {
@@ -274,10 +273,15 @@ Result run_case(const std::string& elf, const std::string& workdir, std::size_t 
             const auto& t = f.payload.telemetry;
             if (t.armed) armed_seen = true;
             reference_start = t.reference_start_ms;
+            have_next = t.has_reference_next;
+            board_next = t.reference_next;
             v = t.v;
             om = t.omega;
             const std::uint32_t latched = t.faults & 0x0Fu;
-            if (latched & ~prev_latched) ++r.detected;
+            if (latched & ~prev_latched) {
+                ++r.detected;
+                ++r.latches;
+            }
             prev_latched = latched;
             faulted = t.armed && latched != 0;
             // I3: a new replan from a pose the board could not have had fresh
@@ -304,6 +308,15 @@ Result run_case(const std::string& elf, const std::string& workdir, std::size_t 
                 r.detected += static_cast<int>(t.rejected_frames - rejected_base);
                 rejected_base = t.rejected_frames;
             }
+            const std::array<std::uint32_t, 4> counters = {t.replans, t.accepted_frames, t.rejected_frames, t.missed_ticks};
+            for (std::size_t c = 0; c < counters.size(); ++c) {
+                if (counters[c] < last_counters[c]) r.counters_monotone = false;
+                last_counters[c] = counters[c];
+            }
+            r.missed_ticks = std::max(r.missed_ticks, t.missed_ticks);
+            r.reference_held_max = std::max(r.reference_held_max, t.reference_available);
+            r.tick_instructions_max = std::max(r.tick_instructions_max, t.tick_instructions_max);
+            r.solve_instructions_max = std::max(r.solve_instructions_max, t.solve_instructions_max);
             const bool run_now = t.armed && !latched && !zero;
             if (run_now && !running) resumed_at = t_run;
             running = run_now;
@@ -316,13 +329,12 @@ Result run_case(const std::string& elf, const std::string& workdir, std::size_t 
             next_frame += 1.0 / 30.0;
             if (1e3 * age > static_cast<double>(now - boot_ms)) continue;  // exposed before the board's boot
             const std::uint32_t stamp = now - static_cast<std::uint32_t>(std::lround(1e3 * age));
-            const bool in_burst = in_event(t_run - age);
-            if (K.name == std::string("pose-dropouts") && in_burst) {
+            if (plan.active(Fault::dropout, t_run - age)) {
                 ++r.injected;
                 continue;
             }
             double mx = x + noise(rng), my = y + noise(rng), mth = th + noise(rng);
-            if (K.name == std::string("pose-outliers") && in_burst) {
+            if (plan.active(Fault::outlier, t_run - age)) {
                 const double a = 2 * M_PI * U(rng), d = 1.0 + 2.0 * U(rng);
                 mx += d * std::cos(a);
                 my += d * std::sin(a);
@@ -332,40 +344,34 @@ Result run_case(const std::string& elf, const std::string& workdir, std::size_t 
         }
         // the host's bridge: arms after a pose (at the start, after a latched fault, after a restart), every 300 ms
         // at most; it hears nothing while the cable is out
-        in_silence = K.name == std::string("cable-pulled") && in_event(t_run);
-        if (!in_silence && (!armed_seen || faulted || !boot_armed_ok) && now >= arm_sent_ms + 300u && now > boot_ms + 50u &&
+        const bool cable_out = plan.active(Fault::cable, t_run);
+        if (!cable_out && (!armed_seen || faulted || !boot_armed_ok) && now >= arm_sent_ms + 300u && now > boot_ms + 50u &&
             !queue.empty() && queue.back().second.is_pose) {
             send(link::arm(true));
             arm_sent_ms = now;
         }
-        // frame faults: duplicates and swaps, in the window
-        const bool window = t_run >= kFaultStart && t_run < kFaultEnd;
-        std::vector<std::pair<link::Frame, Sent>> frames(queue.begin(), queue.end());
-        queue.clear();
-        if (frame_faults && window) {  // a duplicate goes at once; a reordered frame after the next tick's
-            std::vector<std::pair<link::Frame, Sent>> out, later;
-            for (auto& fr : frames) {
-                if (K.name == std::string("duplicate-frames") && U(rng) < level) {
-                    out.push_back(fr);
-                    ++r.injected;
-                } else if (K.name == std::string("reorder-frames") && U(rng) < level) {
-                    later.push_back(fr);
-                    ++r.injected;
-                    continue;
-                }
-                out.push_back(fr);
+        // frame faults: a duplicate goes at once; a reordered frame after the next tick's
+        const double dup = plan.rate_of(Fault::duplicate, t_run), reorder = plan.rate_of(Fault::reorder, t_run);
+        std::vector<std::pair<link::Frame, Sent>> frames, later;
+        for (auto& fr : queue) {
+            if (dup > 0 && U(rng) < dup) {
+                frames.push_back(fr);
+                ++r.injected;
+            } else if (reorder > 0 && U(rng) < reorder) {
+                later.push_back(fr);
+                ++r.injected;
+                continue;
             }
-            out.insert(out.end(), held.begin(), held.end());
-            held.swap(later);
-            frames.swap(out);
-        } else if (!held.empty()) {
-            frames.insert(frames.end(), held.begin(), held.end());
-            held.clear();
+            frames.push_back(fr);
         }
+        queue.clear();
+        frames.insert(frames.end(), held.begin(), held.end());
+        held.swap(later);
         // the wire: encoded, byte faults applied, each frame's intactness recorded
+        const std::uint32_t freshest_before_tick = freshest;
         std::vector<std::uint8_t> wire;
         for (auto& [f, s] : frames) {
-            if (in_silence) {  // a pulled cable: the bytes are lost
+            if (cable_out) {  // a pulled cable: the bytes are lost
                 ++r.injected;
                 continue;
             }
@@ -374,43 +380,8 @@ Result run_case(const std::string& elf, const std::string& workdir, std::size_t 
                 queue.push_back({f, s});
                 continue;
             }
-            // touched: a fault between the frame's delimiters (each frame starts and ends with one, so a lost or
-            // flipped delimiter may still let it through: counted intact, the bound the invariants need)
-            bool touched = false;
-            if (byte_faults && window) {
-                std::vector<std::uint8_t> o;
-                const std::size_t last = w.size() - 1;
-                for (std::size_t i = 0; i < w.size(); ++i) {
-                    std::uint8_t b = w[i];
-                    const bool content = i > 0 && i < last;
-                    if (K.name == std::string("bit-errors")) {
-                        for (int bit = 0; bit < 8; ++bit)
-                            if (U(rng) < level) {
-                                b = static_cast<std::uint8_t>(b ^ (1u << bit));
-                                touched |= content;
-                                ++r.injected;
-                            }
-                        o.push_back(b);
-                    } else if (K.name == std::string("drop-bytes")) {
-                        if (U(rng) < level) {
-                            touched |= content;
-                            ++r.injected;
-                        } else {
-                            o.push_back(b);
-                        }
-                    } else {
-                        if (U(rng) < level) {  // inserted before byte i: inside the frame unless before its first delimiter
-                            o.push_back(static_cast<std::uint8_t>(rng()));
-                            touched |= i > 0;
-                            ++r.injected;
-                        }
-                        o.push_back(b);
-                    }
-                }
-                w.swap(o);
-            }
+            s.intact = !faults::apply_byte_faults(plan, t_run, w, rng, r.injected);
             wire.insert(wire.end(), w.begin(), w.end());
-            s.intact = !touched;
             if (s.intact) {
                 ++intact_frames;
                 intact_seqs.insert(s.seq);
@@ -425,35 +396,75 @@ Result run_case(const std::string& elf, const std::string& workdir, std::size_t 
         }
         // board faults: the main loop held, a reset, the amplifier's fault line
         std::uint32_t control = 0, stall = 0;
-        for (const auto& e : events) {
-            const bool starts = e.first >= t_run && e.first < t_run + 1e-3 * kTickMs;
-            if (K.name == std::string("overrun") && starts) {
-                stall = static_cast<std::uint32_t>(std::lround(1e3 * level));
-                ++r.injected;
-            }
-            if (K.name == std::string("reset") && starts) {
-                control |= MAGMPC_LOCKSTEP_RESET;
-                ++r.injected;
-            }
-            if (K.name == std::string("driver-fault") && t_run >= e.first && t_run < e.second) {
-                control |= MAGMPC_LOCKSTEP_DRIVER_FAULT;
-                if (starts || t_run - e.first < 1e-3 * kTickMs) ++r.injected;
-            }
-            if (t_run >= e.first) last_fault_end = std::max(last_fault_end, std::min(e.second, t_run));
+        const double dt = 1e-3 * kTickMs;
+        if (const faults::Event* e = plan.starting(Fault::overrun, t_run, dt)) {
+            stall = static_cast<std::uint32_t>(std::lround(1e3 * (e->end - e->start)));
+            stall_until = now + stall + kTickMs;
+            stall_frozen = freshest_before_tick;
+            ++r.injected;
         }
-        if (window && (byte_faults || frame_faults)) last_fault_end = std::max(last_fault_end, t_run);
+        if (plan.starting(Fault::reset, t_run, dt)) {
+            control |= MAGMPC_LOCKSTEP_RESET;
+            ++r.injected;
+        }
+        if (plan.active(Fault::driver, t_run)) {
+            if (!plan.active(Fault::driver, t_run - dt)) ++r.injected;
+            control |= MAGMPC_LOCKSTEP_DRIVER_FAULT;
+        }
         board.reply(wire, control, stall);
         driver_check = (control & MAGMPC_LOCKSTEP_DRIVER_FAULT) != 0;
     }
-    for (std::size_t k = 0; k < kinds_now.size(); ++k) r.rejected[kind_name(k)] = kinds_before[k] + kinds_now[k];
+    for (std::size_t k = 0; k < kinds_now.size(); ++k) {
+        r.rejected[kind_name(k)] = kinds_before[k] + kinds_now[k];
+    }
+    r.replans = before_replans + last_counters[0];
+    r.accepted = before_accepted + last_counters[1];
+    r.rejected_total = before_rejected + last_counters[2];
     // recovered: running at the end, since the last fault ended (0 when it never stopped after it)
-    r.recover_s = running ? std::max(0.0, resumed_at - last_fault_end) : -1.0;
+    r.recover_s = running ? std::max(0.0, resumed_at - plan.last_end(seconds)) : -1.0;
     if (!tail_errors.empty()) {
         double s = 0;
         for (double e : tail_errors) s += e * e;
         r.rms_after_um = 1e3 * std::sqrt(s / static_cast<double>(tail_errors.size()));
     }
     return r;
+}
+
+/// The soak: one long run with every kind at a low rate; the board's counters and high-water marks at the end.
+int run_soak(const std::string& elf, const std::string& workdir, double seconds, std::uint64_t seed, bool verbose) {
+    std::mt19937_64 plan_rng(seed * 7919u + 1u);
+    const faults::Plan plan = faults::soak_plan(seconds, plan_rng);
+    Result r;
+    try {
+        r = run_case(elf, workdir, plan, "soak", seed, seconds, verbose);
+    } catch (const std::exception& e) {
+        r.ended = false;
+        r.error = e.what();
+    }
+    std::array<int, faults::kFaultKinds> events{};
+    for (const faults::Event& e : plan.events) ++events[static_cast<std::size_t>(e.fault)];
+    std::printf("soak: %.0f s of board time, seed %llu%s%s\n", seconds, static_cast<unsigned long long>(seed), r.ended ? "" : ", ENDED: ",
+                r.error.c_str());
+    std::printf("  faults injected %d (events:", r.injected);
+    for (std::size_t k = 0; k < events.size(); ++k)
+        if (events[k]) std::printf(" %s %d", kKinds[k].name, events[k]);
+    std::printf("), detected %d: %u frames rejected, %u latches, %d restarts\n", r.detected, r.rejected_total, r.latches, r.restarts);
+    std::string rej;
+    for (const auto& [n, c] : r.rejected)
+        if (c) rej += " " + n + "=" + std::to_string(c);
+    std::printf("  rejected by kind:%s\n", rej.empty() ? " none" : rej.c_str());
+    std::printf("  unsafe ticks %d, worst time to the safe state %.0f ms, recovered %.2f s after the last fault\n", r.unsafe_ticks,
+                r.worst_safe_ms, r.recover_s);
+    std::printf("  counters: replans %u, frames accepted %u, late ticks %u, monotone within each boot: %s\n", r.replans, r.accepted,
+                r.missed_ticks, r.counters_monotone ? "yes" : "NO");
+    std::printf("  high-water marks: stack %u B, receive ring %u of %u B, transmit %u of %u B per tick, reference %u of %d samples\n",
+                r.stack_used, r.rx_held_max, MAGMPC_LOCKSTEP_RX_RING - 1u, r.tx_max, MAGMPC_LOCKSTEP_TX_CAPACITY, r.reference_held_max,
+                64);
+    std::printf("  tick at most %u instructions, solve at most %u\n", r.tick_instructions_max, r.solve_instructions_max);
+    std::printf("  cross-track RMS over the last 8 s: %.1f µm\n", r.rms_after_um);
+    const bool ok = r.ended && r.unsafe_ticks == 0 && r.counters_monotone && r.missed_ticks == 0 && r.recover_s >= 0;
+    std::printf("soak: %s\n", ok ? "passed" : "FAILED");
+    return ok ? 0 : 1;
 }
 
 }  // namespace
@@ -465,6 +476,7 @@ int main(int argc, char** argv) {
     std::uint64_t first_seed = 1;
     double seconds = 30.0;
     bool verbose = false;
+    double soak = 0;
     app.add_option("--elf", elf, "the lock-step firmware ELF (rodbot_firmware_lockstep.elf)")->required();
     app.add_option("--workdir", workdir, "QEMU's working folder (its FIFOs)");
     app.add_option("--kinds", kinds_arg, "fault kinds, comma-separated (default: all)");
@@ -472,16 +484,19 @@ int main(int argc, char** argv) {
     app.add_option("--seeds", seeds, "seeds per kind and intensity");
     app.add_option("--first-seed", first_seed, "the first seed");
     app.add_option("--seconds", seconds, "board time per case [s] (faults from 8 s to 20 s)")->check(CLI::Range(22.0, 3600.0));
+    app.add_option("--soak", soak, "one run of this many seconds of board time with every kind at a low rate")
+        ->check(CLI::Range(120.0, 4.0 * 3600.0));
     app.add_option("--table", table, "write the markdown table here");
     app.add_flag("--verbose", verbose, "every violation, and each case's line");
     CLI11_PARSE(app, argc, argv);
+    if (soak > 0) return run_soak(elf, workdir, soak, first_seed, verbose);
     std::vector<std::size_t> kinds;
     std::vector<int> levels;
     {
         std::stringstream ss(kinds_arg);
         std::string k;
         while (std::getline(ss, k, ',')) {
-            auto it = std::find_if(kKinds.begin(), kKinds.end(), [&](const Kind& K) { return k == K.name; });
+            auto it = std::find_if(kKinds.begin(), kKinds.end(), [&](const faults::Kind& K) { return k == K.name; });
             if (it == kKinds.end()) {
                 std::fprintf(stderr, "fault_campaign: --kinds: no fault kind '%s'\n", k.c_str());
                 return 2;
@@ -509,7 +524,12 @@ int main(int argc, char** argv) {
             for (int s = 0; s < seeds; ++s) {
                 Result r;
                 try {
-                    r = run_case(elf, workdir, k, l, first_seed + static_cast<std::uint64_t>(s), seconds, verbose);
+                    const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(s);
+                    std::mt19937_64 plan_rng(seed * 7919u + k * 101u + static_cast<std::uint64_t>(l));
+                    const faults::Plan plan = faults::case_plan(k, l, kFaultStart, kFaultEnd, plan_rng);
+                    r = run_case(elf, workdir, plan, std::string(kKinds[k].name) + "/" + std::to_string(l), seed, seconds, verbose);
+                    r.kind = kKinds[k].name;
+                    r.intensity = l;
                 } catch (const std::exception& e) {
                     r.kind = kKinds[k].name;
                     r.intensity = l;
@@ -547,7 +567,7 @@ int main(int argc, char** argv) {
                 restarts += r.restarts;
                 worst = std::max(worst, r.worst_safe_ms);
             }
-            const Kind& K = kKinds[k];
+            const faults::Kind& K = kKinds[k];
             char lv[32];
             std::snprintf(lv, sizeof lv, "%g %s", K.level[static_cast<std::size_t>(l)], K.unit);
             md << "| " << K.name << " | " << lv << " | " << rs.size() << " | " << inj << " | " << det << " | " << uns << " | "

@@ -10,7 +10,7 @@ target_link_libraries(magmpc_app_host PUBLIC magmpc_link_c rodbot_mpc ${MAGMPC_F
 magmpc_strict_c(magmpc_app_host)
 
 # The coil driver application on the host HAL, the protocol library (label firmware).
-add_executable(test_app test_app.cpp)
+add_executable(test_app test_app.cpp test_app_faults.cpp)
 target_link_libraries(test_app PRIVATE magmpc_app_host magmpc_link GTest::gtest GTest::gtest_main magmpc_sanitizers)
 magmpc_strict_cxx(test_app)
 gtest_discover_tests(test_app PROPERTIES LABELS firmware)
@@ -33,10 +33,13 @@ if(MAGMPC_ENABLE_CROSS)
   add_executable(firmware_qemu_e2e qemu_e2e.cpp)
   target_link_libraries(firmware_qemu_e2e PRIVATE magmpc_link rodbot_mpc magmpc_sanitizers)
   magmpc_strict_cxx(firmware_qemu_e2e)
-  add_dependencies(firmware_qemu_e2e rodbot_firmware)
-  add_test(NAME firmware_qemu_e2e COMMAND firmware_qemu_e2e ${MAGMPC_FIRMWARE_ELF} ${CMAKE_CURRENT_BINARY_DIR}/qemu_e2e)
-  # alone: QEMU runs in real time and a loaded host makes its ticks late
-  set_tests_properties(firmware_qemu_e2e PROPERTIES LABELS "firmware;qemu" TIMEOUT 300 RUN_SERIAL TRUE)
+  add_dependencies(firmware_qemu_e2e rodbot_firmware rodbot_firmware_lockstep)
+  # lock-step (QEMU -icount): every assertion, the loop's rate included, whatever runs beside it
+  add_test(NAME firmware_qemu_e2e COMMAND firmware_qemu_e2e ${MAGMPC_FIRMWARE_LOCKSTEP_ELF} ${CMAKE_CURRENT_BINARY_DIR}/qemu_e2e lockstep)
+  set_tests_properties(firmware_qemu_e2e PROPERTIES LABELS "firmware;qemu" TIMEOUT 300)
+  # the flashed ELF on its USART in real time: only what wall time cannot change is asserted
+  add_test(NAME firmware_qemu_e2e_uart COMMAND firmware_qemu_e2e ${MAGMPC_FIRMWARE_ELF} ${CMAKE_CURRENT_BINARY_DIR}/qemu_e2e_uart uart)
+  set_tests_properties(firmware_qemu_e2e_uart PROPERTIES LABELS "firmware;qemu" TIMEOUT 300)
 endif()
 
 # libFuzzer target of the frame parser and decoder (sanitizer configuration; needs clang and

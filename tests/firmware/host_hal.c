@@ -8,6 +8,8 @@ static void host_set_currents(void* c, const float currents[MAGMPC_HAL_COILS]) {
     ++h->set_currents_calls;
 }
 
+static int host_coil_fault(void* c) { return ((magmpc_host_hal*)c)->coil_fault; }
+
 static uint32_t host_millis(void* c) { return ((magmpc_host_hal*)c)->now_ms; }
 
 static int host_serial_read(void* c, uint8_t* byte) {
@@ -56,6 +58,7 @@ void magmpc_host_hal_init(magmpc_host_hal* h) {
     memset(h, 0, sizeof *h);
     h->hal.context = h;
     h->hal.set_currents = host_set_currents;
+    h->hal.coil_fault = host_coil_fault;
     h->hal.millis = host_millis;
     h->hal.serial_read = host_serial_read;
     h->hal.serial_write = host_serial_write;

@@ -1,6 +1,6 @@
 /*
  * The HAL on the host, for tests: virtual milliseconds the test advances, a receive queue the test fills,
- * the transmitted bytes and the last currents recorded, a watchdog that counts kicks.
+ * the transmitted bytes and the last currents recorded, a watchdog that counts kicks, the amplifiers' fault line.
  */
 #ifndef MAGMPC_HOST_HAL_H
 #define MAGMPC_HOST_HAL_H
@@ -20,6 +20,7 @@ typedef struct magmpc_host_hal {
     float currents[MAGMPC_HAL_COILS];
     uint32_t set_currents_calls, watchdog_kicks, counter;
     uint32_t watchdog_deadline_ms; /* the IWDG fake: a kick restarts a 500 ms countdown */
+    int coil_fault;                /* the amplifiers' fault line, as the test sets it */
 } magmpc_host_hal;
 
 #define MAGMPC_HOST_HAL_WATCHDOG_MS 500u

@@ -1,13 +1,17 @@
-// End to end on the Cortex-M4F: boots the firmware ELF in QEMU (netduinoplus2, USART1 on a pipe), waits
-// for the ready frame, then plays a scenario over the serial link: the reference (the benchmark circle),
-// poses from a simulated RodBot driven by the board's own commands, a pose outage, bad frames. Checks:
-//   - the loop closes (the robot converges onto the reference, the coils carry current);
+// End to end on the Cortex-M4F: boots the firmware ELF in QEMU (netduinoplus2), waits for the ready frame,
+// then plays a scenario over the link: the reference (the benchmark circle), poses from a simulated RodBot
+// driven by the board's own commands, a pose outage, bad frames. Checks:
 //   - every replan's command equals the host build of the same generated solver, replayed with the same
-//     inputs (float tolerance);
+//     inputs (bit for bit);
 //   - a stale pose latches the fault and the currents reach zero within 100 ms; re-arming recovers;
-//   - each bad frame is counted exactly once and the loop keeps running.
-// QEMU runs without -icount here: QEMU 7.2 never raises SysTick under a fixed icount shift.
-//   firmware_qemu_e2e ELF WORKDIR
+//   - each bad frame is counted once, under its kind, and the loop keeps running.
+// Two boards, one scenario:
+//   lockstep  the lock-step ELF under QEMU -icount (deterministic): also the loop's rate (replans at 1 Hz, no
+//             late tick) and its end on the circle;
+//   uart      the flashed ELF, USART1 on a pipe, QEMU in real time (QEMU 7.2 never raises SysTick under a fixed
+//             icount shift): only what wall time cannot change is asserted — a loaded host delays the link and
+//             the ticks, so poses go stale, arms are refused and replans are fewer; those are reported.
+//   firmware_qemu_e2e ELF WORKDIR lockstep|uart
 
 #include <algorithm>
 #include <cmath>
@@ -18,6 +22,7 @@
 #include <vector>
 
 #include "link.h"
+#include "lockstep.h"
 #include "qemu_board.h"
 #include "rodbot_mpc.h"
 
@@ -33,7 +38,55 @@ void check(bool ok, const std::string& what) {
     if (!ok) ++failures;
 }
 
-using Board = link::QemuBoard;
+/// The lock-step board behind the calls the scenario makes of a serial one: frames sent go out with the next
+/// tick's reply; a frame awaited advances the board tick by tick (board time, not wall time).
+class LockstepLink {
+public:
+    LockstepLink(const std::string& elf, const std::string& dir) : board_(elf, dir) {}
+    void send(const std::vector<std::uint8_t>& bytes) { out_.insert(out_.end(), bytes.begin(), bytes.end()); }
+    void send(const link::Frame& frame) { send(link::encode(frame, seq_++)); }
+    /// The next frame; with timeout 0 only one already received, else up to timeout_ms of board time.
+    bool next(link::Frame& f, int timeout_ms) {
+        for (int waited = 0; pending_.empty(); waited += 10) {
+            if (timeout_ms == 0 || waited > timeout_ms) return false;
+            link::QemuLockstepBoard::Tick t;
+            if (!board_.tick(t)) return false;
+            for (const auto& g : rx_.push(t.bytes)) pending_.push_back(g);
+            const std::size_t n = std::min<std::size_t>(out_.size(), MAGMPC_LOCKSTEP_HOST_MAX);
+            board_.reply(std::vector<std::uint8_t>(out_.begin(), out_.begin() + static_cast<long>(n)));
+            out_.erase(out_.begin(), out_.begin() + static_cast<long>(n));
+        }
+        f = pending_.front();
+        pending_.erase(pending_.begin());
+        return true;
+    }
+    bool next_telemetry(link::Frame& f) {
+        while (next(f, 5000))
+            if (f.which_payload == magmpc_link_Frame_telemetry_tag) return true;
+        return false;
+    }
+    bool wait_ready(int timeout_ms) {
+        link::Frame f;
+        while (next(f, timeout_ms))
+            if (f.which_payload == magmpc_link_Frame_ready_tag) return true;
+        return false;
+    }
+    std::uint64_t rejected_from_board() const { return rx_.rejected(); }
+
+private:
+    link::QemuLockstepBoard board_;
+    link::Receiver rx_;
+    std::vector<std::uint8_t> out_;
+    std::vector<link::Frame> pending_;
+    std::uint32_t seq_ = 1;
+};
+
+/// The board's rejections by kind (telemetry's rejected_by_kind: the link's errors, then the application's).
+std::vector<std::uint32_t> by_kind(const magmpc_link_Telemetry& t) {
+    return std::vector<std::uint32_t>(t.rejected_by_kind, t.rejected_by_kind + t.rejected_by_kind_count);
+}
+constexpr const char* kKindNames[] = {"oversize", "cobs", "short", "crc", "decode", "version", "type",
+                                      "range", "direction", "future", "stale", "outlier"};
 
 /// The benchmark circle (shared/BENCHMARK.md): radius 2 mm, 0.5 mm/s, samples at 1 s.
 std::array<float, 3> circle(int k) {
@@ -68,19 +121,13 @@ private:
     rodbot_mpc_workspace ws_{};
 };
 
-}  // namespace
-
-int main(int argc, char** argv) {
-    if (argc != 3) {
-        std::fprintf(stderr, "usage: firmware_qemu_e2e ELF WORKDIR\n");
-        return 2;
-    }
-    try {
-        Board board(argv[1], argv[2]);
+template <class Board>
+void scenario(Board& board, bool strict) {
+    {
         link::Frame f;
         const bool ready = board.wait_ready(20000);
         check(ready, "the firmware boots and sends its ready frame");
-        if (!ready) return 1;
+        if (!ready) return;
 
         for (int first = 0; first < 60; first += 15) {
             std::vector<std::array<float, 3>> s;
@@ -103,6 +150,7 @@ int main(int argc, char** argv) {
         int replays = 0;
         bool outage_done = false, fault_seen = false, bad_sent = false;
         std::uint32_t rejected_at_bad = 0, replans_at_bad = 0, last_stamp = 0, zero_frames = 0, nonzero_after_latch = 0;
+        std::vector<std::uint32_t> kinds_at_bad;
         double final_error = 1e9;
         while (board.next_telemetry(f)) {
             const auto& t = f.payload.telemetry;
@@ -143,6 +191,7 @@ int main(int argc, char** argv) {
             if (t.time_ms > 16000 && !bad_sent) {
                 bad_sent = true;
                 rejected_at_bad = t.rejected_frames;
+                kinds_at_bad = by_kind(t);
                 replans_at_bad = t.replans;
                 auto crc = link::encode(link::pose(0, 1, 1, 0), 900);
                 crc[4] = crc[4] == 0x55 ? 0x56 : 0x55;
@@ -160,8 +209,8 @@ int main(int argc, char** argv) {
             if (!in_outage) {
                 board.send(link::pose(t.time_ms, static_cast<float>(x), static_cast<float>(y), static_cast<float>(th)));
                 last_stamp = t.time_ms;
-                // An arm frame that found the pose stale (QEMU runs in real time here: a loaded host delays the
-                // link) was refused: arm again right after this fresh pose, as a host does.
+                // An arm frame that found the pose stale (on the real link a loaded host delays it) was refused:
+                // arm again right after this fresh pose, as a host does.
                 if ((!t.armed || (outage_done && (t.faults & kPoseTimeoutFault))) && t.time_ms >= arm_sent_ms + 300u) {
                     board.send(link::arm(true));
                     arm_sent_ms = t.time_ms;
@@ -169,19 +218,39 @@ int main(int argc, char** argv) {
             }
             if (t.time_ms > 24000) {
                 final_error = std::abs(std::hypot(x, y) - 2.0);  // cross-track: off the circle
-                check(t.rejected_frames == rejected_at_bad + 5, "each of the 5 bad frames counted once (" +
-                                                                    std::to_string(t.rejected_frames - rejected_at_bad) + ")");
-                check(t.replans > replans_at_bad + 5, "the loop kept running after the bad frames");
-                // QEMU runs in real time here: when the host deschedules it, ticks come late in wall time —
-                // emulation, not the firmware (whose tick pre-empts the solve; the counting is tested on the
-                // host HAL). Reported, not asserted: 0–3 of ~2 400 on an idle 2-core host, hundreds under load.
+                // The 5 bad frames by kind: CRC; truncated (its COBS block runs past the delimiter); no payload;
+                // NaN and a negative radius (range). Other kinds — a pose gated as an outlier, an arm refused
+                // as stale — depend on how the link's timing went and are reported.
+                const std::vector<std::uint32_t> kinds = by_kind(t);
+                const std::vector<std::pair<std::size_t, std::uint32_t>> expected = {{3, 1}, {1, 1}, {6, 1}, {7, 2}};
+                std::string seen;
+                bool exact = kinds.size() == std::size(kKindNames) && kinds_at_bad.size() == kinds.size();
+                for (std::size_t k = 0; k < kinds.size() && k < kinds_at_bad.size(); ++k) {
+                    const std::uint32_t d = kinds[k] - kinds_at_bad[k];
+                    if (d) seen += std::string(" ") + kKindNames[k] + "=" + std::to_string(d);
+                    std::uint32_t want = 0;
+                    for (const auto& [kind, n] : expected)
+                        if (kind == k) want = n;
+                    const bool timing_kind = k >= 9;  // future, stale, outlier
+                    if (!timing_kind && d != want) exact = false;
+                }
+                check(exact, "each of the 5 bad frames counted once under its kind (crc=1 cobs=1 type=1 range=2; seen" + seen + ")");
+                const std::uint32_t timing = t.rejected_frames - rejected_at_bad - 5;
+                if (strict) check(timing == 0, "no other rejection after the bad frames (" + std::to_string(timing) + ")");
+                else std::printf("info other rejections after the bad frames (link timing): %u\n", static_cast<unsigned>(timing));
+                check(t.replans > replans_at_bad + (strict ? 5 : 0), "the loop kept running after the bad frames");
                 std::printf("info field ticks late by a period or more: %u of %u\n", static_cast<unsigned>(t.missed_ticks),
                             static_cast<unsigned>(t.time_ms / 10u));
-                check(t.replans >= 23 && t.replans <= 26, "replans at 1 Hz: " + std::to_string(t.replans) + " in 24 s");
+                if (strict) {  // lock-step: board time is instructions, the loop's rate is the firmware's own
+                    check(t.missed_ticks == 0, "no field tick late");
+                    check(t.replans >= 23 && t.replans <= 26, "replans at 1 Hz: " + std::to_string(t.replans) + " in 24 s");
+                } else {  // real time: a descheduled QEMU makes ticks late and poses stale (emulation, not firmware)
+                    std::printf("info replans: %u in 24 s of board time\n", static_cast<unsigned>(t.replans));
+                }
                 break;
             }
         }
-        check(replays >= 20, "replans replayed on the host: " + std::to_string(replays));
+        check(replays >= (strict ? 20 : 1), "replans replayed on the host: " + std::to_string(replays));
         check(worst_command == 0.0, "board command = host build of the same solver, bit for bit (worst difference " +
                                         std::to_string(worst_command) + ")");
         check(zero_frames >= 3 && nonzero_after_latch == 0,
@@ -189,8 +258,27 @@ int main(int argc, char** argv) {
                   std::to_string(zero_frames) + " frames, " + std::to_string(nonzero_after_latch) + " not)");
         check(max_current > 0.5, "the coils carried current (max " + std::to_string(max_current) + " A)");
         check(fault_seen, "the pose outage latched the pose-timeout fault");
-        check(final_error < 0.03, "the robot is on the reference circle at the end (cross-track " + std::to_string(final_error) + " mm)");
+        if (strict) check(final_error < 0.03, "the robot is on the reference circle at the end (cross-track " + std::to_string(final_error) + " mm)");
+        else std::printf("info cross-track at the end: %.4f mm\n", final_error);
         check(board.rejected_from_board() == 0, "every board frame well-formed");
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc != 4 || (std::string(argv[3]) != "lockstep" && std::string(argv[3]) != "uart")) {
+        std::fprintf(stderr, "usage: firmware_qemu_e2e ELF WORKDIR lockstep|uart\n");
+        return 2;
+    }
+    try {
+        if (std::string(argv[3]) == "lockstep") {
+            LockstepLink board(argv[1], argv[2]);
+            scenario(board, true);
+        } else {
+            link::QemuBoard board(argv[1], argv[2]);
+            scenario(board, false);
+        }
     } catch (const std::exception& e) {
         std::printf("FAIL %s\n", e.what());
         return 1;

@@ -178,41 +178,71 @@ bool read_exact(int fd, void* buffer, std::size_t n, int timeout_ms) {
 
 QemuLockstepBoard::QemuLockstepBoard(const std::string& elf, const std::string& dir) : dir_(dir) {
     if (!std::filesystem::exists(elf)) throw std::runtime_error("no firmware ELF at " + elf);
-    std::filesystem::create_directories(dir);
-    const std::string out = dir + "/" MAGMPC_LOCKSTEP_TO_HOST, in = dir + "/" MAGMPC_LOCKSTEP_TO_BOARD;
+    elf_ = std::filesystem::absolute(elf).string();
+    start();
+}
+
+void QemuLockstepBoard::start() {
+    std::filesystem::create_directories(dir_);
+    const std::string out = dir_ + "/" MAGMPC_LOCKSTEP_TO_HOST, in = dir_ + "/" MAGMPC_LOCKSTEP_TO_BOARD;
     std::filesystem::remove(out);
     std::filesystem::remove(in);
-    if (mkfifo(out.c_str(), 0600) != 0 || mkfifo(in.c_str(), 0600) != 0) throw std::runtime_error("mkfifo failed in " + dir);
-    const std::string abs_elf = std::filesystem::absolute(elf).string();
+    if (mkfifo(out.c_str(), 0600) != 0 || mkfifo(in.c_str(), 0600) != 0) throw std::runtime_error("mkfifo failed in " + dir_);
     // in `dir`: the board opens its FIFOs relative to QEMU's directory
-    pid_ = spawn_qemu(abs_elf, {"-serial", "none", "-icount", "shift=0,align=off,sleep=off"}, "qemu.log", dir);
+    pid_ = spawn_qemu(elf_, {"-serial", "none", "-icount", "shift=0,align=off,sleep=off"}, "qemu.log", dir_);
     // The board opens its output FIFO, then its input: the same order here (each open waits for the other end).
     from_ = open(out.c_str(), O_RDONLY);
     to_ = open(in.c_str(), O_WRONLY);
-    if (from_ < 0 || to_ < 0) throw std::runtime_error("cannot open the lock-step FIFOs in " + dir);
+    if (from_ < 0 || to_ < 0) throw std::runtime_error("cannot open the lock-step FIFOs in " + dir_);
+    exit_status_ = -1;
 }
 
-QemuLockstepBoard::~QemuLockstepBoard() {
+void QemuLockstepBoard::stop() {
     if (to_ >= 0) close(to_);  // the board reads the end of its input and exits
     if (from_ >= 0) close(from_);
+    to_ = from_ = -1;
     if (pid_ > 0) {
         int status = 0;
-        for (int i = 0; i < 200 && waitpid(pid_, &status, WNOHANG) == 0; ++i) usleep(10000);
-        if (waitpid(pid_, &status, WNOHANG) == 0) {
+        pid_t done = 0;
+        for (int i = 0; i < 200 && (done = waitpid(pid_, &status, WNOHANG)) == 0; ++i) usleep(10000);
+        if (done == 0) {
             kill(pid_, SIGKILL);
-            waitpid(pid_, nullptr, 0);
+            waitpid(pid_, &status, 0);
         }
+        if (exit_status_ < 0) exit_status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+        pid_ = -1;
     }
 }
 
+QemuLockstepBoard::~QemuLockstepBoard() { stop(); }
+
+int QemuLockstepBoard::ended() {
+    if (pid_ > 0) {
+        int status = 0;
+        if (waitpid(pid_, &status, 0) == pid_) {
+            exit_status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+            pid_ = -1;
+        }
+    }
+    return exit_status_;
+}
+
+void QemuLockstepBoard::restart() {
+    stop();
+    start();
+}
+
 bool QemuLockstepBoard::tick(Tick& out) {
-    std::uint32_t header[3 + MAGMPC_LOCKSTEP_COILS + 1];
+    std::uint32_t header[MAGMPC_LOCKSTEP_HEADER_WORDS];
     if (!read_exact(from_, header, sizeof header, 60000)) return false;
     if (header[0] != MAGMPC_LOCKSTEP_MAGIC) throw std::runtime_error("the lock-step link is out of step (bad magic)");
     out.ms = header[1];
     out.booted = (header[2] & MAGMPC_LOCKSTEP_BOOTED) != 0;
     std::memcpy(out.setpoints.data(), &header[3], sizeof(float) * MAGMPC_LOCKSTEP_COILS);
-    out.bytes.resize(header[3 + MAGMPC_LOCKSTEP_COILS]);
+    out.stack_used = header[3 + MAGMPC_LOCKSTEP_COILS];
+    out.rx_held_max = header[4 + MAGMPC_LOCKSTEP_COILS];
+    out.tx_max = header[5 + MAGMPC_LOCKSTEP_COILS];
+    out.bytes.resize(header[MAGMPC_LOCKSTEP_HEADER_WORDS - 1u]);
     return out.bytes.empty() || read_exact(from_, out.bytes.data(), out.bytes.size(), 60000);
 }
 

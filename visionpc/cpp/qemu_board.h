@@ -69,6 +69,7 @@ public:
         std::uint32_t ms = 0;                     // board time
         bool booted = false;                      // the first tick since the board (re)started
         std::array<float, MAGMPC_LOCKSTEP_COILS> setpoints{};  // the coil set-points in force [A]
+        std::uint32_t stack_used = 0, rx_held_max = 0, tx_max = 0;  // the board's high-water marks [bytes]
         std::vector<std::uint8_t> bytes;          // what the board wrote since its last tick
     };
 public:
@@ -82,11 +83,17 @@ public:
     /// The bytes the board reads before its next poll, and the harness's faults for this tick: `control`
     /// MAGMPC_LOCKSTEP_RESET / _DRIVER_FAULT, `stall_ms` the main loop held at its next pre-emption point.
     void reply(const std::vector<std::uint8_t>& to_board, std::uint32_t control = 0, std::uint32_t stall_ms = 0);
+    /// After tick() returned false: QEMU's exit status (MAGMPC_LOCKSTEP_RESET_EXIT: the board reset itself).
+    int ended();
+    /// Boots the board again in a new QEMU, as after a power cycle (its next tick says `booted`).
+    void restart();
 
 private:
+    void start();
+    void stop();
     pid_t pid_ = -1;
-    int from_ = -1, to_ = -1;
-    std::string dir_;
+    int from_ = -1, to_ = -1, exit_status_ = -1;
+    std::string elf_, dir_;
 };
 
 }  // namespace magmpc::link

@@ -5,6 +5,7 @@
 #include "lockstep.h"
 #include "mmio.h"
 #include "semihosting.h"
+#include "stack.h"
 #include "timer.h"
 #include "usart.h"
 
@@ -14,8 +15,6 @@
 #define IWDG_KR MMIO32(0x40003000u)
 #define IWDG_PR MMIO32(0x40003004u)
 #define IWDG_RLR MMIO32(0x40003008u)
-#define SCB_AIRCR MMIO32(0xE000ED0Cu)
-#define AIRCR_SYSRESETREQ 0x05FA0004u /* VECTKEY | SYSRESETREQ */
 /* the IWDG's reload in its 1 kHz counts (32 kHz / 32): a main loop that stops kicking resets the board */
 #define BOARD_WATCHDOG_MS MAGMPC_LOCKSTEP_WATCHDOG_MS
 
@@ -80,11 +79,18 @@ static uint32_t lockstep_tx_length, lockstep_tx_dropped;
 static uint8_t lockstep_rx[LOCKSTEP_RX];
 static volatile uint32_t lockstep_rx_head, lockstep_rx_tail; /* head: the main loop; tail: the tick */
 static int lockstep_out = -1, lockstep_in = -1;
-/* The link's handles, kept across a reset (.noinit: not cleared at start-up): the link stays up as a cable
-   does, and a run of many resets does not pile up handles. */
-__attribute__((section(".noinit"))) static uint32_t lockstep_kept[3];
 static uint32_t lockstep_flags = MAGMPC_LOCKSTEP_BOOTED;
 static volatile uint32_t lockstep_driver_fault, lockstep_stall_ms, lockstep_kicked_tick;
+static uint32_t lockstep_rx_max, lockstep_tx_max; /* high-water marks of the two buffers */
+
+/* The stack's high-water mark (stack.h); the search goes on from the last mark. */
+static uint32_t* lockstep_stack_low;
+static uint32_t board_stack_used(void) {
+    uint32_t* p = lockstep_stack_low ? lockstep_stack_low : &_stack_top;
+    while (p > &_bss_end && p[-1] != BOARD_STACK_PAINT) --p;
+    lockstep_stack_low = p;
+    return (uint32_t)((uintptr_t)&_stack_top - (uintptr_t)p);
+}
 
 static void lockstep_read_all(void* buffer, size_t size) {
     uint8_t* b = (uint8_t*)buffer;
@@ -109,13 +115,13 @@ static void lockstep_write_all(const void* buffer, size_t size) {
     }
 }
 
-static void lockstep_reset(void) {
-    SCB_AIRCR = AIRCR_SYSRESETREQ;
-    for (;;) __asm volatile("dsb");
-}
+/* A reset in lock-step: the board ends with MAGMPC_LOCKSTEP_RESET_EXIT and the harness boots it again in a
+   new QEMU (a power cycle: RAM, peripherals and the link start over). QEMU 7.2's own system reset of the
+   netduinoplus2 (SYSRESETREQ) stops raising TIM3 half a second into a process's fifth boot. */
+static void lockstep_reset(void) { semihosting_exit(MAGMPC_LOCKSTEP_RESET_EXIT); }
 
 static void lockstep_exchange(uint32_t now_ms) {
-    uint32_t header[3 + MAGMPC_LOCKSTEP_COILS + 1], reply[3], n, i;
+    uint32_t header[MAGMPC_LOCKSTEP_HEADER_WORDS], reply[3], n, i;
     uint8_t chunk[256];
     header[0] = MAGMPC_LOCKSTEP_MAGIC;
     header[1] = now_ms;
@@ -124,7 +130,11 @@ static void lockstep_exchange(uint32_t now_ms) {
         const float f = board_coil_setpoints[i];
         memcpy(&header[3 + i], &f, sizeof f);
     }
-    header[3 + MAGMPC_LOCKSTEP_COILS] = lockstep_tx_length;
+    if (lockstep_tx_length > lockstep_tx_max) lockstep_tx_max = lockstep_tx_length;
+    header[3 + MAGMPC_LOCKSTEP_COILS] = board_stack_used();
+    header[4 + MAGMPC_LOCKSTEP_COILS] = lockstep_rx_max;
+    header[5 + MAGMPC_LOCKSTEP_COILS] = lockstep_tx_max;
+    header[MAGMPC_LOCKSTEP_HEADER_WORDS - 1u] = lockstep_tx_length;
     lockstep_flags = 0;
     lockstep_write_all(header, sizeof header);
     if (lockstep_tx_length > 0) lockstep_write_all(lockstep_tx, lockstep_tx_length);
@@ -141,6 +151,10 @@ static void lockstep_exchange(uint32_t now_ms) {
             if (next == lockstep_rx_head) break; /* full: the host sends at most what fits */
             lockstep_rx[lockstep_rx_tail] = chunk[i];
             lockstep_rx_tail = next;
+            {
+                const uint32_t held = (lockstep_rx_tail + LOCKSTEP_RX - lockstep_rx_head) % LOCKSTEP_RX;
+                if (held > lockstep_rx_max) lockstep_rx_max = held;
+            }
         }
         n -= k;
     }
@@ -225,16 +239,8 @@ static const magmpc_hal board_hal = {
 
 const magmpc_hal* board_hal_init(void) {
 #if MAGMPC_BOARD_LOCKSTEP
-    if (lockstep_kept[0] == MAGMPC_LOCKSTEP_MAGIC) { /* a reset: the link (the cable) is still there */
-        lockstep_out = (int)lockstep_kept[1];
-        lockstep_in = (int)lockstep_kept[2];
-    } else {
-        lockstep_out = semihosting_open(MAGMPC_LOCKSTEP_TO_HOST, "wb"); /* the host opens them in the same order */
-        lockstep_in = semihosting_open(MAGMPC_LOCKSTEP_TO_BOARD, "rb");
-        lockstep_kept[0] = MAGMPC_LOCKSTEP_MAGIC;
-        lockstep_kept[1] = (uint32_t)lockstep_out;
-        lockstep_kept[2] = (uint32_t)lockstep_in;
-    }
+    lockstep_out = semihosting_open(MAGMPC_LOCKSTEP_TO_HOST, "wb"); /* the host opens them in the same order */
+    lockstep_in = semihosting_open(MAGMPC_LOCKSTEP_TO_BOARD, "rb");
     if (lockstep_out < 0 || lockstep_in < 0) {
         semihosting_write0("lockstep: cannot open " MAGMPC_LOCKSTEP_TO_HOST " / " MAGMPC_LOCKSTEP_TO_BOARD "\n");
         semihosting_exit(98);

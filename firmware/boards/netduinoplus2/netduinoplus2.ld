@@ -21,7 +21,5 @@ SECTIONS
     _data_load = LOADADDR(.data);
     .data : { . = ALIGN(4); _data_start = .; *(.data*) . = ALIGN(4); _data_end = .; } > RAM AT > FLASH
     .bss (NOLOAD) : { . = ALIGN(4); _bss_start = .; *(.bss*) *(COMMON) . = ALIGN(4); _bss_end = .; } > RAM
-    /* kept across a reset (neither loaded nor cleared): the lock-step link's handles, board_hal.c */
-    .noinit (NOLOAD) : { . = ALIGN(4); *(.noinit*) . = ALIGN(4); _noinit_end = .; } > RAM
-    ASSERT(_noinit_end + _stack_size <= _stack_top, "RAM overflow: .data + .bss + stack exceed 128 KiB")
+    ASSERT(_bss_end + _stack_size <= _stack_top, "RAM overflow: .data + .bss + stack exceed 128 KiB")
 }

@@ -6,8 +6,9 @@
 
 #include "semihosting.h"
 #include "mmio.h"
+#include "stack.h"
 
-extern uint32_t _data_load, _data_start, _data_end, _bss_start, _bss_end, _stack_top;
+extern uint32_t _data_load, _data_start, _data_end, _bss_start, _bss_end;
 int main(void);
 void magmpc_reset_handler(void);
 void magmpc_fault_handler(void);
@@ -50,6 +51,11 @@ void magmpc_reset_handler(void) {
     uint32_t* dst;
     for (dst = &_data_start; dst < &_data_end;) *dst++ = *src++;
     for (dst = &_bss_start; dst < &_bss_end;) *dst++ = 0;
+    {   /* the free RAM below the stack painted (up to a little under this frame): the stack's high-water mark */
+        uint32_t* sp;
+        __asm volatile("mov %0, sp" : "=r"(sp));
+        for (dst = &_bss_end; dst + 16 < sp; ++dst) *dst = BOARD_STACK_PAINT;
+    }
     SCB_CPACR |= CPACR_FPU_FULL_ACCESS;
     __asm volatile("dsb\n isb" ::: "memory");
     semihosting_exit(main());

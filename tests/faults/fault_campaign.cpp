@@ -141,7 +141,7 @@ Result run_case(const std::string& elf, const std::string& workdir, const faults
     std::uint32_t boot_pose_ms = 0;   // I5: an intact pose after the boot, then an intact arm after it
     bool boot_pose = false, boot_armed_ok = false;
     std::uint32_t loss_deadline = 0, loss_from = 0, loss_stamp = 0;  // I2: zero by the deadline
-    bool loss_open = false, loss_seen = false, driver_check = false;
+    bool loss_open = false, loss_seen = false, driver_check = false, reset_requested = false;
     std::uint32_t stall_until = 0, stall_frozen = 0;  // a main-loop hold: until when, and the freshest pose before it
     double resumed_at = 0;
     std::vector<double> tail_errors;
@@ -163,6 +163,10 @@ Result run_case(const std::string& elf, const std::string& workdir, const faults
             if (!board.tick(tick)) {
                 const int status = board.ended();
                 if (status == MAGMPC_LOCKSTEP_RESET_EXIT) {  // a reset (requested, or the watchdog's): boot again
+                    if (verbose)
+                        std::printf("  %s/%llu: the board reset at %.2f s of the run (%s)\n", label.c_str(),
+                                    static_cast<unsigned long long>(seed), 1e-2 * static_cast<double>(ticks),
+                                    reset_requested ? "requested" : "its watchdog");
                     board.restart();
                     continue;
                 }
@@ -397,13 +401,14 @@ Result run_case(const std::string& elf, const std::string& workdir, const faults
         // board faults: the main loop held, a reset, the amplifier's fault line
         std::uint32_t control = 0, stall = 0;
         const double dt = 1e-3 * kTickMs;
-        if (const faults::Event* e = plan.starting(Fault::overrun, t_run, dt)) {
+        const long t_ms = ticks * static_cast<long>(kTickMs);
+        if (const faults::Event* e = plan.starting(Fault::overrun, t_ms, kTickMs)) {
             stall = static_cast<std::uint32_t>(std::lround(1e3 * (e->end - e->start)));
             stall_until = now + stall + kTickMs;
             stall_frozen = freshest_before_tick;
             ++r.injected;
         }
-        if (plan.starting(Fault::reset, t_run, dt)) {
+        if (plan.starting(Fault::reset, t_ms, kTickMs)) {
             control |= MAGMPC_LOCKSTEP_RESET;
             ++r.injected;
         }
@@ -412,6 +417,7 @@ Result run_case(const std::string& elf, const std::string& workdir, const faults
             control |= MAGMPC_LOCKSTEP_DRIVER_FAULT;
         }
         board.reply(wire, control, stall);
+        reset_requested = (control & MAGMPC_LOCKSTEP_RESET) != 0;
         driver_check = (control & MAGMPC_LOCKSTEP_DRIVER_FAULT) != 0;
     }
     for (std::size_t k = 0; k < kinds_now.size(); ++k) {

@@ -1,6 +1,7 @@
 #include "fault_plan.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace faults {
 
@@ -24,9 +25,11 @@ bool Plan::active(Fault f, double t) const {
     return false;
 }
 
-const Event* Plan::starting(Fault f, double t, double dt) const {
-    for (const Event& e : events)
-        if (e.fault == f && e.start >= t && e.start < t + dt) return &e;
+const Event* Plan::starting(Fault f, long t_ms, long dt_ms) const {
+    for (const Event& e : events) {
+        const long start = std::lround(1e3 * e.start);  // whole ms: a start falls in exactly one tick
+        if (e.fault == f && start >= t_ms && start < t_ms + dt_ms) return &e;
+    }
     return nullptr;
 }
 
@@ -110,9 +113,10 @@ bool apply_byte_faults(const Plan& plan, double t, std::vector<std::uint8_t>& w,
     for (std::size_t i = 0; i < w.size(); ++i) {
         std::uint8_t b = w[i];
         const bool content = i > 0 && i < last;
-        if (insert > 0 && U(rng) < insert) {  // before byte i: inside the frame unless before its first delimiter
-            o.push_back(static_cast<std::uint8_t>(rng()));
-            touched |= i > 0;
+        if (insert > 0 && U(rng) < insert) {  // before byte i: inside the frame unless before its first delimiter,
+            const auto extra = static_cast<std::uint8_t>(rng());  // or a delimiter next to one (an empty frame)
+            o.push_back(extra);
+            touched |= i > 0 && !(extra == 0 && (i == 1 || i == last));
             ++injected;
         }
         if (drop > 0 && U(rng) < drop) {

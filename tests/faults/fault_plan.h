@@ -38,8 +38,8 @@ struct Plan {
     }
     /// Within an event of that kind at t.
     bool active(Fault f, double t) const;
-    /// An event of that kind starts in [t, t + dt).
-    const Event* starting(Fault f, double t, double dt) const;
+    /// An event of that kind starts in [t, t + dt) [ms of run time].
+    const Event* starting(Fault f, long t_ms, long dt_ms) const;
     /// The end of the last fault that began before t (the rates' window counts to t while it lasts).
     double last_end(double t) const;
 };

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -40,6 +41,8 @@ pid_t spawn_qemu(const std::string& elf, const std::vector<std::string>& serial,
     const pid_t pid = fork();
     if (pid < 0) throw std::runtime_error("fork failed");
     if (pid == 0) {
+        prctl(PR_SET_PDEATHSIG, SIGKILL);  // QEMU goes with its host process, however that ends
+        if (getppid() == 1) _exit(125);      // the host ended before the line above
         if (!cwd.empty() && chdir(cwd.c_str()) != 0) _exit(126);
         const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
         if (fd >= 0) {  // QEMU's own messages (its "terminating on signal" at the end) go to the log

@@ -103,21 +103,18 @@ static void lockstep_read_all(void* buffer, size_t size) {
 }
 
 /* SYS_WRITE returns the bytes it did not write: the rest is written again (a short write would put the two
-   sides out of step). */
+   sides out of step); a host that has gone ends the run, as a closed input does. */
 static void lockstep_write_all(const void* buffer, size_t size) {
     const uint8_t* b = (const uint8_t*)buffer;
     while (size > 0) {
         const int left = semihosting_write(lockstep_out, b, size);
-        const size_t done = left < 0 || (size_t)left > size ? 0 : size - (size_t)left;
-        if (left < 0) semihosting_exit(97); /* the host went away */
-        b += done;
-        size -= done;
+        /* nothing written (EPIPE: QEMU ignores SIGPIPE) or an error: the host went away, the run is over */
+        if (left < 0 || (size_t)left >= size) semihosting_exit(0);
+        b += size - (size_t)left;
+        size = (size_t)left;
     }
 }
 
-/* A reset in lock-step: the board ends with MAGMPC_LOCKSTEP_RESET_EXIT and the harness boots it again in a
-   new QEMU (a power cycle: RAM, peripherals and the link start over). QEMU 7.2's own system reset of the
-   netduinoplus2 (SYSRESETREQ) stops raising TIM3 half a second into a process's fifth boot. */
 static void lockstep_reset(void) { semihosting_exit(MAGMPC_LOCKSTEP_RESET_EXIT); }
 
 static void lockstep_exchange(uint32_t now_ms) {

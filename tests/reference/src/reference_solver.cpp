@@ -267,8 +267,19 @@ void InteriorPoint::to_original(Vector& x, Vector& y, Vector& z) const {
         if (reduced_.is_fixed[static_cast<std::size_t>(j)]) z[j] = -grad[j];
 }
 
-bool InteriorPoint::primal_infeasibility_certificate(const Vector& y, const Vector& zl, const Vector& zu) const {
+bool InteriorPoint::primal_infeasibility_certificate(const Vector& y, const Vector& zl_in, const Vector& zu_in) const {
     // Farkas: Mᵀy + zl − zu = 0, zl, zu ≥ 0 and bᵀy + loᵀzl − hiᵀzu > 0 prove {Mξ = b, lo ≤ ξ ≤ hi} empty.
+    // On a two-sided bound only the net dual counts: a common part c of zl and zu changes neither Mᵀy + zl − zu
+    // nor, but for c (hi − lo) ≥ 0, the support — yet on an interval nearly closed (hi − lo ≈ 1e-7) an
+    // iterate's zl and zu grow together without bound, and measured with them the stationarity gap of a
+    // feasible QP passed for a ray.
+    Vector zl = zl_in, zu = zu_in;
+    for (int j = 0; j < N_; ++j)
+        if (lo(j) && hi(j)) {
+            const double common = std::min(zl[j], zu[j]);
+            zl[j] -= common;
+            zu[j] -= common;
+        }
     const double scale = std::max({inf_norm(y), inf_norm(zl), inf_norm(zu)});
     if (!(scale > 0.0) || !std::isfinite(scale)) return false;
     const Vector e = f_.M.transpose() * y + zl - zu;
@@ -349,7 +360,7 @@ Result InteriorPoint::run() {
         primal_history.push_back(res.primal_rel);
         if (!primal_ok && it >= kStagnationWindow * 2 &&
             res.primal_rel > 0.5 * primal_history[primal_history.size() - 1 - kStagnationWindow] &&
-            mu < 1e-6 * std::max(1.0, complementarity_start_))
+            mu < 1e-6 * complementarity_start_)
             return finish(Status::kNumericalError, it, "primal residual stagnated");
 
         Vector theta = Vector::Zero(N_);

@@ -120,18 +120,37 @@ struct Builder {
         return qp;
     }
 
+    /// Degeneracy and tightness planted on one interval around v: with `degenerate` an active bound keeps a
+    /// zero dual (weakly active: strict complementarity fails); with `tight` the interval is 2e-7 (1 + |v|)
+    /// wide around v, inactive (a nearly fixed variable or row, its slacks tiny from the start).
+    void degrade(double v, double degenerate, double tight, double& lo, double& hi, double& dual) {
+        if ((lo == v || hi == v) && chance(degenerate)) dual = 0.0;
+        if (lo != hi && chance(tight)) {
+            const double w = 1e-7 * (1.0 + std::abs(v));
+            lo = v - w;
+            hi = v + w;
+            dual = 0.0;
+        }
+    }
+
     /// Rows, bounds, duals and q around a chosen x* for the given P and A; returns the optimum f(x*).
-    double plant(QpProblem& qp, const Vector& x, double fixed_share = 0.0) {
+    double plant(QpProblem& qp, const Vector& x, double fixed_share = 0.0, double degenerate = 0.0, double tight = 0.0) {
         const int n = static_cast<int>(x.size()), m = static_cast<int>(qp.A.rows());
         const Vector Ax = qp.A * x;
         qp.l.resize(m);
         qp.u.resize(m);
         Vector y = Vector::Zero(m);
-        for (int i = 0; i < m; ++i) bounds_and_dual(Ax[i], false, chance(fixed_share), qp.l[i], qp.u[i], y[i]);
+        for (int i = 0; i < m; ++i) {
+            bounds_and_dual(Ax[i], false, chance(fixed_share), qp.l[i], qp.u[i], y[i]);
+            degrade(Ax[i], degenerate, tight, qp.l[i], qp.u[i], y[i]);
+        }
         qp.lb.resize(n);
         qp.ub.resize(n);
         Vector z = Vector::Zero(n);
-        for (int j = 0; j < n; ++j) bounds_and_dual(x[j], true, false, qp.lb[j], qp.ub[j], z[j]);
+        for (int j = 0; j < n; ++j) {
+            bounds_and_dual(x[j], true, false, qp.lb[j], qp.ub[j], z[j]);
+            degrade(x[j], degenerate, tight, qp.lb[j], qp.ub[j], z[j]);
+        }
         qp.q = -(qp.P * x + qp.A.transpose() * y + z);
         return qp.objective(x);
     }

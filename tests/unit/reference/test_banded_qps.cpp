@@ -1,11 +1,13 @@
 // Large banded convex QPs with a known optimum (planted_qp.h): smoothing problems of thousands of variables,
 // with second- and first-difference rows (the band structure of the Maros–Meszaros CONT and LISWET families),
-// a banded positive semidefinite P, and an objective scaled from 1e-6 to 1e4 — the optimum must come out
+// a banded positive semidefinite P, an objective scaled from 1e-9 to 1e6, weakly active (degenerate) and
+// nearly fixed (tight) bounds and rows — the optimum must come out
 // within 1e-7 relative whatever its size, and the solver must not give up on a convex feasible problem.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <string>
 #include <vector>
@@ -26,6 +28,8 @@ struct Banded {
     double scale;      // of the objective (P and q)
     double p_zeros;    // share of P's diagonal that is 0 (the curvature then comes from the band only)
     unsigned seed;
+    double degenerate = 0.0;  // share of active bounds and rows with a zero dual
+    double tight = 0.0;       // share of intervals 2e-7 (1 + |v|) wide around the optimum
 };
 
 QpProblem banded(const Banded& b, double& optimum) {
@@ -59,7 +63,7 @@ QpProblem banded(const Banded& b, double& optimum) {
     qp.P.setFromTriplets(p.begin(), p.end());
     Vector x(n);
     for (int j = 0; j < n; ++j) x[j] = std::sin(0.01 * j) + 0.3 * builder.normal(builder.rng);
-    builder.plant(qp, x, 0.05);
+    builder.plant(qp, x, 0.05, b.degenerate, b.tight);
     // Scaling P and q scales the planted duals with them: (x*, s y*, s z*) is the KKT point, f(x*) scales by s.
     qp.P *= b.scale;
     qp.q *= b.scale;
@@ -71,7 +75,9 @@ void solve_banded(const Banded& b) {
     double optimum = 0.0;
     const QpProblem qp = banded(b, optimum);
     SCOPED_TRACE(qp.name + " scale=" + std::to_string(b.scale) + " seed=" + std::to_string(b.seed));
-    const auto r = magmpc::reference::solve(qp);
+    magmpc::reference::Settings settings;
+    settings.verbose = std::getenv("BANDED_VERBOSE") != nullptr;
+    const auto r = magmpc::reference::solve(qp, settings);
     ASSERT_EQ(r.status, Status::kSolved) << r.message << " after " << r.iterations << " iterations";
     EXPECT_TRUE(magmpc::test::kkt_holds(qp, r, 1e-8, 1e-7));
     EXPECT_LE(std::abs(r.objective - optimum), 1e-7 * std::abs(optimum)) << "objective " << r.objective << ", optimum " << optimum;
@@ -90,6 +96,21 @@ TEST(BandedQp, SmallObjectivesKeepTheirRelativeAccuracy) {
     for (double scale : {1e-9, 1e-6, 1e-3}) solve_banded({2000, scale, 0.2, 31u});
 }
 
-TEST(BandedQp, LargeObjectives) { solve_banded({2000, 1e4, 0.2, 41u}); }
+TEST(BandedQp, LargeObjectives) {
+    for (double scale : {1e4, 1e6}) solve_banded({2000, scale, 0.2, 41u});
+}
+
+TEST(BandedQp, DegenerateAndTightBounds) {
+    for (unsigned seed = 50; seed < 53; ++seed) solve_banded({2000, 1.0, 0.2, seed, 0.3, 0.0});  // weakly active
+    for (unsigned seed = 53; seed < 56; ++seed) solve_banded({2000, 1.0, 0.2, seed, 0.0, 0.1});  // nearly fixed
+    for (unsigned seed = 56; seed < 58; ++seed) solve_banded({2000, 1.0, 0.2, seed, 0.3, 0.1});  // both
+}
+
+// Open (issue 29, item 6): both at once with the objective scaled end "primal residual stagnated" (1e-6 after
+// 66 iterations, 1e-3 after 42, 1e3 after 76) or "KKT factorisation failed" (1e6, after 72, μ having climbed to
+// 4e10 and back). Not in the suite's pass criteria; run with --gtest_also_run_disabled_tests.
+TEST(BandedQp, DISABLED_DegenerateAndTightBoundsScaled) {
+    for (double scale : {1e-6, 1e-3, 1e3, 1e6}) solve_banded({2000, scale, 0.2, 58u, 0.3, 0.1});
+}
 
 }  // namespace

@@ -264,7 +264,7 @@ void QemuLockstepBoard::reply(const std::vector<std::uint8_t>& to_board, std::ui
     const std::uint32_t head[3] = {control, stall_ms, static_cast<std::uint32_t>(to_board.size())};
     std::vector<std::uint8_t> buf(sizeof head + to_board.size());
     std::memcpy(buf.data(), head, sizeof head);
-    std::memcpy(buf.data() + sizeof head, to_board.data(), to_board.size());
+    if (!to_board.empty()) std::memcpy(buf.data() + sizeof head, to_board.data(), to_board.size());  // data() may be null
     std::size_t done = 0;
     while (done < buf.size()) {
         const ssize_t k = write(to_, buf.data() + done, buf.size() - done);

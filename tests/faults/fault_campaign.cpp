@@ -86,12 +86,6 @@ struct Sent {
     std::uint32_t stamp;  // pose: its stamp
 };
 
-const char* kind_name(std::size_t k) {
-    static const char* names[MAGMPC_LINK_ERROR_KINDS + 5] = {"oversize", "cobs", "short", "crc", "decode", "version", "type",
-                                                             "range", "direction", "future", "stale", "outlier"};
-    return k < std::size(names) ? names[k] : "?";
-}
-
 /// One run: the plan's faults injected, the invariants checked at every tick. `label` names the case in messages.
 Result run_case(const std::string& elf, const std::string& workdir, const faults::Plan& plan, const std::string& label,
                 std::uint64_t seed, double seconds, bool verbose) {
@@ -421,7 +415,7 @@ Result run_case(const std::string& elf, const std::string& workdir, const faults
         driver_check = (control & MAGMPC_LOCKSTEP_DRIVER_FAULT) != 0;
     }
     for (std::size_t k = 0; k < kinds_now.size(); ++k) {
-        r.rejected[kind_name(k)] = kinds_before[k] + kinds_now[k];
+        r.rejected[link::rejected_by_kind_name(k)] = kinds_before[k] + kinds_now[k];
     }
     r.replans = before_replans + last_counters[0];
     r.accepted = before_accepted + last_counters[1];

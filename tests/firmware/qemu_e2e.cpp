@@ -85,8 +85,6 @@ private:
 std::vector<std::uint32_t> by_kind(const magmpc_link_Telemetry& t) {
     return std::vector<std::uint32_t>(t.rejected_by_kind, t.rejected_by_kind + t.rejected_by_kind_count);
 }
-constexpr const char* kKindNames[] = {"oversize", "cobs", "short", "crc", "decode", "version", "type",
-                                      "range", "direction", "future", "stale", "outlier"};
 
 /// The benchmark circle (shared/BENCHMARK.md): radius 2 mm, 0.5 mm/s, samples at 1 s.
 std::array<float, 3> circle(int k) {
@@ -224,10 +222,10 @@ void scenario(Board& board, bool strict) {
                 const std::vector<std::uint32_t> kinds = by_kind(t);
                 const std::vector<std::pair<std::size_t, std::uint32_t>> expected = {{3, 1}, {1, 1}, {6, 1}, {7, 2}};
                 std::string seen;
-                bool exact = kinds.size() == std::size(kKindNames) && kinds_at_bad.size() == kinds.size();
+                bool exact = kinds.size() == MAGMPC_LINK_ERROR_KINDS + 5u && kinds_at_bad.size() == kinds.size();
                 for (std::size_t k = 0; k < kinds.size() && k < kinds_at_bad.size(); ++k) {
                     const std::uint32_t d = kinds[k] - kinds_at_bad[k];
-                    if (d) seen += std::string(" ") + kKindNames[k] + "=" + std::to_string(d);
+                    if (d) seen += std::string(" ") + link::rejected_by_kind_name(k) + "=" + std::to_string(d);
                     std::uint32_t want = 0;
                     for (const auto& [kind, n] : expected)
                         if (kind == k) want = n;

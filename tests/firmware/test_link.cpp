@@ -23,6 +23,14 @@ TEST(Link, FaultBitsByTheProtocolsNames) {
     EXPECT_EQ(magmpc::link::fault_names(32 | 2), "FAULT_COILS|bit 5");
 }
 
+TEST(Link, RejectionKindsByTelemetrysIndex) {  // the link's 7, then the application's 5 (firmware/app/app.h)
+    EXPECT_STREQ(magmpc::link::rejected_by_kind_name(0), "oversize");
+    EXPECT_STREQ(magmpc::link::rejected_by_kind_name(3), "crc");
+    EXPECT_STREQ(magmpc::link::rejected_by_kind_name(7), "range");
+    EXPECT_STREQ(magmpc::link::rejected_by_kind_name(11), "outlier");
+    EXPECT_STREQ(magmpc::link::rejected_by_kind_name(12), "?");
+}
+
 /// The board's clock seen through telemetry every 100 ms of host time, its crystal at `rate` × the host's, each
 /// frame delayed 1 ms + a jitter of up to 20 ms (every 13th up to 80 ms): the estimate is never ahead of the
 /// board, and once 2 s of frames are in, at most `lag_ms` behind. Returns the largest lag seen after 2 s.

@@ -1,5 +1,7 @@
 #include "link.h"
 
+#include <iterator>
+
 #include <array>
 #include <cstring>
 #include <nlohmann/json.hpp>
@@ -110,6 +112,13 @@ const char* reject_name(magmpc_link_event kind) {
         case MAGMPC_LINK_ERR_TYPE: return "type";
         default: return "none";
     }
+}
+
+const char* rejected_by_kind_name(std::size_t index) {
+    static const char* const application[] = {"range", "direction", "future", "stale", "outlier"};
+    if (index < MAGMPC_LINK_ERROR_KINDS) return reject_name(static_cast<magmpc_link_event>(-static_cast<int>(index) - 1));
+    index -= MAGMPC_LINK_ERROR_KINDS;
+    return index < std::size(application) ? application[index] : "?";
 }
 
 std::string to_json(const Frame& f) {

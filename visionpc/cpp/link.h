@@ -51,6 +51,11 @@ std::string fault_names(std::uint32_t faults);
 /// The name of a rejection kind ("crc", "cobs", …) for messages and logs.
 const char* reject_name(magmpc_link_event kind);
 
+/// The name of entry `index` of Telemetry.rejected_by_kind: the link's kinds (reject_name, at −err − 1), then
+/// the board application's ("range", "direction", "future", "stale", "outlier": firmware/app/app.h,
+/// MAGMPC_APP_REJECT_*); "?" past them.
+const char* rejected_by_kind_name(std::size_t index);
+
 /// A frame as one line of JSON (for logs and the CLI).
 std::string to_json(const Frame& frame);
 

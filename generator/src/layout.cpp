@@ -20,18 +20,23 @@ Layout layout_of(const Spec& spec) {
     const std::size_t r = spec.precision == Precision::kFloat32 ? 4 : 8;
     const long n = l.N, nx = l.NX, nu = l.NU, ncu = l.NCU, ncx = l.NCX;
     const long ellipsoid = std::max(1, rows.ellipsoid_count);
+    const LinearModel* lm = s.linear();
+    // the stages that carry linear cost terms, references and an affine term (1: a placeholder never read)
+    const long nq = lm && (lm->tracking || lm->affine) ? n : 1;
+    const long nt = lm && lm->tracking ? n + 1 : 1, na = lm && lm->affine ? n : 1;
+    const long nr = lm ? std::max(1, lm->rows_x() + lm->rows_u()) : 1;
     using RealT = RealType;
     {
         // The generated workspace: the solver's fields, the model's, then the settings.
         CLayout layout(r);
         if (s.solver.method == SolverMethod::kIpm) {
-            MAGMPC_IPM_TABLE(MAGMPC_GEN_GROUP, MAGMPC_GEN_FIELD, RealT, n, nx, nu, ncu, ncx)
+            MAGMPC_IPM_TABLE(MAGMPC_GEN_GROUP, MAGMPC_GEN_FIELD, RealT, n, nx, nu, ncu, ncx, nq)
         } else {
-            MAGMPC_ADMM_TABLE(MAGMPC_GEN_GROUP, MAGMPC_GEN_FIELD, RealT, n, nx, nu, ncu, ncx)
+            MAGMPC_ADMM_TABLE(MAGMPC_GEN_GROUP, MAGMPC_GEN_FIELD, RealT, n, nx, nu, ncu, ncx, nq)
         }
         if (s.linear()) {
             const long model_nx = s.nx();  // the API's bounds are in the model's states
-            MAGMPC_LINEAR_TABLE(MAGMPC_GEN_FIELD, RealT, n, model_nx, nu)
+            MAGMPC_LINEAR_TABLE(MAGMPC_GEN_FIELD, RealT, n, model_nx, nu, nt, na, nr)
         } else {
             const long obstacles = s.unicycle()->max_obstacles;
             MAGMPC_UNICYCLE_TABLE(MAGMPC_GEN_FIELD, RealT, n, obstacles)
@@ -50,9 +55,11 @@ Layout layout_of(const Spec& spec) {
         if (const LinearModel* m = s.linear()) {
             CLayout& layout = model;
             const long model_nx = m->nx;
-            MAGMPC_LINEAR_DATA_TABLE(MAGMPC_GEN_FIELD, RealT, model_nx, nu, ellipsoid)
-            // the spec's bounds, and an lti model's A and B
-            extra = r * static_cast<std::size_t>(2 * nu + 2 * model_nx + (m->time_varying ? 0 : model_nx * model_nx + model_nx * nu));
+            MAGMPC_LINEAR_DATA_TABLE(MAGMPC_GEN_FIELD, RealT, model_nx, nu, ellipsoid, nr)
+            // the spec's bounds, an lti model's A and B (and c), and the groups' tables (first row, count)
+            extra = r * static_cast<std::size_t>(2 * nu + 2 * model_nx + (m->time_varying ? 0 : model_nx * model_nx + model_nx * nu) +
+                                                 (m->affine && !m->time_varying ? model_nx : 0)) +
+                    (m->groups.empty() ? 0 : 2 * sizeof(int) * m->groups.size());
         } else {
             CLayout& layout = model;
             MAGMPC_UNICYCLE_DATA_TABLE(MAGMPC_GEN_FIELD, RealT, ellipsoid)

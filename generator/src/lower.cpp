@@ -35,19 +35,29 @@ StageRows stage_rows(const MpcSpec& s) {
     const int e = static_cast<int>(ellipsoid_rows(s).G.size());
     rows.ellipsoid_count = e;
     if (const LinearModel* m = s.linear()) {
-        const int rate = m->rate ? 1 : 0;
-        rows.ncu = MAGMPC_LINEAR_NCU(m->nu);
-        rows.ncx = MAGMPC_LINEAR_NCX(m->nx, e, m->nu, rate);
+        const int rate = m->rate ? 1 : 0, nrx = m->rows_x(), nru = m->rows_u();
+        rows.ncu = MAGMPC_LINEAR_NCU(m->nu, nru, rate);
+        rows.ncx = MAGMPC_LINEAR_NCX(m->nx, e, m->nu, nrx, nru, rate);
         rows.ellipsoid_first = MAGMPC_LINEAR_FIRST_ELLIPSOID(m->nx);
         rows.soft_x.assign(static_cast<std::size_t>(rows.ncx), m->soft_state);
         std::fill(rows.soft_x.begin() + rows.ellipsoid_first, rows.soft_x.begin() + rows.ellipsoid_first + e, s.terminal.soft);
-        if (rate) {  // the rate box is hard; the input bounds are the state rows on the input in force, last
-            rows.soft_u.assign(static_cast<std::size_t>(rows.ncu), 0.0);
-            rows.input_first = MAGMPC_LINEAR_FIRST_INPUT(m->nx, e);
+        rows.soft_u.assign(static_cast<std::size_t>(rows.ncu), rate ? 0.0 : m->soft_input);  // the rate box is hard
+        rows.input_first = MAGMPC_LINEAR_FIRST_INPUT(m->nx, e, nrx, nru, rate);
+        if (rate)  // the input bounds are the state rows on the input in force, last
             std::fill(rows.soft_x.begin() + rows.input_first, rows.soft_x.end(), m->soft_input);
-        } else {
-            rows.soft_u.assign(static_cast<std::size_t>(rows.ncu), m->soft_input);
-        }
+        // the groups' rows: state groups after the ellipsoid, input groups after the unit input rows (or, with
+        // rate terms, after the state groups, on the input in force)
+        int next_x = MAGMPC_LINEAR_FIRST_GROUP_X(m->nx, e), next_tail = next_x + nrx, next_u = m->nu;
+        for (const auto& g : m->groups)
+            for (std::size_t i = 0; i < g.coefficients.size(); ++i) {
+                int slot;
+                if (g.on_state) slot = rows.ncu + next_x++;
+                else if (rate) slot = rows.ncu + next_tail++;
+                else slot = next_u++;
+                rows.group_slot.push_back(slot);
+                if (slot < rows.ncu) rows.soft_u[static_cast<std::size_t>(slot)] = g.soft;
+                else rows.soft_x[static_cast<std::size_t>(slot - rows.ncu)] = g.soft;
+            }
         return rows;
     }
     const UnicycleModel& m = *s.unicycle();

@@ -166,6 +166,78 @@ void linear_context(const MpcSpec& s, const LinearModel& m, Precision p, data& c
                                      ? s.terminal.half_widths
                                      : std::vector<double>(static_cast<std::size_t>(m.nx), kNoBound),
                                  p));
+    // references, the affine term, and the sizes of the fields they need (1: a placeholder never read)
+    const int N = s.horizon;
+    ctx.set("tracking", m.tracking);
+    ctx.set("tracking_flag", m.tracking ? "1" : "0");
+    ctx.set("affine_flag", m.affine ? "1" : "0");
+    ctx.set("affine_lti", m.affine && !m.time_varying);
+    ctx.set("affine_ltv", m.affine && m.time_varying);
+    if (m.affine && !m.time_varying) ctx.set("affine_c", literals(m.c, p));
+    ctx.set("linear_cost_flag", m.tracking || m.affine ? "1" : "0");
+    ctx.set("NQ", std::to_string(m.tracking || m.affine ? N : 1));
+    ctx.set("NT", std::to_string(m.tracking ? N + 1 : 1));
+    ctx.set("NA", std::to_string(m.affine ? N : 1));
+    // the row groups: per row its coefficients, bounds, stages and place (magmpc/linear.h)
+    const StageRows rows = stage_rows(s);
+    const auto nxs = static_cast<std::size_t>(m.nx), nus = static_cast<std::size_t>(m.nu);
+    Matrix row_c, row_d;
+    std::vector<double> row_lo, row_hi;
+    std::vector<std::string> first_stage, last_stage, slot, is_state;
+    data groups{data::type::list};
+    int first = 0;
+    for (std::size_t g = 0; g < m.groups.size(); ++g) {
+        const RowGroup& group = m.groups[g];
+        const int count = static_cast<int>(group.coefficients.size());
+        for (int i = 0; i < count; ++i) {
+            const auto& coefficients = group.coefficients[static_cast<std::size_t>(i)];
+            row_c.push_back(group.on_state ? coefficients : std::vector<double>(nxs, 0.0));
+            row_d.push_back(group.on_state ? std::vector<double>(nus, 0.0) : coefficients);
+            row_lo.push_back(group.lo[static_cast<std::size_t>(i)]);
+            row_hi.push_back(group.hi[static_cast<std::size_t>(i)]);
+            first_stage.push_back(std::to_string(group.first_stage));
+            last_stage.push_back(std::to_string(group.last_stage));
+            slot.push_back(std::to_string(rows.group_slot[static_cast<std::size_t>(first + i)]));
+            is_state.push_back(group.on_state ? "1" : "0");
+        }
+        data d;
+        d.set("name", group.name);
+        d.set("NAME", upper(group.name));
+        d.set("index", std::to_string(g));
+        d.set("first", std::to_string(first));
+        d.set("last_row", std::to_string(first + count - 1));
+        d.set("count", std::to_string(count));
+        d.set("kind_text", group.on_state ? "C x_k" : "D u_k");
+        d.set("stages_text", group.first_stage == group.last_stage
+                                 ? "stage " + std::to_string(group.first_stage)
+                                 : "stages " + std::to_string(group.first_stage) + ".." + std::to_string(group.last_stage));
+        d.set("soft", group.soft > 0);
+        d.set("last", g + 1 == m.groups.size());
+        groups.push_back(d);
+        first += count;
+    }
+    if (m.groups.empty()) {  // one placeholder row, never read (MAGMPC_LINEAR_ROWS_X = _U = 0)
+        row_c.assign(1, std::vector<double>(nxs, 0.0));
+        row_d.assign(1, std::vector<double>(nus, 0.0));
+        row_lo = {0.0};
+        row_hi = {0.0};
+        first_stage = last_stage = slot = is_state = {"0"};
+    }
+    const auto ints = [](const std::vector<std::string>& v) { return join(v); };
+    ctx.set("groups", groups);
+    ctx.set("has_groups", !m.groups.empty());
+    ctx.set("groups_count", std::to_string(m.groups.size()));
+    ctx.set("rows_x", std::to_string(m.rows_x()));
+    ctx.set("rows_u", std::to_string(m.rows_u()));
+    ctx.set("NR", std::to_string(std::max(1, first)));
+    ctx.set("row_c", matrix_rows(row_c, p));
+    ctx.set("row_d", matrix_rows(row_d, p));
+    ctx.set("row_lo", literals(finite_bounds(row_lo), p));
+    ctx.set("row_hi", literals(finite_bounds(row_hi), p));
+    ctx.set("row_first_stage", ints(first_stage));
+    ctx.set("row_last_stage", ints(last_stage));
+    ctx.set("row_slot", ints(slot));
+    ctx.set("row_is_state", ints(is_state));
 }
 
 void unicycle_context(const MpcSpec& s, const UnicycleModel& m, Precision p, data& ctx) {

@@ -207,6 +207,8 @@ void parse_unicycle_constraints(const Reader& r, const YAML::Node& c, UnicycleMo
 }
 
 void parse_unicycle(const Reader& r, const YAML::Node& root, Precision precision, MpcSpec& s) {
+    if (root["tracking"])
+        r.fail(root["tracking"], "'tracking' belongs to the linear models: the unicycle always follows its reference (set_reference)");
     r.check_keys(root["model"], "model", {"type"});
     UnicycleModel m;
     if (root["length_unit"]) m.length_unit = r.choice(root["length_unit"], "length_unit", {"m", "mm"});
@@ -279,7 +281,7 @@ Spec parse_spec_document(const std::string& text, const std::string& file, const
         r.check_keys(root, "", {"name", "precision", "coils"});
     } else {
         r.check_keys(root, "", {"name", "precision", "length_unit", "model", "horizon", "sample_time", "weights",
-                                "constraints", "solver"});
+                                "constraints", "tracking", "solver"});
     }
     const YAML::Node name = r.required(root, "name", "");
     if (!name.IsScalar() || !yaml::is_prefix_name(name.Scalar()))

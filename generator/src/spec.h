@@ -80,7 +80,20 @@ struct UnicycleModel {
     bool has_workspace() const { return workspace_x.has_value(); }
 };
 
-/// A linear model: `ltv` (A_k, B_k at run time) or `lti` (A, B in the spec), regulated to the origin.
+/// A named group of general rows of a linear model: lo ≤ C x_k ≤ hi (a state group, stages 1..N) or
+/// lo ≤ D u_k ≤ hi (an input group, stages 0..N−1), on the stages first..last of its numbering; soft with an
+/// exact-penalty weight, or hard.
+struct RowGroup {
+    std::string name;
+    bool on_state = true;
+    Matrix coefficients;  ///< rows × nx (C) or rows × nu (D)
+    std::vector<double> lo, hi;  ///< ±infinity where there is none
+    double soft = 0.0;
+    int first_stage = 0, last_stage = 0;
+};
+
+/// A linear model: `ltv` (A_k, B_k at run time) or `lti` (A, B in the spec), regulated to the origin or
+/// tracking references set at run time.
 struct LinearModel {
     bool time_varying = true;
     int nx = 0, nu = 0;
@@ -93,6 +106,21 @@ struct LinearModel {
     /// (magmpc/linear.h). Bounds on Δu per second, one per input, ±infinity where there is none.
     bool rate = false;
     std::vector<double> rate_lo, rate_hi;
+    /// `tracking: true`: references x_r (N + 1) and u_r (N) set at run time (magmpc/linear.h).
+    bool tracking = false;
+    /// An affine term c in the dynamics: lti's constant `c:` in `model`, or ltv's `model.affine: true` (set at run time).
+    bool affine = false;
+    std::vector<double> c;  ///< lti: the constant (nx); empty for ltv
+    std::vector<RowGroup> groups;  ///< `constraints.rows`, in the spec's order
+    int rows_x() const { return count_rows(true); }
+    int rows_u() const { return count_rows(false); }
+
+private:
+    int count_rows(bool state) const {
+        int n = 0;
+        for (const auto& g : groups) n += g.on_state == state ? static_cast<int>(g.coefficients.size()) : 0;
+        return n;
+    }
 };
 
 struct MpcSpec {

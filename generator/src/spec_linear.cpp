@@ -1,10 +1,13 @@
 // The linear models of an MPC spec: `ltv` (nx, nu given; A_k, B_k set at run time) and `lti` (A, B in the
 // spec; P may come from the discrete algebraic Riccati equation). They regulate the state to the origin of
-// the user's coordinates: x_{k+1} = A_k x_k + B_k u_k, box bounds on every input and state (per stage at run
-// time if the user wishes), and a terminal set.
+// the user's coordinates, or track references set at run time (`tracking: true`): x_{k+1} = A_k x_k + B_k u_k
+// (+ c_k: `c:` in `model`, or `model.affine: true` for ltv), box bounds on every input and state and named groups of
+// general rows (`constraints.rows`; all bounds per stage at run time if the user wishes), and a terminal set.
 #include <Eigen/Dense>
 #include <complex>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 
@@ -57,11 +60,11 @@ double bound(const Reader& r, const YAML::Node& node, const std::string& path, b
 
 /// `lower` / `upper` lists of n bounds of a group (absent group or side: unbounded).
 void bounds(const Reader& r, const YAML::Node& group, const std::string& path, std::size_t n, std::vector<double>& lo,
-            std::vector<double>& hi) {
+            std::vector<double>& hi, const std::vector<std::string>& keys = {"lower", "upper", "soft"}) {
     lo.assign(n, -kInf);
     hi.assign(n, kInf);
     if (!group) return;
-    r.check_keys(group, path, {"lower", "upper", "soft"});
+    r.check_keys(group, path, keys);
     for (const bool upper : {false, true}) {
         const char* key = upper ? "upper" : "lower";
         const YAML::Node list = group[key];
@@ -76,6 +79,76 @@ void bounds(const Reader& r, const YAML::Node& group, const std::string& path, s
         if (lo[i] > hi[i])
             r.fail(group["lower"], "'" + path + "' entry " + std::to_string(i) + ": the lower bound " + Reader::number_text(lo[i]) +
                                        " exceeds the upper bound " + Reader::number_text(hi[i]));
+}
+
+/// A C identifier (a group's name becomes part of the generated API's names).
+bool is_identifier(const std::string& t) {
+    if (t.empty() || !(std::isalpha(static_cast<unsigned char>(t[0])) || t[0] == '_')) return false;
+    for (const char ch : t)
+        if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_')) return false;
+    return true;
+}
+
+/// `constraints.rows`: a list of groups, each {name, C or D, lower/upper, soft, stages}.
+std::vector<RowGroup> parse_row_groups(const Reader& r, const YAML::Node& list, int nx, int nu, int horizon,
+                                       const std::string& path) {
+    if (!list.IsSequence() || list.size() == 0) r.fail(list, "'" + path + "' must be a list of row groups");
+    std::vector<RowGroup> groups;
+    for (std::size_t g = 0; g < list.size(); ++g) {
+        const YAML::Node node = list[g];
+        const std::string at = path + "[" + std::to_string(g) + "]";
+        r.expect_map(node, at);
+        r.check_keys(node, at, {"name", "C", "D", "lower", "upper", "soft", "stages"});
+        RowGroup group;
+        group.name = r.text(r.required(node, "name", at), at + ".name");
+        if (!is_identifier(group.name))
+            r.fail(node["name"], "'" + at + ".name' must be a C identifier (letters, digits, '_'): it names the group in the generated API");
+        for (const auto& other : groups)
+            if (other.name == group.name) r.fail(node["name"], "'" + at + ".name': a second group named '" + group.name + "'");
+        if (node["C"] && node["D"])
+            r.fail(node["D"], "'" + at + "' has both C and D: a row coupling x_k and u_k is not supported yet (give a "
+                                        "group on the state, C, or on the input, D)");
+        if (!node["C"] && !node["D"]) r.fail(node, "'" + at + "' needs its rows: C (on the state) or D (on the input)");
+        group.on_state = static_cast<bool>(node["C"]);
+        const char* key = group.on_state ? "C" : "D";
+        const std::size_t width = static_cast<std::size_t>(group.on_state ? nx : nu);
+        const YAML::Node m = node[key];
+        if (!m.IsSequence() || m.size() == 0)
+            r.fail(m, "'" + at + "." + key + "' must be a non-empty list of rows of " + std::to_string(width) + " numbers");
+        for (std::size_t i = 0; i < m.size(); ++i) {
+            if (!m[i].IsSequence() || m[i].size() != width)
+                r.fail(m[i], "'" + at + "." + key + "[" + std::to_string(i) + "]' must be a row of " + std::to_string(width) +
+                                 " numbers (the " + (group.on_state ? "states" : "inputs") + ")");
+            group.coefficients.push_back(r.numbers(m[i], at + "." + key + "[" + std::to_string(i) + "]", width));
+            double norm = 0;
+            for (const double v : group.coefficients.back()) norm = std::max(norm, std::fabs(v));
+            if (!(norm > 0)) r.fail(m[i], "'" + at + "." + key + "[" + std::to_string(i) + "]' is a zero row: it constrains nothing");
+        }
+        if (!node["lower"] && !node["upper"]) r.fail(node, "'" + at + "' needs 'lower' and/or 'upper' bounds");
+        bounds(r, node, at, group.coefficients.size(), group.lo, group.hi, {"name", "C", "D", "lower", "upper", "soft", "stages"});
+        group.soft = parse_soft(r, node, at);
+        // stages: `all` (default), `terminal` (a state group: x_N only), or [first, last] in the group's numbering
+        const int lowest = group.on_state ? 1 : 0, highest = group.on_state ? horizon : horizon - 1;
+        group.first_stage = lowest;
+        group.last_stage = highest;
+        if (const YAML::Node st = node["stages"]) {
+            if (st.IsScalar() && st.Scalar() == "all") {
+            } else if (st.IsScalar() && st.Scalar() == "terminal") {
+                if (!group.on_state) r.fail(st, "'" + at + ".stages: terminal' is for a group on the state (C): an input has no terminal stage");
+                group.first_stage = horizon;
+            } else if (st.IsSequence() && st.size() == 2) {
+                const std::string range = std::to_string(lowest) + ".." + std::to_string(highest);
+                group.first_stage = r.integer(st[0], at + ".stages[0]", lowest, highest);
+                group.last_stage = r.integer(st[1], at + ".stages[1]", group.first_stage, highest);
+                (void)range;
+            } else {
+                r.fail(st, "'" + at + ".stages' must be all, terminal or [first, last] (" + (group.on_state ? "x_1..x_N: 1.." : "u_0..u_{N-1}: 0..") +
+                               std::to_string(highest) + ")");
+            }
+        }
+        groups.push_back(std::move(group));
+    }
+    return groups;
 }
 
 void reject_unicycle_keys(const Reader& r, const YAML::Node& root, const YAML::Node& constraints) {
@@ -186,7 +259,7 @@ void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Pr
     LinearModel lm;
     lm.time_varying = time_varying;
     if (!time_varying) {
-        r.check_keys(m, "model", {"type", "A", "B"});
+        r.check_keys(m, "model", {"type", "A", "B", "c"});
         lm.A = matrix(r, r.required(m, "A", "model"), "model.A", 0, 0);
         if (lm.A[0].size() != lm.A.size()) r.fail(m["A"], "'model.A' must be square (nx×nx)");
         lm.B = matrix(r, r.required(m, "B", "model"), "model.B", lm.A.size(), 0);
@@ -195,12 +268,18 @@ void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Pr
         if (lm.nx > kMaxDimension) r.fail(m["A"], "the state dimension must be 1.." + std::to_string(kMaxDimension));
         if (lm.nu > kMaxDimension) r.fail(m["B"], "the input dimension must be 1.." + std::to_string(kMaxDimension));
     } else {
-        r.check_keys(m, "model", {"type", "nx", "nu"});
+        r.check_keys(m, "model", {"type", "nx", "nu", "affine"});
         lm.nx = r.integer(r.required(m, "nx", "model"), "model.nx", 1, kMaxDimension);
         lm.nu = r.integer(r.required(m, "nu", "model"), "model.nu", 1, kMaxDimension);
+        if (m["affine"]) lm.affine = r.boolean(m["affine"], "model.affine");
+    }
+    if (!time_varying && m["c"]) {
+        lm.c = r.numbers(m["c"], "model.c", static_cast<std::size_t>(lm.nx));
+        lm.affine = std::any_of(lm.c.begin(), lm.c.end(), [](double v) { return v != 0.0; });
     }
     r.check_keys(root, "", {"name", "precision", "length_unit", "model", "horizon", "sample_time", "weights",
-                            "constraints", "solver"});
+                            "constraints", "tracking", "solver"});
+    if (root["tracking"]) lm.tracking = r.boolean(root["tracking"], "tracking");
     reject_unicycle_keys(r, root, root["constraints"]);
 
     parse_horizon(r, root, s);
@@ -233,7 +312,8 @@ void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Pr
     }
 
     const YAML::Node c = root["constraints"];
-    if (c) r.check_keys(c, "constraints", {"input", "input_rate", "state", "terminal"});
+    if (c) r.check_keys(c, "constraints", {"input", "input_rate", "state", "rows", "terminal"});
+    if (c && c["rows"]) lm.groups = parse_row_groups(r, c["rows"], lm.nx, lm.nu, s.horizon, "constraints.rows");
     // No constraints at all is allowed: an undefined node (a default YAML::Node is a defined null).
     const YAML::Node none(YAML::NodeType::Undefined);
     bounds(r, c ? c["input"] : none, "constraints.input", nu, lm.u_lo, lm.u_hi);
@@ -274,6 +354,9 @@ void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Pr
             if (t.half_widths[i] < lm.x_lo[i] || -t.half_widths[i] > lm.x_hi[i])
                 r.fail(c["terminal"]["half_widths"], "'constraints.terminal.half_widths' entry " + std::to_string(i) +
                                                          " leaves no terminal state inside 'constraints.state'");
+    if (lm.affine && t.kind == TerminalKind::kEllipsoid)
+        r.fail(c["terminal"], "an ellipsoidal terminal set is centred on the origin of x̂ = x − d (the affine term's shift): "
+                              "with an affine term give a terminal box or state bounds instead");
     s.model = std::move(lm);
     // Linear models are preconditioned on the board by default: their state scales are the user's.
     s.solver.scaling_iterations = 2;

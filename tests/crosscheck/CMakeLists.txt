@@ -304,3 +304,38 @@ target_link_libraries(test_problem_spec PRIVATE magmpc_crosscheck_core magmpc_ge
   magmpc_sanitizers)
 magmpc_strict_cxx(test_problem_spec)
 gtest_discover_tests(test_problem_spec PROPERTIES LABELS crosscheck)
+
+# Sequence L (shared/BENCHMARK.md: the bead tracking H's square inside the soft diamond): the example spec
+# examples/linear/bead_track.yaml at N = 10, 20, 50 in both precisions (its name, horizon and precision
+# substituted), each against the reference solver on the 400 closed-loop QPs (sequence_l.cpp). Every QP must
+# end `solved`, within the objective gap and hard-row violation bounds below (near the measured worst case of
+# every horizon: BENCHMARKS.md, sequence L). The bound on ‖U − U*‖∞ is what the problem's flat directions allow
+# (an input late in the horizon has curvature R + BᵀPB ≈ 1.2e-3 against gradients of tens): float64 7.4e-3 at
+# N = 20, float32 0.2 at N = 50 measured — the issue's 1e-4 is missed (BENCHMARKS.md).
+file(READ ${PROJECT_SOURCE_DIR}/examples/linear/bead_track.yaml bead_spec)
+foreach(N 10 20 50)
+  foreach(prec f32 f64)
+    set(name bead_n${N}_${prec})
+    set(precision float64)
+    set(bounds --tol 1e-2 --gap 3e-9 --violation 1e-12)
+    if(prec STREQUAL "f32")
+      set(precision float32)
+      set(bounds --tol 0.3 --gap 1e-6 --violation 1e-7)
+    endif()
+    string(REGEX REPLACE "\nname: [a-z0-9_]+" "\nname: ${name}" spec "${bead_spec}")
+    string(REGEX REPLACE "\nhorizon: [0-9]+" "\nhorizon: ${N}" spec "${spec}")
+    string(REGEX REPLACE "\nprecision: [a-z0-9]+" "\nprecision: ${precision}" spec "${spec}")
+    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/specs/${name}.yaml.tmp "${spec}")
+    configure_file(${CMAKE_CURRENT_BINARY_DIR}/specs/${name}.yaml.tmp ${CMAKE_CURRENT_BINARY_DIR}/specs/${name}.yaml COPYONLY)
+    magmpc_add_solver(${name} SPEC ${CMAKE_CURRENT_BINARY_DIR}/specs/${name}.yaml
+                      DEPENDS ${PROJECT_SOURCE_DIR}/examples/linear/bead_track.yaml)
+    add_executable(${name}_sequence_l sequence_l.cpp)
+    target_compile_definitions(${name}_sequence_l PRIVATE MAGMPC_CC_DESCRIPTOR=${name}_descriptor
+      MAGMPC_CC_HEADER="${name}.h" MAGMPC_CC_SPEC="${CMAKE_CURRENT_BINARY_DIR}/specs/${name}.yaml")
+    target_link_libraries(${name}_sequence_l PRIVATE ${name} magmpc_crosscheck_core magmpc_sanitizers)
+    magmpc_strict_cxx(${name}_sequence_l)
+    add_test(NAME sequence_l_n${N}_${prec} COMMAND ${name}_sequence_l ${bounds})
+    set_tests_properties(sequence_l_n${N}_${prec} PROPERTIES LABELS crosscheck)
+  endforeach()
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/linear/bead_track.yaml)

@@ -76,8 +76,25 @@ LinearQp build_linear_qp(const ProblemSpec& s, const LinearInstance& in) {
                 h.rate_rows.push_back({u_index(k, i), k == 0 ? -1 : u_index(k - 1, i), bound(lo + shift), bound(hi + shift)});
             }
 
+    // The groups' rows on the stages each names (C on x_k, k = 1..N; D on u_k, k = 0..N−1).
+    for (const auto& g : s.groups)
+        for (int k = g.on_state ? 1 : 0; k <= (g.on_state ? N : N - 1); ++k) {
+            if (k < g.first || k > g.last) continue;
+            for (std::size_t i = 0; i < g.coefficients.size(); ++i) {
+                GeneralRow row{{}, bound(g.lo[i]), bound(g.hi[i]), g.soft};
+                for (std::size_t j = 0; j < g.coefficients[i].size(); ++j) {
+                    const double a = g.coefficients[i][j];
+                    if (a == 0) continue;
+                    const int J = static_cast<int>(j);
+                    row.terms.emplace_back(g.on_state ? x_index(k, J) : u_index(k, J), a);
+                }
+                h.general_rows.push_back(row);
+            }
+        }
+
     int num_soft = 0;
     for (const auto& r : h.rows) num_soft += r.weight > 0 ? 1 : 0;
+    for (const auto& r : h.general_rows) num_soft += r.weight > 0 ? 1 : 0;
     const int n = nz + num_soft;
     std::vector<Eigen::Triplet<double>> tA;
     std::vector<double> lo, hi;
@@ -86,7 +103,8 @@ LinearQp build_linear_qp(const ProblemSpec& s, const LinearInstance& in) {
         // x_{k+1} − A_k x_k − B_k u_k = 0 (A_0 x_0 on the right-hand side for k = 0).
         const Eigen::MatrixXd& A = in.A[static_cast<std::size_t>(k)];
         const Eigen::MatrixXd& B = in.B[static_cast<std::size_t>(k)];
-        const Eigen::VectorXd rhs = k == 0 ? Eigen::VectorXd(A * in.x0) : Eigen::VectorXd::Zero(nx);
+        Eigen::VectorXd rhs = k == 0 ? Eigen::VectorXd(A * in.x0) : Eigen::VectorXd::Zero(nx);
+        if (!in.c.empty()) rhs += in.c[static_cast<std::size_t>(k)];
         for (int i = 0; i < nx; ++i) {
             tA.emplace_back(row + i, x_index(k + 1, i), 1.0);
             for (int j = 0; j < nu; ++j) tA.emplace_back(row + i, u_index(k, j), -B(i, j));
@@ -127,6 +145,26 @@ LinearQp build_linear_qp(const ProblemSpec& s, const LinearInstance& in) {
         hi.push_back(r.hi);
         ++row;
     }
+    for (const auto& r : h.general_rows) {
+        if (r.weight > 0) {  // w·dist(c z, [lo, hi]) with one slack, as the box rows above
+            for (const auto& [j, a] : r.terms) tA.emplace_back(row, j, a);
+            tA.emplace_back(row, slack, 1.0);
+            lo.push_back(r.lo);
+            hi.push_back(kInf);
+            ++row;
+            for (const auto& [j, a] : r.terms) tA.emplace_back(row, j, a);
+            tA.emplace_back(row, slack, -1.0);
+            lo.push_back(-kInf);
+            hi.push_back(r.hi);
+            ++row;
+            q[slack++] = r.weight;
+        } else {
+            for (const auto& [j, a] : r.terms) tA.emplace_back(row, j, a);
+            lo.push_back(r.lo);
+            hi.push_back(r.hi);
+            ++row;
+        }
+    }
     std::vector<Eigen::Triplet<double>> tP;
     const Eigen::MatrixXd Q = eigen(s.Q), P = eigen(s.P), R = eigen(s.R);
     if (s.rate) {
@@ -156,6 +194,17 @@ LinearQp build_linear_qp(const ProblemSpec& s, const LinearInstance& in) {
             for (int j = 0; j < nx; ++j)
                 if (W(i, j) != 0) tP.emplace_back(x_index(k, i), x_index(k, j), W(i, j));
     }
+    // Tracking: ½(z − z_r)ᵀH(z − z_r) = ½zᵀHz − (H z_r)ᵀz + constant, per stage.
+    if (!in.u_ref.empty())
+        for (int k = 0; k < N; ++k) {
+            const Eigen::VectorXd g = -R * in.u_ref[static_cast<std::size_t>(k)];
+            for (int i = 0; i < nu; ++i) q[u_index(k, i)] += g[i];
+        }
+    if (!in.x_ref.empty())
+        for (int k = 1; k <= N; ++k) {
+            const Eigen::VectorXd g = -(k == N ? P : Q) * in.x_ref[static_cast<std::size_t>(k)];
+            for (int i = 0; i < nx; ++i) q[x_index(k, i)] += g[i];
+        }
     h.qp = assemble_qp(n, nz, tP, tA, q, lo, hi);
     return h;
 }
@@ -165,6 +214,7 @@ Eigen::VectorXd rollout(const LinearQp& h, const LinearInstance& in, const Eigen
     Eigen::VectorXd x = in.x0;
     for (int k = 0; k < h.N; ++k) {
         x = in.A[static_cast<std::size_t>(k)] * x + in.B[static_cast<std::size_t>(k)] * U.segment(h.nu * k, h.nu);
+        if (!in.c.empty()) x += in.c[static_cast<std::size_t>(k)];
         X.segment(h.nx * k, h.nx) = x;
     }
     return X;
@@ -180,6 +230,12 @@ double linear_violation(const ProblemSpec& s, const LinearQp& h, const LinearIns
     for (const auto& r : h.rate_rows) {
         const double d = z[r.index] - (r.previous >= 0 ? z[r.previous] : 0.0);
         worst = std::max({worst, d - r.hi, r.lo - d});
+    }
+    for (const auto& r : h.general_rows) {
+        if (r.weight > 0) continue;
+        double v = 0;
+        for (const auto& [j, a] : r.terms) v += a * z[j];
+        worst = std::max({worst, v - r.hi, r.lo - v});
     }
     if (s.terminal == TerminalSet::kEllipsoid) {
         const Eigen::VectorXd xN = z.segment(h.terminal_index, h.nx);

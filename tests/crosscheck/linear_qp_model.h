@@ -27,6 +27,15 @@ struct LinearInstance {
     Eigen::VectorXd x0;
     std::optional<StageBounds> bounds;  ///< replaces the spec's when set
     std::optional<Eigen::VectorXd> u_prev;  ///< rate terms: the input in force (set_previous_input); none: forgotten
+    std::vector<Eigen::VectorXd> x_ref, u_ref;  ///< tracking: x_r,0..N and u_r,0..N−1 (empty: zero)
+    std::vector<Eigen::VectorXd> c;             ///< the affine term c_0..c_{N−1} (empty: zero; lti: the spec's)
+};
+
+/// A general row of a group: lo ≤ Σ coefficient · z[index] ≤ hi, soft with `weight` (0: hard).
+struct GeneralRow {
+    std::vector<std::pair<int, double>> terms;
+    double lo, hi;
+    double weight;
 };
 
 struct LinearRow {
@@ -46,6 +55,7 @@ struct LinearQp {
     int N = 0, nx = 0, nu = 0;
     std::vector<LinearRow> rows;  ///< every bound row on z (the terminal box intersected in)
     std::vector<RateRow> rate_rows;  ///< after `rows` in the QP's rows
+    std::vector<GeneralRow> general_rows;  ///< the groups' rows, after the rate rows
     int terminal_index = 0;       ///< index of x_N in z
 };
 

@@ -155,6 +155,33 @@ ProblemSpec read_problem_spec(const std::string& path) {
     bounds("input_rate", s.nu, s.rate_lo, s.rate_hi, hard);
     s.S = w["rate"] ? weight(w["rate"], s.nu) : Matrix(static_cast<std::size_t>(s.nu), std::vector<double>(static_cast<std::size_t>(s.nu), 0.0));
     s.rate = w["rate"] || (c && c["input_rate"]);
+    s.tracking = root["tracking"] && root["tracking"].as<bool>();
+    if (s.model == ModelType::kLti && root["model"]["c"]) {
+        s.c = numbers(root["model"]["c"]);
+        for (const double v : s.c) s.affine = s.affine || v != 0.0;
+    }
+    if (s.model == ModelType::kLtv && root["model"]["affine"]) s.affine = root["model"]["affine"].as<bool>();
+    if (c && c["rows"])
+        for (const auto& g : c["rows"]) {
+            RowGroupSpec group;
+            group.name = g["name"].as<std::string>();
+            group.on_state = static_cast<bool>(g["C"]);
+            group.coefficients = rows_of(group.on_state ? g["C"] : g["D"]);
+            const auto n = group.coefficients.size();
+            group.lo = g["lower"] ? numbers(g["lower"]) : std::vector<double>(n, -kInf);
+            group.hi = g["upper"] ? numbers(g["upper"]) : std::vector<double>(n, kInf);
+            group.soft = soft_weight(g);
+            group.first = group.on_state ? 1 : 0;
+            group.last = group.on_state ? s.horizon : s.horizon - 1;
+            if (const YAML::Node st = g["stages"]) {
+                if (st.IsScalar() && st.as<std::string>() == "terminal") group.first = s.horizon;
+                else if (st.IsSequence()) {
+                    group.first = st[0].as<int>();
+                    group.last = st[1].as<int>();
+                }
+            }
+            s.groups.push_back(group);
+        }
     return s;
 }
 

@@ -23,6 +23,17 @@ struct Interval {
     double lo, hi;
 };
 
+/// A group of general rows of a linear spec: lo ≤ C x_k ≤ hi (stages 1..N) or lo ≤ D u_k ≤ hi (stages 0..N−1),
+/// on stages first..last of its own numbering.
+struct RowGroupSpec {
+    std::string name;
+    bool on_state = true;
+    Matrix coefficients;
+    std::vector<double> lo, hi;
+    double soft = 0;
+    int first = 0, last = 0;
+};
+
 struct ProblemSpec {
     std::string file, name;
     bool float32 = true;
@@ -53,6 +64,10 @@ struct ProblemSpec {
     std::vector<double> u_lo, u_hi, x_lo, x_hi;
     double soft_state = 0;
     std::vector<double> rate_lo, rate_hi;  // linear with rate terms: bounds on (u_k − u_{k-1}) / T per input
+    bool tracking = false;              // references set at run time
+    bool affine = false;                // an affine term in the dynamics (lti: c below; ltv: at run time)
+    std::vector<double> c;              // lti's affine term
+    std::vector<RowGroupSpec> groups;   // constraints.rows
 
     bool has_workspace() const { return workspace_x.has_value(); }
     bool is_linear() const { return model != ModelType::kUnicycle; }

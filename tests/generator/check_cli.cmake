@@ -60,8 +60,11 @@ function(check_generation spec name hash_label abi_guard)
   endif()
 endfunction()
 
-check_generation("${DATA}/specs/valid.yaml" gen_test "spec FNV-1a 64" "#if MAGMPC_RUNTIME_ABI != 6")
-check_generation("${LINEAR_SPEC}" dint "spec FNV-1a 64" "#if MAGMPC_RUNTIME_ABI != 6")
+# the runtime's ABI number, from its one home
+file(STRINGS "${DATA}/../../runtime/include/magmpc/mpc_layout.h" abi_line REGEX "^#define MAGMPC_RUNTIME_ABI [0-9]+")
+string(REGEX REPLACE ".* ([0-9]+)$" "\\1" runtime_abi "${abi_line}")
+check_generation("${DATA}/specs/valid.yaml" gen_test "spec FNV-1a 64" "#if MAGMPC_RUNTIME_ABI != ${runtime_abi}")
+check_generation("${LINEAR_SPEC}" dint "spec FNV-1a 64" "#if MAGMPC_RUNTIME_ABI != ${runtime_abi}")
 # A coil spec: its hash covers the spec and its data, its guard is the coil runtime's.
 get_filename_component(coil_name "${COIL_SPEC}" NAME_WE)
 check_generation("${COIL_SPEC}" ${coil_name} "spec and data FNV-1a 64" "#if MAGMPC_COILS_ABI != 3")

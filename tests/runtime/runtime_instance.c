@@ -20,7 +20,7 @@ typedef struct test_info {
     int polished;
 } test_info;
 typedef struct test_workspace {
-    MAGMPC_ADMM_FIELDS(double, 2, 3, 2, 2, 1)
+    MAGMPC_ADMM_FIELDS(double, 2, 3, 2, 2, 1, 1)
     MAGMPC_UNICYCLE_FIELDS(double, 2, 1)
     test_settings settings;
 } test_workspace;
@@ -38,6 +38,7 @@ typedef struct test_workspace {
 #define MAGMPC_RATE 0
 #define MAGMPC_MODEL_NX 3
 #define MAGMPC_SOFT_ROWS 1
+#define MAGMPC_LINEAR_COST 0
 #define MAGMPC_ELLIPSOID_FIRST 0
 #define MAGMPC_ELLIPSOID_COUNT 0
 #define MAGMPC_INELASTIC_X_FIRST MAGMPC_NCX

@@ -14,6 +14,7 @@
  *                               terms), the same meaning as the generated <PREFIX>_QP_NX; <PREFIX>_NX is the model's
  *   MAGMPC_NCU, MAGMPC_NCX      input rows and state rows per stage
  *   MAGMPC_SOFT_ROWS            1: some row has a soft (exact-penalty) weight; 0: the soft tests fold away
+ *   MAGMPC_LINEAR_COST          1: the cost has linear terms qp.q, qp.r per stage (tracking); 0: they fold away
  *   MAGMPC_ELLIPSOID_FIRST      first row of the terminal ellipsoid among the last stage's state rows
  *   MAGMPC_ELLIPSOID_COUNT      its rows (0: no ellipsoid; then FIRST is 0)
  *   MAGMPC_INELASTIC_X_FIRST    state rows from this index on need no elastic slack (the rows on the input in
@@ -26,7 +27,10 @@
  * Its model (part UNICYCLE: magmpc/unicycle_impl.h; part LINEAR: magmpc/linear_impl.h)
  *   unicycle: MAGMPC_MAX_OBSTACLES (≥ 0), MAGMPC_UNICYCLE_TURNING, MAGMPC_UNICYCLE_WORKSPACE,
  *             MAGMPC_UNICYCLE_TERMINAL_BOX (each 0 or 1)
- *   linear:   MAGMPC_LINEAR_TIME_VARYING (1: ltv, the dynamics set at run time; 0: lti, the spec's)
+ *   linear:   MAGMPC_LINEAR_TIME_VARYING (1: ltv, the dynamics set at run time; 0: lti, the spec's),
+ *             MAGMPC_LINEAR_TRACKING (1: references x_r, u_r set at run time), MAGMPC_LINEAR_AFFINE (1: an
+ *             affine term c_k in the dynamics), MAGMPC_LINEAR_ROWS_X and MAGMPC_LINEAR_ROWS_U (the general rows
+ *             of the state and of the input groups, each ≥ 0); MAGMPC_LINEAR_COST is TRACKING or AFFINE
  * A coil mapping (part COILS: magmpc/coils_impl.h)
  *   MAGMPC_COILS_NC, MAGMPC_COILS_NT   coils, terms of the field model
  *   MAGMPC_COILS_MODEL                 MAGMPC_COILS_MODEL_DIPOLE, _POLY or _MULTIPOLE (magmpc/coils_layout.h)
@@ -75,6 +79,9 @@
 #endif
 #ifndef MAGMPC_SOFT_ROWS
 #error "magmpc instance: define MAGMPC_SOFT_ROWS (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_LINEAR_COST
+#error "magmpc instance: define MAGMPC_LINEAR_COST (magmpc/instance.h)"
 #endif
 #ifndef MAGMPC_ELLIPSOID_FIRST
 #error "magmpc instance: define MAGMPC_ELLIPSOID_FIRST (magmpc/instance.h)"
@@ -133,6 +140,21 @@
 #define MAGMPC_INSTANCE_LINEAR_CHECKED
 #ifndef MAGMPC_LINEAR_TIME_VARYING
 #error "magmpc instance: define MAGMPC_LINEAR_TIME_VARYING (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_LINEAR_TRACKING
+#error "magmpc instance: define MAGMPC_LINEAR_TRACKING (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_LINEAR_AFFINE
+#error "magmpc instance: define MAGMPC_LINEAR_AFFINE (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_LINEAR_ROWS_X
+#error "magmpc instance: define MAGMPC_LINEAR_ROWS_X (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_LINEAR_ROWS_U
+#error "magmpc instance: define MAGMPC_LINEAR_ROWS_U (magmpc/instance.h)"
+#endif
+#if MAGMPC_LINEAR_COST != (MAGMPC_LINEAR_TRACKING || MAGMPC_LINEAR_AFFINE)
+#error "magmpc instance: MAGMPC_LINEAR_COST is 1 exactly when there are references or an affine term"
 #endif
 #endif /* part LINEAR */
 

@@ -16,12 +16,15 @@
 #include "magmpc/mpc_api.h"
 
 /* The spec's bounds (±MAGMPC_INFINITY_BOUND: none) on every stage; with an lti model its A and B (row-major,
-   NX × NX and NX × NU) on every stage, with an ltv one zero dynamics until set_dynamics. */
+   NX × NX and NX × NU) and affine term c (NX, or NULL) on every stage, with an ltv one zero dynamics until
+   set_dynamics (and a zero affine term until set_affine); zero references. */
 static int magmpc_linear_api_init(MAGMPC_WS_T* ws, const MAGMPC_SETTINGS_T* settings, const MAGMPC_SETTINGS_T* defaults,
                                   const magmpc_linear_data* d, const magmpc_real u_lo[MAGMPC_NU],
                                   const magmpc_real u_hi[MAGMPC_NU], const magmpc_real x_lo[MAGMPC_MODEL_NX],
-                                  const magmpc_real x_hi[MAGMPC_MODEL_NX], const magmpc_real* A, const magmpc_real* B) {
+                                  const magmpc_real x_hi[MAGMPC_MODEL_NX], const magmpc_real* A, const magmpc_real* B,
+                                  const magmpc_real* c) {
     int k, i;
+    (void)c;
 #if MAGMPC_LINEAR_TIME_VARYING
     int j;
     (void)A;
@@ -49,6 +52,17 @@ static int magmpc_linear_api_init(MAGMPC_WS_T* ws, const MAGMPC_SETTINGS_T* sett
         magmpc_rate_set_dynamics(ws, k, A, B);
 #endif
     }
+#if MAGMPC_LINEAR_TRACKING
+    for (k = 0; k <= MAGMPC_N; ++k) {
+        for (i = 0; i < MAGMPC_MODEL_NX; ++i) ws->reference_x[k][i] = 0;
+        for (i = 0; i < MAGMPC_NU; ++i) ws->reference_u[k][i] = 0;
+    }
+#endif
+#if MAGMPC_LINEAR_AFFINE
+    for (k = 0; k < MAGMPC_N; ++k)
+        for (i = 0; i < MAGMPC_MODEL_NX; ++i) ws->affine[k][i] = c ? c[i] : MAGMPC_R(0.0);
+#endif
+    magmpc_linear_default_row_bounds(ws, d);
     for (i = 0; i < MAGMPC_NU; ++i) ws->previous_input[i] = 0;
     ws->has_previous_input = 0;
     ws->has_dynamics = !MAGMPC_LINEAR_TIME_VARYING;
@@ -67,6 +81,56 @@ static int magmpc_linear_api_set_dynamics(MAGMPC_WS_T* ws, const magmpc_real A[M
         return MAGMPC_ERROR_BAD_INPUT;
     for (k = 0; k < MAGMPC_N; ++k) magmpc_rate_set_dynamics(ws, k, &A[k][0][0], &B[k][0][0]);
     ws->has_dynamics = 1;
+    return MAGMPC_OK;
+}
+#endif
+
+#if MAGMPC_LINEAR_TRACKING
+/* The references: x_r[0..N] (x_r[0] unused: x_0 is measured) and u_r[0..N−1]; a NULL one is zero. */
+static int magmpc_linear_api_set_reference(MAGMPC_WS_T* ws, const magmpc_real x_r[MAGMPC_N + 1][MAGMPC_MODEL_NX],
+                                           const magmpc_real u_r[MAGMPC_N][MAGMPC_NU]) {
+    int k, i;
+    if (!ws) return MAGMPC_ERROR_BAD_INPUT;
+    if ((x_r && !magmpc_linear_all_finite((MAGMPC_N + 1) * MAGMPC_MODEL_NX, &x_r[0][0])) ||
+        (u_r && !magmpc_linear_all_finite(MAGMPC_N * MAGMPC_NU, &u_r[0][0])))
+        return MAGMPC_ERROR_BAD_INPUT;
+    for (k = 0; k <= MAGMPC_N; ++k) {
+        for (i = 0; i < MAGMPC_MODEL_NX; ++i) ws->reference_x[k][i] = x_r ? x_r[k][i] : MAGMPC_R(0.0);
+        for (i = 0; i < MAGMPC_NU; ++i) ws->reference_u[k][i] = u_r && k < MAGMPC_N ? u_r[k][i] : MAGMPC_R(0.0);
+    }
+    return MAGMPC_OK;
+}
+#endif
+
+#if MAGMPC_LINEAR_AFFINE && MAGMPC_LINEAR_TIME_VARYING
+/* The affine term c_k of the dynamics, k = 0..N−1; NULL is zero. */
+static int magmpc_linear_api_set_affine(MAGMPC_WS_T* ws, const magmpc_real c[MAGMPC_N][MAGMPC_MODEL_NX]) {
+    int k, i;
+    if (!ws) return MAGMPC_ERROR_BAD_INPUT;
+    if (c && !magmpc_linear_all_finite(MAGMPC_N * MAGMPC_MODEL_NX, &c[0][0])) return MAGMPC_ERROR_BAD_INPUT;
+    for (k = 0; k < MAGMPC_N; ++k)
+        for (i = 0; i < MAGMPC_MODEL_NX; ++i) ws->affine[k][i] = c ? c[k][i] : MAGMPC_R(0.0);
+    return MAGMPC_OK;
+}
+#endif
+
+#if MAGMPC_LINEAR_ROWS_X + MAGMPC_LINEAR_ROWS_U > 0
+/* One group's bounds: group g of `groups` (its rows first[g] .. first[g] + rows[g] − 1); lo, hi hold N × rows[g]
+   bounds, stage-major (QP stage k: x_{k+1} for a state group, u_k for an input group; ignored on stages the
+   group does not name). */
+static int magmpc_linear_api_set_row_bounds(MAGMPC_WS_T* ws, int g, int groups, const int* first_row, const int* rows,
+                                            const magmpc_real* lo, const magmpc_real* hi) {
+    int k, i, first, count;
+    if (!ws || !lo || !hi || g < 0 || g >= groups) return MAGMPC_ERROR_BAD_INPUT;
+    first = first_row[g];
+    count = rows[g];
+    if (first < 0 || count <= 0 || first + count > MAGMPC_LINEAR_GROUP_ROWS_) return MAGMPC_ERROR_BAD_INPUT;
+    if (!magmpc_linear_bounds_valid(MAGMPC_N * count, lo, hi)) return MAGMPC_ERROR_BAD_INPUT;
+    for (k = 0; k < MAGMPC_N; ++k)
+        for (i = 0; i < count; ++i) {
+            ws->bound_row_lo[k][first + i] = magmpc_linear_bound(lo[k * count + i]);
+            ws->bound_row_hi[k][first + i] = magmpc_linear_bound(hi[k * count + i]);
+        }
     return MAGMPC_OK;
 }
 #endif
@@ -148,7 +212,12 @@ static int magmpc_linear_api_get_trajectory(const MAGMPC_WS_T* ws, magmpc_real x
     if (!ws || !x || !u) return MAGMPC_ERROR_BAD_INPUT;
     for (i = 0; i < MAGMPC_MODEL_NX; ++i) x[0][i] = ws->qp.x0[i];
     for (k = 0; k < MAGMPC_N; ++k) {
-        for (i = 0; i < MAGMPC_MODEL_NX; ++i) x[k + 1][i] = ws->iterate.x[k][i];
+        for (i = 0; i < MAGMPC_MODEL_NX; ++i) {
+            x[k + 1][i] = ws->iterate.x[k][i];
+#if MAGMPC_LINEAR_AFFINE
+            x[k + 1][i] += ws->shift[k][i]; /* x = x̂ + d */
+#endif
+        }
         for (i = 0; i < MAGMPC_NU; ++i) u[k][i] = magmpc_rate_input(ws, k, i);
     }
     return MAGMPC_OK;

@@ -12,14 +12,22 @@
    rate terms (magmpc/instance.h, magmpc/qp/rate.h). */
 #define MAGMPC_INSTANCE_PART_LINEAR
 #include "magmpc/instance.h"
-#if MAGMPC_NCX != MAGMPC_LINEAR_NCX(MAGMPC_MODEL_NX, MAGMPC_ELLIPSOID_COUNT, MAGMPC_NU, MAGMPC_RATE)
+#if MAGMPC_NCX != MAGMPC_LINEAR_NCX(MAGMPC_MODEL_NX, MAGMPC_ELLIPSOID_COUNT, MAGMPC_NU, MAGMPC_LINEAR_ROWS_X, MAGMPC_LINEAR_ROWS_U, MAGMPC_RATE)
 #error "magmpc/linear_impl.h: MAGMPC_NCX must be MAGMPC_LINEAR_NCX of this layout"
 #endif
-enum { MAGMPC_LINEAR_INPUT0_ = MAGMPC_LINEAR_FIRST_INPUT(MAGMPC_MODEL_NX, MAGMPC_ELLIPSOID_COUNT) };
+#if MAGMPC_NCU != MAGMPC_LINEAR_NCU(MAGMPC_NU, MAGMPC_LINEAR_ROWS_U, MAGMPC_RATE)
+#error "magmpc/linear_impl.h: MAGMPC_NCU must be MAGMPC_LINEAR_NCU of this layout"
+#endif
+enum {
+    MAGMPC_LINEAR_INPUT0_ = MAGMPC_LINEAR_FIRST_INPUT(MAGMPC_MODEL_NX, MAGMPC_ELLIPSOID_COUNT, MAGMPC_LINEAR_ROWS_X,
+                                                      MAGMPC_LINEAR_ROWS_U, MAGMPC_RATE),
+    MAGMPC_LINEAR_GROUP_ROWS_ = MAGMPC_LINEAR_ROWS_X + MAGMPC_LINEAR_ROWS_U,
+    MAGMPC_LINEAR_NR_ = MAGMPC_LINEAR_GROUP_ROWS_ > 0 ? MAGMPC_LINEAR_GROUP_ROWS_ : 1
+};
 
 /* Spec constants of a linear problem (flash), fields as in magmpc/linear.h. */
 typedef struct magmpc_linear_data {
-    MAGMPC_LINEAR_DATA_TABLE(MAGMPC_DECLARE_FIELD, magmpc_real, MAGMPC_MODEL_NX, MAGMPC_NU, MAGMPC_ELLIPSOID_ROWS_)
+    MAGMPC_LINEAR_DATA_TABLE(MAGMPC_DECLARE_FIELD, magmpc_real, MAGMPC_MODEL_NX, MAGMPC_NU, MAGMPC_ELLIPSOID_ROWS_, MAGMPC_LINEAR_NR_)
 } magmpc_linear_data;
 
 /* 1 when every value is finite. */
@@ -48,30 +56,133 @@ static magmpc_real magmpc_linear_bound(magmpc_real b) {
 }
 
 /* The constant rows: unit input rows on every stage (on u_k, or on Δu_k with rate terms), unit rows on the
-   model's states, the ellipsoid rows on the last stage, and with rate terms unit rows on the input in force. */
+   model's states, the ellipsoid rows on the last stage, the groups' rows (C on x_{k+1}; D on u_k: an input row,
+   or with rate terms a state row on the input in force), and with rate terms unit rows on the input in force. */
 static void magmpc_linear_set_rows(MAGMPC_WS_T* w, const magmpc_linear_data* d) {
-    enum { N = MAGMPC_N, NXM = MAGMPC_MODEL_NX, NX = MAGMPC_NX, NU = MAGMPC_NU, NCX = MAGMPC_NCX };
+    enum { N = MAGMPC_N, NXM = MAGMPC_MODEL_NX, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
     int k, r, i;
     for (k = 0; k < N; ++k) {
-        for (r = 0; r < NU; ++r)
+        for (r = 0; r < NCU; ++r)
             for (i = 0; i < NU; ++i) w->qp.F[k][r][i] = r == i ? MAGMPC_R(1.0) : MAGMPC_R(0.0);
         for (r = 0; r < NCX; ++r)
             for (i = 0; i < NX; ++i) {
                 magmpc_real g = r == i ? MAGMPC_R(1.0) : MAGMPC_R(0.0);
-                if (r >= NXM && r < MAGMPC_LINEAR_INPUT0_) g = k == N - 1 && i < NXM ? d->root_p[r - NXM][i] : MAGMPC_R(0.0);
+                if (r >= NXM && r < NXM + MAGMPC_ELLIPSOID_COUNT)
+                    g = k == N - 1 && i < NXM ? d->root_p[r - NXM][i] : MAGMPC_R(0.0);
+                else if (r >= NXM && r < MAGMPC_LINEAR_INPUT0_) g = MAGMPC_R(0.0); /* a group's row: below */
                 if (r >= MAGMPC_LINEAR_INPUT0_) g = i == NXM + (r - MAGMPC_LINEAR_INPUT0_) ? MAGMPC_R(1.0) : MAGMPC_R(0.0);
                 w->qp.G[k][r][i] = g;
             }
+        for (r = 0; r < MAGMPC_LINEAR_GROUP_ROWS_; ++r) {
+            const int slot = d->row_slot[r];
+            if (slot < NCU) { /* an input row: D u_k */
+                for (i = 0; i < NU; ++i) w->qp.F[k][slot][i] = d->row_d[r][i];
+            } else if (d->row_is_state[r]) {
+                for (i = 0; i < NXM; ++i) w->qp.G[k][slot - NCU][i] = d->row_c[r][i]; /* C x_{k+1} */
+            } else {
+                for (i = 0; i < NU; ++i) w->qp.G[k][slot - NCU][NX - NU + i] = d->row_d[r][i]; /* D u_k on the tail */
+            }
+        }
     }
 }
 
+/* The groups' rows on every stage: the spec's bounds on the stages each names, none elsewhere. */
+static void magmpc_linear_default_row_bounds(MAGMPC_WS_T* w, const magmpc_linear_data* d) {
+    int k, r;
+    for (k = 0; k < MAGMPC_N; ++k)
+        for (r = 0; r < MAGMPC_LINEAR_NR_; ++r) {
+            w->bound_row_lo[k][r] = -MAGMPC_INFINITY_BOUND;
+            w->bound_row_hi[k][r] = MAGMPC_INFINITY_BOUND;
+            if (r < MAGMPC_LINEAR_GROUP_ROWS_) {
+                w->bound_row_lo[k][r] = d->row_lo[r];
+                w->bound_row_hi[k][r] = d->row_hi[r];
+            }
+        }
+}
+
+/* 1 when group row r holds on QP stage k (x_{k+1} for a state row, u_k for an input row). */
+static int magmpc_linear_row_holds(const magmpc_linear_data* d, int r, int k) {
+    const int stage = d->row_is_state[r] ? k + 1 : k;
+    return stage >= d->row_first_stage[r] && stage <= d->row_last_stage[r];
+}
+
+/* The value of row slot `slot` (a state row) of stage k at the shift d_{k+1}: G x with x = (d_{k+1}, 0). */
+static magmpc_real magmpc_linear_row_shift(const MAGMPC_WS_T* w, int k, int slot) {
+#if MAGMPC_LINEAR_AFFINE
+    magmpc_real v = MAGMPC_R(0.0);
+    int i;
+    for (i = 0; i < MAGMPC_MODEL_NX; ++i) v += w->qp.G[k][slot][i] * w->shift[k][i];
+    return v;
+#else
+    (void)w;
+    (void)k;
+    (void)slot;
+    return MAGMPC_R(0.0);
+#endif
+}
+
+/* A bound moved by `by`, kept "none" when it is none. */
+static magmpc_real magmpc_linear_moved(magmpc_real b, magmpc_real by) {
+    return MAGMPC_FABS(b) >= MAGMPC_INFINITY_BOUND ? b : b - by;
+}
+
+#if MAGMPC_LINEAR_AFFINE
+/* The shift of the affine term: d_0 = 0, d_{k+1} = A_k d_k + c_k (the model's block of A_k). */
+static void magmpc_linear_shift(MAGMPC_WS_T* w) {
+    enum { N = MAGMPC_N, NXM = MAGMPC_MODEL_NX };
+    int k, i, j;
+    for (k = 0; k < N; ++k)
+        for (i = 0; i < NXM; ++i) {
+            magmpc_real v = w->affine[k][i];
+            if (k > 0)
+                for (j = 0; j < NXM; ++j) v += w->qp.A[k][i][j] * w->shift[k - 1][j];
+            w->shift[k][i] = v;
+        }
+}
+#endif
+
+#if MAGMPC_LINEAR_COST
+/* The cost's linear terms: q_k = W'_k (d_{k+1} − x_r,k+1, −u_r,k on the tail with rate terms), r_k = −R u_r,k
+   without (W' the QP's state weight of stage k, magmpc/linear.h). */
+static void magmpc_linear_cost_terms(MAGMPC_WS_T* w, const magmpc_qp_costs* c) {
+    enum { N = MAGMPC_N, NXM = MAGMPC_MODEL_NX, NX = MAGMPC_NX, NU = MAGMPC_NU };
+    magmpc_real e[NX], eu[NU];
+    int k, i;
+    for (k = 0; k < N; ++k) {
+        for (i = 0; i < NXM; ++i) {
+            e[i] = MAGMPC_R(0.0);
+#if MAGMPC_LINEAR_AFFINE
+            e[i] += w->shift[k][i];
+#endif
+#if MAGMPC_LINEAR_TRACKING
+            e[i] -= w->reference_x[k + 1][i];
+#endif
+        }
+        for (i = 0; i < NU; ++i) {
+#if MAGMPC_LINEAR_TRACKING
+            eu[i] = -w->reference_u[k][i];
+#else
+            eu[i] = MAGMPC_R(0.0);
+#endif
+        }
+#if MAGMPC_RATE
+        for (i = 0; i < NU; ++i) e[NXM + i] = eu[i];
+        for (i = 0; i < NU; ++i) w->qp.r[k][i] = MAGMPC_R(0.0);
+#else
+        magmpc_mv(NU, NU, &c->R[0][0], eu, w->qp.r[k]);
+#endif
+        magmpc_mv(NX, NX, k == N - 1 ? &c->P[0][0] : &c->Q[0][0], e, w->qp.q[k]);
+    }
+}
+#endif
+
 /*
- * Fills the QP's bounds and x0 from the workspace's bounds and the measured state. Returns 0 (nothing
- * changed) for a non-finite state.
+ * Fills the QP's bounds, linear terms and x0 from the workspace's bounds, references and affine term and the
+ * measured state. Returns 0 (nothing changed) for a non-finite state.
  */
 static int magmpc_linear_build(MAGMPC_WS_T* w, const magmpc_linear_data* d, const magmpc_qp_costs* c,
                                const magmpc_real x0[MAGMPC_MODEL_NX]) {
-    enum { N = MAGMPC_N, NXM = MAGMPC_MODEL_NX, NU = MAGMPC_NU };
+    enum { N = MAGMPC_N, NXM = MAGMPC_MODEL_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU };
     int k, i;
     if (!magmpc_linear_all_finite(NXM, x0)) return 0;
     for (i = 0; i < NXM; ++i) w->qp.x0[i] = x0[i];
@@ -81,6 +192,12 @@ static int magmpc_linear_build(MAGMPC_WS_T* w, const magmpc_linear_data* d, cons
     for (i = 0; i < NU; ++i)
         w->qp.x0[NXM + i] = w->has_previous_input ? w->previous_input[i]
                                                   : magmpc_clamp(MAGMPC_R(0.0), w->bound_u_lo[0][i], w->bound_u_hi[0][i]);
+#endif
+#if MAGMPC_LINEAR_AFFINE
+    magmpc_linear_shift(w);
+#endif
+#if MAGMPC_LINEAR_COST
+    magmpc_linear_cost_terms(w, c);
 #endif
     for (k = 0; k < N; ++k) {
         for (i = 0; i < NU; ++i) {
@@ -95,17 +212,31 @@ static int magmpc_linear_build(MAGMPC_WS_T* w, const magmpc_linear_data* d, cons
 #endif
         }
         for (i = 0; i < NXM; ++i) {
-            w->qp.lx[k][i] = w->bound_x_lo[k][i];
-            w->qp.ux[k][i] = w->bound_x_hi[k][i];
+            magmpc_real lo = w->bound_x_lo[k][i], hi = w->bound_x_hi[k][i];
             if (k == N - 1) {
-                w->qp.lx[k][i] = magmpc_max(w->qp.lx[k][i], -d->terminal[i]);
-                w->qp.ux[k][i] = magmpc_min(w->qp.ux[k][i], d->terminal[i]);
+                lo = magmpc_max(lo, -d->terminal[i]);
+                hi = magmpc_min(hi, d->terminal[i]);
             }
+            w->qp.lx[k][i] = magmpc_linear_moved(lo, magmpc_linear_row_shift(w, k, i));
+            w->qp.ux[k][i] = magmpc_linear_moved(hi, magmpc_linear_row_shift(w, k, i));
         }
-        for (i = NXM; i < MAGMPC_LINEAR_INPUT0_; ++i) {
+        for (i = NXM; i < NXM + MAGMPC_ELLIPSOID_COUNT; ++i) {
             const magmpc_real radius = k == N - 1 ? c->ellipsoid_radius : MAGMPC_INFINITY_BOUND;
             w->qp.lx[k][i] = -radius;
             w->qp.ux[k][i] = radius;
+        }
+        for (i = 0; i < MAGMPC_LINEAR_GROUP_ROWS_; ++i) {
+            const int slot = d->row_slot[i];
+            const int holds = magmpc_linear_row_holds(d, i, k);
+            const magmpc_real lo = holds ? w->bound_row_lo[k][i] : -MAGMPC_INFINITY_BOUND;
+            const magmpc_real hi = holds ? w->bound_row_hi[k][i] : MAGMPC_INFINITY_BOUND;
+            if (slot < NCU) {
+                w->qp.lu[k][slot] = lo;
+                w->qp.uu[k][slot] = hi;
+            } else {
+                w->qp.lx[k][slot - NCU] = magmpc_linear_moved(lo, magmpc_linear_row_shift(w, k, slot - NCU));
+                w->qp.ux[k][slot - NCU] = magmpc_linear_moved(hi, magmpc_linear_row_shift(w, k, slot - NCU));
+            }
         }
     }
     return 1;

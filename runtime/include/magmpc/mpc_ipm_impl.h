@@ -151,10 +151,10 @@ typedef struct magmpc_ipm_measure {   /* row quantities relative to the row's sc
     magmpc_real elastic;        /* the largest t / ρ of a hard state row */
     magmpc_real elastic_push;   /* that row's weight · ‖c‖∞: the largest gradient its penalty can oppose */
     magmpc_real elastic_free;   /* that row's z_t / w: 0 where its penalty is saturated (z_lo + z_hi = w) */
-    magmpc_real cost_gradient;  /* the largest entry of Hz */
+    magmpc_real cost_gradient;  /* the largest entry of Hz (+ the linear terms) */
     magmpc_real scale_p;        /* the largest |row value| / ρ of a constrained row (not its bounds: one may be far) */
     magmpc_real scale_d;        /* the largest entry of Hz and of Cᵀ(z_hi − z_lo): the dual residual's scale */
-    magmpc_real objective;      /* ½zᵀHz + Σ w t over the soft rows */
+    magmpc_real objective;      /* ½zᵀHz (+ the linear terms) + Σ w t over the soft rows */
 } magmpc_ipm_measure;
 
 /*
@@ -213,11 +213,21 @@ static void magmpc_ipm_linearize(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmp
             if (r < NCU) w->factors.weight_u[k][r] = weight;
             else w->factors.weight_x[k][r - NCU] = weight;
         }
-        /* ∇_z L = Hz + Cᵀ(z_hi − z_lo); the predictor's linear term adds Cᵀh. */
+        /* ∇_z L = Hz + (q, r) + Cᵀ(z_hi − z_lo); the predictor's linear term adds Cᵀh. */
         magmpc_mv(NU, NU, &c->R[0][0], w->iterate.u[k], w->gradient.u[k]);
         magmpc_mv(NX, NX, k == N - 1 ? &c->P[0][0] : &c->Q[0][0], w->iterate.x[k], w->gradient.x[k]);
         MAGMPC_UNROLL for (i = 0; i < NU; ++i) m->objective += MAGMPC_R(0.5) * w->iterate.u[k][i] * w->gradient.u[k][i];
         MAGMPC_UNROLL for (i = 0; i < NX; ++i) m->objective += MAGMPC_R(0.5) * w->iterate.x[k][i] * w->gradient.x[k][i];
+#if MAGMPC_LINEAR_COST
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i) {
+            m->objective += w->qp.r[k][i] * w->iterate.u[k][i];
+            w->gradient.u[k][i] += w->qp.r[k][i];
+        }
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) {
+            m->objective += w->qp.q[k][i] * w->iterate.x[k][i];
+            w->gradient.x[k][i] += w->qp.q[k][i];
+        }
+#endif
         magmpc_mtv(NCU, NU, &w->qp.F[k][0][0], gy, tmp_u);
         magmpc_mtv(NCX, NX, &w->qp.G[k][0][0], gy + NCU, tmp_x);
         m->cost_gradient = magmpc_max(m->cost_gradient, magmpc_max(magmpc_norm_inf(NU, w->gradient.u[k]), magmpc_norm_inf(NX, w->gradient.x[k])));

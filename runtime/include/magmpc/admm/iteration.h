@@ -61,13 +61,17 @@ static void magmpc_admm_stage_rho(MAGMPC_WS_T* w, int k, int weighted) {
 }
 
 
-/* Linear terms of stage k's step: ru = −σu_k + Fᵀ(y − ρv), qx = −σx_{k+1} + Gᵀ(y − ρv). Inert rows (ρ = 0)
+/* Linear terms of stage k's step: ru = r_k − σu_k + Fᵀ(y − ρv), qx = q_k − σx_{k+1} + Gᵀ(y − ρv) (r, q: the cost's). Inert rows (ρ = 0)
    skip unless they carry a fixed multiplier (a violated soft row while polishing: its y = ±weight). */
 static void magmpc_admm_linear_terms(const MAGMPC_WS_T* w, magmpc_real sigma, int k, magmpc_real* ru,
                                      magmpc_real* qx) {
     int i, r;
     MAGMPC_UNROLL for (i = 0; i < MAGMPC_NU; ++i) ru[i] = -sigma * w->iterate.u[k][i];
     MAGMPC_UNROLL for (i = 0; i < MAGMPC_NX; ++i) qx[i] = -sigma * w->iterate.x[k][i];
+#if MAGMPC_LINEAR_COST
+    MAGMPC_UNROLL for (i = 0; i < MAGMPC_NU; ++i) ru[i] += w->qp.r[k][i];
+    MAGMPC_UNROLL for (i = 0; i < MAGMPC_NX; ++i) qx[i] += w->qp.q[k][i];
+#endif
     MAGMPC_UNROLL for (r = 0; r < MAGMPC_NCU; ++r) {
         const magmpc_real rho = w->factors.weight_u[k][r];
         if (rho == MAGMPC_R(0.0) && (!MAGMPC_SOFT_ROWS || w->iterate.yu[k][r] == MAGMPC_R(0.0))) continue;

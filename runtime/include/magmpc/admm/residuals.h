@@ -10,7 +10,7 @@
 
 #include "magmpc/admm/iteration.h"
 
-/* Quadratic form and gradient of the cost at z: returns ½zᵀHz, writes Hz into (hu, hx). */
+/* The cost and its gradient at z: returns ½zᵀHz (+ the linear terms' value), writes Hz (+ (r, q)) into (hu, hx). */
 static magmpc_real magmpc_admm_cost(const MAGMPC_WS_T* w, const magmpc_qp_costs* c,
                                     magmpc_real hu[MAGMPC_N][MAGMPC_NU], magmpc_real hx[MAGMPC_N][MAGMPC_NX]) {
     magmpc_real total = MAGMPC_R(0.0);
@@ -20,6 +20,16 @@ static magmpc_real magmpc_admm_cost(const MAGMPC_WS_T* w, const magmpc_qp_costs*
         magmpc_mv(MAGMPC_NX, MAGMPC_NX, k == MAGMPC_N - 1 ? &c->P[0][0] : &c->Q[0][0], w->iterate.x[k], hx[k]);
         MAGMPC_UNROLL for (i = 0; i < MAGMPC_NU; ++i) total += MAGMPC_R(0.5) * w->iterate.u[k][i] * hu[k][i];
         MAGMPC_UNROLL for (i = 0; i < MAGMPC_NX; ++i) total += MAGMPC_R(0.5) * w->iterate.x[k][i] * hx[k][i];
+#if MAGMPC_LINEAR_COST
+        MAGMPC_UNROLL for (i = 0; i < MAGMPC_NU; ++i) {
+            total += w->qp.r[k][i] * w->iterate.u[k][i];
+            hu[k][i] += w->qp.r[k][i];
+        }
+        MAGMPC_UNROLL for (i = 0; i < MAGMPC_NX; ++i) {
+            total += w->qp.q[k][i] * w->iterate.x[k][i];
+            hx[k][i] += w->qp.q[k][i];
+        }
+#endif
     }
     return total;
 }

@@ -194,6 +194,10 @@ static magmpc_real magmpc_ipm_polish_residual(MAGMPC_WS_T* w, const magmpc_qp_co
         MAGMPC_UNROLL for (i = 0; i < NX; ++i) {
             magmpc_wide hx = magmpc_wide_of(MAGMPC_R(0.0)), cy = magmpc_wide_of(MAGMPC_R(0.0));
             MAGMPC_UNROLL for (j = 0; j < NX; ++j) hx = magmpc_wide_mac_wide(hx, magmpc_ipm_polish_x(w, k, j), H[i * NX + j]);
+#if MAGMPC_LINEAR_COST
+            if (m) m->objective += w->qp.q[k][i] * w->iterate.x[k][i];
+            hx = magmpc_wide_add_real(hx, w->qp.q[k][i]);
+#endif
             MAGMPC_UNROLL for (j = 0; j < NCX; ++j) cy = magmpc_wide_mac(cy, w->qp.G[k][j][i], y[NCU + j]);
             if (m) {
                 const magmpc_real hxi = magmpc_wide_round(hx);
@@ -211,6 +215,10 @@ static magmpc_real magmpc_ipm_polish_residual(MAGMPC_WS_T* w, const magmpc_qp_co
         MAGMPC_UNROLL for (i = 0; i < NU; ++i) {
             magmpc_wide hu = magmpc_wide_of(MAGMPC_R(0.0)), cy = magmpc_wide_of(MAGMPC_R(0.0)), g;
             MAGMPC_UNROLL for (j = 0; j < NU; ++j) hu = magmpc_wide_mac_wide(hu, magmpc_ipm_polish_u(w, k, j), c->R[i][j]);
+#if MAGMPC_LINEAR_COST
+            if (m) m->objective += w->qp.r[k][i] * w->iterate.u[k][i];
+            hu = magmpc_wide_add_real(hu, w->qp.r[k][i]);
+#endif
             MAGMPC_UNROLL for (j = 0; j < NCU; ++j) cy = magmpc_wide_mac(cy, w->qp.F[k][j][i], y[j]);
             if (m) {
                 const magmpc_real hui = magmpc_wide_round(hu);

@@ -1,7 +1,8 @@
 /*
  * magmpc runtime: the stage-wise QP every model (unicycle, ltv, lti) is brought to, as the solvers see it:
  *
- *   minimise  ½ Σ_k ( x_{k+1}ᵀ Q_k x_{k+1} + u_kᵀ R u_k )         (Q_k = Q, Q_{N-1} = P; R may be 0)
+ *   minimise  Σ_k ( ½ x_{k+1}ᵀ Q_k x_{k+1} + ½ u_kᵀ R u_k          (Q_k = Q, Q_{N-1} = P; R may be 0)
+ *                   + q_kᵀ x_{k+1} + r_kᵀ u_k )                      (linear terms: with MAGMPC_LINEAR_COST only)
  *   s.t.      x_{k+1} = A_k x_k + B_k u_k,   x_0 given               (k = 0 … N-1)
  *             lu_k ≤ F_k u_k ≤ uu_k                                 (input rows, NCU per stage)
  *             lx_k ≤ G_k x_{k+1} ≤ ux_k                             (state rows, NCX per stage)

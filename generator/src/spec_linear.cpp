@@ -355,8 +355,8 @@ void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Pr
                 r.fail(c["terminal"]["half_widths"], "'constraints.terminal.half_widths' entry " + std::to_string(i) +
                                                          " leaves no terminal state inside 'constraints.state'");
     if (lm.affine && t.kind == TerminalKind::kEllipsoid)
-        r.fail(c["terminal"], "an ellipsoidal terminal set is centred on the origin of x̂ = x − d (the affine term's shift): "
-                              "with an affine term give a terminal box or state bounds instead");
+        r.fail(c["terminal"], "an ellipsoidal terminal set together with an affine term in the dynamics is not supported "
+                              "(the solver shifts the states by the affine term's response): give a terminal box instead");
     s.model = std::move(lm);
     // Linear models are preconditioned on the board by default: their state scales are the user's.
     s.solver.scaling_iterations = 2;

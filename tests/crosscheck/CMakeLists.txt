@@ -339,3 +339,12 @@ foreach(N 10 20 50)
   endforeach()
 endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/linear/bead_track.yaml)
+
+# The linear problem's other parts (specs/affine_rows.yaml: an affine ltv model, rate terms, both references,
+# state and input groups) against the host model and the reference solver, and its entry points' bad input.
+magmpc_add_solver(affine_rows SPEC ${CMAKE_CURRENT_SOURCE_DIR}/specs/affine_rows.yaml)
+add_executable(test_linear_problem test_linear_problem.cpp)
+target_compile_definitions(test_linear_problem PRIVATE MAGMPC_AFFINE_ROWS_SPEC="${CMAKE_CURRENT_SOURCE_DIR}/specs/affine_rows.yaml")
+target_link_libraries(test_linear_problem PRIVATE affine_rows magmpc_crosscheck_core GTest::gtest GTest::gtest_main magmpc_sanitizers)
+magmpc_strict_cxx(test_linear_problem)
+gtest_discover_tests(test_linear_problem PROPERTIES LABELS crosscheck)

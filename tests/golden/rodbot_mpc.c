@@ -21,6 +21,7 @@
 #define MAGMPC_ELLIPSOID_FIRST 0
 #define MAGMPC_ELLIPSOID_COUNT 0 /* no terminal ellipsoid */
 #define MAGMPC_SOFT_ROWS 1 /* 1: some rows are soft (exact penalty) */
+#define MAGMPC_LINEAR_COST 0 /* error coordinates about the reference: no linear cost terms */
 #define MAGMPC_WS_T rodbot_mpc_workspace
 #define MAGMPC_SETTINGS_T rodbot_mpc_settings
 #define MAGMPC_INFO_T rodbot_mpc_info
@@ -68,7 +69,7 @@ static const rodbot_mpc_settings rodbot_mpc_defaults = {
 };
 
 /* The sizes the manifest states (rodbot_mpc.json), checked against the compiler's. */
-typedef char rodbot_mpc_workspace_size_matches_manifest[sizeof(rodbot_mpc_workspace) == 3940 ? 1 : -1];
+typedef char rodbot_mpc_workspace_size_matches_manifest[sizeof(rodbot_mpc_workspace) == 3960 ? 1 : -1];
 typedef char rodbot_mpc_constant_size_matches_manifest[
     sizeof(rodbot_mpc_costs) + sizeof(rodbot_mpc_data) + sizeof(rodbot_mpc_defaults) == 228 ? 1 : -1];
 

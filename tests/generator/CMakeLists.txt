@@ -38,7 +38,7 @@ gtest_discover_tests(test_linear_api PROPERTIES LABELS generator)
 # them through magmpc_strict_c).
 find_program(MAGMPC_ARM_GCC arm-none-eabi-gcc)
 if(MAGMPC_ARM_GCC)
-  foreach(solver rodbot_mpc gen_test bench_n50_r0_f64 rate_n20_f32 dint lateral ${MAGMPC_COIL_MAPPINGS})
+  foreach(solver rodbot_mpc gen_test bench_n50_r0_f64 rate_n20_f32 dint lateral bead_n20_f32 affine_rows ${MAGMPC_COIL_MAPPINGS})
     get_target_property(dir ${solver} BINARY_DIR)
     add_test(NAME generated_c_arm_${solver}
       COMMAND ${MAGMPC_ARM_GCC} -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror -Wvla

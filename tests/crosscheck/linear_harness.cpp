@@ -31,7 +31,7 @@
 #include "harness_report.h"
 #include "host_qp_model.h"
 #include "linear_qp_model.h"
-#include "qemu_run.h"
+#include "linear_target_run.h"
 #include "solver_binding.h"
 
 namespace magmpc::crosscheck {
@@ -46,8 +46,6 @@ double kTolU = 1e-3, kTolViolation = 1e-4, kTolGap = 1e-5;
 /// Margins this close to 0 leave feasibility open: either status is right.
 constexpr double kMarginBand = 1e-6;
 
-/// A bound as the generated API takes it: ±NO_BOUND (1e30) for none.
-double bound_value(double v) { return std::isinf(v) ? (v > 0 ? 1e30 : -1e30) : v; }
 
 struct Sequence {
     std::string family;
@@ -76,7 +74,7 @@ json bounds_json(const std::vector<std::vector<double>>& b) {
     json out = json::array();
     for (const auto& stage : b) {
         json row = json::array();
-        for (double v : stage) row.push_back(bound_value(v));
+        for (double v : stage) row.push_back(target_bound_value(v));
         out.push_back(row);
     }
     return out;
@@ -248,16 +246,6 @@ struct Outcome {
 };
 
 
-/// What the generated solver gave for one instance, on the host or on the target.
-struct GeneratedResult {
-    int rc = 0;  // the first failing set_dynamics / set_bounds / solve code (0: all accepted)
-    int status = -1, iterations = 0, polished = 0;
-    std::vector<double> input;  // get_input
-    Eigen::VectorXd U;          // get_trajectory's inputs, stage after stage
-    std::string detail;
-    std::uint32_t instructions = 0;  // target only: set_* + solve + get_input
-};
-
 /// The generated solver on the host, as the board would run it.
 GeneratedResult run_host(LinearSolver& solver, const LinearInstance& in) {
     GeneratedResult g;
@@ -348,62 +336,13 @@ Outcome evaluate(const ProblemSpec& spec, const LinearInstance& in, const Genera
     return o;
 }
 
-/// Every step of `sequences` on the solver's Cortex-M4F build under QEMU (tests/target/
-/// linear_target_crosscheck.c), in order; empty when the run failed.
+/// Every step of `sequences` on the solver's Cortex-M4F build under QEMU (linear_target_run.h), in order; empty
+/// when the run failed.
 std::vector<GeneratedResult> run_on_target(const std::string& elf, const std::string& tag, const std::vector<Sequence>& sequences) {
-    std::vector<char> file;
-    std::uint32_t count = 0;
-    for (const auto& seq : sequences) count += static_cast<std::uint32_t>(seq.steps.size());
-    const std::uint32_t header[5] = {0x4c494e32u, count, static_cast<std::uint32_t>(N), static_cast<std::uint32_t>(NX),
-                                     static_cast<std::uint32_t>(NU)};
-    append_bytes(file, header);
-    auto put = [&](double v) { append_bytes(file, static_cast<float>(bound_value(v))); };
+    std::vector<TargetStep> steps;
     for (const auto& seq : sequences)
-        for (std::size_t t = 0; t < seq.steps.size(); ++t) {
-            const LinearInstance& in = seq.steps[t];
-            put(t == 0 ? 1.0 : 0.0);
-            put(in.bounds ? 1.0 : 0.0);
-            put(in.u_prev ? 1.0 : 0.0);
-            for (int i = 0; i < NU; ++i) put(in.u_prev ? (*in.u_prev)[i] : 0.0);
-            for (int i = 0; i < NX; ++i) put(in.x0[i]);
-            for (int k = 0; k < N; ++k)
-                for (int i = 0; i < NX; ++i)
-                    for (int j = 0; j < NX; ++j) put(in.A[static_cast<std::size_t>(k)](i, j));
-            for (int k = 0; k < N; ++k)
-                for (int i = 0; i < NX; ++i)
-                    for (int j = 0; j < NU; ++j) put(in.B[static_cast<std::size_t>(k)](i, j));
-            auto bounds = [&](const std::vector<std::vector<double>>* b, int n) {
-                for (std::size_t k = 0; k < static_cast<std::size_t>(N); ++k)
-                    for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) put(b ? (*b)[k][i] : 0.0);
-            };
-            bounds(in.bounds ? &in.bounds->u_lo : nullptr, NU);
-            bounds(in.bounds ? &in.bounds->u_hi : nullptr, NU);
-            bounds(in.bounds ? &in.bounds->x_lo : nullptr, NX);
-            bounds(in.bounds ? &in.bounds->x_hi : nullptr, NX);
-        }
-    std::vector<char> out;
-    if (!run_qemu(elf, tag, file, out)) return {};
-    std::vector<GeneratedResult> results;
-    std::size_t pos = 0;
-    for (std::uint32_t n = 0; n < count; ++n) {
-        GeneratedResult g;
-        std::vector<float> u(static_cast<std::size_t>(N * NU)), input(static_cast<std::size_t>(NU));
-        std::int32_t ints[4];
-        bool ok = true;
-        for (float& v : u) ok = ok && read_bytes(out, pos, v);
-        for (float& v : input) ok = ok && read_bytes(out, pos, v);
-        ok = ok && read_bytes(out, pos, ints) && read_bytes(out, pos, g.instructions);
-        if (!ok) break;
-        g.rc = ints[0];
-        g.status = ints[1];
-        g.iterations = ints[2];
-        g.polished = ints[3];
-        g.U = Eigen::Map<const Eigen::VectorXf>(u.data(), N * NU).cast<double>();
-        g.input.assign(input.begin(), input.end());
-        g.detail = fmt::format("target polished {}", g.polished);
-        results.push_back(g);
-    }
-    return results;
+        for (std::size_t t = 0; t < seq.steps.size(); ++t) steps.push_back({&seq.steps[t], t == 0});
+    return run_linear_on_target(elf, tag, N, NX, NU, steps);
 }
 
 std::vector<Sequence> instances(const ProblemSpec& spec, Generator& gen, int cases) {

@@ -19,6 +19,7 @@
 
 #include "instances.h"
 #include "linear_qp_model.h"
+#include "linear_target_run.h"
 #include MAGMPC_CC_HEADER
 
 namespace cc = magmpc::crosscheck;
@@ -32,6 +33,8 @@ struct Options {
     double tol = 1e-4;   // ‖U − U*‖∞
     double gap = 1e-6;   // (J(U) − J*) / max(1, |J*|)
     double violation = 1e-6;  // of the hard rows by U rolled out
+    std::string qemu;         // the solver's M4F program: the same QPs on the target too
+    double ratio = 3.0;       // the target's max / median instructions
 };
 
 Options parse(int argc, char** argv) {
@@ -43,8 +46,10 @@ Options parse(int argc, char** argv) {
         else if (a == "--tol" && v) o.tol = std::atof(argv[++i]);
         else if (a == "--gap" && v) o.gap = std::atof(argv[++i]);
         else if (a == "--violation" && v) o.violation = std::atof(argv[++i]);
+        else if (a == "--qemu" && v) o.qemu = argv[++i];
+        else if (a == "--ratio" && v) o.ratio = std::atof(argv[++i]);
         else {
-            std::fprintf(stderr, "usage: %s [--steps N] [--tol X] [--gap X] [--violation X]\n", argv[0]);
+            std::fprintf(stderr, "usage: %s [--steps N] [--tol X] [--gap X] [--violation X] [--qemu ELF [--ratio X]]\n", argv[0]);
             std::exit(2);
         }
     }
@@ -103,6 +108,8 @@ int main(int argc, char** argv) {
     double worst = 0, worst_kkt = 0, worst_gap = 0, worst_violation = 0;
     int worst_step = -1;
     std::vector<double> iterations;
+    std::vector<cc::LinearInstance> instances;
+    std::vector<Eigen::VectorXd> optima;
     for (int t = 0; t < opt.steps; ++t) {
         cc::LinearInstance in;
         in.A.assign(N, A);
@@ -162,12 +169,52 @@ int main(int argc, char** argv) {
             worst_step = t;
         }
         iterations.push_back(info.iterations);
+        instances.push_back(in);
+        optima.push_back(zs.head(2 * N));
         x = A * x + B * zs.head(2);
     }
     fmt::print("| {} | {} | {} | {} | {:.2g} (step {}) | {:.1e} | {:.1e} | {} / {} / {} | {} / {} | {} | {} | {:.1e} |\n", D::name, N,
                sizeof(Real) == 4 ? "float32" : "float64", opt.steps - not_solved, worst, worst_step, worst_gap, worst_violation,
                percentile(iterations, 0.5), percentile(iterations, 0.9), percentile(iterations, 1.0), with_active,
                with_three, most_active, diamond_violated, worst_kkt);
+    bool target_ok = true;
+    if (!opt.qemu.empty()) {  // the same QPs, warm and in order, on the M4F (QEMU -icount)
+        std::vector<cc::TargetStep> steps;
+        for (std::size_t t = 0; t < instances.size(); ++t) steps.push_back({&instances[t], t == 0});
+        const auto results = cc::run_linear_on_target(opt.qemu, D::name, N, 4, 2, steps);
+        if (results.size() != instances.size()) {
+            std::fprintf(stderr, "the target run failed\n");
+            return 1;
+        }
+        std::vector<double> instructions, target_iterations;
+        int target_not_solved = 0, target_beyond = 0, target_step = -1;
+        double target_worst = 0, target_gap = 0;
+        for (std::size_t t = 0; t < results.size(); ++t) {
+            const auto& g = results[t];
+            const double err = (g.U - optima[t]).lpNorm<Eigen::Infinity>();
+            const cc::LinearQp host = cc::build_linear_qp(spec, instances[t]);
+            target_gap = std::max(target_gap, (objective(host, instances[t], g.U) - objective(host, instances[t], optima[t])) /
+                                                  std::max(1.0, std::abs(objective(host, instances[t], optima[t]))));
+            if (g.rc != 0 || g.status != MAGMPC_STATUS_SOLVED) ++target_not_solved;
+            if (err > opt.tol) ++target_beyond;
+            if (err > target_worst) {
+                target_worst = err;
+                target_step = static_cast<int>(t);
+            }
+            instructions.push_back(g.instructions);
+            target_iterations.push_back(g.iterations);
+        }
+        const double median = percentile(instructions, 0.5), top = percentile(instructions, 1.0);
+        fmt::print("| {} (M4F) | {} | float32 | {} | {:.2g} (step {}) | {:.1e} | — | {} / {} / {} | instructions {:.0f} / {:.0f} / {:.0f}, max/median {:.2f} |\n",
+                   D::name, N, opt.steps - target_not_solved, target_worst, target_step, target_gap,
+                   percentile(target_iterations, 0.5), percentile(target_iterations, 0.9), percentile(target_iterations, 1.0), median,
+                   percentile(instructions, 0.9), top, top / median);
+        target_ok = target_not_solved == 0 && target_beyond == 0 && target_gap <= opt.gap && top <= opt.ratio * median;
+        if (!target_ok)
+            std::fprintf(stderr, "target: %d not solved, %d beyond %.1e (worst %.3g at step %d), gap %.2e, max/median %.2f\n",
+                         target_not_solved, target_beyond, opt.tol, target_worst, target_step, target_gap, top / median);
+    }
+    if (!target_ok) return 1;
     if (not_solved || beyond || worst_gap > opt.gap || worst_violation > opt.violation) {
         std::fprintf(stderr, "%d QPs not solved, %d beyond %.1e of U* (worst %.3g at step %d), objective gap %.2e (bound %.1e), "
                      "hard-row violation %.2e (bound %.1e)\n", not_solved, beyond, opt.tol, worst, worst_step, worst_gap, opt.gap,

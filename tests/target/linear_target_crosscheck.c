@@ -1,7 +1,8 @@
 /*
  * The linear-model cross-check on the Cortex-M4F: reads instances from the host file "instances.bin" through
  * semihosting, loads each into the generated solver as a user would (set_dynamics for ltv, set_bounds when
- * the instance has run-time bounds, solve from x0, take the input) and writes the inputs, the status and the
+ * the instance has run-time bounds, set_reference and set_affine when the solver has them, solve from x0, take
+ * the input) and writes the inputs, the status and the
  * instruction count of the solve to "results.bin". The host harness (NAME_crosscheck --qemu, the linear one)
  * writes the instances, runs QEMU and compares.
  *
@@ -23,7 +24,7 @@
 #define N MAGMPC_MPC_N
 #define NX MAGMPC_MPC_NX
 #define NU MAGMPC_MPC_NU
-#define FILE_MAGIC 0x4c494e32u /* "LIN2": the records carry the input in force */
+#define FILE_MAGIC 0x4c494e33u /* "LIN3": the records carry the input in force, references, affine terms */
 
 typedef magmpc_mpc_real real;
 
@@ -32,6 +33,8 @@ typedef struct {
     float cold_start; /* 1: init the workspace first (a new sequence) */
     float has_bounds; /* 1: call set_bounds with the bounds below */
     float has_previous_input; /* 1: set_previous_input(u_prev), 0: set_previous_input(NULL) */
+    float has_reference; /* 1: set_reference(x_ref, u_ref) (a tracking solver) */
+    float has_affine; /* 1: set_affine(c) (an ltv solver with an affine term) */
     float u_prev[NU];
     float x0[NX];
     float A[N][NX][NX]; /* ltv: the stage dynamics (ignored for lti) */
@@ -40,6 +43,9 @@ typedef struct {
     float u_hi[N][NU];
     float x_lo[N][NX];
     float x_hi[N][NX];
+    float x_ref[N + 1][NX];
+    float u_ref[N][NU];
+    float c[N][NX];
 } instance_record;
 
 typedef struct {
@@ -49,7 +55,8 @@ typedef struct {
     int32_t status;
     int32_t iterations;
     int32_t polished;
-    uint32_t solve_instructions; /* set_dynamics + set_bounds + set_previous_input + solve + get_input */
+    uint32_t solve_instructions; /* set_dynamics + set_bounds + set_reference + set_affine + set_previous_input
+                                    + solve + get_input */
 } result_record;
 
 static magmpc_mpc_workspace workspace;
@@ -89,6 +96,26 @@ static int load_and_solve(magmpc_mpc_info * info) {
                              (const real(*)[NX])xh);
         if (rc != 0) return rc;
     }
+#ifdef magmpc_mpc_set_reference
+    if (in.has_reference != 0.0f) {
+        static real xr[N + 1][NX], ur[N][NU];
+        for (k = 0; k <= N; ++k) {
+            for (i = 0; i < NX; ++i) xr[k][i] = (real)in.x_ref[k][i];
+            for (i = 0; i < NU && k < N; ++i) ur[k][i] = (real)in.u_ref[k][i];
+        }
+        rc = magmpc_mpc_set_reference(&workspace, (const real(*)[NX])xr, (const real(*)[NU])ur);
+        if (rc != 0) return rc;
+    }
+#endif
+#ifdef magmpc_mpc_set_affine
+    if (in.has_affine != 0.0f) {
+        static real c[N][NX];
+        for (k = 0; k < N; ++k)
+            for (i = 0; i < NX; ++i) c[k][i] = (real)in.c[k][i];
+        rc = magmpc_mpc_set_affine(&workspace, (const real(*)[NX])c);
+        if (rc != 0) return rc;
+    }
+#endif
     {
         real up[NU];
         for (i = 0; i < NU; ++i) up[i] = (real)in.u_prev[i];

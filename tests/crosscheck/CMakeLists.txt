@@ -351,10 +351,36 @@ gtest_discover_tests(test_problem_spec PROPERTIES LABELS crosscheck)
 
 
 # The linear problem's other parts (specs/affine_rows.yaml: an affine ltv model, rate terms, both references,
-# state and input groups) against the host model and the reference solver, and its entry points' bad input.
+# state and input groups) against the host model and the reference solver, and its entry points' bad input:
+# with the interior point (the spec's default) and with ADMM (the same spec, method and tolerances substituted).
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/specs/affine_rows.yaml affine_spec)
+string(REPLACE "\nname: affine_rows" "\nname: affine_rows_admm" affine_spec "${affine_spec}")
+string(REPLACE "\nhorizon: 8" "\nhorizon: 8\nsolver:\n  method: admm_riccati\n  max_iterations: 4000\n  eps_abs: 1e-7\n  eps_rel: 1e-7"
+       affine_spec "${affine_spec}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/specs/affine_rows_admm.yaml.tmp "${affine_spec}")
+configure_file(${CMAKE_CURRENT_BINARY_DIR}/specs/affine_rows_admm.yaml.tmp ${CMAKE_CURRENT_BINARY_DIR}/specs/affine_rows_admm.yaml COPYONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/specs/affine_rows.yaml)
 magmpc_add_solver(affine_rows SPEC ${CMAKE_CURRENT_SOURCE_DIR}/specs/affine_rows.yaml)
-add_executable(test_linear_problem test_linear_problem.cpp)
-target_compile_definitions(test_linear_problem PRIVATE MAGMPC_AFFINE_ROWS_SPEC="${CMAKE_CURRENT_SOURCE_DIR}/specs/affine_rows.yaml")
-target_link_libraries(test_linear_problem PRIVATE affine_rows magmpc_crosscheck_core GTest::gtest GTest::gtest_main magmpc_sanitizers)
-magmpc_strict_cxx(test_linear_problem)
-gtest_discover_tests(test_linear_problem PROPERTIES LABELS crosscheck)
+magmpc_add_solver(affine_rows_admm SPEC ${CMAKE_CURRENT_BINARY_DIR}/specs/affine_rows_admm.yaml)
+foreach(variant "affine_rows;1e-6;1e-9;" "affine_rows_admm;1e-6;2e-7;admm.")
+  list(GET variant 0 solver)
+  list(GET variant 1 u_tol)
+  list(GET variant 2 violation_tol)
+  list(LENGTH variant parts)
+  set(prefix "")
+  if(parts GREATER 3)
+    list(GET variant 3 prefix)
+  endif()
+  set(spec ${CMAKE_CURRENT_SOURCE_DIR}/specs/affine_rows.yaml)
+  if(solver STREQUAL "affine_rows_admm")
+    set(spec ${CMAKE_CURRENT_BINARY_DIR}/specs/affine_rows_admm.yaml)
+  endif()
+  add_executable(test_linear_problem_${solver} test_linear_problem.cpp)
+  target_compile_definitions(test_linear_problem_${solver} PRIVATE MAGMPC_AFFINE_ROWS_SPEC="${spec}"
+    MAGMPC_CC_HEADER="${solver}.h" MAGMPC_CC_DESCRIPTOR=${solver}_descriptor MAGMPC_CC_U_TOL=${u_tol}
+    MAGMPC_CC_VIOLATION_TOL=${violation_tol})
+  target_link_libraries(test_linear_problem_${solver} PRIVATE ${solver} magmpc_crosscheck_core GTest::gtest GTest::gtest_main
+    magmpc_sanitizers)
+  magmpc_strict_cxx(test_linear_problem_${solver})
+  gtest_discover_tests(test_linear_problem_${solver} TEST_PREFIX "${prefix}" PROPERTIES LABELS crosscheck)
+endforeach()

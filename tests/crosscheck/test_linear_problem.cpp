@@ -1,6 +1,9 @@
 // The linear problem's parts beyond the bead (affine_rows: an ltv model with an affine term, rate terms,
 // tracking of both references, a hard state group on some stages, a hard and a soft input group) against the
 // harness's host model and the reference solver on random instances; and the new entry points' bad input.
+// Compiled once per method: MAGMPC_CC_HEADER and MAGMPC_CC_DESCRIPTOR name the generated solver (affine_rows, the
+// interior point; affine_rows_admm, the same spec with ADMM), MAGMPC_CC_U_TOL and MAGMPC_CC_VIOLATION_TOL its
+// bounds, MAGMPC_AFFINE_ROWS_SPEC its spec.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,14 +11,18 @@
 #include <limits>
 #include <random>
 
-#include "affine_rows.h"
+#include MAGMPC_CC_HEADER
 #include "linear_qp_model.h"
 
 namespace cc = magmpc::crosscheck;
 
 namespace {
 
-constexpr int N = AFFINE_ROWS_N, NX = AFFINE_ROWS_NX, NU = AFFINE_ROWS_NU;
+using D = MAGMPC_CC_DESCRIPTOR;
+constexpr int N = D::N, NX = D::NX, NU = D::NU;
+constexpr int kOk = MAGMPC_OK, kBadInput = MAGMPC_ERROR_BAD_INPUT;
+constexpr double kNoBound = MAGMPC_NO_BOUND;
+enum { kWall, kSupply, kBalance };  // the groups in the spec's order
 
 struct Case {
     cc::LinearInstance in;
@@ -63,8 +70,8 @@ TEST(LinearProblem, AffineTrackingAndRowGroupsMatchTheReferenceSolver) {
     ASSERT_TRUE(spec.affine && spec.tracking);
     ASSERT_EQ(spec.groups.size(), 3u);
     std::mt19937 rng(31);
-    static affine_rows_workspace ws;
-    ASSERT_EQ(affine_rows_init(&ws, nullptr), AFFINE_ROWS_OK);
+    static D::workspace ws;
+    ASSERT_EQ(D::init(&ws, nullptr), kOk);
     double worst = 0, worst_violation = 0;
     int wall_active = 0, balance_violated = 0, infeasible_cases = 0;
     for (int t = 0; t < 200; ++t) {
@@ -74,20 +81,20 @@ TEST(LinearProblem, AffineTrackingAndRowGroupsMatchTheReferenceSolver) {
         ASSERT_TRUE(ref.result.status == magmpc::reference::Status::kSolved ||
                     ref.result.status == magmpc::reference::Status::kPrimalInfeasible) << "case " << t;
         const bool infeasible = ref.result.status == magmpc::reference::Status::kPrimalInfeasible;
-        ASSERT_EQ(affine_rows_set_dynamics(&ws, k.A, k.B), AFFINE_ROWS_OK);
-        ASSERT_EQ(affine_rows_set_affine(&ws, k.c), AFFINE_ROWS_OK);
-        ASSERT_EQ(affine_rows_set_reference(&ws, k.xr, k.ur), AFFINE_ROWS_OK);
-        ASSERT_EQ(affine_rows_set_previous_input(&ws, k.u_prev), AFFINE_ROWS_OK);
-        affine_rows_info info;
-        ASSERT_EQ(affine_rows_solve(&ws, k.x0, &info), AFFINE_ROWS_OK);
+        ASSERT_EQ(D::set_dynamics(&ws, k.A, k.B), kOk);
+        ASSERT_EQ(D::set_affine(&ws, k.c), kOk);
+        ASSERT_EQ(D::set_reference(&ws, k.xr, k.ur), kOk);
+        ASSERT_EQ(D::set_previous_input(&ws, k.u_prev), kOk);
+        D::info info;
+        ASSERT_EQ(D::solve(&ws, k.x0, &info), kOk);
         if (infeasible) {  // the hard wall, supply or state box cannot all hold: the caller must be told
-            EXPECT_EQ(info.status, AFFINE_ROWS_PRIMAL_INFEASIBLE) << "case " << t;
+            EXPECT_EQ(info.status, MAGMPC_STATUS_PRIMAL_INFEASIBLE) << "case " << t;
             ++infeasible_cases;
             continue;
         }
-        EXPECT_EQ(info.status, AFFINE_ROWS_SOLVED) << "case " << t;
+        EXPECT_EQ(info.status, MAGMPC_STATUS_SOLVED) << "case " << t;
         double x[N + 1][NX], u[N][NU];
-        ASSERT_EQ(affine_rows_get_trajectory(&ws, x, u), AFFINE_ROWS_OK);
+        ASSERT_EQ(D::get_trajectory(&ws, x, u), kOk);
         Eigen::VectorXd U(N * NU);
         for (int s = 0; s < N; ++s)
             for (int i = 0; i < NU; ++i) {
@@ -108,68 +115,68 @@ TEST(LinearProblem, AffineTrackingAndRowGroupsMatchTheReferenceSolver) {
             wall_active += std::abs(z[N * NU + NX * (s - 1)] + z[N * NU + NX * (s - 1) + 1] - 1) <= 1e-6;
         for (int s = 1; s < N; ++s) balance_violated += z[s * NU] - z[s * NU + 1] > 0.5 + 1e-6;
     }
-    // measured: 2.8e-7 (the default tolerances), hard rows violated by 3.9e-10 at most
-    EXPECT_LE(worst, 1e-6);
-    EXPECT_LE(worst_violation, 1e-9);
+    // measured: interior point 2.8e-7 (the default tolerances), hard rows violated by 3.9e-10 at most; ADMM
+    // (eps 1e-7) 4.8e-7 and 8.2e-8
+    EXPECT_LE(worst, MAGMPC_CC_U_TOL);
+    EXPECT_LE(worst_violation, MAGMPC_CC_VIOLATION_TOL);
     // the families the instances are for (measured 5 infeasible, the wall active 43 times, the balance violated
     // at the optimum 4 times): each occurs
     EXPECT_GE(infeasible_cases, 1);
     EXPECT_GT(wall_active, 20);
     EXPECT_GE(balance_violated, 1);
-    std::printf("affine_rows: 200 cases, %d infeasible, worst |U - U*| %.2e, violation %.2e, wall active %d, balance violated %d\n",
-                infeasible_cases, worst, worst_violation, wall_active, balance_violated);
+    std::printf("%s: 200 cases, %d infeasible, worst |U - U*| %.2e, violation %.2e, wall active %d, balance violated %d\n",
+                D::name, infeasible_cases, worst, worst_violation, wall_active, balance_violated);
 }
 
 TEST(LinearProblem, TheNewEntryPointsRefuseBadInput) {
-    static affine_rows_workspace ws;
-    ASSERT_EQ(affine_rows_init(&ws, nullptr), AFFINE_ROWS_OK);
+    static D::workspace ws;
+    ASSERT_EQ(D::init(&ws, nullptr), kOk);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     double xr[N + 1][NX] = {}, c[N][NX] = {};
     xr[3][1] = nan;
-    EXPECT_EQ(affine_rows_set_reference(&ws, xr, nullptr), AFFINE_ROWS_ERROR_BAD_INPUT);
+    EXPECT_EQ(D::set_reference(&ws, xr, nullptr), kBadInput);
     c[N - 1][0] = std::numeric_limits<double>::infinity();
-    EXPECT_EQ(affine_rows_set_affine(&ws, c), AFFINE_ROWS_ERROR_BAD_INPUT);
+    EXPECT_EQ(D::set_affine(&ws, c), kBadInput);
     double lo[N] = {}, hi[N] = {};
     for (int s = 0; s < N; ++s) {
         lo[s] = -1;
         hi[s] = 1;
     }
-    EXPECT_EQ(affine_rows_set_row_bounds(&ws, AFFINE_ROWS_ROWS_WALL, lo, hi), AFFINE_ROWS_OK);
-    EXPECT_EQ(affine_rows_set_row_bounds(&ws, 3, lo, hi), AFFINE_ROWS_ERROR_BAD_INPUT);  // three groups
-    EXPECT_EQ(affine_rows_set_row_bounds(&ws, -1, lo, hi), AFFINE_ROWS_ERROR_BAD_INPUT);
-    EXPECT_EQ(affine_rows_set_row_bounds(&ws, AFFINE_ROWS_ROWS_SUPPLY, nullptr, hi), AFFINE_ROWS_ERROR_BAD_INPUT);
+    EXPECT_EQ(D::set_row_bounds(&ws, kWall, lo, hi), kOk);
+    EXPECT_EQ(D::set_row_bounds(&ws, 3, lo, hi), kBadInput);  // three groups
+    EXPECT_EQ(D::set_row_bounds(&ws, -1, lo, hi), kBadInput);
+    EXPECT_EQ(D::set_row_bounds(&ws, kSupply, nullptr, hi), kBadInput);
     lo[4] = 2;  // lo > hi on one stage
-    EXPECT_EQ(affine_rows_set_row_bounds(&ws, AFFINE_ROWS_ROWS_SUPPLY, lo, hi), AFFINE_ROWS_ERROR_BAD_INPUT);
+    EXPECT_EQ(D::set_row_bounds(&ws, kSupply, lo, hi), kBadInput);
     lo[4] = nan;
-    EXPECT_EQ(affine_rows_set_row_bounds(&ws, AFFINE_ROWS_ROWS_BALANCE, lo, hi), AFFINE_ROWS_ERROR_BAD_INPUT);
-    static_assert(AFFINE_ROWS_ROWS_WALL_COUNT == 1 && AFFINE_ROWS_ROWS_BALANCE == 2, "the groups in the spec's order");
+    EXPECT_EQ(D::set_row_bounds(&ws, kBalance, lo, hi), kBadInput);
 }
 
 TEST(LinearProblem, RowBoundsSetAtRunTimeHold) {
     // The wall moved to x_0 + x_1 ≤ −0.5 on every stage it names: the prediction keeps it (hard).
-    static affine_rows_workspace ws;
-    ASSERT_EQ(affine_rows_init(&ws, nullptr), AFFINE_ROWS_OK);
+    static D::workspace ws;
+    ASSERT_EQ(D::init(&ws, nullptr), kOk);
     double A[N][NX][NX] = {}, B[N][NX][NU] = {};
     for (int s = 0; s < N; ++s) {
         for (int i = 0; i < NX; ++i) A[s][i][i] = 1;
         B[s][0][0] = B[s][1][1] = 0.1;
     }
-    ASSERT_EQ(affine_rows_set_dynamics(&ws, A, B), AFFINE_ROWS_OK);
+    ASSERT_EQ(D::set_dynamics(&ws, A, B), kOk);
     double xr[N + 1][NX] = {};
     for (int s = 0; s <= N; ++s) xr[s][0] = xr[s][1] = 2;  // pulls across the wall
-    ASSERT_EQ(affine_rows_set_reference(&ws, xr, nullptr), AFFINE_ROWS_OK);
+    ASSERT_EQ(D::set_reference(&ws, xr, nullptr), kOk);
     double lo[N], hi[N];
     for (int s = 0; s < N; ++s) {
-        lo[s] = -AFFINE_ROWS_NO_BOUND;
+        lo[s] = -kNoBound;
         hi[s] = -0.5;
     }
-    ASSERT_EQ(affine_rows_set_row_bounds(&ws, AFFINE_ROWS_ROWS_WALL, lo, hi), AFFINE_ROWS_OK);
+    ASSERT_EQ(D::set_row_bounds(&ws, kWall, lo, hi), kOk);
     const double x0[NX] = {-0.5, -0.5, 0};
-    affine_rows_info info;
-    ASSERT_EQ(affine_rows_solve(&ws, x0, &info), AFFINE_ROWS_OK);
-    ASSERT_EQ(info.status, AFFINE_ROWS_SOLVED);
+    D::info info;
+    ASSERT_EQ(D::solve(&ws, x0, &info), kOk);
+    ASSERT_EQ(info.status, MAGMPC_STATUS_SOLVED);
     double x[N + 1][NX], u[N][NU];
-    ASSERT_EQ(affine_rows_get_trajectory(&ws, x, u), AFFINE_ROWS_OK);
+    ASSERT_EQ(D::get_trajectory(&ws, x, u), kOk);
     for (int s = 2; s <= 6; ++s) EXPECT_LE(x[s][0] + x[s][1], -0.5 + 1e-7) << "x_" << s;
     EXPECT_GT(x[N][0] + x[N][1], -0.5);  // x_7, x_8 are free of the wall and move towards the reference
 }

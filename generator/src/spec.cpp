@@ -8,6 +8,7 @@
 #include "coil_spec.h"
 #include "m4f_cost.h"
 #include "magmpc/unicycle.h"
+#include "layout.h"
 #include "spec_parts.h"
 
 namespace magmpc::gen {
@@ -96,8 +97,8 @@ void parse_terminal(const Reader& r, const YAML::Node& constraints, int nx, MpcS
 
 void parse_solver(const Reader& r, const YAML::Node& root, Precision precision, TerminalKind terminal, SolverSettings& s) {
     const YAML::Node n = root["solver"] ? root["solver"] : YAML::Node(YAML::NodeType::Map);
-    static const std::vector<std::string> common = {"method", "max_iterations", "max_instructions", "eps_abs", "eps_rel",
-                                                    "warm_start", "polish"};
+    static const std::vector<std::string> common = {"method", "max_iterations", "max_instructions", "max_workspace_bytes",
+                                                    "eps_abs", "eps_rel", "warm_start", "polish"};
     static const std::vector<std::string> admm = {"rho", "sigma", "alpha", "adaptive_rho", "polish_after",
                                                   "check_every", "scaling_iterations"};
     static const std::vector<std::string> ipm = {"eps_mu"};
@@ -306,6 +307,14 @@ Spec parse_spec_document(const std::string& text, const std::string& file, const
     if (type == "unicycle") parse_unicycle(r, root, s.precision, mpc);
     else detail::parse_linear(r, root, type == "ltv", s.precision, mpc);
     s.body = std::move(mpc);
+    // A RAM budget for the workspace (one solver instance, static): a spec that does not fit is refused here.
+    if (const YAML::Node b = root["solver"] ? root["solver"]["max_workspace_bytes"] : YAML::Node(YAML::NodeType::Undefined)) {
+        const long budget = r.integer(b, "solver.max_workspace_bytes", 1, 2000000000);
+        const Layout layout = layout_of(s);
+        if (layout.workspace_bytes > static_cast<std::size_t>(budget))
+            r.fail(b, "the workspace needs " + std::to_string(layout.workspace_bytes) + " bytes, more than 'solver.max_workspace_bytes' " +
+                          std::to_string(budget) + " (a shorter horizon, fewer states or rows, or float32 needs less)");
+    }
     return s;
 }
 

@@ -17,7 +17,9 @@ namespace magmpc::gen::detail {
 
 namespace {
 
-constexpr int kMaxDimension = 12;  // stage matrices are dense on the board: keep them stage-sized
+// Stage matrices are dense on the board; beyond this the spec is refused at its line (what fits a board's memory is
+// the manifest's workspace and the spec's `solver.max_workspace_bytes`).
+constexpr int kMaxDimension = 64;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 Eigen::MatrixXd to_eigen(const Matrix& m) {
@@ -201,18 +203,34 @@ Matrix solve_dare(const Matrix& A_, const Matrix& B_, const Matrix& Q_, const Ma
     // equation P = (A − BK)ᵀ P (A − BK) + Q + KᵀRK, and K is recomputed from P. Every gain stays stabilising
     // and P decreases to the stabilising solution quadratically — where the value iteration below converges
     // only linearly, at the square of the closed loop's spectral radius (with R = 0 that radius can sit near 1
-    // for a perfectly regular problem). The Lyapunov equation is solved through its Kronecker form (nx ≤ 12).
+    // for a perfectly regular problem). The Lyapunov equation is solved through its Kronecker form up to
+    // kKroneckerDimension states (exact, n⁶ work), beyond by Smith's doubling (n³ per squaring; the closed loop is
+    // stable, so Σ (Aᵀ)^i W A^i converges, the terms' norm squaring away).
+    constexpr Eigen::Index kKroneckerDimension = 12;
+    const auto lyapunov = [&](const Eigen::MatrixXd& closed, const Eigen::MatrixXd& W) {
+        if (n <= kKroneckerDimension) {
+            const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n * n, n * n);
+            Eigen::MatrixXd kron(n * n, n * n);
+            for (Eigen::Index i = 0; i < n; ++i)
+                for (Eigen::Index j = 0; j < n; ++j) kron.block(i * n, j * n, n, n) = closed(j, i) * closed.transpose();
+            const Eigen::VectorXd vec = (I - kron).partialPivLu().solve(Eigen::Map<const Eigen::VectorXd>(W.data(), n * n));
+            return Eigen::MatrixXd(Eigen::Map<const Eigen::MatrixXd>(vec.data(), n, n));
+        }
+        Eigen::MatrixXd X = W, power = closed.transpose();
+        for (int squaring = 0; squaring < 200; ++squaring) {
+            const Eigen::MatrixXd term = power * X * power.transpose();
+            X += term;
+            power = power * power;
+            if (!(term.norm() > 1e-17 * X.norm())) break;
+        }
+        return X;
+    };
     const auto newton = [&](Eigen::MatrixXd K, Eigen::MatrixXd& P) {
-        const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n * n, n * n);
         double best = std::numeric_limits<double>::infinity();
         for (int it = 0; it < 60; ++it) {
             const Eigen::MatrixXd closed = A - B * K;
             Eigen::MatrixXd W = Q + K.transpose() * R * K;
-            Eigen::MatrixXd kron(n * n, n * n);
-            for (Eigen::Index i = 0; i < n; ++i)
-                for (Eigen::Index j = 0; j < n; ++j) kron.block(i * n, j * n, n, n) = closed(j, i) * closed.transpose();
-            const Eigen::VectorXd vec = (I - kron).partialPivLu().solve(Eigen::Map<Eigen::VectorXd>(W.data(), n * n));
-            Eigen::MatrixXd next = Eigen::Map<const Eigen::MatrixXd>(vec.data(), n, n);
+            Eigen::MatrixXd next = lyapunov(closed, W);
             next = 0.5 * (next + next.transpose());
             if (!next.allFinite()) return false;
             const double change = (next - P).norm();

@@ -242,6 +242,18 @@ foreach(N 10 20 50)
 endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/linear/bead_track.yaml)
 
+# Dimensions beyond the RodBot's (specs/lti_n*.yaml: random LTI systems of a public benchmark's control class,
+# nu = nx/2): nx = 12 and 30 in float32 (also on the M4F below: nx = 30 at N = 4 fits its 128 KiB), 30 and 50 in
+# float64 at N = 10, each against the reference solver on the harness's families.
+foreach(name lti_n12_h10_f32 lti_n30_h4_f32 lti_n30_h10_f64 lti_n50_h10_f64)
+  magmpc_add_solver(${name} SPEC ${CMAKE_CURRENT_SOURCE_DIR}/specs/${name}.yaml)
+  magmpc_add_crosscheck(${name})
+endforeach()
+crosscheck_test(crosscheck_lti_n12_h10_f32 lti_n12_h10_f32 --cases 100 --seed 3)
+crosscheck_test(crosscheck_lti_n30_h4_f32 lti_n30_h4_f32 --cases 100 --seed 3)
+crosscheck_test(crosscheck_lti_n30_h10_f64 lti_n30_h10_f64 --cases 100 --seed 3)
+crosscheck_test(crosscheck_lti_n50_h10_f64 lti_n50_h10_f64 --cases 40 --seed 3)
+
 # The same solvers built for the Cortex-M4F (float32 ones), run under QEMU by NAME_crosscheck --qemu.
 find_program(MAGMPC_ARM_GCC arm-none-eabi-gcc)
 find_program(MAGMPC_QEMU qemu-system-arm)
@@ -252,7 +264,7 @@ if(MAGMPC_ENABLE_CROSS)
   endif()
   include(ExternalProject)
   set(MAGMPC_TARGET_SOLVER_NAMES rodbot_mpc rodbot_mpc_fast rodbot_mpc_fast_rate rate_n4_f32 ell_n10_f32 dint dint_rate
-      bead_n10_f32 bead_n20_f32 bead_n50_f32 ${MAGMPC_HF_SOLVERS})
+      bead_n10_f32 bead_n20_f32 bead_n50_f32 lti_n12_h10_f32 lti_n30_h4_f32 ${MAGMPC_HF_SOLVERS})
   foreach(seq bench hard)
     foreach(N 4 10 20 50 100)
       list(APPEND MAGMPC_TARGET_SOLVER_NAMES ${seq}_n${N}_r0_f32 ${seq}_n${N}_r1_f32)
@@ -295,6 +307,8 @@ if(MAGMPC_ENABLE_CROSS)
     set_tests_properties(crosscheck_qemu_${solver} PROPERTIES LABELS "crosscheck;qemu" TIMEOUT 900)
   endfunction()
   crosscheck_qemu_test(bench_n4_r0_f32 --cases 150 --seed 3)
+  crosscheck_qemu_test(lti_n12_h10_f32 --cases 100 --seed 3)
+  crosscheck_qemu_test(lti_n30_h4_f32 --cases 100 --seed 3)
   # Sequence L on the M4F: the same 400 QPs, warm, under QEMU -icount; bounds as the host's float32 and the
   # instructions' max / median near the measured (the issue's ≤ 3 is missed at N = 10 and 20: BENCHMARKS.md).
   foreach(case "10;7.5" "20;5.6" "50;2.3")

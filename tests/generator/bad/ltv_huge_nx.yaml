@@ -1,4 +1,4 @@
-# expect: ltv_huge_nx.yaml:6:7: error: 'model.nx' must be 1..12 (is 99999999999999999999)
+# expect: ltv_huge_nx.yaml:6:7: error: 'model.nx' must be 1..64 (is 99999999999999999999)
 name: lateral
 precision: float64
 model:

@@ -97,7 +97,7 @@ struct RowGroup {
 struct LinearModel {
     bool time_varying = true;
     int nx = 0, nu = 0;
-    Matrix A, B;                  ///< lti: x_{k+1} = A x_k + B u_k
+    Matrix A, B;                  ///< lti: x_{k+1} = A x_k + B u_k; ltv: the nominal dynamics of `P: riccati` (or empty)
     bool P_from_riccati = false;  ///< lti with `P: riccati`
     std::vector<double> u_lo, u_hi, x_lo, x_hi;  ///< ±infinity where there is none
     double soft_input = 0.0;

@@ -286,10 +286,17 @@ void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Pr
         if (lm.nx > kMaxDimension) r.fail(m["A"], "the state dimension must be 1.." + std::to_string(kMaxDimension));
         if (lm.nu > kMaxDimension) r.fail(m["B"], "the input dimension must be 1.." + std::to_string(kMaxDimension));
     } else {
-        r.check_keys(m, "model", {"type", "nx", "nu", "affine"});
+        r.check_keys(m, "model", {"type", "nx", "nu", "affine", "nominal"});
         lm.nx = r.integer(r.required(m, "nx", "model"), "model.nx", 1, kMaxDimension);
         lm.nu = r.integer(r.required(m, "nu", "model"), "model.nu", 1, kMaxDimension);
         if (m["affine"]) lm.affine = r.boolean(m["affine"], "model.affine");
+        if (const YAML::Node nominal = m["nominal"]) {  // the dynamics P: riccati is computed for
+            r.expect_map(nominal, "model.nominal");
+            r.check_keys(nominal, "model.nominal", {"A", "B"});
+            const auto nx = static_cast<std::size_t>(lm.nx), nu = static_cast<std::size_t>(lm.nu);
+            lm.A = matrix(r, r.required(nominal, "A", "model.nominal"), "model.nominal.A", nx, nx);
+            lm.B = matrix(r, r.required(nominal, "B", "model.nominal"), "model.nominal.B", nx, nu);
+        }
     }
     if (!time_varying && m["c"]) {
         lm.c = r.numbers(m["c"], "model.c", static_cast<std::size_t>(lm.nx));
@@ -308,7 +315,8 @@ void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Pr
     const auto nu = static_cast<std::size_t>(lm.nu);
     s.R = w["R"] ? parse_weight(r, w["R"], "weights.R", lm.nu, true) : Matrix(nu, std::vector<double>(nu, 0.0));
     if (w["P"] && w["P"].IsScalar() && w["P"].Scalar() == "riccati") {
-        if (time_varying) r.fail(w["P"], "'weights.P: riccati' needs the dynamics in the spec (model lti): give P for ltv");
+        if (time_varying && lm.A.empty())
+            r.fail(w["P"], "'weights.P: riccati' needs dynamics in the spec: an lti model, or an ltv one's 'model.nominal' A and B");
         try {
             s.P = solve_dare(lm.A, lm.B, s.Q, s.R);
         } catch (const std::runtime_error& e) {

@@ -127,6 +127,9 @@ magmpc_add_crosscheck(lateral)
 magmpc_add_solver(lateral_soft SPEC ${CMAKE_CURRENT_SOURCE_DIR}/specs/lateral_soft.yaml)
 magmpc_add_crosscheck(lateral_soft)
 # Input-rate terms on the linear models: lti (float32, every input's steps bounded) and ltv (float64, one bounded).
+# An ltv model with `P: riccati` of its nominal dynamics (the harness solves its own P by doubling).
+magmpc_add_solver(ltv_riccati SPEC ${CMAKE_CURRENT_SOURCE_DIR}/specs/ltv_riccati.yaml)
+magmpc_add_crosscheck(ltv_riccati)
 magmpc_add_solver(dint_rate SPEC ${PROJECT_SOURCE_DIR}/examples/linear/double_integrator_rate.yaml)
 magmpc_add_crosscheck(dint_rate)
 magmpc_add_solver(lateral_rate SPEC ${CMAKE_CURRENT_SOURCE_DIR}/specs/lateral_rate.yaml)
@@ -177,6 +180,7 @@ crosscheck_test(crosscheck_lateral lateral --cases 500 --seed 1)
 crosscheck_test(crosscheck_dint dint --cases 500 --seed 1)
 crosscheck_test(crosscheck_lateral_soft lateral_soft --cases 500 --seed 1)
 crosscheck_test(crosscheck_dint_rate dint_rate --cases 500 --seed 1)
+crosscheck_test(crosscheck_ltv_riccati ltv_riccati --cases 300 --seed 1)
 crosscheck_test(crosscheck_lateral_rate lateral_rate --cases 500 --seed 1)
 # The solver the firmware flashes (soft obstacles, float32) and a terminal ellipsoid (preconditioned, ADMM).
 crosscheck_test(crosscheck_rodbot_mpc rodbot_mpc --cases 500 --seed 7)

@@ -97,6 +97,10 @@ ProblemSpec read_problem_spec(const std::string& path) {
     } else if (s.model == ModelType::kLtv) {
         s.nx = root["model"]["nx"].as<int>();
         s.nu = root["model"]["nu"].as<int>();
+        if (const YAML::Node nominal = root["model"]["nominal"]) {  // the dynamics of P: riccati
+            s.A = rows_of(nominal["A"]);
+            s.B = rows_of(nominal["B"]);
+        }
     }
     const YAML::Node w = root["weights"];
     s.Q = weight(w["Q"], s.nx);

@@ -1,4 +1,4 @@
-# expect: ltv_riccati.yaml:11:6: error: 'weights.P: riccati' needs the dynamics in the spec (model lti): give P for ltv
+# expect: ltv_riccati.yaml:11:6: error: 'weights.P: riccati' needs dynamics in the spec: an lti model, or an ltv one's 'model.nominal' A and B
 name: bad
 model:
   type: ltv

@@ -26,6 +26,12 @@ Layout layout_of(const Spec& spec) {
     const long nt = lm && lm->tracking ? n + 1 : 1, na = lm && lm->affine ? n : 1;
     const long nr = lm ? std::max(1, lm->rows_x() + lm->rows_u()) : 1;
     using RealT = RealType;
+    // The costs struct (flash, or with run-time weights a member of the workspace too).
+    CLayout costs(r);
+    {
+        CLayout& layout = costs;
+        MAGMPC_QP_COSTS_TABLE(MAGMPC_GEN_FIELD, RealT, nx, nu, ncu, ncx)
+    }
     {
         // The generated workspace: the solver's fields, the model's, then the settings.
         CLayout layout(r);
@@ -41,16 +47,13 @@ Layout layout_of(const Spec& spec) {
             const long obstacles = s.unicycle()->max_obstacles;
             MAGMPC_UNICYCLE_TABLE(MAGMPC_GEN_FIELD, RealT, n, obstacles)
         }
+        if (lm && lm->runtime_weights) layout.member(costs.size(), costs.align());
         layout.member(struct_bytes(settings_fields(s, spec.precision), r), r);
         l.workspace_bytes = layout.size();
     }
     {
         // The constants: costs, the model's data (and an lti model's dynamics and the spec's bounds), defaults.
-        CLayout costs(r), model(r);
-        {
-            CLayout& layout = costs;
-            MAGMPC_QP_COSTS_TABLE(MAGMPC_GEN_FIELD, RealT, nx, nu, ncu, ncx)
-        }
+        CLayout model(r);
         std::size_t extra = 0;
         if (const LinearModel* m = s.linear()) {
             CLayout& layout = model;

@@ -170,6 +170,8 @@ void linear_context(const MpcSpec& s, const LinearModel& m, Precision p, data& c
     const int N = s.horizon;
     ctx.set("tracking", m.tracking);
     ctx.set("tracking_flag", m.tracking ? "1" : "0");
+    ctx.set("runtime_weights", m.runtime_weights);
+    ctx.set("runtime_weights_flag", m.runtime_weights ? "1" : "0");
     ctx.set("affine_flag", m.affine ? "1" : "0");
     ctx.set("affine_lti", m.affine && !m.time_varying);
     ctx.set("affine_ltv", m.affine && m.time_varying);

@@ -112,6 +112,8 @@ struct LinearModel {
     bool affine = false;
     std::vector<double> c;  ///< lti: the constant (nx); empty for ltv
     std::vector<RowGroup> groups;  ///< `constraints.rows`, in the spec's order
+    /// `weights.run_time: true`: Q, R, P settable at run time (set_weights); the spec's are the start.
+    bool runtime_weights = false;
     int rows_x() const { return count_rows(true); }
     int rows_u() const { return count_rows(false); }
 

@@ -310,7 +310,8 @@ void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Pr
     parse_horizon(r, root, s);
 
     const YAML::Node w = r.required(root, "weights", "");
-    r.check_keys(w, "weights", {"Q", "R", "P", "rate"});
+    r.check_keys(w, "weights", {"Q", "R", "P", "rate", "run_time"});
+    if (w["run_time"]) lm.runtime_weights = r.boolean(w["run_time"], "weights.run_time");
     s.Q = parse_weight(r, r.required(w, "Q", "weights"), "weights.Q", lm.nx, true);
     const auto nu = static_cast<std::size_t>(lm.nu);
     s.R = w["R"] ? parse_weight(r, w["R"], "weights.R", lm.nu, true) : Matrix(nu, std::vector<double>(nu, 0.0));

@@ -166,7 +166,7 @@ LinearQp build_linear_qp(const ProblemSpec& s, const LinearInstance& in) {
         }
     }
     std::vector<Eigen::Triplet<double>> tP;
-    const Eigen::MatrixXd Q = eigen(s.Q), P = eigen(s.P), R = eigen(s.R);
+    const Eigen::MatrixXd Q = in.Q ? *in.Q : eigen(s.Q), P = in.P ? *in.P : eigen(s.P), R = in.R ? *in.R : eigen(s.R);
     if (s.rate) {
         // ½ Σ_k (u_k − u_{k−1})ᵀ S (u_k − u_{k−1}): u_{−1} fixed, so a linear term on u_0 (the constant dropped)
         const Eigen::MatrixXd S = eigen(s.S);

@@ -27,7 +27,20 @@ enum { kWall, kSupply, kBalance };  // the groups in the spec's order
 struct Case {
     cc::LinearInstance in;
     double A[N][NX][NX], B[N][NX][NU], c[N][NX], xr[N + 1][NX], ur[N][NU], x0[NX], u_prev[NU];
+    double Q[NX][NX], R[NU][NU], P[NX][NX];
 };
+
+/// A random positive semidefinite n × n matrix: a diagonal in [0.05, 3] plus a rank-one term (full, coupled).
+Eigen::MatrixXd random_weight(std::mt19937& rng, int n) {
+    std::uniform_real_distribution<double> diag(0.05, 3), unit(-1, 1);
+    Eigen::VectorXd v(n);
+    Eigen::MatrixXd W = Eigen::MatrixXd::Zero(n, n);
+    for (int i = 0; i < n; ++i) {
+        W(i, i) = diag(rng);
+        v[i] = unit(rng);
+    }
+    return W + 0.5 * v * v.transpose();
+}
 
 Case random_case(std::mt19937& rng) {
     std::uniform_real_distribution<double> small(-0.2, 0.2), unit(-1, 1), state(-3, 3);
@@ -62,6 +75,16 @@ Case random_case(std::mt19937& rng) {
     for (int i = 0; i < NX; ++i) k.x0[i] = k.in.x0[i] = unit(rng);
     k.in.u_prev = Eigen::VectorXd(NU);
     for (int i = 0; i < NU; ++i) k.u_prev[i] = (*k.in.u_prev)[i] = 0.6 * unit(rng);
+    k.in.Q = random_weight(rng, NX);
+    k.in.R = random_weight(rng, NU);
+    k.in.P = random_weight(rng, NX);
+    for (int i = 0; i < NX; ++i)
+        for (int j = 0; j < NX; ++j) {
+            k.Q[i][j] = (*k.in.Q)(i, j);
+            k.P[i][j] = (*k.in.P)(i, j);
+        }
+    for (int i = 0; i < NU; ++i)
+        for (int j = 0; j < NU; ++j) k.R[i][j] = (*k.in.R)(i, j);
     return k;
 }
 
@@ -85,6 +108,7 @@ TEST(LinearProblem, AffineTrackingAndRowGroupsMatchTheReferenceSolver) {
         ASSERT_EQ(D::set_affine(&ws, k.c), kOk);
         ASSERT_EQ(D::set_reference(&ws, k.xr, k.ur), kOk);
         ASSERT_EQ(D::set_previous_input(&ws, k.u_prev), kOk);
+        ASSERT_EQ(D::set_weights(&ws, k.Q, k.R, k.P), kOk);
         D::info info;
         ASSERT_EQ(D::solve(&ws, k.x0, &info), kOk);
         if (infeasible) {  // the hard wall, supply or state box cannot all hold: the caller must be told
@@ -115,12 +139,12 @@ TEST(LinearProblem, AffineTrackingAndRowGroupsMatchTheReferenceSolver) {
             wall_active += std::abs(z[N * NU + NX * (s - 1)] + z[N * NU + NX * (s - 1) + 1] - 1) <= 1e-6;
         for (int s = 1; s < N; ++s) balance_violated += z[s * NU] - z[s * NU + 1] > 0.5 + 1e-6;
     }
-    // measured: interior point 2.8e-7 (the default tolerances), hard rows violated by 3.9e-10 at most; ADMM
-    // (eps 1e-7) 4.8e-7 and 8.2e-8
+    // measured with random weights: interior point 1.9e-6 (the default tolerances), hard rows violated by 1.8e-15
+    // at most; ADMM (eps 1e-7) 5.9e-7 and 8.2e-8
     EXPECT_LE(worst, MAGMPC_CC_U_TOL);
     EXPECT_LE(worst_violation, MAGMPC_CC_VIOLATION_TOL);
-    // the families the instances are for (measured 5 infeasible, the wall active 43 times, the balance violated
-    // at the optimum 4 times): each occurs
+    // the families the instances are for (measured 3 infeasible, the wall active 38 times, the balance violated
+    // at the optimum 11 times): each occurs
     EXPECT_GE(infeasible_cases, 1);
     EXPECT_GT(wall_active, 20);
     EXPECT_GE(balance_violated, 1);
@@ -150,6 +174,18 @@ TEST(LinearProblem, TheNewEntryPointsRefuseBadInput) {
     EXPECT_EQ(D::set_row_bounds(&ws, kSupply, lo, hi), kBadInput);
     lo[4] = nan;
     EXPECT_EQ(D::set_row_bounds(&ws, kBalance, lo, hi), kBadInput);
+    // weights: not symmetric, indefinite, NaN, NULL
+    double Q[NX][NX] = {{1, 0.5, 0}, {0, 1, 0}, {0, 0, 1}}, R[NU][NU] = {{1, 0}, {0, 1}};
+    EXPECT_EQ(D::set_weights(&ws, Q, R, nullptr), kBadInput);
+    Q[0][1] = 0;
+    EXPECT_EQ(D::set_weights(&ws, Q, R, nullptr), kOk);
+    R[1][1] = -1e-3;
+    EXPECT_EQ(D::set_weights(&ws, Q, R, nullptr), kBadInput);
+    R[1][1] = 0;  // semidefinite: allowed
+    EXPECT_EQ(D::set_weights(&ws, Q, R, nullptr), kOk);
+    Q[2][2] = nan;
+    EXPECT_EQ(D::set_weights(&ws, Q, R, nullptr), kBadInput);
+    EXPECT_EQ(D::set_weights(&ws, nullptr, R, nullptr), kBadInput);
 }
 
 TEST(LinearProblem, RowBoundsSetAtRunTimeHold) {

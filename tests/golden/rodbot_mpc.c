@@ -23,6 +23,7 @@
 #define MAGMPC_SOFT_ROWS 1 /* 1: some rows are soft (exact penalty) */
 #define MAGMPC_LINEAR_COST 0 /* error coordinates about the reference: no linear cost terms */
 #define MAGMPC_WS_T rodbot_mpc_workspace
+#define MAGMPC_COSTS_T rodbot_mpc_weights
 #define MAGMPC_SETTINGS_T rodbot_mpc_settings
 #define MAGMPC_INFO_T rodbot_mpc_info
 #include "magmpc/real.h"

@@ -41,6 +41,11 @@ extern "C" {
 
 typedef float rodbot_mpc_real;
 
+/* The cost weights and soft-row penalties as the solver holds them (the runtime's business). */
+typedef struct rodbot_mpc_weights {
+    MAGMPC_QP_COSTS_TABLE(MAGMPC_DECLARE_FIELD, rodbot_mpc_real, RODBOT_MPC_QP_NX, RODBOT_MPC_NU, RODBOT_MPC_NCU, RODBOT_MPC_NCX)
+} rodbot_mpc_weights;
+
 /* Return codes of every function (separate from the solve outcome in info.status). */
 typedef enum rodbot_mpc_error {
     RODBOT_MPC_OK = MAGMPC_OK,

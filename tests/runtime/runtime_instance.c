@@ -19,6 +19,9 @@ typedef struct test_info {
     double primal_residual, dual_residual, objective, rho;
     int polished;
 } test_info;
+typedef struct test_costs {
+    MAGMPC_QP_COSTS_TABLE(MAGMPC_DECLARE_FIELD, double, 3, 2, 2, 1)
+} test_costs;
 typedef struct test_workspace {
     MAGMPC_ADMM_FIELDS(double, 2, 3, 2, 2, 1, 1)
     MAGMPC_UNICYCLE_FIELDS(double, 2, 1)
@@ -48,6 +51,7 @@ typedef struct test_workspace {
 #endif
 #define MAGMPC_SCALING_ITERATIONS RT_SCALING
 #define MAGMPC_WS_T test_workspace
+#define MAGMPC_COSTS_T test_costs
 #define MAGMPC_SETTINGS_T test_settings
 #define MAGMPC_INFO_T test_info
 #include "magmpc/real.h"

@@ -20,6 +20,7 @@
  *   MAGMPC_INELASTIC_X_FIRST    state rows from this index on need no elastic slack (the rows on the input in
  *                               force with rate terms; MAGMPC_NCX when there are none)
  *   MAGMPC_WS_T                 the generated workspace struct
+ *   MAGMPC_COSTS_T              the generated costs struct (MAGMPC_QP_COSTS_TABLE of magmpc/mpc_layout.h)
  * Its method (part SOLVER: magmpc/mpc_ipm_impl.h or magmpc/mpc_admm_impl.h)
  *   MAGMPC_SETTINGS_T, MAGMPC_INFO_T   the generated settings and info structs
  *   ADMM only: MAGMPC_SCALING_ITERATIONS (Ruiz passes of the on-board preconditioner, 0: none) and
@@ -30,7 +31,8 @@
  *   linear:   MAGMPC_LINEAR_TIME_VARYING (1: ltv, the dynamics set at run time; 0: lti, the spec's),
  *             MAGMPC_LINEAR_TRACKING (1: references x_r, u_r set at run time), MAGMPC_LINEAR_AFFINE (1: an
  *             affine term c_k in the dynamics), MAGMPC_LINEAR_ROWS_X and MAGMPC_LINEAR_ROWS_U (the general rows
- *             of the state and of the input groups, each ≥ 0); MAGMPC_LINEAR_COST is TRACKING or AFFINE
+ *             of the state and of the input groups, each ≥ 0), MAGMPC_LINEAR_RUNTIME_WEIGHTS (1: Q, R, P set at run
+ *             time into the workspace's costs); MAGMPC_LINEAR_COST is TRACKING or AFFINE
  * A coil mapping (part COILS: magmpc/coils_impl.h)
  *   MAGMPC_COILS_NC, MAGMPC_COILS_NT   coils, terms of the field model
  *   MAGMPC_COILS_MODEL                 MAGMPC_COILS_MODEL_DIPOLE, _POLY or _MULTIPOLE (magmpc/coils_layout.h)
@@ -95,6 +97,9 @@
 #ifndef MAGMPC_WS_T
 #error "magmpc instance: define MAGMPC_WS_T (magmpc/instance.h)"
 #endif
+#ifndef MAGMPC_COSTS_T
+#error "magmpc instance: define MAGMPC_COSTS_T (magmpc/instance.h)"
+#endif
 #if MAGMPC_NX != MAGMPC_MODEL_NX + (MAGMPC_RATE ? MAGMPC_NU : 0)
 #error "magmpc instance: MAGMPC_NX is the model's state, plus the input in force with rate terms"
 #endif
@@ -152,6 +157,9 @@
 #endif
 #ifndef MAGMPC_LINEAR_ROWS_U
 #error "magmpc instance: define MAGMPC_LINEAR_ROWS_U (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_LINEAR_RUNTIME_WEIGHTS
+#error "magmpc instance: define MAGMPC_LINEAR_RUNTIME_WEIGHTS (magmpc/instance.h)"
 #endif
 #if MAGMPC_LINEAR_COST != (MAGMPC_LINEAR_TRACKING || MAGMPC_LINEAR_AFFINE)
 #error "magmpc instance: MAGMPC_LINEAR_COST is 1 exactly when there are references or an affine term"

@@ -22,9 +22,10 @@ static int magmpc_linear_api_init(MAGMPC_WS_T* ws, const MAGMPC_SETTINGS_T* sett
                                   const magmpc_linear_data* d, const magmpc_real u_lo[MAGMPC_NU],
                                   const magmpc_real u_hi[MAGMPC_NU], const magmpc_real x_lo[MAGMPC_MODEL_NX],
                                   const magmpc_real x_hi[MAGMPC_MODEL_NX], const magmpc_real* A, const magmpc_real* B,
-                                  const magmpc_real* c) {
+                                  const magmpc_real* c, const magmpc_qp_costs* costs) {
     int k, i;
     (void)c;
+    (void)costs;
 #if MAGMPC_LINEAR_TIME_VARYING
     int j;
     (void)A;
@@ -63,6 +64,9 @@ static int magmpc_linear_api_init(MAGMPC_WS_T* ws, const MAGMPC_SETTINGS_T* sett
         for (i = 0; i < MAGMPC_MODEL_NX; ++i) ws->affine[k][i] = c ? c[i] : MAGMPC_R(0.0);
 #endif
     magmpc_linear_default_row_bounds(ws, d);
+#if MAGMPC_LINEAR_RUNTIME_WEIGHTS
+    ws->weights = *costs; /* the spec's, until set_weights */
+#endif
     for (i = 0; i < MAGMPC_NU; ++i) ws->previous_input[i] = 0;
     ws->has_previous_input = 0;
     ws->has_dynamics = !MAGMPC_LINEAR_TIME_VARYING;
@@ -102,6 +106,16 @@ static int magmpc_linear_api_set_reference(MAGMPC_WS_T* ws, const magmpc_real x_
 }
 #endif
 
+/* The costs a solve uses: the spec's (flash), or with run-time weights the workspace's copy of them. */
+static const magmpc_qp_costs* magmpc_linear_api_costs(const MAGMPC_WS_T* ws, const magmpc_qp_costs* spec) {
+#if MAGMPC_LINEAR_RUNTIME_WEIGHTS
+    return ws ? &ws->weights : spec;
+#else
+    (void)ws;
+    return spec;
+#endif
+}
+
 #if MAGMPC_LINEAR_AFFINE && MAGMPC_LINEAR_TIME_VARYING
 /* The affine term c_k of the dynamics, k = 0..N−1; NULL is zero. */
 static int magmpc_linear_api_set_affine(MAGMPC_WS_T* ws, const magmpc_real c[MAGMPC_N][MAGMPC_MODEL_NX]) {
@@ -130,6 +144,64 @@ static int magmpc_linear_api_set_row_bounds(MAGMPC_WS_T* ws, int g, int groups, 
         for (i = 0; i < count; ++i) {
             ws->bound_row_lo[k][first + i] = magmpc_linear_bound(lo[k * count + i]);
             ws->bound_row_hi[k][first + i] = magmpc_linear_bound(hi[k * count + i]);
+        }
+    return MAGMPC_OK;
+}
+#endif
+
+/*
+ * 1 when the n × n matrix M is finite, symmetric and positive semidefinite, to the precision's rounding: its
+ * Cholesky factorisation exists after a shift of MAGMPC_LINEAR_PSD_SHIFT times its largest diagonal entry.
+ * `scratch` holds n × n values.
+ */
+#if MAGMPC_LINEAR_RUNTIME_WEIGHTS
+#define MAGMPC_LINEAR_PSD_SHIFT (MAGMPC_REAL_IS_FLOAT ? MAGMPC_R(1e-5) : MAGMPC_R(1e-10))
+static int magmpc_linear_psd(int n, const magmpc_real* M, magmpc_real* scratch) {
+    magmpc_real top = MAGMPC_R(0.0);
+    int i, j;
+    if (!magmpc_linear_all_finite(n * n, M)) return 0;
+    for (i = 0; i < n; ++i) {
+        top = magmpc_max(top, MAGMPC_FABS(M[i * n + i]));
+        for (j = 0; j < i; ++j)
+            if (MAGMPC_FABS(M[i * n + j] - M[j * n + i]) > MAGMPC_LINEAR_PSD_SHIFT * (MAGMPC_FABS(M[i * n + j]) + MAGMPC_FABS(M[j * n + i])))
+                return 0;
+    }
+    if (!(top > MAGMPC_R(0.0))) top = MAGMPC_R(1.0);
+    for (i = 0; i < n * n; ++i) scratch[i] = M[i];
+    for (i = 0; i < n; ++i) scratch[i * n + i] += MAGMPC_LINEAR_PSD_SHIFT * top;
+    return magmpc_cholesky(n, scratch);
+}
+#endif
+
+/*
+ * New weights for the next solves, in the model's terms: Q and P (NX × NX, P NULL: kept) on the states, R (NU × NU)
+ * on the inputs — each finite, symmetric and positive semidefinite — written into the workspace's `weights` (a
+ * field of MAGMPC_COSTS_T the generated workspace has with MAGMPC_LINEAR_RUNTIME_WEIGHTS) as the QP holds them
+ * (with rate terms the blocks of Q' = diag(Q, R), P' = diag(P, R); the rate weight stays the spec's). Returns
+ * MAGMPC_ERROR_BAD_INPUT and keeps every weight when one is refused.
+ */
+#if MAGMPC_LINEAR_RUNTIME_WEIGHTS
+static int magmpc_linear_api_set_weights(MAGMPC_WS_T* ws, const magmpc_real* Q, const magmpc_real* R, const magmpc_real* P) {
+    enum { NXM = MAGMPC_MODEL_NX, NU = MAGMPC_NU, NS = NXM > NU ? NXM : NU };
+    magmpc_real scratch[NS * NS];
+    magmpc_qp_costs* costs;
+    int i, j;
+    if (!ws || !Q || !R) return MAGMPC_ERROR_BAD_INPUT;
+    costs = &ws->weights;
+    if (!magmpc_linear_psd(NXM, Q, scratch) || !magmpc_linear_psd(NU, R, scratch) || (P && !magmpc_linear_psd(NXM, P, scratch)))
+        return MAGMPC_ERROR_BAD_INPUT;
+    for (i = 0; i < NXM; ++i)
+        for (j = 0; j < NXM; ++j) {
+            costs->Q[i][j] = Q[i * NXM + j];
+            if (P) costs->P[i][j] = P[i * NXM + j];
+        }
+    for (i = 0; i < NU; ++i)
+        for (j = 0; j < NU; ++j) {
+#if MAGMPC_RATE
+            costs->Q[NXM + i][NXM + j] = costs->P[NXM + i][NXM + j] = R[i * NU + j];
+#else
+            costs->R[i][j] = R[i * NU + j];
+#endif
         }
     return MAGMPC_OK;
 }

@@ -1,6 +1,6 @@
 # An ltv model with every part of the linear problem the bead does not use: an affine term set at run time,
 # input-rate terms, a hard state group on some stages, a hard and a soft input group (with rate terms the
-# input groups are state rows on the input in force), and tracking of both references.
+# input groups are state rows on the input in force), tracking of both references, and weights set at run time.
 name: affine_rows
 precision: float64
 model:
@@ -16,6 +16,7 @@ weights:
   R: [0.1, 0.2]
   P: [4, 2, 1]
   rate: [0.05, 0.05]
+  run_time: true       # set_weights: the test draws new Q, R, P for every instance
 constraints:
   input:
     lower: [-2, -2]

@@ -32,10 +32,9 @@ enum { MAGMPC_ELLIPSOID_ROWS_ = MAGMPC_ELLIPSOID_COUNT > 0 ? MAGMPC_ELLIPSOID_CO
 
 /* MAGMPC_SOFT_ROWS is 0 when no row has a soft weight: the soft rows' tests fold away (the generator knows). */
 
-/* Cost matrices and per-row penalty weights, constant for a generated solver (they live in flash). */
-typedef struct magmpc_qp_costs {
-    MAGMPC_QP_COSTS_TABLE(MAGMPC_DECLARE_FIELD, magmpc_real, MAGMPC_NX, MAGMPC_NU, MAGMPC_NCU, MAGMPC_NCX)
-} magmpc_qp_costs;
+/* Cost matrices and per-row penalty weights: MAGMPC_COSTS_T, the instance's struct of MAGMPC_QP_COSTS_TABLE
+   (constant in flash, or in the workspace when the weights are set at run time). */
+typedef MAGMPC_COSTS_T magmpc_qp_costs;
 
 /* 1 for the rows of stage k handled as the ellipsoid group. */
 static inline int magmpc_qp_is_ellipsoid_row(int k, int r) {

@@ -380,7 +380,7 @@ configure_file(${CMAKE_CURRENT_BINARY_DIR}/specs/affine_rows_admm.yaml.tmp ${CMA
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/specs/affine_rows.yaml)
 magmpc_add_solver(affine_rows SPEC ${CMAKE_CURRENT_SOURCE_DIR}/specs/affine_rows.yaml)
 magmpc_add_solver(affine_rows_admm SPEC ${CMAKE_CURRENT_BINARY_DIR}/specs/affine_rows_admm.yaml)
-foreach(variant "affine_rows;3e-6;1e-9;" "affine_rows_admm;1e-6;2e-7;admm.")
+foreach(variant "affine_rows;1e-6;1e-9;" "affine_rows_admm;1e-6;2e-7;admm.")
   list(GET variant 0 solver)
   list(GET variant 1 u_tol)
   list(GET variant 2 violation_tol)

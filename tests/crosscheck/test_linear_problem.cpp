@@ -139,7 +139,7 @@ TEST(LinearProblem, AffineTrackingAndRowGroupsMatchTheReferenceSolver) {
             wall_active += std::abs(z[N * NU + NX * (s - 1)] + z[N * NU + NX * (s - 1) + 1] - 1) <= 1e-6;
         for (int s = 1; s < N; ++s) balance_violated += z[s * NU] - z[s * NU + 1] > 0.5 + 1e-6;
     }
-    // measured with random weights: interior point 1.9e-6 (the default tolerances), hard rows violated by 1.8e-15
+    // measured with random weights: interior point 1.6e-7 (the default tolerances), hard rows violated by 1.8e-15
     // at most; ADMM (eps 1e-7) 5.9e-7 and 8.2e-8
     EXPECT_LE(worst, MAGMPC_CC_U_TOL);
     EXPECT_LE(worst_violation, MAGMPC_CC_VIOLATION_TOL);
@@ -215,6 +215,50 @@ TEST(LinearProblem, RowBoundsSetAtRunTimeHold) {
     ASSERT_EQ(D::get_trajectory(&ws, x, u), kOk);
     for (int s = 2; s <= 6; ++s) EXPECT_LE(x[s][0] + x[s][1], -0.5 + 1e-7) << "x_" << s;
     EXPECT_GT(x[N][0] + x[N][1], -0.5);  // x_7, x_8 are free of the wall and move towards the reference
+}
+
+TEST(LinearProblem, FarOffAndNaNReferencesGiveAFiniteCommandInsideTheBounds) {
+    // A reference 1e6 away: the hard boxes hold the prediction, the command saturates inside its bounds. A NaN
+    // reference is refused and the last one kept: the next solve gives the same command bit for bit.
+    static D::workspace ws;
+    ASSERT_EQ(D::init(&ws, nullptr), kOk);
+    double A[N][NX][NX] = {}, B[N][NX][NU] = {};
+    for (int s = 0; s < N; ++s) {
+        for (int i = 0; i < NX; ++i) A[s][i][i] = 1;
+        B[s][0][0] = B[s][1][1] = B[s][2][0] = 0.1;
+    }
+    ASSERT_EQ(D::set_dynamics(&ws, A, B), kOk);
+    double xr[N + 1][NX], ur[N][NU];
+    for (int s = 0; s <= N; ++s)
+        for (int i = 0; i < NX; ++i) xr[s][i] = 1e6 * (i % 2 ? -1 : 1);
+    for (int s = 0; s < N; ++s) ur[s][0] = ur[s][1] = -1e6;
+    ASSERT_EQ(D::set_reference(&ws, xr, ur), kOk);
+    const double x0[NX] = {0.5, -0.5, 0};
+    D::info info;
+    ASSERT_EQ(D::solve(&ws, x0, &info), kOk);
+    EXPECT_EQ(info.status, MAGMPC_STATUS_SOLVED) << "iterations " << info.iterations << " primal " << info.primal_residual
+                                                 << " dual " << info.dual_residual << " objective " << info.objective;
+    double u[NU], again[NU];
+    ASSERT_EQ(D::get_input(&ws, u), kOk);
+    for (int i = 0; i < NU; ++i) {
+        EXPECT_TRUE(std::isfinite(u[i]));
+        EXPECT_LE(std::abs(u[i]), 2.0 + 1e-9);  // the input box
+    }
+    double x[N + 1][NX], us[N][NU];
+    ASSERT_EQ(D::get_trajectory(&ws, x, us), kOk);
+    for (int s = 1; s <= N; ++s)
+        for (int i = 0; i < NX; ++i) EXPECT_LE(std::abs(x[s][i]), 5.0 + 1e-6) << "x_" << s;  // the state box
+    xr[2][1] = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(D::set_reference(&ws, xr, ur), kBadInput);
+    ASSERT_EQ(D::init(&ws, nullptr), kOk);  // the same start: the same solve
+    ASSERT_EQ(D::set_dynamics(&ws, A, B), kOk);
+    xr[2][1] = -1e6;
+    ASSERT_EQ(D::set_reference(&ws, xr, ur), kOk);
+    xr[2][1] = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(D::set_reference(&ws, xr, ur), kBadInput);  // refused: the finite one stays
+    ASSERT_EQ(D::solve(&ws, x0, &info), kOk);
+    ASSERT_EQ(D::get_input(&ws, again), kOk);
+    for (int i = 0; i < NU; ++i) EXPECT_EQ(again[i], u[i]);
 }
 
 }  // namespace

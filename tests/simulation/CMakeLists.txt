@@ -16,3 +16,9 @@ add_test(NAME simulation_cli
           -DBAD=${CMAKE_CURRENT_SOURCE_DIR}/bad_scenario.yaml -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_sim_cli.cmake)
 set_tests_properties(simulation_cli PROPERTIES LABELS simulation)
+
+# The linear robot of sequence L in closed loop (examples/linear/bead_loop.cpp): every step solved, the RMS
+# position error and the diamond's violation near the measured (0.170 mm and 1e-4 mm: BENCHMARKS.md).
+add_test(NAME example_bead_loop COMMAND bead_loop --no-plot --out ${CMAKE_CURRENT_BINARY_DIR}/bead_loop
+         --max-rms 0.175 --max-outside 0.001)
+set_tests_properties(example_bead_loop PROPERTIES LABELS simulation)

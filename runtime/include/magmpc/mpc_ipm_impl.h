@@ -45,7 +45,7 @@
  */
 MAGMPC_COLD static void magmpc_ipm_scale_rows(MAGMPC_WS_T* w, const magmpc_qp_costs* c) {
     enum { N = MAGMPC_N, NU = MAGMPC_NU, NX = MAGMPC_NX, NCU = MAGMPC_NCU, NC = MAGMPC_NCU + MAGMPC_NCX };
-    enum { B = MAGMPC_IPM_R_LO, H = MAGMPC_IPM_R_HI, V = MAGMPC_IPM_R_T };
+    enum { B = MAGMPC_IPM_R_LO, H = MAGMPC_IPM_R_HI, V = MAGMPC_IPM_R_T, L = MAGMPC_IPM_D_LO };
     magmpc_real cu[MAGMPC_NCU], cx[MAGMPC_NCX], curv_u[NU], curv_x[NX], costs[2 * NC];
     int k, r, count = 0;
     magmpc_ipm_scale_components(w, c, MAGMPC_IPM_REGULARIZATION, curv_u, curv_x);
@@ -61,6 +61,14 @@ MAGMPC_COLD static void magmpc_ipm_scale_rows(MAGMPC_WS_T* w, const magmpc_qp_co
             p[B] = magmpc_ipm_row_scale(sd, lo, hi, p[V]);
             p[H] = !(sd.lo || sd.hi) ? MAGMPC_R(0.0)
                  : is_u ? magmpc_ipm_row_curvature(NU, w->qp.F[k][r], curv_u) : magmpc_ipm_row_curvature(NX, w->qp.G[k][r - NCU], curv_x);
+            p[L] = MAGMPC_R(0.0);
+#if MAGMPC_LINEAR_COST
+            /* With linear cost terms (a reference far away) moving the row costs also their first-order part: per
+               unit of the row's value |Σ_j g_j c_j / H̃_j| / h along the cheapest direction that moves it */
+            if (p[H] > MAGMPC_R(0.0))
+                p[L] = MAGMPC_FABS(is_u ? magmpc_ipm_row_pull(NU, w->qp.F[k][r], w->qp.r[k], curv_u)
+                                        : magmpc_ipm_row_pull(NX, w->qp.G[k][r - NCU], w->qp.q[k], curv_x)) / p[H];
+#endif
         }
     }
     /* A row's b is its largest over the stages before the last (the same row in the same units: an offset that
@@ -76,7 +84,7 @@ MAGMPC_COLD static void magmpc_ipm_scale_rows(MAGMPC_WS_T* w, const magmpc_qp_co
         }
         for (k = N - 2 < 0 ? 0 : N - 2; k < N; ++k) { /* a stage before the last, and the last */
             const magmpc_real* p = r < NCU ? w->rows.u[k][r] : w->rows.x[k][r - NCU];
-            if (p[H] > MAGMPC_R(0.0)) costs[count++] = p[B] / p[H] * p[B];
+            if (p[H] > MAGMPC_R(0.0)) costs[count++] = magmpc_max(p[B] / p[H] * p[B], p[B] * p[L]);
         }
     }
     /* κ: the geometric mean of the smallest and the largest b²/h, each b²/h first capped at MAGMPC_IPM_FAR_BOUND²

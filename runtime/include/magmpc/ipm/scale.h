@@ -10,7 +10,8 @@
  *        curvature — max(Q_jj, P_jj) for a state, R_jj + max_k Σ_i B_k,ij² H̃_i for an input, which reaches
  *        the cost through the dynamics when R = 0);
  *   κ    the cost's scale: the geometric mean of the smallest and the largest b_r²/h_r over the rows (the cost
- *        of moving a row by its bound scale), the largest capped at MAGMPC_IPM_FAR_BOUND² times their median,
+ *        of moving a row by its bound scale; with linear cost terms at least b_r times their pull along the row,
+ *        |Σ_j c_rj g_j / H̃_j| / h_r: a reference far away), the largest capped at MAGMPC_IPM_FAR_BOUND² times their median,
  *        so that a finite bound far from anything the problem does — 1e20 — does not set it;
  *   ρ_r  the row's scale: √(b_r·√(κ h_r)), the geometric mean of its bound scale (at most MAGMPC_IPM_FAR_BOUND
  *        times the other) and the distance that costs κ along it (b_r alone for a row with no curvature; either
@@ -73,6 +74,17 @@ static magmpc_real magmpc_ipm_row_curvature(int n, const magmpc_real* row, const
         if (curvature[j] > MAGMPC_R(0.0)) h += row[j] * row[j] / curvature[j];
     return h;
 }
+
+#if MAGMPC_LINEAR_COST
+/* Σ_j c_j g_j / H̃_j over the n components a row touches with a curvature: a gradient g's pull along the row. */
+static magmpc_real magmpc_ipm_row_pull(int n, const magmpc_real* row, const magmpc_real* g, const magmpc_real* curvature) {
+    magmpc_real s = MAGMPC_R(0.0);
+    int j;
+    for (j = 0; j < n; ++j)
+        if (curvature[j] > MAGMPC_R(0.0)) s += row[j] * g[j] / curvature[j];
+    return s;
+}
+#endif
 
 /* A row's bound counts for its scale up to this many times the distance its curvature gives (√(κ h)). */
 #define MAGMPC_IPM_FAR_BOUND MAGMPC_R(100.0)

@@ -101,16 +101,33 @@ Pose plant_arc(const Pose& x, double v, double w, double T) {
             x[2] + w * T};
 }
 
+namespace {
+
+// Anticlockwise from (−1.8, −1.8): +x at 0.6 mm/s (6 s), +y at 1.2 mm/s (3 s), −x at 0.4 mm/s (9 s),
+// −y at 0.6 mm/s (6 s); a sample on a corner takes the heading (and speed) of the side that starts there.
+constexpr double kSquareLap = 24.0, kSideEnds[4] = {6.0, 9.0, 18.0, 24.0}, kSideSpeeds[4] = {0.6, 1.2, 0.4, 0.6};
+
+double square_time(double t) {
+    const double tau = std::fmod(t, kSquareLap);
+    return tau < 0 ? tau + kSquareLap : tau;
+}
+
+}  // namespace
+
 Pose hard_reference(double t) {
-    // Anticlockwise from (−1.8, −1.8): +x at 0.6 mm/s (6 s), +y at 1.2 mm/s (3 s), −x at 0.4 mm/s (9 s),
-    // −y at 0.6 mm/s (6 s); a sample on a corner takes the heading of the side that starts there.
-    constexpr double a = 1.8, lap = 24.0;
-    double tau = std::fmod(t, lap);
-    if (tau < 0) tau += lap;
-    if (tau < 6.0) return {-a + 0.6 * tau, -a, 0.0};
-    if (tau < 9.0) return {a, -a + 1.2 * (tau - 6.0), M_PI / 2};
-    if (tau < 18.0) return {a - 0.4 * (tau - 9.0), a, M_PI};
-    return {-a, a - 0.6 * (tau - 18.0), -M_PI / 2};
+    constexpr double a = 1.8;
+    const double tau = square_time(t);
+    if (tau < kSideEnds[0]) return {-a + kSideSpeeds[0] * tau, -a, 0.0};
+    if (tau < kSideEnds[1]) return {a, -a + kSideSpeeds[1] * (tau - kSideEnds[0]), M_PI / 2};
+    if (tau < kSideEnds[2]) return {a - kSideSpeeds[2] * (tau - kSideEnds[1]), a, M_PI};
+    return {-a, a - kSideSpeeds[3] * (tau - kSideEnds[2]), -M_PI / 2};
+}
+
+double hard_reference_speed(double t) {
+    const double tau = square_time(t);
+    int side = 0;
+    while (side < 3 && tau >= kSideEnds[side]) ++side;
+    return kSideSpeeds[side];
 }
 
 Sequence hard_sequence(const ProblemSpec& s, const std::function<Pose(const Instance&)>& exact_command, int steps) {

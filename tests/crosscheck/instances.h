@@ -48,6 +48,9 @@ Sequence hard_sequence(const ProblemSpec& spec, const std::function<Pose(const I
 /// Sequence H's reference at time t.
 Pose hard_reference(double t);
 
+/// The speed along sequence H's reference at time t (its side's: sequence L's velocity reference).
+double hard_reference_speed(double t);
+
 /// Instances at the edges of the constraints: obstacles grazing the way, references along the workspace's
 /// edge, saturating deviations, references spinning faster than ω allows. Each its own cold sequence.
 std::vector<Sequence> edge_instances(const ProblemSpec& spec, std::mt19937& rng, int count);

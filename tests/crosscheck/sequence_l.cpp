@@ -59,10 +59,7 @@ Options parse(int argc, char** argv) {
 /// The square's position and the side's velocity at time t (H's square: hard_reference's pose and speed).
 Eigen::VectorXd square_state(double t) {
     const cc::Pose p = cc::hard_reference(t);
-    constexpr double lap = 24.0;
-    double tau = std::fmod(t, lap);
-    if (tau < 0) tau += lap;
-    const double speed = tau < 6.0 ? 0.6 : tau < 9.0 ? 1.2 : tau < 18.0 ? 0.4 : 0.6;
+    const double speed = cc::hard_reference_speed(t);
     Eigen::VectorXd x(4);
     x << p[0], p[1], speed * std::cos(p[2]), speed * std::sin(p[2]);
     return x;

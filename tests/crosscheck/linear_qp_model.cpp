@@ -117,54 +117,25 @@ LinearQp build_linear_qp(const ProblemSpec& s, const LinearInstance& in) {
     }
     Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
     int slack = nz;
-    for (const auto& r : h.rows) {
-        if (r.weight > 0) {
-            // w·dist(z_i, [lo, hi]) as  z_i + s ≥ lo,  z_i − s ≤ hi,  s ≥ 0, cost w·s.
-            tA.emplace_back(row, r.index, 1.0);
-            tA.emplace_back(row, slack, 1.0);
-            lo.push_back(r.lo);
-            hi.push_back(kInf);
-            ++row;
-            tA.emplace_back(row, r.index, 1.0);
-            tA.emplace_back(row, slack, -1.0);
-            lo.push_back(-kInf);
-            hi.push_back(r.hi);
-            ++row;
-            q[slack++] = r.weight;
-        } else {
-            tA.emplace_back(row, r.index, 1.0);
-            lo.push_back(r.lo);
-            hi.push_back(r.hi);
+    // A row lo ≤ Σ a_j z_j ≤ hi; soft (w > 0): w·dist(c z, [lo, hi]) as  c z + s ≥ lo,  c z − s ≤ hi,  s ≥ 0, cost w·s.
+    auto add_row = [&](const std::vector<std::pair<int, double>>& terms, double row_lo, double row_hi, double weight) {
+        const int sides = weight > 0 ? 2 : 1;
+        for (int side = 0; side < sides; ++side) {
+            for (const auto& [j, a] : terms) tA.emplace_back(row, j, a);
+            if (weight > 0) tA.emplace_back(row, slack, side == 0 ? 1.0 : -1.0);
+            lo.push_back(weight > 0 && side == 1 ? -kInf : row_lo);
+            hi.push_back(weight > 0 && side == 0 ? kInf : row_hi);
             ++row;
         }
+        if (weight > 0) q[slack++] = weight;
+    };
+    for (const auto& r : h.rows) add_row({{r.index, 1.0}}, r.lo, r.hi, r.weight);
+    for (const auto& r : h.rate_rows) {  // hard: lo ≤ u_k − u_{k−1} ≤ hi
+        std::vector<std::pair<int, double>> terms{{r.index, 1.0}};
+        if (r.previous >= 0) terms.emplace_back(r.previous, -1.0);
+        add_row(terms, r.lo, r.hi, 0.0);
     }
-    for (const auto& r : h.rate_rows) {
-        tA.emplace_back(row, r.index, 1.0);
-        if (r.previous >= 0) tA.emplace_back(row, r.previous, -1.0);
-        lo.push_back(r.lo);
-        hi.push_back(r.hi);
-        ++row;
-    }
-    for (const auto& r : h.general_rows) {
-        if (r.weight > 0) {  // w·dist(c z, [lo, hi]) with one slack, as the box rows above
-            for (const auto& [j, a] : r.terms) tA.emplace_back(row, j, a);
-            tA.emplace_back(row, slack, 1.0);
-            lo.push_back(r.lo);
-            hi.push_back(kInf);
-            ++row;
-            for (const auto& [j, a] : r.terms) tA.emplace_back(row, j, a);
-            tA.emplace_back(row, slack, -1.0);
-            lo.push_back(-kInf);
-            hi.push_back(r.hi);
-            ++row;
-            q[slack++] = r.weight;
-        } else {
-            for (const auto& [j, a] : r.terms) tA.emplace_back(row, j, a);
-            lo.push_back(r.lo);
-            hi.push_back(r.hi);
-            ++row;
-        }
-    }
+    for (const auto& r : h.general_rows) add_row(r.terms, r.lo, r.hi, r.weight);
     std::vector<Eigen::Triplet<double>> tP;
     const Eigen::MatrixXd Q = in.Q ? *in.Q : eigen(s.Q), P = in.P ? *in.P : eigen(s.P), R = in.R ? *in.R : eigen(s.R);
     if (s.rate) {

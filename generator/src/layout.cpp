@@ -72,6 +72,17 @@ Layout layout_of(const Spec& spec) {
     return l;
 }
 
+void check_budgets(const Spec& spec) {
+    const MpcSpec* s = spec.mpc();
+    if (!s || !s->workspace_budget) return;
+    const WorkspaceBudget& b = *s->workspace_budget;
+    const Layout layout = layout_of(spec);
+    if (layout.workspace_bytes > static_cast<std::size_t>(b.bytes))
+        throw SpecError(spec.file, b.line, b.column,
+                        "the workspace needs " + std::to_string(layout.workspace_bytes) + " bytes, more than 'solver.max_workspace_bytes' " +
+                            std::to_string(b.bytes) + " (a shorter horizon, fewer states or rows, or float32 needs less)");
+}
+
 CostEstimate cost_estimate_of(const Layout& l) {
     const long n = l.N, nx = l.NX, nu = l.NU, ncu = l.NCU, ncx = l.NCX;
     CostEstimate c{};

@@ -17,6 +17,9 @@ struct Layout {
 
 Layout layout_of(const Spec& spec);
 
+/// Refuses (SpecError at the budget's line) an MPC spec whose workspace exceeds its `solver.max_workspace_bytes`.
+void check_budgets(const Spec& spec);
+
 /// Floating-point operations of one solve's parts (an estimate from the sizes, not a measurement: the M4F
 /// instructions are m4f_cost.h's).
 struct CostEstimate {

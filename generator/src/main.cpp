@@ -13,6 +13,7 @@
 #include <iostream>
 
 #include "emit.h"
+#include "layout.h"
 #include "spec.h"
 
 int main(int argc, char** argv) {
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
 
     try {
         const magmpc::gen::Spec spec = magmpc::gen::load_spec(spec_path, data_dir);
+        magmpc::gen::check_budgets(spec);
         if (check->parsed()) {
             std::cout << spec_path << ": ok\n";
             return 0;

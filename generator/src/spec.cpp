@@ -8,7 +8,6 @@
 #include "coil_spec.h"
 #include "m4f_cost.h"
 #include "magmpc/unicycle.h"
-#include "layout.h"
 #include "spec_parts.h"
 
 namespace magmpc::gen {
@@ -307,13 +306,11 @@ Spec parse_spec_document(const std::string& text, const std::string& file, const
     if (type == "unicycle") parse_unicycle(r, root, s.precision, mpc);
     else detail::parse_linear(r, root, type == "ltv", s.precision, mpc);
     s.body = std::move(mpc);
-    // A RAM budget for the workspace (one solver instance, static): a spec that does not fit is refused here.
+    // A RAM budget for the workspace (one solver instance, static), checked against the layout (check_budgets).
     if (const YAML::Node b = root["solver"] ? root["solver"]["max_workspace_bytes"] : YAML::Node(YAML::NodeType::Undefined)) {
-        const long budget = r.integer(b, "solver.max_workspace_bytes", 1, 2000000000);
-        const Layout layout = layout_of(s);
-        if (layout.workspace_bytes > static_cast<std::size_t>(budget))
-            r.fail(b, "the workspace needs " + std::to_string(layout.workspace_bytes) + " bytes, more than 'solver.max_workspace_bytes' " +
-                          std::to_string(budget) + " (a shorter horizon, fewer states or rows, or float32 needs less)");
+        MpcSpec& m = std::get<MpcSpec>(s.body);
+        m.workspace_budget = WorkspaceBudget{r.integer(b, "solver.max_workspace_bytes", 1, 2000000000), b.Mark().line + 1,
+                                             b.Mark().column + 1};
     }
     return s;
 }

@@ -125,6 +125,12 @@ private:
     }
 };
 
+/// `solver.max_workspace_bytes` and where the spec gives it (layout.h's check_budgets refuses a spec over it).
+struct WorkspaceBudget {
+    long bytes = 0;
+    int line = 0, column = 0;
+};
+
 struct MpcSpec {
     int horizon = 4;
     double sample_time = 1.0;
@@ -132,6 +138,7 @@ struct MpcSpec {
     Matrix S;  ///< the input-rate weight (with rate terms): on each step of the input, diagonal
     Terminal terminal;
     SolverSettings solver;
+    std::optional<WorkspaceBudget> workspace_budget;
     std::variant<UnicycleModel, LinearModel> model;
 
     const UnicycleModel* unicycle() const { return std::get_if<UnicycleModel>(&model); }

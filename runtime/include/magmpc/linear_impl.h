@@ -217,8 +217,11 @@ static int magmpc_linear_build(MAGMPC_WS_T* w, const magmpc_linear_data* d, cons
                 lo = magmpc_max(lo, -d->terminal[i]);
                 hi = magmpc_min(hi, d->terminal[i]);
             }
-            w->qp.lx[k][i] = magmpc_linear_moved(lo, magmpc_linear_row_shift(w, k, i));
-            w->qp.ux[k][i] = magmpc_linear_moved(hi, magmpc_linear_row_shift(w, k, i));
+            {
+                const magmpc_real by = magmpc_linear_row_shift(w, k, i);
+                w->qp.lx[k][i] = magmpc_linear_moved(lo, by);
+                w->qp.ux[k][i] = magmpc_linear_moved(hi, by);
+            }
         }
         for (i = NXM; i < NXM + MAGMPC_ELLIPSOID_COUNT; ++i) {
             const magmpc_real radius = k == N - 1 ? c->ellipsoid_radius : MAGMPC_INFINITY_BOUND;
@@ -234,8 +237,9 @@ static int magmpc_linear_build(MAGMPC_WS_T* w, const magmpc_linear_data* d, cons
                 w->qp.lu[k][slot] = lo;
                 w->qp.uu[k][slot] = hi;
             } else {
-                w->qp.lx[k][slot - NCU] = magmpc_linear_moved(lo, magmpc_linear_row_shift(w, k, slot - NCU));
-                w->qp.ux[k][slot - NCU] = magmpc_linear_moved(hi, magmpc_linear_row_shift(w, k, slot - NCU));
+                const magmpc_real by = magmpc_linear_row_shift(w, k, slot - NCU);
+                w->qp.lx[k][slot - NCU] = magmpc_linear_moved(lo, by);
+                w->qp.ux[k][slot - NCU] = magmpc_linear_moved(hi, by);
             }
         }
     }

@@ -24,21 +24,23 @@ Layout layout_of(const Spec& spec) {
     // the stages that carry linear cost terms, references and an affine term (1: a placeholder never read)
     const long nq = lm && (lm->tracking || lm->affine) ? n : 1;
     const long nt = lm && lm->tracking ? n + 1 : 1, na = lm && lm->affine ? n : 1;
-    const long nr = lm ? std::max(1, lm->rows_x() + lm->rows_u()) : 1;
+    const long nr = lm ? std::max(1, lm->rows_x() + lm->rows_u() + lm->rows_xu()) : 1;
+    // the cross terms' extents (magmpc/qp/cross.h): E per stage and S, or 1 (a placeholder never read)
+    const long ne = lm && lm->cross() ? n * ncu * nx : 1, ns = lm && lm->cross() ? nx : 1;
     using RealT = RealType;
     // The costs struct (flash, or with run-time weights a member of the workspace too).
     CLayout costs(r);
     {
         CLayout& layout = costs;
-        MAGMPC_QP_COSTS_TABLE(MAGMPC_GEN_FIELD, RealT, nx, nu, ncu, ncx)
+        MAGMPC_QP_COSTS_TABLE(MAGMPC_GEN_FIELD, RealT, nx, nu, ncu, ncx, ns)
     }
     {
         // The generated workspace: the solver's fields, the model's, then the settings.
         CLayout layout(r);
         if (s.solver.method == SolverMethod::kIpm) {
-            MAGMPC_IPM_TABLE(MAGMPC_GEN_GROUP, MAGMPC_GEN_FIELD, RealT, n, nx, nu, ncu, ncx, nq)
+            MAGMPC_IPM_TABLE(MAGMPC_GEN_GROUP, MAGMPC_GEN_FIELD, RealT, n, nx, nu, ncu, ncx, nq, ne)
         } else {
-            MAGMPC_ADMM_TABLE(MAGMPC_GEN_GROUP, MAGMPC_GEN_FIELD, RealT, n, nx, nu, ncu, ncx, nq)
+            MAGMPC_ADMM_TABLE(MAGMPC_GEN_GROUP, MAGMPC_GEN_FIELD, RealT, n, nx, nu, ncu, ncx, nq, ne)
         }
         if (s.linear()) {
             const long model_nx = s.nx();  // the API's bounds are in the model's states

@@ -35,8 +35,9 @@ StageRows stage_rows(const MpcSpec& s) {
     const int e = static_cast<int>(ellipsoid_rows(s).G.size());
     rows.ellipsoid_count = e;
     if (const LinearModel* m = s.linear()) {
-        const int rate = m->rate ? 1 : 0, nrx = m->rows_x(), nru = m->rows_u();
-        rows.ncu = MAGMPC_LINEAR_NCU(m->nu, nru, rate);
+        const int rate = m->rate ? 1 : 0, nrx = m->rows_x(), nru = m->rows_u(), nrc = m->rows_xu();
+        rows.ncu = MAGMPC_LINEAR_NCU(m->nu, nru, nrc, rate);
+        rows.coupled_first = MAGMPC_LINEAR_FIRST_COUPLED(m->nu, nru, rate);
         rows.ncx = MAGMPC_LINEAR_NCX(m->nx, e, m->nu, nrx, nru, rate);
         rows.ellipsoid_first = MAGMPC_LINEAR_FIRST_ELLIPSOID(m->nx);
         rows.soft_x.assign(static_cast<std::size_t>(rows.ncx), m->soft_state);
@@ -46,12 +47,13 @@ StageRows stage_rows(const MpcSpec& s) {
         if (rate)  // the input bounds are the state rows on the input in force, last
             std::fill(rows.soft_x.begin() + rows.input_first, rows.soft_x.end(), m->soft_input);
         // the groups' rows: state groups after the ellipsoid, input groups after the unit input rows (or, with
-        // rate terms, after the state groups, on the input in force)
-        int next_x = MAGMPC_LINEAR_FIRST_GROUP_X(m->nx, e), next_tail = next_x + nrx, next_u = m->nu;
+        // rate terms, after the state groups, on the input in force), the coupled groups' last among the input rows
+        int next_x = MAGMPC_LINEAR_FIRST_GROUP_X(m->nx, e), next_tail = next_x + nrx, next_u = m->nu, next_c = rows.coupled_first;
         for (const auto& g : m->groups)
             for (std::size_t i = 0; i < g.coefficients.size(); ++i) {
                 int slot;
-                if (g.on_state) slot = rows.ncu + next_x++;
+                if (g.coupled) slot = next_c++;
+                else if (g.on_state) slot = rows.ncu + next_x++;
                 else if (rate) slot = rows.ncu + next_tail++;
                 else slot = next_u++;
                 rows.group_slot.push_back(slot);
@@ -64,6 +66,7 @@ StageRows stage_rows(const MpcSpec& s) {
     const int turning = m.kappa ? 1 : 0, workspace = m.has_workspace() ? 1 : 0, rate = m.rate ? 1 : 0;
     const int box = s.terminal.kind == TerminalKind::kBox ? 1 : 0;
     rows.ncu = MAGMPC_UNICYCLE_NCU(turning, rate);
+    rows.coupled_first = rows.ncu;
     rows.ncx = MAGMPC_UNICYCLE_NCX(workspace, m.max_obstacles, box, e, turning, rate);
     rows.ellipsoid_first = MAGMPC_UNICYCLE_FIRST_ELLIPSOID(workspace, m.max_obstacles, box);
     rows.soft_x.assign(static_cast<std::size_t>(rows.ncx), 0.0);  // (one inert row when there is none)

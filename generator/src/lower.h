@@ -30,6 +30,7 @@ struct StageRows {
     std::vector<double> soft_u, soft_x;
     int ellipsoid_first = 0, ellipsoid_count = 0;
     int input_first = 0;  ///< with rate terms: the first state row on the input in force
+    int coupled_first = 0;  ///< the first input row coupled with x_k (ncu when none)
     /// A linear model's group rows, in the spec's order: each one's place among the stage's rows (0..ncu−1 an
     /// input row, ncu + i state row i).
     std::vector<int> group_slot;

@@ -180,6 +180,13 @@ void linear_context(const MpcSpec& s, const LinearModel& m, Precision p, data& c
     ctx.set("NQ", std::to_string(m.tracking || m.affine ? N : 1));
     ctx.set("NT", std::to_string(m.tracking ? N + 1 : 1));
     ctx.set("NA", std::to_string(m.affine ? N : 1));
+    // the cross terms (magmpc/qp/cross.h)
+    ctx.set("cross", m.cross());
+    ctx.set("cross_flag", m.cross() ? "1" : "0");
+    ctx.set("NE", std::to_string(m.cross() ? N * stage_rows(s).ncu * s.qp_nx() : 1));  // qp.E, flat (MAGMPC_QP_E)
+    ctx.set("NS", std::to_string(m.cross() ? s.qp_nx() : 1));
+    if (m.cross())
+        ctx.set("S", matrix_rows(m.S.empty() ? Matrix(static_cast<std::size_t>(s.qp_nx()), std::vector<double>(static_cast<std::size_t>(m.nu), 0.0)) : m.S, p));
     // the row groups: per row its coefficients, bounds, stages and place (magmpc/linear.h)
     const StageRows rows = stage_rows(s);
     const auto nxs = static_cast<std::size_t>(m.nx), nus = static_cast<std::size_t>(m.nu);
@@ -193,8 +200,10 @@ void linear_context(const MpcSpec& s, const LinearModel& m, Precision p, data& c
         const int count = static_cast<int>(group.coefficients.size());
         for (int i = 0; i < count; ++i) {
             const auto& coefficients = group.coefficients[static_cast<std::size_t>(i)];
-            row_c.push_back(group.on_state ? coefficients : std::vector<double>(nxs, 0.0));
-            row_d.push_back(group.on_state ? std::vector<double>(nus, 0.0) : coefficients);
+            row_c.push_back(group.on_state || group.coupled ? coefficients : std::vector<double>(nxs, 0.0));
+            row_d.push_back(group.coupled    ? group.input_coefficients[static_cast<std::size_t>(i)]
+                            : group.on_state ? std::vector<double>(nus, 0.0)
+                                             : coefficients);
             row_lo.push_back(group.lo[static_cast<std::size_t>(i)]);
             row_hi.push_back(group.hi[static_cast<std::size_t>(i)]);
             first_stage.push_back(std::to_string(group.first_stage));
@@ -209,7 +218,7 @@ void linear_context(const MpcSpec& s, const LinearModel& m, Precision p, data& c
         d.set("first", std::to_string(first));
         d.set("last_row", std::to_string(first + count - 1));
         d.set("count", std::to_string(count));
-        d.set("kind_text", group.on_state ? "C x_k" : "D u_k");
+        d.set("kind_text", group.coupled ? "C x_k + D u_k" : group.on_state ? "C x_k" : "D u_k");
         d.set("stages_text", group.first_stage == group.last_stage
                                  ? "stage " + std::to_string(group.first_stage)
                                  : "stages " + std::to_string(group.first_stage) + ".." + std::to_string(group.last_stage));
@@ -231,6 +240,8 @@ void linear_context(const MpcSpec& s, const LinearModel& m, Precision p, data& c
     ctx.set("groups_count", std::to_string(m.groups.size()));
     ctx.set("rows_x", std::to_string(m.rows_x()));
     ctx.set("rows_u", std::to_string(m.rows_u()));
+    ctx.set("rows_xu", std::to_string(m.rows_xu()));
+    ctx.set("coupled_first", std::to_string(rows.coupled_first));
     ctx.set("NR", std::to_string(std::max(1, first)));
     ctx.set("row_c", matrix_rows(row_c, p));
     ctx.set("row_d", matrix_rows(row_d, p));

@@ -80,13 +80,15 @@ struct UnicycleModel {
     bool has_workspace() const { return workspace_x.has_value(); }
 };
 
-/// A named group of general rows of a linear model: lo ≤ C x_k ≤ hi (a state group, stages 1..N) or
-/// lo ≤ D u_k ≤ hi (an input group, stages 0..N−1), on the stages first..last of its numbering; soft with an
-/// exact-penalty weight, or hard.
+/// A named group of general rows of a linear model: lo ≤ C x_k ≤ hi (a state group, stages 1..N),
+/// lo ≤ D u_k ≤ hi (an input group, stages 0..N−1) or lo ≤ C x_k + D u_k ≤ hi (a coupled group, stages
+/// 0..N−1), on the stages first..last of its numbering; soft with an exact-penalty weight, or hard.
 struct RowGroup {
     std::string name;
-    bool on_state = true;
-    Matrix coefficients;  ///< rows × nx (C) or rows × nu (D)
+    bool on_state = true;  ///< C only
+    bool coupled = false;  ///< C and D
+    Matrix coefficients;  ///< rows × nx (C) or rows × nu (D); a coupled group's C
+    Matrix input_coefficients;  ///< a coupled group's D (rows × nu), else empty
     std::vector<double> lo, hi;  ///< ±infinity where there is none
     double soft = 0.0;
     int first_stage = 0, last_stage = 0;
@@ -114,13 +116,19 @@ struct LinearModel {
     std::vector<RowGroup> groups;  ///< `constraints.rows`, in the spec's order
     /// `weights.run_time: true`: Q, R, P settable at run time (set_weights); the spec's are the start.
     bool runtime_weights = false;
-    int rows_x() const { return count_rows(true); }
-    int rows_u() const { return count_rows(false); }
+    /// `weights.S`: the cross weight (x_k − x_r,k)ᵀ S (u_k − u_r,k), nx × nu; empty without.
+    Matrix S;
+    int rows_x() const { return count_rows(1); }
+    int rows_u() const { return count_rows(0); }
+    int rows_xu() const { return count_rows(2); }
+    /// The QP couples x_k and u_k (magmpc/qp/cross.h): a cross weight or a coupled group.
+    bool cross() const { return !S.empty() || rows_xu() > 0; }
 
 private:
-    int count_rows(bool state) const {
+    int count_rows(int kind) const {  // 1: state groups, 0: input groups, 2: coupled groups
         int n = 0;
-        for (const auto& g : groups) n += g.on_state == state ? static_cast<int>(g.coefficients.size()) : 0;
+        for (const auto& g : groups)
+            n += (g.coupled ? 2 : g.on_state ? 1 : 0) == kind ? static_cast<int>(g.coefficients.size()) : 0;
         return n;
     }
 };

@@ -107,24 +107,34 @@ std::vector<RowGroup> parse_row_groups(const Reader& r, const YAML::Node& list, 
             r.fail(node["name"], "'" + at + ".name' must be a C identifier (letters, digits, '_'): it names the group in the generated API");
         for (const auto& other : groups)
             if (other.name == group.name) r.fail(node["name"], "'" + at + ".name': a second group named '" + group.name + "'");
-        if (node["C"] && node["D"])
-            r.fail(node["D"], "'" + at + "' has both C and D: a row coupling x_k and u_k is not supported yet (give a "
-                                        "group on the state, C, or on the input, D)");
-        if (!node["C"] && !node["D"]) r.fail(node, "'" + at + "' needs its rows: C (on the state) or D (on the input)");
-        group.on_state = static_cast<bool>(node["C"]);
-        const char* key = group.on_state ? "C" : "D";
-        const std::size_t width = static_cast<std::size_t>(group.on_state ? nx : nu);
-        const YAML::Node m = node[key];
-        if (!m.IsSequence() || m.size() == 0)
-            r.fail(m, "'" + at + "." + key + "' must be a non-empty list of rows of " + std::to_string(width) + " numbers");
-        for (std::size_t i = 0; i < m.size(); ++i) {
-            if (!m[i].IsSequence() || m[i].size() != width)
-                r.fail(m[i], "'" + at + "." + key + "[" + std::to_string(i) + "]' must be a row of " + std::to_string(width) +
-                                 " numbers (the " + (group.on_state ? "states" : "inputs") + ")");
-            group.coefficients.push_back(r.numbers(m[i], at + "." + key + "[" + std::to_string(i) + "]", width));
+        if (!node["C"] && !node["D"])
+            r.fail(node, "'" + at + "' needs its rows: C (on the state), D (on the input) or both (C x_k + D u_k)");
+        group.coupled = node["C"] && node["D"];
+        group.on_state = node["C"] && !node["D"];
+        // a coupled group's row i is C[i] x_k + D[i] u_k: zero only when both parts are
+        const auto read_rows = [&](const char* key, std::size_t width, const char* what, Matrix& out) {
+            const YAML::Node m = node[key];
+            if (!m.IsSequence() || m.size() == 0)
+                r.fail(m, "'" + at + "." + key + "' must be a non-empty list of rows of " + std::to_string(width) + " numbers");
+            for (std::size_t i = 0; i < m.size(); ++i) {
+                if (!m[i].IsSequence() || m[i].size() != width)
+                    r.fail(m[i], "'" + at + "." + key + "[" + std::to_string(i) + "]' must be a row of " + std::to_string(width) +
+                                     " numbers (the " + what + ")");
+                out.push_back(r.numbers(m[i], at + "." + key + "[" + std::to_string(i) + "]", width));
+            }
+        };
+        if (node["C"]) read_rows("C", static_cast<std::size_t>(nx), "states", group.coefficients);
+        if (node["D"]) read_rows("D", static_cast<std::size_t>(nu), "inputs", group.coupled ? group.input_coefficients : group.coefficients);
+        if (group.coupled && group.coefficients.size() != group.input_coefficients.size())
+            r.fail(node["D"], "'" + at + "': C has " + std::to_string(group.coefficients.size()) + " rows and D " +
+                                  std::to_string(group.input_coefficients.size()) + ": a coupled group's row i is C[i] x_k + D[i] u_k");
+        for (std::size_t i = 0; i < group.coefficients.size(); ++i) {
             double norm = 0;
-            for (const double v : group.coefficients.back()) norm = std::max(norm, std::fabs(v));
-            if (!(norm > 0)) r.fail(m[i], "'" + at + "." + key + "[" + std::to_string(i) + "]' is a zero row: it constrains nothing");
+            for (const double v : group.coefficients[i]) norm = std::max(norm, std::fabs(v));
+            if (group.coupled)
+                for (const double v : group.input_coefficients[i]) norm = std::max(norm, std::fabs(v));
+            const char* key = group.on_state || group.coupled ? "C" : "D";
+            if (!(norm > 0)) r.fail(node[key][i], "'" + at + "." + key + "[" + std::to_string(i) + "]' is a zero row: it constrains nothing");
         }
         if (!node["lower"] && !node["upper"]) r.fail(node, "'" + at + "' needs 'lower' and/or 'upper' bounds");
         bounds(r, node, at, group.coefficients.size(), group.lo, group.hi, {"name", "C", "D", "lower", "upper", "soft", "stages"});
@@ -151,6 +161,32 @@ std::vector<RowGroup> parse_row_groups(const Reader& r, const YAML::Node& list, 
         groups.push_back(std::move(group));
     }
     return groups;
+}
+
+/// `weights.S` (nx × nu): the cross weight of x_k and u_k; the stage cost [[Q, S], [Sᵀ, R]] must stay positive
+/// semidefinite (else the QP is unbounded or nonconvex).
+Matrix parse_cross_weight(const Reader& r, const YAML::Node& node, const Matrix& Q, const Matrix& R) {
+    const std::size_t nx = Q.size(), nu = R.size();
+    if (!node.IsSequence() || node.size() != nx)
+        r.fail(node, "'weights.S' must be " + std::to_string(nx) + " rows (the states) of " + std::to_string(nu) + " numbers (the inputs)");
+    Matrix S;
+    for (std::size_t i = 0; i < nx; ++i) {
+        if (!node[i].IsSequence() || node[i].size() != nu)
+            r.fail(node[i], "'weights.S[" + std::to_string(i) + "]' must be a row of " + std::to_string(nu) + " numbers (the inputs)");
+        S.push_back(r.numbers(node[i], "weights.S[" + std::to_string(i) + "]", nu));
+    }
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(nx + nu), static_cast<Eigen::Index>(nx + nu));
+    for (std::size_t i = 0; i < nx + nu; ++i)
+        for (std::size_t j = 0; j < nx + nu; ++j) {
+            const double v = i < nx && j < nx ? Q[i][j] : i >= nx && j >= nx ? R[i - nx][j - nx] : i < nx ? S[i][j - nx] : S[j][i - nx];
+            H(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = v;
+        }
+    const Eigen::VectorXd lambda = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H).eigenvalues();
+    const double top = std::max(lambda.cwiseAbs().maxCoeff(), std::numeric_limits<double>::min());
+    if (lambda.minCoeff() < -1e-12 * top)
+        r.fail(node, "'weights.S' makes the stage cost indefinite: [[Q, S], [Sᵀ, R]] has the eigenvalue " +
+                         Reader::number_text(lambda.minCoeff()) + " (it must be positive semidefinite)");
+    return S;
 }
 
 void reject_unicycle_keys(const Reader& r, const YAML::Node& root, const YAML::Node& constraints) {
@@ -310,7 +346,7 @@ void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Pr
     parse_horizon(r, root, s);
 
     const YAML::Node w = r.required(root, "weights", "");
-    r.check_keys(w, "weights", {"Q", "R", "P", "rate", "run_time"});
+    r.check_keys(w, "weights", {"Q", "R", "P", "S", "rate", "run_time"});
     if (w["run_time"]) lm.runtime_weights = r.boolean(w["run_time"], "weights.run_time");
     s.Q = parse_weight(r, r.required(w, "Q", "weights"), "weights.Q", lm.nx, true);
     const auto nu = static_cast<std::size_t>(lm.nu);
@@ -389,6 +425,14 @@ void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Pr
     s.solver.scaling_iterations = 2;
     parse_solver(r, root, precision, s.terminal.kind, s.solver);
     check_method(r, root, s);
+    if (w["S"]) {
+        LinearModel& model = std::get<LinearModel>(s.model);
+        if (model.rate) r.fail(w["S"], "'weights.S' together with input-rate terms is not supported yet (the cross weight on the input in force)");
+        if (model.runtime_weights) r.fail(w["S"], "'weights.S' together with 'weights.run_time' is not supported yet (set_weights takes Q, R, P)");
+        model.S = parse_cross_weight(r, w["S"], s.Q, s.R);
+    }
+    if (s.solver.method == SolverMethod::kAdmm && std::get<LinearModel>(s.model).cross())
+        r.fail(w["S"] ? w["S"] : c["rows"], "a cross weight S or rows coupling x_k and u_k (C and D) need solver.method ipm_riccati");
 }
 
 }  // namespace magmpc::gen::detail

@@ -76,19 +76,28 @@ LinearQp build_linear_qp(const ProblemSpec& s, const LinearInstance& in) {
                 h.rate_rows.push_back({u_index(k, i), k == 0 ? -1 : u_index(k - 1, i), bound(lo + shift), bound(hi + shift)});
             }
 
-    // The groups' rows on the stages each names (C on x_k, k = 1..N; D on u_k, k = 0..N−1).
+    // The groups' rows on the stages each names (C on x_k, k = 1..N; D on u_k, k = 0..N−1; C x_k + D u_k,
+    // k = 0..N−1, x_0 given: its part moves the bounds).
     for (const auto& g : s.groups)
         for (int k = g.on_state ? 1 : 0; k <= (g.on_state ? N : N - 1); ++k) {
             if (k < g.first || k > g.last) continue;
             for (std::size_t i = 0; i < g.coefficients.size(); ++i) {
-                GeneralRow row{{}, bound(g.lo[i]), bound(g.hi[i]), g.soft};
+                double offset = 0.0;
+                std::vector<std::pair<int, double>> terms;
                 for (std::size_t j = 0; j < g.coefficients[i].size(); ++j) {
                     const double a = g.coefficients[i][j];
-                    if (a == 0) continue;
                     const int J = static_cast<int>(j);
-                    row.terms.emplace_back(g.on_state ? x_index(k, J) : u_index(k, J), a);
+                    if (a == 0) continue;
+                    if (!g.on_state && !g.coupled) terms.emplace_back(u_index(k, J), a);
+                    else if (k > 0) terms.emplace_back(x_index(k, J), a);
+                    else offset += a * in.x0[J];
                 }
-                h.general_rows.push_back(row);
+                if (g.coupled)
+                    for (std::size_t j = 0; j < g.input_coefficients[i].size(); ++j)
+                        if (g.input_coefficients[i][j] != 0) terms.emplace_back(u_index(k, static_cast<int>(j)), g.input_coefficients[i][j]);
+                const double row_lo = std::isinf(g.lo[i]) ? g.lo[i] : g.lo[i] - offset;
+                const double row_hi = std::isinf(g.hi[i]) ? g.hi[i] : g.hi[i] - offset;
+                h.general_rows.push_back({terms, bound(row_lo), bound(row_hi), g.soft});
             }
         }
 
@@ -164,6 +173,28 @@ LinearQp build_linear_qp(const ProblemSpec& s, const LinearInstance& in) {
         for (int i = 0; i < nx; ++i)
             for (int j = 0; j < nx; ++j)
                 if (W(i, j) != 0) tP.emplace_back(x_index(k, i), x_index(k, j), W(i, j));
+    }
+    // The cross weight (x_k − x_r,k)ᵀ S (u_k − u_r,k), k = 0..N−1: x_0 given, so on stage 0 a linear term in u_0.
+    if (!s.cross.empty()) {
+        const Eigen::MatrixXd S = eigen(s.cross);
+        for (int k = 0; k < N; ++k) {
+            const auto K = static_cast<std::size_t>(k);
+            Eigen::VectorXd gu = Eigen::VectorXd::Zero(nu);
+            if (k == 0) gu += S.transpose() * in.x0;
+            if (!in.x_ref.empty()) gu -= S.transpose() * in.x_ref[K];
+            for (int j = 0; j < nu; ++j) q[u_index(k, j)] += gu[j];
+            if (k == 0) continue;
+            for (int i = 0; i < nx; ++i)
+                for (int j = 0; j < nu; ++j)
+                    if (S(i, j) != 0) {
+                        tP.emplace_back(x_index(k, i), u_index(k, j), S(i, j));
+                        tP.emplace_back(u_index(k, j), x_index(k, i), S(i, j));
+                    }
+            if (!in.u_ref.empty()) {
+                const Eigen::VectorXd gx = -S * in.u_ref[K];
+                for (int i = 0; i < nx; ++i) q[x_index(k, i)] += gx[i];
+            }
+        }
     }
     // Tracking: ½(z − z_r)ᵀH(z − z_r) = ½zᵀHz − (H z_r)ᵀz + constant, per stage.
     if (!in.u_ref.empty())

@@ -159,6 +159,7 @@ ProblemSpec read_problem_spec(const std::string& path) {
     bounds("input_rate", s.nu, s.rate_lo, s.rate_hi, hard);
     s.S = w["rate"] ? weight(w["rate"], s.nu) : Matrix(static_cast<std::size_t>(s.nu), std::vector<double>(static_cast<std::size_t>(s.nu), 0.0));
     s.rate = w["rate"] || (c && c["input_rate"]);
+    if (w["S"]) s.cross = rows_of(w["S"]);
     s.tracking = root["tracking"] && root["tracking"].as<bool>();
     if (s.model == ModelType::kLti && root["model"]["c"]) {
         s.c = numbers(root["model"]["c"]);
@@ -169,8 +170,10 @@ ProblemSpec read_problem_spec(const std::string& path) {
         for (const auto& g : c["rows"]) {
             RowGroupSpec group;
             group.name = g["name"].as<std::string>();
-            group.on_state = static_cast<bool>(g["C"]);
-            group.coefficients = rows_of(group.on_state ? g["C"] : g["D"]);
+            group.coupled = g["C"] && g["D"];
+            group.on_state = g["C"] && !g["D"];
+            group.coefficients = rows_of(g["C"] ? g["C"] : g["D"]);
+            if (group.coupled) group.input_coefficients = rows_of(g["D"]);
             const auto n = group.coefficients.size();
             group.lo = g["lower"] ? numbers(g["lower"]) : std::vector<double>(n, -kInf);
             group.hi = g["upper"] ? numbers(g["upper"]) : std::vector<double>(n, kInf);

@@ -27,8 +27,10 @@ struct Interval {
 /// on stages first..last of its own numbering.
 struct RowGroupSpec {
     std::string name;
-    bool on_state = true;
+    bool on_state = true;  // C only
+    bool coupled = false;  // C x_k + D u_k: coefficients are C, input_coefficients D
     Matrix coefficients;
+    Matrix input_coefficients;
     std::vector<double> lo, hi;
     double soft = 0;
     int first = 0, last = 0;
@@ -58,6 +60,7 @@ struct ProblemSpec {
     // input-rate terms: weight S on ũ_k − ũ_{k-1}, bounds on (u_k − u_{k-1}) / T
     bool rate = false;
     Matrix S;
+    Matrix cross;  // linear: weights.S, the cross weight (x_k − x_r,k)ᵀ S (u_k − u_r,k), nx × nu (empty: none)
     Interval rate_v{-1e300, 1e300}, rate_omega{-1e300, 1e300};
     // linear
     Matrix A, B;

@@ -22,6 +22,8 @@
 #define MAGMPC_ELLIPSOID_COUNT 0 /* no terminal ellipsoid */
 #define MAGMPC_SOFT_ROWS 1 /* 1: some rows are soft (exact penalty) */
 #define MAGMPC_LINEAR_COST 0 /* error coordinates about the reference: no linear cost terms */
+#define MAGMPC_CROSS 0 /* no cross weight, no row coupling x_k and u_k */
+#define MAGMPC_COUPLED_U_FIRST RODBOT_MPC_NCU
 #define MAGMPC_WS_T rodbot_mpc_workspace
 #define MAGMPC_COSTS_T rodbot_mpc_weights
 #define MAGMPC_SETTINGS_T rodbot_mpc_settings
@@ -70,9 +72,9 @@ static const rodbot_mpc_settings rodbot_mpc_defaults = {
 };
 
 /* The sizes the manifest states (rodbot_mpc.json), checked against the compiler's. */
-typedef char rodbot_mpc_workspace_size_matches_manifest[sizeof(rodbot_mpc_workspace) == 3960 ? 1 : -1];
+typedef char rodbot_mpc_workspace_size_matches_manifest[sizeof(rodbot_mpc_workspace) == 3964 ? 1 : -1];
 typedef char rodbot_mpc_constant_size_matches_manifest[
-    sizeof(rodbot_mpc_costs) + sizeof(rodbot_mpc_data) + sizeof(rodbot_mpc_defaults) == 228 ? 1 : -1];
+    sizeof(rodbot_mpc_costs) + sizeof(rodbot_mpc_data) + sizeof(rodbot_mpc_defaults) == 236 ? 1 : -1];
 
 void rodbot_mpc_default_settings(rodbot_mpc_settings* settings) {
     magmpc_mpc_api_default_settings(settings, &rodbot_mpc_defaults);

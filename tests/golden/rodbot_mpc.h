@@ -18,8 +18,8 @@
 #include "magmpc/mpc_layout.h"
 #include "magmpc/unicycle.h"
 
-#if MAGMPC_RUNTIME_ABI != 7
-#error "rodbot_mpc.h was generated for magmpc runtime ABI 7; regenerate it for this runtime"
+#if MAGMPC_RUNTIME_ABI != 8
+#error "rodbot_mpc.h was generated for magmpc runtime ABI 8; regenerate it for this runtime"
 #endif
 
 #ifdef __cplusplus
@@ -43,7 +43,7 @@ typedef float rodbot_mpc_real;
 
 /* The cost weights and soft-row penalties as the solver holds them (the runtime's business). */
 typedef struct rodbot_mpc_weights {
-    MAGMPC_QP_COSTS_TABLE(MAGMPC_DECLARE_FIELD, rodbot_mpc_real, RODBOT_MPC_QP_NX, RODBOT_MPC_NU, RODBOT_MPC_NCU, RODBOT_MPC_NCX)
+    MAGMPC_QP_COSTS_TABLE(MAGMPC_DECLARE_FIELD, rodbot_mpc_real, RODBOT_MPC_QP_NX, RODBOT_MPC_NU, RODBOT_MPC_NCU, RODBOT_MPC_NCX, 1)
 } rodbot_mpc_weights;
 
 /* Return codes of every function (separate from the solve outcome in info.status). */
@@ -87,7 +87,7 @@ typedef struct rodbot_mpc_info {
 } rodbot_mpc_info;
 /* Workspace: complete so it can be static; its fields are the runtime's business. */
 typedef struct rodbot_mpc_workspace {
-    MAGMPC_IPM_FIELDS(rodbot_mpc_real, RODBOT_MPC_N, RODBOT_MPC_QP_NX, RODBOT_MPC_NU, RODBOT_MPC_NCU, RODBOT_MPC_NCX, 1)
+    MAGMPC_IPM_FIELDS(rodbot_mpc_real, RODBOT_MPC_N, RODBOT_MPC_QP_NX, RODBOT_MPC_NU, RODBOT_MPC_NCU, RODBOT_MPC_NCX, 1, 1)
     MAGMPC_UNICYCLE_FIELDS(rodbot_mpc_real, RODBOT_MPC_N, RODBOT_MPC_MAX_OBSTACLES)
     rodbot_mpc_settings settings;
 } rodbot_mpc_workspace;

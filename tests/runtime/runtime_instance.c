@@ -20,10 +20,10 @@ typedef struct test_info {
     int polished;
 } test_info;
 typedef struct test_costs {
-    MAGMPC_QP_COSTS_TABLE(MAGMPC_DECLARE_FIELD, double, 3, 2, 2, 1)
+    MAGMPC_QP_COSTS_TABLE(MAGMPC_DECLARE_FIELD, double, 3, 2, 2, 1, 1)
 } test_costs;
 typedef struct test_workspace {
-    MAGMPC_ADMM_FIELDS(double, 2, 3, 2, 2, 1, 1)
+    MAGMPC_ADMM_FIELDS(double, 2, 3, 2, 2, 1, 1, 1)
     MAGMPC_UNICYCLE_FIELDS(double, 2, 1)
     test_settings settings;
 } test_workspace;
@@ -45,6 +45,8 @@ typedef struct test_workspace {
 #define MAGMPC_ELLIPSOID_FIRST 0
 #define MAGMPC_ELLIPSOID_COUNT 0
 #define MAGMPC_INELASTIC_X_FIRST MAGMPC_NCX
+#define MAGMPC_CROSS 0
+#define MAGMPC_COUPLED_U_FIRST MAGMPC_NCU
 #define MAGMPC_FIRST_POLISH 3
 #ifndef RT_SCALING
 #define RT_SCALING 0

@@ -19,6 +19,10 @@
  *   MAGMPC_ELLIPSOID_COUNT      its rows (0: no ellipsoid; then FIRST is 0)
  *   MAGMPC_INELASTIC_X_FIRST    state rows from this index on need no elastic slack (the rows on the input in
  *                               force with rate terms; MAGMPC_NCX when there are none)
+ *   MAGMPC_CROSS                1: the stage couples x_k and u_k — a cross weight costs.S and input rows with a
+ *                               part qp.E on x_k (magmpc/qp/cross.h); 0: both fold away
+ *   MAGMPC_COUPLED_U_FIRST      input rows from this index on couple x_k (elastic when hard, as state rows are:
+ *                               x_k may make them infeasible); MAGMPC_NCU when there are none
  *   MAGMPC_WS_T                 the generated workspace struct
  *   MAGMPC_COSTS_T              the generated costs struct (MAGMPC_QP_COSTS_TABLE of magmpc/mpc_layout.h)
  * Its method (part SOLVER: magmpc/mpc_ipm_impl.h or magmpc/mpc_admm_impl.h)
@@ -30,8 +34,8 @@
  *             MAGMPC_UNICYCLE_TERMINAL_BOX (each 0 or 1)
  *   linear:   MAGMPC_LINEAR_TIME_VARYING (1: ltv, the dynamics set at run time; 0: lti, the spec's),
  *             MAGMPC_LINEAR_TRACKING (1: references x_r, u_r set at run time), MAGMPC_LINEAR_AFFINE (1: an
- *             affine term c_k in the dynamics), MAGMPC_LINEAR_ROWS_X and MAGMPC_LINEAR_ROWS_U (the general rows
- *             of the state and of the input groups, each ≥ 0), MAGMPC_LINEAR_RUNTIME_WEIGHTS (1: Q, R, P set at run
+ *             affine term c_k in the dynamics), MAGMPC_LINEAR_ROWS_X, MAGMPC_LINEAR_ROWS_U and MAGMPC_LINEAR_ROWS_XU
+ *             (the general rows of the state, the input and the coupled groups, each ≥ 0), MAGMPC_LINEAR_RUNTIME_WEIGHTS (1: Q, R, P set at run
  *             time into the workspace's costs); MAGMPC_LINEAR_COST is TRACKING or AFFINE
  * A coil mapping (part COILS: magmpc/coils_impl.h)
  *   MAGMPC_COILS_NC, MAGMPC_COILS_NT   coils, terms of the field model
@@ -93,6 +97,15 @@
 #endif
 #ifndef MAGMPC_INELASTIC_X_FIRST
 #error "magmpc instance: define MAGMPC_INELASTIC_X_FIRST (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_CROSS
+#error "magmpc instance: define MAGMPC_CROSS (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_COUPLED_U_FIRST
+#error "magmpc instance: define MAGMPC_COUPLED_U_FIRST (magmpc/instance.h)"
+#endif
+#if !MAGMPC_CROSS && MAGMPC_COUPLED_U_FIRST != MAGMPC_NCU
+#error "magmpc instance: input rows couple x_k only with MAGMPC_CROSS"
 #endif
 #ifndef MAGMPC_WS_T
 #error "magmpc instance: define MAGMPC_WS_T (magmpc/instance.h)"
@@ -157,6 +170,9 @@
 #endif
 #ifndef MAGMPC_LINEAR_ROWS_U
 #error "magmpc instance: define MAGMPC_LINEAR_ROWS_U (magmpc/instance.h)"
+#endif
+#ifndef MAGMPC_LINEAR_ROWS_XU
+#error "magmpc instance: define MAGMPC_LINEAR_ROWS_XU (magmpc/instance.h)"
 #endif
 #ifndef MAGMPC_LINEAR_RUNTIME_WEIGHTS
 #error "magmpc instance: define MAGMPC_LINEAR_RUNTIME_WEIGHTS (magmpc/instance.h)"

@@ -4,14 +4,17 @@
  *   min  Σ_k ½(x_{k+1} − x_r,k+1)ᵀ Q_k (x_{k+1} − x_r,k+1) + ½(u_k − u_r,k)ᵀ R (u_k − u_r,k)   (Q_{N−1} = P)
  *   s.t. x_{k+1} = A_k x_k + B_k u_k + c_k,   u_lo,k ≤ u_k ≤ u_hi,k,   x_lo,k ≤ x_{k+1} ≤ x_hi,k,
  *        lo_g,k ≤ C_g x_{k+1} ≤ hi_g,k  (state groups),   lo_g,k ≤ D_g u_k ≤ hi_g,k  (input groups),
- *        terminal set,
+ *        lo_g,k ≤ C_g x_k + D_g u_k ≤ hi_g,k  (coupled groups, k = 0..N−1),   terminal set,
+ * and a cross weight (x_k − x_r,k)ᵀ S (u_k − u_r,k) in the cost (k = 0..N−1; magmpc/qp/cross.h),
  * with the references x_r, u_r (tracking; zero without), the affine term c (lti: the spec's constant; ltv: set
  * at run time) and the bounds replaceable per stage at run time. The affine term is taken out by a shift: with
  * d_0 = 0, d_{k+1} = A_k d_k + c_k the QP's state is x̂_k = x_k − d_k (linear dynamics), every state row's
  * bounds move by its row times d, and the cost's linear terms are q_k = Q_k (d_{k+1} − x_r,k+1), r_k = −R u_r,k —
  * always in the range of the cost's Hessian, so the QP stays bounded whatever the references.
  * Rows of magmpc/mpc_admm_impl.h:
- *   input rows (per stage): one unit row per input, then (without rate terms) the input groups' rows;
+ *   input rows (per stage): one unit row per input, then (without rate terms) the input groups' rows, then the
+ *                           coupled groups' rows (D on u_k, C on x_k as qp.E; with rate terms D on Δu_k and
+ *                           (C, D) on x'_k, since u_k = u_{k−1} + Δu_k);
  *   state rows (per stage): one unit row per state (the last stage's bounds intersected with a terminal
  *                           box), then, with an ellipsoidal terminal set, MAGMPC_ELLIPSOID_COUNT rows holding
  *                           a square root of P on the last stage (inert elsewhere), then the state groups' rows,
@@ -32,8 +35,10 @@
 
 #include "magmpc/mpc_layout.h"
 
-/* The row layout above: nrx state-group rows, nru input-group rows. */
-#define MAGMPC_LINEAR_NCU(nu, nru, rate) ((nu) + ((rate) ? 0 : (nru)))
+/* The row layout above: nrx state-group rows, nru input-group rows, nrc coupled rows (C x_k + D u_k: input
+   rows with a part on x_k, last). */
+#define MAGMPC_LINEAR_FIRST_COUPLED(nu, nru, rate) ((nu) + ((rate) ? 0 : (nru)))
+#define MAGMPC_LINEAR_NCU(nu, nru, nrc, rate) (MAGMPC_LINEAR_FIRST_COUPLED(nu, nru, rate) + (nrc))
 #define MAGMPC_LINEAR_FIRST_ELLIPSOID(nx) (nx)
 #define MAGMPC_LINEAR_FIRST_GROUP_X(nx, ellipsoid) ((nx) + (ellipsoid))
 #define MAGMPC_LINEAR_FIRST_INPUT(nx, ellipsoid, nrx, nru, rate) ((nx) + (ellipsoid) + (nrx) + ((rate) ? (nru) : 0))

@@ -15,13 +15,19 @@
 #if MAGMPC_NCX != MAGMPC_LINEAR_NCX(MAGMPC_MODEL_NX, MAGMPC_ELLIPSOID_COUNT, MAGMPC_NU, MAGMPC_LINEAR_ROWS_X, MAGMPC_LINEAR_ROWS_U, MAGMPC_RATE)
 #error "magmpc/linear_impl.h: MAGMPC_NCX must be MAGMPC_LINEAR_NCX of this layout"
 #endif
-#if MAGMPC_NCU != MAGMPC_LINEAR_NCU(MAGMPC_NU, MAGMPC_LINEAR_ROWS_U, MAGMPC_RATE)
+#if MAGMPC_NCU != MAGMPC_LINEAR_NCU(MAGMPC_NU, MAGMPC_LINEAR_ROWS_U, MAGMPC_LINEAR_ROWS_XU, MAGMPC_RATE)
 #error "magmpc/linear_impl.h: MAGMPC_NCU must be MAGMPC_LINEAR_NCU of this layout"
+#endif
+#if MAGMPC_COUPLED_U_FIRST != MAGMPC_LINEAR_FIRST_COUPLED(MAGMPC_NU, MAGMPC_LINEAR_ROWS_U, MAGMPC_RATE)
+#error "magmpc/linear_impl.h: MAGMPC_COUPLED_U_FIRST must be MAGMPC_LINEAR_FIRST_COUPLED of this layout"
+#endif
+#if MAGMPC_LINEAR_ROWS_XU > 0 && !MAGMPC_CROSS
+#error "magmpc/linear_impl.h: coupled rows need MAGMPC_CROSS"
 #endif
 enum {
     MAGMPC_LINEAR_INPUT0_ = MAGMPC_LINEAR_FIRST_INPUT(MAGMPC_MODEL_NX, MAGMPC_ELLIPSOID_COUNT, MAGMPC_LINEAR_ROWS_X,
                                                       MAGMPC_LINEAR_ROWS_U, MAGMPC_RATE),
-    MAGMPC_LINEAR_GROUP_ROWS_ = MAGMPC_LINEAR_ROWS_X + MAGMPC_LINEAR_ROWS_U,
+    MAGMPC_LINEAR_GROUP_ROWS_ = MAGMPC_LINEAR_ROWS_X + MAGMPC_LINEAR_ROWS_U + MAGMPC_LINEAR_ROWS_XU,
     MAGMPC_LINEAR_NR_ = MAGMPC_LINEAR_GROUP_ROWS_ > 0 ? MAGMPC_LINEAR_GROUP_ROWS_ : 1
 };
 
@@ -57,7 +63,8 @@ static magmpc_real magmpc_linear_bound(magmpc_real b) {
 
 /* The constant rows: unit input rows on every stage (on u_k, or on Δu_k with rate terms), unit rows on the
    model's states, the ellipsoid rows on the last stage, the groups' rows (C on x_{k+1}; D on u_k: an input row,
-   or with rate terms a state row on the input in force), and with rate terms unit rows on the input in force. */
+   or with rate terms a state row on the input in force; C on x_k and D on u_k: a coupled input row), and with
+   rate terms unit rows on the input in force. */
 static void magmpc_linear_set_rows(MAGMPC_WS_T* w, const magmpc_linear_data* d) {
     enum { N = MAGMPC_N, NXM = MAGMPC_MODEL_NX, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
     int k, r, i;
@@ -73,10 +80,20 @@ static void magmpc_linear_set_rows(MAGMPC_WS_T* w, const magmpc_linear_data* d) 
                 if (r >= MAGMPC_LINEAR_INPUT0_) g = i == NXM + (r - MAGMPC_LINEAR_INPUT0_) ? MAGMPC_R(1.0) : MAGMPC_R(0.0);
                 w->qp.G[k][r][i] = g;
             }
+#if MAGMPC_CROSS
+        for (r = 0; r < NCU; ++r)
+            for (i = 0; i < NX; ++i) MAGMPC_QP_E(w, k, r)[i] = MAGMPC_R(0.0);
+#endif
         for (r = 0; r < MAGMPC_LINEAR_GROUP_ROWS_; ++r) {
             const int slot = d->row_slot[r];
-            if (slot < NCU) { /* an input row: D u_k */
+            if (slot < NCU) { /* an input row: D u_k (D Δu_k with rate terms) */
                 for (i = 0; i < NU; ++i) w->qp.F[k][slot][i] = d->row_d[r][i];
+#if MAGMPC_CROSS
+                if (slot >= MAGMPC_COUPLED_U_FIRST) { /* + C x_k (+ D u_{k−1} on the tail with rate terms) */
+                    for (i = 0; i < NXM; ++i) MAGMPC_QP_E(w, k, slot)[i] = d->row_c[r][i];
+                    for (i = NXM; i < NX; ++i) MAGMPC_QP_E(w, k, slot)[i] = d->row_d[r][i - NXM];
+                }
+#endif
             } else if (d->row_is_state[r]) {
                 for (i = 0; i < NXM; ++i) w->qp.G[k][slot - NCU][i] = d->row_c[r][i]; /* C x_{k+1} */
             } else {
@@ -112,6 +129,22 @@ static magmpc_real magmpc_linear_row_shift(const MAGMPC_WS_T* w, int k, int slot
     magmpc_real v = MAGMPC_R(0.0);
     int i;
     for (i = 0; i < MAGMPC_MODEL_NX; ++i) v += w->qp.G[k][slot][i] * w->shift[k][i];
+    return v;
+#else
+    (void)w;
+    (void)k;
+    (void)slot;
+    return MAGMPC_R(0.0);
+#endif
+}
+
+/* The value of coupled input row `slot` of stage k at the shift d_k (C d_k; d_0 = 0). */
+static magmpc_real magmpc_linear_coupled_shift(const MAGMPC_WS_T* w, int k, int slot) {
+#if MAGMPC_LINEAR_AFFINE && MAGMPC_CROSS
+    magmpc_real v = MAGMPC_R(0.0);
+    int i;
+    if (k == 0 || slot < MAGMPC_COUPLED_U_FIRST) return MAGMPC_R(0.0);
+    for (i = 0; i < MAGMPC_MODEL_NX; ++i) v += MAGMPC_QP_E(w, k, slot)[i] * w->shift[k - 1][i];
     return v;
 #else
     (void)w;
@@ -173,6 +206,29 @@ static void magmpc_linear_cost_terms(MAGMPC_WS_T* w, const magmpc_qp_costs* c) {
 #endif
         magmpc_mv(NX, NX, k == N - 1 ? &c->P[0][0] : &c->Q[0][0], e, w->qp.q[k]);
     }
+#if MAGMPC_CROSS
+    /* The cross weight (x_k − x_r,k)ᵀ S (u_k − u_r,k) about x̂_k = x_k − d_k (no rate terms: the spec refuses S
+       with them): r_k += Sᵀ(d_k − x_r,k), q_{k−1} −= S u_r,k (x_0 is no QP variable; d_0 = 0). */
+    for (k = 0; k < N; ++k) {
+        int j;
+        for (i = 0; i < NXM; ++i) {
+            e[i] = MAGMPC_R(0.0);
+#if MAGMPC_LINEAR_AFFINE
+            if (k > 0) e[i] += w->shift[k - 1][i];
+#endif
+#if MAGMPC_LINEAR_TRACKING
+            e[i] -= w->reference_x[k][i];
+#endif
+        }
+        for (j = 0; j < NU; ++j)
+            for (i = 0; i < NXM; ++i) w->qp.r[k][j] += c->S[i][j] * e[i];
+#if MAGMPC_LINEAR_TRACKING
+        if (k > 0)
+            for (i = 0; i < NXM; ++i)
+                for (j = 0; j < NU; ++j) w->qp.q[k - 1][i] -= c->S[i][j] * w->reference_u[k][j];
+#endif
+    }
+#endif
 }
 #endif
 
@@ -234,8 +290,9 @@ static int magmpc_linear_build(MAGMPC_WS_T* w, const magmpc_linear_data* d, cons
             const magmpc_real lo = holds ? w->bound_row_lo[k][i] : -MAGMPC_INFINITY_BOUND;
             const magmpc_real hi = holds ? w->bound_row_hi[k][i] : MAGMPC_INFINITY_BOUND;
             if (slot < NCU) {
-                w->qp.lu[k][slot] = lo;
-                w->qp.uu[k][slot] = hi;
+                const magmpc_real by = magmpc_linear_coupled_shift(w, k, slot);
+                w->qp.lu[k][slot] = magmpc_linear_moved(lo, by);
+                w->qp.uu[k][slot] = magmpc_linear_moved(hi, by);
             } else {
                 const magmpc_real by = magmpc_linear_row_shift(w, k, slot - NCU);
                 w->qp.lx[k][slot - NCU] = magmpc_linear_moved(lo, by);

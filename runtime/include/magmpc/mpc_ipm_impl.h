@@ -50,7 +50,7 @@ MAGMPC_COLD static void magmpc_ipm_scale_rows(MAGMPC_WS_T* w, const magmpc_qp_co
     int k, r, count = 0;
     magmpc_ipm_scale_components(w, c, MAGMPC_IPM_REGULARIZATION, curv_u, curv_x);
     for (k = 0; k < N; ++k) {
-        magmpc_ipm_row_values(w, k, w->iterate.u[k], w->iterate.x[k], cu, cx);
+        magmpc_ipm_row_values(w, k, w->iterate.u[k], MAGMPC_QP_START(w->iterate.x, k, w->qp.x0), w->iterate.x[k], cu, cx);
         for (r = 0; r < NC; ++r) {
             const int is_u = r < NCU;
             const magmpc_real lo = is_u ? w->qp.lu[k][r] : w->qp.lx[k][r - NCU];
@@ -61,6 +61,10 @@ MAGMPC_COLD static void magmpc_ipm_scale_rows(MAGMPC_WS_T* w, const magmpc_qp_co
             p[B] = magmpc_ipm_row_scale(sd, lo, hi, p[V]);
             p[H] = !(sd.lo || sd.hi) ? MAGMPC_R(0.0)
                  : is_u ? magmpc_ipm_row_curvature(NU, w->qp.F[k][r], curv_u) : magmpc_ipm_row_curvature(NX, w->qp.G[k][r - NCU], curv_x);
+#if MAGMPC_CROSS
+            if ((sd.lo || sd.hi) && is_u && r >= MAGMPC_COUPLED_U_FIRST && k > 0) /* x_k: a variable past stage 0 */
+                p[H] += magmpc_ipm_row_curvature(NX, MAGMPC_QP_E(w, k, r), curv_x);
+#endif
             p[L] = MAGMPC_R(0.0);
 #if MAGMPC_LINEAR_COST
             /* With linear cost terms (a reference far away) moving the row costs also their first-order part: per
@@ -105,7 +109,7 @@ MAGMPC_COLD static void magmpc_ipm_scale_rows(MAGMPC_WS_T* w, const magmpc_qp_co
             const magmpc_real reach = MAGMPC_SQRT(w->scale.cost) * MAGMPC_SQRT(p[H]); /* √(κ h) */
             const magmpc_real scale = p[H] > MAGMPC_R(0.0) ? MAGMPC_SQRT(magmpc_min(p[B], MAGMPC_IPM_FAR_BOUND * reach) * reach) : p[B];
             p[MAGMPC_IPM_INV_SCALE] = MAGMPC_R(1.0) / scale;
-            w->scale.dual = magmpc_max(w->scale.dual, w->scale.cost / scale * magmpc_norm_inf(is_u ? NU : NX, is_u ? w->qp.F[k][r] : w->qp.G[k][r - NCU]));
+            w->scale.dual = magmpc_max(w->scale.dual, w->scale.cost / scale * (is_u ? magmpc_qp_input_row_norm(w, k, r) : magmpc_norm_inf(NX, w->qp.G[k][r - NCU])));
         }
     if (!(w->scale.dual > MAGMPC_R(0.0))) w->scale.dual = MAGMPC_R(1.0);
 }
@@ -178,8 +182,30 @@ static void magmpc_ipm_linearize(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmp
     m->primal = m->dual_t = m->complementarity = m->hard_violation = m->elastic = m->elastic_push = m->elastic_free = m->cost_gradient = m->scale_p =
         m->scale_d = m->objective = MAGMPC_R(0.0);
     m->sides = 0;
+    /* ∇_z ½zᵀHz + (q, r) first: the cross weight adds to the stage before's state gradient */
     for (k = 0; k < N; ++k) {
-        magmpc_ipm_row_values(w, k, w->iterate.u[k], w->iterate.x[k], cu, cx);
+        magmpc_mv(NU, NU, &c->R[0][0], w->iterate.u[k], w->gradient.u[k]);
+        magmpc_mv(NX, NX, k == N - 1 ? &c->P[0][0] : &c->Q[0][0], w->iterate.x[k], w->gradient.x[k]);
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i) m->objective += MAGMPC_R(0.5) * w->iterate.u[k][i] * w->gradient.u[k][i];
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) m->objective += MAGMPC_R(0.5) * w->iterate.x[k][i] * w->gradient.x[k][i];
+        m->objective += magmpc_qp_cross_cost(c, MAGMPC_QP_START(w->iterate.x, k, w->qp.x0), w->iterate.u[k], w->gradient.u[k],
+                                             k > 0 ? w->gradient.x[k - 1] : 0);
+#if MAGMPC_LINEAR_COST
+        MAGMPC_UNROLL for (i = 0; i < NU; ++i) {
+            m->objective += w->qp.r[k][i] * w->iterate.u[k][i];
+            w->gradient.u[k][i] += w->qp.r[k][i];
+        }
+        MAGMPC_UNROLL for (i = 0; i < NX; ++i) {
+            m->objective += w->qp.q[k][i] * w->iterate.x[k][i];
+            w->gradient.x[k][i] += w->qp.q[k][i];
+        }
+#endif
+    }
+    for (k = 0; k < N; ++k)
+        m->cost_gradient = magmpc_max(m->cost_gradient, magmpc_max(magmpc_norm_inf(NU, w->gradient.u[k]), magmpc_norm_inf(NX, w->gradient.x[k])));
+    m->scale_d = m->cost_gradient;
+    for (k = 0; k < N; ++k) {
+        magmpc_ipm_row_values(w, k, w->iterate.u[k], MAGMPC_QP_START(w->iterate.x, k, w->qp.x0), w->iterate.x[k], cu, cx);
         for (r = 0; r < NCU + NCX; ++r) {
             const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
             const magmpc_real v = r < NCU ? cu[r] : cx[r - NCU];
@@ -211,7 +237,7 @@ static void magmpc_ipm_linearize(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmp
                     m->hard_violation = magmpc_max(m->hard_violation, (row.sides.hi ? v - row.hi : MAGMPC_R(0.0)) * inv_scale);
                     if (row.sides.t && q[MAGMPC_IPM_T] * inv_scale > m->elastic) {
                         m->elastic = q[MAGMPC_IPM_T] * inv_scale;
-                        m->elastic_push = row.weight * magmpc_norm_inf(r < NCU ? NU : NX, r < NCU ? w->qp.F[k][r] : w->qp.G[k][r - NCU]);
+                        m->elastic_push = row.weight * (r < NCU ? magmpc_qp_input_row_norm(w, k, r) : magmpc_norm_inf(NX, w->qp.G[k][r - NCU]));
                         m->elastic_free = magmpc_ipm_z_t(row.sides, row.weight, q) / row.weight;
                     }
                 } else if (row.sides.t) {
@@ -222,30 +248,23 @@ static void magmpc_ipm_linearize(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmp
             else w->factors.weight_x[k][r - NCU] = weight;
         }
         /* ∇_z L = Hz + (q, r) + Cᵀ(z_hi − z_lo); the predictor's linear term adds Cᵀh. */
-        magmpc_mv(NU, NU, &c->R[0][0], w->iterate.u[k], w->gradient.u[k]);
-        magmpc_mv(NX, NX, k == N - 1 ? &c->P[0][0] : &c->Q[0][0], w->iterate.x[k], w->gradient.x[k]);
-        MAGMPC_UNROLL for (i = 0; i < NU; ++i) m->objective += MAGMPC_R(0.5) * w->iterate.u[k][i] * w->gradient.u[k][i];
-        MAGMPC_UNROLL for (i = 0; i < NX; ++i) m->objective += MAGMPC_R(0.5) * w->iterate.x[k][i] * w->gradient.x[k][i];
-#if MAGMPC_LINEAR_COST
-        MAGMPC_UNROLL for (i = 0; i < NU; ++i) {
-            m->objective += w->qp.r[k][i] * w->iterate.u[k][i];
-            w->gradient.u[k][i] += w->qp.r[k][i];
-        }
-        MAGMPC_UNROLL for (i = 0; i < NX; ++i) {
-            m->objective += w->qp.q[k][i] * w->iterate.x[k][i];
-            w->gradient.x[k][i] += w->qp.q[k][i];
-        }
-#endif
         magmpc_mtv(NCU, NU, &w->qp.F[k][0][0], gy, tmp_u);
         magmpc_mtv(NCX, NX, &w->qp.G[k][0][0], gy + NCU, tmp_x);
-        m->cost_gradient = magmpc_max(m->cost_gradient, magmpc_max(magmpc_norm_inf(NU, w->gradient.u[k]), magmpc_norm_inf(NX, w->gradient.x[k])));
-        m->scale_d = magmpc_max(m->scale_d, magmpc_max(m->cost_gradient, magmpc_max(magmpc_norm_inf(NU, tmp_u), magmpc_norm_inf(NX, tmp_x))));
+        m->scale_d = magmpc_max(m->scale_d, magmpc_max(magmpc_norm_inf(NU, tmp_u), magmpc_norm_inf(NX, tmp_x)));
         MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->gradient.u[k][i] += tmp_u[i];
         MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->gradient.x[k][i] += tmp_x[i];
         magmpc_mtv(NCU, NU, &w->qp.F[k][0][0], h_row, tmp_u);
         magmpc_mtv(NCX, NX, &w->qp.G[k][0][0], h_row + NCU, tmp_x);
         MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->scratch.step.d[k][i] = w->gradient.u[k][i] + tmp_u[i];
         MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->scratch.step.s[k][i] = w->gradient.x[k][i] + tmp_x[i];
+#if MAGMPC_CROSS
+        /* the coupled rows' part on x_k: the stage before's state (set there already) */
+        if (k > 0) {
+            magmpc_qp_cross_rows_t(w, k, gy, w->gradient.x[k - 1]);
+            MAGMPC_UNROLL for (i = 0; i < NCU; ++i) h_row[i] += gy[i];
+            magmpc_qp_cross_rows_t(w, k, h_row, w->scratch.step.s[k - 1]);
+        }
+#endif
     }
 }
 
@@ -259,7 +278,7 @@ static magmpc_real magmpc_ipm_row_steps(MAGMPC_WS_T* w, const magmpc_qp_costs* c
     magmpc_real limit = MAGMPC_R(1.0);
     int k, r;
     for (k = 0; k < N; ++k) {
-        magmpc_ipm_row_values(w, k, w->scratch.step.u[k], w->scratch.step.x[k], du, dx);
+        magmpc_ipm_row_values(w, k, w->scratch.step.u[k], MAGMPC_QP_START(w->scratch.step.x, k, 0), w->scratch.step.x[k], du, dx);
         for (r = 0; r < NCU + NCX; ++r) {
             const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
             magmpc_real* p = row.p;
@@ -299,6 +318,12 @@ static void magmpc_ipm_corrector(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmp
         magmpc_mtv(NCX, NX, &w->qp.G[k][0][0], h_row + NCU, tmp_x);
         MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->scratch.step.d[k][i] = w->refine.rhs_u[k][i] = w->gradient.u[k][i] + tmp_u[i];
         MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->scratch.step.s[k][i] = w->refine.rhs_x[k][i] = w->gradient.x[k][i] + tmp_x[i];
+#if MAGMPC_CROSS
+        if (k > 0) { /* the coupled rows' h on x_k (the gradient has their multipliers' part already) */
+            magmpc_qp_cross_rows_t(w, k, h_row, w->scratch.step.s[k - 1]);
+            magmpc_qp_cross_rows_t(w, k, h_row, w->refine.rhs_x[k - 1]);
+        }
+#endif
     }
 }
 

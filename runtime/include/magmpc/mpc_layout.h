@@ -8,7 +8,7 @@
 #define MAGMPC_MPC_LAYOUT_H
 
 /* ABI version of the runtime's instantiation interface; generated headers check it. */
-#define MAGMPC_RUNTIME_ABI 7
+#define MAGMPC_RUNTIME_ABI 8
 
 /* "No bound": a bound at or beyond this magnitude is none. The one home of the number: the runtime's
    MAGMPC_INFINITY_BOUND (magmpc/real.h), the generator's bounds and the generated <PREFIX>_NO_BOUND. */
@@ -50,16 +50,18 @@
 /* The groups every solver of the stage-wise QP has (magmpc/qp/problem.h, magmpc/qp/riccati.h):
  *   qp        the problem data of this solve (written by the model's builder, read by the solver); its linear
  *             cost terms q, r exist per stage when the instance has them (NQ = N, MAGMPC_LINEAR_COST), else
- *             NQ = 1 and they are never read;
+ *             NQ = 1 and they are never read; E couples a stage's input rows to its
+ *             start state x_k (rows C x_k + D u_k) when the instance has cross terms (NE = N·NCU·NX, stage by
+ *             stage and row by row: MAGMPC_QP_E of magmpc/qp/problem.h; MAGMPC_CROSS), else NE = 1, never read;
  *   scratch   free between iterations: the Riccati step's solution and its backward pass, or, during a
  *             check, the gradients of the residuals (the two never live at once);
  *   factors   the Riccati factors of the step for the current row weights. */
-#define MAGMPC_QP_GROUPS(group_, field_, real, N, NX, NU, NCU, NCX, NQ)                                          \
+#define MAGMPC_QP_GROUPS(group_, field_, real, N, NX, NU, NCU, NCX, NQ, NE)                                          \
     group_(struct, qp,                                                                                       \
            field_(real, A, [N][NX][NX]) field_(real, B, [N][NX][NU]) field_(real, x0, [NX])                  \
            field_(real, F, [N][NCU][NU]) field_(real, lu, [N][NCU]) field_(real, uu, [N][NCU])               \
            field_(real, G, [N][NCX][NX]) field_(real, lx, [N][NCX]) field_(real, ux, [N][NCX])               \
-           field_(real, q, [NQ][NX]) field_(real, r, [NQ][NU]))                                              \
+           field_(real, q, [NQ][NX]) field_(real, r, [NQ][NU]) field_(real, E, [NE]))                 \
     group_(union, scratch,                                                                                   \
            group_(struct, step,                                                                              \
                   field_(real, u, [N][NU]) field_(real, x, [N][NX]) field_(real, d, [N][NU])                 \
@@ -78,8 +80,8 @@
  *   scaling   the diagonal preconditioner D of the states and inputs (unused without);
  *   polish    the ADMM iterate and the rows' bounds, kept while an active set is tried.
  */
-#define MAGMPC_ADMM_TABLE(group_, field_, real, N, NX, NU, NCU, NCX, NQ)                                         \
-    MAGMPC_QP_GROUPS(group_, field_, real, N, NX, NU, NCU, NCX, NQ)                                              \
+#define MAGMPC_ADMM_TABLE(group_, field_, real, N, NX, NU, NCU, NCX, NQ, NE)                                         \
+    MAGMPC_QP_GROUPS(group_, field_, real, N, NX, NU, NCU, NCX, NQ, NE)                                              \
     group_(struct, iterate,                                                                                  \
            field_(real, u, [N][NU]) field_(real, x, [N][NX]) field_(real, vu, [N][NCU])                      \
            field_(real, vx, [N][NCX]) field_(real, yu, [N][NCU]) field_(real, yx, [N][NCX])                  \
@@ -136,8 +138,8 @@
 #define MAGMPC_IPM_POLISH_RHO_ROW 3 /* an active row's penalty */
 #define MAGMPC_IPM_POLISH_GAP 4     /* its last |c z − b| / ρ */
 #define MAGMPC_IPM_POLISH_D 5       /* c z − b at the current point (summed wide, then rounded) */
-#define MAGMPC_IPM_TABLE(group_, field_, real, N, NX, NU, NCU, NCX, NQ)                                          \
-    MAGMPC_QP_GROUPS(group_, field_, real, N, NX, NU, NCU, NCX, NQ)                                              \
+#define MAGMPC_IPM_TABLE(group_, field_, real, N, NX, NU, NCU, NCX, NQ, NE)                                          \
+    MAGMPC_QP_GROUPS(group_, field_, real, N, NX, NU, NCU, NCX, NQ, NE)                                              \
     group_(struct, iterate,                                                                                  \
            field_(real, u, [N][NU]) field_(real, x, [N][NX])                                                 \
            field_(real, ru, [N][NCU][MAGMPC_IPM_ROW_VARIABLES])                                              \
@@ -149,17 +151,18 @@
     group_(struct, scale, field_(real, sigma_u, [NU]) field_(real, sigma_x, [NX]) field_(real, gain, )      \
            field_(real, cost, ) field_(real, dual, ) field_(int, raises, ))
 
-/* Cost matrices and per-row exact-penalty weights of a generated solver (constant, in flash). */
-#define MAGMPC_QP_COSTS_TABLE(field_, real, NX, NU, NCU, NCX)                                               \
-    field_(real, Q, [NX][NX]) field_(real, P, [NX][NX]) field_(real, R, [NU][NU])                            \
+/* Cost matrices and per-row exact-penalty weights of a generated solver (constant, in flash). S: the cross
+   weight x_kᵀ S u_k (NS = NX with MAGMPC_CROSS, else 1 and never read). */
+#define MAGMPC_QP_COSTS_TABLE(field_, real, NX, NU, NCU, NCX, NS)                                           \
+    field_(real, Q, [NX][NX]) field_(real, P, [NX][NX]) field_(real, R, [NU][NU]) field_(real, S, [NS][NU])  \
     field_(real, soft_u, [NCU]) /* exact-penalty weight of each input row, 0 = hard */                       \
     field_(real, soft_x, [NCX]) /* the same for each state row */                                            \
     field_(real, ellipsoid_radius, ) /* √α of the terminal ellipsoid (unused without one) */
 
 /* The workspace fields of each solver, for the generated workspace struct. */
-#define MAGMPC_ADMM_FIELDS(real, N, NX, NU, NCU, NCX, NQ) \
-    MAGMPC_ADMM_TABLE(MAGMPC_DECLARE_GROUP, MAGMPC_DECLARE_FIELD, real, N, NX, NU, NCU, NCX, NQ)
-#define MAGMPC_IPM_FIELDS(real, N, NX, NU, NCU, NCX, NQ) \
-    MAGMPC_IPM_TABLE(MAGMPC_DECLARE_GROUP, MAGMPC_DECLARE_FIELD, real, N, NX, NU, NCU, NCX, NQ)
+#define MAGMPC_ADMM_FIELDS(real, N, NX, NU, NCU, NCX, NQ, NE) \
+    MAGMPC_ADMM_TABLE(MAGMPC_DECLARE_GROUP, MAGMPC_DECLARE_FIELD, real, N, NX, NU, NCU, NCX, NQ, NE)
+#define MAGMPC_IPM_FIELDS(real, N, NX, NU, NCU, NCX, NQ, NE) \
+    MAGMPC_IPM_TABLE(MAGMPC_DECLARE_GROUP, MAGMPC_DECLARE_FIELD, real, N, NX, NU, NCU, NCX, NQ, NE)
 
 #endif /* MAGMPC_MPC_LAYOUT_H */

@@ -1,4 +1,4 @@
-# expect: linear_rows_coupled.yaml:20:10: error: 'constraints.rows[0]' has both C and D: a row coupling x_k and u_k is not supported yet (give a group on the state, C, or on the input, D)
+# expect: linear_rows_coupled.yaml:21:10: error: 'constraints.rows[0]': C has 2 rows and D 1: a coupled group's row i is C[i] x_k + D[i] u_k
 name: bad
 model:
   type: lti
@@ -10,12 +10,13 @@ tracking: true
 weights:
   Q: [1, 1]
   R: [0.1]
+
 constraints:
   input:
     lower: [-1]
     upper: [1]
   rows:
     - name: wall
-      C: [[1, 1]]
+      C: [[1, 1], [0, 1]]
       D: [[1]]
       upper: [1]

@@ -1,4 +1,4 @@
-# expect: linear_workspace_budget.yaml:13:24: error: the workspace needs 1837740 bytes, more than 'solver.max_workspace_bytes' 131072 (a shorter horizon, fewer states or rows, or float32 needs less)
+# expect: linear_workspace_budget.yaml:13:24: error: the workspace needs 1837744 bytes, more than 'solver.max_workspace_bytes' 131072 (a shorter horizon, fewer states or rows, or float32 needs less)
 name: bad
 model:
   type: ltv

@@ -111,12 +111,21 @@ static MAGMPC_INLINE magmpc_wide magmpc_ipm_polish_x(const MAGMPC_WS_T* w, int k
 }
 
 
+/* The wide start state x_k of stage k (x_0 given). */
+static MAGMPC_INLINE magmpc_wide magmpc_ipm_polish_start(const MAGMPC_WS_T* w, int k, int i) {
+    return k > 0 ? magmpc_ipm_polish_x(w, k - 1, i) : magmpc_wide_of(w->qp.x0[i]);
+}
+
 /* Row r's value of stage k, wide. */
 static magmpc_wide magmpc_ipm_polish_value(const MAGMPC_WS_T* w, int k, int r) {
     magmpc_wide v = magmpc_wide_of(MAGMPC_R(0.0));
     int j;
     if (r < MAGMPC_NCU) {
         MAGMPC_UNROLL for (j = 0; j < MAGMPC_NU; ++j) v = magmpc_wide_mac_wide(v, magmpc_ipm_polish_u(w, k, j), w->qp.F[k][r][j]);
+#if MAGMPC_CROSS
+        if (r >= MAGMPC_COUPLED_U_FIRST)
+            MAGMPC_UNROLL for (j = 0; j < MAGMPC_NX; ++j) v = magmpc_wide_mac_wide(v, magmpc_ipm_polish_start(w, k, j), MAGMPC_QP_E(w, k, r)[j]);
+#endif
     } else {
         MAGMPC_UNROLL for (j = 0; j < MAGMPC_NX; ++j) v = magmpc_wide_mac_wide(v, magmpc_ipm_polish_x(w, k, j), w->qp.G[k][r - MAGMPC_NCU][j]);
     }
@@ -173,9 +182,15 @@ static magmpc_real magmpc_ipm_polish_residual(MAGMPC_WS_T* w, const magmpc_qp_co
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
     magmpc_wide lambda[NX], next[NX];
     magmpc_real y[NCU + NCX];
+#if MAGMPC_CROSS
+    magmpc_real y_after[NCU]; /* the next stage's input-row multipliers: x_{k+1} starts that stage */
+#endif
     magmpc_real worst = MAGMPC_R(0.0);
     int k, i, j, r;
     MAGMPC_UNROLL for (i = 0; i < NX; ++i) lambda[i] = magmpc_wide_of(MAGMPC_R(0.0));
+#if MAGMPC_CROSS
+    MAGMPC_UNROLL for (i = 0; i < NCU; ++i) y_after[i] = MAGMPC_R(0.0);
+#endif
     if (m) {
         m->primal = m->scale_p = m->scale_d = m->objective = MAGMPC_R(0.0);
         m->rows_ok = 1;
@@ -195,10 +210,16 @@ static magmpc_real magmpc_ipm_polish_residual(MAGMPC_WS_T* w, const magmpc_qp_co
             magmpc_wide hx = magmpc_wide_of(MAGMPC_R(0.0)), cy = magmpc_wide_of(MAGMPC_R(0.0));
             MAGMPC_UNROLL for (j = 0; j < NX; ++j) hx = magmpc_wide_mac_wide(hx, magmpc_ipm_polish_x(w, k, j), H[i * NX + j]);
 #if MAGMPC_LINEAR_COST
-            if (m) m->objective += w->qp.q[k][i] * w->iterate.x[k][i];
+            if (m) m->objective += MAGMPC_R(0.5) * w->qp.q[k][i] * w->iterate.x[k][i]; /* the other ½ with hx's below */
             hx = magmpc_wide_add_real(hx, w->qp.q[k][i]);
 #endif
             MAGMPC_UNROLL for (j = 0; j < NCX; ++j) cy = magmpc_wide_mac(cy, w->qp.G[k][j][i], y[NCU + j]);
+#if MAGMPC_CROSS
+            if (k < N - 1) { /* S u_{k+1} + E_{k+1}ᵀ y_{k+1} */
+                MAGMPC_UNROLL for (j = 0; j < NU; ++j) hx = magmpc_wide_mac_wide(hx, magmpc_ipm_polish_u(w, k + 1, j), c->S[i][j]);
+                for (j = MAGMPC_COUPLED_U_FIRST; j < NCU; ++j) cy = magmpc_wide_mac(cy, MAGMPC_QP_E(w, k + 1, j)[i], y_after[j]);
+            }
+#endif
             if (m) {
                 const magmpc_real hxi = magmpc_wide_round(hx);
                 m->objective += MAGMPC_R(0.5) * w->iterate.x[k][i] * hxi;
@@ -216,10 +237,18 @@ static magmpc_real magmpc_ipm_polish_residual(MAGMPC_WS_T* w, const magmpc_qp_co
             magmpc_wide hu = magmpc_wide_of(MAGMPC_R(0.0)), cy = magmpc_wide_of(MAGMPC_R(0.0)), g;
             MAGMPC_UNROLL for (j = 0; j < NU; ++j) hu = magmpc_wide_mac_wide(hu, magmpc_ipm_polish_u(w, k, j), c->R[i][j]);
 #if MAGMPC_LINEAR_COST
-            if (m) m->objective += w->qp.r[k][i] * w->iterate.u[k][i];
+            if (m) m->objective += MAGMPC_R(0.5) * w->qp.r[k][i] * w->iterate.u[k][i]; /* the other ½ with hu's below */
             hu = magmpc_wide_add_real(hu, w->qp.r[k][i]);
 #endif
             MAGMPC_UNROLL for (j = 0; j < NCU; ++j) cy = magmpc_wide_mac(cy, w->qp.F[k][j][i], y[j]);
+#if MAGMPC_CROSS
+            { /* Sᵀ x_k; its cost x_kᵀ S u_k is ½ with hu's below and ½ with the stage before's hx (x_0's: here) */
+                magmpc_wide sx = magmpc_wide_of(MAGMPC_R(0.0));
+                MAGMPC_UNROLL for (j = 0; j < NX; ++j) sx = magmpc_wide_mac_wide(sx, magmpc_ipm_polish_start(w, k, j), c->S[j][i]);
+                if (m && k == 0) m->objective += MAGMPC_R(0.5) * w->iterate.u[k][i] * magmpc_wide_round(sx);
+                hu = magmpc_wide_add(hu, sx);
+            }
+#endif
             if (m) {
                 const magmpc_real hui = magmpc_wide_round(hu);
                 m->objective += MAGMPC_R(0.5) * w->iterate.u[k][i] * hui;
@@ -230,6 +259,9 @@ static magmpc_real magmpc_ipm_polish_residual(MAGMPC_WS_T* w, const magmpc_qp_co
             w->scratch.step.d[k][i] = magmpc_wide_round(g);
             worst = magmpc_max(worst, MAGMPC_FABS(w->scratch.step.d[k][i]));
         }
+#if MAGMPC_CROSS
+        MAGMPC_UNROLL for (i = 0; i < NCU; ++i) y_after[i] = y[i];
+#endif
     }
     if (m) m->dual = worst;
     return worst;
@@ -346,7 +378,7 @@ MAGMPC_COLD static int magmpc_ipm_polish_correct(MAGMPC_WS_T* w, const magmpc_qp
     magmpc_real* release = 0;
     int k, r, changed = 0;
     for (k = 0; k < MAGMPC_N; ++k) {
-        magmpc_ipm_row_values(w, k, w->iterate.u[k], w->iterate.x[k], cu, cx);
+        magmpc_ipm_row_values(w, k, w->iterate.u[k], MAGMPC_QP_START(w->iterate.x, k, w->qp.x0), w->iterate.x[k], cu, cx);
         for (r = 0; r < MAGMPC_NCU + MAGMPC_NCX; ++r) {
             const magmpc_ipm_row row = magmpc_ipm_row_at(w, c, k, r);
             magmpc_real* p = row.p;

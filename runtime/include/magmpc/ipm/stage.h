@@ -7,6 +7,7 @@
 #define MAGMPC_IPM_STAGE_H
 
 #include "magmpc/ipm/rows.h"
+#include "magmpc/qp/cross.h"
 #include "magmpc/qp/problem.h"
 
 /* The penalty on the elastic slack of a hard state row, in units of its multipliers' scale η (magmpc/ipm/scale.h):
@@ -58,12 +59,15 @@ static MAGMPC_INLINE magmpc_ipm_row magmpc_ipm_row_at(MAGMPC_WS_T* w, const magm
     if (r < MAGMPC_NCU) {
         row.lo = w->qp.lu[k][r];
         row.hi = w->qp.uu[k][r];
-        row.weight = c->soft_u[r];
         row.hard = !(c->soft_u[r] > MAGMPC_R(0.0));
         row.q = w->iterate.ru[k][r];
         row.p = w->rows.u[k][r];
         row.inv_scale = row.p[MAGMPC_IPM_INV_SCALE];
         row.dual = w->scale.cost * row.inv_scale;
+        /* a hard row coupled with x_k is elastic, as a state row is (x_k may leave it no point) */
+        row.weight = !row.hard ? c->soft_u[r]
+                   : r >= MAGMPC_COUPLED_U_FIRST ? MAGMPC_IPM_ELASTIC_WEIGHT * w->scale.gain * row.dual
+                                                 : MAGMPC_R(0.0);
     } else {
         const int j = r - MAGMPC_NCU;
         row.lo = w->qp.lx[k][j];
@@ -77,14 +81,16 @@ static MAGMPC_INLINE magmpc_ipm_row magmpc_ipm_row_at(MAGMPC_WS_T* w, const magm
                    : j < MAGMPC_INELASTIC_X_FIRST ? MAGMPC_IPM_ELASTIC_WEIGHT * w->scale.gain * row.dual
                                                   : MAGMPC_R(0.0);
     }
-    row.sides = magmpc_ipm_row_sides(row.lo, row.hi, row.weight, r >= MAGMPC_NCU && row.hard);
+    row.sides = magmpc_ipm_row_sides(row.lo, row.hi, row.weight, r >= MAGMPC_COUPLED_U_FIRST && row.hard);
     return row;
 }
 
-/* The row values of stage k: cu = F_k u, cx = G_k x (of the iterate, or of a step). */
-static void magmpc_ipm_row_values(const MAGMPC_WS_T* w, int k, const magmpc_real* u, const magmpc_real* x, magmpc_real* cu,
-                                  magmpc_real* cx) {
+/* The row values of stage k: cu = F_k u (+ E_k x_k), cx = G_k x (of the iterate, or of a step: xk from
+   MAGMPC_QP_START, NULL for a step's x_0). */
+static void magmpc_ipm_row_values(const MAGMPC_WS_T* w, int k, const magmpc_real* u, const magmpc_real* xk, const magmpc_real* x,
+                                  magmpc_real* cu, magmpc_real* cx) {
     magmpc_mv(MAGMPC_NCU, MAGMPC_NU, &w->qp.F[k][0][0], u, cu);
+    magmpc_qp_cross_rows(w, k, xk, cu);
     magmpc_mv(MAGMPC_NCX, MAGMPC_NX, &w->qp.G[k][0][0], x, cx);
 }
 

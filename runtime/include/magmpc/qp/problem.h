@@ -36,6 +36,10 @@ enum { MAGMPC_ELLIPSOID_ROWS_ = MAGMPC_ELLIPSOID_COUNT > 0 ? MAGMPC_ELLIPSOID_CO
    (constant in flash, or in the workspace when the weights are set at run time). */
 typedef MAGMPC_COSTS_T magmpc_qp_costs;
 
+/* Row r of E_k (NX values), the part on x_k of a coupled input row (magmpc/qp/cross.h): qp.E is flat so that an
+   instance without cross terms holds one placeholder value, not N·NCU·NX. */
+#define MAGMPC_QP_E(w, k, r) (&(w)->qp.E[((k) * MAGMPC_NCU + (r)) * MAGMPC_NX])
+
 /* 1 for the rows of stage k handled as the ellipsoid group. */
 static inline int magmpc_qp_is_ellipsoid_row(int k, int r) {
     return MAGMPC_ELLIPSOID_COUNT > 0 && k == MAGMPC_N - 1 && r >= MAGMPC_ELLIPSOID_FIRST &&

@@ -9,6 +9,7 @@
 #ifndef MAGMPC_QP_RICCATI_H
 #define MAGMPC_QP_RICCATI_H
 
+#include "magmpc/qp/cross.h"
 #include "magmpc/qp/problem.h"
 
 /* Q̄_k = (P at the last stage, Q otherwise) + diag(σ_x) + Σ_r w_r g_r g_rᵀ over stage k's state rows (w_r their
@@ -30,8 +31,10 @@ static void magmpc_riccati_stage_hessian(const MAGMPC_WS_T* w, const magmpc_qp_c
 /*
  * Riccati factorisation of the step's LQR problem for the rows' weights (factors.weight_u/x) and σ, backward
  * from S_{N-1} = Q̄_{N-1}:
- *   M_k = R + diag(σ_u) + Σ w f fᵀ + B_kᵀ S_k B_k = L_k L_kᵀ,   K_k = −M_k⁻¹ B_kᵀ S_k A_k,
- *   S_{k-1} = Q̄_{k-1} + A_kᵀ S_k A_k + (A_kᵀ S_k B_k) K_k.
+ *   M_k = R + diag(σ_u) + Σ w f fᵀ + B_kᵀ S_k B_k = L_k L_kᵀ,   K_k = −M_k⁻¹ (B_kᵀ S_k A_k + N_kᵀ),
+ *   S_{k-1} = Q̄_{k-1} + Σ w e eᵀ + A_kᵀ S_k A_k + (A_kᵀ S_k B_k + N_k) K_k,
+ * with the cross term N_k = S + Σ w e fᵀ of magmpc/qp/cross.h (0 without MAGMPC_CROSS; e, f a coupled input row's
+ * parts on x_k and u_k). K_0 keeps N_0: the rollout from x_0 (magmpc_riccati_solve) is the LQR minimiser.
  * Only the innermost products are unrolled (the rest runs a few times per solve). Returns 0 on a pivot that is
  * not positive.
  */
@@ -40,9 +43,22 @@ static int magmpc_riccati_factor(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const
     magmpc_real Qbar[NX][NX];
     magmpc_real SB[NX][NU];
     magmpc_real SA[NX][NX];
+#if MAGMPC_CROSS
+    magmpc_real cross[NX][NU];
+#endif
     int k, i, j, l, r;
     magmpc_riccati_stage_hessian(w, c, sigma_x, N - 1, w->factors.S[N - 1]);
     for (k = N - 1; k >= 0; --k) {
+#if MAGMPC_CROSS
+        for (i = 0; i < NX; ++i)
+            MAGMPC_UNROLL for (j = 0; j < NU; ++j) cross[i][j] = c->S[i][j];
+        for (r = MAGMPC_COUPLED_U_FIRST; r < NCU; ++r) {
+            const magmpc_real weight = w->factors.weight_u[k][r];
+            if (weight == MAGMPC_R(0.0)) continue;
+            for (i = 0; i < NX; ++i)
+                MAGMPC_UNROLL for (j = 0; j < NU; ++j) cross[i][j] += weight * MAGMPC_QP_E(w, k, r)[i] * w->qp.F[k][r][j];
+        }
+#endif
         for (i = 0; i < NX; ++i) {
             for (j = 0; j < NU; ++j) {
                 magmpc_real acc = MAGMPC_R(0.0);
@@ -74,6 +90,9 @@ static int magmpc_riccati_factor(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const
             for (i = 0; i < NU; ++i) {
                 magmpc_real acc = MAGMPC_R(0.0);
                 MAGMPC_UNROLL for (l = 0; l < NX; ++l) acc += w->qp.B[k][l][i] * SA[l][j];
+#if MAGMPC_CROSS
+                acc += cross[j][i];
+#endif
                 col[i] = acc;
             }
             magmpc_cholesky_solve(NU, &w->factors.L[k][0][0], col);
@@ -87,9 +106,20 @@ static int magmpc_riccati_factor(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const
                 for (j = 0; j < NU; ++j) {
                     magmpc_real acc = MAGMPC_R(0.0);
                     MAGMPC_UNROLL for (l = 0; l < NX; ++l) acc += w->qp.A[k][l][i] * SB[l][j];
+#if MAGMPC_CROSS
+                    acc += cross[i][j];
+#endif
                     ATSB[i][j] = acc;
                 }
             magmpc_riccati_stage_hessian(w, c, sigma_x, k - 1, Qbar);
+#if MAGMPC_CROSS
+            for (r = MAGMPC_COUPLED_U_FIRST; r < NCU; ++r) {
+                const magmpc_real weight = w->factors.weight_u[k][r];
+                if (weight == MAGMPC_R(0.0)) continue;
+                for (i = 0; i < NX; ++i)
+                    MAGMPC_UNROLL for (j = 0; j < NX; ++j) Qbar[i][j] += weight * MAGMPC_QP_E(w, k, r)[i] * MAGMPC_QP_E(w, k, r)[j];
+            }
+#endif
             for (i = 0; i < NX; ++i)
                 for (j = 0; j < NX; ++j) {
                     magmpc_real acc = Qbar[i][j];
@@ -159,7 +189,15 @@ static inline void magmpc_riccati_refine(MAGMPC_WS_T* w, const magmpc_qp_costs* 
                                   const magmpc_real* rhs_x, magmpc_real* keep_u, magmpc_real* keep_x) {
     enum { N = MAGMPC_N, NX = MAGMPC_NX, NU = MAGMPC_NU, NCU = MAGMPC_NCU, NCX = MAGMPC_NCX };
     magmpc_real lambda[NX], tmp[NX], gx[NX], bl[NU];
+#if MAGMPC_CROSS
+    magmpc_real yu[NCU];
+#endif
     int k, i, r;
+#if MAGMPC_CROSS
+    /* (gcc cannot see that the backward pass writes these before it reads them) */
+    for (r = 0; r < NCU; ++r) yu[r] = MAGMPC_R(0.0);
+    for (i = 0; i < NX; ++i) lambda[i] = MAGMPC_R(0.0);
+#endif
     for (k = 0; k < N; ++k) {
         MAGMPC_UNROLL for (i = 0; i < NU; ++i) keep_u[k * NU + i] = w->scratch.step.u[k][i];
         MAGMPC_UNROLL for (i = 0; i < NX; ++i) keep_x[k * NX + i] = w->scratch.step.x[k][i];
@@ -177,6 +215,13 @@ static inline void magmpc_riccati_refine(MAGMPC_WS_T* w, const magmpc_qp_costs* 
             MAGMPC_UNROLL for (i = 0; i < NX; ++i) v += w->qp.G[k][r][i] * x[i];
             MAGMPC_UNROLL for (i = 0; i < NX; ++i) gx[i] += weight * v * w->qp.G[k][r][i];
         }
+#if MAGMPC_CROSS
+        /* x_{k+1} starts stage k + 1: its cross weight's and coupled rows' part (yu from that stage, below) */
+        if (k < N - 1) {
+            (void)magmpc_qp_cross_cost(c, 0, &keep_u[(k + 1) * NU], bl, gx);
+            magmpc_qp_cross_rows_t(w, k + 1, yu, gx);
+        }
+#endif
         if (k == N - 1) {
             MAGMPC_UNROLL for (i = 0; i < NX; ++i) lambda[i] = gx[i];
         } else {
@@ -186,6 +231,22 @@ static inline void magmpc_riccati_refine(MAGMPC_WS_T* w, const magmpc_qp_costs* 
         magmpc_mv(NU, NU, &c->R[0][0], u, w->scratch.step.d[k]);
         magmpc_mtv(NX, NU, &w->qp.B[k][0][0], lambda, bl);
         MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->scratch.step.d[k][i] += sigma_u[i] * u[i] + rhs_u[k * NU + i] + bl[i];
+#if MAGMPC_CROSS
+        {
+            /* the step is a direction: x_0's part is 0 */
+            const magmpc_real* xk = k > 0 ? &keep_x[(k - 1) * NX] : 0;
+            (void)magmpc_qp_cross_cost(c, xk, u, w->scratch.step.d[k], 0);
+            for (r = 0; r < NCU; ++r) yu[r] = MAGMPC_R(0.0);
+            for (r = 0; r < NCU; ++r) {
+                MAGMPC_UNROLL for (i = 0; i < NU; ++i) yu[r] += w->qp.F[k][r][i] * u[i];
+            }
+            magmpc_qp_cross_rows(w, k, xk, yu);
+            for (r = 0; r < NCU; ++r) {
+                yu[r] *= w->factors.weight_u[k][r];
+                MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->scratch.step.d[k][i] += yu[r] * w->qp.F[k][r][i];
+            }
+        }
+#else
         for (r = 0; r < NCU; ++r) {
             const magmpc_real weight = w->factors.weight_u[k][r];
             magmpc_real v = MAGMPC_R(0.0);
@@ -193,6 +254,7 @@ static inline void magmpc_riccati_refine(MAGMPC_WS_T* w, const magmpc_qp_costs* 
             MAGMPC_UNROLL for (i = 0; i < NU; ++i) v += w->qp.F[k][r][i] * u[i];
             MAGMPC_UNROLL for (i = 0; i < NU; ++i) w->scratch.step.d[k][i] += weight * v * w->qp.F[k][r][i];
         }
+#endif
         MAGMPC_UNROLL for (i = 0; i < NX; ++i) w->scratch.step.s[k][i] = MAGMPC_R(0.0);
     }
     magmpc_riccati_solve(w, 0);

@@ -201,6 +201,23 @@ void reject_unicycle_keys(const Reader& r, const YAML::Node& root, const YAML::N
 
 }  // namespace
 
+Matrix solve_dare_cross(const Matrix& A_, const Matrix& B_, const Matrix& Q_, const Matrix& R_, const Matrix& S_) {
+    // x ᵀQx + 2xᵀSu + uᵀRu with u = v − R⁻¹Sᵀx is xᵀ(Q − SR⁻¹Sᵀ)x + vᵀRv for x⁺ = (A − BR⁻¹Sᵀ)x + Bv: the same P.
+    const Eigen::MatrixXd A = to_eigen(A_), B = to_eigen(B_), Q = to_eigen(Q_), R = to_eigen(R_), S = to_eigen(S_);
+    const Eigen::LLT<Eigen::MatrixXd> llt(R);
+    if (llt.info() != Eigen::Success || !(R.norm() > 0))
+        throw std::runtime_error("with a cross weight S, P: riccati needs R positive definite");
+    const Eigen::MatrixXd K = llt.solve(S.transpose());
+    const Eigen::MatrixXd Qs = Q - S * K, As = A - B * K;
+    const auto to_matrix = [](const Eigen::MatrixXd& m) {
+        Matrix out(static_cast<std::size_t>(m.rows()), std::vector<double>(static_cast<std::size_t>(m.cols())));
+        for (Eigen::Index i = 0; i < m.rows(); ++i)
+            for (Eigen::Index j = 0; j < m.cols(); ++j) out[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = m(i, j);
+        return out;
+    };
+    return solve_dare(to_matrix(As), B_, to_matrix(0.5 * (Qs + Qs.transpose())), R_);
+}
+
 Matrix solve_dare(const Matrix& A_, const Matrix& B_, const Matrix& Q_, const Matrix& R_) {
     const Eigen::MatrixXd A = to_eigen(A_), B = to_eigen(B_), Q = to_eigen(Q_), R = to_eigen(R_);
     // Stabilisability first (PBH test: every mode with |λ| ≥ 1 reachable from B): without it the iteration
@@ -351,11 +368,12 @@ void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Pr
     s.Q = parse_weight(r, r.required(w, "Q", "weights"), "weights.Q", lm.nx, true);
     const auto nu = static_cast<std::size_t>(lm.nu);
     s.R = w["R"] ? parse_weight(r, w["R"], "weights.R", lm.nu, true) : Matrix(nu, std::vector<double>(nu, 0.0));
+    if (w["S"]) lm.S = parse_cross_weight(r, w["S"], s.Q, s.R);
     if (w["P"] && w["P"].IsScalar() && w["P"].Scalar() == "riccati") {
         if (time_varying && lm.A.empty())
             r.fail(w["P"], "'weights.P: riccati' needs dynamics in the spec: an lti model, or an ltv one's 'model.nominal' A and B");
         try {
-            s.P = solve_dare(lm.A, lm.B, s.Q, s.R);
+            s.P = lm.S.empty() ? solve_dare(lm.A, lm.B, s.Q, s.R) : solve_dare_cross(lm.A, lm.B, s.Q, s.R, lm.S);
         } catch (const std::runtime_error& e) {
             r.fail(w["P"], std::string("'weights.P: riccati': ") + e.what());
         }
@@ -426,10 +444,9 @@ void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Pr
     parse_solver(r, root, precision, s.terminal.kind, s.solver);
     check_method(r, root, s);
     if (w["S"]) {
-        LinearModel& model = std::get<LinearModel>(s.model);
+        const LinearModel& model = std::get<LinearModel>(s.model);
         if (model.rate) r.fail(w["S"], "'weights.S' together with input-rate terms is not supported yet (the cross weight on the input in force)");
         if (model.runtime_weights) r.fail(w["S"], "'weights.S' together with 'weights.run_time' is not supported yet (set_weights takes Q, R, P)");
-        model.S = parse_cross_weight(r, w["S"], s.Q, s.R);
     }
     if (s.solver.method == SolverMethod::kAdmm && std::get<LinearModel>(s.model).cross())
         r.fail(w["S"] ? w["S"] : c["rows"], "a cross weight S or rows coupling x_k and u_k (C and D) need solver.method ipm_riccati");

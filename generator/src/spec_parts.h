@@ -37,5 +37,7 @@ void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Pr
 /// P from the discrete algebraic Riccati equation of (A, B, Q, R); throws std::runtime_error with the reason
 /// when it has no stabilising solution.
 Matrix solve_dare(const Matrix& A, const Matrix& B, const Matrix& Q, const Matrix& R);
+/// The same with a cross weight x_kᵀ S u_k (R positive definite).
+Matrix solve_dare_cross(const Matrix& A, const Matrix& B, const Matrix& Q, const Matrix& R, const Matrix& S);
 
 }  // namespace magmpc::gen::detail

@@ -217,13 +217,15 @@ endforeach()
 # end `solved`, within the objective gap and hard-row violation bounds below (near the measured worst case of
 # every horizon: BENCHMARKS.md, sequence L). The bound on ‖U − U*‖∞ is what the problem's flat directions allow
 # (an input late in the horizon has curvature R + BᵀPB ≈ 1.2e-3 against gradients of tens): float64 7.4e-3 at
-# N = 20, float32 0.2 at N = 50 measured — the issue's 1e-4 is missed (BENCHMARKS.md).
+# N = 20, float32 0.2 at N = 50 measured — the issue's 1e-4 is missed (BENCHMARKS.md). The float64 violation
+# bound, 1e-10: a step whose polish is refused (an active soft row's multiplier past its weight: the polish does
+# not repair that active set) is the interior point's own point, its hard rows met to 9.0e-11 (N = 20).
 file(READ ${PROJECT_SOURCE_DIR}/examples/linear/bead_track.yaml bead_spec)
 foreach(N 10 20 50)
   foreach(prec f32 f64)
     set(name bead_n${N}_${prec})
     set(precision float64)
-    set(bounds --tol 1e-2 --gap 3e-9 --violation 1e-12)
+    set(bounds --tol 1e-2 --gap 3e-9 --violation 1e-10)
     if(prec STREQUAL "f32")
       set(precision float32)
       set(bounds --tol 0.3 --gap 1e-6 --violation 1e-7)
@@ -257,6 +259,11 @@ crosscheck_test(crosscheck_lti_n12_h10_f32 lti_n12_h10_f32 --cases 100 --seed 3)
 crosscheck_test(crosscheck_lti_n30_h4_f32 lti_n30_h4_f32 --cases 100 --seed 3)
 crosscheck_test(crosscheck_lti_n30_h10_f64 lti_n30_h10_f64 --cases 100 --seed 3)
 crosscheck_test(crosscheck_lti_n50_h10_f64 lti_n50_h10_f64 --cases 40 --seed 3)
+# Rows coupling x_k and u_k and a cross weight S on the harness's families (specs/coupled_bead_f32.yaml; on the
+# M4F below too).
+magmpc_add_solver(coupled_bead_f32 SPEC ${CMAKE_CURRENT_SOURCE_DIR}/specs/coupled_bead_f32.yaml)
+magmpc_add_crosscheck(coupled_bead_f32)
+crosscheck_test(crosscheck_coupled_bead_f32 coupled_bead_f32 --cases 200 --seed 3)
 
 # The same solvers built for the Cortex-M4F (float32 ones), run under QEMU by NAME_crosscheck --qemu.
 find_program(MAGMPC_ARM_GCC arm-none-eabi-gcc)
@@ -268,7 +275,7 @@ if(MAGMPC_ENABLE_CROSS)
   endif()
   include(ExternalProject)
   set(MAGMPC_TARGET_SOLVER_NAMES rodbot_mpc rodbot_mpc_fast rodbot_mpc_fast_rate rate_n4_f32 ell_n10_f32 dint dint_rate
-      bead_n10_f32 bead_n20_f32 bead_n50_f32 lti_n12_h10_f32 lti_n30_h4_f32 ${MAGMPC_HF_SOLVERS})
+      bead_n10_f32 bead_n20_f32 bead_n50_f32 lti_n12_h10_f32 lti_n30_h4_f32 coupled_bead_f32 ${MAGMPC_HF_SOLVERS})
   foreach(seq bench hard)
     foreach(N 4 10 20 50 100)
       list(APPEND MAGMPC_TARGET_SOLVER_NAMES ${seq}_n${N}_r0_f32 ${seq}_n${N}_r1_f32)
@@ -313,6 +320,7 @@ if(MAGMPC_ENABLE_CROSS)
   crosscheck_qemu_test(bench_n4_r0_f32 --cases 150 --seed 3)
   crosscheck_qemu_test(lti_n12_h10_f32 --cases 100 --seed 3)
   crosscheck_qemu_test(lti_n30_h4_f32 --cases 100 --seed 3)
+  crosscheck_qemu_test(coupled_bead_f32 --cases 100 --seed 3)
   # Sequence L on the M4F: the same 400 QPs, warm, under QEMU -icount; bounds as the host's float32 and the
   # instructions' max / median near the measured (the issue's ≤ 3 is missed at N = 10 and 20: BENCHMARKS.md).
   foreach(case "10;7.5" "20;5.6" "50;2.3")
@@ -406,7 +414,7 @@ endforeach()
 # Rows that couple x_k and u_k and the cross weight S (specs/coupled_rows.yaml; specs/coupled_rate.yaml with rate
 # terms) against the host model and the reference solver.
 # measured: coupled_rows 2.4e-6 (case 61, where the reference's objective is 1e-11 above the solver's), coupled_rate
-# 8.1e-6 beside its named case (case 197, solved unpolished: the polish did not pass its test)
+# 8.1e-6 (case 197, solved unpolished: its polish did not pass its test)
 foreach(variant "coupled_rows;3e-6" "coupled_rate;1e-5")
   list(GET variant 0 solver)
   list(GET variant 1 u_tol)

@@ -105,8 +105,18 @@ ProblemSpec read_problem_spec(const std::string& path) {
     const YAML::Node w = root["weights"];
     s.Q = weight(w["Q"], s.nx);
     s.R = w["R"] ? weight(w["R"], s.nu) : Matrix(static_cast<std::size_t>(s.nu), std::vector<double>(static_cast<std::size_t>(s.nu), 0.0));
+    if (w["S"]) s.cross = rows_of(w["S"]);
     if (w["P"] && w["P"].IsScalar() && w["P"].as<std::string>() == "riccati") {
-        const Eigen::MatrixXd P = solve_dare_doubling(to_eigen(s.A), to_eigen(s.B), to_eigen(s.Q), to_eigen(s.R));
+        // with a cross weight: u = v − R⁻¹Sᵀx takes it out (Q − SR⁻¹Sᵀ on A − BR⁻¹Sᵀ), the same P
+        Eigen::MatrixXd A = to_eigen(s.A), Q = to_eigen(s.Q);
+        const Eigen::MatrixXd B = to_eigen(s.B), R = to_eigen(s.R);
+        if (!s.cross.empty()) {
+            const Eigen::MatrixXd S = to_eigen(s.cross), K = R.ldlt().solve(S.transpose());
+            A -= B * K;
+            Q -= S * K;
+            Q = 0.5 * (Q + Q.transpose()).eval();
+        }
+        const Eigen::MatrixXd P = solve_dare_doubling(A, B, Q, R);
         s.P.assign(static_cast<std::size_t>(s.nx), std::vector<double>(static_cast<std::size_t>(s.nx)));
         for (int i = 0; i < s.nx; ++i)
             for (int j = 0; j < s.nx; ++j) s.P[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = P(i, j);
@@ -159,7 +169,6 @@ ProblemSpec read_problem_spec(const std::string& path) {
     bounds("input_rate", s.nu, s.rate_lo, s.rate_hi, hard);
     s.S = w["rate"] ? weight(w["rate"], s.nu) : Matrix(static_cast<std::size_t>(s.nu), std::vector<double>(static_cast<std::size_t>(s.nu), 0.0));
     s.rate = w["rate"] || (c && c["input_rate"]);
-    if (w["S"]) s.cross = rows_of(w["S"]);
     s.tracking = root["tracking"] && root["tracking"].as<bool>();
     if (s.model == ModelType::kLti && root["model"]["c"]) {
         s.c = numbers(root["model"]["c"]);

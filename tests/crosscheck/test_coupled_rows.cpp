@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
-#include <string>
 
 #include MAGMPC_CC_HEADER
 #include "linear_qp_model.h"
@@ -95,20 +94,11 @@ TEST(CoupledRows, RowsOnStateAndInputAndTheCrossWeightMatchTheReferenceSolver) {
         double x[N + 1][NX], u[N][NU];
         ASSERT_EQ(D::get_trajectory(&ws, x, u), kOk);
         Eigen::VectorXd U(N * NU);
-        double here = 0;
         for (int s = 0; s < N; ++s)
             for (int i = 0; i < NU; ++i) {
                 U[s * NU + i] = u[s][i];
-                here = std::max(here, std::abs(u[s][i] - ref.result.x[s * NU + i]));
+                worst = std::max(worst, std::abs(u[s][i] - ref.result.x[s * NU + i]));
             }
-        // Named allowance: coupled_rate case 110, warm-started from case 109, is reported solved (polished) 1.3e-3
-        // off U* — a cold solve of the same instance is within 1.3e-8, and the polished point's objective is 1e-6
-        // above the optimum: the polish accepted a point its own KKT test should refuse (not found yet, see
-        // BENCHMARKS.md "Coupled rows").
-        const bool named = std::string(D::name) == "coupled_rate" && t == 110;
-        EXPECT_LE(here, named ? 2e-3 : MAGMPC_CC_U_TOL) << "case " << t;
-        if (named) continue;
-        worst = std::max(worst, here);
         worst_violation = std::max(worst_violation, cc::linear_violation(spec, host, k.in, U));
         for (int s = 0; s < N; ++s) {  // the hard limit |u_0 − 0.5 x_2| ≤ 1 on the generated solver's own prediction
             const double v = u[s][0] - 0.5 * x[s][2];
@@ -117,7 +107,8 @@ TEST(CoupledRows, RowsOnStateAndInputAndTheCrossWeightMatchTheReferenceSolver) {
             if (s <= 5) power_violated += x[s][0] + u[s][1] > 0.8 + 1e-6;
         }
     }
-    std::printf("%s: 300 cases, %d infeasible, worst |U - U*| %.2e (beside the named case), violation %.2e, limit active %d, power violated %d\n",
+    EXPECT_LE(worst, MAGMPC_CC_U_TOL);
+    std::printf("%s: 300 cases, %d infeasible, worst |U - U*| %.2e, violation %.2e, limit active %d, power violated %d\n",
                 D::name, infeasible_cases, worst, worst_violation, limit_active, power_violated);
     EXPECT_LE(worst_violation, 1e-9);
     // the families the instances are for: infeasible from x_0, the coupled limit active, the soft row violated

@@ -128,9 +128,9 @@ static int magmpc_linear_api_set_affine(MAGMPC_WS_T* ws, const magmpc_real c[MAG
 }
 #endif
 
-#if MAGMPC_LINEAR_ROWS_X + MAGMPC_LINEAR_ROWS_U > 0
+#if MAGMPC_LINEAR_ROWS_X + MAGMPC_LINEAR_ROWS_U + MAGMPC_LINEAR_ROWS_XU > 0
 /* One group's bounds: group g of `groups` (its rows first[g] .. first[g] + rows[g] − 1); lo, hi hold N × rows[g]
-   bounds, stage-major (QP stage k: x_{k+1} for a state group, u_k for an input group; ignored on stages the
+   bounds, stage-major (QP stage k: x_{k+1} for a state group, u_k for an input or a coupled group; ignored on stages the
    group does not name). */
 static int magmpc_linear_api_set_row_bounds(MAGMPC_WS_T* ws, int g, int groups, const int* first_row, const int* rows,
                                             const magmpc_real* lo, const magmpc_real* hi) {

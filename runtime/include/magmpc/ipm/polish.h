@@ -33,6 +33,13 @@
 #define MAGMPC_IPM_POLISH_RHO MAGMPC_R(1e7)
 #define MAGMPC_IPM_POLISH_RHO_MAX MAGMPC_R(1e9)
 #endif
+/* How far past its weight an active soft row's multiplier may be (relative): the rounding of a degenerate row,
+   one at its bound with the multiplier at its weight, not a wrong active set (magmpc_ipm_polish_measure_row). */
+#if MAGMPC_REAL_IS_FLOAT
+#define MAGMPC_IPM_POLISH_SOFT_EXCESS MAGMPC_R(1e-4)
+#else
+#define MAGMPC_IPM_POLISH_SOFT_EXCESS MAGMPC_R(1e-6)
+#endif
 /* A polished point is meant to be exact on its active set: its residuals (summed wide, in either precision) must
    beat the tolerances by this factor. */
 #define MAGMPC_IPM_POLISH_ACCEPT MAGMPC_R(0.1)
@@ -166,6 +173,12 @@ MAGMPC_COLD static void magmpc_ipm_polish_measure_row(const magmpc_ipm_row* row,
                      magmpc_qp_row_dual_ok(value * inv_scale, y * inv_dual, row->sides.lo ? row->lo * inv_scale : -MAGMPC_INFINITY_BOUND,
                                            row->sides.hi ? row->hi * inv_scale : MAGMPC_INFINITY_BOUND,
                                            row->hard ? MAGMPC_R(0.0) : row->weight * inv_dual, tol);
+        /* A soft row held at its bound with a multiplier past its weight: the penalty cannot hold it there, the
+           optimum crosses it. The shared test allows MAGMPC_SOFT_SATURATION_TOL (ADMM's multipliers are noisier);
+           the polish's are exact, and that allowance was a point 1e-3 off (tests/crosscheck/test_coupled_rows.cpp). */
+        if (!row->hard && p[MAGMPC_IPM_POLISH_MODE] == MAGMPC_IPM_ACTIVE &&
+            MAGMPC_FABS(y) > (MAGMPC_R(1.0) + MAGMPC_IPM_POLISH_SOFT_EXCESS) * row->weight)
+            m->rows_ok = 0;
     }
     if (!row->hard) m->objective += row->weight * outside;
 }

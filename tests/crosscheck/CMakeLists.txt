@@ -413,15 +413,16 @@ endforeach()
 
 # Rows that couple x_k and u_k and the cross weight S (specs/coupled_rows.yaml; specs/coupled_rate.yaml with rate
 # terms) against the host model and the reference solver.
-# measured: coupled_rows 2.4e-6 (case 61, where the reference's objective is 1e-11 above the solver's), coupled_rate
+# measured: coupled_rows (its weights Q, R, S, P drawn per instance and set at run time) 6.8e-8, coupled_rate
 # 8.1e-6 (case 197, solved unpolished: its polish did not pass its test)
-foreach(variant "coupled_rows;3e-6" "coupled_rate;1e-5")
+foreach(variant "coupled_rows;1e-7;1" "coupled_rate;1e-5;0")
   list(GET variant 0 solver)
   list(GET variant 1 u_tol)
+  list(GET variant 2 runtime_s)
   magmpc_add_solver(${solver} SPEC ${CMAKE_CURRENT_SOURCE_DIR}/specs/${solver}.yaml)
   add_executable(test_${solver} test_coupled_rows.cpp)
   target_compile_definitions(test_${solver} PRIVATE MAGMPC_CC_SPEC="${CMAKE_CURRENT_SOURCE_DIR}/specs/${solver}.yaml"
-    MAGMPC_CC_HEADER="${solver}.h" MAGMPC_CC_DESCRIPTOR=${solver}_descriptor MAGMPC_CC_U_TOL=${u_tol})
+    MAGMPC_CC_HEADER="${solver}.h" MAGMPC_CC_DESCRIPTOR=${solver}_descriptor MAGMPC_CC_U_TOL=${u_tol} MAGMPC_CC_RUNTIME_S=${runtime_s})
   target_link_libraries(test_${solver} PRIVATE ${solver} magmpc_crosscheck_core GTest::gtest GTest::gtest_main magmpc_sanitizers)
   magmpc_strict_cxx(test_${solver})
   gtest_discover_tests(test_${solver} TEST_PREFIX "${solver}." PROPERTIES LABELS crosscheck)

@@ -176,7 +176,7 @@ LinearQp build_linear_qp(const ProblemSpec& s, const LinearInstance& in) {
     }
     // The cross weight (x_k − x_r,k)ᵀ S (u_k − u_r,k), k = 0..N−1: x_0 given, so on stage 0 a linear term in u_0.
     if (!s.cross.empty()) {
-        const Eigen::MatrixXd S = eigen(s.cross);
+        const Eigen::MatrixXd S = in.S ? *in.S : eigen(s.cross);
         for (int k = 0; k < N; ++k) {
             const auto K = static_cast<std::size_t>(k);
             Eigen::VectorXd gu = Eigen::VectorXd::Zero(nu);

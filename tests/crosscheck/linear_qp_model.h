@@ -29,7 +29,7 @@ struct LinearInstance {
     std::optional<Eigen::VectorXd> u_prev;  ///< rate terms: the input in force (set_previous_input); none: forgotten
     std::vector<Eigen::VectorXd> x_ref, u_ref;  ///< tracking: x_r,0..N and u_r,0..N−1 (empty: zero)
     std::vector<Eigen::VectorXd> c;             ///< the affine term c_0..c_{N−1} (empty: zero; lti: the spec's)
-    std::optional<Eigen::MatrixXd> Q, R, P;     ///< weights set at run time (none: the spec's)
+    std::optional<Eigen::MatrixXd> Q, R, P, S;  ///< weights set at run time (none: the spec's; S the cross weight)
 };
 
 /// A general row of a group: lo ≤ Σ coefficient · z[index] ≤ hi, soft with `weight` (0: hard).

@@ -2,11 +2,13 @@
 // writes them in the original variables) and the reference solver on random instances: coupled_rows (an affine ltv
 // model tracking both references, S, a hard and a soft coupled group beside a state and an input group) and
 // coupled_rate (the same rows with input-rate terms). Compiled once per spec: MAGMPC_CC_HEADER and
-// MAGMPC_CC_DESCRIPTOR name the generated solver, MAGMPC_CC_SPEC its spec, MAGMPC_CC_U_TOL its bound.
+// MAGMPC_CC_DESCRIPTOR name the generated solver, MAGMPC_CC_SPEC its spec, MAGMPC_CC_U_TOL its bound,
+// MAGMPC_CC_RUNTIME_S 1 when its weights (S among them) are drawn per instance and set at run time.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 
 #include MAGMPC_CC_HEADER
@@ -24,7 +26,37 @@ enum { kLimit, kPower, kWall, kSupply };  // the groups in the spec's order
 struct Case {
     cc::LinearInstance in;
     double A[N][NX][NX], B[N][NX][NU], c[N][NX], xr[N + 1][NX], ur[N][NU], x0[NX], u_prev[NU];
+    double Q[NX][NX], R[NU][NU], S[NX][NU], P[NX][NX];
 };
+
+/// A random positive definite (NX + NU) square: a diagonal in [0.05, 3] plus a rank-one term, whose blocks are Q,
+/// S, R (so [[Q, S], [Sᵀ, R]] ⪰ 0 by construction); P another one's state block.
+void random_weights(std::mt19937& rng, Case& k) {
+    std::uniform_real_distribution<double> diag(0.05, 3), unit(-1, 1);
+    const auto draw = [&] {
+        Eigen::VectorXd v(NX + NU);
+        Eigen::MatrixXd H = Eigen::MatrixXd::Zero(NX + NU, NX + NU);
+        for (int i = 0; i < NX + NU; ++i) {
+            H(i, i) = diag(rng);
+            v[i] = unit(rng);
+        }
+        return Eigen::MatrixXd(H + 0.8 * v * v.transpose());
+    };
+    const Eigen::MatrixXd H = draw(), G = draw();
+    k.in.Q = H.topLeftCorner(NX, NX);
+    k.in.R = H.bottomRightCorner(NU, NU);
+    k.in.S = H.topRightCorner(NX, NU);
+    k.in.P = G.topLeftCorner(NX, NX);
+    for (int i = 0; i < NX; ++i) {
+        for (int j = 0; j < NX; ++j) {
+            k.Q[i][j] = (*k.in.Q)(i, j);
+            k.P[i][j] = (*k.in.P)(i, j);
+        }
+        for (int j = 0; j < NU; ++j) k.S[i][j] = (*k.in.S)(i, j);
+    }
+    for (int i = 0; i < NU; ++i)
+        for (int j = 0; j < NU; ++j) k.R[i][j] = (*k.in.R)(i, j);
+}
 
 Case random_case(std::mt19937& rng) {
     std::uniform_real_distribution<double> small(-0.2, 0.2), unit(-1, 1), state(-3, 3);
@@ -59,6 +91,7 @@ Case random_case(std::mt19937& rng) {
     for (int i = 0; i < NX; ++i) k.x0[i] = k.in.x0[i] = 3 * unit(rng);  // x_2 up to 3: the limit can be infeasible at u_0
     k.in.u_prev = Eigen::VectorXd(NU);
     for (int i = 0; i < NU; ++i) k.u_prev[i] = (*k.in.u_prev)[i] = 0.6 * unit(rng);
+    if (MAGMPC_CC_RUNTIME_S) random_weights(rng, k);
     return k;
 }
 
@@ -82,6 +115,9 @@ TEST(CoupledRows, RowsOnStateAndInputAndTheCrossWeightMatchTheReferenceSolver) {
         ASSERT_EQ(D::set_affine(&ws, k.c), kOk);
         ASSERT_EQ(D::set_reference(&ws, k.xr, k.ur), kOk);
         ASSERT_EQ(D::set_previous_input(&ws, k.u_prev), kOk);
+#if MAGMPC_CC_RUNTIME_S
+        ASSERT_EQ(D::set_weights(&ws, k.Q, k.R, k.S, k.P), kOk);
+#endif
         D::info info;
         ASSERT_EQ(D::solve(&ws, k.x0, &info), kOk);
         if (infeasible) {  // the hard limit (or a box, the wall, the supply) cannot hold: the caller must be told
@@ -117,5 +153,23 @@ TEST(CoupledRows, RowsOnStateAndInputAndTheCrossWeightMatchTheReferenceSolver) {
     EXPECT_GT(limit_active, 20);
     EXPECT_GE(power_violated, 1);
 }
+
+#if MAGMPC_CC_RUNTIME_S
+TEST(CoupledRows, RunTimeCrossWeightsAreCheckedAsOneStageCost) {
+    static D::workspace ws;
+    ASSERT_EQ(D::init(&ws, nullptr), MAGMPC_OK);
+    double Q[NX][NX] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, R[NU][NU] = {{1, 0}, {0, 1}}, S[NX][NU] = {{0.5, 0}, {0, 0.5}, {0, 0}};
+    EXPECT_EQ(D::set_weights(&ws, Q, R, S, nullptr), MAGMPC_OK);
+    S[0][0] = 1.2;  // Q and R each fine, [[Q, S], [Sᵀ, R]] indefinite (1 − 1.2² < 0)
+    EXPECT_EQ(D::set_weights(&ws, Q, R, S, nullptr), MAGMPC_ERROR_BAD_INPUT);
+    EXPECT_EQ(ws.weights.S[0][0], 0.5);  // refused: the last one kept
+    S[0][0] = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(D::set_weights(&ws, Q, R, S, nullptr), MAGMPC_ERROR_BAD_INPUT);
+    R[0][0] = 0.2;  // S kept (NULL) is checked against the new R: 0.5² > 1 · 0.2
+    EXPECT_EQ(D::set_weights(&ws, Q, R, nullptr, nullptr), MAGMPC_ERROR_BAD_INPUT);
+    R[0][0] = 0.3;
+    EXPECT_EQ(D::set_weights(&ws, Q, R, nullptr, nullptr), MAGMPC_OK);
+}
+#endif
 
 }  // namespace

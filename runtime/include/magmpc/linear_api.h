@@ -175,14 +175,16 @@ static int magmpc_linear_psd(int n, const magmpc_real* M, magmpc_real* scratch) 
 
 /*
  * New weights for the next solves, in the model's terms: Q and P (NX × NX, P NULL: kept) on the states, R (NU × NU)
- * on the inputs — each finite, symmetric and positive semidefinite — written into the workspace's `weights` (a
- * field of MAGMPC_COSTS_T the generated workspace has with MAGMPC_LINEAR_RUNTIME_WEIGHTS) as the QP holds them
- * (with rate terms the blocks of Q' = diag(Q, R), P' = diag(P, R); the rate weight stays the spec's). Returns
+ * on the inputs — each finite, symmetric and positive semidefinite — and with MAGMPC_CROSS the cross weight S
+ * (NX × NU, NULL: kept; [[Q, S], [Sᵀ, R]] checked as one), written into the workspace's `weights` (a field of
+ * MAGMPC_COSTS_T the generated workspace has with MAGMPC_LINEAR_RUNTIME_WEIGHTS) as the QP holds them (with rate
+ * terms the blocks of Q' = diag(Q, R), P' = diag(P, R); the rate weight stays the spec's). Returns
  * MAGMPC_ERROR_BAD_INPUT and keeps every weight when one is refused.
  */
 #if MAGMPC_LINEAR_RUNTIME_WEIGHTS
-static int magmpc_linear_api_set_weights(MAGMPC_WS_T* ws, const magmpc_real* Q, const magmpc_real* R, const magmpc_real* P) {
-    enum { NXM = MAGMPC_MODEL_NX, NU = MAGMPC_NU, NS = NXM > NU ? NXM : NU };
+static int magmpc_linear_api_set_weights(MAGMPC_WS_T* ws, const magmpc_real* Q, const magmpc_real* R, const magmpc_real* S,
+                                         const magmpc_real* P) {
+    enum { NXM = MAGMPC_MODEL_NX, NU = MAGMPC_NU, NS = MAGMPC_CROSS ? NXM + NU : NXM > NU ? NXM : NU };
     magmpc_real scratch[NS * NS];
     magmpc_qp_costs* costs;
     int i, j;
@@ -190,6 +192,27 @@ static int magmpc_linear_api_set_weights(MAGMPC_WS_T* ws, const magmpc_real* Q, 
     costs = &ws->weights;
     if (!magmpc_linear_psd(NXM, Q, scratch) || !magmpc_linear_psd(NU, R, scratch) || (P && !magmpc_linear_psd(NXM, P, scratch)))
         return MAGMPC_ERROR_BAD_INPUT;
+#if MAGMPC_CROSS
+    {
+        /* the stage cost [[Q, S], [Sᵀ, R]] as one (S NULL: the one kept), into the scratch's second half */
+        magmpc_real H[NS * NS];
+        if (S && !magmpc_linear_all_finite(NXM * NU, S)) return MAGMPC_ERROR_BAD_INPUT;
+        for (i = 0; i < NS; ++i)
+            for (j = 0; j < NS; ++j) {
+                const int a = i < NXM ? i : j, b = i < NXM ? j - NXM : i - NXM; /* the S entry of an off-diagonal block */
+                H[i * NS + j] = i < NXM && j < NXM   ? Q[i * NXM + j]
+                              : i >= NXM && j >= NXM ? R[(i - NXM) * NU + (j - NXM)]
+                              : S                    ? S[a * NU + b]
+                                                     : costs->S[a][b];
+            }
+        if (!magmpc_linear_psd(NS, H, scratch)) return MAGMPC_ERROR_BAD_INPUT;
+        if (S)
+            for (i = 0; i < NXM; ++i)
+                for (j = 0; j < NU; ++j) costs->S[i][j] = S[i * NU + j];
+    }
+#else
+    (void)S;
+#endif
     for (i = 0; i < NXM; ++i)
         for (j = 0; j < NXM; ++j) {
             costs->Q[i][j] = Q[i * NXM + j];

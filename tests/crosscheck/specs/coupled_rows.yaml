@@ -16,6 +16,7 @@ weights:
   R: [0.4, 0.3]
   P: [4, 2, 1]
   S: [[0.3, 0], [0, -0.2], [0.1, 0.1]]   # [[Q, S], [Sᵀ, R]] ⪰ 0
+  run_time: true       # set_weights: the test draws Q, R, S and P for every instance
 constraints:
   input:
     lower: [-2, -2]

@@ -447,8 +447,6 @@ void parse_linear(const Reader& r, const YAML::Node& root, bool time_varying, Pr
         const LinearModel& model = std::get<LinearModel>(s.model);
         if (model.rate) r.fail(w["S"], "'weights.S' together with input-rate terms is not supported yet (the cross weight on the input in force)");
     }
-    if (s.solver.method == SolverMethod::kAdmm && std::get<LinearModel>(s.model).cross())
-        r.fail(w["S"] ? w["S"] : c["rows"], "a cross weight S or rows coupling x_k and u_k (C and D) need solver.method ipm_riccati");
 }
 
 }  // namespace magmpc::gen::detail

@@ -413,16 +413,31 @@ endforeach()
 
 # Rows that couple x_k and u_k and the cross weight S (specs/coupled_rows.yaml; specs/coupled_rate.yaml with rate
 # terms) against the host model and the reference solver.
-# measured: coupled_rows (its weights Q, R, S, P drawn per instance and set at run time) 6.8e-8, coupled_rate
-# 8.1e-6 (case 197, solved unpolished: its polish did not pass its test)
-foreach(variant "coupled_rows;1e-7;1" "coupled_rate;1e-5;0")
+# measured ‖U − U*‖∞ / hard violation: coupled_rows (its weights Q, R, S, P drawn per instance and set at run time)
+# 6.8e-8 / 2.0e-15, coupled_rate 8.1e-6 (case 197, solved unpolished: its polish did not pass its test) / 2.9e-15,
+# coupled_rows_admm (eps 1e-7) 6.1e-7 / 6.2e-8
+# coupled_rows_admm: coupled_rows with ADMM (method and tolerances substituted, as affine_rows_admm).
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/specs/coupled_rows.yaml coupled_spec)
+string(REPLACE "\nname: coupled_rows" "\nname: coupled_rows_admm" coupled_spec "${coupled_spec}")
+string(REPLACE "\nhorizon: 8" "\nhorizon: 8\nsolver:\n  method: admm_riccati\n  max_iterations: 4000\n  eps_abs: 1e-7\n  eps_rel: 1e-7"
+       coupled_spec "${coupled_spec}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/specs/coupled_rows_admm.yaml.tmp "${coupled_spec}")
+configure_file(${CMAKE_CURRENT_BINARY_DIR}/specs/coupled_rows_admm.yaml.tmp ${CMAKE_CURRENT_BINARY_DIR}/specs/coupled_rows_admm.yaml COPYONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/specs/coupled_rows.yaml)
+foreach(variant "coupled_rows;1e-7;1e-9;1" "coupled_rate;1e-5;1e-9;0" "coupled_rows_admm;1e-6;1e-7;1")
   list(GET variant 0 solver)
   list(GET variant 1 u_tol)
-  list(GET variant 2 runtime_s)
-  magmpc_add_solver(${solver} SPEC ${CMAKE_CURRENT_SOURCE_DIR}/specs/${solver}.yaml)
+  list(GET variant 2 violation_tol)
+  list(GET variant 3 runtime_s)
+  set(spec ${CMAKE_CURRENT_SOURCE_DIR}/specs/${solver}.yaml)
+  if(solver STREQUAL "coupled_rows_admm")
+    set(spec ${CMAKE_CURRENT_BINARY_DIR}/specs/coupled_rows_admm.yaml)
+  endif()
+  magmpc_add_solver(${solver} SPEC ${spec})
   add_executable(test_${solver} test_coupled_rows.cpp)
-  target_compile_definitions(test_${solver} PRIVATE MAGMPC_CC_SPEC="${CMAKE_CURRENT_SOURCE_DIR}/specs/${solver}.yaml"
-    MAGMPC_CC_HEADER="${solver}.h" MAGMPC_CC_DESCRIPTOR=${solver}_descriptor MAGMPC_CC_U_TOL=${u_tol} MAGMPC_CC_RUNTIME_S=${runtime_s})
+  target_compile_definitions(test_${solver} PRIVATE MAGMPC_CC_SPEC="${spec}"
+    MAGMPC_CC_HEADER="${solver}.h" MAGMPC_CC_DESCRIPTOR=${solver}_descriptor MAGMPC_CC_U_TOL=${u_tol} MAGMPC_CC_VIOLATION_TOL=${violation_tol}
+    MAGMPC_CC_RUNTIME_S=${runtime_s})
   target_link_libraries(test_${solver} PRIVATE ${solver} magmpc_crosscheck_core GTest::gtest GTest::gtest_main magmpc_sanitizers)
   magmpc_strict_cxx(test_${solver})
   gtest_discover_tests(test_${solver} TEST_PREFIX "${solver}." PROPERTIES LABELS crosscheck)

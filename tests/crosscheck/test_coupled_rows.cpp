@@ -1,8 +1,9 @@
 // Rows that couple x_k and u_k (C x_k + D u_k) and the cross weight S, against the harness's host model (which
 // writes them in the original variables) and the reference solver on random instances: coupled_rows (an affine ltv
-// model tracking both references, S, a hard and a soft coupled group beside a state and an input group) and
-// coupled_rate (the same rows with input-rate terms). Compiled once per spec: MAGMPC_CC_HEADER and
-// MAGMPC_CC_DESCRIPTOR name the generated solver, MAGMPC_CC_SPEC its spec, MAGMPC_CC_U_TOL its bound,
+// model tracking both references, S, a hard and a soft coupled group beside a state and an input group; with the
+// interior point and, coupled_rows_admm, with ADMM) and coupled_rate (the same rows with input-rate terms). Compiled once per spec: MAGMPC_CC_HEADER and
+// MAGMPC_CC_DESCRIPTOR name the generated solver, MAGMPC_CC_SPEC its spec, MAGMPC_CC_U_TOL and
+// MAGMPC_CC_VIOLATION_TOL its bounds (on ‖U − U*‖∞ and on the hard rows' violation),
 // MAGMPC_CC_RUNTIME_S 1 when its weights (S among them) are drawn per instance and set at run time.
 #include <gtest/gtest.h>
 
@@ -146,7 +147,7 @@ TEST(CoupledRows, RowsOnStateAndInputAndTheCrossWeightMatchTheReferenceSolver) {
     EXPECT_LE(worst, MAGMPC_CC_U_TOL);
     std::printf("%s: 300 cases, %d infeasible, worst |U - U*| %.2e, violation %.2e, limit active %d, power violated %d\n",
                 D::name, infeasible_cases, worst, worst_violation, limit_active, power_violated);
-    EXPECT_LE(worst_violation, 1e-9);
+    EXPECT_LE(worst_violation, MAGMPC_CC_VIOLATION_TOL);
     // the families the instances are for: infeasible from x_0, the coupled limit active, the soft row violated
     EXPECT_GE(infeasible_cases, 1);
     EXPECT_GE(solved_cases, 150);

@@ -22,10 +22,6 @@
 #define MAGMPC_INSTANCE_PART_ADMM
 #include "magmpc/instance.h"
 
-#if MAGMPC_CROSS
-#error "magmpc/mpc_admm_impl.h: a cross weight S or rows coupling x_k and u_k need solver.method ipm"
-#endif
-
 /* The method's entry points (settings_valid, init, solve) under the name the models' APIs call. */
 #define MAGMPC_METHOD(name) magmpc_admm_##name
 

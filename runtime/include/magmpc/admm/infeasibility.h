@@ -69,6 +69,14 @@ static int magmpc_admm_primal_infeasible(MAGMPC_WS_T* w, const magmpc_qp_costs* 
         for (r = 0; r < MAGMPC_ELLIPSOID_COUNT; ++r) norm2 += w->certificate.yx[N - 1][MAGMPC_ELLIPSOID_FIRST + r] * w->certificate.yx[N - 1][MAGMPC_ELLIPSOID_FIRST + r];
         support += c->ellipsoid_radius * MAGMPC_SQRT(norm2);
     }
+#if MAGMPC_CROSS
+    /* a coupled row of stage 0 holds F u_0 within its bounds moved by E_0 x_0 (data) */
+    for (r = MAGMPC_COUPLED_U_FIRST; r < NCU; ++r) {
+        magmpc_real e = MAGMPC_R(0.0);
+        for (i = 0; i < NX; ++i) e += MAGMPC_QP_E(w, 0, r)[i] * w->qp.x0[i];
+        support -= e * w->certificate.yu[0][r];
+    }
+#endif
     if (!(norm > MAGMPC_R(0.0))) return 0;
     magmpc_qp_ct(w, &w->certificate.yu[0][0], &w->certificate.yx[0][0], gu, gx);
     residual = magmpc_qp_reduced_gradient(w, gu, gx, lambda1, 0);

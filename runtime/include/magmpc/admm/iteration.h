@@ -12,6 +12,7 @@
 #define MAGMPC_ADMM_ITERATION_H
 
 #include "magmpc/admm/scaling.h"
+#include "magmpc/qp/cross.h"
 #include "magmpc/qp/riccati.h"
 
 /* Ratio of the ρ of an equality row to that of an inequality row (as OSQP). */
@@ -49,7 +50,7 @@ static void magmpc_admm_stage_rho(MAGMPC_WS_T* w, int k, int weighted) {
     if (MAGMPC_SCALING_ITERATIONS == 0 || !weighted) return;
     {
         magmpc_real group = MAGMPC_INFINITY_BOUND;
-        for (r = 0; r < MAGMPC_NCU; ++r) w->factors.weight_u[k][r] *= magmpc_admm_row_weight(MAGMPC_NU, w->qp.F[k][r], w->scaling.u);
+        for (r = 0; r < MAGMPC_NCU; ++r) w->factors.weight_u[k][r] *= magmpc_admm_input_row_weight(w, k, r);
         for (r = 0; r < MAGMPC_NCX; ++r) {
             const magmpc_real weight = magmpc_admm_row_weight(MAGMPC_NX, w->qp.G[k][r], w->scaling.x);
             if (magmpc_qp_is_ellipsoid_row(k, r)) group = magmpc_min(group, weight);
@@ -100,12 +101,22 @@ static int magmpc_admm_factor(MAGMPC_WS_T* w, const magmpc_qp_costs* c, magmpc_r
 MAGMPC_NOINLINE static void magmpc_admm_step(MAGMPC_WS_T* w, magmpc_real sigma) {
     int k;
     for (k = 0; k < MAGMPC_N; ++k) magmpc_admm_linear_terms(w, sigma, k, w->scratch.step.d[k], w->scratch.step.s[k]);
+#if MAGMPC_CROSS
+    /* a coupled row's E_kᵀ(y − ρv) is the linear term of x_k: the stage before's state (x_0's is data) */
+    for (k = 1; k < MAGMPC_N; ++k) {
+        magmpc_real t[MAGMPC_NCU];
+        int r;
+        for (r = 0; r < MAGMPC_NCU; ++r) t[r] = w->iterate.yu[k][r] - w->factors.weight_u[k][r] * w->iterate.vu[k][r];
+        magmpc_qp_cross_rows_t(w, k, t, w->scratch.step.s[k - 1]);
+    }
+#endif
     magmpc_riccati_solve(w, 1);
 }
 
-/* The row values of stage k at the iterate: cu = F_k u_k, cx = G_k x_{k+1}. */
+/* The row values of stage k at the iterate: cu = F_k u_k (+ E_k x_k), cx = G_k x_{k+1}. */
 static inline void magmpc_admm_row_values(const MAGMPC_WS_T* w, int k, magmpc_real* cu, magmpc_real* cx) {
     magmpc_mv(MAGMPC_NCU, MAGMPC_NU, &w->qp.F[k][0][0], w->iterate.u[k], cu);
+    magmpc_qp_cross_rows(w, k, MAGMPC_QP_START(w->iterate.x, k, w->qp.x0), cu);
     magmpc_mv(MAGMPC_NCX, MAGMPC_NX, &w->qp.G[k][0][0], w->iterate.x[k], cx);
 }
 
@@ -155,6 +166,7 @@ static magmpc_real magmpc_admm_update(MAGMPC_WS_T* w, const magmpc_qp_costs* c, 
        the innermost loop of every iteration, and the helper costs instructions on the M4F (BENCHMARKS.md). */
     for (k = 0; k < N; ++k) {
         magmpc_mv(NCU, NU, &w->qp.F[k][0][0], w->scratch.step.u[k], cu);
+        magmpc_qp_cross_rows(w, k, MAGMPC_QP_START(w->scratch.step.x, k, w->qp.x0), cu); /* z̃'s x_k (x_0: data) */
         magmpc_mv(NCX, NX, &w->qp.G[k][0][0], w->scratch.step.x[k], cx);
         MAGMPC_UNROLL for (r = 0; r < NCU; ++r) {
             const magmpc_real rho = w->factors.weight_u[k][r];

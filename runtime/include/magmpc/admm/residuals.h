@@ -20,6 +20,8 @@ static magmpc_real magmpc_admm_cost(const MAGMPC_WS_T* w, const magmpc_qp_costs*
         magmpc_mv(MAGMPC_NX, MAGMPC_NX, k == MAGMPC_N - 1 ? &c->P[0][0] : &c->Q[0][0], w->iterate.x[k], hx[k]);
         MAGMPC_UNROLL for (i = 0; i < MAGMPC_NU; ++i) total += MAGMPC_R(0.5) * w->iterate.u[k][i] * hu[k][i];
         MAGMPC_UNROLL for (i = 0; i < MAGMPC_NX; ++i) total += MAGMPC_R(0.5) * w->iterate.x[k][i] * hx[k][i];
+        /* the cross weight: Sᵀx_k into hu_k, S u_k into the stage before's hx (set already) */
+        total += magmpc_qp_cross_cost(c, MAGMPC_QP_START(w->iterate.x, k, w->qp.x0), w->iterate.u[k], hu[k], k > 0 ? hx[k - 1] : 0);
 #if MAGMPC_LINEAR_COST
         MAGMPC_UNROLL for (i = 0; i < MAGMPC_NU; ++i) {
             total += w->qp.r[k][i] * w->iterate.u[k][i];
@@ -133,8 +135,22 @@ static magmpc_real magmpc_admm_scaled_ratio(const MAGMPC_WS_T* w) {
     magmpc_real primal = MAGMPC_R(0.0), scale_p = MAGMPC_R(0.0), scale_d = MAGMPC_R(0.0), dual;
     int k;
     for (k = 0; k < MAGMPC_N; ++k) {
+#if MAGMPC_CROSS
+        { /* the input rows' values with their part on x_k, each weighted as magmpc_admm_input_row_weight */
+            magmpc_real cu[MAGMPC_NCU], cx[MAGMPC_NCX];
+            int r;
+            magmpc_admm_row_values(w, k, cu, cx);
+            for (r = 0; r < MAGMPC_NCU; ++r) {
+                const magmpc_real e = MAGMPC_SQRT(magmpc_admm_input_row_weight(w, k, r)); /* 1/‖c_r ⊙ D‖∞ */
+                if (magmpc_row_is_inert(w->qp.lu[k][r], w->qp.uu[k][r])) continue;
+                primal = magmpc_max(primal, MAGMPC_FABS(cu[r] - w->iterate.vu[k][r]) * e);
+                scale_p = magmpc_max(scale_p, magmpc_max(MAGMPC_FABS(cu[r]), MAGMPC_FABS(w->iterate.vu[k][r])) * e);
+            }
+        }
+#else
         primal = magmpc_max(primal, magmpc_admm_scaled_group(MAGMPC_NCU, MAGMPC_NU, &w->qp.F[k][0][0], w->iterate.u[k], w->iterate.vu[k], w->qp.lu[k],
                                                              w->qp.uu[k], w->scaling.u, &scale_p));
+#endif
         primal = magmpc_max(primal, magmpc_admm_scaled_group(MAGMPC_NCX, MAGMPC_NX, &w->qp.G[k][0][0], w->iterate.x[k], w->iterate.vx[k], w->qp.lx[k],
                                                              w->qp.ux[k], w->scaling.x, &scale_p));
         scale_d = magmpc_max(scale_d, magmpc_admm_scaled_parts(MAGMPC_NU, w->scratch.grad.hu[k], w->scratch.grad.gu[k], w->scaling.u));

@@ -33,6 +33,17 @@ static magmpc_real magmpc_admm_row_weight(int n, const magmpc_real* row, const m
 }
 
 
+/* The weight of input row r of stage k: its part on the inputs (F) and, for a coupled row, on x_k (E), each
+   on its components' scales. */
+static magmpc_real magmpc_admm_input_row_weight(const MAGMPC_WS_T* w, int k, int r) {
+    magmpc_real norm = magmpc_admm_scaled_norm(MAGMPC_NU, w->qp.F[k][r], w->scaling.u);
+#if MAGMPC_CROSS
+    if (r >= MAGMPC_COUPLED_U_FIRST) norm = magmpc_max(norm, magmpc_admm_scaled_norm(MAGMPC_NX, MAGMPC_QP_E(w, k, r), w->scaling.x));
+#endif
+    return norm > MAGMPC_R(0.0) ? MAGMPC_R(1.0) / (norm * norm) : MAGMPC_R(1.0);
+}
+
+
 /* colnorm_j ← max(colnorm_j, |c_rj| D_j / ‖c_r ⊙ D‖∞) over the rows that constrain anything: the column norms
    of a row group once every row is equilibrated. */
 static void magmpc_admm_row_columns(int rows, int n, const magmpc_real* C, const magmpc_real* lo, const magmpc_real* hi,

@@ -74,7 +74,8 @@ static inline magmpc_real magmpc_qp_reduced_gradient(const MAGMPC_WS_T* w, const
 }
 
 
-/* Cᵀy stage by stage (rows with ρ = 0 carry y = 0 already). */
+/* Cᵀy stage by stage (rows with ρ = 0 carry y = 0 already); a coupled input row's E_kᵀy goes to x_k, the stage
+   before's state (x_0's part is dropped: x_0 is data). */
 static inline void magmpc_qp_ct(const MAGMPC_WS_T* w, const magmpc_real* yu, const magmpc_real* yx, magmpc_real* gu,
                            magmpc_real* gx) {
     int k;
@@ -82,6 +83,13 @@ static inline void magmpc_qp_ct(const MAGMPC_WS_T* w, const magmpc_real* yu, con
         magmpc_mtv(MAGMPC_NCU, MAGMPC_NU, &w->qp.F[k][0][0], yu + k * MAGMPC_NCU, gu + k * MAGMPC_NU);
         magmpc_mtv(MAGMPC_NCX, MAGMPC_NX, &w->qp.G[k][0][0], yx + k * MAGMPC_NCX, gx + k * MAGMPC_NX);
     }
+#if MAGMPC_CROSS
+    for (k = 1; k < MAGMPC_N; ++k) {
+        int r, i;
+        for (r = MAGMPC_COUPLED_U_FIRST; r < MAGMPC_NCU; ++r)
+            for (i = 0; i < MAGMPC_NX; ++i) gx[(k - 1) * MAGMPC_NX + i] += MAGMPC_QP_E(w, k, r)[i] * yu[k * MAGMPC_NCU + r];
+    }
+#endif
 }
 
 #endif /* MAGMPC_QP_PROBLEM_H */

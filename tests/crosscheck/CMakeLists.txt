@@ -379,13 +379,17 @@ gtest_discover_tests(test_problem_spec PROPERTIES LABELS crosscheck)
 # The linear problem's other parts (specs/affine_rows.yaml: an affine ltv model, rate terms, both references,
 # state and input groups) against the host model and the reference solver, and its entry points' bad input:
 # with the interior point (the spec's default) and with ADMM (the same spec, method and tolerances substituted).
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/specs/affine_rows.yaml affine_spec)
-string(REPLACE "\nname: affine_rows" "\nname: affine_rows_admm" affine_spec "${affine_spec}")
-string(REPLACE "\nhorizon: 8" "\nhorizon: 8\nsolver:\n  method: admm_riccati\n  max_iterations: 4000\n  eps_abs: 1e-7\n  eps_rel: 1e-7"
-       affine_spec "${affine_spec}")
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/specs/affine_rows_admm.yaml.tmp "${affine_spec}")
-configure_file(${CMAKE_CURRENT_BINARY_DIR}/specs/affine_rows_admm.yaml.tmp ${CMAKE_CURRENT_BINARY_DIR}/specs/affine_rows_admm.yaml COPYONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/specs/affine_rows.yaml)
+# NAME_admm.yaml in the build tree: specs/NAME.yaml (horizon 8) with solver.method admm_riccati and its tolerances.
+function(magmpc_admm_variant name)
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/specs/${name}.yaml text)
+  string(REPLACE "\nname: ${name}" "\nname: ${name}_admm" text "${text}")
+  string(REPLACE "\nhorizon: 8" "\nhorizon: 8\nsolver:\n  method: admm_riccati\n  max_iterations: 4000\n  eps_abs: 1e-7\n  eps_rel: 1e-7"
+         text "${text}")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/specs/${name}_admm.yaml.tmp "${text}")
+  configure_file(${CMAKE_CURRENT_BINARY_DIR}/specs/${name}_admm.yaml.tmp ${CMAKE_CURRENT_BINARY_DIR}/specs/${name}_admm.yaml COPYONLY)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/specs/${name}.yaml)
+endfunction()
+magmpc_admm_variant(affine_rows)
 magmpc_add_solver(affine_rows SPEC ${CMAKE_CURRENT_SOURCE_DIR}/specs/affine_rows.yaml)
 magmpc_add_solver(affine_rows_admm SPEC ${CMAKE_CURRENT_BINARY_DIR}/specs/affine_rows_admm.yaml)
 foreach(variant "affine_rows;1e-6;1e-9;" "affine_rows_admm;1e-6;2e-7;admm.")
@@ -416,14 +420,7 @@ endforeach()
 # measured ‖U − U*‖∞ / hard violation: coupled_rows (its weights Q, R, S, P drawn per instance and set at run time)
 # 6.8e-8 / 2.0e-15, coupled_rate 8.1e-6 (case 197, solved unpolished: its polish did not pass its test) / 2.9e-15,
 # coupled_rows_admm (eps 1e-7) 6.1e-7 / 6.2e-8
-# coupled_rows_admm: coupled_rows with ADMM (method and tolerances substituted, as affine_rows_admm).
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/specs/coupled_rows.yaml coupled_spec)
-string(REPLACE "\nname: coupled_rows" "\nname: coupled_rows_admm" coupled_spec "${coupled_spec}")
-string(REPLACE "\nhorizon: 8" "\nhorizon: 8\nsolver:\n  method: admm_riccati\n  max_iterations: 4000\n  eps_abs: 1e-7\n  eps_rel: 1e-7"
-       coupled_spec "${coupled_spec}")
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/specs/coupled_rows_admm.yaml.tmp "${coupled_spec}")
-configure_file(${CMAKE_CURRENT_BINARY_DIR}/specs/coupled_rows_admm.yaml.tmp ${CMAKE_CURRENT_BINARY_DIR}/specs/coupled_rows_admm.yaml COPYONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/specs/coupled_rows.yaml)
+magmpc_admm_variant(coupled_rows)  # coupled_rows_admm
 foreach(variant "coupled_rows;1e-7;1e-9;1" "coupled_rate;1e-5;1e-9;0" "coupled_rows_admm;1e-6;1e-7;1")
   list(GET variant 0 solver)
   list(GET variant 1 u_tol)

@@ -14,6 +14,7 @@
 
 #include MAGMPC_CC_HEADER
 #include "linear_qp_model.h"
+#include "random_affine_case.h"
 
 namespace cc = magmpc::crosscheck;
 
@@ -24,9 +25,7 @@ constexpr int N = D::N, NX = D::NX, NU = D::NU;
 constexpr int kOk = MAGMPC_OK;
 enum { kLimit, kPower, kWall, kSupply };  // the groups in the spec's order
 
-struct Case {
-    cc::LinearInstance in;
-    double A[N][NX][NX], B[N][NX][NU], c[N][NX], xr[N + 1][NX], ur[N][NU], x0[NX], u_prev[NU];
+struct Case : cc::AffineCase<N, NX, NU> {
     double Q[NX][NX], R[NU][NU], S[NX][NU], P[NX][NX];
 };
 
@@ -60,38 +59,8 @@ void random_weights(std::mt19937& rng, Case& k) {
 }
 
 Case random_case(std::mt19937& rng) {
-    std::uniform_real_distribution<double> small(-0.2, 0.2), unit(-1, 1), state(-3, 3);
     Case k;
-    for (int s = 0; s < N; ++s) {
-        Eigen::MatrixXd A = Eigen::MatrixXd::Identity(NX, NX), B(NX, NU);
-        Eigen::VectorXd c(NX);
-        for (int i = 0; i < NX; ++i) {
-            for (int j = 0; j < NX; ++j) A(i, j) += 0.5 * small(rng);
-            for (int j = 0; j < NU; ++j) B(i, j) = unit(rng) * 0.4;
-            c[i] = small(rng);
-        }
-        for (int i = 0; i < NX; ++i) {
-            for (int j = 0; j < NX; ++j) k.A[s][i][j] = A(i, j);
-            for (int j = 0; j < NU; ++j) k.B[s][i][j] = B(i, j);
-            k.c[s][i] = c[i];
-        }
-        k.in.A.push_back(A);
-        k.in.B.push_back(B);
-        k.in.c.push_back(c);
-    }
-    for (int s = 0; s <= N; ++s) {
-        Eigen::VectorXd r(NX), u(NU);
-        for (int i = 0; i < NX; ++i) k.xr[s][i] = r[i] = state(rng);  // far-off samples: the rows bind
-        k.in.x_ref.push_back(r);
-        if (s < N) {
-            for (int i = 0; i < NU; ++i) k.ur[s][i] = u[i] = 2 * unit(rng);
-            k.in.u_ref.push_back(u);
-        }
-    }
-    k.in.x0 = Eigen::VectorXd(NX);
-    for (int i = 0; i < NX; ++i) k.x0[i] = k.in.x0[i] = 3 * unit(rng);  // x_2 up to 3: the limit can be infeasible at u_0
-    k.in.u_prev = Eigen::VectorXd(NU);
-    for (int i = 0; i < NU; ++i) k.u_prev[i] = (*k.in.u_prev)[i] = 0.6 * unit(rng);
+    cc::draw_affine_case(rng, 0.4, 2.0, 3.0, k);  // x_2 up to 3: the limit can be infeasible at u_0
     if (MAGMPC_CC_RUNTIME_S) random_weights(rng, k);
     return k;
 }

@@ -123,13 +123,20 @@ static int magmpc_linear_row_holds(const magmpc_linear_data* d, int r, int k) {
     return stage >= d->row_first_stage[r] && stage <= d->row_last_stage[r];
 }
 
-/* The value of row slot `slot` (a state row) of stage k at the shift d_{k+1}: G x with x = (d_{k+1}, 0). */
-static magmpc_real magmpc_linear_row_shift(const MAGMPC_WS_T* w, int k, int slot) {
 #if MAGMPC_LINEAR_AFFINE
+/* The part of a row's value the affine term's shift holds: row · d over the model's states. */
+static magmpc_real magmpc_linear_shift_part(const magmpc_real* row, const magmpc_real* d) {
     magmpc_real v = MAGMPC_R(0.0);
     int i;
-    for (i = 0; i < MAGMPC_MODEL_NX; ++i) v += w->qp.G[k][slot][i] * w->shift[k][i];
+    for (i = 0; i < MAGMPC_MODEL_NX; ++i) v += row[i] * d[i];
     return v;
+}
+#endif
+
+/* State row `slot` of stage k at the shift d_{k+1}: G x with x = (d_{k+1}, 0). */
+static magmpc_real magmpc_linear_row_shift(const MAGMPC_WS_T* w, int k, int slot) {
+#if MAGMPC_LINEAR_AFFINE
+    return magmpc_linear_shift_part(w->qp.G[k][slot], w->shift[k]);
 #else
     (void)w;
     (void)k;
@@ -138,14 +145,10 @@ static magmpc_real magmpc_linear_row_shift(const MAGMPC_WS_T* w, int k, int slot
 #endif
 }
 
-/* The value of coupled input row `slot` of stage k at the shift d_k (C d_k; d_0 = 0). */
+/* Coupled input row `slot` of stage k at the shift d_k: C d_k (d_0 = 0). */
 static magmpc_real magmpc_linear_coupled_shift(const MAGMPC_WS_T* w, int k, int slot) {
 #if MAGMPC_LINEAR_AFFINE && MAGMPC_CROSS
-    magmpc_real v = MAGMPC_R(0.0);
-    int i;
-    if (k == 0 || slot < MAGMPC_COUPLED_U_FIRST) return MAGMPC_R(0.0);
-    for (i = 0; i < MAGMPC_MODEL_NX; ++i) v += MAGMPC_QP_E(w, k, slot)[i] * w->shift[k - 1][i];
-    return v;
+    return k == 0 || slot < MAGMPC_COUPLED_U_FIRST ? MAGMPC_R(0.0) : magmpc_linear_shift_part(MAGMPC_QP_E(w, k, slot), w->shift[k - 1]);
 #else
     (void)w;
     (void)k;

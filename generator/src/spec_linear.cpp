@@ -175,12 +175,9 @@ Matrix parse_cross_weight(const Reader& r, const YAML::Node& node, const Matrix&
             r.fail(node[i], "'weights.S[" + std::to_string(i) + "]' must be a row of " + std::to_string(nu) + " numbers (the inputs)");
         S.push_back(r.numbers(node[i], "weights.S[" + std::to_string(i) + "]", nu));
     }
-    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(nx + nu), static_cast<Eigen::Index>(nx + nu));
-    for (std::size_t i = 0; i < nx + nu; ++i)
-        for (std::size_t j = 0; j < nx + nu; ++j) {
-            const double v = i < nx && j < nx ? Q[i][j] : i >= nx && j >= nx ? R[i - nx][j - nx] : i < nx ? S[i][j - nx] : S[j][i - nx];
-            H(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = v;
-        }
+    const Eigen::MatrixXd s = to_eigen(S);
+    Eigen::MatrixXd H(static_cast<Eigen::Index>(nx + nu), static_cast<Eigen::Index>(nx + nu));
+    H << to_eigen(Q), s, s.transpose(), to_eigen(R);
     const Eigen::VectorXd lambda = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H).eigenvalues();
     const double top = std::max(lambda.cwiseAbs().maxCoeff(), std::numeric_limits<double>::min());
     if (lambda.minCoeff() < -1e-12 * top)
@@ -209,13 +206,7 @@ Matrix solve_dare_cross(const Matrix& A_, const Matrix& B_, const Matrix& Q_, co
         throw std::runtime_error("with a cross weight S, P: riccati needs R positive definite");
     const Eigen::MatrixXd K = llt.solve(S.transpose());
     const Eigen::MatrixXd Qs = Q - S * K, As = A - B * K;
-    const auto to_matrix = [](const Eigen::MatrixXd& m) {
-        Matrix out(static_cast<std::size_t>(m.rows()), std::vector<double>(static_cast<std::size_t>(m.cols())));
-        for (Eigen::Index i = 0; i < m.rows(); ++i)
-            for (Eigen::Index j = 0; j < m.cols(); ++j) out[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = m(i, j);
-        return out;
-    };
-    return solve_dare(to_matrix(As), B_, to_matrix(0.5 * (Qs + Qs.transpose())), R_);
+    return solve_dare(from_eigen(As), B_, from_eigen(0.5 * (Qs + Qs.transpose())), R_);
 }
 
 Matrix solve_dare(const Matrix& A_, const Matrix& B_, const Matrix& Q_, const Matrix& R_) {

@@ -52,4 +52,15 @@ void draw_affine_case(std::mt19937& rng, double b_scale, double u_ref_scale, dou
     for (int i = 0; i < NU; ++i) k.u_prev[i] = (*k.in.u_prev)[i] = 0.6 * unit(rng);
 }
 
+/// The case into a generated solver (descriptor D: set_dynamics, set_affine, set_reference, set_previous_input);
+/// the first return code that is not MAGMPC_OK, or MAGMPC_OK.
+template <class D, int N, int NX, int NU>
+int set_affine_case(typename D::workspace* ws, const AffineCase<N, NX, NU>& k) {
+    int rc = D::set_dynamics(ws, k.A, k.B);
+    if (rc == MAGMPC_OK) rc = D::set_affine(ws, k.c);
+    if (rc == MAGMPC_OK) rc = D::set_reference(ws, k.xr, k.ur);
+    if (rc == MAGMPC_OK) rc = D::set_previous_input(ws, k.u_prev);
+    return rc;
+}
+
 }  // namespace magmpc::crosscheck

@@ -73,10 +73,7 @@ TEST(LinearProblem, AffineTrackingAndRowGroupsMatchTheReferenceSolver) {
         ASSERT_TRUE(ref.result.status == magmpc::reference::Status::kSolved ||
                     ref.result.status == magmpc::reference::Status::kPrimalInfeasible) << "case " << t;
         const bool infeasible = ref.result.status == magmpc::reference::Status::kPrimalInfeasible;
-        ASSERT_EQ(D::set_dynamics(&ws, k.A, k.B), kOk);
-        ASSERT_EQ(D::set_affine(&ws, k.c), kOk);
-        ASSERT_EQ(D::set_reference(&ws, k.xr, k.ur), kOk);
-        ASSERT_EQ(D::set_previous_input(&ws, k.u_prev), kOk);
+        ASSERT_EQ(cc::set_affine_case<D>(&ws, k), kOk);
         ASSERT_EQ(D::set_weights(&ws, k.Q, k.R, k.P), kOk);
         D::info info;
         ASSERT_EQ(D::solve(&ws, k.x0, &info), kOk);

@@ -13,7 +13,8 @@
 #include "magmpc/qp/problem.h"
 
 /* Q̄_k = (P at the last stage, Q otherwise) + diag(σ_x) + Σ_r w_r g_r g_rᵀ over stage k's state rows (w_r their
-   weights): the Hessian of x_{k+1} in the step's LQR problem. */
+   weights) + Σ_r w_r e_r e_rᵀ over stage k + 1's coupled input rows (x_{k+1} starts that stage, magmpc/qp/cross.h):
+   the Hessian of x_{k+1} in the step's LQR problem. */
 static void magmpc_riccati_stage_hessian(const MAGMPC_WS_T* w, const magmpc_qp_costs* c, const magmpc_real* sigma_x, int k,
                                       magmpc_real Qbar[MAGMPC_NX][MAGMPC_NX]) {
     const magmpc_real(*W)[MAGMPC_NX] = k == MAGMPC_N - 1 ? c->P : c->Q;
@@ -26,13 +27,21 @@ static void magmpc_riccati_stage_hessian(const MAGMPC_WS_T* w, const magmpc_qp_c
         for (i = 0; i < MAGMPC_NX; ++i)
             MAGMPC_UNROLL for (j = 0; j < MAGMPC_NX; ++j) Qbar[i][j] += weight * w->qp.G[k][r][i] * w->qp.G[k][r][j];
     }
+#if MAGMPC_CROSS
+    for (r = MAGMPC_COUPLED_U_FIRST; k + 1 < MAGMPC_N && r < MAGMPC_NCU; ++r) {
+        const magmpc_real weight = w->factors.weight_u[k + 1][r];
+        if (weight == MAGMPC_R(0.0)) continue;
+        for (i = 0; i < MAGMPC_NX; ++i)
+            MAGMPC_UNROLL for (j = 0; j < MAGMPC_NX; ++j) Qbar[i][j] += weight * MAGMPC_QP_E(w, k + 1, r)[i] * MAGMPC_QP_E(w, k + 1, r)[j];
+    }
+#endif
 }
 
 /*
  * Riccati factorisation of the step's LQR problem for the rows' weights (factors.weight_u/x) and σ, backward
  * from S_{N-1} = Q̄_{N-1}:
  *   M_k = R + diag(σ_u) + Σ w f fᵀ + B_kᵀ S_k B_k = L_k L_kᵀ,   K_k = −M_k⁻¹ (B_kᵀ S_k A_k + N_kᵀ),
- *   S_{k-1} = Q̄_{k-1} + Σ w e eᵀ + A_kᵀ S_k A_k + (A_kᵀ S_k B_k + N_k) K_k,
+ *   S_{k-1} = Q̄_{k-1} + A_kᵀ S_k A_k + (A_kᵀ S_k B_k + N_k) K_k   (Q̄_{k-1} with stage k's coupled rows' Σ w e eᵀ),
  * with the cross term N_k = S + Σ w e fᵀ of magmpc/qp/cross.h (0 without MAGMPC_CROSS; e, f a coupled input row's
  * parts on x_k and u_k). K_0 keeps N_0: the rollout from x_0 (magmpc_riccati_solve) is the LQR minimiser.
  * Only the innermost products are unrolled (the rest runs a few times per solve). Returns 0 on a pivot that is
@@ -112,14 +121,6 @@ static int magmpc_riccati_factor(MAGMPC_WS_T* w, const magmpc_qp_costs* c, const
                     ATSB[i][j] = acc;
                 }
             magmpc_riccati_stage_hessian(w, c, sigma_x, k - 1, Qbar);
-#if MAGMPC_CROSS
-            for (r = MAGMPC_COUPLED_U_FIRST; r < NCU; ++r) {
-                const magmpc_real weight = w->factors.weight_u[k][r];
-                if (weight == MAGMPC_R(0.0)) continue;
-                for (i = 0; i < NX; ++i)
-                    MAGMPC_UNROLL for (j = 0; j < NX; ++j) Qbar[i][j] += weight * MAGMPC_QP_E(w, k, r)[i] * MAGMPC_QP_E(w, k, r)[j];
-            }
-#endif
             for (i = 0; i < NX; ++i)
                 for (j = 0; j < NX; ++j) {
                     magmpc_real acc = Qbar[i][j];

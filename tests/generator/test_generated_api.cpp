@@ -123,6 +123,55 @@ TEST(GeneratedApi, HardObstaclesAroundTheRobotAreInfeasibleAndGiveTheStopCommand
     EXPECT_EQ(u[1], 0.0);
 }
 
+TEST(GeneratedApi, AMovingObstacleIsAvoidedWhereItWillBeNotWhereItIs) {
+    // gen_test (hard obstacles, clearance 0.3 mm, T_s = 0.5 s): a straight reference along x at 0.5 mm/s and a
+    // disc of radius 0.2 mm 0.8 mm to its right, going along with the reference and closing on it at 0.2 mm/s:
+    // 3 s on (the last stage) it is 0.2 mm from the reference's sample. Given where it is only, the plan goes
+    // straight through where it will be; given its motion, no planned position enters the disc predicted for
+    // its instant.
+    static gen_test_workspace ws;
+    ASSERT_EQ(gen_test_init(&ws, nullptr), GEN_TEST_OK);
+    const double T = GEN_TEST_SAMPLE_TIME;
+    double x[GEN_TEST_N + 1], y[GEN_TEST_N + 1], th[GEN_TEST_N + 1];
+    for (int k = 0; k <= GEN_TEST_N; ++k) {
+        x[k] = 0.5 * T * k;
+        y[k] = 0.0;
+        th[k] = 0.0;
+    }
+    ASSERT_EQ(gen_test_set_reference(&ws, x, y, th), GEN_TEST_OK);
+    const double cx[1] = {0.0}, cy[1] = {-0.8}, r[1] = {0.2}, vx[1] = {0.5}, vy[1] = {0.2}, growth[1] = {0.01};
+    const double clearance = 0.25 + 0.05;
+    const double state[3] = {0.0, 0.0, 0.0};
+    gen_test_info info;
+    double xs[GEN_TEST_N + 1][3], us[GEN_TEST_N][2];
+    auto deepest = [&](double g) {  // the plan's deepest entry into the moving disc (growth g), over the stages
+        double depth = -INFINITY;
+        for (int k = 1; k <= GEN_TEST_N; ++k) {
+            const double tau = k * T;
+            depth = std::max(depth, r[0] + g * tau + clearance - std::hypot(xs[k][0] - cx[0] - vx[0] * tau, xs[k][1] - cy[0] - vy[0] * tau));
+        }
+        return depth;
+    };
+    ASSERT_EQ(gen_test_set_obstacles(&ws, 1, cx, cy, r), GEN_TEST_OK);
+    ASSERT_EQ(gen_test_solve(&ws, state, &info), GEN_TEST_OK);
+    ASSERT_EQ(info.status, GEN_TEST_SOLVED);
+    ASSERT_EQ(gen_test_get_trajectory(&ws, xs, us), GEN_TEST_OK);
+    EXPECT_GT(deepest(growth[0]), 0.3) << "standing still, the disc is not in the way";
+    ASSERT_EQ(gen_test_set_moving_obstacles(&ws, 1, cx, cy, r, vx, vy, growth), GEN_TEST_OK);
+    ASSERT_EQ(gen_test_solve(&ws, state, &info), GEN_TEST_OK);
+    ASSERT_EQ(info.status, GEN_TEST_SOLVED);
+    ASSERT_EQ(gen_test_get_trajectory(&ws, xs, us), GEN_TEST_OK);
+    EXPECT_LE(deepest(growth[0]), 1e-6) << "moving, every stage keeps out of the disc predicted for it";
+    // bad input keeps the set: a negative growth, a velocity with one component, a NaN velocity
+    const double bad_growth[1] = {-0.01}, nan_v[1] = {std::numeric_limits<double>::quiet_NaN()};
+    EXPECT_EQ(gen_test_set_moving_obstacles(&ws, 1, cx, cy, r, vx, vy, bad_growth), GEN_TEST_ERROR_BAD_INPUT);
+    EXPECT_EQ(gen_test_set_moving_obstacles(&ws, 1, cx, cy, r, vx, nullptr, growth), GEN_TEST_ERROR_BAD_INPUT);
+    EXPECT_EQ(gen_test_set_moving_obstacles(&ws, 1, cx, cy, r, nan_v, vy, growth), GEN_TEST_ERROR_BAD_INPUT);
+    ASSERT_EQ(gen_test_solve(&ws, state, &info), GEN_TEST_OK);
+    ASSERT_EQ(gen_test_get_trajectory(&ws, xs, us), GEN_TEST_OK);
+    EXPECT_LE(deepest(growth[0]), 1e-6) << "the moving set was kept";
+}
+
 TEST(GeneratedApi, SoftObstaclesStillSteerARobotInsideOneOutward) {
     // rodbot_mpc's obstacles are soft (exact penalty): inside a disc the problem stays solvable and the
     // command turns away from the centre.

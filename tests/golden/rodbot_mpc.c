@@ -72,7 +72,7 @@ static const rodbot_mpc_settings rodbot_mpc_defaults = {
 };
 
 /* The sizes the manifest states (rodbot_mpc.json), checked against the compiler's. */
-typedef char rodbot_mpc_workspace_size_matches_manifest[sizeof(rodbot_mpc_workspace) == 3964 ? 1 : -1];
+typedef char rodbot_mpc_workspace_size_matches_manifest[sizeof(rodbot_mpc_workspace) == 3988 ? 1 : -1];
 typedef char rodbot_mpc_constant_size_matches_manifest[
     sizeof(rodbot_mpc_costs) + sizeof(rodbot_mpc_data) + sizeof(rodbot_mpc_defaults) == 236 ? 1 : -1];
 
@@ -92,6 +92,12 @@ int rodbot_mpc_set_reference(rodbot_mpc_workspace* ws, const rodbot_mpc_real x_r
 int rodbot_mpc_set_obstacles(rodbot_mpc_workspace* ws, int count, const rodbot_mpc_real* cx, const rodbot_mpc_real* cy,
                        const rodbot_mpc_real* r) {
     return magmpc_unicycle_api_set_obstacles(ws, count, cx, cy, r);
+}
+
+int rodbot_mpc_set_moving_obstacles(rodbot_mpc_workspace* ws, int count, const rodbot_mpc_real* cx, const rodbot_mpc_real* cy,
+                              const rodbot_mpc_real* r, const rodbot_mpc_real* vx, const rodbot_mpc_real* vy,
+                              const rodbot_mpc_real* growth) {
+    return magmpc_unicycle_api_set_moving_obstacles(ws, count, cx, cy, r, vx, vy, growth);
 }
 
 int rodbot_mpc_set_obstacle_linearization(rodbot_mpc_workspace* ws, int at) {

@@ -5,7 +5,7 @@
  * Each solve tracks a reference trajectory of 4 steps of 1.0 s:
  *   rodbot_mpc_init(&ws, NULL);                       once, with default settings
  *   rodbot_mpc_set_reference(&ws, x_r, y_r, theta_r); N+1 samples [mm, rad]
- *   rodbot_mpc_set_obstacles(&ws, count, cx, cy, r);  up to RODBOT_MPC_MAX_OBSTACLES discs
+ *   rodbot_mpc_set_obstacles(&ws, count, cx, cy, r);  up to RODBOT_MPC_MAX_OBSTACLES discs (moving: set_moving_obstacles)
  *   rodbot_mpc_set_previous_input(&ws, u_now);        the command in force (for the rate terms: none here)
  *   rodbot_mpc_solve(&ws, state, &info);              state = measured (x, y, θ)
  *   rodbot_mpc_get_command(&ws, u);                   u = (v [mm/s], ω [rad/s]), always within bounds
@@ -18,8 +18,8 @@
 #include "magmpc/mpc_layout.h"
 #include "magmpc/unicycle.h"
 
-#if MAGMPC_RUNTIME_ABI != 8
-#error "rodbot_mpc.h was generated for magmpc runtime ABI 8; regenerate it for this runtime"
+#if MAGMPC_RUNTIME_ABI != 9
+#error "rodbot_mpc.h was generated for magmpc runtime ABI 9; regenerate it for this runtime"
 #endif
 
 #ifdef __cplusplus
@@ -117,6 +117,18 @@ int rodbot_mpc_set_obstacles(rodbot_mpc_workspace* ws, int count, const rodbot_m
                        const rodbot_mpc_real* r);
 
 /*
+ * Sets obstacles that move: as set_obstacles, the discs where they are at the instant of the state the next
+ * solve is given, and how they move from there: velocity (vx, vy) [mm/s] and growth [mm/s],
+ * the radius added per second of prediction (the prediction's uncertainty as margin). Stage k's half-space
+ * keeps the robot out of the disc predicted (k+1)·T_s later. vx and vy both NULL: standing still; growth NULL:
+ * none. Returns RODBOT_MPC_ERROR_BAD_INPUT (and keeps the previous set) for a bad count, a non-finite value,
+ * a negative growth or one of vx, vy NULL without the other.
+ */
+int rodbot_mpc_set_moving_obstacles(rodbot_mpc_workspace* ws, int count, const rodbot_mpc_real* cx, const rodbot_mpc_real* cy,
+                              const rodbot_mpc_real* r, const rodbot_mpc_real* vx, const rodbot_mpc_real* vy,
+                              const rodbot_mpc_real* growth);
+
+/*
  * Where an obstacle's half-space of a stage touches the disc (every half-space lies outside it):
  *   RODBOT_MPC_OBSTACLES_AT_REFERENCE   at the point nearest the reference sample (the paper's eqs. 7–9): while
  *                                       the reference runs through an obstacle the robot is held back behind it;
@@ -189,6 +201,7 @@ typedef rodbot_mpc_info magmpc_mpc_info;
 #define magmpc_mpc_init rodbot_mpc_init
 #define magmpc_mpc_set_reference rodbot_mpc_set_reference
 #define magmpc_mpc_set_obstacles rodbot_mpc_set_obstacles
+#define magmpc_mpc_set_moving_obstacles rodbot_mpc_set_moving_obstacles
 #define magmpc_mpc_set_obstacle_linearization rodbot_mpc_set_obstacle_linearization
 #define magmpc_mpc_set_previous_input rodbot_mpc_set_previous_input
 #define magmpc_mpc_solve rodbot_mpc_solve
@@ -217,6 +230,7 @@ struct rodbot_mpc_descriptor {
     static constexpr auto init = &rodbot_mpc_init;
     static constexpr auto set_reference = &rodbot_mpc_set_reference;
     static constexpr auto set_obstacles = &rodbot_mpc_set_obstacles;
+    static constexpr auto set_moving_obstacles = &rodbot_mpc_set_moving_obstacles;
     static constexpr auto set_obstacle_linearization = &rodbot_mpc_set_obstacle_linearization;
     static constexpr auto set_previous_input = &rodbot_mpc_set_previous_input;
     static constexpr auto solve = &rodbot_mpc_solve;

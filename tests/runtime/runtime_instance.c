@@ -72,9 +72,9 @@ void rt_linearize(double T, double theta, double v, double A[3][3], double B[3][
     magmpc_unicycle_linearize(T, theta, v, A, B);
 }
 
-void rt_halfspace(const double q[3], const double l[2], const double obstacle[3], double clearance, double a[2],
-                  double* b) {
-    magmpc_obstacle_halfspace(q, l, obstacle, clearance, a, b);
+void rt_halfspace(const double q[3], const double l[2], const double obstacle[MAGMPC_UNICYCLE_OBSTACLE_FIELDS], double tau,
+                  double clearance, double a[2], double* b) {
+    magmpc_obstacle_halfspace(q, l, obstacle, tau, clearance, a, b);
 }
 
 int rt_obstacle_points(int at_prediction, const double reference[3][3], const double iterate_x[2][3], int status,

@@ -8,7 +8,8 @@ extern "C" {
 
 double rt_wrap_angle(double a);
 void rt_linearize(double T, double theta, double v, double A[3][3], double B[3][2]);
-void rt_halfspace(const double q[3], const double l[2], const double obstacle[3], double clearance, double a[2],
+/* obstacle: the 6 fields of a slot (magmpc/unicycle.h), tau seconds after the state's instant. */
+void rt_halfspace(const double q[3], const double l[2], const double obstacle[6], double tau, double clearance, double a[2],
                   double* b);
 /* The linearisation points of the two stages (N = 2) after a solve that ended with `status` and left
    iterate_x (deviations from `reference`) — with the same reference given again. Returns has_prediction. */

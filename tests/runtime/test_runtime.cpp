@@ -56,29 +56,46 @@ TEST(Runtime, LinearisationMatchesFiniteDifferences) {
 }
 
 TEST(Runtime, ObstacleHalfSpace) {
-    const double obstacle[3] = {3.0, 4.0, 1.0};
+    const double obstacle[6] = {3.0, 4.0, 1.0, 0, 0, 0};
     double a[2], b;
     const double origin[3] = {0.0, 0.0, 0.0};
-    rt_halfspace(origin, origin, obstacle, 0.25, a, &b);
+    rt_halfspace(origin, origin, obstacle, 0.0, 0.25, a, &b);
     EXPECT_NEAR(a[0], 0.6, 1e-15);
     EXPECT_NEAR(a[1], 0.8, 1e-15);
     EXPECT_NEAR(b, 5.0 - 1.0 - 0.25, 1e-15);
     // Reference point on the centre: the heading's left normal, and b = −(r + clearance).
-    const double on[3] = {1.0, 1.0, 0.5};
+    const double on[6] = {1.0, 1.0, 0.5, 0, 0, 0};
     const double q[3] = {1.0, 1.0, M_PI / 2};
-    rt_halfspace(q, q, on, 0.1, a, &b);
+    rt_halfspace(q, q, on, 7.0, 0.1, a, &b);  // standing still: τ changes nothing
     EXPECT_NEAR(a[0], -1.0, 1e-12);
     EXPECT_NEAR(a[1], 0.0, 1e-12);
     EXPECT_NEAR(b, -0.6, 1e-15);
 }
 
+TEST(Runtime, MovingObstacleHalfSpaceIsTheStaticOneAtThePredictedDisc) {
+    // A disc at (3, 4) moving at (−0.5, 0.25) per second, growing 0.1 per second: 2 s on it is the disc at (2, 4.5)
+    // of radius 1.2, and its half-space the static one there, to the last bit of the arithmetic.
+    const double moving[6] = {3.0, 4.0, 1.0, -0.5, 0.25, 0.1}, there[6] = {2.0, 4.5, 1.2, 0, 0, 0};
+    const double q[3] = {0.5, -0.2, 0.3}, l[2] = {0.1, 0.4};
+    double a[2], b, a_static[2], b_static;
+    rt_halfspace(q, l, moving, 2.0, 0.25, a, &b);
+    rt_halfspace(q, l, there, 0.0, 0.25, a_static, &b_static);
+    EXPECT_NEAR(a[0], a_static[0], 1e-15);
+    EXPECT_NEAR(a[1], a_static[1], 1e-15);
+    EXPECT_NEAR(b, b_static, 1e-14);
+    rt_halfspace(q, l, moving, 0.0, 0.25, a, &b);  // at the state's instant: the disc as given
+    const double here[6] = {3.0, 4.0, 1.0, 0, 0, 0};
+    rt_halfspace(q, l, here, 0.0, 0.25, a_static, &b_static);
+    EXPECT_EQ(b, b_static);
+}
+
 TEST(Runtime, ObstacleHalfSpaceAtAnotherPointTouchesTheBoundaryThere) {
     // Reference sample q inside the disc (centre (1, 0), radius 0.3, clearance 0.2), linearised at l = (1, 2):
     // the tangent at the boundary's top, y ≥ 0.5, written on p̃ = p − q: −p̃_y ≤ b with b = q_y − 0.5.
-    const double obstacle[3] = {1.0, 0.0, 0.3};
+    const double obstacle[6] = {1.0, 0.0, 0.3, 0, 0, 0};
     const double q[3] = {0.9, 0.1, 0.0}, l[2] = {1.0, 2.0};
     double a[2], b;
-    rt_halfspace(q, l, obstacle, 0.2, a, &b);
+    rt_halfspace(q, l, obstacle, 0.0, 0.2, a, &b);
     EXPECT_NEAR(a[0], 0.0, 1e-15);
     EXPECT_NEAR(a[1], -1.0, 1e-15);
     EXPECT_NEAR(b, 0.1 - 0.5, 1e-15);

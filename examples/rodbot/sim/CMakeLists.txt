@@ -1,7 +1,8 @@
 # The closed-loop RodBot simulation: plant, vision, field tick and the generated MPC solvers.
 magmpc_add_solver(rodbot_mpc_fast SPEC ${CMAKE_CURRENT_SOURCE_DIR}/../rodbot_mpc_fast.yaml)
 magmpc_add_solver(rodbot_mpc_fast_rate SPEC ${CMAKE_CURRENT_SOURCE_DIR}/../rodbot_mpc_fast_rate.yaml)
-add_library(rodbot_sim_core STATIC reference_path.cpp detour.cpp scenario.cpp actuation.cpp simulation.cpp report.cpp)
+add_library(rodbot_sim_core STATIC reference_path.cpp detour.cpp online_detour.cpp moving_obstacles.cpp scenario.cpp actuation.cpp
+  simulation.cpp report.cpp)
 target_include_directories(rodbot_sim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rodbot_sim_core PUBLIC rodbot_mpc rodbot_mpc_fast rodbot_mpc_fast_rate magmpc_controller magmpc_yaml magmpc_link nlohmann_json::nlohmann_json Eigen3::Eigen
   PRIVATE magmpc_sanitizers)

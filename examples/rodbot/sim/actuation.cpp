@@ -33,7 +33,7 @@ public:
                                       at ? MAGMPC_UNICYCLE_OBSTACLES_AT_PREDICTION : MAGMPC_UNICYCLE_OBSTACLES_AT_REFERENCE);
     }
     void reset() override { D::init(ws_.get(), nullptr); }
-    MpcOutput solve(const std::vector<std::array<double, 3>>& ref, const std::vector<Obstacle>& obs,
+    MpcOutput solve(const std::vector<std::array<double, 3>>& ref, const std::vector<ObstacleDisc>& obs,
                     const std::array<double, 3>& state, const std::array<double, 2>& command) override {
         real xr[D::N + 1], yr[D::N + 1], tr[D::N + 1];
         for (int k = 0; k <= D::N; ++k) {
@@ -42,17 +42,22 @@ public:
             tr[k] = static_cast<real>(ref[static_cast<std::size_t>(k)][2]);
         }
         real cx[D::max_obstacles + 1], cy[D::max_obstacles + 1], r[D::max_obstacles + 1];
+        real vx[D::max_obstacles + 1], vy[D::max_obstacles + 1], growth[D::max_obstacles + 1];
         const int n = static_cast<int>(std::min<std::size_t>(obs.size(), D::max_obstacles));
         for (int j = 0; j < n; ++j) {
-            cx[j] = static_cast<real>(obs[static_cast<std::size_t>(j)].x);
-            cy[j] = static_cast<real>(obs[static_cast<std::size_t>(j)].y);
-            r[j] = static_cast<real>(obs[static_cast<std::size_t>(j)].radius);
+            const ObstacleDisc& o = obs[static_cast<std::size_t>(j)];
+            cx[j] = static_cast<real>(o.x);
+            cy[j] = static_cast<real>(o.y);
+            r[j] = static_cast<real>(o.radius);
+            vx[j] = static_cast<real>(o.vx);
+            vy[j] = static_cast<real>(o.vy);
+            growth[j] = static_cast<real>(o.growth);
         }
         const real s[3] = {static_cast<real>(state[0]), static_cast<real>(state[1]), static_cast<real>(state[2])};
         MpcOutput out{};
         typename D::info info;
         D::set_reference(ws_.get(), xr, yr, tr);
-        D::set_obstacles(ws_.get(), n, cx, cy, r);
+        D::set_moving_obstacles(ws_.get(), n, cx, cy, r, vx, vy, growth);
         const real u0[2] = {static_cast<real>(command[0]), static_cast<real>(command[1])};
         D::set_previous_input(ws_.get(), u0);
         out.error = D::solve(ws_.get(), s, &info);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "moving_obstacles.h"
 #include "scenario.h"
 
 namespace rodbot {
@@ -32,9 +33,9 @@ public:
     /// The obstacles' half-spaces at the prediction (true) or at the reference (the paper).
     virtual void set_obstacles_at_prediction(bool at_prediction) = 0;
     virtual void reset() = 0;
-    /// reference: N+1 samples (x, y, θ); obstacles: centre and radius; state: measured (x, y, θ); command: the
-    /// (v, ω) in force, which the input-rate terms measure the first step from.
-    virtual MpcOutput solve(const std::vector<std::array<double, 3>>& reference, const std::vector<Obstacle>& obstacles,
+    /// reference: N+1 samples (x, y, θ); obstacles: discs at the state's instant and their motion; state:
+    /// measured (x, y, θ); command: the (v, ω) in force, which the input-rate terms measure the first step from.
+    virtual MpcOutput solve(const std::vector<std::array<double, 3>>& reference, const std::vector<ObstacleDisc>& obstacles,
                             const std::array<double, 3>& state, const std::array<double, 2>& command) = 0;
 };
 

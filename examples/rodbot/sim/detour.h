@@ -10,6 +10,8 @@
 // scenario's path. Units: mm, rad, s.
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -27,6 +29,51 @@ struct DetourInfo {
     double max_splice = 0;            // mm: the jump where a window joins the path again
     int iterations = 0;               // Gauss–Newton iterations, all windows
 };
+
+/// A boundary the plan keeps out of: centre (x, y) + velocity · (t − t0), radius rho + growth · τ, τ = t − t0
+/// held within [0, horizon] (the prediction's margin grows over the solver's horizon, not for ever).
+struct MovingDisc {
+    double x, y, vx, vy, rho, growth, t0;
+    double horizon = 0;
+    std::array<double, 2> centre_at(double t) const { return {x + vx * (t - t0), y + vy * (t - t0)}; }
+    double radius_at(double t) const { return rho + growth * std::clamp(t - t0, 0.0, horizon); }
+};
+
+/// The disc an obstacle of `radius` at (x, y) makes for the plan: r_O + r_R + margin, and the chord a step could
+/// cut between two of the plan's samples (standing still, t0 = 0; set the motion after).
+MovingDisc boundary_disc(double x, double y, double radius, double robot_radius, const DetourSpec& spec);
+
+/// A pull toward (x, y) at the window's step `step`, at the first penalty weight only: it chooses the side of
+/// an obstacle the plan goes round.
+struct SideHint {
+    int step = 0;
+    double x = 0, y = 0, weight = 0;
+};
+
+/// One window planned: its inputs (v_0, ω_0, v_1, …), its samples (the table's times from i0 on), the cost at
+/// the last penalty weight, and the jump where it joins the path again.
+struct WindowPlan {
+    std::vector<double> inputs;
+    std::vector<PathSample> samples;
+    double cost = 0, splice = 0;
+    int iterations = 0;
+};
+
+/// How hard a window is solved: Levenberg–Marquardt iterations per penalty weight, the relative decrease below
+/// which it stops, and how many of the last weights a warm start runs (the defaults: the plan made once per
+/// scenario; the online replanner trades them for its frame budget).
+struct PlanEffort {
+    int iterations_per_stage = 200;
+    double tolerance = 1e-9;
+    int warm_stages = 2;
+};
+
+/// Plans `steps` steps of spec.step from the table's index i0, from the state `start` (its x, y, theta), ending on
+/// the path. `guess`, when it has 2 · steps values, warm-starts it (the penalty's last weights only); else it
+/// starts from the path's inputs (with `hint`, if any, choosing the side).
+WindowPlan plan_window(const std::vector<PathSample>& table, std::size_t i0, int steps, const PathSample& start,
+                       const std::vector<MovingDisc>& discs, const DetourSpec& spec, const std::vector<double>& guess,
+                       const SideHint* hint, const PlanEffort& effort);
 
 /// The reference with a detour round every obstacle that is there from the start (obstacles appearing later
 /// are left to the MPC's half-spaces). `table` is a ReferencePath's table; the result has the same times.

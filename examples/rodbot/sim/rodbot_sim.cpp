@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
         std::filesystem::create_directories(out_dir);
         std::vector<rodbot::Metrics> all;
         rodbot::DetourInfo plan;
+        std::vector<double> replan_wall_ms;  // the online detour's replans, every seed
         nlohmann::ordered_json per_seed = nlohmann::ordered_json::array();
         for (int seed = 0; seed < seeds; ++seed) {
             const rodbot::RunResult run =
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
                                  : rodbot::simulate_with_firmware(s, static_cast<std::uint64_t>(seed + first_seed), firmware, out_dir + "/qemu");
             all.push_back(run.metrics);
             plan = run.detour;
+            replan_wall_ms.insert(replan_wall_ms.end(), run.online.wall_ms.begin(), run.online.wall_ms.end());
             per_seed.push_back(rodbot::metrics_json(run.metrics));
             if (seed == 0) {
                 rodbot::write_csv(run, out_dir + "/timeseries.csv");
@@ -71,6 +73,10 @@ int main(int argc, char** argv) {
                                                                                           {"max_splice_um", 1e3 * plan.max_splice},
                                                                                           {"iterations", plan.iterations}}
                                                                   : nlohmann::ordered_json(nullptr)},
+                                      {"online_detour_wall_ms", rodbot::online_detour(s) ? nlohmann::ordered_json{
+                                           {"replans", replan_wall_ms.size()}, {"p50", rodbot::quantile(replan_wall_ms, 0.5)},
+                                           {"p99", rodbot::quantile(replan_wall_ms, 0.99)}, {"max", rodbot::quantile(replan_wall_ms, 1.0)},
+                                           {"clock", "host wall time"}} : nlohmann::ordered_json(nullptr)},
                                       {"aggregate", rodbot::aggregate(all)},
                                       {"per_seed", per_seed}};
         std::ofstream(out_dir + "/metrics.json") << doc.dump(2) << "\n";
@@ -81,7 +87,11 @@ int main(int argc, char** argv) {
                     seeds > 1 ? "s" : "", a["rms_error_um"]["mean"].get<double>(), a["sd_error_um"]["mean"].get<double>(),
                     a["peak_lateral_um"]["mean"].get<double>());
         if (a.contains("min_clearance_um")) std::printf(", min clearance %.1f µm (worst seed)", a["min_clearance_um"]["worst"].get<double>());
-        if (s.detour.enabled) std::printf(", detour planned (%d windows, %.1f µm RMS off the path)", plan.windows, 1e3 * plan.rms_offset);
+        if (rodbot::online_detour(s))
+            std::printf(", detour replanned online (%zu replans, wall time p50 %.1f / p99 %.1f / max %.1f ms), planner's best %.1f µm",
+                        replan_wall_ms.size(), rodbot::quantile(replan_wall_ms, 0.5), rodbot::quantile(replan_wall_ms, 0.99),
+                        rodbot::quantile(replan_wall_ms, 1.0), a["planner_best_rms_um"]["mean"].get<double>());
+        else if (s.detour.enabled) std::printf(", detour planned (%d windows, %.1f µm RMS off the path)", plan.windows, 1e3 * plan.rms_offset);
         std::printf(", input violations %g\n", a["input_violations"]["worst"].get<double>());
     } catch (const magmpc::yaml::Error& e) {
         std::cerr << e.what() << "\n";

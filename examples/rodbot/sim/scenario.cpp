@@ -55,7 +55,7 @@ Scenario load_scenario(const std::string& file) {
     const YAML::Node& root = doc.root;
     const Reader r(file);
     r.check_keys(root, "", {"name", "solver", "duration", "replan_rate", "path", "initial_offset", "obstacles",
-                            "obstacles_at", "detour", "robot_radius", "plant", "controller", "vision", "coils", "transient"});
+                            "obstacles_at", "detour", "robot_radius", "plant", "controller", "vision", "tracker", "coils", "transient"});
     Scenario s;
     s.file = file;
     s.name = r.text(r.required(root, "name", ""), "name");
@@ -72,11 +72,23 @@ Scenario load_scenario(const std::string& file) {
         if (!obs.IsSequence()) r.fail(obs, "'obstacles' must be a list");
         for (std::size_t i = 0; i < obs.size(); ++i) {
             const std::string path = "obstacles[" + std::to_string(i) + "]";
-            r.check_keys(obs[i], path, {"center", "radius", "appear_at"});
+            r.check_keys(obs[i], path, {"center", "radius", "appear_at", "velocity", "stop_at", "walk"});
             const auto c = r.numbers(r.required(obs[i], "center", path), path + ".center", 2);
             Obstacle o{c[0], c[1], r.number(r.required(obs[i], "radius", path), path + ".radius")};
             if (!(o.radius > 0)) r.fail(obs[i]["radius"], "'" + path + ".radius' must be positive");
             o.appear_at = r.non_negative(obs[i], "appear_at", path, o.appear_at);
+            if (obs[i]["velocity"]) {
+                const auto v = r.numbers(obs[i]["velocity"], path + ".velocity", 2);
+                o.vx = v[0];
+                o.vy = v[1];
+                if (std::hypot(o.vx, o.vy) > kRodbotVMax)
+                    r.fail(obs[i]["velocity"], "'" + path + ".velocity' is faster than the RodBot's 1 mm/s: it could not keep clear");
+            }
+            if (obs[i]["stop_at"]) {
+                o.stop_at = r.number(obs[i]["stop_at"], path + ".stop_at");
+                if (!(o.stop_at >= o.appear_at)) r.fail(obs[i]["stop_at"], "'" + path + ".stop_at' must not be before its appear_at");
+            }
+            o.walk = r.non_negative(obs[i], "walk", path, o.walk);
             s.obstacles.push_back(o);
         }
     }
@@ -122,6 +134,16 @@ Scenario load_scenario(const std::string& file) {
         s.vision.outlier_position = r.non_negative(v, "outlier_position", "vision", s.vision.outlier_position);
         s.vision.outlier_heading = r.non_negative(v, "outlier_heading", "vision", s.vision.outlier_heading);
     }
+    if (const YAML::Node t = root["tracker"]) {
+        r.check_keys(t, "tracker", {"position_noise", "drop_rate", "position_walk", "velocity_walk", "sigmas", "growth_max"});
+        s.tracker.position_noise = r.positive(t, "position_noise", "tracker", s.tracker.position_noise);
+        s.tracker.drop_rate = r.non_negative(t, "drop_rate", "tracker", s.tracker.drop_rate);
+        if (s.tracker.drop_rate >= 1) r.fail(t["drop_rate"], "'tracker.drop_rate' must be below 1");
+        s.tracker.position_walk = r.non_negative(t, "position_walk", "tracker", s.tracker.position_walk);
+        s.tracker.velocity_walk = r.non_negative(t, "velocity_walk", "tracker", s.tracker.velocity_walk);
+        s.tracker.sigmas = r.non_negative(t, "sigmas", "tracker", s.tracker.sigmas);
+        s.tracker.growth_max = r.non_negative(t, "growth_max", "tracker", s.tracker.growth_max);
+    }
     if (root["coils"]) s.coils = r.boolean(root["coils"], "coils");
     s.transient = r.non_negative(root, "transient", "", s.transient);
     return s;
@@ -131,12 +153,14 @@ Scenario simple_plant(Scenario s) {
     s.plant.heading_walk = s.plant.slip_patch = 0;
     s.plant.step_out_scale = 1;
     s.vision.drop_rate = s.vision.outlier_rate = 0;
+    s.tracker.drop_rate = 0;
     return s;
 }
 
 Scenario ideal(Scenario s) {
     s = simple_plant(s);
     s.vision.position_noise = s.vision.heading_noise = s.vision.latency = 0;
+    s.tracker.position_noise = 0;
     s.plant.slip = s.controller_slip;
     s.plant.heading_lag = 0;
     return s;

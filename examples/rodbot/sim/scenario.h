@@ -2,6 +2,7 @@
 // Units: mm, rad, s; the field in mT.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -14,8 +15,24 @@ inline constexpr double kRodbotVMax = 1.0;                    // the RodBot's in
 inline constexpr double kRodbotOmegaMax = 0.39269908169872414;  // rad/s (π/8)
 
 struct Obstacle {
-    double x, y, radius;      // mm
-    double appear_at = 0.0;   // s: the obstacle is known (and there) from this time on
+    double x, y, radius;      // mm: where it is at t = 0 (or at appear_at)
+    double appear_at = 0.0;   // s: the obstacle is there (and seen) from this time on
+    double vx = 0, vy = 0;    // mm/s: it drifts at this velocity (until stop_at) ...
+    double stop_at = INFINITY;  // s
+    double walk = 0;          // mm/√s: ... plus a random walk per axis (the seed's own stream)
+    /// A moving obstacle is tracked from the camera's frames (moving_obstacles.h); one standing still is mapped
+    /// before the run and known exactly.
+    bool moving() const { return vx != 0 || vy != 0 || walk > 0; }
+};
+
+/// The vision PC's tracker of moving obstacles (a constant-velocity Kalman filter per obstacle).
+struct TrackerSpec {
+    double position_noise = 0.005;  // mm, 1 σ per axis, of an obstacle's detected centre
+    double drop_rate = 0.05;        // fraction of frames an obstacle is not detected in
+    double position_walk = 0.03;    // mm/√s: the model's random walk of the position ...
+    double velocity_walk = 0.02;    // mm/s/√s: ... and of the velocity
+    double sigmas = 2.0;            // the margin the board and the planner keep: this many σ of the prediction
+    double growth_max = 0.2;        // mm/s: the margin's growth over the horizon is capped at this
 };
 
 struct PlantSpec {
@@ -63,6 +80,7 @@ struct Scenario {
     bool estimate_slip = true;          // re-estimate η from the measured against the commanded travel
     bool compensate_latency = true;     // predict the pose over the vision latency with the command in force
     VisionSpec vision;
+    TrackerSpec tracker;
     bool coils = false;                 // drive the field through the generated MFG-100 mapping
     double transient = 10.0;            // s excluded from the steady-state metrics
     double field_tick = 0.01;           // s (100 Hz)

@@ -31,20 +31,14 @@ double synchronous_rate(double f, double f_so) {
     return std::copysign(a - std::sqrt(a * a - f_so * f_so), f);
 }
 
-double clearance(const Scenario& s, double t, double x, double y) {
-    double best = INFINITY;
-    for (const Obstacle& o : s.obstacles)
-        if (t >= o.appear_at) best = std::min(best, std::hypot(x - o.x, y - o.y) - o.radius - s.robot_radius);
-    return best;
-}
-
-bool near_obstacle(const Scenario& s, double t, double x, double y) {
-    for (const Obstacle& o : s.obstacles)
-        if (t >= o.appear_at && std::hypot(x - o.x, y - o.y) < 2 * (o.radius + s.robot_radius)) return true;
-    return false;
-}
-
 }  // namespace
+
+double quantile(std::vector<double> values, double q) {
+    if (values.empty()) return 0;
+    std::sort(values.begin(), values.end());
+    const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
+    return values[std::min(values.size() - 1, rank > 0 ? rank - 1 : 0)];
+}
 
 Metrics compute_metrics(const Scenario& s, const RunResult& run) {
     Metrics m;
@@ -58,10 +52,10 @@ Metrics compute_metrics(const Scenario& s, const RunResult& run) {
         sum += q.error;
         sum2 += q.error * q.error;
         ++count;
-        const double depth = -std::min(0.0, clearance(s, q.t, q.xr, q.yr));
+        const double depth = -std::min(0.0, q.reference_clearance);
         bound2 += depth * depth;
         m.peak_lateral = std::max(m.peak_lateral, q.lateral);
-        if (near_obstacle(s, q.t, q.x, q.y)) {
+        if (q.near) {
             near2 += q.error * q.error;
             ++near;
         } else {
@@ -92,7 +86,7 @@ Metrics compute_metrics(const Scenario& s, const RunResult& run) {
         // ω reversing sign while near an obstacle: the oscillation the paper saw (replans and samples are
         // both in time order, so one pass finds each replan's sample)
         while (at < run.samples.size() && run.samples[at].t < r.t) ++at;
-        if (at < run.samples.size() && near_obstacle(s, r.t, run.samples[at].x, run.samples[at].y)) {
+        if (at < run.samples.size() && run.samples[at].near) {
             if (last_omega_near != 0 && r.omega * last_omega_near < 0 && std::abs(r.omega) > 0.05 * kOmegaMax)
                 ++m.omega_sign_changes_near_obstacle;
             if (std::abs(r.omega) > 0.05 * kOmegaMax) last_omega_near = r.omega;
@@ -221,14 +215,26 @@ ReferencePath tracked_reference(const Scenario& s, const ReferencePath& path, De
     return path.with_table(it->second.first);
 }
 
+bool online_detour(const Scenario& s) {
+    if (!s.detour.enabled) return false;
+    for (const Obstacle& o : s.obstacles)
+        if (o.moving() || o.appear_at > 0) return true;
+    return false;
+}
+
 RunResult simulate(const Scenario& s, std::uint64_t seed) {
     const auto solver = make_solver(s.solver);
     std::unique_ptr<FieldDriver> field = s.coils ? make_coil_field(s.field_tick) : make_ideal_field(s);
     const int N = solver->horizon();
     const double Ts = solver->sample_time();
-    const ReferencePath path(s.path, s.duration + (N + 2) * Ts + 1.0);
+    const ReferencePath path(s.path, s.duration + (N + 2) * Ts + 1.0 + (online_detour(s) ? 30.0 : 0.0));
     RunResult run;
-    const ReferencePath tracked = tracked_reference(s, path, &run.detour);
+    const bool online = online_detour(s);
+    const ReferencePath planned = online ? path : tracked_reference(s, path, &run.detour);
+    OnlineDetour replanner(path, s.robot_radius, s.detour);
+    const ReferencePath* tracked = online ? &replanner.tracked() : &planned;
+    const ObstacleTruth truth(s, seed, s.duration + 1.0);
+    ObstacleVision obstacle_view(s, seed);
 
     const PathSample r0 = path.at(0);
     Plant plant(s, seed, r0.x + s.initial_offset[0], r0.y + s.initial_offset[1], r0.theta + s.initial_offset[2]);
@@ -252,6 +258,7 @@ RunResult simulate(const Scenario& s, std::uint64_t seed) {
         if (t + 1e-9 >= next_frame) {  // the camera takes a frame
             Pose m{t, 0, 0, 0};
             if (camera.shoot(plant.x, plant.y, plant.theta, m.x, m.y, m.theta)) in_flight.push_back(m);
+            obstacle_view.frame(t, truth);
             next_frame += 1.0 / s.vision.rate;
         }
         while (!in_flight.empty() && in_flight.front().t + s.vision.latency <= t + 1e-9) {
@@ -260,17 +267,17 @@ RunResult simulate(const Scenario& s, std::uint64_t seed) {
             magmpc_controller_take_pose(&ctl, now, &p);
             in_flight.pop_front();
         }
+        obstacle_view.deliver(t);
         const double x = plant.x, y = plant.y, theta = plant.theta;
         if (t + 1e-9 >= next_tick) {  // field tick (100 Hz)
             if (magmpc_controller_replan_due(&ctl, now)) {
+                const std::vector<ObstacleDisc> known = obstacle_view.known(t, N * Ts, truth);
+                if (online) replanner.update(t, known);
                 std::vector<std::array<double, 3>> ref;
                 for (int k = 0; k <= N; ++k) {
-                    const PathSample p = tracked.at(t + k * Ts);
+                    const PathSample p = tracked->at(t + k * Ts);
                     ref.push_back({p.x, p.y, p.theta});
                 }
-                std::vector<Obstacle> known;
-                for (const Obstacle& o : s.obstacles)
-                    if (t + 1e-9 >= o.appear_at) known.push_back(o);
                 float state[3];
                 const magmpc_controller_command in_force = magmpc_controller_get_command(&ctl);
                 magmpc_controller_begin_replan(&ctl, now, static_cast<float>(ref[0][2]), state);
@@ -278,7 +285,7 @@ RunResult simulate(const Scenario& s, std::uint64_t seed) {
                 magmpc_controller_end_replan(&ctl, out.error == 0, static_cast<float>(out.v), static_cast<float>(out.omega));
                 const magmpc_controller_command u = magmpc_controller_get_command(&ctl);
                 run.replans.push_back({t, out.error != 0 ? 4 : out.status, out.iterations, u.v, u.omega,
-                                       clearance(s, t, state[0], state[1]) < 0, out.predicted});
+                                       truth.clearance(t, state[0], state[1], s.robot_radius) < 0, out.predicted});
             }
             // The field's rotation plane turns at the commanded ω (the controller integrates it): the robot's
             // heading follows it with the plant's lag, and the MPC closes the loop on the measured heading.
@@ -288,9 +295,11 @@ RunResult simulate(const Scenario& s, std::uint64_t seed) {
             frequency = ft.frequency;
             amplitude = ft.amplitude;
             const magmpc_controller_command u = magmpc_controller_get_command(&ctl);
-            const PathSample p = path.at(t), pt = tracked.at(t);
+            const PathSample p = path.at(t), pt = tracked->at(t);
             run.samples.push_back({t, x, y, theta, p.x, p.y, p.theta, u.v, u.omega, frequency, amplitude,
-                                   std::hypot(x - p.x, y - p.y), path.distance_to_path(x, y), clearance(s, t, x, y), pt.x, pt.y});
+                                   std::hypot(x - p.x, y - p.y), path.distance_to_path(x, y),
+                                   truth.clearance(t, x, y, s.robot_radius), pt.x, pt.y,
+                                   truth.clearance(t, p.x, p.y, s.robot_radius), truth.near(t, x, y, s.robot_radius)});
             if (ft.status == 1) ++run.metrics.field_saturated_ticks;
             if (ft.status > 1) ++run.metrics.field_fault_ticks;
             if (ft.capped) ++run.metrics.frequency_capped_ticks;
@@ -306,6 +315,16 @@ RunResult simulate(const Scenario& s, std::uint64_t seed) {
     run.metrics.field_saturated_ticks = counters.field_saturated_ticks;
     run.metrics.field_fault_ticks = counters.field_fault_ticks;
     run.metrics.frequency_capped_ticks = counters.frequency_capped_ticks;
+    run.online = replanner.stats();
+    if (online) {
+        run.metrics.planner_best_rms = planner_best_rms(s, path, truth);
+        run.metrics.detour_replans = run.online.replans;
+        run.metrics.detour_cold = run.online.cold;
+        run.metrics.detour_side_changes = run.online.side_changes;
+        run.metrics.detour_wall_ms_p50 = quantile(run.online.wall_ms, 0.5);
+        run.metrics.detour_wall_ms_p99 = quantile(run.online.wall_ms, 0.99);
+        run.metrics.detour_wall_ms_max = quantile(run.online.wall_ms, 1.0);
+    }
     return run;
 }
 
@@ -319,12 +338,13 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
     namespace link = magmpc::link;
     if (s.solver != "rodbot_mpc") throw std::runtime_error(s.file + ": the firmware runs rodbot_mpc; this scenario asks for " + s.solver);
     for (const Obstacle& o : s.obstacles)
-        if (o.appear_at > 0) throw std::runtime_error(s.file + ": obstacles appearing later are not sent to the firmware");
+        if (o.appear_at > 0 || o.moving()) throw std::runtime_error(s.file + ": obstacles moving or appearing later are not sent to the firmware");
     const double Ts = make_solver(s.solver)->sample_time();  // the board's solver: the scenario's (checked above)
     const ReferencePath path(s.path, s.duration + 80.0);
     RunResult run;
     const ReferencePath tracked = tracked_reference(s, path, &run.detour);  // what the board is sent
     link::QemuLockstepBoard board(elf, workdir);
+    const ObstacleTruth truth(s, seed, s.duration + 1.0);
     if (s.obstacles_at_prediction) throw std::runtime_error(s.file + ": the firmware's solver linearises the obstacles at the reference");
 
     // What the host sends at the next tick.
@@ -406,12 +426,13 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
             const double t = 1e-3 * static_cast<double>(tm.time_ms - reference_start_ms);
             if (tm.replans > replans) {
                 replans = tm.replans;
-                run.replans.push_back({t, tm.mpc_status, tm.iterations, v, omega, clearance(s, t, plant.x, plant.y) < 0, {}});
+                run.replans.push_back({t, tm.mpc_status, tm.iterations, v, omega, truth.clearance(t, plant.x, plant.y, s.robot_radius) < 0, {}});
             }
             const PathSample p = path.at(t), pt = tracked.at(t);
             run.samples.push_back({t, plant.x, plant.y, plant.theta, p.x, p.y, p.theta, v, omega, frequency, amplitude,
                                    std::hypot(plant.x - p.x, plant.y - p.y), path.distance_to_path(plant.x, plant.y),
-                                   clearance(s, t, plant.x, plant.y), pt.x, pt.y});
+                                   truth.clearance(t, plant.x, plant.y, s.robot_radius), pt.x, pt.y,
+                                   truth.clearance(t, p.x, p.y, s.robot_radius), truth.near(t, plant.x, plant.y, s.robot_radius)});
             run.metrics.missed_ticks = tm.missed_ticks;
             run.metrics.tick_instructions_max = tm.tick_instructions_max;
             run.metrics.solve_instructions_max = tm.solve_instructions_max;

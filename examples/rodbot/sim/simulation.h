@@ -11,6 +11,8 @@
 
 #include "actuation.h"
 #include "detour.h"
+#include "moving_obstacles.h"
+#include "online_detour.h"
 #include "reference_path.h"
 #include "scenario.h"
 
@@ -27,6 +29,8 @@ struct Sample {
     double lateral;            // distance to the path [mm]
     double clearance;          // to the nearest obstacle boundary r_O + r_R [mm] (+inf without obstacles)
     double xt, yt;             // the reference the MPC tracks (the path's, or the detour planned on it)
+    double reference_clearance = INFINITY;  // the path's reference to the nearest boundary (where the obstacles truly are)
+    bool near = false;         // the robot within two boundary radii of an obstacle
 };
 
 struct Replan {
@@ -61,15 +65,23 @@ struct Metrics {
     std::uint32_t missed_ticks = 0;          // firmware in the loop: late ticks (the board's count)
     std::uint32_t tick_instructions_max = 0, solve_instructions_max = 0;  // firmware: the board's maxima
     bool finite = true;                      // no NaN anywhere
+    // moving or appearing obstacles (NAN / 0 without them):
+    double planner_best_rms = NAN;           // the planner's best trajectory's RMS error [mm] (planner_best_rms)
+    int detour_replans = 0, detour_cold = 0, detour_side_changes = 0;  // OnlineDetourStats
+    double detour_wall_ms_p50 = 0, detour_wall_ms_p99 = 0, detour_wall_ms_max = 0;  // host wall time per replan
 };
 
 struct RunResult {
     int iteration_cap = 0;  // the solver's max_iterations
     DetourInfo detour;      // the plan round the obstacles, when the scenario asks for one
+    OnlineDetourStats online;  // the detour replanned online (moving or appearing obstacles), when there is one
     std::vector<Sample> samples;
     std::vector<Replan> replans;
     Metrics metrics;
 };
+
+/// Whether the scenario's detour is replanned online: it has one, and an obstacle moves or appears later.
+bool online_detour(const Scenario& s);
 
 /// The reference the MPC tracks: the scenario's path, or with `detour.enabled` the detour planned on it (the
 /// plan depends on the path and the obstacles only, so it is made once per scenario and kept).
@@ -117,6 +129,9 @@ private:
     VisionSpec v_;
     std::mt19937_64 noise_, events_;
 };
+
+/// The q-quantile (0 … 1) of values (nearest rank; 0 for none).
+double quantile(std::vector<double> values, double q);
 
 /// The run's metrics from its samples and replans.
 Metrics compute_metrics(const Scenario& s, const RunResult& run);

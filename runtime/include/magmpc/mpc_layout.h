@@ -8,7 +8,7 @@
 #define MAGMPC_MPC_LAYOUT_H
 
 /* ABI version of the runtime's instantiation interface; generated headers check it. */
-#define MAGMPC_RUNTIME_ABI 8
+#define MAGMPC_RUNTIME_ABI 9
 
 /* "No bound": a bound at or beyond this magnitude is none. The one home of the number: the runtime's
    MAGMPC_INFINITY_BOUND (magmpc/real.h), the generator's bounds and the generated <PREFIX>_NO_BOUND. */

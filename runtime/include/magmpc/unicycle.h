@@ -9,7 +9,8 @@
  *                              spot), each row scaled to unit norm;
  *   state rows  (per stage):  workspace box on x and y, one half-space per obstacle slot (paper eqs. 7–9,
  *                              tangent to the boundary at the point nearest the reference sample, or (obstacles_at_prediction)
- *                              nearest the previous solution's position for that instant),
+ *                              nearest the previous solution's position for that instant; a moving obstacle's
+ *                              disc where it is predicted at that instant),
  *                              the terminal box on the last stage, then the terminal ellipsoid's rows
  *                              (MAGMPC_ELLIPSOID_COUNT of them, non-zero on the last stage only).
  *
@@ -38,6 +39,17 @@
    <PREFIX>_OBSTACLES_AT_* are these). */
 #define MAGMPC_UNICYCLE_OBSTACLES_AT_REFERENCE 0
 #define MAGMPC_UNICYCLE_OBSTACLES_AT_PREDICTION 1
+
+/* An obstacle slot (set_moving_obstacles): its disc at the instant of the state the next solve is given, and
+   how it moves from there. Stage k's half-space (on p_{k+1}, τ = (k+1)·T_s later) is built at the disc
+   centre + velocity·τ, radius + growth·τ (the growth: the prediction's uncertainty as margin). */
+#define MAGMPC_UNICYCLE_OBSTACLE_X 0
+#define MAGMPC_UNICYCLE_OBSTACLE_Y 1
+#define MAGMPC_UNICYCLE_OBSTACLE_RADIUS 2
+#define MAGMPC_UNICYCLE_OBSTACLE_VX 3
+#define MAGMPC_UNICYCLE_OBSTACLE_VY 4
+#define MAGMPC_UNICYCLE_OBSTACLE_GROWTH 5
+#define MAGMPC_UNICYCLE_OBSTACLE_FIELDS 6
 
 /* The row layout above: the rows on the input v, ω, then the turning pair (input rows, or with rate terms state
    rows from MAGMPC_UNICYCLE_FIRST_INPUT on); state rows by group, each group's first row. */
@@ -73,7 +85,7 @@
 #define MAGMPC_UNICYCLE_TABLE(field_, real, N, MAX_OBSTACLES)                                              \
     field_(real, reference, [(N) + 1][3])  /* x_r [length], y_r [length], θ_r [rad] */                     \
     field_(real, u_ref, [N][2])            /* v_r [length/s], ω_r [rad/s] derived from the reference */     \
-    field_(real, obstacles, [(MAX_OBSTACLES) > 0 ? (MAX_OBSTACLES) : 1][3]) /* centre x, y, radius [length] */ \
+    field_(real, obstacles, [(MAX_OBSTACLES) > 0 ? (MAX_OBSTACLES) : 1][MAGMPC_UNICYCLE_OBSTACLE_FIELDS]) /* above */ \
     field_(int, num_obstacles, )                                                                           \
     field_(int, has_reference, )                                                                           \
     field_(real, prediction, [N][2])       /* the last solution's positions x_1 … x_N [length] (absolute) */ \

@@ -46,21 +46,35 @@ static int magmpc_unicycle_api_set_reference(MAGMPC_WS_T* ws, const magmpc_real 
     return MAGMPC_OK;
 }
 
-static int magmpc_unicycle_api_set_obstacles(MAGMPC_WS_T* ws, int count, const magmpc_real* cx, const magmpc_real* cy,
-                                             const magmpc_real* r) {
+/* vx, vy, growth may be NULL (the obstacles stand still, their discs keep their size). A growth below zero
+   would shrink a disc over the horizon below what was measured: refused. */
+static int magmpc_unicycle_api_set_moving_obstacles(MAGMPC_WS_T* ws, int count, const magmpc_real* cx, const magmpc_real* cy,
+                                                    const magmpc_real* r, const magmpc_real* vx, const magmpc_real* vy,
+                                                    const magmpc_real* growth) {
     int j;
     if (!ws || count < 0 || count > MAGMPC_MAX_OBSTACLES) return MAGMPC_ERROR_BAD_INPUT;
-    if (count > 0 && (!cx || !cy || !r)) return MAGMPC_ERROR_BAD_INPUT;
+    if (count > 0 && (!cx || !cy || !r || (!vx) != (!vy))) return MAGMPC_ERROR_BAD_INPUT;
     for (j = 0; j < count; ++j)
-        if (!magmpc_is_finite(cx[j]) || !magmpc_is_finite(cy[j]) || !magmpc_is_finite(r[j]) || r[j] < 0)
+        if (!magmpc_is_finite(cx[j]) || !magmpc_is_finite(cy[j]) || !magmpc_is_finite(r[j]) || r[j] < 0 ||
+            (vx && (!magmpc_is_finite(vx[j]) || !magmpc_is_finite(vy[j]))) ||
+            (growth && (!magmpc_is_finite(growth[j]) || growth[j] < 0)))
             return MAGMPC_ERROR_BAD_INPUT;
     for (j = 0; j < count; ++j) {
-        ws->obstacles[j][0] = cx[j];
-        ws->obstacles[j][1] = cy[j];
-        ws->obstacles[j][2] = r[j];
+        magmpc_real* o = ws->obstacles[j];
+        o[MAGMPC_UNICYCLE_OBSTACLE_X] = cx[j];
+        o[MAGMPC_UNICYCLE_OBSTACLE_Y] = cy[j];
+        o[MAGMPC_UNICYCLE_OBSTACLE_RADIUS] = r[j];
+        o[MAGMPC_UNICYCLE_OBSTACLE_VX] = vx ? vx[j] : MAGMPC_R(0.0);
+        o[MAGMPC_UNICYCLE_OBSTACLE_VY] = vy ? vy[j] : MAGMPC_R(0.0);
+        o[MAGMPC_UNICYCLE_OBSTACLE_GROWTH] = growth ? growth[j] : MAGMPC_R(0.0);
     }
     ws->num_obstacles = count;
     return MAGMPC_OK;
+}
+
+static int magmpc_unicycle_api_set_obstacles(MAGMPC_WS_T* ws, int count, const magmpc_real* cx, const magmpc_real* cy,
+                                             const magmpc_real* r) {
+    return magmpc_unicycle_api_set_moving_obstacles(ws, count, cx, cy, r, 0, 0, 0);
 }
 
 static int magmpc_unicycle_api_set_obstacle_linearization(MAGMPC_WS_T* ws, int at) {

@@ -53,12 +53,16 @@ static void magmpc_unicycle_linearize(magmpc_real T, magmpc_real theta, magmpc_r
  * boundary (radius + clearance) at its point nearest the linearisation point l, so a = (c − l)/‖c − l‖ and
  * b = aᵀ(c − q) − radius − clearance. Whatever l is, the half-space lies outside the boundary: l only decides
  * where it touches. The paper takes l = q, the reference sample; when l sits on the centre, a is the reference
- * heading's left normal (any unit vector is as good; this one is fixed).
+ * heading's left normal (any unit vector is as good; this one is fixed). A moving obstacle's disc is the one
+ * predicted for the stage's instant, tau after the state's: centre c + v tau, radius + growth tau.
  */
-static void magmpc_obstacle_halfspace(const magmpc_real q[3], const magmpc_real l[2], const magmpc_real obstacle[3],
-                                      magmpc_real clearance, magmpc_real a[2], magmpc_real* b) {
-    const magmpc_real dx = obstacle[0] - l[0];
-    const magmpc_real dy = obstacle[1] - l[1];
+static void magmpc_obstacle_halfspace(const magmpc_real q[3], const magmpc_real l[2], const magmpc_real obstacle[],
+                                      magmpc_real tau, magmpc_real clearance, magmpc_real a[2], magmpc_real* b) {
+    const magmpc_real cx = obstacle[MAGMPC_UNICYCLE_OBSTACLE_X] + obstacle[MAGMPC_UNICYCLE_OBSTACLE_VX] * tau;
+    const magmpc_real cy = obstacle[MAGMPC_UNICYCLE_OBSTACLE_Y] + obstacle[MAGMPC_UNICYCLE_OBSTACLE_VY] * tau;
+    const magmpc_real radius = obstacle[MAGMPC_UNICYCLE_OBSTACLE_RADIUS] + obstacle[MAGMPC_UNICYCLE_OBSTACLE_GROWTH] * tau;
+    const magmpc_real dx = cx - l[0];
+    const magmpc_real dy = cy - l[1];
     const magmpc_real dist = MAGMPC_SQRT(dx * dx + dy * dy);
     if (dist > MAGMPC_MIN_OBSTACLE_DISTANCE) {
         a[0] = dx / dist;
@@ -68,7 +72,7 @@ static void magmpc_obstacle_halfspace(const magmpc_real q[3], const magmpc_real 
         a[1] = MAGMPC_COS(q[2]);
     }
     /* aᵀ(c − q) = ‖c − l‖ + aᵀ(l − q): the paper's b exactly when l = q */
-    *b = dist - obstacle[2] - clearance + (a[0] * (l[0] - q[0]) + a[1] * (l[1] - q[1]));
+    *b = dist - radius - clearance + (a[0] * (l[0] - q[0]) + a[1] * (l[1] - q[1]));
 }
 
 /*
@@ -259,7 +263,7 @@ static int magmpc_unicycle_build(MAGMPC_WS_T* w, const magmpc_unicycle_data* d, 
             for (j = 0; j < w->num_obstacles; ++j) {
                 magmpc_real a[2];
                 magmpc_real b;
-                magmpc_obstacle_halfspace(q, l, w->obstacles[j], d->clearance, a, &b);
+                magmpc_obstacle_halfspace(q, l, w->obstacles[j], (magmpc_real)(k + 1) * d->sample_time, d->clearance, a, &b);
                 w->qp.G[k][MAGMPC_UNICYCLE_OBSTACLE0_ + j][0] = a[0];
                 w->qp.G[k][MAGMPC_UNICYCLE_OBSTACLE0_ + j][1] = a[1];
                 w->qp.ux[k][MAGMPC_UNICYCLE_OBSTACLE0_ + j] = b;

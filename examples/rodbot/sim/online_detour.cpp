@@ -1,0 +1,217 @@
+#include "online_detour.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace rodbot {
+
+namespace {
+
+// How far ahead of now the planner looks for passes of the reference through a predicted boundary [s], beyond
+// the window's lead: a pass further ahead is planned when it comes into view.
+constexpr double kLookahead = 10.0;
+// The side hint's point: this far outside every boundary, across the path from the deepest point of the pass
+// [mm]; its weight against the tracking error's (1 per step and mm²) is what makes the cold plan choose that side.
+constexpr double kHintClearance = 0.05, kHintWeight = 10.0;
+constexpr double kHintReach = 4.0, kHintStepOut = 0.02;  // mm: how far across the path it looks, in steps of
+// The margin's growth is the board's horizon's: the planner's discs grow for as long [s].
+constexpr double kGrowthHorizon = 4.0;
+// What the penalty's last weight leaves inside a disc when the iterations run out [mm] (beyond detour.cpp's pad).
+constexpr double kPenaltyResidual = 0.005;
+// The relative decrease that ends a penalty weight's iterations online (the plan made once per scenario: 1e-9).
+constexpr double kTolerance = 1e-6;
+
+}  // namespace
+
+OnlineDetour::OnlineDetour(const ReferencePath& path, double robot_radius, const DetourSpec& spec, double tolerance)
+    : path_(path), tracked_(path), plan_(path.table()), robot_radius_(robot_radius), spec_(spec), tolerance_(tolerance) {}
+
+bool OnlineDetour::changed(double t, const std::vector<ObstacleDisc>& obstacles) const {
+    if (obstacles.size() != planned_for_.size()) return true;
+    const double until = std::max(t, window_end_t_);
+    for (std::size_t j = 0; j < obstacles.size(); ++j) {
+        const ObstacleDisc &a = obstacles[j], &b = planned_for_[j];
+        if (std::abs(a.radius - b.radius) > tolerance_) return true;
+        for (double u : {t, until}) {  // the centres' difference is linear in time: its ends bound it
+            const double dx = (a.x + a.vx * (u - t)) - (b.x + b.vx * (u - planned_at_));
+            const double dy = (a.y + a.vy * (u - t)) - (b.y + b.vy * (u - planned_at_));
+            if (std::hypot(dx, dy) > tolerance_) return true;
+        }
+    }
+    return false;
+}
+
+bool OnlineDetour::update(double t, const std::vector<ObstacleDisc>& obstacles) {
+    ++stats_.checks;
+    const auto start_clock = std::chrono::steady_clock::now();
+    const std::vector<PathSample>& table = path_.table();
+    const double dt = table[1].t - table[0].t;
+    const auto m = static_cast<std::size_t>(std::llround(spec_.step / dt));
+    const auto is = static_cast<std::size_t>(std::ceil(t / dt - 1e-9));
+    if (is + 2 * m >= table.size()) return false;
+    std::vector<MovingDisc> discs;
+    for (const ObstacleDisc& o : obstacles) {
+        MovingDisc d = boundary_disc(o.x, o.y, o.radius, robot_radius_, spec_);
+        d.vx = o.vx, d.vy = o.vy, d.t0 = t, d.growth = o.growth, d.horizon = kGrowthHorizon;
+        discs.push_back(d);
+    }
+    // The next pass of the path through a predicted boundary within the lookahead (passes closer than the lead
+    // and the lag together are one), and its deepest point.
+    const auto lead = static_cast<std::size_t>(std::llround(spec_.lead / dt)), lag = static_cast<std::size_t>(std::llround(spec_.lag / dt));
+    const std::size_t scan_end = std::min(table.size() - 1, is + lead + static_cast<std::size_t>(std::llround(kLookahead / dt)));
+    std::size_t first_in = 0, last_in = 0, deepest = 0;
+    double depth = 0;
+    bool pass = false;
+    for (std::size_t i = is; i < table.size() - 1; ++i) {
+        if (pass && i > last_in + lead + lag) break;
+        if (i > scan_end && (!pass || i > last_in + 1)) break;  // a pass seen goes on to its end
+        for (const MovingDisc& d : discs) {
+            const auto c = d.centre_at(table[i].t);
+            const double inside = d.radius_at(table[i].t) - std::hypot(table[i].x - c[0], table[i].y - c[1]);
+            if (inside <= 0) continue;
+            if (!pass) first_in = i;
+            pass = true;
+            last_in = i;
+            if (inside > depth) depth = inside, deepest = i;
+        }
+    }
+    const bool deviates = std::hypot(plan_[is].x - table[is].x, plan_[is].y - table[is].y) > 1e-6;
+    // a pass the plan does not cover yet (a second of slack: the predicted discs' extent wanders)
+    const bool uncovered = pass && last_in + lag > window_end_ + static_cast<std::size_t>(std::llround(1.0 / dt));
+    if (std::getenv("DETOUR_DEBUG")) std::fprintf(stderr, "check t %.2f pass %d first %.2f last %.2f end %.2f changed %d dev %d\n", t, pass, table[first_in].t, table[last_in].t, table[std::min(window_end_, table.size() - 1)].t, changed(t, obstacles), deviates);
+    if (!changed(t, obstacles) && !uncovered) return false;
+    if (!pass && !deviates && side_ == 0) {  // nothing ahead and on the path: nothing to plan
+        planned_for_ = obstacles;
+        planned_at_ = t;
+        return false;
+    }
+    planned_for_ = obstacles;
+    planned_at_ = t;
+    if (!pass && !deviates) {  // the pass is behind: the path from here on
+        std::copy(table.begin() + static_cast<std::ptrdiff_t>(is), table.end(), plan_.begin() + static_cast<std::ptrdiff_t>(is));
+        tracked_ = path_.with_table(plan_);
+        window_end_ = is;
+        window_end_t_ = table[is].t;
+        side_ = 0;
+        return true;
+    }
+    const std::size_t a = pass && !deviates ? std::max(is, first_in > lead ? first_in - lead : 0) : is;
+    const std::size_t b = std::min(table.size() - 2, pass ? last_in + lag : is + lag);
+    const int n = std::max(2, static_cast<int>((b - a) / m));
+    if (a + static_cast<std::size_t>(n) * m >= table.size()) return false;
+    // candidates: the current plan (warm), and for a pass not planned before both sides from the path's inputs
+    bool warm = false;
+    for (std::size_t i = a; i < a + static_cast<std::size_t>(n) * m && !warm; ++i)
+        warm = std::hypot(plan_[i].x - table[i].x, plan_[i].y - table[i].y) > 1e-6;
+    const bool fresh = side_ == 0 || !warm || (pass && first_in > window_end_);
+    const PlanEffort effort{40, kTolerance, 2};
+    // the plans' clearance from every disc: kept out to the penalty's residual (the discs carry a pad for it)
+    auto clearance_of = [&](const WindowPlan& w) {
+        double worst = INFINITY;
+        for (const PathSample& q : w.samples)
+            for (const MovingDisc& d : discs) {
+                const auto c = d.centre_at(q.t);
+                worst = std::min(worst, std::hypot(q.x - c[0], q.y - c[1]) - d.radius_at(q.t));
+            }
+        return worst;
+    };
+    std::vector<WindowPlan> plans;
+    if (warm) {
+        std::vector<double> z;
+        for (int j = 0; j < n; ++j) {
+            const PathSample& q = plan_[a + static_cast<std::size_t>(j) * m + m / 2];
+            z.push_back(q.v);
+            z.push_back(q.omega);
+        }
+        plans.push_back(plan_window(table, a, n, plan_[a], discs, spec_, z, nullptr, effort));
+    }
+    // A pass not planned before, or a warm plan that could not leave the discs (they moved across it): both
+    // sides from the path's inputs, each pulled at first toward the point beside the deepest one of the pass
+    // that is outside every disc (two discs can close the gap between them: the pull goes round both).
+    const bool cold = pass && (fresh || clearance_of(plans.front()) < -kPenaltyResidual);
+    if (cold) {
+        const PathSample& q = table[deepest];
+        const double nx = -std::sin(q.theta), ny = std::cos(q.theta);  // the path's left there
+        for (double side : {1.0, -1.0}) {
+            double offset = 0;
+            for (bool outside = false; !outside && offset < kHintReach; offset += kHintStepOut) {
+                outside = true;
+                for (const MovingDisc& d : discs) {
+                    const auto c = d.centre_at(q.t);
+                    outside = outside && std::hypot(q.x + side * offset * nx - c[0], q.y + side * offset * ny - c[1]) >
+                                             d.radius_at(q.t) + kHintClearance;
+                }
+            }
+            SideHint h;
+            h.step = std::clamp(static_cast<int>((deepest - a) / m), 1, n);
+            h.x = q.x + side * offset * nx;
+            h.y = q.y + side * offset * ny;
+            h.weight = kHintWeight;
+            plans.push_back(plan_window(table, a, n, plan_[a], discs, spec_, {}, &h, effort));
+        }
+    } else if (!warm) {
+        plans.push_back(plan_window(table, a, n, plan_[a], discs, spec_, {}, nullptr, effort));
+    }
+    std::size_t best = 0;
+    for (std::size_t k = 0; k < plans.size(); ++k) {
+        stats_.iterations += plans[k].iterations;
+        const bool ok_k = clearance_of(plans[k]) >= -kPenaltyResidual, ok_b = clearance_of(plans[best]) >= -kPenaltyResidual;
+        if ((ok_k && !ok_b) || (ok_k == ok_b && plans[k].cost < plans[best].cost)) best = k;
+    }
+    const WindowPlan& w = plans[best];
+    std::copy(w.samples.begin(), w.samples.end(), plan_.begin() + static_cast<std::ptrdiff_t>(a));
+    const std::size_t end = a + w.samples.size();
+    std::copy(table.begin() + static_cast<std::ptrdiff_t>(end), table.end(), plan_.begin() + static_cast<std::ptrdiff_t>(end));
+    tracked_ = path_.with_table(plan_);
+    window_end_ = end;
+    window_end_t_ = table[end].t;
+    if (pass) {  // which side of the path the plan passes the deepest point on
+        const PathSample &q = table[deepest], &p = plan_[deepest];
+        const int side = (std::cos(q.theta) * (p.y - q.y) - std::sin(q.theta) * (p.x - q.x)) >= 0 ? 1 : -1;
+        if (side_ != 0 && side != side_) ++stats_.side_changes;
+        side_ = side;
+    }
+    ++stats_.replans;
+    if (cold) ++stats_.cold;
+    stats_.wall_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_clock).count());
+    if (std::getenv("DETOUR_DEBUG")) {
+        std::fprintf(stderr, "t %.2f n %d plans %zu fresh %d warm %d ms %.1f its", t, n, plans.size(), fresh, warm, stats_.wall_ms.back());
+        for (const WindowPlan& p : plans) std::fprintf(stderr, " %d(%.4f)", p.iterations, p.cost);
+        std::fprintf(stderr, " best %zu\n", best);
+    }
+    return true;
+}
+
+double planner_best_rms(const Scenario& s, const ReferencePath& path, const ObstacleTruth& truth) {
+    DetourSpec spec = s.detour;
+    spec.enabled = true;
+    spec.margin = 0;
+    spec.speed_max = kRodbotVMax;
+    spec.omega_max = kRodbotOmegaMax;
+    spec.omega_min = -kRodbotOmegaMax;
+    OnlineDetour planner(path, s.robot_radius, spec);
+    constexpr double kEvery = 0.5, kDifference = 0.1;  // s: the replans, and the velocities' finite difference
+    double sum2 = 0;
+    long count = 0;
+    for (double t0 = 0; t0 < s.duration; t0 += kEvery) {
+        std::vector<ObstacleDisc> now;
+        for (std::size_t j = 0; j < truth.size(); ++j) {
+            if (!truth.present(j, t0)) continue;
+            const auto a = truth.at(j, t0), b = truth.at(j, t0 + kDifference);
+            now.push_back({a[0], a[1], truth.spec(j).radius, (b[0] - a[0]) / kDifference, (b[1] - a[1]) / kDifference, 0.0});
+        }
+        planner.update(t0, now);
+        for (double t = t0; t < std::min(t0 + kEvery, s.duration) - 1e-9; t += 0.01) {
+            if (t < s.transient) continue;
+            const PathSample p = path.at(t), q = planner.tracked().at(t);
+            sum2 += (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y);
+            ++count;
+        }
+    }
+    return count > 0 ? std::sqrt(sum2 / static_cast<double>(count)) : 0.0;
+}
+
+}  // namespace rodbot

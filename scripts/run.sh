@@ -11,6 +11,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 shared="${MAGMPC_SHARED_DIR:-$root/../shared}"
 seeds="${MAGMPC_SEEDS:-20}"
+moving_seeds="${MAGMPC_MOVING_SEEDS:-50}"  # the moving-obstacle scenarios (docs/simulation.md)
 
 "$root/scripts/install-deps.sh"
 cmake -S "$root" -B "$root/build/release" -G Ninja -DCMAKE_BUILD_TYPE=Release -DMAGMPC_SHARED_DIR="$shared"
@@ -21,11 +22,11 @@ out="$root/results"
 mkdir -p "$out"
 echo "=== Closed-loop RodBot simulation (examples/rodbot/*.yaml, $seeds seeds each; plots in results/)"
 dirs=()
-# run NAME SCENARIO [rodbot_sim options]: one row of the table
+# run NAME SCENARIO [rodbot_sim options]: one row of the table ($run_seeds seeds if set)
 run() {
   local name="$1" scenario="$2"
   shift 2
-  "$sim/rodbot_sim" "$root/examples/rodbot/$scenario.yaml" -o "$out/$name" --seeds "$seeds" "$@"
+  "$sim/rodbot_sim" "$root/examples/rodbot/$scenario.yaml" -o "$out/$name" --seeds "${run_seeds:-$seeds}" "$@"
   dirs+=("$out/$name")
 }
 # the harsher plant (the default), then the simple plant and no disturbances (docs/simulation.md)
@@ -41,6 +42,12 @@ run obstacle_fast_rate_prediction obstacle_fast_rate --obstacles-at prediction
 run obstacle_detour obstacle --detour on
 run obstacle_fast_detour obstacle_fast --detour on
 run obstacle_fast_rate_detour obstacle_fast_rate --detour on
+# obstacles that move and appear, the detour replanned online (50 seeds each: their own table)
+for m in moving_cross moving_walk moving_appear moving_gap; do
+  for v in "$m" "${m}_fast"; do
+    run_seeds="$moving_seeds" run "$v" "$v"
+  done
+done
 if [ -f "$shared/calibration/mfg-100/coil0.txt" ]; then
   run loop_coils loop_coils
 fi
@@ -64,6 +71,10 @@ if [ -f "$firmware" ]; then
   "$sim/rodbot_sim" "$root/examples/rodbot/obstacle.yaml" -o "$out/obstacle_detour_firmware" --detour on --firmware "$firmware" \
     --seeds "$seeds" --no-plots
   dirs+=("$out/obstacle_detour_firmware")
+  echo "=== Obstacles crossing the path, the detour replanned online, with the firmware in the loop ($moving_seeds seeds)"
+  "$sim/rodbot_sim" "$root/examples/rodbot/moving_cross.yaml" -o "$out/moving_cross_firmware" --firmware "$firmware" \
+    --seeds "$moving_seeds" --no-plots
+  dirs+=("$out/moving_cross_firmware")
 fi
 echo
 "$sim/rodbot_report" "${dirs[@]}" | tee "$out/table.md"

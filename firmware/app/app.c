@@ -161,6 +161,24 @@ static int app_reference_at(const magmpc_app* app, uint32_t t_ms, mpc_real out[3
     return 1;
 }
 
+/* The obstacles moved from their stamp to the replan's instant, for the solver. */
+static int app_set_obstacles(magmpc_app* app, uint32_t now) {
+    mpc_real cx[MAGMPC_APP_MAX_OBSTACLES + 1], cy[MAGMPC_APP_MAX_OBSTACLES + 1], r[MAGMPC_APP_MAX_OBSTACLES + 1];
+    mpc_real vx[MAGMPC_APP_MAX_OBSTACLES + 1], vy[MAGMPC_APP_MAX_OBSTACLES + 1], growth[MAGMPC_APP_MAX_OBSTACLES + 1];
+    const float age = 1e-3f * (float)(now - app->obstacles_stamp_ms);
+    int j;
+    for (j = 0; j < app->num_obstacles; ++j) {
+        const float* o = app->obstacles[j];
+        cx[j] = (mpc_real)(o[0] + o[3] * age);
+        cy[j] = (mpc_real)(o[1] + o[4] * age);
+        r[j] = (mpc_real)o[2];
+        vx[j] = (mpc_real)o[3];
+        vy[j] = (mpc_real)o[4];
+        growth[j] = (mpc_real)o[5];
+    }
+    return magmpc_mpc_set_moving_obstacles(&app->mpc, app->num_obstacles, cx, cy, r, vx, vy, growth) == MAGMPC_OK;
+}
+
 static void app_replan(magmpc_app* app, uint32_t now) {
     mpc_real x[MAGMPC_APP_N + 1], y[MAGMPC_APP_N + 1], th[MAGMPC_APP_N + 1], u[2], r[3], state[3], in_force[2];
     float s[3];
@@ -189,7 +207,7 @@ static void app_replan(magmpc_app* app, uint32_t now) {
     }
     app->replan_reference_ms = now - app->reference_start_ms;
     t0 = app->hal->counter(app->hal->context);
-    solved = magmpc_mpc_set_reference(&app->mpc, x, y, th) == MAGMPC_OK &&
+    solved = app_set_obstacles(app, now) && magmpc_mpc_set_reference(&app->mpc, x, y, th) == MAGMPC_OK &&
              magmpc_mpc_set_previous_input(&app->mpc, in_force) == MAGMPC_OK &&
              magmpc_mpc_solve(&app->mpc, state, &app->info) == MAGMPC_OK;
     if (!solved) app->loop_faults |= MAGMPC_APP_FAULT_SOLVER;
@@ -257,8 +275,11 @@ static int app_take_reference(magmpc_app* app, const magmpc_link_ReferenceSegmen
         app->ring_head = app->ring_count = app->ring_first_index = 0;
         app->reference_start_ms = now;
         app->have_reference = 1;
-    } else if (!app->have_reference || seg->first_index != app->ring_first_index + app->ring_count) {
-        return 0; /* segments must continue the reference without a gap */
+    } else if (!app->have_reference || seg->first_index < app->ring_first_index ||
+               seg->first_index > app->ring_first_index + app->ring_count) {
+        return 0; /* segments continue the reference without a gap, or replace its samples from first_index on */
+    } else {
+        app->ring_count = seg->first_index - app->ring_first_index; /* a replanned tail: the old one goes */
     }
     for (i = 0; i < seg->samples_count; ++i) {
         uint32_t slot;
@@ -276,19 +297,34 @@ static int app_take_reference(magmpc_app* app, const magmpc_link_ReferenceSegmen
     return 1;
 }
 
-static int app_take_obstacles(magmpc_app* app, const magmpc_link_Obstacles* o) {
-    mpc_real cx[MAGMPC_APP_MAX_OBSTACLES + 1], cy[MAGMPC_APP_MAX_OBSTACLES + 1], r[MAGMPC_APP_MAX_OBSTACLES + 1];
+/* Kept as received; a stamp in the board's future refused (kind FUTURE), as a pose's. */
+static int app_take_obstacles(magmpc_app* app, const magmpc_link_Obstacles* o, uint32_t now, int* kind) {
     pb_size_t j;
     if (o->obstacles_count > MAGMPC_APP_MAX_OBSTACLES) return 0;
     for (j = 0; j < o->obstacles_count; ++j) {
-        if (!app_in_range(o->obstacles[j].x, APP_POSITION_LIMIT) || !app_in_range(o->obstacles[j].y, APP_POSITION_LIMIT) ||
-            !app_in_range(o->obstacles[j].radius, APP_POSITION_LIMIT) || o->obstacles[j].radius < 0.0f)
+        const magmpc_link_Obstacle* d = &o->obstacles[j];
+        if (!app_in_range(d->x, APP_POSITION_LIMIT) || !app_in_range(d->y, APP_POSITION_LIMIT) ||
+            !app_in_range(d->radius, APP_POSITION_LIMIT) || d->radius < 0.0f ||
+            (d->has_vx && !app_in_range(d->vx, APP_POSITION_LIMIT)) || (d->has_vy && !app_in_range(d->vy, APP_POSITION_LIMIT)) ||
+            (d->has_growth && (!app_in_range(d->growth, APP_POSITION_LIMIT) || d->growth < 0.0f)))
             return 0;
-        cx[j] = (mpc_real)o->obstacles[j].x;
-        cy[j] = (mpc_real)o->obstacles[j].y;
-        r[j] = (mpc_real)o->obstacles[j].radius;
     }
-    return magmpc_mpc_set_obstacles(&app->mpc, (int)o->obstacles_count, cx, cy, r) == MAGMPC_OK;
+    if (o->has_stamp_ms && (int32_t)(o->stamp_ms - now) > 0) {
+        *kind = MAGMPC_APP_REJECT_FUTURE;
+        return 0;
+    }
+    for (j = 0; j < o->obstacles_count; ++j) {
+        const magmpc_link_Obstacle* d = &o->obstacles[j];
+        app->obstacles[j][0] = d->x;
+        app->obstacles[j][1] = d->y;
+        app->obstacles[j][2] = d->radius;
+        app->obstacles[j][3] = d->has_vx ? d->vx : 0.0f;
+        app->obstacles[j][4] = d->has_vy ? d->vy : 0.0f;
+        app->obstacles[j][5] = d->has_growth ? d->growth : 0.0f;
+    }
+    app->num_obstacles = (int)o->obstacles_count;
+    app->obstacles_stamp_ms = o->has_stamp_ms ? o->stamp_ms : now;
+    return 1;
 }
 
 static int app_take_params(magmpc_app* app, const magmpc_link_Params* p) {
@@ -343,7 +379,7 @@ static int app_handle(magmpc_app* app, uint32_t now, int* kind) {
             }
         }
         case magmpc_link_Frame_reference_tag: return app_take_reference(app, &f->payload.reference, now);
-        case magmpc_link_Frame_obstacles_tag: return app_take_obstacles(app, &f->payload.obstacles);
+        case magmpc_link_Frame_obstacles_tag: return app_take_obstacles(app, &f->payload.obstacles, now, kind);
         case magmpc_link_Frame_arm_tag: *kind = MAGMPC_APP_REJECT_STALE; return app_arm(app, f->payload.arm.armed, now);
         case magmpc_link_Frame_params_tag: return app_take_params(app, &f->payload.params);
         default: *kind = MAGMPC_APP_REJECT_DIRECTION; return 0; /* telemetry or ready: board-to-host only */

@@ -53,7 +53,7 @@ typedef char magmpc_app_mapping_fits_the_hal[(MAGMPC_APP_COILS_N <= MAGMPC_HAL_C
    (MAGMPC_LINK_ERR_*, at −err − 1), then the application's. */
 #define MAGMPC_APP_REJECT_RANGE (MAGMPC_LINK_ERROR_KINDS)         /* a value out of range or not finite */
 #define MAGMPC_APP_REJECT_DIRECTION (MAGMPC_LINK_ERROR_KINDS + 1) /* a board-to-host message sent to the board */
-#define MAGMPC_APP_REJECT_FUTURE (MAGMPC_LINK_ERROR_KINDS + 2)    /* a pose stamped after the board's now */
+#define MAGMPC_APP_REJECT_FUTURE (MAGMPC_LINK_ERROR_KINDS + 2)    /* a pose or obstacles stamped after the board's now */
 #define MAGMPC_APP_REJECT_STALE (MAGMPC_LINK_ERROR_KINDS + 3)     /* arming without a pose younger than the timeout */
 #define MAGMPC_APP_REJECT_OUTLIER (MAGMPC_LINK_ERROR_KINDS + 4)   /* a pose the controller's gate refused */
 #define MAGMPC_APP_REJECT_KINDS (MAGMPC_LINK_ERROR_KINDS + 5)
@@ -108,8 +108,11 @@ typedef struct magmpc_app {
     uint32_t ring_head, ring_count, ring_first_index;
     uint32_t reference_start_ms;      /* board time of reference index 0 */
     int have_reference;
-    float obstacles[MAGMPC_APP_MAX_OBSTACLES > 0 ? MAGMPC_APP_MAX_OBSTACLES : 1][3];
+    /* the obstacles as last received (main loop): x, y, radius, vx, vy, growth at obstacles_stamp_ms; each replan
+       moves them to its own instant */
+    float obstacles[MAGMPC_APP_MAX_OBSTACLES > 0 ? MAGMPC_APP_MAX_OBSTACLES : 1][6];
     int num_obstacles;
+    uint32_t obstacles_stamp_ms;
     /* solver (main loop) and mapping (tick) */
     magmpc_mpc_workspace mpc;
     magmpc_mpc_info info;

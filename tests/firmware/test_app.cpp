@@ -319,6 +319,58 @@ TEST_F(App, TheReferenceRingKeepsItsLimitAndRunsOutGracefully) {
     EXPECT_EQ(faults(), 0u);
 }
 
+TEST_F(App, AReplannedTailReplacesTheReferenceFromItsFirstIndex) {
+    send_line(0, 20, true);
+    drain();
+    ASSERT_EQ(app_->ring_count, 20u);
+    send(link::reference(10, {{9.0f, 8.0f, 0.5f}, {9.5f, 8.0f, 0.5f}}, false));  // a new tail from sample 10
+    magmpc_app_poll(app_.get());
+    EXPECT_EQ(app_->ring_count, 12u) << "samples 10 … 19 replaced by the two";
+    EXPECT_EQ(app_->ring[(app_->ring_head + 10) % MAGMPC_APP_RING][0], 9.0f);
+    EXPECT_EQ(app_->ring[(app_->ring_head + 9) % MAGMPC_APP_RING][0], -2.0f + 0.5f * 9) << "the samples before it kept";
+    const std::uint32_t rejected = app_->rejected_frames;
+    send(link::reference(13, {{0.0f, 0.0f, 0.0f}}, false));  // past the new end: a gap
+    magmpc_app_poll(app_.get());
+    EXPECT_EQ(app_->rejected_frames, rejected + 1);
+    send_line(0, 100, true);  // the ring full: its first samples dropped
+    drain();
+    send(link::reference(0, {{0.0f, 0.0f, 0.0f}}, false));  // before the ring's first sample: refused
+    magmpc_app_poll(app_.get());
+    EXPECT_EQ(app_->rejected_frames, rejected + 2);
+    EXPECT_EQ(app_->ring_count, static_cast<std::uint32_t>(MAGMPC_APP_RING));
+}
+
+// The obstacles as the host saw them at a stamp, with their motion: each replan's half-spaces are built at where
+// they are by then (the solver's own prediction over the horizon starts there).
+TEST_F(App, MovingObstaclesAreMovedToEachReplansInstant) {
+    arm_on_line();
+    const std::uint32_t stamp = hal_->now_ms;
+    send(link::moving_obstacles({{1.0f, -3.0f, 0.2f, 0.1f, 0.2f, 0.01f}}, stamp));
+    const std::uint32_t replans = app_->replans;
+    for (int s = 0; s < 60 && app_->replans == replans; ++s) {
+        send(link::pose(hal_->now_ms, -2.0f, 0.05f, 0.0f));
+        run(30);
+    }
+    ASSERT_GT(app_->replans, replans);
+    const float age = 1e-3f * static_cast<float>(app_->reference_start_ms + app_->replan_reference_ms - stamp);
+    ASSERT_GT(age, 0.0f);
+    const auto* o = app_->mpc.obstacles[0];
+    EXPECT_EQ(app_->mpc.num_obstacles, 1);
+    EXPECT_NEAR(o[MAGMPC_UNICYCLE_OBSTACLE_X], 1.0f + 0.1f * age, 1e-5f);
+    EXPECT_NEAR(o[MAGMPC_UNICYCLE_OBSTACLE_Y], -3.0f + 0.2f * age, 1e-5f);
+    EXPECT_EQ(o[MAGMPC_UNICYCLE_OBSTACLE_RADIUS], 0.2f);
+    EXPECT_EQ(o[MAGMPC_UNICYCLE_OBSTACLE_VX], 0.1f);
+    EXPECT_EQ(o[MAGMPC_UNICYCLE_OBSTACLE_GROWTH], 0.01f);
+    // refused, the set kept: a stamp in the board's future, a negative growth
+    const std::uint32_t rejected = app_->rejected_frames, future = app_->rejected_by_kind[MAGMPC_APP_REJECT_FUTURE];
+    send(link::moving_obstacles({{5.0f, 5.0f, 0.2f, 0.0f, 0.0f, 0.0f}}, hal_->now_ms + 5));
+    send(link::moving_obstacles({{5.0f, 5.0f, 0.2f, 0.0f, 0.0f, -0.1f}}, hal_->now_ms));
+    drain();
+    EXPECT_EQ(app_->rejected_frames, rejected + 2);
+    EXPECT_EQ(app_->rejected_by_kind[MAGMPC_APP_REJECT_FUTURE], future + 1);
+    EXPECT_EQ(app_->obstacles[0][0], 1.0f);
+}
+
 TEST_F(App, EveryKindOfBadFrameIsRejectedCountedAndChangesNothing) {
     app_->ctl.settings.gate_position = 0;  // the good frame's pose is 2 mm off: not an outlier here
     send(link::pose(0, 1.0f, 2.0f, 0.5f));

@@ -56,6 +56,7 @@ CASES = [
     (("obstacles", 1, 2, 0.5, -1, -2, 0.25), frames.obstacles([(1, 2, 0.5), (-1, -2, 0.25)])),
     (("params", 200, 1000, 100), frames.params(200, 1000, 100)),
     (("params", 0, 0, 0), frames.params(0, 0, 0)),
+    (("moving-obstacles", 500, 1, 2, 0.5, 0.125, -0.25, 0.01), frames.obstacles([(1, 2, 0.5, 0.125, -0.25, 0.01)], stamp_ms=500)),
 ]
 
 
@@ -74,6 +75,8 @@ def test_the_cxx_decoder_reads_python_frames(cli):
     assert got[6]["reference"]["first_index"] == 32 and len(got[6]["reference"]["samples"]) == 16
     assert got[8]["obstacles"] == [[1, 2, 0.5], [-1, -2, 0.25]]
     assert got[9]["params"] == {"pose_timeout_ms": 200, "replan_period_ms": 1000, "telemetry_period_ms": 100}
+    assert got[11]["obstacles"] == [[1, 2, 0.5, 0.125, -0.25, pytest.approx(0.01, rel=1e-6)]]
+    assert got[11]["obstacles_stamp_ms"] == 500
 
 
 def test_python_reads_cxx_frames(cli):

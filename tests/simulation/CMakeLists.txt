@@ -10,6 +10,17 @@ if(MAGMPC_ENABLE_CROSS)
 endif()
 gtest_discover_tests(test_simulation PROPERTIES LABELS simulation DISCOVERY_TIMEOUT 60)
 
+add_executable(test_moving_obstacles test_moving_obstacles.cpp)
+target_compile_definitions(test_moving_obstacles PRIVATE RODBOT_SCENARIOS="${PROJECT_SOURCE_DIR}/examples/rodbot"
+  RODBOT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(test_moving_obstacles PRIVATE rodbot_sim_core GTest::gtest GTest::gtest_main magmpc_sanitizers)
+magmpc_strict_cxx(test_moving_obstacles)
+if(MAGMPC_ENABLE_CROSS)
+  target_compile_definitions(test_moving_obstacles PRIVATE RODBOT_LOCKSTEP_ELF="${MAGMPC_FIRMWARE_LOCKSTEP_ELF}")
+  add_dependencies(test_moving_obstacles rodbot_firmware_lockstep)
+endif()
+gtest_discover_tests(test_moving_obstacles PROPERTIES LABELS simulation DISCOVERY_TIMEOUT 60)
+
 # The runner as a user calls it: a scenario in, CSV, metrics and plots out; a bad scenario exits 2.
 add_test(NAME simulation_cli
   COMMAND ${CMAKE_COMMAND} -DSIM=$<TARGET_FILE:rodbot_sim> -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/rodbot/obstacle.yaml

@@ -38,12 +38,26 @@ Frame reference(std::uint32_t first, const std::vector<std::array<float, 3>>& sa
     return f;
 }
 
+Frame moving_obstacles(const std::vector<std::array<float, 6>>& discs, std::uint32_t stamp_ms) {
+    Frame f = empty(magmpc_link_Frame_obstacles_tag);
+    auto& o = f.payload.obstacles;
+    if (discs.size() > sizeof o.obstacles / sizeof o.obstacles[0]) throw std::invalid_argument("too many obstacles");
+    o.obstacles_count = static_cast<pb_size_t>(discs.size());
+    for (std::size_t i = 0; i < discs.size(); ++i) {
+        const auto& d = discs[i];
+        o.obstacles[i] = magmpc_link_Obstacle{d[0], d[1], d[2], true, d[3], true, d[4], true, d[5]};
+    }
+    o.has_stamp_ms = true;
+    o.stamp_ms = stamp_ms;
+    return f;
+}
+
 Frame obstacles(const std::vector<std::array<float, 3>>& discs) {
     Frame f = empty(magmpc_link_Frame_obstacles_tag);
     auto& o = f.payload.obstacles;
     if (discs.size() > sizeof o.obstacles / sizeof o.obstacles[0]) throw std::invalid_argument("too many obstacles");
     o.obstacles_count = static_cast<pb_size_t>(discs.size());
-    for (std::size_t i = 0; i < discs.size(); ++i) o.obstacles[i] = {discs[i][0], discs[i][1], discs[i][2]};
+    for (std::size_t i = 0; i < discs.size(); ++i) o.obstacles[i] = magmpc_link_Obstacle{discs[i][0], discs[i][1], discs[i][2], false, 0, false, 0, false, 0};
     return f;
 }
 
@@ -136,9 +150,15 @@ std::string to_json(const Frame& f) {
         }
         case magmpc_link_Frame_obstacles_tag: {
             nlohmann::ordered_json discs = nlohmann::ordered_json::array();
-            for (pb_size_t i = 0; i < f.payload.obstacles.obstacles_count; ++i)
-                discs.push_back({f.payload.obstacles.obstacles[i].x, f.payload.obstacles.obstacles[i].y, f.payload.obstacles.obstacles[i].radius});
+            for (pb_size_t i = 0; i < f.payload.obstacles.obstacles_count; ++i) {
+                const magmpc_link_Obstacle& d = f.payload.obstacles.obstacles[i];
+                if (d.has_vx || d.has_vy || d.has_growth)  // moving: x, y, radius, vx, vy, growth
+                    discs.push_back({d.x, d.y, d.radius, d.vx, d.vy, d.growth});
+                else
+                    discs.push_back({d.x, d.y, d.radius});
+            }
             j["obstacles"] = discs;
+            if (f.payload.obstacles.has_stamp_ms) j["obstacles_stamp_ms"] = f.payload.obstacles.stamp_ms;
             break;
         }
         case magmpc_link_Frame_arm_tag: j["arm"] = {{"armed", f.payload.arm.armed}}; break;

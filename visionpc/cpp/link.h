@@ -19,6 +19,8 @@ Frame pose(std::uint32_t stamp_ms, float x, float y, float theta);
 /// Reference samples (x, y, θ) from index first; restart starts a new reference (first must be 0).
 Frame reference(std::uint32_t first, const std::vector<std::array<float, 3>>& samples, bool restart);
 Frame obstacles(const std::vector<std::array<float, 3>>& discs);
+/// Obstacles that move: x, y, radius, vx, vy, growth each, where they are at the board time stamp_ms.
+Frame moving_obstacles(const std::vector<std::array<float, 6>>& discs, std::uint32_t stamp_ms);
 Frame arm(bool armed);
 Frame params(std::uint32_t pose_timeout_ms, std::uint32_t replan_period_ms, std::uint32_t telemetry_period_ms);
 

@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
     auto* encode = app.add_subcommand("encode", "encode one frame to stdout");
     std::vector<std::string> words;
     std::uint32_t seq = 0;
-    encode->add_option("message", words, "pose STAMP X Y THETA | arm 0|1 | reference FIRST RESTART X Y TH ... | obstacles X Y R ...")
+    encode->add_option("message", words, "pose STAMP X Y THETA | arm 0|1 | reference FIRST RESTART X Y TH ... | obstacles X Y R ... | moving-obstacles STAMP X Y R VX VY GROWTH ...")
         ->required();
     encode->add_option("--seq", seq, "sequence number");
     CLI11_PARSE(app, argc, argv);
@@ -135,12 +135,18 @@ int main(int argc, char** argv) {
             std::vector<std::array<float, 3>> d;
             for (std::size_t i = 1; i < words.size(); i += 3) d.push_back({number(words[i]), number(words[i + 1]), number(words[i + 2])});
             f = link::obstacles(d);
+        } else if (words.size() >= 2 && words[0] == "moving-obstacles" && (words.size() - 2) % 6 == 0) {
+            std::vector<std::array<float, 6>> d;
+            for (std::size_t i = 2; i < words.size(); i += 6)
+                d.push_back({number(words[i]), number(words[i + 1]), number(words[i + 2]), number(words[i + 3]), number(words[i + 4]),
+                             number(words[i + 5])});
+            f = link::moving_obstacles(d, static_cast<std::uint32_t>(std::stoul(words[1])));
         } else if (words.size() == 4 && words[0] == "params") {
             f = link::params(static_cast<std::uint32_t>(std::stoul(words[1])), static_cast<std::uint32_t>(std::stoul(words[2])),
                              static_cast<std::uint32_t>(std::stoul(words[3])));
         } else {
             throw std::invalid_argument("unknown message (pose STAMP X Y THETA | arm 0|1 | reference FIRST RESTART X Y TH ... | "
-                                        "obstacles X Y R ... | params TIMEOUT REPLAN TELEMETRY)");
+                                        "obstacles X Y R ... | moving-obstacles STAMP X Y R VX VY GROWTH ... | params TIMEOUT REPLAN TELEMETRY)");
         }
         const auto wire = link::encode(f, seq);
         std::fwrite(wire.data(), 1, wire.size(), stdout);

@@ -263,7 +263,8 @@ std::size_t table_steps(const std::vector<PathSample>& table, const DetourSpec& 
 MovingDisc boundary_disc(double x, double y, double radius, double robot_radius, const DetourSpec& spec) {
     const double rho = radius + robot_radius + spec.margin, half_chord = 0.5 * spec.speed_max * spec.step;
     const double dip = half_chord < rho ? rho - std::sqrt(rho * rho - half_chord * half_chord) : rho;
-    return MovingDisc{x, y, 0, 0, rho + dip + kPad, 0, 0};
+    MovingDisc d{x, y, 0, 0, rho + dip + kPad, 0, 0, 0, nullptr, 0.01};
+    return d;
 }
 
 WindowPlan plan_window(const std::vector<PathSample>& table, std::size_t i0, int steps, const PathSample& start,

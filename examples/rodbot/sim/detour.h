@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "detour_spec.h"
@@ -31,11 +32,20 @@ struct DetourInfo {
 };
 
 /// A boundary the plan keeps out of: centre (x, y) + velocity · (t − t0), radius rho + growth · τ, τ = t − t0
-/// held within [0, horizon] (the prediction's margin grows over the solver's horizon, not for ever).
+/// held within [0, horizon] (the prediction's margin grows over the solver's horizon, not for ever). With a
+/// `track` the centre is its samples instead (every track_dt from t0, held at its ends): a known future.
 struct MovingDisc {
     double x, y, vx, vy, rho, growth, t0;
     double horizon = 0;
-    std::array<double, 2> centre_at(double t) const { return {x + vx * (t - t0), y + vy * (t - t0)}; }
+    std::shared_ptr<const std::vector<std::array<double, 2>>> track;
+    double track_dt = 0.01;
+    std::array<double, 2> centre_at(double t) const {
+        if (!track || track->empty()) return {x + vx * (t - t0), y + vy * (t - t0)};
+        const double g = std::clamp((t - t0) / track_dt, 0.0, static_cast<double>(track->size() - 1));
+        const auto i = std::min(static_cast<std::size_t>(g), track->size() - 1), j = std::min(i + 1, track->size() - 1);
+        const double f = g - static_cast<double>(i);
+        return {(1 - f) * (*track)[i][0] + f * (*track)[j][0], (1 - f) * (*track)[i][1] + f * (*track)[j][1]};
+    }
     double radius_at(double t) const { return rho + growth * std::clamp(t - t0, 0.0, horizon); }
 };
 

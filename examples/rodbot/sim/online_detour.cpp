@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
+#include <future>
 
 namespace rodbot {
 
@@ -17,8 +16,9 @@ constexpr double kLookahead = 10.0;
 // [mm]; its weight against the tracking error's (1 per step and mm²) is what makes the cold plan choose that side.
 constexpr double kHintClearance = 0.05, kHintWeight = 10.0;
 constexpr double kHintReach = 4.0, kHintStepOut = 0.02;  // mm: how far across the path it looks, in steps of
-// The margin's growth is the board's horizon's: the planner's discs grow for as long [s].
-constexpr double kGrowthHorizon = 4.0;
+// A plan kept (warm-started) is tried again round both sides this often [s]: what the tracker knows of an
+// obstacle improves, and the side chosen on its first, uncertain prediction may no longer be the better one.
+constexpr double kSideRecheck = 2.0;
 // What the penalty's last weight leaves inside a disc when the iterations run out [mm] (beyond detour.cpp's pad).
 constexpr double kPenaltyResidual = 0.005;
 // The relative decrease that ends a penalty weight's iterations online (the plan made once per scenario: 1e-9).
@@ -44,7 +44,10 @@ bool OnlineDetour::changed(double t, const std::vector<ObstacleDisc>& obstacles)
     return false;
 }
 
-bool OnlineDetour::update(double t, const std::vector<ObstacleDisc>& obstacles) {
+bool OnlineDetour::update(double t, const std::vector<ObstacleDisc>& obstacles) { return update(t, obstacles, {}); }
+
+bool OnlineDetour::update(double t, const std::vector<ObstacleDisc>& obstacles,
+                          const std::vector<std::vector<std::array<double, 2>>>& futures) {
     ++stats_.checks;
     const auto start_clock = std::chrono::steady_clock::now();
     const std::vector<PathSample>& table = path_.table();
@@ -53,9 +56,13 @@ bool OnlineDetour::update(double t, const std::vector<ObstacleDisc>& obstacles) 
     const auto is = static_cast<std::size_t>(std::ceil(t / dt - 1e-9));
     if (is + 2 * m >= table.size()) return false;
     std::vector<MovingDisc> discs;
-    for (const ObstacleDisc& o : obstacles) {
+    for (std::size_t j = 0; j < obstacles.size(); ++j) {
+        const ObstacleDisc& o = obstacles[j];
         MovingDisc d = boundary_disc(o.x, o.y, o.radius, robot_radius_, spec_);
-        d.vx = o.vx, d.vy = o.vy, d.t0 = t, d.growth = o.growth, d.horizon = kGrowthHorizon;
+        // the planner plans on the predicted centres with the margin of now, and plans again as the prediction
+        // changes; the margin's growth over the horizon is the board's (its half-spaces, every solve)
+        d.vx = o.vx, d.vy = o.vy, d.t0 = t;
+        if (j < futures.size()) d.track = std::make_shared<const std::vector<std::array<double, 2>>>(futures[j]);
         discs.push_back(d);
     }
     // The next pass of the path through a predicted boundary within the lookahead (passes closer than the lead
@@ -81,7 +88,6 @@ bool OnlineDetour::update(double t, const std::vector<ObstacleDisc>& obstacles) 
     const bool deviates = std::hypot(plan_[is].x - table[is].x, plan_[is].y - table[is].y) > 1e-6;
     // a pass the plan does not cover yet (a second of slack: the predicted discs' extent wanders)
     const bool uncovered = pass && last_in + lag > window_end_ + static_cast<std::size_t>(std::llround(1.0 / dt));
-    if (std::getenv("DETOUR_DEBUG")) std::fprintf(stderr, "check t %.2f pass %d first %.2f last %.2f end %.2f changed %d dev %d\n", t, pass, table[first_in].t, table[last_in].t, table[std::min(window_end_, table.size() - 1)].t, changed(t, obstacles), deviates);
     if (!changed(t, obstacles) && !uncovered) return false;
     if (!pass && !deviates && side_ == 0) {  // nothing ahead and on the path: nothing to plan
         planned_for_ = obstacles;
@@ -131,10 +137,12 @@ bool OnlineDetour::update(double t, const std::vector<ObstacleDisc>& obstacles) 
     // A pass not planned before, or a warm plan that could not leave the discs (they moved across it): both
     // sides from the path's inputs, each pulled at first toward the point beside the deepest one of the pass
     // that is outside every disc (two discs can close the gap between them: the pull goes round both).
-    const bool cold = pass && (fresh || clearance_of(plans.front()) < -kPenaltyResidual);
+    const bool cold = pass && (fresh || t >= sides_tried_at_ + kSideRecheck || clearance_of(plans.front()) < -kPenaltyResidual);
     if (cold) {
+        sides_tried_at_ = t;
         const PathSample& q = table[deepest];
         const double nx = -std::sin(q.theta), ny = std::cos(q.theta);  // the path's left there
+        std::vector<SideHint> hints;
         for (double side : {1.0, -1.0}) {
             double offset = 0;
             for (bool outside = false; !outside && offset < kHintReach; offset += kHintStepOut) {
@@ -150,8 +158,12 @@ bool OnlineDetour::update(double t, const std::vector<ObstacleDisc>& obstacles) 
             h.x = q.x + side * offset * nx;
             h.y = q.y + side * offset * ny;
             h.weight = kHintWeight;
-            plans.push_back(plan_window(table, a, n, plan_[a], discs, spec_, {}, &h, effort));
+            hints.push_back(h);
         }
+        // the two sides at once, one a core (the vision PC's two)
+        auto right = std::async(std::launch::async, [&] { return plan_window(table, a, n, plan_[a], discs, spec_, {}, &hints[1], effort); });
+        plans.push_back(plan_window(table, a, n, plan_[a], discs, spec_, {}, &hints[0], effort));
+        plans.push_back(right.get());
     } else if (!warm) {
         plans.push_back(plan_window(table, a, n, plan_[a], discs, spec_, {}, nullptr, effort));
     }
@@ -177,33 +189,32 @@ bool OnlineDetour::update(double t, const std::vector<ObstacleDisc>& obstacles) 
     ++stats_.replans;
     if (cold) ++stats_.cold;
     stats_.wall_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_clock).count());
-    if (std::getenv("DETOUR_DEBUG")) {
-        std::fprintf(stderr, "t %.2f n %d plans %zu fresh %d warm %d ms %.1f its", t, n, plans.size(), fresh, warm, stats_.wall_ms.back());
-        for (const WindowPlan& p : plans) std::fprintf(stderr, " %d(%.4f)", p.iterations, p.cost);
-        std::fprintf(stderr, " best %zu\n", best);
-    }
     return true;
 }
 
-double planner_best_rms(const Scenario& s, const ReferencePath& path, const ObstacleTruth& truth) {
+double planner_best_rms(const Scenario& s, const ReferencePath& path, const ObstacleTruth& truth, double margin) {
     DetourSpec spec = s.detour;
     spec.enabled = true;
-    spec.margin = 0;
+    spec.margin = margin;
     spec.speed_max = kRodbotVMax;
     spec.omega_max = kRodbotOmegaMax;
     spec.omega_min = -kRodbotOmegaMax;
     OnlineDetour planner(path, s.robot_radius, spec);
-    constexpr double kEvery = 0.5, kDifference = 0.1;  // s: the replans, and the velocities' finite difference
+    constexpr double kEvery = 0.5, kFuture = 40.0;  // s: the replans, and how far ahead the truth is given
     double sum2 = 0;
     long count = 0;
     for (double t0 = 0; t0 < s.duration; t0 += kEvery) {
         std::vector<ObstacleDisc> now;
+        std::vector<std::vector<std::array<double, 2>>> futures;
         for (std::size_t j = 0; j < truth.size(); ++j) {
             if (!truth.present(j, t0)) continue;
-            const auto a = truth.at(j, t0), b = truth.at(j, t0 + kDifference);
-            now.push_back({a[0], a[1], truth.spec(j).radius, (b[0] - a[0]) / kDifference, (b[1] - a[1]) / kDifference, 0.0});
+            const auto a = truth.at(j, t0);
+            now.push_back({a[0], a[1], truth.spec(j).radius});
+            std::vector<std::array<double, 2>> future;
+            for (double u = 0; u <= kFuture; u += 0.01) future.push_back(truth.at(j, t0 + u));
+            futures.push_back(std::move(future));
         }
-        planner.update(t0, now);
+        planner.update(t0, now, futures);
         for (double t = t0; t < std::min(t0 + kEvery, s.duration) - 1e-9; t += 0.01) {
             if (t < s.transient) continue;
             const PathSample p = path.at(t), q = planner.tracked().at(t);

@@ -5,6 +5,7 @@
 // not planned before round both sides (the better plan kept). Units: mm, rad, s.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "detour.h"
@@ -29,6 +30,8 @@ public:
     /// Before a replan at t, with the obstacles as the vision PC predicts them at t (margins included). Returns
     /// true when the plan was changed.
     bool update(double t, const std::vector<ObstacleDisc>& obstacles);
+    /// The same with the obstacles' future known (the planner's best): their centres from t on, every 10 ms.
+    bool update(double t, const std::vector<ObstacleDisc>& obstacles, const std::vector<std::vector<std::array<double, 2>>>& futures);
     /// The reference the MPC tracks: the path with the current plan's windows.
     const ReferencePath& tracked() const { return tracked_; }
     const OnlineDetourStats& stats() const { return stats_; }
@@ -45,12 +48,13 @@ private:
     double planned_at_ = 0, window_end_t_ = 0;
     std::size_t window_end_ = 0;                // the table index the plan's window ends at
     int side_ = 0;                           // +1 left of the path, −1 right, 0 none
+    double sides_tried_at_ = -INFINITY;      // when both sides were last planned
     OnlineDetourStats stats_;
 };
 
-/// The planner's best trajectory for a run: the detour replanned every 0.5 s from the obstacles' true positions and
-/// velocities (no margin, the robot's own input bounds, each obstacle from when it appears), followed exactly;
-/// its RMS distance [mm] from the path's reference after the scenario's transient.
-double planner_best_rms(const Scenario& s, const ReferencePath& path, const ObstacleTruth& truth);
+/// The planner's best trajectory for a run: the detour replanned every 0.5 s knowing the obstacles' true future
+/// (each from when it appears), the robot's own input bounds, `margin` beyond r_O + r_R, followed exactly; its RMS
+/// distance [mm] from the path's reference after the scenario's transient.
+double planner_best_rms(const Scenario& s, const ReferencePath& path, const ObstacleTruth& truth, double margin = 0);
 
 }  // namespace rodbot

@@ -86,6 +86,7 @@ nlohmann::ordered_json metrics_json(const Metrics& m) {
             {"solve_instructions_max", m.solve_instructions_max},
             {"finite", m.finite},
             {"planner_best_rms_um", std::isfinite(m.planner_best_rms) ? nlohmann::ordered_json(1e3 * m.planner_best_rms) : nlohmann::ordered_json(nullptr)},
+            {"planner_best_margin_rms_um", std::isfinite(m.planner_best_margin_rms) ? nlohmann::ordered_json(1e3 * m.planner_best_margin_rms) : nlohmann::ordered_json(nullptr)},
             {"detour_replans", m.detour_replans},
             {"detour_cold", m.detour_cold},
             {"detour_side_changes", m.detour_side_changes},
@@ -129,6 +130,7 @@ nlohmann::ordered_json aggregate(const std::vector<Metrics>& runs) {
     stat("solve_instructions_max", [](const Metrics& m) { return m.solve_instructions_max; }, true);
     if (!runs.empty() && std::isfinite(runs.front().planner_best_rms)) {
         stat("planner_best_rms_um", [](const Metrics& m) { return 1e3 * m.planner_best_rms; }, true);
+        stat("planner_best_margin_rms_um", [](const Metrics& m) { return 1e3 * m.planner_best_margin_rms; }, true);
         stat("detour_replans", [](const Metrics& m) { return m.detour_replans; }, true);
         stat("detour_side_changes", [](const Metrics& m) { return m.detour_side_changes; }, true);
         stat("detour_wall_ms_p99", [](const Metrics& m) { return m.detour_wall_ms_p99; }, true);

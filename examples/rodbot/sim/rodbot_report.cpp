@@ -6,6 +6,37 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+namespace {
+
+/// The runs round obstacles that move or appear (their metrics hold the planner's best): a table of their own.
+void print_moving(int argc, char** argv) {
+    bool header = false;
+    for (int i = 1; i < argc; ++i) {
+        std::ifstream in(std::string(argv[i]) + "/metrics.json");
+        if (!in) continue;
+        const auto m = nlohmann::json::parse(in);
+        const auto& a = m["aggregate"];
+        if (!a.contains("planner_best_rms_um")) continue;
+        if (!header) {
+            std::printf("\n| scenario | seeds | RMS error [µm] | planner's best, no margin / the margin [µm] | RMS / best | no-entry bound [µm] | "
+                        "min clearance [µm] | ω reversals / min | replans at the cap | detour replans a run | replan wall time p50 / p99 / max [ms] |\n");
+            std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+            header = true;
+        }
+        auto mean = [&](const char* k) { return a[k]["mean"].get<double>(); };
+        const auto& w = m["online_detour_wall_ms"];
+        std::printf("| %s (%s, %d Hz%s) | %d | %.1f ± %.1f (worst %.1f) | %.1f / %.1f | %.2f | %.1f | %.1f (worst seed) | %.2f | %.2f | %.1f | %.1f / %.1f / %.1f |\n",
+                    m["scenario"].get<std::string>().c_str(), m["solver"].get<std::string>().c_str(),
+                    static_cast<int>(m["replan_rate_hz"].get<double>()), m.value("firmware", false) ? ", firmware in QEMU" : "",
+                    a["seeds"].get<int>(), mean("rms_error_um"), a["rms_error_um"]["sd"].get<double>(), a["rms_error_um"]["worst"].get<double>(),
+                    mean("planner_best_rms_um"), mean("planner_best_margin_rms_um"), mean("rms_error_um") / mean("planner_best_rms_um"),
+                    mean("rms_error_bound_um"), a["min_clearance_um"]["worst"].get<double>(), mean("omega_reversals_per_minute"),
+                    mean("replans_at_cap"), mean("detour_replans"), w["p50"].get<double>(), w["p99"].get<double>(), w["max"].get<double>());
+    }
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
     std::printf("| scenario | seeds | RMS error [µm] | no-entry bound [µm] | SD [µm] | peak lateral [µm] | min clearance [µm] | error near / away from obstacle [µm] | ω reversals / min | ω variation [rad/s²] | replans at the cap | input violations | replans not solved |\n");
     std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
@@ -54,5 +85,6 @@ int main(int argc, char** argv) {
     }
     std::printf("| paper, loop following (experiment) | – | 87 | – | 57 | 160 (steady state) | – | – | – | – | – | – | – |\n");
     std::printf("| paper, obstacle avoidance (experiment) | – | – | – | – | – | centre outside the boundary (experiment 4 entered it) | 2–3× larger while avoiding | oscillated near the obstacle | – | – | – | – |\n");
+    print_moving(argc, argv);
     return status;
 }

@@ -88,9 +88,11 @@ int main(int argc, char** argv) {
                     a["peak_lateral_um"]["mean"].get<double>());
         if (a.contains("min_clearance_um")) std::printf(", min clearance %.1f µm (worst seed)", a["min_clearance_um"]["worst"].get<double>());
         if (rodbot::online_detour(s))
-            std::printf(", detour replanned online (%zu replans, wall time p50 %.1f / p99 %.1f / max %.1f ms), planner's best %.1f µm",
+            std::printf(", detour replanned online (%zu replans, wall time p50 %.1f / p99 %.1f / max %.1f ms), planner's best %.1f µm "
+                        "(%.1f with the margin)",
                         replan_wall_ms.size(), rodbot::quantile(replan_wall_ms, 0.5), rodbot::quantile(replan_wall_ms, 0.99),
-                        rodbot::quantile(replan_wall_ms, 1.0), a["planner_best_rms_um"]["mean"].get<double>());
+                        rodbot::quantile(replan_wall_ms, 1.0), a["planner_best_rms_um"]["mean"].get<double>(),
+                        a["planner_best_margin_rms_um"]["mean"].get<double>());
         else if (s.detour.enabled) std::printf(", detour planned (%d windows, %.1f µm RMS off the path)", plan.windows, 1e3 * plan.rms_offset);
         std::printf(", input violations %g\n", a["input_violations"]["worst"].get<double>());
     } catch (const magmpc::yaml::Error& e) {

@@ -30,7 +30,7 @@ struct TrackerSpec {
     double position_noise = 0.005;  // mm, 1 σ per axis, of an obstacle's detected centre
     double drop_rate = 0.05;        // fraction of frames an obstacle is not detected in
     double position_walk = 0.03;    // mm/√s: the model's random walk of the position ...
-    double velocity_walk = 0.02;    // mm/s/√s: ... and of the velocity
+    double velocity_walk = 0.005;   // mm/s/√s: ... and of the velocity
     double sigmas = 2.0;            // the margin the board and the planner keep: this many σ of the prediction
     double growth_max = 0.2;        // mm/s: the margin's growth over the horizon is capped at this
 };

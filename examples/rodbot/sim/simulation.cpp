@@ -215,6 +215,25 @@ ReferencePath tracked_reference(const Scenario& s, const ReferencePath& path, De
     return path.with_table(it->second.first);
 }
 
+namespace {
+
+/// The online detour's figures, and the planner's best for the run (with and without the detour's margin).
+void record_online(const Scenario& s, const ReferencePath& path, const ObstacleTruth& truth, const OnlineDetourStats& stats,
+                   RunResult& run) {
+    run.online = stats;
+    Metrics& m = run.metrics;
+    m.detour_replans = stats.replans;
+    m.detour_cold = stats.cold;
+    m.detour_side_changes = stats.side_changes;
+    m.detour_wall_ms_p50 = quantile(stats.wall_ms, 0.5);
+    m.detour_wall_ms_p99 = quantile(stats.wall_ms, 0.99);
+    m.detour_wall_ms_max = quantile(stats.wall_ms, 1.0);
+    m.planner_best_rms = planner_best_rms(s, path, truth);
+    m.planner_best_margin_rms = planner_best_rms(s, path, truth, s.detour.margin);
+}
+
+}  // namespace
+
 bool online_detour(const Scenario& s) {
     if (!s.detour.enabled) return false;
     for (const Obstacle& o : s.obstacles)
@@ -315,16 +334,7 @@ RunResult simulate(const Scenario& s, std::uint64_t seed) {
     run.metrics.field_saturated_ticks = counters.field_saturated_ticks;
     run.metrics.field_fault_ticks = counters.field_fault_ticks;
     run.metrics.frequency_capped_ticks = counters.frequency_capped_ticks;
-    run.online = replanner.stats();
-    if (online) {
-        run.metrics.planner_best_rms = planner_best_rms(s, path, truth);
-        run.metrics.detour_replans = run.online.replans;
-        run.metrics.detour_cold = run.online.cold;
-        run.metrics.detour_side_changes = run.online.side_changes;
-        run.metrics.detour_wall_ms_p50 = quantile(run.online.wall_ms, 0.5);
-        run.metrics.detour_wall_ms_p99 = quantile(run.online.wall_ms, 0.99);
-        run.metrics.detour_wall_ms_max = quantile(run.online.wall_ms, 1.0);
-    }
+    if (online) record_online(s, path, truth, replanner.stats(), run);
     return run;
 }
 
@@ -337,14 +347,21 @@ namespace rodbot {
 RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const std::string& elf, const std::string& workdir) {
     namespace link = magmpc::link;
     if (s.solver != "rodbot_mpc") throw std::runtime_error(s.file + ": the firmware runs rodbot_mpc; this scenario asks for " + s.solver);
-    for (const Obstacle& o : s.obstacles)
-        if (o.appear_at > 0 || o.moving()) throw std::runtime_error(s.file + ": obstacles moving or appearing later are not sent to the firmware");
-    const double Ts = make_solver(s.solver)->sample_time();  // the board's solver: the scenario's (checked above)
+    const auto board_solver = make_solver(s.solver);
+    const double Ts = board_solver->sample_time();  // the board's solver: the scenario's (checked above)
+    const int N = board_solver->horizon();
+    const bool online = online_detour(s);
     const ReferencePath path(s.path, s.duration + 80.0);
     RunResult run;
-    const ReferencePath tracked = tracked_reference(s, path, &run.detour);  // what the board is sent
+    const ReferencePath planned = online ? path : tracked_reference(s, path, &run.detour);
+    OnlineDetour replanner(path, s.robot_radius, s.detour);
+    const ReferencePath* tracked = online ? &replanner.tracked() : &planned;  // what the board is sent
     link::QemuLockstepBoard board(elf, workdir);
     const ObstacleTruth truth(s, seed, s.duration + 1.0);
+    ObstacleVision obstacle_view(s, seed);
+    bool dynamic = false;  // obstacles that move or appear: sent as the vision PC sees them, every kObstaclePeriod
+    for (const Obstacle& o : s.obstacles) dynamic = dynamic || o.moving() || o.appear_at > 0;
+    constexpr double kObstaclePeriod = 0.1;  // s
     if (s.obstacles_at_prediction) throw std::runtime_error(s.file + ": the firmware's solver linearises the obstacles at the reference");
 
     // What the host sends at the next tick.
@@ -356,19 +373,37 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
     };
     // Telemetry every tick: the plant gets the field of every tick (the lock-step link has no baud rate).
     send(link::params(200, static_cast<std::uint32_t>(std::lround(1000.0 / s.replan_rate)), 10));
-    std::vector<std::array<float, 3>> discs;
-    for (const Obstacle& o : s.obstacles) discs.push_back({static_cast<float>(o.x), static_cast<float>(o.y), static_cast<float>(o.radius)});
-    send(link::obstacles(discs));
-    std::uint32_t uploaded = 0;  // reference samples sent (indices 0 … uploaded − 1)
+    if (!dynamic) {
+        std::vector<std::array<float, 3>> discs;
+        for (const Obstacle& o : s.obstacles) discs.push_back({static_cast<float>(o.x), static_cast<float>(o.y), static_cast<float>(o.radius)});
+        send(link::obstacles(discs));
+    }
+    std::vector<std::array<float, 3>> sent;  // reference samples sent (indices 0 … sent.size() − 1)
     auto top_up = [&](double t) {
-        while (uploaded < static_cast<std::uint32_t>(t / Ts) + 40u) {
+        while (sent.size() < static_cast<std::size_t>(t / Ts) + 40u) {
+            const auto first = static_cast<std::uint32_t>(sent.size());
             std::vector<std::array<float, 3>> seg;
-            for (std::uint32_t k = uploaded; k < uploaded + 16; ++k) {
-                const PathSample p = tracked.at(k * Ts);
+            for (std::uint32_t k = first; k < first + 16; ++k) {
+                const PathSample p = tracked->at(k * Ts);
                 seg.push_back({static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.theta)});
             }
-            send(link::reference(uploaded, seg, uploaded == 0));
-            uploaded += 16;
+            send(link::reference(first, seg, first == 0));
+            sent.insert(sent.end(), seg.begin(), seg.end());
+        }
+    };
+    // the online detour, replanned at the board's replan rate: its new tail replaces what the board holds
+    // from the first future sample it changes on
+    double next_detour = 0, next_obstacles = 0;
+    auto replan_detour = [&](double t) {
+        if (!online || t + 1e-9 < next_detour) return;
+        next_detour += 1.0 / s.replan_rate;
+        if (!replanner.update(t, obstacle_view.known(t, N * Ts, truth))) return;
+        for (auto k = static_cast<std::size_t>(t / Ts) + 1; k < sent.size(); ++k) {
+            const PathSample p = tracked->at(static_cast<double>(k) * Ts);
+            if (std::abs(p.x - sent[k][0]) + std::abs(p.y - sent[k][1]) + std::abs(p.theta - sent[k][2]) > 1e-6) {
+                sent.resize(k);
+                break;
+            }
         }
     };
 
@@ -428,7 +463,7 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
                 replans = tm.replans;
                 run.replans.push_back({t, tm.mpc_status, tm.iterations, v, omega, truth.clearance(t, plant.x, plant.y, s.robot_radius) < 0, {}});
             }
-            const PathSample p = path.at(t), pt = tracked.at(t);
+            const PathSample p = path.at(t), pt = tracked->at(t);
             run.samples.push_back({t, plant.x, plant.y, plant.theta, p.x, p.y, p.theta, v, omega, frequency, amplitude,
                                    std::hypot(plant.x - p.x, plant.y - p.y), path.distance_to_path(plant.x, plant.y),
                                    truth.clearance(t, plant.x, plant.y, s.robot_radius), pt.x, pt.y,
@@ -438,10 +473,23 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
             run.metrics.solve_instructions_max = tm.solve_instructions_max;
         }
         if (have_start && 1e-3 * (board_ms - reference_start_ms) >= s.duration) break;
-        top_up(have_start ? 1e-3 * (board_ms - reference_start_ms) : 0.0);
+        const double start_s = have_start ? 1e-3 * reference_start_ms : now;  // scenario time 0 in board time
+        obstacle_view.deliver(now - start_s);
+        replan_detour(now - start_s);
+        top_up(now - start_s);
+        if (dynamic && now - start_s + 1e-9 >= next_obstacles) {  // the obstacles where the vision PC sees them now
+            next_obstacles = now - start_s + kObstaclePeriod;
+            std::vector<std::array<float, 6>> discs;
+            for (const ObstacleDisc& d : obstacle_view.known(now - start_s, N * Ts, truth))
+                if (static_cast<int>(discs.size()) < board_solver->max_obstacles())
+                    discs.push_back({static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.radius), static_cast<float>(d.vx),
+                                     static_cast<float>(d.vy), static_cast<float>(d.growth)});
+            send(link::moving_obstacles(discs, board_ms));
+        }
         // the camera: frames at its rate, each delivered `latency` after its exposure, stamped with it
         bool delivered = false;
         while (next_frame + s.vision.latency <= now + 1e-9) {
+            obstacle_view.frame(next_frame - start_s, truth);
             Pose q = history.empty() ? Pose{next_frame, plant.x, plant.y, plant.theta} : history.front();
             for (const Pose& h : history)
                 if (h.t <= next_frame + 1e-9) q = h;
@@ -469,6 +517,7 @@ RunResult simulate_with_firmware(const Scenario& s, std::uint64_t seed, const st
         return m;
     }();
     run.metrics.firmware_faults = firmware_faults;
+    if (online) record_online(s, path, truth, replanner.stats(), run);
     run.metrics.frames_dropped = camera.dropped;
     run.metrics.frames_outliers = camera.outliers;
     return run;

@@ -66,7 +66,8 @@ struct Metrics {
     std::uint32_t tick_instructions_max = 0, solve_instructions_max = 0;  // firmware: the board's maxima
     bool finite = true;                      // no NaN anywhere
     // moving or appearing obstacles (NAN / 0 without them):
-    double planner_best_rms = NAN;           // the planner's best trajectory's RMS error [mm] (planner_best_rms)
+    double planner_best_rms = NAN;           // the planner's best trajectory's RMS error [mm] (planner_best_rms) ...
+    double planner_best_margin_rms = NAN;    // ... and keeping the detour's margin
     int detour_replans = 0, detour_cold = 0, detour_side_changes = 0;  // OnlineDetourStats
     double detour_wall_ms_p50 = 0, detour_wall_ms_p99 = 0, detour_wall_ms_max = 0;  // host wall time per replan
 };

@@ -57,6 +57,9 @@ def main(argv=None) -> int:
         elif w[0] == "obstacles" and (len(w) - 1) % 3 == 0:
             v = [float(x) for x in w[1:]]
             f = frames.obstacles([v[i:i + 3] for i in range(0, len(v), 3)])
+        elif w[0] == "moving-obstacles" and len(w) >= 2 and (len(w) - 2) % 6 == 0:
+            v = [float(x) for x in w[2:]]
+            f = frames.obstacles([v[i:i + 6] for i in range(0, len(v), 6)], stamp_ms=int(w[1]))
         elif w[0] == "params" and len(w) == 4:
             f = frames.params(int(w[1]), int(w[2]), int(w[3]))
         else:

@@ -35,14 +35,23 @@ def reference_segments(samples, restart: bool = True):
     return [reference(i, samples[i:i + n], restart and i == 0) for i in range(0, len(samples), n)]
 
 
-def obstacles(discs) -> "pb.Frame":
+def obstacles(discs, stamp_ms=None) -> "pb.Frame":
+    """Discs (x, y, radius), or moving ones (x, y, radius, vx, vy, growth) where they are at the board time
+    stamp_ms (None: on arrival)."""
     discs = list(discs)
     if len(discs) > MAX_COUNT["Obstacles.obstacles"]:
         raise ValueError(f"too many obstacles ({len(discs)} > {MAX_COUNT['Obstacles.obstacles']})")
     f = pb.Frame(version=0, seq=0)
     f.obstacles.SetInParent()
-    for x, y, r in discs:
-        f.obstacles.obstacles.add(x=x, y=y, radius=r)
+    for d in discs:
+        if len(d) == 3:
+            f.obstacles.obstacles.add(x=d[0], y=d[1], radius=d[2])
+        elif len(d) == 6:
+            f.obstacles.obstacles.add(x=d[0], y=d[1], radius=d[2], vx=d[3], vy=d[4], growth=d[5])
+        else:
+            raise ValueError(f"an obstacle is (x, y, radius) or (x, y, radius, vx, vy, growth), not {len(d)} values")
+    if stamp_ms is not None:
+        f.obstacles.stamp_ms = stamp_ms
     return f
 
 

@@ -152,10 +152,18 @@ bool write_plots(const Scenario& s, const std::string& csv, const std::string& p
        << s.replan_rate << " Hz" << (s.obstacles.empty() ? "" : s.obstacles_at_prediction ? ", half-spaces at the prediction" : ", half-spaces at the reference")
        << (s.detour.enabled ? ", detour planned" : "") << ")'\n";
     int id = 1;
+    int arrow = 1;
     for (const Obstacle& o : s.obstacles) {
-        gp << "set object " << id++ << " circle at " << o.x << "," << o.y << " size " << o.radius
+        // a drifting obstacle: its track (an arrow from where it appears) and its disc where the drift ends
+        // (its stop, or the run's end); a random walk is not drawn
+        const double moved = std::max(0.0, std::min(o.stop_at, s.duration) - o.appear_at);
+        const double ex = o.x + o.vx * moved, ey = o.y + o.vy * moved;
+        if (moved > 0 && (o.vx != 0 || o.vy != 0))
+            gp << "set arrow " << arrow++ << " from " << o.x << "," << o.y << " to " << ex << "," << ey
+               << " lc rgb '#aaaaaa' dt 3 head filled\n";
+        gp << "set object " << id++ << " circle at " << ex << "," << ey << " size " << o.radius
            << " fc rgb '#aaaaaa' fs solid 0.5 noborder\n";
-        gp << "set object " << id++ << " circle at " << o.x << "," << o.y << " size " << o.radius + s.robot_radius
+        gp << "set object " << id++ << " circle at " << ex << "," << ey << " size " << o.radius + s.robot_radius
            << " fs empty border rgb '#cc0000' dt 2\n";
     }
     gp << "plot '" << csv << "' every ::1 using 5:6 with lines lw 2 lc rgb '#888888' title 'reference', \\\n"
@@ -165,7 +173,7 @@ bool write_plots(const Scenario& s, const std::string& csv, const std::string& p
         gp << ", \\\n     '" << predictions << "' every ::1 using 3:4 with linespoints lw 1 pt 7 ps 0.5 lc rgb '#e07000' title 'predicted (a few replans)'";
     if (!s.obstacles.empty()) gp << ", \\\n     NaN with lines lc rgb '#cc0000' dt 2 title 'boundary r_O + r_R'";
     gp << "\n";
-    gp << "set output '" << dir << "/inputs.png'\nset size noratio\nset offsets 0, 0, 0, 0\nunset object\nunset title\n"
+    gp << "set output '" << dir << "/inputs.png'\nset size noratio\nset offsets 0, 0, 0, 0\nunset object\nunset arrow\nunset title\n"
        << "set terminal pngcairo noenhanced size 1000,700\nset key outside right top\n"
        << "set multiplot layout 2,1 title '" << s.name << ": inputs'\n"
        << "set xlabel 't [s]'\nset ylabel 'v [mm/s]'\nset yrange [-0.1:1.1]\n"

@@ -83,6 +83,8 @@ struct Scenario {
     TrackerSpec tracker;
     bool coils = false;                 // drive the field through the generated MFG-100 mapping
     double transient = 10.0;            // s excluded from the steady-state metrics
+    bool planner_best = true;           // the metrics' planner's best is computed (moving obstacles; not a key:
+                                        // a caller that does not use it skips its cost)
     double field_tick = 0.01;           // s (100 Hz)
     double plant_step = 0.001;          // s
 };

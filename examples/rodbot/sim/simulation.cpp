@@ -228,6 +228,7 @@ void record_online(const Scenario& s, const ReferencePath& path, const ObstacleT
     m.detour_wall_ms_p50 = quantile(stats.wall_ms, 0.5);
     m.detour_wall_ms_p99 = quantile(stats.wall_ms, 0.99);
     m.detour_wall_ms_max = quantile(stats.wall_ms, 1.0);
+    if (!s.planner_best) return;
     m.planner_best_rms = planner_best_rms(s, path, truth);
     m.planner_best_margin_rms = planner_best_rms(s, path, truth, s.detour.margin);
 }

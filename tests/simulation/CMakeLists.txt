@@ -1,25 +1,19 @@
-# Closed-loop simulation tests (label simulation).
-add_executable(test_simulation test_simulation.cpp)
-target_compile_definitions(test_simulation PRIVATE RODBOT_SCENARIOS="${PROJECT_SOURCE_DIR}/examples/rodbot"
-  RODBOT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(test_simulation PRIVATE rodbot_sim_core GTest::gtest GTest::gtest_main magmpc_sanitizers)
-magmpc_strict_cxx(test_simulation)
-if(MAGMPC_ENABLE_CROSS)
-  target_compile_definitions(test_simulation PRIVATE RODBOT_LOCKSTEP_ELF="${MAGMPC_FIRMWARE_LOCKSTEP_ELF}")
-  add_dependencies(test_simulation rodbot_firmware_lockstep)
-endif()
-gtest_discover_tests(test_simulation PROPERTIES LABELS simulation DISCOVERY_TIMEOUT 60)
-
-add_executable(test_moving_obstacles test_moving_obstacles.cpp)
-target_compile_definitions(test_moving_obstacles PRIVATE RODBOT_SCENARIOS="${PROJECT_SOURCE_DIR}/examples/rodbot"
-  RODBOT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(test_moving_obstacles PRIVATE rodbot_sim_core GTest::gtest GTest::gtest_main magmpc_sanitizers)
-magmpc_strict_cxx(test_moving_obstacles)
-if(MAGMPC_ENABLE_CROSS)
-  target_compile_definitions(test_moving_obstacles PRIVATE RODBOT_LOCKSTEP_ELF="${MAGMPC_FIRMWARE_LOCKSTEP_ELF}")
-  add_dependencies(test_moving_obstacles rodbot_firmware_lockstep)
-endif()
-gtest_discover_tests(test_moving_obstacles PROPERTIES LABELS simulation DISCOVERY_TIMEOUT 60)
+# Closed-loop simulation tests (label simulation): each a gtest program on the simulation's library, with the
+# scenarios, this folder's data and (with the cross toolchain) the lock-step firmware.
+function(rodbot_simulation_test name)
+  add_executable(${name} ${name}.cpp)
+  target_compile_definitions(${name} PRIVATE RODBOT_SCENARIOS="${PROJECT_SOURCE_DIR}/examples/rodbot"
+    RODBOT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE rodbot_sim_core GTest::gtest GTest::gtest_main magmpc_sanitizers)
+  magmpc_strict_cxx(${name})
+  if(MAGMPC_ENABLE_CROSS)
+    target_compile_definitions(${name} PRIVATE RODBOT_LOCKSTEP_ELF="${MAGMPC_FIRMWARE_LOCKSTEP_ELF}")
+    add_dependencies(${name} rodbot_firmware_lockstep)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS simulation DISCOVERY_TIMEOUT 60)
+endfunction()
+rodbot_simulation_test(test_simulation)
+rodbot_simulation_test(test_moving_obstacles)
 
 # The runner as a user calls it: a scenario in, CSV, metrics and plots out; a bad scenario exits 2.
 add_test(NAME simulation_cli

@@ -158,8 +158,8 @@ TEST(ClosedLoopMoving, NoEntryRoundCrossingObstaclesAndAClosingGap) {
         double rms_max;  // mm: 1.5× the measured
         const char* measured;
     };
-    for (const Case& c : {Case{"moving_cross.yaml", 0.504, "335.7 µm (planner's best 177.3), clearance 344.2 µm"},
-                          Case{"moving_gap_fast.yaml", 0.842, "561.6 µm (planner's best 310.7), clearance 126.0 µm"}}) {
+    for (const Case& c : {Case{"moving_cross.yaml", 0.477, "318.1 µm (planner's best 177.3), clearance 274.3 µm"},
+                          Case{"moving_gap_fast.yaml", 0.854, "569.3 µm (planner's best 310.7), clearance 63.1 µm"}}) {
         rodbot::Scenario s = scenario(c.name);
         s.planner_best = false;  // not judged here (its cost under the sanitizers)
         const rodbot::RunResult run = rodbot::simulate(s, 1);

@@ -24,6 +24,81 @@ constexpr double kPenaltyResidual = 0.005;
 // The relative decrease that ends a penalty weight's iterations online (the plan made once per scenario: 1e-9).
 constexpr double kTolerance = 1e-6;
 
+/// The discs the planner keeps out of: the obstacles as predicted at t (with their margin of now: it plans again
+/// as the prediction changes; the margin's growth over the horizon is the board's, its half-spaces every solve),
+/// or, given, their known futures.
+std::vector<MovingDisc> planner_discs(const std::vector<ObstacleDisc>& obstacles, const std::vector<std::vector<std::array<double, 2>>>& futures,
+                                      double t, double robot_radius, const DetourSpec& spec) {
+    std::vector<MovingDisc> discs;
+    for (std::size_t j = 0; j < obstacles.size(); ++j) {
+        const ObstacleDisc& o = obstacles[j];
+        MovingDisc d = boundary_disc(o.x, o.y, o.radius, robot_radius, spec);
+        d.vx = o.vx, d.vy = o.vy, d.t0 = t;
+        if (j < futures.size()) d.track = std::make_shared<const std::vector<std::array<double, 2>>>(futures[j]);
+        discs.push_back(d);
+    }
+    return discs;
+}
+
+/// The next pass of the path through a predicted boundary from table index `from`: its first and last samples
+/// inside and its deepest one. Passes closer than `merge` samples are one; a pass seen before `scan_end` goes on
+/// to its end.
+struct Pass {
+    bool found = false;
+    std::size_t first_in = 0, last_in = 0, deepest = 0;
+};
+
+Pass next_pass(const std::vector<PathSample>& table, const std::vector<MovingDisc>& discs, std::size_t from, std::size_t scan_end,
+               std::size_t merge) {
+    Pass p;
+    double depth = 0;
+    for (std::size_t i = from; i < table.size() - 1; ++i) {
+        if (p.found && i > p.last_in + merge) break;
+        if (i > scan_end && (!p.found || i > p.last_in + 1)) break;
+        for (const MovingDisc& d : discs) {
+            const auto c = d.centre_at(table[i].t);
+            const double inside = d.radius_at(table[i].t) - std::hypot(table[i].x - c[0], table[i].y - c[1]);
+            if (inside <= 0) continue;
+            if (!p.found) p.first_in = i;
+            p.found = true;
+            p.last_in = i;
+            if (inside > depth) depth = inside, p.deepest = i;
+        }
+    }
+    return p;
+}
+
+/// A plan's least clearance from every disc over its samples (negative: inside).
+double plan_clearance(const WindowPlan& w, const std::vector<MovingDisc>& discs) {
+    double worst = INFINITY;
+    for (const PathSample& q : w.samples)
+        for (const MovingDisc& d : discs) {
+            const auto c = d.centre_at(q.t);
+            worst = std::min(worst, std::hypot(q.x - c[0], q.y - c[1]) - d.radius_at(q.t));
+        }
+    return worst;
+}
+
+/// The pull toward one side (+1 the path's left, −1 its right) at the window's step: the point across the path
+/// from q that is outside every disc.
+SideHint side_hint(const PathSample& q, const std::vector<MovingDisc>& discs, double side, int step) {
+    const double nx = -std::sin(q.theta), ny = std::cos(q.theta);
+    double offset = 0;
+    for (bool outside = false; !outside && offset < kHintReach; offset += kHintStepOut) {
+        outside = true;
+        for (const MovingDisc& d : discs) {
+            const auto c = d.centre_at(q.t);
+            outside = outside && std::hypot(q.x + side * offset * nx - c[0], q.y + side * offset * ny - c[1]) > d.radius_at(q.t) + kHintClearance;
+        }
+    }
+    SideHint h;
+    h.step = step;
+    h.x = q.x + side * offset * nx;
+    h.y = q.y + side * offset * ny;
+    h.weight = kHintWeight;
+    return h;
+}
+
 }  // namespace
 
 OnlineDetour::OnlineDetour(const ReferencePath& path, double robot_radius, const DetourSpec& spec, double tolerance)
@@ -55,36 +130,12 @@ bool OnlineDetour::update(double t, const std::vector<ObstacleDisc>& obstacles,
     const auto m = static_cast<std::size_t>(std::llround(spec_.step / dt));
     const auto is = static_cast<std::size_t>(std::ceil(t / dt - 1e-9));
     if (is + 2 * m >= table.size()) return false;
-    std::vector<MovingDisc> discs;
-    for (std::size_t j = 0; j < obstacles.size(); ++j) {
-        const ObstacleDisc& o = obstacles[j];
-        MovingDisc d = boundary_disc(o.x, o.y, o.radius, robot_radius_, spec_);
-        // the planner plans on the predicted centres with the margin of now, and plans again as the prediction
-        // changes; the margin's growth over the horizon is the board's (its half-spaces, every solve)
-        d.vx = o.vx, d.vy = o.vy, d.t0 = t;
-        if (j < futures.size()) d.track = std::make_shared<const std::vector<std::array<double, 2>>>(futures[j]);
-        discs.push_back(d);
-    }
-    // The next pass of the path through a predicted boundary within the lookahead (passes closer than the lead
-    // and the lag together are one), and its deepest point.
+    const std::vector<MovingDisc> discs = planner_discs(obstacles, futures, t, robot_radius_, spec_);
     const auto lead = static_cast<std::size_t>(std::llround(spec_.lead / dt)), lag = static_cast<std::size_t>(std::llround(spec_.lag / dt));
     const std::size_t scan_end = std::min(table.size() - 1, is + lead + static_cast<std::size_t>(std::llround(kLookahead / dt)));
-    std::size_t first_in = 0, last_in = 0, deepest = 0;
-    double depth = 0;
-    bool pass = false;
-    for (std::size_t i = is; i < table.size() - 1; ++i) {
-        if (pass && i > last_in + lead + lag) break;
-        if (i > scan_end && (!pass || i > last_in + 1)) break;  // a pass seen goes on to its end
-        for (const MovingDisc& d : discs) {
-            const auto c = d.centre_at(table[i].t);
-            const double inside = d.radius_at(table[i].t) - std::hypot(table[i].x - c[0], table[i].y - c[1]);
-            if (inside <= 0) continue;
-            if (!pass) first_in = i;
-            pass = true;
-            last_in = i;
-            if (inside > depth) depth = inside, deepest = i;
-        }
-    }
+    const Pass next = next_pass(table, discs, is, scan_end, lead + lag);
+    const bool pass = next.found;
+    const std::size_t first_in = next.first_in, last_in = next.last_in, deepest = next.deepest;
     const bool deviates = std::hypot(plan_[is].x - table[is].x, plan_[is].y - table[is].y) > 1e-6;
     // a pass the plan does not cover yet (a second of slack: the predicted discs' extent wanders)
     const bool uncovered = pass && last_in + lag > window_end_ + static_cast<std::size_t>(std::llround(1.0 / dt));
@@ -114,16 +165,7 @@ bool OnlineDetour::update(double t, const std::vector<ObstacleDisc>& obstacles,
         warm = std::hypot(plan_[i].x - table[i].x, plan_[i].y - table[i].y) > 1e-6;
     const bool fresh = side_ == 0 || !warm || (pass && first_in > window_end_);
     const PlanEffort effort{40, kTolerance, 2};
-    // the plans' clearance from every disc: kept out to the penalty's residual (the discs carry a pad for it)
-    auto clearance_of = [&](const WindowPlan& w) {
-        double worst = INFINITY;
-        for (const PathSample& q : w.samples)
-            for (const MovingDisc& d : discs) {
-                const auto c = d.centre_at(q.t);
-                worst = std::min(worst, std::hypot(q.x - c[0], q.y - c[1]) - d.radius_at(q.t));
-            }
-        return worst;
-    };
+    auto clearance_of = [&](const WindowPlan& w) { return plan_clearance(w, discs); };
     std::vector<WindowPlan> plans;
     if (warm) {
         std::vector<double> z;
@@ -140,26 +182,8 @@ bool OnlineDetour::update(double t, const std::vector<ObstacleDisc>& obstacles,
     const bool cold = pass && (fresh || t >= sides_tried_at_ + kSideRecheck || clearance_of(plans.front()) < -kPenaltyResidual);
     if (cold) {
         sides_tried_at_ = t;
-        const PathSample& q = table[deepest];
-        const double nx = -std::sin(q.theta), ny = std::cos(q.theta);  // the path's left there
-        std::vector<SideHint> hints;
-        for (double side : {1.0, -1.0}) {
-            double offset = 0;
-            for (bool outside = false; !outside && offset < kHintReach; offset += kHintStepOut) {
-                outside = true;
-                for (const MovingDisc& d : discs) {
-                    const auto c = d.centre_at(q.t);
-                    outside = outside && std::hypot(q.x + side * offset * nx - c[0], q.y + side * offset * ny - c[1]) >
-                                             d.radius_at(q.t) + kHintClearance;
-                }
-            }
-            SideHint h;
-            h.step = std::clamp(static_cast<int>((deepest - a) / m), 1, n);
-            h.x = q.x + side * offset * nx;
-            h.y = q.y + side * offset * ny;
-            h.weight = kHintWeight;
-            hints.push_back(h);
-        }
+        const int step = std::clamp(static_cast<int>((deepest - a) / m), 1, n);
+        const std::vector<SideHint> hints{side_hint(table[deepest], discs, 1.0, step), side_hint(table[deepest], discs, -1.0, step)};
         // the two sides at once, one a core (the vision PC's two)
         auto right = std::async(std::launch::async, [&] { return plan_window(table, a, n, plan_[a], discs, spec_, {}, &hints[1], effort); });
         plans.push_back(plan_window(table, a, n, plan_[a], discs, spec_, {}, &hints[0], effort));

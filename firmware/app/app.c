@@ -169,12 +169,12 @@ static int app_set_obstacles(magmpc_app* app, uint32_t now) {
     int j;
     for (j = 0; j < app->num_obstacles; ++j) {
         const float* o = app->obstacles[j];
-        cx[j] = (mpc_real)(o[0] + o[3] * age);
-        cy[j] = (mpc_real)(o[1] + o[4] * age);
-        r[j] = (mpc_real)o[2];
-        vx[j] = (mpc_real)o[3];
-        vy[j] = (mpc_real)o[4];
-        growth[j] = (mpc_real)o[5];
+        cx[j] = (mpc_real)(o[MAGMPC_UNICYCLE_OBSTACLE_X] + o[MAGMPC_UNICYCLE_OBSTACLE_VX] * age);
+        cy[j] = (mpc_real)(o[MAGMPC_UNICYCLE_OBSTACLE_Y] + o[MAGMPC_UNICYCLE_OBSTACLE_VY] * age);
+        r[j] = (mpc_real)o[MAGMPC_UNICYCLE_OBSTACLE_RADIUS];
+        vx[j] = (mpc_real)o[MAGMPC_UNICYCLE_OBSTACLE_VX];
+        vy[j] = (mpc_real)o[MAGMPC_UNICYCLE_OBSTACLE_VY];
+        growth[j] = (mpc_real)o[MAGMPC_UNICYCLE_OBSTACLE_GROWTH];
     }
     return magmpc_mpc_set_moving_obstacles(&app->mpc, app->num_obstacles, cx, cy, r, vx, vy, growth) == MAGMPC_OK;
 }
@@ -315,12 +315,13 @@ static int app_take_obstacles(magmpc_app* app, const magmpc_link_Obstacles* o, u
     }
     for (j = 0; j < o->obstacles_count; ++j) {
         const magmpc_link_Obstacle* d = &o->obstacles[j];
-        app->obstacles[j][0] = d->x;
-        app->obstacles[j][1] = d->y;
-        app->obstacles[j][2] = d->radius;
-        app->obstacles[j][3] = d->has_vx ? d->vx : 0.0f;
-        app->obstacles[j][4] = d->has_vy ? d->vy : 0.0f;
-        app->obstacles[j][5] = d->has_growth ? d->growth : 0.0f;
+        float* slot = app->obstacles[j];
+        slot[MAGMPC_UNICYCLE_OBSTACLE_X] = d->x;
+        slot[MAGMPC_UNICYCLE_OBSTACLE_Y] = d->y;
+        slot[MAGMPC_UNICYCLE_OBSTACLE_RADIUS] = d->radius;
+        slot[MAGMPC_UNICYCLE_OBSTACLE_VX] = d->has_vx ? d->vx : 0.0f;
+        slot[MAGMPC_UNICYCLE_OBSTACLE_VY] = d->has_vy ? d->vy : 0.0f;
+        slot[MAGMPC_UNICYCLE_OBSTACLE_GROWTH] = d->has_growth ? d->growth : 0.0f;
     }
     app->num_obstacles = (int)o->obstacles_count;
     app->obstacles_stamp_ms = o->has_stamp_ms ? o->stamp_ms : now;

@@ -108,9 +108,9 @@ typedef struct magmpc_app {
     uint32_t ring_head, ring_count, ring_first_index;
     uint32_t reference_start_ms;      /* board time of reference index 0 */
     int have_reference;
-    /* the obstacles as last received (main loop): x, y, radius, vx, vy, growth at obstacles_stamp_ms; each replan
-       moves them to its own instant */
-    float obstacles[MAGMPC_APP_MAX_OBSTACLES > 0 ? MAGMPC_APP_MAX_OBSTACLES : 1][6];
+    /* the obstacles as last received (main loop), at obstacles_stamp_ms, in the solver's slot layout
+       (MAGMPC_UNICYCLE_OBSTACLE_*); each replan moves them to its own instant */
+    float obstacles[MAGMPC_APP_MAX_OBSTACLES > 0 ? MAGMPC_APP_MAX_OBSTACLES : 1][MAGMPC_UNICYCLE_OBSTACLE_FIELDS];
     int num_obstacles;
     uint32_t obstacles_stamp_ms;
     /* solver (main loop) and mapping (tick) */

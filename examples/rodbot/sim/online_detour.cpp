@@ -140,13 +140,9 @@ bool OnlineDetour::update(double t, const std::vector<ObstacleDisc>& obstacles,
     // a pass the plan does not cover yet (a second of slack: the predicted discs' extent wanders)
     const bool uncovered = pass && last_in + lag > window_end_ + static_cast<std::size_t>(std::llround(1.0 / dt));
     if (!changed(t, obstacles) && !uncovered) return false;
-    if (!pass && !deviates && side_ == 0) {  // nothing ahead and on the path: nothing to plan
-        planned_for_ = obstacles;
-        planned_at_ = t;
-        return false;
-    }
     planned_for_ = obstacles;
     planned_at_ = t;
+    if (!pass && !deviates && side_ == 0) return false;  // nothing ahead and on the path: nothing to plan
     if (!pass && !deviates) {  // the pass is behind: the path from here on
         std::copy(table.begin() + static_cast<std::ptrdiff_t>(is), table.end(), plan_.begin() + static_cast<std::ptrdiff_t>(is));
         tracked_ = path_.with_table(plan_);
